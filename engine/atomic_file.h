@@ -1,0 +1,23 @@
+#pragma once
+// Writes a whole file or nothing: the bytes go to a temporary file beside the
+// target, are flushed to disk, and only then renamed over it.
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace donut {
+
+struct AtomicWriteHooks {
+    // Called after the temporary file is complete and before the rename; a
+    // throw here simulates a crash or fault at the worst moment (tests).
+    std::function<void(const std::string& temporaryPath)> beforeRename;
+};
+
+// Throws donut::Error naming the path and the system's reason; on failure the
+// target is untouched and the temporary file removed.
+void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteHooks& hooks = {});
+
+// Reads a whole file; throws donut::Error naming the path and the reason.
+std::string readFile(const std::string& path);
+
+}  // namespace donut

@@ -1,0 +1,28 @@
+#include "log.h"
+
+#include <cstdio>
+
+namespace donut {
+
+std::string_view toString(LogLevel level) {
+    switch (level) {
+        case LogLevel::debug: return "debug";
+        case LogLevel::info: return "info";
+        case LogLevel::warning: return "warning";
+        case LogLevel::error: return "error";
+    }
+    return "?";
+}
+
+Logger::Logger()
+    : sink_([](LogLevel level, std::string_view message) {
+          std::FILE* out = level >= LogLevel::warning ? stderr : stdout;
+          if (level >= LogLevel::warning)
+              std::fprintf(out, "donut: %.*s: %.*s\n", int(toString(level).size()), toString(level).data(),
+                           int(message.size()), message.data());
+          else
+              std::fprintf(out, "%.*s\n", int(message.size()), message.data());
+          std::fflush(out);
+      }) {}
+
+}  // namespace donut

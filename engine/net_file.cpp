@@ -1,0 +1,88 @@
+#include "net_file.h"
+
+#include "error.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace donut {
+
+namespace {
+
+using Json = nlohmann::json;
+
+[[noreturn]] void fail(const std::string& source, const std::string& where, const std::string& why) {
+    throw Error(fmt::format("{}: {}: {}", source, where, why));
+}
+
+int readSize(const Json& doc, const char* key, const std::string& source) {
+    if (!doc.contains(key)) fail(source, key, "missing (expected an integer 4..256)");
+    const Json& value = doc[key];
+    if (!value.is_number_integer())
+        fail(source, key, fmt::format("expected an integer 4..256, got {}", value.type_name()));
+    const auto n = value.get<long long>();
+    if (n < ControlNet::minSize || n > ControlNet::maxSize)
+        fail(source, key, fmt::format("{} is out of range ({}..{})", n, ControlNet::minSize, ControlNet::maxSize));
+    return int(n);
+}
+
+}  // namespace
+
+ControlNet parseNet(std::string_view text, const std::string& source) {
+    Json doc;
+    try {
+        doc = Json::parse(text.begin(), text.end());
+    } catch (const Json::parse_error& e) {
+        fail(source, fmt::format("byte {}", e.byte), "malformed JSON");
+    }
+    if (!doc.is_object()) fail(source, "top level", fmt::format("expected an object, got {}", doc.type_name()));
+    const int rows = readSize(doc, "rows", source);
+    const int cols = readSize(doc, "cols", source);
+    if (!doc.contains("points")) fail(source, "points", "missing");
+    const Json& list = doc["points"];
+    if (!list.is_array()) fail(source, "points", fmt::format("expected an array, got {}", list.type_name()));
+    if (list.size() != std::size_t(rows) * std::size_t(cols))
+        fail(source, "points",
+             fmt::format("expected rows x cols = {} x {} = {} points, got {}", rows, cols, rows * cols, list.size()));
+    std::vector<glm::vec3> points;
+    points.reserve(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const Json& p = list[i];
+        const std::string where = fmt::format("points[{}]", i);
+        if (!p.is_array() || p.size() != 3)
+            fail(source, where, fmt::format("expected [x, y, z], got {}", p.is_array() ? fmt::format("{} numbers", p.size()) : std::string(p.type_name())));
+        glm::vec3 point;
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (!p[k].is_number())
+                fail(source, fmt::format("{}[{}]", where, k), fmt::format("expected a number, got {}", p[k].type_name()));
+            const double value = p[k].get<double>();
+            // JSON has no NaN or infinity, but huge values overflow float.
+            if (!std::isfinite(value) || !std::isfinite(float(value)))
+                fail(source, fmt::format("{}[{}]", where, k), "coordinate is not a finite float");
+            point[int(k)] = float(value);
+        }
+        points.push_back(point);
+    }
+    return ControlNet(rows, cols, std::move(points));
+}
+
+ControlNet loadNet(const std::string& path) { return parseNet(readFile(path), path); }
+
+std::string formatNet(const ControlNet& net) {
+    std::string out = fmt::format("{{\n  \"rows\": {},\n  \"cols\": {},\n  \"points\": [\n", net.rows(), net.cols());
+    for (int i = 0; i < net.pointCount(); ++i) {
+        const auto& p = net.point(i);
+        // {} prints the shortest text that reads back as the same float.
+        out += fmt::format("    [{}, {}, {}]{}\n", p.x, p.y, p.z, i + 1 < net.pointCount() ? "," : "");
+    }
+    out += "  ]\n}\n";
+    return out;
+}
+
+void saveNet(const std::string& path, const ControlNet& net, const AtomicWriteHooks& hooks) {
+    writeFileAtomically(path, formatNet(net), hooks);
+}
+
+}  // namespace donut

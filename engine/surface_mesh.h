@@ -1,0 +1,36 @@
+#pragma once
+// The evaluated surface as a closed polygon mesh: one vertex per unique grid
+// vertex, unit normals along +-(t_u x t_v) oriented out of the donut, and
+// quads wound so that their geometric normals agree with the vertex normals.
+#include "surface_samples.h"
+
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace donut {
+
+struct SurfaceMesh {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;
+    std::vector<glm::vec3> tangentsU;
+    std::vector<glm::vec3> tangentsV;
+    std::vector<std::array<std::uint32_t, 4>> quads;  // 0-based
+    float orientation = 1.0f;  // +1 when t_u x t_v points outward, else -1
+};
+
+// +1 if t_u x t_v points out of the closed surface (positive enclosed volume
+// with the (u, v) winding), -1 if it points in.
+float outwardOrientation(const SurfaceSamples& samples);
+
+SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples);
+
+// Signed volume enclosed by the mesh's quads (split into triangles).
+double enclosedVolume(const SurfaceMesh& mesh);
+
+std::string formatObj(const SurfaceMesh& mesh);
+
+}  // namespace donut

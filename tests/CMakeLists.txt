@@ -1,0 +1,27 @@
+# Test executables are Catch2 v2; every TEST_CASE becomes its own ctest test.
+# Pure tests (no GL, no display) are prefixed "pure." and labelled `pure`; tests
+# that need an OpenGL context are prefixed "gl." and labelled `gl`, so
+# `ctest -L pure` or `ctest -R '^gl\.'` pick one kind.
+add_library(donut_test_main STATIC support/test_main.cpp)
+target_link_libraries(donut_test_main PUBLIC Catch2::Catch2 donut_engine)
+target_include_directories(donut_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(donut_test_main PUBLIC
+  DONUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DONUT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+
+# donut_add_tests(NAME KIND pure|gl SOURCES ... LIBS ...)
+function(donut_add_tests name)
+  cmake_parse_arguments(ARG "" "KIND" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE donut_test_main donut_warnings ${ARG_LIBS})
+  catch_discover_tests(${name} TEST_PREFIX "${ARG_KIND}." PROPERTIES LABELS ${ARG_KIND}
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+add_subdirectory(engine)
+
+foreach(dir IN ITEMS gl input reference app fuzz_regressions)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
