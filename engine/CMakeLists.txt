@@ -1,7 +1,8 @@
 # The engine core: control net, B-spline maths, files, meshes. No GL.
 add_library(donut_engine STATIC
   atomic_file.cpp control_net.cpp cpu_evaluator.cpp log.cpp net_file.cpp surface_mesh.cpp
-  tessellation_limits.cpp)
+  tessellation_limits.cpp
+  bump_image.cpp render_config.cpp shading.cpp)
 target_include_directories(donut_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(donut_engine PUBLIC glm::glm fmt::fmt PRIVATE nlohmann_json::nlohmann_json donut_warnings)
+target_link_libraries(donut_engine PUBLIC glm::glm fmt::fmt PRIVATE nlohmann_json::nlohmann_json donut_stb donut_warnings)
 target_compile_definitions(donut_engine PUBLIC GLM_FORCE_XYZW_ONLY)

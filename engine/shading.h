@@ -1,0 +1,41 @@
+#pragma once
+// The seed's shading on the CPU, as small pure functions; the fragment shader
+// mirrors them line for line. Everything is in eye (camera) coordinates.
+//
+// Lighting is Phong (not Blinn-Phong), one directional light:
+//   N unit normal, L unit vector TOWARD the light (the seed's (0,0,1): a
+//   headlight), V unit vector from the point toward the eye (-P / |P| for an
+//   eye-space point P), R = reflect(-L, N) = 2 (N.L) N - L,
+//   colour = La*ka + Ld*kd*max(N.L, 0) + Ls*ks*max(R.V, 0)^shininess,
+//   with the specular term taken as 0 where N.L <= 0 (no highlight on the side
+//   facing away from the light). Not clamped: the framebuffer clamps to 0..1.
+//
+// Bump mapping is the seed's formula (4), on the unnormalised N = t_u x t_v:
+//   N' = N + dTdu * normalize(N x t_v) - dTdv * normalize(N x t_u),
+//   then normalize(N'). dTdu, dTdv come from bumpGradient (bump_image.h).
+#include <glm/vec3.hpp>
+
+namespace donut {
+
+struct Light {
+    glm::vec3 direction{0.0f, 0.0f, 1.0f};  // toward the light, eye space, unit
+    glm::vec3 ambient{0.1f};
+    glm::vec3 diffuse{1.0f};
+    glm::vec3 specular{1.0f};
+};
+
+// The seed's gold.
+struct Material {
+    glm::vec3 ambient{0.24725f, 0.1995f, 0.0745f};
+    glm::vec3 diffuse{0.75164f, 0.60648f, 0.22648f};
+    glm::vec3 specular{0.628281f, 0.555802f, 0.366065f};
+    float shininess = 128.0f * 0.4f;
+};
+
+// normal and toEye: unit vectors in eye space; the light gives L.
+glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, glm::vec3 toEye);
+
+// Formula (4), normalised; with dTdu = dTdv = 0 it is normalize(t_u x t_v).
+glm::vec3 bumpedNormal(glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv);
+
+}  // namespace donut
