@@ -1,1 +1,8 @@
-# filled in by its own issue
+# The `donut` executable: the editor and the command-line commands.
+add_library(donut_cli STATIC cli_common.cpp mesh_writers.cpp export_command.cpp)
+target_include_directories(donut_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(donut_cli PUBLIC donut_passes CLI11::CLI11 PRIVATE donut_warnings)
+
+add_executable(donut main.cpp)
+target_link_libraries(donut PRIVATE donut_cli donut_warnings)
+set_target_properties(donut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,1 +1,9 @@
-# filled in by its own issue
+# Everything that talks to OpenGL: contexts, RAII wrappers, and the passes.
+add_library(donut_passes STATIC
+  context/egl_context.cpp context/gl_context.cpp context/window_context.cpp
+  gl/buffer.cpp gl/object.cpp gl/program.cpp gl/shader_source.cpp
+  evaluate_pass.cpp gpu_limits.cpp)
+target_include_directories(donut_passes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(donut_passes PUBLIC donut_engine donut_glad OpenGL::EGL glfw ${CMAKE_DL_LIBS}
+                      PRIVATE donut_warnings)
+target_compile_definitions(donut_passes PUBLIC DONUT_DEFAULT_SHADER_DIR="${DONUT_SHADER_DIR}")

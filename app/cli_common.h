@@ -1,0 +1,31 @@
+#pragma once
+// Options and set-up shared by the command-line commands.
+#include "engine/control_net.h"
+#include "engine/log.h"
+#include "passes/context/gl_context.h"
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+
+namespace donut::app {
+
+inline constexpr int defaultTessellationLevel = 33;
+
+struct CommonOptions {
+    std::string netPath;  // empty: the seed's default donut
+    int tessellation = defaultTessellationLevel;
+    bool glDebug = false;
+    std::string shaderDir;  // empty: $DONUT_SHADER_DIR, else the source tree's shaders/
+};
+
+void addNetOption(CLI::App& command, CommonOptions& options);
+void addTessellationOption(CLI::App& command, CommonOptions& options);
+void addGlOptions(CLI::App& command, CommonOptions& options);
+
+ControlNet loadNetOrDefault(const CommonOptions& options);
+std::string resolveShaderDir(const CommonOptions& options);
+std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log);
+
+}  // namespace donut::app

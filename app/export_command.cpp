@@ -1,0 +1,46 @@
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "app/mesh_writers.h"
+#include "engine/surface_mesh.h"
+#include "passes/evaluate_pass.h"
+
+#include <fmt/format.h>
+
+#include <memory>
+
+namespace donut::app {
+
+namespace {
+
+struct ExportOptions {
+    CommonOptions common;
+    std::string out;
+};
+
+int runExport(const ExportOptions& options, const Logger& log) {
+    checkMeshFormat(options.out);
+    const ControlNet net = loadNetOrDefault(options.common);
+    const auto context = openHeadless(options.common, log);
+    EvaluatePass pass({resolveShaderDir(options.common)});
+    pass.evaluate(net, options.common.tessellation);
+    const SurfaceMesh mesh = buildSurfaceMesh(pass.readBack());
+    writeMeshFile(options.out, mesh);
+    log.info(fmt::format("wrote {} ({} vertices, {} quads, N = {}, evaluated on {})", options.out,
+                         mesh.positions.size(), mesh.quads.size(), options.common.tessellation,
+                         context->info().renderer));
+    return 0;
+}
+
+}  // namespace
+
+void addExportCommand(CLI::App& cli, CommandAction& chosen) {
+    auto options = std::make_shared<ExportOptions>();
+    CLI::App* command = cli.add_subcommand("export", "Evaluate the surface on the GPU and write it as a mesh");
+    command->add_option("--out", options->out, "Output file: .obj (plus .vtp and .ply with VTK)")->required();
+    addNetOption(*command, options->common);
+    addTessellationOption(*command, options->common);
+    addGlOptions(*command, options->common);
+    command->callback([options, &chosen] { chosen = [options](const Logger& log) { return runExport(*options, log); }; });
+}
+
+}  // namespace donut::app

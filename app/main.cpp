@@ -1,0 +1,39 @@
+// donut: the B-spline donut editor and its command-line tools.
+#include "app/commands.h"
+#include "engine/error.h"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+int main(int argc, char** argv) {
+    using namespace donut;
+    CLI::App cli{"donut: a bi-cubic B-spline donut editor (OpenGL 4.3 compute)", "donut"};
+    cli.require_subcommand(0, 1);
+    app::CommandAction chosen;
+    app::addExportCommand(cli, chosen);
+    try {
+        cli.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::ParseError& e) {
+        // One line, like every other error; usage errors exit with 2.
+        fmt::print(stderr, "donut: error: {} (see donut --help)\n", e.what());
+        return 2;
+    }
+    Logger log;
+    if (!chosen) {
+        fmt::print(stderr, "donut: the interactive editor is not built yet; see `donut --help` for the commands\n");
+        return 2;
+    }
+    try {
+        return chosen(log);
+    } catch (const Error& e) {
+        log.error(e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        log.error(fmt::format("unexpected failure: {}", e.what()));
+        return 1;
+    }
+}

@@ -1,0 +1,37 @@
+#include "app/mesh_writers.h"
+
+#include "engine/atomic_file.h"
+#include "engine/error.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace donut::app {
+
+namespace {
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+}  // namespace
+
+std::string supportedMeshExtensions() { return ".obj"; }
+
+void checkMeshFormat(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    if (ext == ".obj") return;
+    throw Error(fmt::format("'{}': unknown mesh format '{}' (this build writes {})", path,
+                            ext.empty() ? std::string("(no extension)") : ext, supportedMeshExtensions()));
+}
+
+void writeMeshFile(const std::string& path, const SurfaceMesh& mesh) {
+    checkMeshFormat(path);
+    writeFileAtomically(path, formatObj(mesh));
+}
+
+}  // namespace donut::app

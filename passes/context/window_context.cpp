@@ -1,0 +1,57 @@
+#include "passes/context/window_context.h"
+
+#include "engine/error.h"
+
+#include <GLFW/glfw3.h>
+#include <fmt/format.h>
+
+namespace donut {
+
+namespace {
+
+std::string lastGlfwError() {
+    const char* description = nullptr;
+    const int code = glfwGetError(&description);
+    return code == GLFW_NO_ERROR ? std::string("unknown reason") : std::string(description ? description : "?");
+}
+
+}  // namespace
+
+WindowContext::WindowContext(const ContextDesc& desc, const Logger& log) {
+    info_.platform = "GLFW";
+    if (glfwInit() != GLFW_TRUE) throw Error("cannot open a window: " + lastGlfwError());
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, desc.debug ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_VISIBLE, desc.visible ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    window_ = glfwCreateWindow(desc.width, desc.height, desc.title.c_str(), nullptr, nullptr);
+    if (window_ == nullptr) {
+        const std::string reason = lastGlfwError();
+        glfwTerminate();
+        throw Error("cannot create an OpenGL 4.3 core window: " + reason);
+    }
+    makeCurrent();
+    glfwSwapInterval(desc.vsync ? 1 : 0);
+    try {
+        finishSetUp([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }, desc, log);
+    } catch (...) {
+        glfwDestroyWindow(window_);
+        glfwTerminate();
+        throw;
+    }
+}
+
+WindowContext::~WindowContext() {
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+}
+
+void WindowContext::makeCurrent() { glfwMakeContextCurrent(window_); }
+void WindowContext::swapBuffers() { glfwSwapBuffers(window_); }
+bool WindowContext::shouldClose() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
+void WindowContext::framebufferSize(int& width, int& height) const { glfwGetFramebufferSize(window_, &width, &height); }
+
+}  // namespace donut

@@ -1,0 +1,9 @@
+#pragma once
+#include "engine/tessellation_limits.h"
+
+namespace donut {
+
+// Reads the limits that bound the tessellation level from the current context.
+GpuLimits queryGpuLimits(std::int64_t memoryBudgetBytes = GpuLimits{}.memoryBudgetBytes);
+
+}  // namespace donut

@@ -1,0 +1,25 @@
+/* The one list of binding points and shared constants, read by C++ (as a
+   header) and by every shader (the loader inlines it where a shader says
+   #include "bindings.h"). Only #define lines, valid in both languages. */
+#ifndef DONUT_SHADER_BINDINGS_H
+#define DONUT_SHADER_BINDINGS_H
+
+/* Shader storage buffers */
+#define BINDING_CONTROL_POINTS 0
+#define BINDING_CONNECTIVITY 1
+#define BINDING_POSITIONS 2
+#define BINDING_TANGENTS_U 3
+#define BINDING_TANGENTS_V 4
+#define BINDING_SCRATCH 5
+
+/* Uniform blocks */
+#define BINDING_FRAME_UNIFORMS 0
+#define BINDING_MATERIAL_UNIFORMS 1
+
+/* Texture units */
+#define TEXTURE_UNIT_BUMP 0
+
+/* Workgroup size of the evaluation kernels */
+#define EVALUATE_GROUP_SIZE 64
+
+#endif

@@ -1,0 +1,13 @@
+// Mirror of engine/basis.h: the uniform cubic B-spline basis of the seed and
+// its derivative.
+vec4 bsplineBasis(float t) {
+    float s = 1.0 - t;
+    float t2 = t * t, t3 = t2 * t;
+    return vec4(s * s * s, 3.0 * t3 - 6.0 * t2 + 4.0, -3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0, t3) / 6.0;
+}
+
+vec4 bsplineDerivative(float t) {
+    float s = 1.0 - t;
+    float t2 = t * t;
+    return vec4(-s * s, 3.0 * t2 - 4.0 * t, -3.0 * t2 + 2.0 * t + 1.0, t2) / 2.0;
+}

@@ -1,0 +1,2 @@
+donut_add_tests(gl_tests KIND gl SOURCES context_test.cpp program_test.cpp evaluate_pass_test.cpp
+  LIBS donut_passes)

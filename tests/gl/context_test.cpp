@@ -1,0 +1,48 @@
+#include "gl_fixture.h"
+#include "passes/gl/buffer.h"
+
+using namespace donut;
+
+TEST_CASE("context: headless EGL gives OpenGL 4.3 core or newer", "[context]") {
+    const GlInfo& info = test::headlessContext().info();
+    INFO(info.version << " on " << info.renderer << " via " << info.platform);
+    CHECK((info.major > 4 || (info.major == 4 && info.minor >= 3)));
+    CHECK(info.platform.rfind("EGL", 0) == 0);
+    CHECK(!info.renderer.empty());
+}
+
+TEST_CASE("context: a context below 4.3 is refused naming version and renderer", "[context]") {
+    const std::string problem = checkGlRequirements(3, 3, "3.3 (Core Profile) Mesa 22.3.6", "llvmpipe (LLVM 15.0.6, 256 bits)");
+    CHECK_THAT(problem, Catch::Contains("OpenGL 4.3") && Catch::Contains("OpenGL 3.3") &&
+                            Catch::Contains("llvmpipe (LLVM 15.0.6, 256 bits)"));
+    CHECK(checkGlRequirements(4, 3, "4.3", "x").empty());
+    CHECK(checkGlRequirements(4, 6, "4.6", "x").empty());
+}
+
+TEST_CASE("context: GL errors reach the log through KHR_debug", "[context]") {
+    test::headlessContext();
+    const int before = test::headlessContext().debugErrorCount();
+    const auto lines = test::glLog().lines.size();
+    glBindBuffer(GL_ARRAY_BUFFER, 987654);  // not a buffer name: GL_INVALID_OPERATION
+    CHECK(test::headlessContext().debugErrorCount() == before + 1);
+    REQUIRE(test::glLog().lines.size() == lines + 1);
+    CHECK_THAT(test::glLog().lines.back(), Catch::StartsWith("error: GL error (api"));
+    glGetError();
+}
+
+TEST_CASE("buffers: move-only ownership, contents round trip", "[context]") {
+    test::GlErrorGuard guard;
+    const std::vector<float> data = {1.0f, 2.0f, 3.0f, 4.0f};
+    gl::Buffer a({"test buffer", data.size() * sizeof(float), data.data(), GL_STATIC_DRAW});
+    const GLuint id = a.id();
+    gl::Buffer b = std::move(a);
+    CHECK(b.id() == id);
+    CHECK(a.id() == 0);  // NOLINT: moved-from is empty by contract
+    CHECK(b.read<float>() == data);
+    const float replacement[2] = {9.0f, 8.0f};
+    b.update(sizeof(float), sizeof(replacement), replacement);
+    CHECK(b.read<float>() == std::vector<float>{1.0f, 9.0f, 8.0f, 4.0f});
+    CHECK_THROWS_WITH(b.update(12, 8, replacement), Catch::Contains("overruns"));
+    b = gl::Buffer();
+    CHECK(glIsBuffer(id) == GL_FALSE);
+}

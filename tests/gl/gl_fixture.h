@@ -1,0 +1,53 @@
+#pragma once
+// One headless EGL context per test process, created with the KHR_debug
+// callback on; GlErrorGuard fails a test that caused any GL error.
+#include "engine/log.h"
+#include "passes/context/gl_context.h"
+
+#include <catch2/catch.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace donut::test {
+
+struct CapturedLog {
+    std::vector<std::string> lines;
+    Logger logger{[this](LogLevel level, std::string_view m) {
+                      lines.push_back(std::string(toString(level)) + ": " + std::string(m));
+                  },
+                  LogLevel::warning};
+};
+
+inline CapturedLog& glLog() {
+    static CapturedLog log;
+    return log;
+}
+
+inline GlContext& headlessContext() {
+    static std::unique_ptr<GlContext> context = createHeadlessContext(ContextDesc{.debug = true}, glLog().logger);
+    return *context;
+}
+
+inline std::string shaderDir() { return DONUT_DEFAULT_SHADER_DIR; }
+
+// Checks, at scope exit, that no GL error or high-severity message arrived.
+class GlErrorGuard {
+public:
+    GlErrorGuard() : before_(headlessContext().debugErrorCount()), logBefore_(glLog().lines.size()) {}
+    ~GlErrorGuard() {
+        std::string messages;
+        for (std::size_t i = logBefore_; i < glLog().lines.size(); ++i) messages += glLog().lines[i] + "\n";
+        INFO(messages);
+        CHECK(headlessContext().debugErrorCount() == before_);
+    }
+    GlErrorGuard(const GlErrorGuard&) = delete;
+    GlErrorGuard& operator=(const GlErrorGuard&) = delete;
+
+private:
+    int before_;
+    std::size_t logBefore_;
+};
+
+}  // namespace donut::test
