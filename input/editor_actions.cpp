@@ -1,0 +1,40 @@
+#include "input/editor_actions.h"
+
+namespace donut::input {
+
+const ActionCatalog& editorActions() {
+    using namespace actions;
+    using T = ActionType;
+    static const ActionCatalog catalog{
+        {kPointer, T::pose, "pointer (aim for picking and dragging)"},
+        {kGrab, T::button, "pick and drag the point under the pointer"},
+        {kPick, T::button, "select the point under the pointer"},
+        {kSelectNext, T::button, "select the next control point"},
+        {kSelectPrevious, T::button, "select the previous control point"},
+        {kMove, T::vector2, "move the selected point (camera-relative)"},
+        {kDepth, T::axis, "move the selected point in depth"},
+        {kAxisLockX, T::button, "lock moves to the X axis"},
+        {kAxisLockY, T::button, "lock moves to the Y axis"},
+        {kAxisLockZ, T::button, "lock moves to the Z axis"},
+        {kFine, T::button, "fine (slow) moves while held"},
+        {kOrbit, T::vector2, "orbit the camera"},
+        {kPan, T::vector2, "pan the camera"},
+        {kZoom, T::axis, "zoom the camera"},
+        {kFrame, T::button, "reset the camera to frame the donut"},
+        {kTessUp, T::button, "tessellation level up"},
+        {kTessDown, T::button, "tessellation level down"},
+        {kToggleBump, T::button, "toggle bump mapping"},
+        {kToggleWireframe, T::button, "toggle wireframe"},
+        {kToggleControlNet, T::button, "toggle the control net"},
+        {kToggleSymmetry, T::button, "toggle symmetric editing"},
+        {kUndo, T::button, "undo"},
+        {kRedo, T::button, "redo"},
+        {kReset, T::button, "reset to the default net"},
+        {kSave, T::button, "save the net"},
+        {kScreenshot, T::button, "save a screenshot"},
+        {kCancel, T::button, "cancel the current grab"},
+    };
+    return catalog;
+}
+
+}  // namespace donut::input

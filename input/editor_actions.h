@@ -1,0 +1,42 @@
+#pragma once
+// The actions the donut editor reads. The editor refers to them by these
+// constants; config/bindings.json refers to them by the same names.
+#include "input/action.h"
+
+namespace donut::input::actions {
+
+inline constexpr const char* kPointer = "pointer";                 // pose: where picking and dragging aim
+inline constexpr const char* kGrab = "grab";                       // button: press picks under the pointer, drag moves in the view plane
+inline constexpr const char* kPick = "pick";                       // button: select the point under the pointer
+inline constexpr const char* kSelectNext = "select_next";          // button (repeat)
+inline constexpr const char* kSelectPrevious = "select_previous";  // button (repeat)
+inline constexpr const char* kMove = "move";                       // vector2: camera-relative move of the selected point, units this update
+inline constexpr const char* kDepth = "depth";                     // axis: move towards (-) / away from (+) the camera, units this update
+inline constexpr const char* kAxisLockX = "axis_lock_x";           // button: constrain moves to world X (again: free)
+inline constexpr const char* kAxisLockY = "axis_lock_y";
+inline constexpr const char* kAxisLockZ = "axis_lock_z";
+inline constexpr const char* kFine = "fine";                       // button: while down, moves are slower
+inline constexpr const char* kOrbit = "orbit";                     // vector2: radians this update (x: yaw, y: pitch)
+inline constexpr const char* kPan = "pan";                         // vector2: view-plane units this update
+inline constexpr const char* kZoom = "zoom";                       // axis: zoom steps this update (+: closer)
+inline constexpr const char* kFrame = "frame";                     // button: reset the camera to frame the donut
+inline constexpr const char* kTessUp = "tessellation_up";          // button
+inline constexpr const char* kTessDown = "tessellation_down";      // button
+inline constexpr const char* kToggleBump = "toggle_bump";
+inline constexpr const char* kToggleWireframe = "toggle_wireframe";
+inline constexpr const char* kToggleControlNet = "toggle_control_net";
+inline constexpr const char* kToggleSymmetry = "toggle_symmetry";
+inline constexpr const char* kUndo = "undo";
+inline constexpr const char* kRedo = "redo";
+inline constexpr const char* kReset = "reset";                     // button: back to the default net
+inline constexpr const char* kSave = "save";
+inline constexpr const char* kScreenshot = "screenshot";
+inline constexpr const char* kCancel = "cancel";                   // button: abort the current grab
+
+}  // namespace donut::input::actions
+
+namespace donut::input {
+
+const ActionCatalog& editorActions();
+
+}  // namespace donut::input

@@ -1,0 +1,362 @@
+#include "input/input_system.h"
+
+#include "input/bindings_file.h"
+#include "input/default_bindings.h"
+
+#include "engine/atomic_file.h"
+
+#include "engine/error.h"
+
+#include <fmt/format.h>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+namespace donut::input {
+namespace {
+
+bool longer(glm::vec2 a, glm::vec2 b) { return glm::dot(a, a) > glm::dot(b, b); }
+
+float magnitude(glm::vec2 v) { return glm::length(v); }
+
+// Composite: each part is a scalar; gamepad parts read the strongest pad.
+glm::vec2 compositeValue(const Composite& c, const std::vector<float>& parts) {
+    if (c.kind == Composite::Kind::axis) return {parts[1] - parts[0], 0.0f};
+    glm::vec2 v{parts[3] - parts[2], parts[0] - parts[1]};
+    const float length = glm::length(v);
+    return length > 1.0f ? v / length : v;
+}
+
+}  // namespace
+
+std::string formatEvent(const ActionEvent& e) {
+    std::string s = fmt::format("{:.3f} {}", e.time, e.action);
+    if (e.phase != Phase::idle && e.phase != Phase::ongoing) s += fmt::format(" {}", toString(e.phase));
+    if (e.triggered) s += " fired";
+    return s;
+}
+
+InputSystem::InputSystem(const ActionCatalog& catalog, BindingSet bindings)
+    : catalog_(catalog), bindings_(std::move(bindings)) {
+    rebuild();
+}
+
+void InputSystem::setBindings(BindingSet bindings) {
+    bindings_ = std::move(bindings);
+    rebuild();
+}
+
+bool InputSystem::reloadBindings(const std::string& path, const Logger& logger) {
+    if (!std::filesystem::exists(path)) {
+        logger.warning(fmt::format("{}: no bindings file, using the built-in default bindings", path));
+        setBindings(parseBindings(defaultBindingsJson(), "built-in defaults", catalog_));
+        return true;
+    }
+    try {
+        setBindings(parseBindings(readFile(path), path, catalog_));
+        return true;
+    } catch (const Error& e) {
+        logger.error(fmt::format("{} (keeping the bindings from {})", e.what(), bindings_.source));
+        return false;
+    }
+}
+
+void InputSystem::rebuild() {
+    // Active actions end canceled: their bindings may be gone.
+    events_.clear();
+    for (std::size_t i = 0; i < actions_.size(); ++i)
+        if (actions_[i].active) events_.push_back({lastTime_, catalog_[i].name, Phase::canceled, false});
+    actions_.assign(catalog_.size(), ActionRuntime{});
+    for (std::size_t i = 0; i < catalog_.size(); ++i) actions_[i].state.type = catalog_[i].type;
+
+    std::map<std::string, bool, std::less<>> enabled;
+    for (const auto& c : bindings_.contexts) {
+        auto old = enabled_.find(c.name);
+        enabled[c.name] = old != enabled_.end() ? old->second : c.enabled;
+    }
+    enabled_ = std::move(enabled);
+
+    contextOrder_.clear();
+    for (std::size_t i = 0; i < bindings_.contexts.size(); ++i) contextOrder_.push_back(int(i));
+    std::stable_sort(contextOrder_.begin(), contextOrder_.end(), [this](int a, int b) {
+        return bindings_.contexts[std::size_t(a)].priority > bindings_.contexts[std::size_t(b)].priority;
+    });
+
+    runtimes_.clear();
+    for (int ci : contextOrder_) {
+        std::vector<BindingRuntime> inContext;
+        for (const auto& b : bindings_.contexts[std::size_t(ci)].bindings)
+            inContext.push_back({ci, &b, actionIndex(b.action), {}, false, false});
+        // More chord keys first: a held chord must claim its input before the
+        // plain binding of the same input is evaluated.
+        std::stable_sort(inContext.begin(), inContext.end(), [](const BindingRuntime& a, const BindingRuntime& b) {
+            return a.binding->chord.size() > b.binding->chord.size();
+        });
+        runtimes_.insert(runtimes_.end(), inContext.begin(), inContext.end());
+    }
+}
+
+int InputSystem::actionIndex(std::string_view name) const {
+    for (std::size_t i = 0; i < catalog_.size(); ++i)
+        if (catalog_[i].name == name) return int(i);
+    throw Error(fmt::format("unknown input action '{}'", name));
+}
+
+bool InputSystem::setContextEnabled(std::string_view context, bool enabled) {
+    auto it = enabled_.find(context);
+    if (it == enabled_.end()) return false;
+    it->second = enabled;
+    return true;
+}
+
+bool InputSystem::contextEnabled(std::string_view context) const {
+    auto it = enabled_.find(context);
+    return it != enabled_.end() && it->second;
+}
+
+std::vector<std::string> InputSystem::enabledContexts() const {
+    std::vector<std::string> names;
+    for (int ci : contextOrder_) {
+        const auto& name = bindings_.contexts[std::size_t(ci)].name;
+        if (contextEnabled(name)) names.push_back(name);
+    }
+    return names;
+}
+
+const ActionState& InputSystem::state(std::string_view action) const {
+    return actions_[std::size_t(actionIndex(action))].state;
+}
+
+bool InputSystem::chordHeld(const Binding& b, const InputSnapshot& s) const {
+    for (const auto& p : b.chord) {
+        float best = 0.0f;
+        if (p.device() == DeviceKind::gamepad) {
+            for (const auto& pad : s.gamepads) best = std::max(best, std::abs(readControl(p, s, &pad).x));
+        } else {
+            best = std::abs(readControl(p, s, nullptr).x);
+        }
+        if (best < 0.5f) return false;
+    }
+    return true;
+}
+
+InputSystem::Evaluated InputSystem::evaluate(const Binding& b, const InputSnapshot& s, const std::set<long>& hidden,
+                                             float dt) const {
+    Evaluated out;
+    const bool isVector = b.sourceKind() == ValueKind::vector2;
+    if (b.path) {
+        const InputPath& p = *b.path;
+        if (hidden.count(p.controlId())) return out;
+        if (p.device() != DeviceKind::gamepad) {
+            out.value = applyModifiers(b.modifiers, readControl(p, s, nullptr), isVector, dt);
+        } else {
+            for (const auto& pad : s.gamepads) {
+                const glm::vec2 v = applyModifiers(b.modifiers, readControl(p, s, &pad), isVector, dt);
+                if (v != glm::vec2(0.0f)) out.gamepads.insert(pad.id);
+                if (longer(v, out.value)) out.value = v;
+            }
+        }
+        if (out.value != glm::vec2(0.0f)) out.usedControls.insert(p.controlId());
+        return out;
+    }
+    std::vector<float> parts;
+    for (const auto& p : b.composite->parts) {
+        float best = 0.0f;
+        if (!hidden.count(p.controlId())) {
+            if (p.device() != DeviceKind::gamepad) {
+                best = readControl(p, s, nullptr).x;
+            } else {
+                for (const auto& pad : s.gamepads) {
+                    const float v = readControl(p, s, &pad).x;
+                    if (v != 0.0f) out.gamepads.insert(pad.id);
+                    if (std::abs(v) > std::abs(best)) best = v;
+                }
+            }
+        }
+        if (best != 0.0f) out.usedControls.insert(p.controlId());
+        parts.push_back(best);
+    }
+    out.value = applyModifiers(b.modifiers, compositeValue(*b.composite, parts), isVector, dt);
+    return out;
+}
+
+void InputSystem::noteLastUsed(const InputSnapshot& s) {
+    if (s.keyboard != previous_.keyboard) lastUsed_ = DeviceKind::keyboard;
+    if (s.mouse.buttons != previous_.mouse.buttons || s.mouse.position != previous_.mouse.position ||
+        s.mouse.scroll != glm::vec2(0.0f))
+        lastUsed_ = DeviceKind::mouse;
+    for (const auto& pad : s.gamepads) {
+        const GamepadState* before = previous_.gamepad(pad.id);
+        if (!before) continue;
+        bool moved = pad.buttons != before->buttons;
+        for (std::size_t i = 0; i < 2; ++i)
+            moved = moved || glm::length(pad.sticks[i] - before->sticks[i]) > 0.1f ||
+                    std::abs(pad.triggers[i] - before->triggers[i]) > 0.1f;
+        if (moved) lastUsed_ = DeviceKind::gamepad;
+    }
+}
+
+void InputSystem::updatePose(int action, const InputSnapshot& s) {
+    // Among enabled pose bindings: the one on the device used last, else the
+    // first whose device is there.
+    const InputPath* chosen = nullptr;
+    const DeviceKind wanted = lastUsed_ == DeviceKind::gamepad ? DeviceKind::gamepad : DeviceKind::mouse;
+    for (const auto& r : runtimes_) {
+        if (r.action != action || !contextEnabled(bindings_.contexts[std::size_t(r.context)].name)) continue;
+        const InputPath& p = *r.binding->path;
+        const bool present = p.device() == DeviceKind::gamepad ? !s.gamepads.empty() : s.mouse.present;
+        if (!present) continue;
+        if (!chosen || (p.device() == wanted && chosen->device() != wanted)) chosen = &p;
+    }
+    ActionRuntime& a = actions_[std::size_t(action)];
+    const ActionState before = a.state;
+    a.state.triggered = false;
+    a.state.posePresent = chosen != nullptr;
+    if (chosen) {
+        a.state.pose.screen = pointerScreen(*chosen, s);
+        const Ray ray = projection_ ? projection_(a.state.pose.screen)
+                                    : Ray{{a.state.pose.screen, 0.0f}, {0.0f, 0.0f, -1.0f}};
+        a.state.pose.origin = ray.origin;
+        a.state.pose.direction = ray.direction;
+    }
+    const bool active = chosen != nullptr;
+    a.state.phase = active ? (a.active ? Phase::ongoing : Phase::started) : (a.active ? Phase::completed : Phase::idle);
+    a.active = active;
+    a.state.changed = a.state.pose != before.pose || a.state.posePresent != before.posePresent ||
+                      a.state.phase != before.phase;
+}
+
+void InputSystem::update(const InputSnapshot& s, double time) {
+    deltaTime_ = started_ ? std::max(0.0, time - lastTime_) : 0.0;
+    const float dt = float(deltaTime_);
+    events_.clear();
+    noteLastUsed(s);
+
+    std::set<int> disconnected;
+    for (const auto& pad : previous_.gamepads)
+        if (!s.gamepad(pad.id)) disconnected.insert(pad.id);
+
+    // Inputs claimed by held chords: bindings with fewer chord keys do not see them.
+    std::map<long, std::size_t> claims;
+    for (const auto& r : runtimes_) {
+        if (r.binding->chord.empty() || !contextEnabled(bindings_.contexts[std::size_t(r.context)].name)) continue;
+        if (!chordHeld(*r.binding, s)) continue;
+        for (const auto& p : r.binding->inputs())
+            claims[p.controlId()] = std::max(claims[p.controlId()], r.binding->chord.size());
+    }
+
+    struct Result {
+        glm::vec2 value{0.0f};
+        bool actuated = false, active = false, fired = false;
+        std::set<int> gamepads;
+    };
+    std::vector<Result> results(runtimes_.size());
+    std::set<long> consumed, consumedByThisContext;
+    int currentContext = -1;
+    for (std::size_t i = 0; i < runtimes_.size(); ++i) {
+        BindingRuntime& r = runtimes_[i];
+        if (r.context != currentContext) {
+            consumed.insert(consumedByThisContext.begin(), consumedByThisContext.end());
+            consumedByThisContext.clear();
+            currentContext = r.context;
+        }
+        const Context& context = bindings_.contexts[std::size_t(r.context)];
+        const Binding& b = *r.binding;
+        const ActionType type = catalog_[std::size_t(r.action)].type;
+        if (type == ActionType::pose) continue;
+        if (!contextEnabled(context.name)) {
+            r.trigger.reset();
+            r.actuated = r.latched = false;
+            continue;
+        }
+        Evaluated e;
+        if (b.chord.empty() || chordHeld(b, s)) {
+            std::set<long> hidden = consumed;
+            for (const auto& [control, chordSize] : claims)
+                if (chordSize > b.chord.size()) hidden.insert(control);
+            e = evaluate(b, s, hidden, dt);
+        }
+        const float defaultThreshold = type == ActionType::button ? 0.5f : 0.0f;
+        const float press = b.threshold.value_or(defaultThreshold);
+        const Hysteresis hysteresis{press, b.releaseThreshold.value_or(press)};
+        bool actuated = hysteresis.next(r.actuated, magnitude(e.value));
+        r.actuated = actuated;
+        if (r.latched) {
+            if (!actuated) r.latched = false;
+            actuated = false;
+        }
+        const TriggerResult t = r.trigger.update(b.trigger, actuated, time);
+        if (actuated && context.consume) consumedByThisContext.insert(e.usedControls.begin(), e.usedControls.end());
+        results[i] = {e.value, actuated, t.active, t.fired, std::move(e.gamepads)};
+    }
+
+    for (std::size_t ai = 0; ai < actions_.size(); ++ai) {
+        if (catalog_[ai].type == ActionType::pose) {
+            updatePose(int(ai), s);
+            if (actions_[ai].state.phase == Phase::started || actions_[ai].state.phase == Phase::completed)
+                events_.push_back({time, catalog_[ai].name, actions_[ai].state.phase, false});
+            continue;
+        }
+        ActionRuntime& a = actions_[ai];
+        const ActionState before = a.state;
+        bool active = false, fired = false, down = false;
+        glm::vec2 value{0.0f};
+        std::set<int> pads;
+        for (std::size_t i = 0; i < runtimes_.size(); ++i) {
+            if (runtimes_[i].action != int(ai)) continue;
+            const Result& res = results[i];
+            down = down || res.actuated;
+            fired = fired || res.fired;
+            if (!res.active) continue;
+            active = true;
+            pads.insert(res.gamepads.begin(), res.gamepads.end());
+            if (catalog_[ai].type == ActionType::axis ? std::abs(res.value.x) > std::abs(value.x) : longer(res.value, value))
+                value = res.value;
+        }
+        bool lostDevice = false;
+        for (int id : a.gamepads) lostDevice = lostDevice || disconnected.count(id) > 0;
+
+        ActionState& st = a.state;
+        if (lostDevice && a.active) {
+            // A vanished gamepad ends what it was doing: canceled, value
+            // cleared, and its bindings ignored until released.
+            for (std::size_t i = 0; i < runtimes_.size(); ++i) {
+                if (runtimes_[i].action != int(ai)) continue;
+                runtimes_[i].trigger.reset();
+                runtimes_[i].latched = true;
+            }
+            active = fired = down = false;
+            value = glm::vec2(0.0f);
+            pads.clear();
+            st.phase = Phase::canceled;
+        } else if (active && !a.active) {
+            st.phase = Phase::started;
+            a.firedThisActivation = fired;
+        } else if (active) {
+            st.phase = Phase::ongoing;
+            a.firedThisActivation = a.firedThisActivation || fired;
+        } else if (a.active) {
+            st.phase = a.firedThisActivation || fired ? Phase::completed : Phase::canceled;
+        } else {
+            st.phase = Phase::idle;
+        }
+        a.active = active;
+        a.gamepads = std::move(pads);
+        st.triggered = fired;
+        st.down = catalog_[ai].type == ActionType::button ? down && !lostDevice : active;
+        st.vector = catalog_[ai].type == ActionType::button ? glm::vec2(down ? 1.0f : 0.0f, 0.0f) : value;
+        st.axis = catalog_[ai].type == ActionType::vector2 ? glm::length(value) : st.vector.x;
+        st.changed = st.down != before.down || st.vector != before.vector || st.phase != before.phase;
+        if (st.phase == Phase::started || st.phase == Phase::completed || st.phase == Phase::canceled || st.triggered)
+            events_.push_back({time, catalog_[ai].name, st.phase, st.triggered});
+    }
+
+    previous_ = s;
+    lastTime_ = time;
+    started_ = true;
+}
+
+}  // namespace donut::input

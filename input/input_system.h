@@ -1,0 +1,120 @@
+#pragma once
+// The pure core: device snapshots and an explicit time in, action states out.
+// No GLFW, no GL: tests and replays drive it with hand-made snapshots.
+//
+// Per update, contexts are visited from the highest priority down. A binding
+// whose chord is held hides bindings of the same input with fewer chord keys
+// in every context (Ctrl+Z undoes instead of locking to Z). An input a
+// context actuates is consumed: lower contexts read it as released. Several
+// bindings of one action combine: button any, axis largest magnitude,
+// vector2 longest, pose the device used last.
+#include "input/action.h"
+#include "input/bindings.h"
+#include "input/snapshot.h"
+
+#include "engine/log.h"
+
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace donut::input {
+
+struct Ray {
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+};
+// Screen point (NDC, y up) to a ray into the scene; the editor installs one
+// built from its camera. Without one, rays look down -z from (x, y, 0).
+using PointerProjection = std::function<Ray(glm::vec2 screen)>;
+
+// One thing that happened to an action in an update: started, completed,
+// canceled or fired. What replays and tests compare.
+struct ActionEvent {
+    double time = 0.0;
+    std::string action;
+    Phase phase = Phase::idle;
+    bool triggered = false;
+    bool operator==(const ActionEvent&) const = default;
+};
+std::string formatEvent(const ActionEvent& event);  // "0.500 select_next started fired"
+
+class InputSystem {
+public:
+    InputSystem(const ActionCatalog& catalog, BindingSet bindings);
+
+    // Active actions end canceled; context switches of contexts that still
+    // exist are kept.
+    void setBindings(BindingSet bindings);
+    // Loads `path` (see loadBindingsOr); returns false and keeps the current
+    // bindings when the file is invalid.
+    bool reloadBindings(const std::string& path, const Logger& logger);
+    const BindingSet& bindings() const { return bindings_; }
+    const ActionCatalog& catalog() const { return catalog_; }
+
+    bool setContextEnabled(std::string_view context, bool enabled);  // false: no such context
+    bool contextEnabled(std::string_view context) const;
+    std::vector<std::string> enabledContexts() const;  // highest priority first
+
+    void setPointerProjection(PointerProjection projection) { projection_ = std::move(projection); }
+
+    // `time` in seconds, never decreasing; the first update has a zero step.
+    void update(const InputSnapshot& snapshot, double time);
+
+    const ActionState& state(std::string_view action) const;  // throws donut::Error for an unknown action
+    bool triggered(std::string_view action) const { return state(action).triggered; }
+    bool down(std::string_view action) const { return state(action).down; }
+    Phase phase(std::string_view action) const { return state(action).phase; }
+
+    const std::vector<ActionEvent>& events() const { return events_; }  // of the last update
+    const InputSnapshot& snapshot() const { return previous_; }
+    DeviceKind lastUsedDevice() const { return lastUsed_; }
+    double deltaTime() const { return deltaTime_; }
+
+private:
+    struct BindingRuntime {
+        int context = 0;
+        const Binding* binding = nullptr;
+        int action = 0;
+        TriggerState trigger;
+        bool actuated = false;
+        bool latched = false;  // canceled by a disconnect: ignored until released
+    };
+    struct ActionRuntime {
+        ActionState state;
+        bool active = false;
+        bool firedThisActivation = false;
+        std::set<int> gamepads;  // which gamepads drove it in the last update
+    };
+    struct Evaluated {
+        glm::vec2 value{0.0f};
+        std::set<long> usedControls;
+        std::set<int> gamepads;
+    };
+
+    void rebuild();
+    int actionIndex(std::string_view name) const;
+    bool chordHeld(const Binding& b, const InputSnapshot& s) const;
+    Evaluated evaluate(const Binding& b, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
+    void noteLastUsed(const InputSnapshot& s);
+    void updatePose(int action, const InputSnapshot& s);
+
+    ActionCatalog catalog_;
+    BindingSet bindings_;
+    std::map<std::string, bool, std::less<>> enabled_;
+    std::vector<int> contextOrder_;  // indices into bindings_.contexts, priority descending
+    std::vector<BindingRuntime> runtimes_;
+    std::vector<ActionRuntime> actions_;
+    std::vector<ActionEvent> events_;
+    InputSnapshot previous_;
+    bool started_ = false;
+    double lastTime_ = 0.0;
+    double deltaTime_ = 0.0;
+    DeviceKind lastUsed_ = DeviceKind::mouse;
+    PointerProjection projection_;
+};
+
+}  // namespace donut::input
