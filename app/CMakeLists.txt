@@ -1,7 +1,9 @@
 # The `donut` executable: the editor and the command-line commands.
-add_library(donut_cli STATIC cli_common.cpp mesh_writers.cpp export_command.cpp)
+add_library(donut_cli STATIC cli_common.cpp mesh_writers.cpp export_command.cpp render_command.cpp)
 target_include_directories(donut_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_cli PUBLIC donut_passes CLI11::CLI11 PRIVATE donut_warnings)
+target_compile_definitions(donut_cli PUBLIC DONUT_DEFAULT_CONFIG_DIR="${DONUT_CONFIG_DIR}"
+                                            DONUT_DEFAULT_ASSET_DIR="${DONUT_ASSET_DIR}")
 
 add_executable(donut main.cpp)
 target_link_libraries(donut PRIVATE donut_cli donut_warnings)

@@ -1,6 +1,9 @@
 #include "app/cli_common.h"
 
+#include "engine/error.h"
 #include "engine/net_file.h"
+
+#include <fmt/format.h>
 
 #include <cstdlib>
 
@@ -28,6 +31,22 @@ std::string resolveShaderDir(const CommonOptions& options) {
     if (!options.shaderDir.empty()) return options.shaderDir;
     if (const char* env = std::getenv("DONUT_SHADER_DIR"); env != nullptr && *env != '\0') return env;
     return DONUT_DEFAULT_SHADER_DIR;
+}
+
+std::string resolveConfigPath(const std::string& explicitPath, const std::string& name) {
+    if (!explicitPath.empty()) return explicitPath;
+    if (const char* env = std::getenv("DONUT_CONFIG_DIR"); env != nullptr && *env != '\0') return std::string(env) + "/" + name;
+    return std::string(DONUT_DEFAULT_CONFIG_DIR) + "/" + name;
+}
+
+HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log) {
+    const std::string path = explicitPath.empty() ? std::string(DONUT_DEFAULT_ASSET_DIR) + "/bump.png" : explicitPath;
+    try {
+        return loadBumpImage(path);
+    } catch (const Error& e) {
+        log.warning(fmt::format("{}; drawing without bump mapping", e.what()));
+        return {};
+    }
 }
 
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log) {

@@ -1,5 +1,6 @@
 #pragma once
 // Options and set-up shared by the command-line commands.
+#include "engine/bump_image.h"
 #include "engine/control_net.h"
 #include "engine/log.h"
 #include "passes/context/gl_context.h"
@@ -26,6 +27,11 @@ void addGlOptions(CLI::App& command, CommonOptions& options);
 
 ControlNet loadNetOrDefault(const CommonOptions& options);
 std::string resolveShaderDir(const CommonOptions& options);
+// An explicit path, else $DONUT_CONFIG_DIR/name, else the source tree's config/name.
+std::string resolveConfigPath(const std::string& explicitPath, const std::string& name);
+// The bump texture (default: assets/bump.png); a file that cannot be used is
+// reported as a warning and gives an empty field: the donut is drawn without bump.
+HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log);
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log);
 
 }  // namespace donut::app

@@ -14,5 +14,6 @@ using CommandAction = std::function<int(const Logger&)>;
 
 // Registers the subcommand; sets `chosen` when it is selected.
 void addExportCommand(CLI::App& cli, CommandAction& chosen);
+void addRenderCommand(CLI::App& cli, CommandAction& chosen);
 
 }  // namespace donut::app

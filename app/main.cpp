@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
     cli.require_subcommand(0, 1);
     app::CommandAction chosen;
     app::addExportCommand(cli, chosen);
+    app::addRenderCommand(cli, chosen);
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

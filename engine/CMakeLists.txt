@@ -1,6 +1,6 @@
 # The engine core: control net, B-spline maths, files, meshes. No GL.
 add_library(donut_engine STATIC
-  atomic_file.cpp control_net.cpp cpu_evaluator.cpp log.cpp net_file.cpp surface_mesh.cpp
+  atomic_file.cpp image.cpp control_net.cpp cpu_evaluator.cpp log.cpp net_file.cpp surface_mesh.cpp
   tessellation_limits.cpp
   bump_image.cpp orbit_camera.cpp render_config.cpp shading.cpp surface_raycast.cpp)
 target_include_directories(donut_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

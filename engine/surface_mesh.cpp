@@ -1,5 +1,7 @@
 #include "surface_mesh.h"
 
+#include "cpu_evaluator.h"
+
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
@@ -25,6 +27,12 @@ double gridVolume(const SurfaceSamples& s) {
 }  // namespace
 
 float outwardOrientation(const SurfaceSamples& samples) { return gridVolume(samples) >= 0.0 ? 1.0f : -1.0f; }
+
+float netOrientation(const ControlNet& net) {
+    CpuEvaluator cpu;
+    cpu.evaluate(net, 3);
+    return outwardOrientation(cpu.samples());
+}
 
 SurfaceMesh buildSurfaceMesh(const SurfaceSamples& s) {
     SurfaceMesh mesh;

@@ -2,6 +2,7 @@
 // The evaluated surface as a closed polygon mesh: one vertex per unique grid
 // vertex, unit normals along +-(t_u x t_v) oriented out of the donut, and
 // quads wound so that their geometric normals agree with the vertex normals.
+#include "control_net.h"
 #include "surface_samples.h"
 
 #include <glm/vec3.hpp>
@@ -25,6 +26,10 @@ struct SurfaceMesh {
 // +1 if t_u x t_v points out of the closed surface (positive enclosed volume
 // with the (u, v) winding), -1 if it points in.
 float outwardOrientation(const SurfaceSamples& samples);
+
+// outwardOrientation() of the net's surface from a coarse CPU evaluation
+// (cheap enough to call whenever the net changes).
+float netOrientation(const ControlNet& net);
 
 SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples);
 

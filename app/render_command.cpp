@@ -1,0 +1,125 @@
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "engine/bump_image.h"
+#include "engine/error.h"
+#include "engine/image.h"
+#include "engine/orbit_camera.h"
+#include "engine/render_config.h"
+#include "engine/surface_mesh.h"
+#include "passes/evaluate_pass.h"
+#include "passes/offscreen_target.h"
+#include "passes/surface_pass.h"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <regex>
+
+namespace donut::app {
+
+namespace {
+
+struct RenderOptions {
+    CommonOptions common;
+    std::string out;
+    std::string size = "1280x720";
+    std::string bumpPath;  // empty: assets/bump.png
+    bool noBump = false;
+    std::optional<float> yaw, pitch, distance;
+    bool wire = false;
+    bool wireOnly = false;
+    std::string shading = "phong";
+    int samples = 4;
+    std::string configPath;
+};
+
+void parseSize(const std::string& text, int& width, int& height) {
+    static const std::regex pattern(R"(^(\d{1,5})x(\d{1,5})$)");
+    std::smatch m;
+    if (!std::regex_match(text, m, pattern))
+        throw Error(fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 1280x720", text));
+    width = std::stoi(m[1].str());
+    height = std::stoi(m[2].str());
+}
+
+SurfaceShading parseShading(const std::string& name) {
+    if (name == "phong") return SurfaceShading::shaded;
+    if (name == "normals") return SurfaceShading::normals;
+    if (name == "patches") return SurfaceShading::patchId;
+    throw Error(fmt::format("--shading '{}': expected phong, normals or patches", name));
+}
+
+int runRender(const RenderOptions& o, const Logger& log) {
+    if (std::filesystem::path(o.out).extension() != ".png")
+        throw Error(fmt::format("--out '{}': the image must be a .png file", o.out));
+    int width = 0, height = 0;
+    parseSize(o.size, width, height);
+    const SurfaceShading shading = parseShading(o.shading);
+    const ControlNet net = loadNetOrDefault(o.common);
+    const RenderConfig config = loadRenderConfig(resolveConfigPath(o.configPath, "render.json"), log);
+    const HeightField bump = o.noBump ? HeightField{} : loadBumpOrWarn(o.bumpPath, log);
+
+    const auto context = openHeadless(o.common, log);
+    const std::string shaderDir = resolveShaderDir(o.common);
+    EvaluatePass evaluate({shaderDir});
+    SurfacePass surface({shaderDir});
+    OffscreenTarget target({"render", width, height, o.samples});
+    evaluate.evaluate(net, o.common.tessellation);
+    surface.setBumpMap(&bump);
+
+    const float aspect = float(width) / float(height);
+    OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), o.yaw.value_or(config.camera.yawDegrees),
+                                              o.pitch.value_or(config.camera.pitchDegrees), config.camera.fovDegrees, aspect);
+    if (o.distance) camera.setDistance(*o.distance);
+    else if (config.camera.distance > 0.0f) camera.setDistance(config.camera.distance);
+
+    SurfaceDrawParams params;
+    params.view = camera.view();
+    params.projection = camera.projection(aspect);
+    params.light = config.light;
+    params.material = config.material;
+    params.shading = shading;
+    params.bump = config.bump.enabled && !bump.empty();
+    params.bumpStrength = config.bump.strength;
+    params.fill = !o.wireOnly;
+    params.wireframe = o.wire || o.wireOnly;
+    params.wireColour = o.wireOnly ? glm::vec3(0.85f, 0.7f, 0.3f) : glm::vec3(0.08f);
+    params.orientation = netOrientation(net);
+
+    target.bind();
+    glClearColor(config.background.x, config.background.y, config.background.z, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    surface.draw(evaluate, params);
+    const Image image = target.read();
+    writePng(o.out, image);
+    log.info(fmt::format("wrote {} ({} x {}, N = {}, {}, {} samples per pixel, on {})", o.out, width, height,
+                         o.common.tessellation, params.bump ? "bump on" : "bump off", o.samples, context->info().renderer));
+    return 0;
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
+    auto o = std::make_shared<RenderOptions>();
+    CLI::App* command = cli.add_subcommand("render", "Render the donut headless (EGL) to a PNG");
+    command->add_option("--out", o->out, "Output PNG")->required();
+    command->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    addNetOption(*command, o->common);
+    addTessellationOption(*command, o->common);
+    command->add_option("--bump", o->bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
+    command->add_flag("--no-bump", o->noBump, "Render without bump mapping");
+    command->add_option("--yaw", o->yaw, "Camera yaw in degrees about +z (default from config/render.json)");
+    command->add_option("--pitch", o->pitch, "Camera pitch in degrees above the ring's plane");
+    command->add_option("--distance", o->distance, "Camera distance to the donut's centre (default: frame it)");
+    command->add_flag("--wire", o->wire, "Draw the tessellation's lines over the surface");
+    command->add_flag("--wire-only", o->wireOnly, "Draw only the tessellation's lines");
+    command->add_option("--shading", o->shading, "phong, normals or patches")->capture_default_str();
+    command->add_option("--samples", o->samples, "Multisampling: samples per pixel (1 = off)")->capture_default_str();
+    command->add_option("--config", o->configPath, "Render settings JSON (default: config/render.json)");
+    addGlOptions(*command, o->common);
+    command->callback([o, &chosen] { chosen = [o](const Logger& log) { return runRender(*o, log); }; });
+}
+
+}  // namespace donut::app

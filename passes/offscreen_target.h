@@ -1,0 +1,35 @@
+#pragma once
+// A framebuffer to render into without a window (headless render, tests,
+// screenshots): colour + depth, optionally multisampled and resolved on read.
+#include "engine/image.h"
+#include "passes/gl/object.h"
+
+#include <string>
+
+namespace donut {
+
+struct OffscreenTargetDesc {
+    std::string label = "offscreen";
+    int width = 0;
+    int height = 0;
+    int samples = 1;  // 1 = no multisampling
+};
+
+class OffscreenTarget {
+public:
+    // Throws donut::Error for a bad size or an incomplete framebuffer.
+    explicit OffscreenTarget(const OffscreenTargetDesc& desc);
+
+    void bind() const;  // as the draw framebuffer, with its viewport
+    int width() const { return width_; }
+    int height() const { return height_; }
+    // Resolves (if multisampled) and reads back, top row first.
+    Image read() const;
+
+private:
+    int width_, height_, samples_;
+    gl::FramebufferName framebuffer_, resolveFramebuffer_;
+    gl::RenderbufferName colour_, depth_, resolveColour_;
+};
+
+}  // namespace donut

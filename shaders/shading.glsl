@@ -1,0 +1,29 @@
+// Mirror of engine/shading.h (Phong, one directional light) and of the
+// finite-difference rule in engine/bump_image.h; all in eye space.
+struct Light { vec3 direction; vec3 ambient; vec3 diffuse; vec3 specular; };
+struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };
+
+vec3 phong(Light light, Material material, vec3 normal, vec3 toEye) {
+    vec3 L = light.direction;
+    float NdotL = dot(normal, L);
+    vec3 R = reflect(-L, normal);
+    float RdotV = max(dot(R, toEye), 0.0);
+    float specular = NdotL > 0.0 ? pow(RdotV, material.shininess) : 0.0;
+    return light.ambient * material.ambient + light.diffuse * material.diffuse * max(NdotL, 0.0) +
+           light.specular * material.specular * specular;
+}
+
+// Formula (4) of the seed on the unnormalised N = t_u x t_v, normalised.
+vec3 bumpedNormal(vec3 N, vec3 tangentU, vec3 tangentV, float dTdu, float dTdv) {
+    vec3 perturbed = N + dTdu * normalize(cross(N, tangentV)) - dTdv * normalize(cross(N, tangentU));
+    return normalize(perturbed);
+}
+
+// (dT/du, dT/dv): central differences one texel either side in s and t, by
+// the chain rule ds/du = 1/rows, dt/dv = 1/cols, scaled by the strength.
+vec2 bumpGradient(sampler2D bump, vec2 st, ivec2 netSize, float strength) {
+    vec2 texel = 1.0 / vec2(textureSize(bump, 0));
+    float dTds = (texture(bump, st + vec2(texel.x, 0.0)).r - texture(bump, st - vec2(texel.x, 0.0)).r) / (2.0 * texel.x);
+    float dTdt = (texture(bump, st + vec2(0.0, texel.y)).r - texture(bump, st - vec2(0.0, texel.y)).r) / (2.0 * texel.y);
+    return vec2(strength * dTds / float(netSize.x), strength * dTdt / float(netSize.y));
+}

@@ -1,0 +1,54 @@
+#version 430 core
+// Bump-mapped Phong shading of the seed, plus debug views.
+#include "bindings.h"
+#include "shading.glsl"
+
+#define MODE_SHADED 0
+#define MODE_NORMALS 1
+#define MODE_PATCH_ID 2
+#define MODE_FLAT_COLOUR 3
+
+in vec3 vEyePosition;
+in vec3 vTangentU;
+in vec3 vTangentV;
+in vec2 vTexCoord;
+flat in int vPatch;
+
+uniform ivec3 uGrid;
+uniform Light uLight;
+uniform Material uMaterial;
+uniform float uOrientation;   // +1 when t_u x t_v points out of the donut, else -1
+uniform float uBumpStrength;  // 0: no bump (off, or no texture)
+uniform int uMode;
+uniform vec3 uFlatColour;
+layout(binding = TEXTURE_UNIT_BUMP) uniform sampler2D uBump;
+
+out vec4 fragColour;
+
+vec3 patchColour(int patchIndex) {
+    // Neighbouring patches differ in hue; a checker in (row + col) helps too.
+    float hue = fract(float(patchIndex) * 0.61803398875);
+    vec3 rgb = clamp(abs(mod(hue * 6.0 + vec3(0.0, 4.0, 2.0), 6.0) - 3.0) - 1.0, 0.0, 1.0);
+    int row = patchIndex / uGrid.y, col = patchIndex % uGrid.y;
+    return rgb * (((row + col) % 2) == 0 ? 0.9 : 0.6);
+}
+
+void main() {
+    if (uMode == MODE_FLAT_COLOUR) {
+        fragColour = vec4(uFlatColour, 1.0);
+        return;
+    }
+    vec3 N = uOrientation * cross(vTangentU, vTangentV);
+    vec3 normal = normalize(N);
+    if (uBumpStrength != 0.0) {
+        vec2 gradient = bumpGradient(uBump, vTexCoord, uGrid.xy, uBumpStrength);
+        normal = bumpedNormal(N, vTangentU, vTangentV, gradient.x, gradient.y);
+    }
+    if (uMode == MODE_NORMALS) {
+        fragColour = vec4(normal * 0.5 + 0.5, 1.0);
+    } else if (uMode == MODE_PATCH_ID) {
+        fragColour = vec4(patchColour(vPatch) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
+    } else {
+        fragColour = vec4(phong(uLight, uMaterial, normal, normalize(-vEyePosition)), 1.0);
+    }
+}

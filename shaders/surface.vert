@@ -1,0 +1,41 @@
+#version 430 core
+// The seed's draw: one N x N grid, one instance per patch. Each vertex is
+// fetched from the compute pass's storage buffers (shared seam vertices, so
+// no cracks) by gl_InstanceID (the patch) and gl_VertexID (i * N + j).
+#include "bindings.h"
+#include "surface_grid.glsl"
+
+layout(std430, binding = BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
+layout(std430, binding = BINDING_TANGENTS_U) readonly buffer TangentsU { vec4 tangentsU[]; };
+layout(std430, binding = BINDING_TANGENTS_V) readonly buffer TangentsV { vec4 tangentsV[]; };
+
+uniform mat4 uView;
+uniform mat4 uProjection;
+
+out vec3 vEyePosition;
+out vec3 vTangentU;
+out vec3 vTangentV;
+out vec2 vTexCoord;
+flat out int vPatch;
+
+void main() {
+    int n = uGrid.z, span = gridSpan();
+    int i = gl_VertexID / n, j = gl_VertexID % n;
+    int patchRow = gl_InstanceID / uGrid.y, patchCol = gl_InstanceID % uGrid.y;
+    int index = gridGlobalIndex(patchRow * span + i, patchCol * span + j);
+
+    vec4 eye = uView * positions[index];
+    // Tangents are differences of positions, so they take the linear part of
+    // the transform (no inverse transpose: that is for normals). The fragment
+    // shader builds the normal from them.
+    mat3 linear = mat3(uView);
+    vTangentU = linear * tangentsU[index].xyz;
+    vTangentV = linear * tangentsV[index].xyz;
+    vEyePosition = eye.xyz;
+    // The bump texture wraps the whole donut once: s around the ring, t
+    // around the tube.
+    vTexCoord = vec2((float(patchRow) + float(i) / float(span)) / float(uGrid.x),
+                     (float(patchCol) + float(j) / float(span)) / float(uGrid.y));
+    vPatch = gl_InstanceID;
+    gl_Position = uProjection * eye;
+}
