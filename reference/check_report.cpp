@@ -1,0 +1,115 @@
+#include "check_report.h"
+
+#include "poly_data.h"
+
+#include "engine/surface_mesh.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace donut::reference {
+
+bool Report::passed() const { return failedChecks().empty(); }
+
+std::vector<std::string> Report::failedChecks() const {
+    std::vector<std::string> failed;
+    for (const auto& c : checks)
+        if (!c.passed) failed.push_back(c.name);
+    return failed;
+}
+
+Report buildReport(const ControlNet& net, int level, const SampleSource& source, const Tolerances& tolerances) {
+    Report report;
+    report.rows = net.rows();
+    report.cols = net.cols();
+    report.level = level;
+    report.extent = net.extent();
+    const SurfaceSamples samples = source(net, level);
+    report.checks = checkPointwise(net, samples, tolerances);
+    auto mesh = toPolyData(buildSurfaceMesh(samples));
+    report.checks.push_back(checkClosedManifold(mesh));
+    report.checks.push_back(checkOrientation(mesh));
+    report.checks.push_back(checkHausdorff(net, mesh, level, tolerances));
+    report.convergence = checkConvergence(net, source, tolerances);
+    report.checks.push_back(report.convergence.check);
+    return report;
+}
+
+std::string formatTable(const Report& report) {
+    fmt::memory_buffer out;
+    auto line = [&out](const std::string& s) { fmt::format_to(std::back_inserter(out), "{}\n", s); };
+    line(fmt::format("donut check: {} x {} net, level N = {}, extent {:.6g}", report.rows, report.cols, report.level,
+                     report.extent));
+    line(fmt::format("{:<20} {:<6} {}", "check", "result", "details"));
+    for (const auto& c : report.checks)
+        line(fmt::format("{:<20} {:<6} {}", c.name, c.passed ? "pass" : "FAIL", c.summary));
+    const Convergence& conv = report.convergence;
+    line("");
+    line(fmt::format("convergence of area and volume (vtkMassProperties) to the exact area {:.10g} and volume {:.10g}",
+                     conv.exact.area, conv.exact.volume));
+    line(fmt::format("{:>5} {:>16} {:>11} {:>7} {:>16} {:>11} {:>7}", "N", "area", "rel.error", "order", "volume",
+                     "rel.error", "order"));
+    for (const auto& r : conv.rows) {
+        const auto order = [&](double o) { return &r == &conv.rows.front() ? std::string("-") : fmt::format("{:.3f}", o); };
+        line(fmt::format("{:>5} {:>16.10g} {:>11.3e} {:>7} {:>16.10g} {:>11.3e} {:>7}", r.level, r.area, r.areaError,
+                         order(r.areaOrder), r.volume, r.volumeError, order(r.volumeOrder)));
+    }
+    return fmt::to_string(out);
+}
+
+namespace {
+
+// JSON has no NaN or infinity: those become null.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+std::string formatJson(const Report& report) {
+    nlohmann::json doc;
+    doc["rows"] = report.rows;
+    doc["cols"] = report.cols;
+    doc["level"] = report.level;
+    doc["extent"] = number(report.extent);
+    doc["passed"] = report.passed();
+    doc["failed"] = report.failedChecks();
+    nlohmann::json checks = nlohmann::json::array();
+    for (const auto& c : report.checks) {
+        nlohmann::json figures = nlohmann::json::object();
+        for (const auto& f : c.figures) figures[f.name] = number(f.value);
+        checks.push_back({{"name", c.name}, {"passed", c.passed}, {"summary", c.summary}, {"figures", figures}});
+    }
+    doc["checks"] = checks;
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : report.convergence.rows)
+        rows.push_back({{"level", r.level},
+                        {"area", number(r.area)},
+                        {"area_error", number(r.areaError)},
+                        {"area_order", number(r.areaOrder)},
+                        {"volume", number(r.volume)},
+                        {"volume_error", number(r.volumeError)},
+                        {"volume_order", number(r.volumeOrder)}});
+    doc["convergence"] = {{"exact_area", number(report.convergence.exact.area)},
+                          {"exact_volume", number(report.convergence.exact.volume)},
+                          {"rows", rows}};
+    return doc.dump(2) + "\n";
+}
+
+int runCheck(const ControlNet& net, int level, const SampleSource& source, bool json, std::ostream& out,
+             const Tolerances& tolerances) {
+    const Report report = buildReport(net, level, source, tolerances);
+    out << (json ? formatJson(report) : formatTable(report));
+    if (report.passed()) {
+        if (!json) out << "all checks passed\n";
+        return 0;
+    }
+    if (!json) {
+        std::string names;
+        for (const auto& name : report.failedChecks()) names += (names.empty() ? "" : ", ") + name;
+        out << "FAILED: " << names << "\n";
+    }
+    return 1;
+}
+
+}  // namespace donut::reference

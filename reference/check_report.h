@@ -1,0 +1,35 @@
+#pragma once
+// The whole report of `donut check`: every check of mesh_checks.h on one
+// evaluation, plus the convergence table, printable as a table or as JSON.
+// The CLI is a thin wrapper around runCheck().
+#include "mesh_checks.h"
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace donut::reference {
+
+struct Report {
+    int rows = 0, cols = 0, level = 0;
+    double extent = 0.0;
+    std::vector<CheckResult> checks;  // the convergence check included, last
+    Convergence convergence;
+
+    bool passed() const;
+    std::vector<std::string> failedChecks() const;
+};
+
+// Evaluates the net with `source` at `level` (and at the convergence levels)
+// and runs every check.
+Report buildReport(const ControlNet& net, int level, const SampleSource& source, const Tolerances& tolerances = {});
+
+std::string formatTable(const Report& report);
+std::string formatJson(const Report& report);
+
+// Prints the report (table, or JSON when `json`) to `out`; returns 0 when
+// every check passed, else 1 after a last line naming the failed checks.
+int runCheck(const ControlNet& net, int level, const SampleSource& source, bool json, std::ostream& out,
+             const Tolerances& tolerances = {});
+
+}  // namespace donut::reference

@@ -1,0 +1,86 @@
+#pragma once
+// The checks of an evaluated surface against the reference. Each returns
+// pass/fail with its figures, so a report can print them as a table or JSON;
+// each can fail (tests/reference/ breaks the samples on purpose to show it).
+//   pointwise.*: the samples against the reference at the same (patch, u, v);
+//   mesh.closed, mesh.orientation, mesh.hausdorff: whole-mesh, with VTK filters;
+//   convergence: area and volume approach the exact values at second order.
+#include "bspline_reference.h"
+
+#include "engine/control_net.h"
+#include "engine/surface_samples.h"
+
+#include <vtkPolyData.h>
+
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace donut::reference {
+
+struct Figure {
+    std::string name;
+    double value = 0.0;
+};
+
+struct CheckResult {
+    std::string name;
+    bool passed = false;
+    std::string summary;  // one line a user can read
+    std::vector<Figure> figures;
+
+    // The figure's value; throws donut::Error when it has none of that name.
+    double figure(std::string_view figureName) const;
+};
+
+struct Tolerances {
+    double position = 1e-5;        // max position error / net extent
+    double tangent = 1e-5;         // max tangent error / net extent
+    double normalDegrees = 0.05;   // max angle between sampled and exact t_u x t_v
+    double hausdorffRatio = 1.25;  // allowed distance over the exact-vertex tessellation's own
+    double hausdorffSlack = 1e-5;  // plus this, relative to the extent (float rounding)
+    double minOrder = 1.6, maxOrder = 2.6;  // observed convergence order of area and volume
+};
+
+// Samples of the surface at one level, from any evaluator (GPU read-back,
+// CPU, the reference): the convergence check needs several levels.
+using SampleSource = std::function<SurfaceSamples(const ControlNet&, int level)>;
+
+// pointwise.position, pointwise.tangent, pointwise.normal.
+std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamples& samples,
+                                        const Tolerances& tolerances = {});
+
+// mesh.closed: after vtkCleanPolyData, vtkFeatureEdges finds no boundary and no
+// non-manifold edges, and the Euler characteristic is that of a torus (0).
+CheckResult checkClosedManifold(vtkPolyData* mesh);
+
+// mesh.orientation: vtkPolyDataNormals, auto-oriented outward, agrees with the
+// mesh's "Normals" point data and with every face's winding.
+CheckResult checkOrientation(vtkPolyData* mesh);
+
+// mesh.hausdorff: the distance between the mesh and a much finer reference
+// tessellation is no larger than that of the exact-vertex tessellation at the
+// same level (vtkHausdorffDistancePointSetFilter, point to cell).
+CheckResult checkHausdorff(const ControlNet& net, vtkPolyData* mesh, int level, const Tolerances& tolerances = {});
+
+struct ConvergenceRow {
+    int level = 0;
+    double area = 0.0, volume = 0.0;            // vtkMassProperties of the sampled mesh
+    double areaError = 0.0, volumeError = 0.0;  // relative to the exact integrals
+    double areaOrder = 0.0, volumeOrder = 0.0;  // observed against the previous row (0 on the first)
+};
+
+struct Convergence {
+    CheckResult check;
+    SurfaceIntegrals exact;
+    std::vector<ConvergenceRow> rows;
+};
+
+// The levels used when none are given: 3, 5, 9, 17, 33 (spans doubling),
+// leaving out those above a vertex budget for large nets.
+std::vector<int> convergenceLevels(const ControlNet& net);
+Convergence checkConvergence(const ControlNet& net, const SampleSource& source, const Tolerances& tolerances = {},
+                             std::vector<int> levels = {});
+
+}  // namespace donut::reference

@@ -1,0 +1,36 @@
+#pragma once
+// Surfaces as vtkPolyData: the reference tessellation (double precision,
+// built here from the Cox-de Boor evaluation) and the conversion of an
+// evaluated donut::SurfaceMesh (GPU or CPU) for the VTK filters and writers.
+// Point data: Normals (unit, outward), TangentU, TangentV; the reference also
+// carries Patch (patch index r * cols + c) and PatchUV (u, v in that patch).
+#include "engine/control_net.h"
+#include "engine/surface_grid.h"
+#include "engine/surface_mesh.h"
+
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+namespace donut::reference {
+
+inline constexpr const char* tangentUArray = "TangentU";
+inline constexpr const char* tangentVArray = "TangentV";
+inline constexpr const char* patchArray = "Patch";
+inline constexpr const char* patchUVArray = "PatchUV";
+
+struct ReferenceTessellation {
+    SurfaceGrid grid;
+    double orientation = 1.0;  // +1 when t_u x t_v points outward
+    vtkSmartPointer<vtkPolyData> polyData;
+};
+
+// One point per unique grid vertex (closed mesh), quads wound outward.
+ReferenceTessellation tessellate(const ControlNet& net, int level);
+
+vtkSmartPointer<vtkPolyData> toPolyData(const SurfaceMesh& mesh);
+
+// The same surface split into triangles (vtkMassProperties and the Hausdorff
+// point-to-cell distance want triangles; non-planar quads are ambiguous).
+vtkSmartPointer<vtkPolyData> triangulated(vtkPolyData* surface);
+
+}  // namespace donut::reference

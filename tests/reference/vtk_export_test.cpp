@@ -1,0 +1,118 @@
+// .vtp and .ply export: what is written reads back through VTK's own readers,
+// with normals and tangents, and a failed write leaves no partial file.
+#include "reference_test_support.h"
+
+#include "reference/poly_data.h"
+#include "reference/vtk_export.h"
+
+#include "engine/error.h"
+#include "engine/surface_mesh.h"
+#include "support/scratch_dir.h"
+
+#include <catch2/catch.hpp>
+
+#include <vtkDataArray.h>
+#include <vtkPLYReader.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+using namespace donut;
+using namespace donut::reference;
+
+namespace {
+
+template <class Reader>
+vtkSmartPointer<vtkPolyData> readBack(const std::filesystem::path& path) {
+    auto reader = vtkSmartPointer<Reader>::New();
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    return reader->GetOutput();
+}
+
+double maxDifference(vtkDataArray* array, const std::vector<glm::vec3>& expected) {
+    REQUIRE(array != nullptr);
+    REQUIRE(array->GetNumberOfTuples() == vtkIdType(expected.size()));
+    REQUIRE(array->GetNumberOfComponents() == 3);
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+        for (int k = 0; k < 3; ++k)
+            worst = std::max(worst, std::abs(array->GetComponent(i, k) - double(expected[std::size_t(i)][k])));
+    return worst;
+}
+
+// The tangents of vertex i from the binary PLY (vtkPLYReader skips them):
+// each vertex record is 12 floats, x y z nx ny nz tux tuy tuz tvx tvy tvz.
+std::pair<glm::vec3, glm::vec3> plyTangents(const std::string& bytes, std::size_t i) {
+    const std::size_t body = bytes.find("end_header\n") + 11;
+    float f[6];
+    std::memcpy(f, bytes.data() + body + i * 12 * sizeof(float) + 6 * sizeof(float), sizeof f);
+    return {{f[0], f[1], f[2]}, {f[3], f[4], f[5]}};
+}
+
+}  // namespace
+
+TEST_CASE("vtp export reads back with the mesh, normals and tangents", "[export]") {
+    const auto dir = test::scratchDir("reference_vtp");
+    const SurfaceMesh mesh = buildSurfaceMesh(test::cpuSamples(test::randomNet(5, 6, 71), 6));
+    const auto path = dir / "donut.vtp";
+    writeMesh(path.string(), mesh);
+    const auto back = readBack<vtkXMLPolyDataReader>(path);
+    REQUIRE(back->GetNumberOfPoints() == vtkIdType(mesh.positions.size()));
+    CHECK(back->GetNumberOfPolys() == vtkIdType(mesh.quads.size()));
+    CHECK(maxDifference(back->GetPoints()->GetData(), mesh.positions) == 0.0);
+    CHECK(maxDifference(back->GetPointData()->GetNormals(), mesh.normals) == 0.0);
+    CHECK(maxDifference(back->GetPointData()->GetArray(tangentUArray), mesh.tangentsU) == 0.0);
+    CHECK(maxDifference(back->GetPointData()->GetArray(tangentVArray), mesh.tangentsV) == 0.0);
+    CHECK(checkClosedManifold(back).passed);
+    CHECK(checkOrientation(back).passed);
+}
+
+TEST_CASE("ply export reads back with the mesh, normals and tangents", "[export]") {
+    const auto dir = test::scratchDir("reference_ply");
+    const SurfaceSamples samples = test::cpuSamples(ControlNet::defaultDonut(), 9);
+    const SurfaceMesh mesh = buildSurfaceMesh(samples);
+    const auto path = dir / "donut.PLY";  // the extension is case-insensitive
+    writeMesh(path.string(), samples);
+    const auto back = readBack<vtkPLYReader>(path);
+    REQUIRE(back->GetNumberOfPoints() == vtkIdType(mesh.positions.size()));
+    CHECK(back->GetNumberOfPolys() == vtkIdType(mesh.quads.size()));
+    CHECK(maxDifference(back->GetPoints()->GetData(), mesh.positions) == 0.0);
+    CHECK(maxDifference(back->GetPointData()->GetNormals(), mesh.normals) == 0.0);
+    CHECK(checkClosedManifold(back).passed);
+    CHECK(checkOrientation(back).passed);
+    const std::string bytes = readFile(path.string());
+    REQUIRE(bytes.find("property float tvz\n") != std::string::npos);
+    for (std::size_t i : {std::size_t(0), std::size_t(77), mesh.positions.size() - 1}) {
+        const auto [tu, tv] = plyTangents(bytes, i);
+        CHECK(tu == mesh.tangentsU[i]);
+        CHECK(tv == mesh.tangentsV[i]);
+    }
+}
+
+TEST_CASE("export refuses an unknown extension and writes nothing", "[export]") {
+    const auto dir = test::scratchDir("reference_bad_ext");
+    const SurfaceMesh mesh = buildSurfaceMesh(test::cpuSamples(ControlNet::defaultDonut(), 3));
+    CHECK_THROWS_WITH(writeMesh((dir / "donut.stl").string(), mesh), Catch::Contains("unknown mesh format '.stl'"));
+    CHECK_FALSE(isVtkMeshPath("donut.obj"));
+    CHECK(isVtkMeshPath("x/donut.Vtp"));
+    CHECK(std::filesystem::is_empty(dir));
+}
+
+TEST_CASE("a failed export leaves the existing file intact and no temporary file", "[export]") {
+    const auto dir = test::scratchDir("reference_atomic");
+    const SurfaceMesh mesh = buildSurfaceMesh(test::cpuSamples(ControlNet::defaultDonut(), 5));
+    const auto path = dir / "donut.vtp";
+    { std::ofstream(path) << "old"; }
+    AtomicWriteHooks hooks;
+    hooks.beforeRename = [](const std::string&) { throw Error("simulated crash"); };
+    CHECK_THROWS_WITH(writeMesh(path.string(), mesh, hooks), "simulated crash");
+    CHECK(readFile(path.string()) == "old");
+    CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
+    CHECK_THROWS_AS(writeMesh((dir / "missing" / "donut.ply").string(), mesh), Error);
+}
