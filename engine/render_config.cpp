@@ -35,7 +35,8 @@ public:
                 known = known || item.key() == name;
                 list += list.empty() ? name : fmt::format(", {}", name);
             }
-            if (!known) fail(join(key, item.key()), fmt::format("unknown key (expected one of: {})", list));
+            if (!known)
+                fail(join(key == "top level" ? "" : key, item.key()), fmt::format("unknown key (expected one of: {})", list));
         }
     }
 
@@ -102,6 +103,9 @@ RenderConfig parseRenderConfig(std::string_view text, const std::string& source)
         doc = Json::parse(text.begin(), text.end());
     } catch (const Json::parse_error& e) {
         in.fail(fmt::format("byte {}", e.byte), "malformed JSON");
+    } catch (const Json::out_of_range&) {
+        // nlohmann throws this (not parse_error) for a number like 1e400 (found by fuzz_render_config).
+        in.fail("number", "too large to read (beyond the range of a double)");
     }
     RenderConfig c;
     in.checkObject(doc, "top level", {"light", "material", "bump", "camera", "background"});

@@ -1,0 +1,96 @@
+#include "engine/cpu_evaluator.h"
+#include "engine/surface_raycast.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+
+using namespace donut;
+
+// The default donut (see tests/engine/surface_test.cpp for the conventions):
+// p = (Qx(s) D(t), Qy(s) D(t), Z(t)) with ring signs qx = +,-,-,+ and
+// qy = +,+,-,- over rows 0..3, and tube (D, Z) = (2,-2), (6,-2), (6,2), (2,2)
+// over cols 0..3. At u = 1/2 the weights are B = (1, 23, 23, 1) / 48 and
+// B' = (-1, -5, 5, 1) / 8. Patch row 0, u = 1/2: Qy = (1 + 23 - 23 - 1)/48 =
+// 0, Qx = (1 - 23 - 23 + 1)/48 = -11/12, Qx' = 0, Qy' = (-1 - 5 - 5 - 1)/8 =
+// -3/2: the -x axis. Patch col 0, v = 1/2: Z = 0, D = (2 + 138 + 138 + 2)/48
+// = 35/6, D' = 0, Z' = (2 + 10 + 10 + 2)/8 = 3: the outer equator. Patch col 2
+// (cols 2, 3, 0, 1): Z = 0, D = (6 + 46 + 46 + 6)/48 = 13/6: the inner one.
+
+TEST_CASE("raycast: along +x from outside hits the outer equator at -385/72", "[raycast]") {
+    const SurfaceRaycaster caster(ControlNet::defaultDonut());
+    const auto hit = caster.cast({{-20.0, 0.0, 0.0}, {1.0, 0.0, 0.0}});
+    REQUIRE(hit);
+    CHECK(hit->refined);
+    // x = Qx D = -(11/12)(35/6) = -385/72.
+    CHECK(hit->position.x == Approx(-385.0 / 72.0).epsilon(1e-10));
+    CHECK(hit->position.y == Approx(0.0).margin(1e-10));
+    CHECK(hit->position.z == Approx(0.0).margin(1e-10));
+    CHECK(hit->distance == Approx(20.0 - 385.0 / 72.0).epsilon(1e-10));
+    CHECK(hit->patch.row == 0);
+    CHECK(hit->patch.col == 0);
+    CHECK(hit->u == Approx(0.5).epsilon(1e-9));
+    CHECK(hit->v == Approx(0.5).epsilon(1e-9));
+    // t_u = (Qx' D, Qy' D, 0) = (0, -35/4, 0); t_v = (Qx D', Qy D', Z') = (0, 0, 3).
+    CHECK(glm::length(hit->tangentU - glm::dvec3(0.0, -35.0 / 4.0, 0.0)) < 1e-9);
+    CHECK(glm::length(hit->tangentV - glm::dvec3(0.0, 0.0, 3.0)) < 1e-9);
+}
+
+TEST_CASE("raycast: from the centre along -x hits the inner equator at -143/72", "[raycast]") {
+    const SurfaceRaycaster caster(ControlNet::defaultDonut());
+    const auto hit = caster.cast({{0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}});
+    REQUIRE(hit);
+    // x = -(11/12)(13/6) = -143/72, patch (0, 2) at (1/2, 1/2).
+    CHECK(hit->position.x == Approx(-143.0 / 72.0).epsilon(1e-10));
+    CHECK(hit->patch.row == 0);
+    CHECK(hit->patch.col == 2);
+    CHECK(hit->u == Approx(0.5).epsilon(1e-9));
+    CHECK(hit->v == Approx(0.5).epsilon(1e-9));
+}
+
+TEST_CASE("raycast: a ray down through the hole or past the donut misses", "[raycast]") {
+    const SurfaceRaycaster caster(ControlNet::defaultDonut());
+    CHECK_FALSE(caster.cast({{0.0, 0.0, 20.0}, {0.0, 0.0, -1.0}}));
+    CHECK_FALSE(caster.cast({{-20.0, 0.0, 5.0}, {1.0, 0.0, 0.0}}));   // above it
+    CHECK_FALSE(caster.cast({{-20.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}}));  // pointing away
+}
+
+TEST_CASE("raycast: a patch corner is found across the seam of four patches", "[raycast]") {
+    // Patch (0, 0) at (0, 0) is (-128/36, 128/36, -8/6) (hand-derived in
+    // tests/engine/surface_test.cpp); come in along its outward normal.
+    const ControlNet net = ControlNet::defaultDonut();
+    const SurfacePoint corner = evaluateSurface(net, {0, 0}, 0.0, 0.0);
+    const glm::dvec3 p(-128.0 / 36.0, 128.0 / 36.0, -8.0 / 6.0);
+    REQUIRE(glm::length(corner.position - p) < 1e-12);
+    const glm::dvec3 n = glm::normalize(glm::cross(corner.tangentU, corner.tangentV));
+    const SurfaceRaycaster caster(net);
+    const auto hit = caster.cast({p + 10.0 * n, -n});
+    REQUIRE(hit);
+    CHECK(hit->refined);
+    CHECK(glm::length(hit->position - p) < 1e-9);
+    CHECK(hit->distance == Approx(10.0).epsilon(1e-10));
+}
+
+TEST_CASE("raycast: hits through camera pixels lie on the ray and on the exact surface", "[raycast]") {
+    const ControlNet net = ControlNet::defaultDonut();
+    const OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, 1.0f);
+    const SurfaceRaycaster caster(net);
+    int hits = 0;
+    for (int j = 0; j < 16; ++j)
+        for (int i = 0; i < 16; ++i) {
+            const Ray ray = camera.pixelRay({(i + 0.5f) * 16.0f, (j + 0.5f) * 16.0f}, 256, 256);
+            const auto hit = caster.cast(ray);
+            if (!hit) continue;
+            ++hits;
+            const SurfacePoint sp = evaluateSurface(net, hit->patch, hit->u, hit->v);
+            CHECK(glm::length(sp.position - hit->position) < 1e-9);
+            CHECK(glm::length(ray.origin + hit->distance * ray.direction - hit->position) < 1e-6);
+            CHECK(glm::length(sp.tangentU - hit->tangentU) < 1e-9);
+            CHECK(hit->u >= 0.0);
+            CHECK(hit->u < 1.0);
+            CHECK(hit->v >= 0.0);
+            CHECK(hit->v < 1.0);
+        }
+    // The framed donut covers a good part of the image but not all of it.
+    CHECK(hits > 40);
+    CHECK(hits < 256);
+}
