@@ -3,4 +3,8 @@ if(TARGET donut_reference)
   donut_add_tests(reference_tests KIND pure
     SOURCES bspline_reference_test.cpp mesh_checks_test.cpp vtk_export_test.cpp
     LIBS donut_reference VTK::IOXML VTK::IOPLY nlohmann_json::nlohmann_json)
+  # The GPU compute pass against the reference (headless EGL).
+  if(TARGET donut_passes)
+    donut_add_tests(reference_gl_tests KIND gl SOURCES gl_reference_test.cpp LIBS donut_reference donut_passes)
+  endif()
 endif()
