@@ -62,6 +62,7 @@ TEST_CASE("render config: bad values are refused as file: key: why", "[config]")
     refuses(R"({"light": {"diffuse": [0, -1, 0]}})", "r.json: light.diffuse[1]: -1 is negative");
     refuses(R"({"material": {"shininess": -3}})", "r.json: material.shininess: -3 is out of range");
     refuses(R"({"material": {"shininess": 1e300}})", "r.json: material.shininess: is not a finite float");
+    refuses(R"({"material": {"shininess": 1e400}})", "r.json: number: too large to read");
     refuses(R"({"material": {"specular": 1}})", "r.json: material.specular: expected [x, y, z], got number");
     refuses(R"({"material": {"gloss": 1}})", "r.json: material.gloss: unknown key");
     refuses(R"({"bump": {"enabled": 1}})", "r.json: bump.enabled: expected true or false, got number");
