@@ -1,0 +1,153 @@
+#include "engine/cpu_evaluator.h"
+#include "engine/net_file.h"
+#include "run_donut.h"
+#include "support/scratch_dir.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace donut;
+
+namespace {
+
+struct ObjMesh {
+    std::vector<glm::dvec3> positions, normals;
+    std::vector<std::array<int, 4>> faces;  // 0-based vertex indices
+};
+
+ObjMesh readObj(const std::filesystem::path& path) {
+    ObjMesh mesh;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream s(line);
+        std::string tag;
+        s >> tag;
+        if (tag == "v" || tag == "vn") {
+            glm::dvec3 p;
+            s >> p.x >> p.y >> p.z;
+            (tag == "v" ? mesh.positions : mesh.normals).push_back(p);
+        } else if (tag == "f") {
+            std::array<int, 4> f{};
+            for (auto& index : f) {
+                std::string token;
+                s >> token;
+                index = std::stoi(token.substr(0, token.find('/'))) - 1;
+            }
+            mesh.faces.push_back(f);
+        }
+    }
+    return mesh;
+}
+
+// Checks an exported mesh against the exact surface: vertex k of the file is
+// global grid vertex k (engine/surface_grid.h), so its (patch, u, v) is known.
+void checkExport(const ControlNet& net, int level, const ObjMesh& mesh) {
+    const SurfaceGrid grid{net.rows(), net.cols(), level};
+    REQUIRE(mesh.positions.size() == grid.vertexCount());
+    REQUIRE(mesh.normals.size() == grid.vertexCount());
+    double worstPosition = 0.0, worstAngle = 0.0;
+    for (int a = 0; a < grid.ringCount(); ++a)
+        for (int b = 0; b < grid.tubeCount(); ++b) {
+            const auto k = grid.globalIndex(a, b);
+            const auto exact = evaluateGridVertex(net, grid, a, b);
+            worstPosition = std::max(worstPosition, glm::length(mesh.positions[k] - exact.position) / net.extent());
+            const glm::dvec3 n = glm::normalize(glm::cross(exact.tangentU, exact.tangentV));
+            // The sign is the exporter's choice (outward); the line must agree.
+            const double cosine = std::min(1.0, std::abs(glm::dot(n, glm::normalize(mesh.normals[k]))));
+            worstAngle = std::max(worstAngle, std::acos(cosine) * 180.0 / M_PI);
+        }
+    INFO("worst position error " << worstPosition << " of the extent, worst normal angle " << worstAngle << " degrees");
+    CHECK(worstPosition < 1e-5);
+    CHECK(worstAngle < 0.05);
+
+    // Watertight: every directed edge has its opposite, none repeats.
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& f : mesh.faces)
+        for (int i = 0; i < 4; ++i) ++edges[{f[std::size_t(i)], f[std::size_t((i + 1) % 4)]}];
+    int boundary = 0, repeated = 0;
+    for (const auto& [e, count] : edges) {
+        boundary += edges.count({e.second, e.first}) == 0;
+        repeated += count != 1;
+    }
+    CHECK(boundary == 0);
+    CHECK(repeated == 0);
+
+    // Winding agrees with the normals, and the normals point out: the
+    // enclosed volume by the divergence theorem is positive.
+    double volume = 0.0;
+    int disagreeing = 0;
+    for (const auto& f : mesh.faces) {
+        const auto& p0 = mesh.positions[std::size_t(f[0])];
+        const auto& p1 = mesh.positions[std::size_t(f[1])];
+        const auto& p2 = mesh.positions[std::size_t(f[2])];
+        const auto& p3 = mesh.positions[std::size_t(f[3])];
+        const glm::dvec3 faceNormal = glm::cross(p2 - p0, p3 - p1);
+        for (int i : f) disagreeing += glm::dot(faceNormal, mesh.normals[std::size_t(i)]) <= 0.0;
+        volume += glm::dot(p0, glm::cross(p1, p2)) + glm::dot(p0, glm::cross(p2, p3));
+    }
+    CHECK(disagreeing == 0);
+    CHECK(volume > 0.0);
+}
+
+}  // namespace
+
+TEST_CASE("export: the default donut lies on the exact surface, closed, normals outward", "[export]") {
+    const auto dir = test::scratchDir("export_default");
+    const auto out = dir / "donut.obj";
+    const auto run = test::runDonut("export --out " + out.string() + " --tess 17");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    CHECK_THAT(run.output, Catch::Contains("wrote " + out.string()));
+    checkExport(ControlNet::defaultDonut(), 17, readObj(out));
+}
+
+TEST_CASE("export: a perturbed net of another size, read from a file", "[export]") {
+    const auto dir = test::scratchDir("export_perturbed");
+    std::vector<glm::vec3> points;
+    for (int r = 0; r < 6; ++r)
+        for (int c = 0; c < 5; ++c) {
+            const double ring = 2 * M_PI * r / 6, tube = 2 * M_PI * c / 5;
+            const double radius = 5 + 2 * std::cos(tube) + 0.3 * std::sin(3.0 * r + c);
+            points.emplace_back(radius * std::cos(ring), radius * std::sin(ring), 2.0 * std::sin(tube) + 0.2 * r);
+        }
+    const ControlNet net(6, 5, points);
+    saveNet((dir / "net.json").string(), net);
+    const auto out = dir / "perturbed.obj";
+    const auto run = test::runDonut("export --out " + out.string() + " --tess 9 --net " + (dir / "net.json").string());
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    checkExport(net, 9, readObj(out));
+}
+
+TEST_CASE("export: bad arguments give one clear line, exit non-zero and write nothing", "[export]") {
+    const auto dir = test::scratchDir("export_bad");
+    const auto out = (dir / "x.obj").string();
+    std::ofstream(dir / "bad.json") << "{\"rows\": 4, \"cols\": 4, \"points\": [[1,2,3]]}";
+    const struct {
+        std::string args, message;
+    } cases[] = {
+        {"export --out " + out + " --tess 1", "tessellation level 1 is below the minimum 2"},
+        {"export --out " + out + " --tess 99999", "is above the maximum"},
+        {"export --out " + out + " --tess many", "--tess"},
+        {"export --out " + (dir / "x.stl").string(), "unknown mesh format '.stl'"},
+        {"export --out /nonexistent-dir/x.obj", "cannot write '/nonexistent-dir/x.obj'"},
+        {"export --out " + out + " --net " + (dir / "missing.json").string(), "cannot read"},
+        {"export --out " + out + " --net " + (dir / "bad.json").string(), "expected rows x cols = 4 x 4 = 16 points, got 1"},
+        {"export", "--out is required"},
+    };
+    for (const auto& c : cases) {
+        const auto run = test::runDonut(c.args);
+        INFO(c.args << "\n" << run.output);
+        CHECK(run.exitCode != 0);
+        CHECK_THAT(run.output, Catch::Contains(c.message));
+        CHECK(std::count(run.output.begin(), run.output.end(), '\n') == 1);
+    }
+    CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);  // only bad.json
+}

@@ -1,0 +1,99 @@
+#include "engine/image.h"
+#include "run_donut.h"
+#include "support/scratch_dir.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace donut;
+
+namespace {
+
+// Fraction of pixels that are not the background colour.
+double coverage(const Image& image) {
+    const auto* bg = image.pixel(0, 0);
+    long long covered = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const auto* p = image.pixel(x, y);
+            covered += p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2];
+        }
+    return double(covered) / (double(image.width) * image.height);
+}
+
+}  // namespace
+
+TEST_CASE("render command: writes a PNG of the requested size showing the donut", "[render]") {
+    const auto dir = test::scratchDir("render_cli");
+    const auto out = (dir / "donut.png").string();
+    const auto run = test::runDonut("render --out " + out + " --size 320x200 --tess 12");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    const Image image = readPng(out);
+    CHECK(image.width == 320);
+    CHECK(image.height == 200);
+    // Framed: the donut fills a good part of the image but not all of it.
+    CHECK(coverage(image) > 0.2);
+    CHECK(coverage(image) < 0.8);
+    // Gold: where covered, red > green > blue on average.
+    long long r = 0, g = 0, b = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const auto* p = image.pixel(x, y);
+            r += p[0], g += p[1], b += p[2];
+        }
+    CHECK(r > g);
+    CHECK(g > b);
+}
+
+TEST_CASE("render command: an unusable bump file warns and renders without bump", "[render][bump]") {
+    const auto dir = test::scratchDir("render_bad_bump");
+    std::ofstream(dir / "not_an_image.png") << "hello";
+    Image small{64, 32, std::vector<std::uint8_t>(64 * 32 * 4, 128)};
+    writePng((dir / "small.png").string(), small);
+    const auto reference = (dir / "nobump.png").string();
+    REQUIRE(test::runDonut("render --out " + reference + " --size 160x100 --tess 8 --no-bump").exitCode == 0);
+    const Image unbumped = readPng(reference);
+    const struct {
+        std::string file, message;
+    } cases[] = {
+        {(dir / "missing.png").string(), "cannot read"},
+        {(dir / "not_an_image.png").string(), "not_an_image.png"},
+        {(dir / "small.png").string(), "is 64 x 32, expected 1024 x 512"},
+    };
+    for (const auto& c : cases) {
+        const auto out = (dir / "fallback.png").string();
+        const auto run = test::runDonut("render --out " + out + " --size 160x100 --tess 8 --bump " + c.file);
+        INFO(run.output);
+        CHECK(run.exitCode == 0);
+        CHECK_THAT(run.output, Catch::Contains("warning") && Catch::Contains(c.message) &&
+                                   Catch::Contains("drawing without bump mapping"));
+        CHECK(readPng(out).rgba == unbumped.rgba);
+    }
+}
+
+TEST_CASE("render command: bad arguments fail with one line and no file", "[render]") {
+    const auto dir = test::scratchDir("render_bad_args");
+    const auto out = (dir / "x.png").string();
+    const struct {
+        std::string args, message;
+    } cases[] = {
+        {"render --out " + out + " --size 12", "--size '12': expected WIDTHxHEIGHT"},
+        {"render --out " + out + " --size 0x10", "image size 0 x 10 is out of range"},
+        {"render --out " + (dir / "x.jpg").string(), "must be a .png file"},
+        {"render --out " + out + " --shading toon", "--shading 'toon'"},
+        {"render --out " + out + " --tess 1", "below the minimum 2"},
+        {"render --out " + out + " --samples 64", "samples per pixel is out of range"},
+        {"render --out /nonexistent-dir/x.png --size 16x16", "cannot write '/nonexistent-dir/x.png'"},
+    };
+    for (const auto& c : cases) {
+        const auto run = test::runDonut(c.args);
+        INFO(c.args << "\n" << run.output);
+        CHECK(run.exitCode != 0);
+        CHECK_THAT(run.output, Catch::Contains(c.message));
+        CHECK(std::count(run.output.begin(), run.output.end(), '\n') == 1);
+    }
+    CHECK(std::filesystem::is_empty(dir));
+}
