@@ -36,6 +36,9 @@ ControlNet parseNet(std::string_view text, const std::string& source) {
         doc = Json::parse(text.begin(), text.end());
     } catch (const Json::parse_error& e) {
         fail(source, fmt::format("byte {}", e.byte), "malformed JSON");
+    } catch (const Json::out_of_range&) {
+        // nlohmann throws this (not parse_error) for a number like 1e400 (found by fuzz_net).
+        fail(source, "number", "too large to read (beyond the range of a double)");
     }
     if (!doc.is_object()) fail(source, "top level", fmt::format("expected an object, got {}", doc.type_name()));
     const int rows = readSize(doc, "rows", source);

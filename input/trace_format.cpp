@@ -105,6 +105,9 @@ TraceEvent parseTraceLine(std::string_view line) {
         j = json::parse(line);
     } catch (const json::parse_error& e) {
         fail(fmt::format("malformed JSON at byte {}", e.byte));
+    } catch (const json::out_of_range&) {
+        // nlohmann throws this (not parse_error) for a number like 1e400 (found by fuzz_trace).
+        fail("a number is too large to read (beyond the range of a double)");
     }
     if (!j.is_object()) fail("expected a JSON object");
     TraceEvent e;

@@ -1,0 +1,107 @@
+// Replays what the fuzzers found (tests/fuzz_regressions/<target>/) and their
+// seed corpora (fuzz/corpus/<target>/) through the parsers with the fuzz
+// targets' contract: a file is either read or refused with donut::Error, never
+// another exception or a crash (the ASan build of scripts/test runs this too).
+#include "engine/atomic_file.h"
+#include "engine/bump_image.h"
+#include "engine/error.h"
+#include "engine/net_file.h"
+#include "engine/render_config.h"
+#if DONUT_FUZZ_WITH_INPUT
+#include "input/bindings_file.h"
+#include "input/editor_actions.h"
+#include "input/trace.h"
+#endif
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace donut;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<fs::path> inputsOf(const std::string& target) {
+    std::vector<fs::path> files;
+    for (const fs::path dir : {fs::path(DONUT_FUZZ_REGRESSIONS_DIR) / target, fs::path(DONUT_FUZZ_CORPUS_DIR) / target})
+        if (fs::is_directory(dir))
+            for (const auto& entry : fs::directory_iterator(dir))
+                if (entry.is_regular_file()) files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// Reads or refuses; only donut::Error counts as a refusal.
+void readOrRefuse(const std::function<void(std::string_view, const std::string&)>& parse, const fs::path& file) {
+    try {
+        parse(readFile(file.string()), file.filename().string());
+    } catch (const Error&) {
+    }
+}
+
+void replayAll(const std::string& target, const std::function<void(std::string_view, const std::string&)>& parse) {
+    const auto files = inputsOf(target);
+    REQUIRE(!files.empty());  // at least the seed corpus
+    for (const auto& file : files) {
+        INFO(file.string());
+        CHECK_NOTHROW(readOrRefuse(parse, file));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("fuzz regressions: net files are read or refused with a message", "[fuzz]") {
+    replayAll("net", [](std::string_view text, const std::string& name) { parseNet(text, name); });
+}
+
+TEST_CASE("fuzz regressions: render configs are read or refused with a message", "[fuzz]") {
+    replayAll("render_config", [](std::string_view text, const std::string& name) { parseRenderConfig(text, name); });
+}
+
+TEST_CASE("fuzz regressions: bump PNGs are read or refused with a message", "[fuzz]") {
+    replayAll("bump_png", [](std::string_view bytes, const std::string& name) { decodeBumpImage(bytes, name); });
+}
+
+// Found by fuzz_net / fuzz_render_config: nlohmann::json throws out_of_range
+// (not parse_error) for a number beyond a double, which escaped both parsers.
+TEST_CASE("fuzz regressions: a number beyond the range of a double is refused, not thrown through", "[fuzz]") {
+    using Catch::Contains;
+    std::string points;
+    for (int i = 0; i < 16; ++i) points += std::string(i ? "," : "") + (i == 3 ? "[1, 2, 5.5e308]" : "[1, 2, 3]");
+    CHECK_THROWS_AS(parseNet("{\"rows\": 4, \"cols\": 4, \"points\": [" + points + "]}", "n.json"), Error);
+    CHECK_THROWS_WITH(parseNet("{\"rows\": 4, \"cols\": 4, \"points\": [" + points + "]}", "n.json"),
+                      Contains("n.json: number: too large to read"));
+    CHECK_THROWS_WITH(parseNet("{\"rows\": 1e400}", "n.json"), Contains("n.json: number: too large to read"));
+    CHECK_THROWS_AS(parseRenderConfig("{\"material\": {\"shininess\": -1e400}}", "r.json"), Error);
+    CHECK_THROWS_WITH(parseRenderConfig("{\"material\": {\"shininess\": -1e400}}", "r.json"),
+                      Contains("r.json: number: too large to read"));
+}
+
+#if DONUT_FUZZ_WITH_INPUT
+TEST_CASE("fuzz regressions: bindings files are read or refused with a message", "[fuzz]") {
+    replayAll("bindings", [](std::string_view text, const std::string& name) {
+        input::parseBindings(text, name, input::editorActions());
+    });
+}
+
+TEST_CASE("fuzz regressions: replay traces are read or refused with a message", "[fuzz]") {
+    replayAll("trace", [](std::string_view text, const std::string& name) { input::TracePlayer::parse(text, name); });
+}
+
+// Found by fuzz_trace (and the same in the bindings file): as above.
+TEST_CASE("fuzz regressions: a number beyond a double in a trace or bindings file is refused", "[fuzz]") {
+    using Catch::Contains;
+    const std::string trace = "{\"t\": 0, \"device\": \"keyboard\"}\n{\"t\": 1e340, \"device\": \"keyboard\"}\n";
+    CHECK_THROWS_AS(input::TracePlayer::parse(trace, "t.jsonl"), Error);
+    CHECK_THROWS_WITH(input::TracePlayer::parse(trace, "t.jsonl"), Contains("t.jsonl:2:") && Contains("too large"));
+    const std::string bindings = "{\"version\": 1, \"contexts\": [{\"name\": \"c\", \"priority\": 1e400}]}";
+    CHECK_THROWS_AS(input::parseBindings(bindings, "b.json", input::editorActions()), Error);
+    CHECK_THROWS_WITH(input::parseBindings(bindings, "b.json", input::editorActions()),
+                      Contains("b.json") && Contains("too large"));
+}
+#endif
