@@ -51,6 +51,7 @@ private:
 
 void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteHooks& hooks) {
     TemporaryFile temp(path);
+    if (hooks.afterCreate) hooks.afterCreate(temp.fd(), temp.path());
     const char* data = bytes.data();
     std::size_t left = bytes.size();
     while (left > 0) {

@@ -8,6 +8,10 @@
 namespace donut {
 
 struct AtomicWriteHooks {
+    // Called once the temporary file is open, before anything is written to
+    // it; a test can dup2() another descriptor onto `fd` (e.g. /dev/full) so
+    // the writes fail as they would on a full device (tests/faults).
+    std::function<void(int fd, const std::string& temporaryPath)> afterCreate;
     // Called after the temporary file is complete and before the rename; a
     // throw here simulates a crash or fault at the worst moment (tests).
     std::function<void(const std::string& temporaryPath)> beforeRename;
