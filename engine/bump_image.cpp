@@ -80,6 +80,7 @@ HeightField loadBumpImage(const std::string& path) {
 }
 
 float sampleBump(const HeightField& field, glm::vec2 st) {
+    if (field.empty()) return 0.0f;  // no texture: flat
     // GL_LINEAR: texel centres at (i + 0.5) / W.
     int x0 = 0, y0 = 0;
     const float fx = splitTexel(st.x * float(field.width) - 0.5f, x0);

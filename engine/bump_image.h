@@ -46,7 +46,8 @@ HeightField decodeBumpImage(std::string_view bytes, const std::string& source);
 // As above from a file; a missing or unreadable file also throws.
 HeightField loadBumpImage(const std::string& path);
 
-// Bilinear sample at (s, t) with wrap, GL_LINEAR + GL_REPEAT conventions.
+// Bilinear sample at (s, t) with wrap, GL_LINEAR + GL_REPEAT conventions;
+// 0 for an empty field.
 float sampleBump(const HeightField& field, glm::vec2 st);
 
 // The donut-wide texture coordinate of patch (r, c) at (u, v), see above.

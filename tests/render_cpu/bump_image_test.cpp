@@ -105,6 +105,7 @@ TEST_CASE("bump gradient: the documented central difference and chain rule", "[b
     // A constant field has no slope anywhere, also across the wrap.
     const HeightField flat = field(bumpWidth, bumpHeight, 0.6f);
     CHECK(bumpGradient(flat, {0.0f, 0.0f}, 4, 4, 1.0f) == glm::vec2(0.0f));
+    CHECK(bumpGradient(HeightField{}, {0.3f, 0.2f}, 4, 4, 1.0f) == glm::vec2(0.0f));  // no texture
 }
 
 TEST_CASE("bump texture coordinates: s around the ring, t around the tube", "[bump]") {
