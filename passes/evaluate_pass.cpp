@@ -7,13 +7,98 @@
 #include <fmt/format.h>
 #include <glm/vec4.hpp>
 
+#include <algorithm>
+#include <cstring>
+
 namespace donut {
 
+namespace {
+
+// Uniform blocks beyond 64 KiB compile slowly and gain nothing here.
+constexpr int maxUniformCapacity = 4096;
+
+GLint glInteger(GLenum name) {
+    GLint value = 0;
+    glGetIntegerv(name, &value);
+    return value;
+}
+
+// llvmpipe runs 8 invocations per SIMD step (AVX2): one step per workgroup
+// and many workgroups keep both its threads busy even at small N; GPUs want
+// at least a warp.
+int defaultRowGroupSize() {
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    return renderer && std::strstr(renderer, "llvmpipe") ? 8 : 32;
+}
+
+GLuint groupsFor(std::int64_t invocations, std::int64_t groupSize) {
+    return GLuint((invocations + groupSize - 1) / groupSize);
+}
+
+}  // namespace
+
+EvaluateKernelShape knownKernelShape(const std::string& kernel) {
+    if (kernel == "evaluate.comp") return EvaluateKernelShape::rowPerWorkgroup;
+    if (kernel == "evaluate_naive.comp") return EvaluateKernelShape::perVertex;
+    if (kernel == "evaluate_rows_ssbo.comp") return EvaluateKernelShape::ringRowPerPatchColumn;
+    throw Error(fmt::format("unknown evaluation kernel '{}': give EvaluatePassDesc::shape", kernel));
+}
+
+namespace {
+
+gl::Program buildProgram(const EvaluatePassDesc& desc, EvaluateKernelShape shape, int rowGroupSize, int capacity) {
+    std::string defines;
+    if (shape == EvaluateKernelShape::rowPerWorkgroup)
+        defines = fmt::format("#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}", rowGroupSize,
+                              capacity);
+    return gl::Program(gl::ProgramDesc{"evaluate: " + desc.kernel, desc.shaderDir, {{GL_COMPUTE_SHADER, desc.kernel, defines}}});
+}
+
+}  // namespace
+
 EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
-    : program_(gl::ProgramDesc{"evaluate: " + desc.kernel, desc.shaderDir, {{GL_COMPUTE_SHADER, desc.kernel, ""}}}),
-      limits_(queryGpuLimits(desc.memoryBudgetBytes)) {}
+    : shape_(desc.shape ? *desc.shape : knownKernelShape(desc.kernel)),
+      rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : defaultRowGroupSize()),
+      uniformCapacity_(std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)))),
+      uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))) {
+    program_ = buildProgram(desc, shape_, rowGroupSize_, uniformCapacity_);
+    limits_ = queryGpuLimits(desc.memoryBudgetBytes);
+}
+
+EvaluatePass::BandLayout EvaluatePass::bandLayout(int cols) const {
+    BandLayout layout;
+    layout.capacity = uniformCapacity_;
+    // Padded with 3 wrapped points, and aligned so every band starts at a
+    // legal uniform-buffer offset.
+    layout.rowStride = (cols + 3 + uniformAlignment_ - 1) / uniformAlignment_ * uniformAlignment_;
+    layout.rowsPerBand = layout.capacity / layout.rowStride - 3;
+    if (layout.rowsPerBand < 1)
+        throw Error(fmt::format("a net with {} columns does not fit the GPU's uniform block of {} points", cols,
+                                layout.capacity));
+    return layout;
+}
+
+void EvaluatePass::uploadBands(const ControlNet& net) {
+    const BandLayout layout = bandLayout(net.cols());
+    // Rows 0 .. rows+2 (the last 3 wrap to the first), then room for the last
+    // band's whole uniform block.
+    std::vector<glm::vec4> padded(std::size_t((net.rows() + 3) * layout.rowStride + layout.capacity), glm::vec4(0.0f));
+    for (int r = 0; r < net.rows() + 3; ++r)
+        for (int c = 0; c < net.cols() + 3; ++c)
+            padded[std::size_t(r * layout.rowStride + c)] = glm::vec4(net.at(r, c), 1.0f);
+    const std::size_t bytes = padded.size() * sizeof(glm::vec4);
+    const bool sameSize = pointBands_ && pointBands_.size() == bytes;
+    if (sameSize) pointBands_.update(0, bytes, padded.data());
+    else pointBands_ = gl::Buffer({"control point bands", bytes, padded.data(), GL_DYNAMIC_DRAW});
+    bands_ = layout;
+}
 
 void EvaluatePass::uploadNet(const ControlNet& net) {
+    if (shape_ == EvaluateKernelShape::rowPerWorkgroup) {
+        uploadBands(net);
+        uploadedNet_ = net;
+        return;
+    }
     std::vector<glm::vec4> points;
     points.reserve(net.points().size());
     for (const auto& p : net.points()) points.emplace_back(p, 1.0f);
@@ -53,15 +138,46 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level) {
     return true;
 }
 
+void EvaluatePass::dispatchBands() {
+    const GLint firstRow = program_.uniform("uBandFirstRow");
+    glUniform1i(program_.uniform("uBandRowStride"), bands_.rowStride);
+    const auto blockBytes = GLsizeiptr(std::size_t(bands_.capacity) * sizeof(glm::vec4));
+    for (int first = 0; first < grid_.rows; first += bands_.rowsPerBand) {
+        const int bandRows = std::min(bands_.rowsPerBand, grid_.rows - first);
+        const auto offset = GLintptr(std::size_t(first) * std::size_t(bands_.rowStride) * sizeof(glm::vec4));
+        glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND, pointBands_.id(), offset, blockBytes);
+        glUniform1i(firstRow, first);
+        glDispatchCompute(GLuint(grid_.span()), GLuint(grid_.cols), GLuint(bandRows));
+    }
+}
+
+void EvaluatePass::bindNetBuffers() const {
+    controlPoints_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
+    connectivity_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONNECTIVITY);
+}
+
 void EvaluatePass::dispatch() {
     if (!uploadedNet_) throw Error("EvaluatePass::dispatch before any net was evaluated");
     program_.use();
     glUniform3i(program_.uniform("uGrid"), grid_.rows, grid_.cols, grid_.level);
-    controlPoints_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
-    connectivity_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONNECTIVITY);
     bindOutputs();
-    const std::int64_t invocations = std::int64_t(grid_.ringCount()) * grid_.cols;
-    glDispatchCompute(GLuint((invocations + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE), 1, 1);
+    switch (shape_) {
+    case EvaluateKernelShape::rowPerWorkgroup:
+        dispatchBands();
+        break;
+    case EvaluateKernelShape::perVertex:
+        bindNetBuffers();
+        glDispatchCompute(groupsFor(grid_.tubeCount(), EVALUATE_GROUP_SIZE), GLuint(grid_.ringCount()), 1);
+        break;
+    case EvaluateKernelShape::ringRowPerPatchColumn: {
+        bindNetBuffers();
+        const GLuint groups = groupsFor(std::int64_t(grid_.ringCount()) * grid_.cols, EVALUATE_GROUP_SIZE);
+        if (std::int64_t(groups) > limits_.maxWorkGroupsX)
+            throw Error(fmt::format("{} workgroups are above the GPU's limit of {}", groups, limits_.maxWorkGroupsX));
+        glDispatchCompute(groups, 1, 1);
+        break;
+    }
+    }
     // Later passes read the arrays as storage buffers (vertex fetch) or copy them back.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     evaluated_ = true;

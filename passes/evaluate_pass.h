@@ -13,10 +13,31 @@
 
 namespace donut {
 
+// How a kernel covers the grid and where it reads the net: a property of the
+// kernel file, from which the pass sizes its dispatch and picks its inputs.
+enum class EvaluateKernelShape {
+    // One workgroup of EVALUATE_ROW_GROUP_SIZE invocations per (ring row u,
+    // patch), striding along the row; the net in uniform-block bands
+    // (evaluate.comp, production).
+    rowPerWorkgroup,
+    // One invocation per unique vertex, gl_GlobalInvocationID = (tube, ring),
+    // EVALUATE_GROUP_SIZE per workgroup; control points and connectivity in
+    // storage buffers (evaluate_naive.comp).
+    perVertex,
+    // One invocation per (global ring row, patch column), sweeping v, same
+    // storage-buffer inputs (evaluate_rows_ssbo.comp: the previous production kernel).
+    ringRowPerPatchColumn,
+};
+
+// The shape of a kernel shipped in shaders/; throws donut::Error for another name.
+EvaluateKernelShape knownKernelShape(const std::string& kernel);
+
 struct EvaluatePassDesc {
     std::string shaderDir;
-    std::string kernel = "evaluate.comp";  // another kernel with the same interface (benchmarks)
+    std::string kernel = "evaluate.comp";  // another kernel with the same outputs (benchmarks)
     std::int64_t memoryBudgetBytes = GpuLimits{}.memoryBudgetBytes;
+    std::optional<EvaluateKernelShape> shape = std::nullopt;  // empty: knownKernelShape(kernel)
+    int rowGroupSize = 0;  // rowPerWorkgroup invocations per workgroup; 0: chosen for the driver
 };
 
 class EvaluatePass {
@@ -40,15 +61,32 @@ public:
     void bindOutputs() const;
 
     const GpuLimits& limits() const { return limits_; }
+    EvaluateKernelShape shape() const { return shape_; }
     int maxLevel(int rows, int cols) const { return maxTessellationLevel(rows, cols, limits_); }
 
 private:
+    // Where the rowPerWorkgroup kernel finds the net: rows pre-wrapped and
+    // padded, cut into bands that each fit one uniform block.
+    struct BandLayout {
+        int capacity = 0;     // vec4 slots in the uniform block
+        int rowStride = 0;    // points per padded row (cols + 3, aligned)
+        int rowsPerBand = 0;  // patch rows per dispatch
+    };
+    BandLayout bandLayout(int cols) const;
     void uploadNet(const ControlNet& net);
+    void uploadBands(const ControlNet& net);
     void allocate(const SurfaceGrid& grid);
+    void dispatchBands();
+    void bindNetBuffers() const;
 
+    EvaluateKernelShape shape_;
+    int rowGroupSize_;
     gl::Program program_;
     GpuLimits limits_;
-    gl::Buffer controlPoints_, connectivity_;
+    int uniformCapacity_ = 0;    // vec4 slots the kernel's uniform block declares
+    int uniformAlignment_ = 1;   // GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT in vec4 slots
+    BandLayout bands_;
+    gl::Buffer controlPoints_, connectivity_, pointBands_;
     gl::Buffer positions_, tangentsU_, tangentsV_;
     std::optional<ControlNet> uploadedNet_;
     SurfaceGrid grid_{};

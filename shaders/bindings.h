@@ -15,11 +15,18 @@
 /* Uniform blocks */
 #define BINDING_FRAME_UNIFORMS 0
 #define BINDING_MATERIAL_UNIFORMS 1
+#define BINDING_CONTROL_POINT_BAND 2 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
+
+/* Transform feedback buffers (the benchmarks' vertex-shader evaluator) */
+#define XFB_BUFFER_POSITIONS 0
+#define XFB_BUFFER_TANGENTS_U 1
+#define XFB_BUFFER_TANGENTS_V 2
 
 /* Texture units */
 #define TEXTURE_UNIT_BUMP 0
 
-/* Workgroup size of the evaluation kernels */
+/* Workgroup size of the one-invocation-per-vertex kernels (evaluate.comp
+   sets its own, EVALUATE_ROW_GROUP_SIZE, from the pass) */
 #define EVALUATE_GROUP_SIZE 64
 
 #endif

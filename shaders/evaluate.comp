@@ -1,50 +1,71 @@
 #version 430 core
-// Production evaluation kernel. One invocation per (global ring row, patch
-// column): the 4 rows of control points are contracted with B(u) and B'(u)
-// once, then the sweep down the tube reuses them, so each vertex costs three
-// 4-term sums instead of a 16-term tensor product per output.
+// Production evaluation kernel (EvaluateKernelShape::rowPerWorkgroup).
+// One workgroup per (ring row u, patch): gl_WorkGroupID = (row inside the
+// patch, patch column, patch row inside the band). The workgroup contracts
+// the patch's 4 x 4 control points with B(u) and B'(u) (the same values in
+// every invocation, read from a uniform block), then its invocations stride
+// along the row: invocation l writes v = l, l + G, l + 2G, ... (G =
+// EVALUATE_ROW_GROUP_SIZE), three 4-term sums and three vec4 stores each.
+// Why (llvmpipe, measured): neighbouring invocations storing to neighbouring
+// vec4s, each moving forward through memory, streams 2x faster than lanes
+// that each write their own run or that step a whole row at a time (TLB);
+// per-lane storage-buffer loads run one lane at a time, uniform-block loads
+// of the same address do not. On a GPU the same layout is a coalesced store.
 #include "bindings.h"
 #include "surface_grid.glsl"
 #include "bspline_basis.glsl"
 
-layout(local_size_x = EVALUATE_GROUP_SIZE) in;
+#ifndef EVALUATE_ROW_GROUP_SIZE
+#define EVALUATE_ROW_GROUP_SIZE 8
+#endif
+#ifndef CONTROL_POINT_CAPACITY
+#define CONTROL_POINT_CAPACITY 4096
+#endif
 
-layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer ControlPoints { vec4 controlPoints[]; };
-layout(std430, binding = BINDING_CONNECTIVITY) readonly buffer Connectivity { int connectivity[]; };
+layout(local_size_x = EVALUATE_ROW_GROUP_SIZE) in;
+
+// A band of the net, rows pre-wrapped and each row padded with its first 3
+// points again, so patch (r, c) reads rows r-uBandFirstRow+i, columns c+j
+// with no modulo (see EvaluatePass::uploadBands).
+layout(std140, binding = BINDING_CONTROL_POINT_BAND) uniform ControlPointBand { vec4 bandPoints[CONTROL_POINT_CAPACITY]; };
+uniform int uBandFirstRow;   // patch row of gl_WorkGroupID.z == 0
+uniform int uBandRowStride;  // points per padded row
+
 layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
 
 void main() {
-    int rows = uGrid.x, cols = uGrid.y, span = gridSpan();
-    int invocation = int(gl_GlobalInvocationID.x);
-    if (invocation >= gridRingCount() * cols) return;
-    int ring = invocation / cols;
-    int patchCol = invocation % cols;
-    int patchRow = ring / span;
-    float u = float(ring % span) / float(span);
-    vec4 bu = bsplineBasis(u), du = bsplineDerivative(u);
+    int span = gridSpan();
+    int rowInPatch = int(gl_WorkGroupID.x);
+    int patchCol = int(gl_WorkGroupID.y);
+    int bandRow = int(gl_WorkGroupID.z);
+    int patchRow = uBandFirstRow + bandRow;
 
-    int patchIndex = patchRow * cols + patchCol;
-    vec3 row[4], rowDu[4];
+    float u = float(rowInPatch) / float(span);
+    vec4 bu = bsplineBasis(u), du = bsplineDerivative(u);
+    vec3 row[4], rowDu[4];  // indexed by j, the column of the patch
+    int first = bandRow * uBandRowStride + patchCol;
     for (int j = 0; j < 4; ++j) {
-        vec3 p0 = controlPoints[connectivity[patchIndex * 16 + 0 * 4 + j]].xyz;
-        vec3 p1 = controlPoints[connectivity[patchIndex * 16 + 1 * 4 + j]].xyz;
-        vec3 p2 = controlPoints[connectivity[patchIndex * 16 + 2 * 4 + j]].xyz;
-        vec3 p3 = controlPoints[connectivity[patchIndex * 16 + 3 * 4 + j]].xyz;
+        vec3 p0 = bandPoints[first + j].xyz;
+        vec3 p1 = bandPoints[first + uBandRowStride + j].xyz;
+        vec3 p2 = bandPoints[first + 2 * uBandRowStride + j].xyz;
+        vec3 p3 = bandPoints[first + 3 * uBandRowStride + j].xyz;
         row[j] = bu.x * p0 + bu.y * p1 + bu.z * p2 + bu.w * p3;
         rowDu[j] = du.x * p0 + du.y * p1 + du.z * p2 + du.w * p3;
     }
 
-    int first = gridGlobalIndex(ring, patchCol * span);
-    for (int k = 0; k < span; ++k) {
-        float v = float(k) / float(span);
+    // The patch's vertices of this ring row are contiguous (no wrap inside).
+    int rowStart = (patchRow * span + rowInPatch) * gridTubeCount() + patchCol * span;
+    float dt = 1.0 / float(span);
+    for (int k = int(gl_LocalInvocationID.x); k < span; k += EVALUATE_ROW_GROUP_SIZE) {
+        float v = float(k) * dt;
         vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v);
         vec3 position = bv.x * row[0] + bv.y * row[1] + bv.z * row[2] + bv.w * row[3];
         vec3 tangentU = bv.x * rowDu[0] + bv.y * rowDu[1] + bv.z * rowDu[2] + bv.w * rowDu[3];
         vec3 tangentV = dv.x * row[0] + dv.y * row[1] + dv.z * row[2] + dv.w * row[3];
-        positions[first + k] = vec4(position, 1.0);
-        tangentsU[first + k] = vec4(tangentU, 0.0);
-        tangentsV[first + k] = vec4(tangentV, 0.0);
+        positions[rowStart + k] = vec4(position, 1.0);
+        tangentsU[rowStart + k] = vec4(tangentU, 0.0);
+        tangentsV[rowStart + k] = vec4(tangentV, 0.0);
     }
 }

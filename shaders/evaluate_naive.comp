@@ -3,7 +3,8 @@
 // 16-term tensor product of the seed with every control point fetched through
 // the connectivity array (the textbook / OpenSubdiv-style kernel). Same
 // outputs as evaluate.comp; EvaluatePass dispatches it one invocation per
-// unique vertex (EvaluateKernelShape::perVertex).
+// unique vertex, (tube, ring) = gl_GlobalInvocationID.xy
+// (EvaluateKernelShape::perVertex).
 #include "bindings.h"
 #include "surface_grid.glsl"
 #include "bspline_basis.glsl"
@@ -17,11 +18,10 @@ layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 t
 layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
 
 void main() {
-    int vertex = int(gl_GlobalInvocationID.x);
+    int tube = int(gl_GlobalInvocationID.x), ring = int(gl_GlobalInvocationID.y);
+    if (tube >= gridTubeCount()) return;
+    int vertex = ring * gridTubeCount() + tube;
     int span = gridSpan();
-    if (vertex >= gridRingCount() * gridTubeCount()) return;
-    int ring = vertex / gridTubeCount();
-    int tube = vertex % gridTubeCount();
     int patchIndex = (ring / span) * uGrid.y + tube / span;
     float u = float(ring % span) / float(span);
     float v = float(tube % span) / float(span);
