@@ -38,7 +38,7 @@ struct ActionState {
     bool posePresent = false;  // a pointing device is there
     Phase phase = Phase::idle;
     bool triggered = false;    // the action fired this update (pressed, hold reached, repeat step, ...)
-    bool changed = false;      // value or phase differs from the previous update
+    bool changed = false;      // the value differs from the previous update (OpenXR's changedSinceLastSync)
 };
 
 struct ActionDef {

@@ -16,7 +16,13 @@
 namespace donut::input {
 namespace {
 
-using json = nlohmann::json;
+// ordered: bindings keep the file's order, so messages follow the file.
+using json = nlohmann::ordered_json;
+
+// "a button", "an axis".
+std::string withArticle(std::string_view word) {
+    return fmt::format("{} {}", std::string_view("aeiou").find(word.front()) != std::string_view::npos ? "an" : "a", word);
+}
 
 // Thrown inside one binding or context; the caller prefixes where it happened.
 struct Problem {
@@ -158,11 +164,12 @@ Composite parseComposite(const json& c) {
 void checkFeeds(const Binding& b, const ActionDef& action) {
     const ValueKind source = b.sourceKind();
     if ((source == ValueKind::pose) != (action.type == ActionType::pose))
-        fail(fmt::format("a {} input cannot feed a {} action", toString(source), toString(action.type)));
+        fail(fmt::format("{} input cannot feed {} action", withArticle(toString(source)), withArticle(toString(action.type))));
     if (action.type == ActionType::pose && (!b.modifiers.empty() || !b.chord.empty() || b.threshold))
         fail("a pose binding takes no modifiers, chord or threshold");
     if (action.type == ActionType::button && source != ValueKind::button && !b.threshold)
-        fail(fmt::format("a {} input feeds button action '{}' only with a \"threshold\"", toString(source), action.name));
+        fail(fmt::format("{} input feeds button action '{}' only with a \"threshold\"", withArticle(toString(source)),
+                         action.name));
     if (action.type == ActionType::axis && source == ValueKind::vector2)
         fail(fmt::format("a vector2 input cannot feed axis action '{}': bind one component (/x or /y)", action.name));
 }
@@ -297,6 +304,9 @@ BindingSet parseBindings(std::string_view text, const std::string& fileName, con
         root = json::parse(text);
     } catch (const json::parse_error& e) {
         throw Error(fmt::format("{}: byte {}: malformed JSON: {}", fileName, e.byte, e.what()));
+    } catch (const json::out_of_range&) {
+        // nlohmann throws this (not parse_error) for a number like 1e400 (see tests/fuzz_regressions).
+        throw Error(fmt::format("{}: a number is too large to read (beyond the range of a double)", fileName));
     }
     try {
         if (!root.is_object()) fail(fmt::format("top level: expected an object, got {}", root.type_name()));

@@ -225,8 +225,7 @@ void InputSystem::updatePose(int action, const InputSnapshot& s) {
     const bool active = chosen != nullptr;
     a.state.phase = active ? (a.active ? Phase::ongoing : Phase::started) : (a.active ? Phase::completed : Phase::idle);
     a.active = active;
-    a.state.changed = a.state.pose != before.pose || a.state.posePresent != before.posePresent ||
-                      a.state.phase != before.phase;
+    a.state.changed = a.state.pose != before.pose || a.state.posePresent != before.posePresent;
 }
 
 void InputSystem::update(const InputSnapshot& s, double time) {
@@ -273,20 +272,27 @@ void InputSystem::update(const InputSnapshot& s, double time) {
             continue;
         }
         Evaluated e;
+        bool claimed = false;
         if (b.chord.empty() || chordHeld(b, s)) {
             std::set<long> hidden = consumed;
             for (const auto& [control, chordSize] : claims)
                 if (chordSize > b.chord.size()) hidden.insert(control);
             e = evaluate(b, s, hidden, dt);
+            for (const auto& p : b.inputs())
+                claimed = claimed || (hidden.count(p.controlId()) && !consumed.count(p.controlId()));
         }
         const float defaultThreshold = type == ActionType::button ? 0.5f : 0.0f;
         const float press = b.threshold.value_or(defaultThreshold);
         const Hysteresis hysteresis{press, b.releaseThreshold.value_or(press)};
         bool actuated = hysteresis.next(r.actuated, magnitude(e.value));
         r.actuated = actuated;
-        if (r.latched) {
-            if (!actuated) r.latched = false;
+        // An input a held chord took (Ctrl+Z) or a canceled one stays ignored
+        // until it is released, so letting go of Ctrl first does not fire Z.
+        if (claimed || r.latched) {
+            const bool stillHeld = (b.chord.empty() || chordHeld(b, s)) && evaluate(b, s, consumed, dt).value != glm::vec2(0.0f);
+            r.latched = stillHeld;
             actuated = false;
+            r.actuated = false;
         }
         const TriggerResult t = r.trigger.update(b.trigger, actuated, time);
         if (actuated && context.consume) consumedByThisContext.insert(e.usedControls.begin(), e.usedControls.end());
@@ -349,7 +355,7 @@ void InputSystem::update(const InputSnapshot& s, double time) {
         st.down = catalog_[ai].type == ActionType::button ? down && !lostDevice : active;
         st.vector = catalog_[ai].type == ActionType::button ? glm::vec2(down ? 1.0f : 0.0f, 0.0f) : value;
         st.axis = catalog_[ai].type == ActionType::vector2 ? glm::length(value) : st.vector.x;
-        st.changed = st.down != before.down || st.vector != before.vector || st.phase != before.phase;
+        st.changed = st.down != before.down || st.vector != before.vector;
         if (st.phase == Phase::started || st.phase == Phase::completed || st.phase == Phase::canceled || st.triggered)
             events_.push_back({time, catalog_[ai].name, st.phase, st.triggered});
     }

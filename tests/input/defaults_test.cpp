@@ -1,0 +1,133 @@
+#include "input/bindings_file.h"
+#include "input/default_bindings.h"
+#include "input/editor_actions.h"
+#include "input/input_system.h"
+#include "input/legend.h"
+
+#include "engine/atomic_file.h"
+#include "support/scratch_dir.h"
+
+#include <catch2/catch.hpp>
+
+using namespace donut;
+using namespace donut::input;
+using namespace donut::input::actions;
+
+namespace {
+
+Key key(const char* name) { return *keyFromName(name); }
+
+struct Editor {
+    InputSystem system{editorActions(), defaultBindings()};
+    InputSnapshot snap;
+    double time = 0.0;
+    void step() {
+        system.update(snap, time);
+        time += 0.125;
+    }
+    std::vector<std::string> fired() {
+        std::vector<std::string> names;
+        for (const auto& e : system.events())
+            if (e.triggered) names.push_back(e.action);
+        return names;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("defaults: config/bindings.json is what is built in and it is valid", "[input][defaults]") {
+    const auto path = donut::test::sourcePath("config/bindings.json").string();
+    const auto file = parseBindings(readFile(path), path, editorActions());
+    CHECK(readFile(path) == defaultBindingsJson());
+    CHECK(formatLegend(bindingLegend(file, editorActions(), {}, {})) ==
+          formatLegend(bindingLegend(defaultBindings(), editorActions(), {}, {})));
+}
+
+TEST_CASE("defaults: every editor action has keyboard/mouse and gamepad bindings", "[input][defaults]") {
+    const auto set = defaultBindings();
+    for (const auto& def : editorActions()) {
+        INFO(def.name);
+        bool keyboardMouse = false, gamepad = false;
+        for (const auto& c : set.contexts)
+            for (const auto& b : c.bindings)
+                if (b.action == def.name) (b.inputs().front().device() == DeviceKind::gamepad ? gamepad : keyboardMouse) = true;
+        CHECK(keyboardMouse);
+        // The mouse drag and its cancel have no gamepad twin: the gamepad
+        // moves the selected point with its stick directly.
+        if (def.name != kGrab && def.name != kCancel) CHECK(gamepad);
+    }
+}
+
+TEST_CASE("defaults: Ctrl+Z undoes Ctrl+Shift+Z redoes Z alone locks to Z", "[input][defaults]") {
+    Editor e;
+    e.step();
+    e.snap.keyboard.press(key("left_control"));
+    e.snap.keyboard.press(key("z"));
+    e.step();
+    CHECK(e.fired() == std::vector<std::string>{kUndo});
+    e.snap.keyboard = {};
+    e.step();
+    e.snap.keyboard.press(key("left_control"));
+    e.snap.keyboard.press(key("right_shift"));
+    e.snap.keyboard.press(key("z"));
+    e.step();
+    CHECK(e.fired() == std::vector<std::string>{kFine, kRedo});  // Shift is also the fine modifier
+    e.snap.keyboard = {};
+    e.step();
+    e.snap.keyboard.press(key("z"));
+    e.step();
+    CHECK(e.fired() == std::vector<std::string>{kAxisLockZ});
+}
+
+TEST_CASE("defaults: Tab selects next Shift+Tab previous with repeat", "[input][defaults]") {
+    Editor e;
+    e.step();
+    e.snap.keyboard.press(key("tab"));
+    int next = 0;
+    for (int i = 0; i < 5; ++i) {  // 0.125 .. 0.625: press, then the repeat at 0.525 shows at 0.625
+        e.step();
+        next += e.system.triggered(kSelectNext) ? 1 : 0;
+        CHECK_FALSE(e.system.triggered(kSelectPrevious));
+    }
+    CHECK(next == 2);
+    e.snap.keyboard = {};
+    e.step();
+    e.snap.keyboard.press(key("left_shift"));
+    e.snap.keyboard.press(key("tab"));
+    e.step();
+    CHECK(e.fired() == std::vector<std::string>{kSelectPrevious, kFine});
+}
+
+TEST_CASE("defaults: while dragging the wheel moves in depth instead of zooming", "[input][defaults]") {
+    Editor e;
+    e.snap.mouse.scroll = {0.0f, 2.0f};
+    e.step();
+    CHECK(e.system.state(kZoom).axis == 2.0f);
+    CHECK(e.system.state(kDepth).axis == 0.0f);
+    REQUIRE(e.system.setContextEnabled("drag", true));
+    e.step();
+    CHECK(e.system.state(kZoom).axis == 0.0f);
+    CHECK(e.system.state(kDepth).axis == 0.5f);
+}
+
+TEST_CASE("defaults: gamepad triggers move in depth with LB they zoom", "[input][defaults]") {
+    Editor e;
+    auto& pad = e.snap.connectGamepad(0);
+    e.step();
+    pad.triggers[1] = 1.0f;
+    e.step();
+    CHECK(e.system.state(kDepth).axis > 0.0f);
+    CHECK(e.system.state(kZoom).axis == 0.0f);
+    pad.buttons[std::size_t(GamepadButton::left_bumper)] = true;
+    e.step();
+    CHECK(e.system.state(kDepth).axis == 0.0f);
+    CHECK(e.system.state(kZoom).axis > 0.0f);
+}
+
+TEST_CASE("defaults: docs/input.md lists every action", "[input][defaults]") {
+    const auto doc = readFile(donut::test::sourcePath("docs/input.md").string());
+    for (const auto& def : editorActions()) {
+        INFO(def.name);
+        CHECK(doc.find("`" + def.name + "`") != std::string::npos);
+    }
+}
