@@ -1,5 +1,7 @@
 #include "reference_render.h"
 
+#include "surface_mesh.h"
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -10,7 +12,7 @@ namespace donut {
 
 ReferenceRenderer::ReferenceRenderer(const ControlNet& net, const RenderConfig& config, const HeightField* bump,
                                      int level)
-    : net_(net), config_(config), bump_(bump), caster_(net, level) {}
+    : net_(net), config_(config), bump_(bump), caster_(net, level), orientation_(netOrientation(net)) {}
 
 std::optional<ShadedSample> ReferenceRenderer::shadePixel(const OrbitCamera& camera, glm::vec2 pixel, int width,
                                                           int height) const {
@@ -25,7 +27,7 @@ std::optional<ShadedSample> ReferenceRenderer::shadePixel(const OrbitCamera& cam
         const glm::vec2 st = bumpTexCoord(hit->patch, float(hit->u), float(hit->v), net_.rows(), net_.cols());
         slope = bumpGradient(*bump_, st, net_.rows(), net_.cols(), config_.bump.strength);
     }
-    ShadedSample sample{*hit, bumpedNormal(tu, tv, slope.x, slope.y), {}};
+    ShadedSample sample{*hit, orientation_ * bumpedNormal(tu, tv, slope.x, slope.y), {}};
     sample.colour = phong(config_.light, config_.material, sample.normalEye, glm::normalize(-P));
     return sample;
 }

@@ -6,7 +6,8 @@
 // transform like points without translation and t_u x t_v stays the normal),
 // texture coordinate bumpTexCoord, slopes bumpGradient, normal bumpedNormal
 // (formula (4); with bump off or no texture: normalize(t_u x t_v)), colour
-// phong() with V = normalize(-P_eye).
+// phong() with V = normalize(-P_eye). The normal is signed outward
+// (netOrientation), as the renderer does for nets whose t_u x t_v points in.
 #include "bump_image.h"
 #include "orbit_camera.h"
 #include "render_config.h"
@@ -42,6 +43,7 @@ private:
     RenderConfig config_;
     const HeightField* bump_;
     SurfaceRaycaster caster_;
+    float orientation_;
 };
 
 }  // namespace donut

@@ -1,5 +1,4 @@
-#include "engine/shading.h"
-#include "engine/surface_raycast.h"
+#include "engine/reference_render.h"
 #include "render_scene.h"
 
 #include <glm/geometric.hpp>
@@ -10,42 +9,43 @@ using namespace donut;
 
 namespace {
 
-struct PixelSample {
-    int x, y;
-    SurfaceHit hit;
-};
-
-// Pixels whose ray and all four neighbours' rays hit the surface (so the
-// pixel is not on a silhouette, where a tessellation and the exact surface
-// cover different pixels), on a regular lattice.
-std::vector<PixelSample> interiorPixels(const test::RenderScene& scene, int step) {
-    const SurfaceRaycaster raycaster(scene.net);
-    std::vector<PixelSample> samples;
+// Pixels on a regular lattice whose ray, and the rays two pixels away in each
+// direction, hit the same sheet of the surface: not on a silhouette, where a
+// tessellation and the exact surface cover different pixels.
+std::vector<std::pair<glm::ivec2, ShadedSample>> interiorPixels(const test::RenderScene& scene,
+                                                                const ReferenceRenderer& reference, int step) {
+    std::vector<std::pair<glm::ivec2, ShadedSample>> samples;
+    const auto shade = [&](int x, int y) {
+        return reference.shadePixel(scene.camera, {x + 0.5f, y + 0.5f}, scene.width, scene.height);
+    };
     for (int y = step / 2; y < scene.height; y += step)
         for (int x = step / 2; x < scene.width; x += step) {
-            const auto hit = raycaster.cast(scene.camera.pixelRay({x + 0.5f, y + 0.5f}, scene.width, scene.height));
-            if (!hit || !hit->refined) continue;
+            const auto sample = shade(x, y);
+            if (!sample || !sample->hit.refined) continue;
             bool interior = true;
             for (auto [dx, dy] : {std::pair{2, 0}, {-2, 0}, {0, 2}, {0, -2}}) {
-                const auto near = raycaster.cast(scene.camera.pixelRay({x + dx + 0.5f, y + dy + 0.5f}, scene.width, scene.height));
-                // Same sheet of the surface (not a hit on a part further behind).
-                interior = interior && near && std::abs(near->distance - hit->distance) < 0.5;
+                const auto near = shade(x + dx, y + dy);
+                interior = interior && near && std::abs(near->hit.distance - sample->hit.distance) < 0.5;
             }
-            if (interior) samples.push_back({x, y, *hit});
+            if (interior) samples.push_back({{x, y}, *sample});
         }
     return samples;
 }
 
-glm::vec3 eyeDirection(const glm::mat4& view, const glm::dvec3& v) { return glm::mat3(view) * glm::vec3(v); }
-
-glm::vec3 pixelColour(const Image& image, int x, int y) {
-    const auto* p = image.pixel(x, y);
+glm::vec3 pixelColour(const Image& image, glm::ivec2 at) {
+    const auto* p = image.pixel(at.x, at.y);
     return glm::vec3(p[0], p[1], p[2]) / 255.0f;
 }
 
 float maxChannelDifference(glm::vec3 a, glm::vec3 b) {
     const glm::vec3 d = glm::abs(a - b);
     return std::max(d.x, std::max(d.y, d.z));
+}
+
+RenderConfig withBump(RenderConfig config, bool enabled, float strength) {
+    config.bump.enabled = enabled;
+    config.bump.strength = strength;
+    return config;
 }
 
 // A smooth periodic height field: slopes change slowly, so a pixel's
@@ -66,20 +66,13 @@ HeightField smoothField() {
 TEST_CASE("render: Phong shading matches the CPU reference at interior pixels", "[render]") {
     test::GlErrorGuard guard;
     test::RenderScene scene;
-    const auto params = scene.params(false);
-    const Image image = scene.render(params);
-    const auto samples = interiorPixels(scene, 7);
+    const Image image = scene.render(scene.params(false));
+    const ReferenceRenderer reference(scene.net, withBump(scene.config, false, 0.0f), nullptr);
+    const auto samples = interiorPixels(scene, reference, 7);
     REQUIRE(samples.size() > 100);
     float worst = 0.0f;
-    for (const auto& s : samples) {
-        const glm::vec3 tu = eyeDirection(params.view, s.hit.tangentU), tv = eyeDirection(params.view, s.hit.tangentV);
-        const glm::vec3 normal = params.orientation * glm::normalize(glm::cross(tu, tv));
-        const glm::vec3 eyePoint = glm::vec3(params.view * glm::vec4(glm::vec3(s.hit.position), 1.0f));
-        const glm::vec3 expected = glm::clamp(phong(params.light, params.material, normal, glm::normalize(-eyePoint)),
-                                              glm::vec3(0.0f), glm::vec3(1.0f));
-        const float diff = maxChannelDifference(expected, pixelColour(image, s.x, s.y));
-        worst = std::max(worst, diff);
-    }
+    for (const auto& [at, sample] : samples)
+        worst = std::max(worst, maxChannelDifference(glm::clamp(sample.colour, 0.0f, 1.0f), pixelColour(image, at)));
     INFO(samples.size() << " pixels, worst channel difference " << worst * 255.0f << "/255");
     // The pixel is shaded from the N = 48 tessellation's interpolated
     // tangents, the reference from the exact surface; 3/255 covers that and
@@ -90,26 +83,23 @@ TEST_CASE("render: Phong shading matches the CPU reference at interior pixels", 
 TEST_CASE("render: with the headlight, the highlight sits where the normal faces the camera", "[render]") {
     test::GlErrorGuard guard;
     test::RenderScene scene(0.0f, 20.0f);
-    const auto params = scene.params(false);
-    const Image image = scene.render(params);
-    int bestX = 0, bestY = 0;
+    const Image image = scene.render(scene.params(false));
+    glm::ivec2 brightest{0, 0};
     float best = -1.0f;
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
-            const glm::vec3 c = pixelColour(image, x, y);
-            if (c.x + c.y + c.z > best) best = c.x + c.y + c.z, bestX = x, bestY = y;
+            const glm::vec3 c = pixelColour(image, {x, y});
+            if (c.x + c.y + c.z > best) best = c.x + c.y + c.z, brightest = {x, y};
         }
-    const SurfaceRaycaster raycaster(scene.net);
-    const auto hit = raycaster.cast(scene.camera.pixelRay({bestX + 0.5f, bestY + 0.5f}, scene.width, scene.height));
-    REQUIRE(hit);
-    const glm::vec3 normal = params.orientation * glm::normalize(glm::cross(eyeDirection(params.view, hit->tangentU),
-                                                                            eyeDirection(params.view, hit->tangentV)));
-    const glm::vec3 toEye = glm::normalize(-glm::vec3(params.view * glm::vec4(glm::vec3(hit->position), 1.0f)));
-    // The light is (0,0,1) in eye space; the brightest pixel has N close to
-    // both L and V (R.V = 1 needs N halfway between them).
-    const glm::vec3 halfway = glm::normalize(toEye + params.light.direction);
-    INFO("brightest pixel (" << bestX << ", " << bestY << "), N.H = " << glm::dot(normal, halfway));
-    CHECK(glm::dot(normal, halfway) > 0.995f);
+    const ReferenceRenderer reference(scene.net, withBump(scene.config, false, 0.0f), nullptr);
+    const auto sample = reference.shadePixel(scene.camera, glm::vec2(brightest) + 0.5f, scene.width, scene.height);
+    REQUIRE(sample);
+    const glm::vec3 eyePoint(scene.camera.view() * glm::vec4(glm::vec3(sample->hit.position), 1.0f));
+    // The light is (0,0,1) in eye space; R.V = 1 needs N halfway between the
+    // light and the eye direction.
+    const glm::vec3 halfway = glm::normalize(glm::normalize(-eyePoint) + scene.config.light.direction);
+    INFO("brightest pixel (" << brightest.x << ", " << brightest.y << "), N.H = " << glm::dot(sample->normalEye, halfway));
+    CHECK(glm::dot(sample->normalEye, halfway) > 0.995f);
 }
 
 TEST_CASE("render: a constant bump texture gives exactly the unbumped image", "[render][bump]") {
@@ -137,9 +127,10 @@ TEST_CASE("render: bump on and off differ exactly where the texture has slope", 
     scene.surface.setBumpMap(&ramp);
     const Image on = scene.render(scene.params(true, 2.0f));
     int slopedDiffer = 0, sloped = 0, flatDiffer = 0, flat = 0;
-    for (const auto& s : interiorPixels(scene, 5)) {
-        const double ringParam = (s.hit.patch.row + s.hit.u) / scene.net.rows();
-        const bool differs = maxChannelDifference(pixelColour(on, s.x, s.y), pixelColour(off, s.x, s.y)) > 2.0f / 255.0f;
+    const ReferenceRenderer reference(scene.net, withBump(scene.config, false, 0.0f), nullptr);
+    for (const auto& [at, sample] : interiorPixels(scene, reference, 5)) {
+        const double ringParam = (sample.hit.patch.row + sample.hit.u) / scene.net.rows();
+        const bool differs = maxChannelDifference(pixelColour(on, at), pixelColour(off, at)) > 2.0f / 255.0f;
         if (ringParam > 0.28 && ringParam < 0.47) ++sloped, slopedDiffer += differs;
         if (ringParam > 0.53 || ringParam < 0.22) ++flat, flatDiffer += differs;
     }
@@ -159,20 +150,39 @@ TEST_CASE("render: the shader's perturbed normal equals formula (4) on the CPU",
     auto params = scene.params(true, strength);
     params.shading = SurfaceShading::normals;  // colour = N' * 0.5 + 0.5
     const Image image = scene.render(params);
-    float worst = 0.0f;
-    float largestTilt = 0.0f;
-    const auto samples = interiorPixels(scene, 7);
+    const ReferenceRenderer bumped(scene.net, withBump(scene.config, true, strength), &field);
+    const ReferenceRenderer flat(scene.net, withBump(scene.config, false, 0.0f), nullptr);
+    const auto samples = interiorPixels(scene, bumped, 7);
     REQUIRE(samples.size() > 100);
-    for (const auto& s : samples) {
-        const glm::vec3 tu = eyeDirection(params.view, s.hit.tangentU), tv = eyeDirection(params.view, s.hit.tangentV);
-        const glm::vec2 st = bumpTexCoord(s.hit.patch, float(s.hit.u), float(s.hit.v), scene.net.rows(), scene.net.cols());
-        const glm::vec2 g = bumpGradient(field, st, scene.net.rows(), scene.net.cols(), strength);
-        const glm::vec3 expected = params.orientation * bumpedNormal(tu, tv, g.x, g.y);
-        const glm::vec3 unbumped = params.orientation * glm::normalize(glm::cross(tu, tv));
-        largestTilt = std::max(largestTilt, glm::length(expected - unbumped));
-        worst = std::max(worst, maxChannelDifference(expected * 0.5f + 0.5f, pixelColour(image, s.x, s.y)));
+    float worst = 0.0f, largestTilt = 0.0f;
+    for (const auto& [at, sample] : samples) {
+        const auto unbumped = flat.shadePixel(scene.camera, glm::vec2(at) + 0.5f, scene.width, scene.height);
+        REQUIRE(unbumped);
+        largestTilt = std::max(largestTilt, glm::length(sample.normalEye - unbumped->normalEye));
+        worst = std::max(worst, maxChannelDifference(sample.normalEye * 0.5f + 0.5f, pixelColour(image, at)));
     }
     INFO("worst channel difference " << worst * 255.0f << "/255, largest tilt " << largestTilt);
-    CHECK(largestTilt > 0.2f);  // the bump really moves the normals...
+    CHECK(largestTilt > 0.2f);      // the bump really moves the normals...
     CHECK(worst <= 3.0f / 255.0f);  // ...and exactly as formula (4) says (8-bit rounding + tessellation)
+}
+
+TEST_CASE("render: a net whose t_u x t_v points inward is lit as the same surface", "[render]") {
+    // Reversing the tube order gives the same surface with t_u x t_v pointing
+    // into the donut; the renderer signs the normal outward, so the images agree.
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    const Image outward = scene.render(scene.params(false));
+    std::vector<glm::vec3> reversed;
+    for (int r = 0; r < scene.net.rows(); ++r)
+        for (int c = scene.net.cols() - 1; c >= 0; --c) reversed.push_back(scene.net.at(r, c));
+    scene.net = ControlNet(scene.net.rows(), scene.net.cols(), reversed);
+    const auto params = scene.params(false);
+    REQUIRE(params.orientation == -1.0f);
+    const Image inward = scene.render(params);
+    int differing = 0;
+    for (int y = 0; y < inward.height; ++y)
+        for (int x = 0; x < inward.width; ++x)
+            differing += maxChannelDifference(pixelColour(outward, {x, y}), pixelColour(inward, {x, y})) > 2.0f / 255.0f;
+    // Only silhouette pixels may differ (the triangles split the quads the other way).
+    CHECK(differing < inward.width * inward.height / 200);
 }
