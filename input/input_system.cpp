@@ -88,12 +88,13 @@ void InputSystem::rebuild() {
     runtimes_.clear();
     for (int ci : contextOrder_) {
         std::vector<BindingRuntime> inContext;
-        for (const auto& b : bindings_.contexts[std::size_t(ci)].bindings)
-            inContext.push_back({ci, &b, actionIndex(b.action), {}, false, false});
+        const auto& bindings = bindings_.contexts[std::size_t(ci)].bindings;
+        for (std::size_t bi = 0; bi < bindings.size(); ++bi)
+            inContext.push_back({ci, int(bi), actionIndex(bindings[bi].action), {}, false, false});
         // More chord keys first: a held chord must claim its input before the
         // plain binding of the same input is evaluated.
-        std::stable_sort(inContext.begin(), inContext.end(), [](const BindingRuntime& a, const BindingRuntime& b) {
-            return a.binding->chord.size() > b.binding->chord.size();
+        std::stable_sort(inContext.begin(), inContext.end(), [this](const BindingRuntime& a, const BindingRuntime& b) {
+            return bindingOf(a).chord.size() > bindingOf(b).chord.size();
         });
         runtimes_.insert(runtimes_.end(), inContext.begin(), inContext.end());
     }
@@ -206,7 +207,7 @@ void InputSystem::updatePose(int action, const InputSnapshot& s) {
     const DeviceKind wanted = lastUsed_ == DeviceKind::gamepad ? DeviceKind::gamepad : DeviceKind::mouse;
     for (const auto& r : runtimes_) {
         if (r.action != action || !contextEnabled(bindings_.contexts[std::size_t(r.context)].name)) continue;
-        const InputPath& p = *r.binding->path;
+        const InputPath& p = *bindingOf(r).path;
         const bool present = p.device() == DeviceKind::gamepad ? !s.gamepads.empty() : s.mouse.present;
         if (!present) continue;
         if (!chosen || (p.device() == wanted && chosen->device() != wanted)) chosen = &p;
@@ -241,10 +242,10 @@ void InputSystem::update(const InputSnapshot& s, double time) {
     // Inputs claimed by held chords: bindings with fewer chord keys do not see them.
     std::map<long, std::size_t> claims;
     for (const auto& r : runtimes_) {
-        if (r.binding->chord.empty() || !contextEnabled(bindings_.contexts[std::size_t(r.context)].name)) continue;
-        if (!chordHeld(*r.binding, s)) continue;
-        for (const auto& p : r.binding->inputs())
-            claims[p.controlId()] = std::max(claims[p.controlId()], r.binding->chord.size());
+        const Binding& b = bindingOf(r);
+        if (b.chord.empty() || !contextEnabled(bindings_.contexts[std::size_t(r.context)].name)) continue;
+        if (!chordHeld(b, s)) continue;
+        for (const auto& p : b.inputs()) claims[p.controlId()] = std::max(claims[p.controlId()], b.chord.size());
     }
 
     struct Result {
@@ -263,7 +264,7 @@ void InputSystem::update(const InputSnapshot& s, double time) {
             currentContext = r.context;
         }
         const Context& context = bindings_.contexts[std::size_t(r.context)];
-        const Binding& b = *r.binding;
+        const Binding& b = bindingOf(r);
         const ActionType type = catalog_[std::size_t(r.action)].type;
         if (type == ActionType::pose) continue;
         if (!contextEnabled(context.name)) {

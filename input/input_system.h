@@ -76,8 +76,8 @@ public:
 
 private:
     struct BindingRuntime {
-        int context = 0;
-        const Binding* binding = nullptr;
+        int context = 0;  // indices into bindings_, so copies and moves stay valid
+        int binding = 0;
         int action = 0;
         TriggerState trigger;
         bool actuated = false;
@@ -96,6 +96,9 @@ private:
     };
 
     void rebuild();
+    const Binding& bindingOf(const BindingRuntime& r) const {
+        return bindings_.contexts[std::size_t(r.context)].bindings[std::size_t(r.binding)];
+    }
     int actionIndex(std::string_view name) const;
     bool chordHeld(const Binding& b, const InputSnapshot& s) const;
     Evaluated evaluate(const Binding& b, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
