@@ -1,1 +1,18 @@
-# filled in by its own issue
+# donut-bench (Google Benchmark) and the evaluators it times. The evaluator
+# library is shared with tests/bench, which checks that they agree.
+add_library(donut_bench_evaluators STATIC
+  agreement.cpp bench_nets.cpp cpu_evaluators.cpp evaluator_registry.cpp gpu_evaluators.cpp store_roof.cpp)
+target_include_directories(donut_bench_evaluators PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(donut_bench_evaluators PUBLIC donut_passes donut_engine PRIVATE fmt::fmt donut_warnings)
+if(TARGET donut_reference)
+  target_link_libraries(donut_bench_evaluators PRIVATE donut_reference)
+  target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_WITH_REFERENCE)
+endif()
+
+add_executable(donut-bench bench_main.cpp)
+target_link_libraries(donut-bench PRIVATE donut_bench_evaluators benchmark::benchmark fmt::fmt donut_warnings)
+set_target_properties(donut-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The full-frame benchmark draws with the surface pass and the bump texture.
+target_sources(donut_bench_evaluators PRIVATE full_frame.cpp)
+target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_ASSET_DIR="${DONUT_ASSET_DIR}")

@@ -82,8 +82,12 @@ void ParallelCpuEvaluator::evaluate(const ControlNet& net, int level) {
     const BasisTables tables = basisTables(grid.span());
 
     // Contiguous blocks of ring rows: each thread writes its own rows only.
+    // Starting a thread costs about as much as evaluating tens of thousands
+    // of vertices, so small grids use fewer threads.
+    constexpr std::size_t verticesPerThread = 32768;
     const int rings = grid.ringCount();
-    const int workers = std::min(threads_, rings);
+    const int workers = int(std::min<std::size_t>({std::size_t(threads_), std::size_t(rings),
+                                                   std::max<std::size_t>(1, grid.vertexCount() / verticesPerThread)}));
     std::vector<std::jthread> pool;
     pool.reserve(std::size_t(workers));
     for (int w = 1; w < workers; ++w)

@@ -1,0 +1,304 @@
+// donut-bench: times every surface evaluator over N = 17 .. 513 and nets of
+// 16 .. 4096 patches, headless through EGL, with Google Benchmark (so
+// --benchmark_format=json, --benchmark_filter and repetitions work).
+// Timing is wall clock around one complete evaluation (GL: dispatch +
+// glFinish); the first run of every size is discarded (shader JIT, first
+// touch). GL_TIME_ELAPSED is not used: on llvmpipe it does not count compute
+// or vertex work (it reads about 0 ms).
+#include "agreement.h"
+#include "bench_nets.h"
+#include "full_frame.h"
+#include "engine/error.h"
+#include "engine/log.h"
+#include "passes/context/gl_context.h"
+#include "passes/gpu_limits.h"
+#include "store_roof.h"
+#include "surface_evaluator.h"
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <set>
+#include <thread>
+
+using namespace donut;
+using namespace donut::bench;
+
+namespace {
+
+constexpr int levels[] = {17, 33, 65, 129, 257, 513};
+constexpr int netSides[] = {4, 16, 64};  // 16, 256, 4096 patches
+constexpr int roofRepetitions = 11;
+constexpr std::size_t exactCheckSamples = 20'000;  // vertices checked against the exact formula per size
+
+double seconds(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+template <class F>
+double medianSeconds(int runs, F&& run) {
+    std::vector<double> times;
+    for (int i = 0; i < runs; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        run();
+        times.push_back(seconds(start));
+    }
+    std::nth_element(times.begin(), times.begin() + runs / 2, times.end());
+    return times[std::size_t(runs / 2)];
+}
+
+// What every benchmark shares: the context, one evaluator of each kind (its
+// programs compile once), the roofs measured so far.
+struct Bench {
+    std::string shaderDir = DONUT_DEFAULT_SHADER_DIR;
+    std::unique_ptr<GlContext> context;
+    GpuLimits limits;
+    std::map<std::string, std::unique_ptr<SurfaceEvaluator>> evaluators;
+    std::unique_ptr<GlStoreRoof> glRoof;
+    CpuStoreRoof cpuRoof;
+    struct Roof {
+        double bytesPerSecond = 0.0;
+        int pattern = 0;  // the faster GL store pattern
+    };
+    std::map<std::string, Roof> roofs;  // by kind and grid
+    std::set<std::string> checked;
+    std::unique_ptr<FullFrame> fullFrame;
+
+    SurfaceEvaluator& evaluator(const EvaluatorEntry& entry) {
+        auto& slot = evaluators[entry.name];
+        if (!slot) slot = entry.create(shaderDir);
+        return *slot;
+    }
+
+    // Median over roofRepetitions of the faster store pattern, measured once
+    // per size and kind in this run.
+    Roof roof(EvaluatorKind kind, const SurfaceGrid& grid) {
+        const std::string key = fmt::format("{}/{}x{}/{}", int(kind), grid.rows, grid.cols, grid.level);
+        if (auto it = roofs.find(key); it != roofs.end()) return it->second;
+        Roof best;
+        double runsPerSecond = 0.0;
+        if (kind == EvaluatorKind::gpu) {
+            glRoof->prepare(grid);
+            for (int pattern = 0; pattern < GlStoreRoof::patternCount; ++pattern) {
+                const double rate = 1.0 / medianSeconds(roofRepetitions, [&] { glRoof->runPattern(pattern); });
+                if (rate > runsPerSecond) {
+                    runsPerSecond = rate;
+                    best.pattern = pattern;
+                }
+            }
+        } else {
+            cpuRoof.prepare(grid.vertexCount());
+            cpuRoof.run();
+            runsPerSecond = 1.0 / medianSeconds(roofRepetitions, [&] { cpuRoof.run(); });
+            cpuRoof.prepare(0);
+        }
+        best.bytesPerSecond = runsPerSecond * double(grid.vertexCount() * bytesPerSurfaceVertex);
+        return roofs[key] = best;
+    }
+};
+
+Bench& session() {
+    static Bench instance;
+    return instance;
+}
+
+std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
+    if (auto problem = checkTessellationLevel(grid.level, grid.rows, grid.cols, session().limits); !problem.empty())
+        return "skipped: " + problem;
+    if (entry && grid.vertexCount() > entry->maxVertices)
+        return fmt::format("skipped: {} runs only up to {} vertices (this size has {})", entry->name,
+                           entry->maxVertices, grid.vertexCount());
+    return {};
+}
+
+void reportRates(benchmark::State& state, std::size_t vertices, std::size_t bytes, double timedSeconds, double roof) {
+    state.counters["vertices_per_second"] = benchmark::Counter(double(vertices), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["vertices"] = double(vertices);
+    state.SetBytesProcessed(std::int64_t(bytes) * std::int64_t(state.iterations()));
+    if (timedSeconds > 0 && roof > 0)
+        state.counters["pct_of_store_roof"] = 100.0 * double(bytes) * double(state.iterations()) / timedSeconds / roof;
+}
+
+void benchEvaluate(benchmark::State& state, const EvaluatorEntry* entry, int side, int level) {
+    const SurfaceGrid grid{side, side, level};
+    if (auto problem = sizeProblem(entry, grid); !problem.empty()) {
+        state.SkipWithError(problem.c_str());
+        return;
+    }
+    const ControlNet net = benchmarkNet(side, side);
+    SurfaceEvaluator& evaluator = session().evaluator(*entry);
+    try {
+        evaluator.prepare(net, level);  // includes the discarded first run
+    } catch (const Error& e) {
+        state.SkipWithError(fmt::format("skipped: {}", e.what()).c_str());
+        return;
+    }
+    const std::string key = fmt::format("{}/{}/{}", entry->name, side, level);
+    if (session().checked.insert(key).second) {
+        const std::size_t stride = std::max<std::size_t>(1, grid.vertexCount() / exactCheckSamples);
+        const double error = maxErrorAgainstExact(net, evaluator.result(), stride);
+        if (!(error < agreementTolerance)) {
+            state.SkipWithError(fmt::format("wrong result: {:.2e} from the exact surface", error).c_str());
+            return;
+        }
+    }
+    const double roof = session().roof(entry->kind, grid).bytesPerSecond;
+    double timed = 0.0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        evaluator.run();
+        const double s = seconds(start);
+        state.SetIterationTime(s);
+        timed += s;
+    }
+    reportRates(state, grid.vertexCount(), evaluator.bytesWritten(), timed, roof);
+}
+
+void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level) {
+    const SurfaceGrid grid{side, side, level};
+    if (auto problem = sizeProblem(nullptr, grid); !problem.empty()) {
+        state.SkipWithError(problem.c_str());
+        return;
+    }
+    const Bench::Roof roof = session().roof(kind, grid);
+    double timed = 0.0;
+    if (kind == EvaluatorKind::gpu) session().glRoof->prepare(grid);
+    else session().cpuRoof.prepare(grid.vertexCount());
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        if (kind == EvaluatorKind::gpu) session().glRoof->runPattern(roof.pattern);
+        else session().cpuRoof.run();
+        const double s = seconds(start);
+        state.SetIterationTime(s);
+        timed += s;
+    }
+    if (kind == EvaluatorKind::cpu) session().cpuRoof.prepare(0);
+    reportRates(state, grid.vertexCount(), grid.vertexCount() * bytesPerSurfaceVertex, timed, roof.bytesPerSecond);
+    if (kind == EvaluatorKind::gpu) state.SetLabel(roof.pattern == 0 ? "one vertex per invocation" : "column sweep");
+}
+
+// Evaluation + bump-mapped draw at 1280 x 720, and the evaluation's share
+// of it (the evaluation alone timed in the same benchmark).
+void benchFrame(benchmark::State& state, int side, int level) {
+    const SurfaceGrid grid{side, side, level};
+    if (auto problem = sizeProblem(nullptr, grid); !problem.empty()) {
+        state.SkipWithError(problem.c_str());
+        return;
+    }
+    if (!session().fullFrame) session().fullFrame = std::make_unique<FullFrame>(session().shaderDir);
+    FullFrame& frame = *session().fullFrame;
+    frame.prepare(benchmarkNet(side, side), level);
+    const double evaluation = medianSeconds(roofRepetitions, [&] { frame.evaluateOnly(); });
+    double timed = 0.0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        frame.frame();
+        const double s = seconds(start);
+        state.SetIterationTime(s);
+        timed += s;
+    }
+    state.counters["frames_per_second"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["vertices_per_second"] =
+        benchmark::Counter(double(grid.vertexCount()), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["vertices"] = double(grid.vertexCount());
+    if (timed > 0) state.counters["evaluation_share_pct"] = 100.0 * evaluation * double(state.iterations()) / timed;
+}
+
+void registerBenchmarks() {
+    for (int side : netSides)
+        for (int level : levels) {
+            const std::string size = fmt::format("patches:{}/N:{}", side * side, level);
+            for (EvaluatorKind kind : {EvaluatorKind::gpu, EvaluatorKind::cpu})
+                benchmark::RegisterBenchmark(
+                    fmt::format("store_roof/{}/{}", kind == EvaluatorKind::gpu ? "gl" : "cpu", size).c_str(),
+                    [=](benchmark::State& state) { benchRoof(state, kind, side, level); })
+                    ->UseManualTime()
+                    ->Unit(benchmark::kMillisecond);
+            for (const EvaluatorEntry& entry : evaluatorRegistry())
+                benchmark::RegisterBenchmark(fmt::format("evaluate/{}/{}", entry.name, size).c_str(),
+                                             [&entry, side, level](benchmark::State& state) {
+                                                 benchEvaluate(state, &entry, side, level);
+                                             })
+                    ->UseManualTime()
+                    ->Unit(benchmark::kMillisecond);
+        }
+    // The donut only, N <= 257: llvmpipe rasterises a 513 frame in tens of seconds.
+    for (int level : levels)
+        if (level <= 257)
+            benchmark::RegisterBenchmark(
+                fmt::format("frame/production+surface_{}x{}/patches:16/N:{}", frameWidth, frameHeight, level).c_str(),
+                [=](benchmark::State& state) { benchFrame(state, 4, level); })
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
+}
+
+// Our defaults go first so that the same flags given by the user win.
+std::vector<char*> withDefaultFlags(int argc, char** argv) {
+    static const char* defaults[] = {"--benchmark_repetitions=11", "--benchmark_report_aggregates_only=true",
+                                     "--benchmark_min_time=0.05"};
+    std::vector<char*> args{argv[0]};
+    for (const char* flag : defaults) args.push_back(const_cast<char*>(flag));
+    for (int i = 1; i < argc; ++i) args.push_back(argv[i]);
+    return args;
+}
+
+void addContext(const GlInfo& info, const AgreementReport& agreement) {
+    const char* lpThreads = std::getenv("LP_NUM_THREADS");
+    benchmark::AddCustomContext("renderer", info.renderer);
+    benchmark::AddCustomContext("gl_version", info.version);
+    benchmark::AddCustomContext("gl_platform", info.platform);
+    benchmark::AddCustomContext("LP_NUM_THREADS",
+                                lpThreads ? lpThreads : fmt::format("unset (llvmpipe then uses one thread per CPU: {})",
+                                                                    std::thread::hardware_concurrency()));
+    benchmark::AddCustomContext("cpu_threads", std::to_string(session().cpuRoof.threads()));
+    benchmark::AddCustomContext(
+        "timing", "wall clock (steady_clock) around one whole evaluation: GL dispatch or draw + glFinish; first run "
+                  "per size discarded (JIT); median and spread over repetitions. GL_TIME_ELAPSED is not used: on "
+                  "llvmpipe it does not count compute or vertex work (reads ~0 ms)");
+    benchmark::AddCustomContext(
+        "store_roof", "pct_of_store_roof = bytes written per second / the roof of the same kind measured in this run "
+                      "for the same vertex count: gl = streaming-write compute kernel (faster of per-vertex and "
+                      "sweep store patterns), cpu = std::fill of the three arrays on cpu_threads threads");
+    benchmark::AddCustomContext("vertices", "unique surface vertices per evaluation (rows*cols*(N-1)^2); bytes "
+                                            "count what is written (the seed technique writes seams twice)");
+    benchmark::AddCustomContext("memory_budget_mib", std::to_string(session().limits.memoryBudgetBytes >> 20));
+    benchmark::AddCustomContext("agreement", agreement.summary);
+    benchmark::AddCustomContext("full_frame", fmt::format("frame/*: production evaluation + clear + bump-mapped Phong "
+                                                          "draw (passes/surface_pass.h) at {} x {}, glFinish; "
+                                                          "evaluation_share_pct = evaluation alone / frame",
+                                                          frameWidth, frameHeight));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    auto args = withDefaultFlags(argc, argv);
+    int count = int(args.size());
+    benchmark::Initialize(&count, args.data());
+    if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 2;
+    try {
+        const Logger log;
+        session().context = createHeadlessContext(ContextDesc{}, log);
+        session().limits = queryGpuLimits();
+        session().glRoof = std::make_unique<GlStoreRoof>(session().shaderDir);
+        const AgreementReport agreement = checkAgreement(session().shaderDir);
+        if (!agreement.ok) {
+            std::cerr << "donut-bench: the evaluators disagree, nothing timed:\n" << agreement.failures;
+            return 1;
+        }
+        addContext(session().context->info(), agreement);
+        registerBenchmarks();
+        benchmark::RunSpecifiedBenchmarks();
+        benchmark::Shutdown();
+    } catch (const std::exception& e) {
+        std::cerr << "donut-bench: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,122 @@
+#include "gpu_evaluators.h"
+
+#include "engine/error.h"
+#include "shaders/bindings.h"
+
+#include <fmt/format.h>
+#include <glm/vec4.hpp>
+
+namespace donut::bench {
+
+void ComputePassEvaluator::prepare(const ControlNet& net, int level) {
+    pass_.evaluate(net, level);
+    glFinish();
+}
+
+void ComputePassEvaluator::run() {
+    pass_.dispatch();
+    glFinish();
+}
+
+namespace {
+
+constexpr int seedCapacity = 4096;  // vec4 control points in the uniform block (64 KiB)
+
+gl::VertexArrayName createVertexArray() {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    return gl::VertexArrayName(id);
+}
+
+gl::RenderbufferName createColour() {
+    GLuint id = 0;
+    glGenRenderbuffers(1, &id);
+    glBindRenderbuffer(GL_RENDERBUFFER, id);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 1, 1);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    return gl::RenderbufferName(id);
+}
+
+gl::FramebufferName createFramebuffer(const gl::RenderbufferName& colour) {
+    GLuint id = 0;
+    glGenFramebuffers(1, &id);
+    glBindFramebuffer(GL_FRAMEBUFFER, id);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE) throw Error(fmt::format("seed evaluator: framebuffer incomplete (0x{:x})", status));
+    return gl::FramebufferName(id);
+}
+
+}  // namespace
+
+SeedVertexShaderEvaluator::SeedVertexShaderEvaluator(const std::string& shaderDir)
+    : program_(gl::ProgramDesc{"evaluate: seed vertex shader",
+                               shaderDir,
+                               {{GL_VERTEX_SHADER, "evaluate_seed.vert",
+                                 fmt::format("#define CONTROL_POINT_CAPACITY {}", seedCapacity)}}}),
+      vertexArray_(createVertexArray()),
+      colour_(createColour()),
+      framebuffer_(createFramebuffer(colour_)) {}
+
+void SeedVertexShaderEvaluator::prepare(const ControlNet& net, int level) {
+    if (net.pointCount() > seedCapacity)
+        throw Error(fmt::format("the seed technique keeps the net in one uniform block: {} points is above {}",
+                                net.pointCount(), seedCapacity));
+    std::vector<glm::vec4> points(seedCapacity, glm::vec4(0.0f));
+    for (int i = 0; i < net.pointCount(); ++i) points[std::size_t(i)] = glm::vec4(net.point(i), 1.0f);
+    points_ = gl::Buffer({"seed control points", points.size() * sizeof(glm::vec4), points.data(), GL_STATIC_DRAW});
+    grid_ = SurfaceGrid{net.rows(), net.cols(), level};
+    const std::size_t bytes = std::size_t(net.patchCount()) * std::size_t(level * level) * sizeof(glm::vec4);
+    positions_ = gl::Buffer({"seed positions", bytes, nullptr, GL_DYNAMIC_COPY});
+    tangentsU_ = gl::Buffer({"seed tangents u", bytes, nullptr, GL_DYNAMIC_COPY});
+    tangentsV_ = gl::Buffer({"seed tangents v", bytes, nullptr, GL_DYNAMIC_COPY});
+    run();
+}
+
+void SeedVertexShaderEvaluator::run() {
+    program_.use();
+    glUniform3i(program_.uniform("uGrid"), grid_.rows, grid_.cols, grid_.level);
+    points_.bindBase(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND);
+    positions_.bindBase(GL_TRANSFORM_FEEDBACK_BUFFER, XFB_BUFFER_POSITIONS);
+    tangentsU_.bindBase(GL_TRANSFORM_FEEDBACK_BUFFER, XFB_BUFFER_TANGENTS_U);
+    tangentsV_.bindBase(GL_TRANSFORM_FEEDBACK_BUFFER, XFB_BUFFER_TANGENTS_V);
+    glBindVertexArray(vertexArray_.id());
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glEnable(GL_RASTERIZER_DISCARD);
+    glBeginTransformFeedback(GL_POINTS);
+    glDrawArraysInstanced(GL_POINTS, 0, grid_.level * grid_.level, grid_.rows * grid_.cols);
+    glEndTransformFeedback();
+    glDisable(GL_RASTERIZER_DISCARD);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glFinish();
+}
+
+std::size_t SeedVertexShaderEvaluator::bytesWritten() const {
+    return std::size_t(grid_.rows * grid_.cols) * std::size_t(grid_.level * grid_.level) * bytesPerSurfaceVertex;
+}
+
+SurfaceSamples SeedVertexShaderEvaluator::result() {
+    // Captured patch by patch, N x N each; pick every unique vertex from the
+    // patch that owns it (i, j < N - 1).
+    const auto positions = positions_.read<glm::vec4>();
+    const auto tangentsU = tangentsU_.read<glm::vec4>();
+    const auto tangentsV = tangentsV_.read<glm::vec4>();
+    SurfaceSamples samples;
+    samples.resize(grid_);
+    const int span = grid_.span(), level = grid_.level;
+    for (int ring = 0; ring < grid_.ringCount(); ++ring)
+        for (int tube = 0; tube < grid_.tubeCount(); ++tube) {
+            const int patch = (ring / span) * grid_.cols + tube / span;
+            const std::size_t captured = std::size_t(patch) * std::size_t(level * level) +
+                                         std::size_t((ring % span) * level + tube % span);
+            const std::size_t index = grid_.globalIndex(ring, tube);
+            samples.positions[index] = positions[captured];
+            samples.tangentsU[index] = tangentsU[captured];
+            samples.tangentsV[index] = tangentsV[captured];
+        }
+    return samples;
+}
+
+}  // namespace donut::bench

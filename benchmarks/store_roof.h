@@ -1,0 +1,45 @@
+#pragma once
+// The store-bandwidth roof the benchmark measures in the same run: the
+// fastest it can write the surface's bytes (three vec4 arrays) with nothing
+// else to do. GL: a streaming-write compute kernel (two store patterns, the
+// faster counts); CPU: std::fill on the hardware threads.
+#include "engine/surface_grid.h"
+#include "passes/gl/buffer.h"
+#include "passes/gl/program.h"
+
+#include <glm/vec4.hpp>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace donut::bench {
+
+class GlStoreRoof {
+public:
+    explicit GlStoreRoof(const std::string& shaderDir);
+    void prepare(const SurfaceGrid& grid);  // allocates, and runs both patterns once
+    // 0: one vertex per invocation; 1: each invocation sweeps down a
+    // patch's worth (N - 1) of ring rows, as evaluate.comp does.
+    void runPattern(int pattern);
+    static constexpr int patternCount = 2;
+
+private:
+    std::string shaderDir_;
+    gl::Program perVertex_, sweep_;
+    int sweepRun_ = 0;  // ring rows per invocation sweep_ was built for
+    gl::Buffer positions_, tangentsU_, tangentsV_;
+    SurfaceGrid grid_{};
+};
+
+class CpuStoreRoof {
+public:
+    void prepare(std::size_t vertexCount);
+    void run();
+    int threads() const;
+
+private:
+    std::vector<glm::vec4> positions_, tangentsU_, tangentsV_;
+};
+
+}  // namespace donut::bench

@@ -1,0 +1,19 @@
+# The benchmark's evaluators agree with each other and with the exact
+# formula, and donut-bench runs (one quick pass, no timing assertions).
+# Only with Google Benchmark, like benchmarks/ (added after tests/, so the
+# targets below are resolved at generate time).
+find_package(benchmark QUIET)
+if(NOT DONUT_BENCHMARKS OR NOT benchmark_FOUND)
+  return()
+endif()
+
+donut_add_tests(bench_pure_tests KIND pure SOURCES parallel_cpu_evaluator_test.cpp LIBS donut_bench_evaluators)
+donut_add_tests(bench_gl_tests KIND gl SOURCES evaluators_agree_test.cpp LIBS donut_bench_evaluators)
+
+# Every benchmark kind once at the smallest size, plus a size over the memory
+# budget (skipped with its message).
+add_test(NAME gl.donut_bench_quick_pass
+         COMMAND donut-bench --benchmark_min_time=0.001 --benchmark_repetitions=1
+                 "--benchmark_filter=patches:16/N:17/|patches:4096/N:65/")
+set_tests_properties(gl.donut_bench_quick_pass PROPERTIES LABELS gl TIMEOUT 120
+                     PASS_REGULAR_EXPRESSION "evaluate/gpu_production/patches:16/N:17")

@@ -1,0 +1,29 @@
+#include "benchmarks/agreement.h"
+#include "benchmarks/bench_nets.h"
+#include "benchmarks/surface_evaluator.h"
+#include "gl/gl_fixture.h"
+
+using namespace donut;
+
+TEST_CASE("benchmark evaluators: all agree with the exact formula and with the production pass", "[bench]") {
+    test::GlErrorGuard guard;
+    test::headlessContext();
+    const bench::AgreementReport report = bench::checkAgreement(test::shaderDir());
+    INFO(report.summary << "\n" << report.failures);
+    CHECK(report.ok);
+    CHECK(report.evaluators >= 7);
+    CHECK(report.worstAgainstExact < bench::agreementTolerance);
+}
+
+TEST_CASE("benchmark evaluators: a 64 x 64 net (4096 patches, several uniform bands) at N = 5", "[bench]") {
+    test::GlErrorGuard guard;
+    test::headlessContext();
+    const ControlNet net = bench::benchmarkNet(64, 64);
+    for (const auto& entry : bench::evaluatorRegistry()) {
+        if (entry.name == "cpu_reference") continue;  // slow; covered at small N above
+        INFO(entry.name);
+        auto evaluator = entry.create(test::shaderDir());
+        evaluator->prepare(net, 5);
+        CHECK(bench::maxErrorAgainstExact(net, evaluator->result(), 7) < bench::agreementTolerance);
+    }
+}
