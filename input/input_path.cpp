@@ -143,7 +143,7 @@ std::string InputPath::displayName() const {
         case Control::key_alias: return std::string(keyAlias(text.substr(text.rfind('/') + 1))->display);
         case Control::mouse_button: return std::string(mouseButtonDisplayName(code));
         case Control::mouse_delta: return "Mouse Move" + suffix;
-        case Control::mouse_scroll: return "Scroll Wheel" + suffix;
+        case Control::mouse_scroll: return component == 0 ? "Mouse Wheel X" : "Mouse Wheel";  // y is the usual wheel
         case Control::mouse_pointer: return "Mouse Pointer";
         case Control::gamepad_button: return std::string(gamepadButtonDisplayName(code));
         case Control::gamepad_stick: return (code == 0 ? "Left Stick" : "Right Stick") + suffix;

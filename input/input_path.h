@@ -37,7 +37,7 @@ struct InputPath {
     // Identity of the physical control, ignoring the component: two bindings
     // of /gamepad/stick/left and /gamepad/stick/left/x share one control.
     long controlId() const { return long(control) * 1000 + code; }
-    std::string displayName() const;  // "Left Shift", "Left Stick X", "Scroll Wheel"
+    std::string displayName() const;  // "Left Shift", "Left Stick X", "Mouse Wheel"
 };
 
 // Throws donut::Error whose message is the reason alone (the caller adds

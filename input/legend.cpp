@@ -72,7 +72,7 @@ std::string formatLegend(const std::vector<LegendEntry>& entries) {
         }
         std::string inputs;
         for (const auto& i : e.inputs) inputs += (inputs.empty() ? "" : ", ") + i;
-        out += fmt::format("  {:<20} {:<44} {}\n", e.action, inputs, e.description);
+        out += fmt::format("  {:<20} {:<50} {}\n", e.action, inputs, e.description);
     }
     return out;
 }

@@ -77,7 +77,8 @@ InputSnapshot GlfwInputBackend::poll() {
     glfwGetCursorPos(window_, &x, &y);
     int width = 0, height = 0;
     glfwGetWindowSize(window_, &width, &height);
-    s.mouse.present = width > 0 && height > 0;  // minimised: no pointer
+    // Minimised: no pointer (and no stale clicks).
+    s.mouse.present = width > 0 && height > 0 && glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_FALSE;
     s.mouse.position = {float(x), float(y)};
     s.mouse.windowSize = {float(std::max(width, 1)), float(std::max(height, 1))};
     s.mouse.delta = first_ ? glm::vec2(0.0f) : s.mouse.position - previous_.mouse.position;
