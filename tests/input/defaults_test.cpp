@@ -131,3 +131,14 @@ TEST_CASE("defaults: docs/input.md lists every action", "[input][defaults]") {
         CHECK(doc.find("`" + def.name + "`") != std::string::npos);
     }
 }
+
+TEST_CASE("defaults: the example bindings file in docs/input.md is valid", "[input][defaults]") {
+    const auto doc = readFile(donut::test::sourcePath("docs/input.md").string());
+    const auto start = doc.find("```json\n");
+    REQUIRE(start != std::string::npos);
+    const auto end = doc.find("```", start + 8);
+    REQUIRE(end != std::string::npos);
+    const auto set = parseBindings(doc.substr(start + 8, end - start - 8), "docs/input.md", editorActions());
+    REQUIRE(set.context("edit"));
+    CHECK(set.context("edit")->bindings.size() == 5);
+}

@@ -345,3 +345,21 @@ TEST_CASE("system: new bindings cancel what was active", "[input][system]") {
     d.step(0.1);
     CHECK_FALSE(d.system.down("jump"));
 }
+
+TEST_CASE("system: disabling a context mid-hold cancels its action", "[input][system]") {
+    Driver d(oneContext(R"({"grab": [{"path": "/keyboard/key/g", "trigger": {"type": "hold", "duration": 1.0}}]})"));
+    d.snap.keyboard.press(key("g"));
+    d.step(0.0);
+    REQUIRE(d.system.phase("grab") == Phase::started);
+    d.system.setContextEnabled("main", false);
+    d.step(0.5);
+    CHECK(d.system.phase("grab") == Phase::canceled);
+    d.step(1.5);
+    CHECK_FALSE(d.system.triggered("grab"));  // the hold never completes while disabled
+    d.system.setContextEnabled("main", true);
+    d.step(1.6);
+    CHECK(d.system.phase("grab") == Phase::started);  // a held key starts afresh
+    CHECK_FALSE(d.system.triggered("grab"));
+    d.step(2.6);
+    CHECK(d.system.triggered("grab"));
+}
