@@ -23,13 +23,19 @@ GLint glInteger(GLenum name) {
     return value;
 }
 
-// llvmpipe runs 8 invocations per SIMD step (AVX2): one step per workgroup
-// and many workgroups keep both its threads busy even at small N; GPUs want
-// at least a warp.
-int defaultRowGroupSize() {
+bool isLlvmpipe() {
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    return renderer && std::strstr(renderer, "llvmpipe") ? 8 : 32;
+    return renderer && std::strstr(renderer, "llvmpipe");
 }
+
+// llvmpipe runs 8 invocations per SIMD step (AVX2): one step per workgroup;
+// GPUs want at least a warp.
+int defaultRowGroupSize() { return isLlvmpipe() ? 8 : 32; }
+
+// Workgroups per dispatch to aim for: llvmpipe pays a start-up cost per
+// workgroup (measured: at N = 17..33 one row per workgroup ran at half the
+// speed) and needs only a few per thread; a GPU wants thousands in flight.
+int targetWorkgroups() { return isLlvmpipe() ? 64 : 4096; }
 
 GLuint groupsFor(std::int64_t invocations, std::int64_t groupSize) {
     return GLuint((invocations + groupSize - 1) / groupSize);
@@ -59,6 +65,7 @@ gl::Program buildProgram(const EvaluatePassDesc& desc, EvaluateKernelShape shape
 EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
     : shape_(desc.shape ? *desc.shape : knownKernelShape(desc.kernel)),
       rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : defaultRowGroupSize()),
+      targetWorkgroups_(targetWorkgroups()),
       uniformCapacity_(std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)))),
       uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))) {
     program_ = buildProgram(desc, shape_, rowGroupSize_, uniformCapacity_);
@@ -141,13 +148,18 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level) {
 void EvaluatePass::dispatchBands() {
     const GLint firstRow = program_.uniform("uBandFirstRow");
     glUniform1i(program_.uniform("uBandRowStride"), bands_.rowStride);
+    // Enough rows per workgroup that one band makes about targetWorkgroups_.
+    const std::int64_t rowsInBand = std::int64_t(grid_.span()) * grid_.cols * std::min(bands_.rowsPerBand, grid_.rows);
+    const int rowsPerGroup = int(std::clamp<std::int64_t>(rowsInBand / targetWorkgroups_, 1, grid_.span()));
+    glUniform1i(program_.uniform("uRowsPerGroup"), rowsPerGroup);
+    const GLuint rowBlocks = groupsFor(grid_.span(), rowsPerGroup);
     const auto blockBytes = GLsizeiptr(std::size_t(bands_.capacity) * sizeof(glm::vec4));
     for (int first = 0; first < grid_.rows; first += bands_.rowsPerBand) {
         const int bandRows = std::min(bands_.rowsPerBand, grid_.rows - first);
         const auto offset = GLintptr(std::size_t(first) * std::size_t(bands_.rowStride) * sizeof(glm::vec4));
         glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND, pointBands_.id(), offset, blockBytes);
         glUniform1i(firstRow, first);
-        glDispatchCompute(GLuint(grid_.span()), GLuint(grid_.cols), GLuint(bandRows));
+        glDispatchCompute(rowBlocks, GLuint(grid_.cols), GLuint(bandRows));
     }
 }
 
