@@ -47,6 +47,7 @@ if(DONUT_WITH_VTK)
     set(DONUT_WITH_VTK OFF)
   endif()
 endif()
+add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tools)
 

@@ -1,0 +1,181 @@
+#pragma once
+// The editor's document and commands, with no GL and no devices: the net,
+// selection and hover, the grab (drag in the plane through the point parallel
+// to the screen, axis lock, depth, fine), camera-relative nudges, typed
+// coordinates, symmetric editing, undo / redo, reset, save / load, the
+// tessellation level, display switches and the camera. EditorInput drives it
+// from the input layer's actions; the panel calls it directly; tests do both.
+#include "editor/core/display_settings.h"
+#include "editor/core/edit_history.h"
+#include "editor/core/picking.h"
+#include "editor/core/symmetry.h"
+
+#include "engine/control_net.h"
+#include "engine/log.h"
+#include "engine/orbit_camera.h"
+#include "engine/render_config.h"
+#include "engine/surface_raycast.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace donut::editor {
+
+enum class AxisLock { none, x, y, z };
+const char* toString(AxisLock lock);
+
+struct EditorSettings {
+    int level = 33;
+    int maxLevel = 64;  // the GPU's limit for the net; the host sets the real one
+    std::string savePath = "donut_net.json";
+    RenderConfig config;     // the defaults that the reset buttons return to
+    float fineFactor = 0.1f; // moves while "fine" is held
+    float pickRadiusPixels = 12.0f;
+    Viewport viewport;
+};
+
+class Editor {
+public:
+    static constexpr int minLevel = 2;
+
+    Editor(ControlNet net, EditorSettings settings, const Logger& log);
+
+    // --- the net
+    const ControlNet& net() const { return net_; }
+    // Bumped on every change, drags included: when the GPU re-evaluates.
+    std::uint64_t netRevision() const { return netRevision_; }
+    // Bumped per finished edit, undo, redo, reset and load: when autosave writes.
+    std::uint64_t editRevision() const { return editRevision_; }
+    const EditHistory& history() const { return history_; }
+
+    // --- selection
+    std::optional<int> selected() const { return selected_; }
+    std::optional<int> hovered() const { return hovered_; }
+    void select(std::optional<int> point);
+    void selectNext();
+    void selectPrevious();
+    // The point under a screen position (normalised device coordinates).
+    std::optional<int> pointUnder(glm::vec2 screen) const;
+    void hoverAt(std::optional<glm::vec2> screen);  // empty: no pointer
+    // Selects the point under the pointer, or clears the selection.
+    bool pickAt(glm::vec2 screen);
+
+    // --- grab: press, drag, release (one undo step)
+    bool beginGrab(glm::vec2 screen);  // picks; true when a point is now held
+    void dragTo(glm::vec2 screen, bool fine);
+    void dragDepth(float units, bool fine);  // + away from the camera
+    void finishGrab();
+    void cancelGrab();  // puts the points back; no undo step
+    bool grabbing() const { return grab_.has_value(); }
+
+    // --- nudges: camera-relative (right, up, away) world units; calls until
+    // endNudge() are one undo step (a held key or stick)
+    void nudge(const glm::vec3& cameraRelative, bool fine);
+    void endNudge();
+    bool nudging() const { return nudge_.has_value(); }
+
+    // Typed coordinates: one undo step; symmetric when that is on.
+    bool setPointPosition(int point, const glm::vec3& position);
+
+    AxisLock axisLock() const { return axisLock_; }
+    void toggleAxisLock(AxisLock axis);  // the same axis again frees it
+
+    bool symmetric() const { return symmetry_.has_value(); }
+    const NetSymmetry* symmetry() const { return symmetry_ ? &*symmetry_ : nullptr; }
+    // Turning it on is refused (false, with a message) for a net that has
+    // none of the donut's symmetries.
+    bool setSymmetric(bool on);
+
+    void undo();
+    void redo();
+    void resetNet();  // back to the seed's donut, as an undoable step
+    bool save();      // to settings.savePath
+    bool saveAs(const std::string& path);
+    // A bad file is refused with a message and the current net kept.
+    bool load(const std::string& path);
+    // Replaces the net (restore from autosave), undoable.
+    void replaceNet(ControlNet net, const std::string& label);
+    const std::string& savePath() const { return settings_.savePath; }
+    bool unsavedChanges() const { return editRevision_ != savedRevision_; }
+
+    // --- tessellation level N, minLevel .. maxLevel
+    int level() const { return level_; }
+    int maxLevel() const { return settings_.maxLevel; }
+    void setMaxLevel(int level);
+    bool setLevel(int level);  // false (and a message) when clamped
+    void levelUp() { setLevel(level_ + 1); }
+    void levelDown() { setLevel(level_ - 1); }
+    // The GPU refused `level_`; `kept` stays.
+    void levelRefused(int kept, const std::string& reason);
+
+    // --- display and camera
+    DisplaySettings& display() { return display_; }
+    const DisplaySettings& display() const { return display_; }
+    void resetLightAndMaterial();
+    OrbitCamera& camera() { return camera_; }
+    const OrbitCamera& camera() const { return camera_; }
+    void frameCamera();  // the config's yaw / pitch, whole donut in view
+    const Viewport& viewport() const { return settings_.viewport; }
+    void setViewport(const Viewport& viewport) { settings_.viewport = viewport; }
+
+    void requestScreenshot() { screenshotRequested_ = true; }
+    bool takeScreenshotRequest() { return std::exchange(screenshotRequested_, false); }
+
+    // The last thing the editor said (also logged), for the HUD.
+    const std::string& status() const { return status_; }
+    const EditorSettings& settings() const { return settings_; }
+
+private:
+    struct Grab {
+        int point = 0;
+        ControlNet before;
+        glm::vec3 planeNormal{0.0f};  // the view direction when the grab began
+        glm::vec3 planePoint{0.0f};   // the drag plane; moved only by depth moves
+        glm::vec2 lastScreen{0.0f};
+        std::optional<glm::vec3> lastHit;    // the pointer on the drag plane
+        AxisLock lock = AxisLock::none;      // the lock lastHit / lastParam belong to
+        glm::vec3 lineOrigin{0.0f};          // of the locked axis line
+        std::optional<double> lastParam;     // along it
+        bool moved = false;
+    };
+    struct Nudge {
+        int point = 0;
+        ControlNet before;
+    };
+
+    void say(LogLevel level, const std::string& message);
+    void movePoint(int point, const glm::vec3& delta);  // symmetric when on
+    void commit(ControlNet before, const std::string& label);
+    void netReplaced();  // after undo / redo / reset / load: checks selection and symmetry
+    void finishEdits();  // ends a grab or nudge in progress, keeping it
+    Ray pointerRay(glm::vec2 screen) const;
+    glm::vec3 lockedAxis() const;
+    const SurfaceRaycaster* occluder() const;
+
+    const Logger& log_;
+    EditorSettings settings_;
+    ControlNet net_;
+    std::uint64_t netRevision_ = 1, editRevision_ = 1, savedRevision_ = 1;
+    EditHistory history_;
+    std::optional<int> selected_, hovered_;
+    std::optional<Grab> grab_;
+    std::optional<Nudge> nudge_;
+    AxisLock axisLock_ = AxisLock::none;
+    std::optional<NetSymmetry> symmetry_;
+    int level_;
+    DisplaySettings display_;
+    OrbitCamera camera_;
+    bool screenshotRequested_ = false;
+    std::string status_;
+    // The surface for occlusion tests, rebuilt lazily when the net changed.
+    mutable std::unique_ptr<SurfaceRaycaster> occluder_;
+    mutable std::uint64_t occluderRevision_ = 0;
+};
+
+}  // namespace donut::editor

@@ -1,0 +1,98 @@
+#include "editor/core/editor_input.h"
+
+#include "input/editor_actions.h"
+
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+
+namespace donut::editor {
+
+namespace a = input::actions;
+using input::Phase;
+
+namespace {
+
+bool active(const input::ActionState& s) { return s.phase == Phase::started || s.phase == Phase::ongoing; }
+
+}  // namespace
+
+void EditorInput::attach(input::InputSystem& input, const Editor& editor) const {
+    input.setPointerProjection([&editor](glm::vec2 screen) {
+        const Viewport& vp = editor.viewport();
+        const glm::vec2 pixel((screen.x + 1.0f) * 0.5f * float(vp.width), (1.0f - screen.y) * 0.5f * float(vp.height));
+        const Ray ray = editor.camera().pixelRay(pixel, std::max(vp.width, 1), std::max(vp.height, 1));
+        return input::Ray{glm::vec3(ray.origin), glm::vec3(ray.direction)};
+    });
+}
+
+void EditorInput::apply(input::InputSystem& input, Editor& editor) {
+    applyEditing(input, editor);
+    applyCamera(input, editor);
+    applyCommands(input, editor);
+    input.setContextEnabled(dragContext, editor.grabbing());
+}
+
+void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) {
+    const input::ActionState& pointer = input.state(a::kPointer);
+    const input::ActionState& grab = input.state(a::kGrab);
+    const bool fine = input.down(a::kFine);
+
+    if (input.triggered(a::kAxisLockX)) editor.toggleAxisLock(AxisLock::x);
+    if (input.triggered(a::kAxisLockY)) editor.toggleAxisLock(AxisLock::y);
+    if (input.triggered(a::kAxisLockZ)) editor.toggleAxisLock(AxisLock::z);
+    if (input.triggered(a::kToggleSymmetry)) editor.setSymmetric(!editor.symmetric());
+
+    // The grab: press picks and holds, moving drags, release finishes. A grab
+    // whose device went away (canceled) ends too, keeping what moved.
+    if (editor.grabbing() && input.triggered(a::kCancel)) editor.cancelGrab();
+    if (grab.phase == Phase::started && pointer.posePresent) editor.beginGrab(pointer.pose.screen);
+    else if (grab.phase == Phase::ongoing && editor.grabbing() && pointer.posePresent) editor.dragTo(pointer.pose.screen, fine);
+    else if (grab.phase == Phase::completed || grab.phase == Phase::canceled || grab.phase == Phase::idle) editor.finishGrab();
+
+    const input::ActionState& depth = input.state(a::kDepth);
+    if (editor.grabbing()) editor.dragDepth(depth.axis, fine);
+
+    if (input.triggered(a::kPick) && pointer.posePresent) editor.pickAt(pointer.pose.screen);
+    if (input.triggered(a::kSelectNext)) editor.selectNext();
+    if (input.triggered(a::kSelectPrevious)) editor.selectPrevious();
+
+    // Held keys or a held stick: one undo step until both let go.
+    const input::ActionState& move = input.state(a::kMove);
+    if (!editor.grabbing()) {
+        if (active(move) || active(depth)) editor.nudge({move.vector.x, move.vector.y, depth.axis}, fine);
+        else editor.endNudge();
+    }
+
+    editor.hoverAt(pointer.posePresent && !editor.grabbing() ? std::optional(pointer.pose.screen) : std::nullopt);
+}
+
+void EditorInput::applyCamera(const input::InputSystem& input, Editor& editor) const {
+    OrbitCamera& camera = editor.camera();
+    // Dragging or pushing right turns the donut right, as if held: the eye
+    // goes the other way.
+    const glm::vec2 orbit = input.state(a::kOrbit).vector;
+    if (orbit != glm::vec2(0.0f)) camera.orbit(-glm::degrees(orbit.x), -glm::degrees(orbit.y));
+    const glm::vec2 pan = input.state(a::kPan).vector;
+    if (pan != glm::vec2(0.0f))
+        camera.pan(glm::vec2(pan.x, -pan.y) * tuning_.panPixelsPerUnit, std::max(editor.viewport().height, 1));
+    const float zoom = input.state(a::kZoom).axis;
+    if (zoom != 0.0f) camera.zoom(std::pow(tuning_.zoomPerStep, zoom));
+    if (input.triggered(a::kFrame)) editor.frameCamera();
+}
+
+void EditorInput::applyCommands(const input::InputSystem& input, Editor& editor) const {
+    if (input.triggered(a::kTessUp)) editor.levelUp();
+    if (input.triggered(a::kTessDown)) editor.levelDown();
+    DisplaySettings& display = editor.display();
+    if (input.triggered(a::kToggleBump)) display.bump = !display.bump;
+    if (input.triggered(a::kToggleWireframe)) display.style = nextStyle(display.style);
+    if (input.triggered(a::kToggleControlNet)) display.controlNet = !display.controlNet;
+    if (input.triggered(a::kUndo)) editor.undo();
+    if (input.triggered(a::kRedo)) editor.redo();
+    if (input.triggered(a::kReset)) editor.resetNet();
+    if (input.triggered(a::kSave)) editor.save();
+    if (input.triggered(a::kScreenshot)) editor.requestScreenshot();
+}
+
+}  // namespace donut::editor

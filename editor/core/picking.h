@@ -1,0 +1,47 @@
+#pragma once
+// Which control point the pointer is on: the points are projected to the
+// screen and the nearest one within a pixel radius wins; without x-ray a point
+// hidden behind the surface (the CPU ray cast along the eye ray hits the
+// surface first) cannot be picked.
+#include "engine/control_net.h"
+#include "engine/orbit_camera.h"
+#include "engine/surface_raycast.h"
+
+#include <glm/vec2.hpp>
+
+#include <functional>
+#include <optional>
+
+namespace donut::editor {
+
+struct Viewport {
+    int width = 1280;
+    int height = 720;
+    float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
+    bool empty() const { return width <= 0 || height <= 0; }
+};
+
+struct PickQuery {
+    glm::vec2 screen{0.0f};  // the pointer, normalised device coordinates (-1..1, y up)
+    float radiusPixels = 12.0f;
+    bool xray = false;        // true: hidden points can be picked too
+};
+
+// Where a world point lands: pixels (y down, as OrbitCamera::pixelRay) and
+// its distance from the eye; empty behind the eye.
+struct ScreenPoint {
+    glm::vec2 pixel{0.0f};
+    float eyeDistance = 0.0f;
+};
+std::optional<ScreenPoint> projectToScreen(const OrbitCamera& camera, const Viewport& viewport, const glm::vec3& world);
+
+// `occluder` gives the net's surface, asked only when a point is near the
+// pointer (building it costs a tessellation); nullptr: no occlusion test.
+using OccluderSource = std::function<const SurfaceRaycaster*()>;
+std::optional<int> pickControlPoint(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
+                                    const PickQuery& query, const OccluderSource& occluder);
+
+// A ray cast level that keeps the occluder cheap for big nets.
+int occluderLevel(const ControlNet& net);
+
+}  // namespace donut::editor

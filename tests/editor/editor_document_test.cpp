@@ -1,0 +1,177 @@
+// The document side of the editor: symmetric editing, undo / redo, reset,
+// tessellation level, save / load, typed coordinates.
+#include "editor_test_support.h"
+
+#include "support/scratch_dir.h"
+
+#include "engine/net_file.h"
+
+#include <fstream>
+
+using namespace donut;
+using namespace donut::editor;
+using namespace donut::editor::test;
+
+namespace {
+
+// The default donut with its inner points (|x| = |y| = 2) scaled in xy.
+ControlNet innerScaled(float scale) {
+    ControlNet net = ControlNet::defaultDonut();
+    for (int i = 0; i < net.pointCount(); ++i) {
+        const glm::vec3 p = net.point(i);
+        if (std::abs(p.x) == 2.0f) net.setPoint(i, {p.x * scale, p.y * scale, p.z});
+    }
+    return net;
+}
+
+}  // namespace
+
+TEST_CASE("the default donut has all 16 symmetries") {
+    const NetSymmetry symmetry(ControlNet::defaultDonut());
+    REQUIRE(symmetry.maps().size() == 16);
+    // Point 0 = (2, 2, -2) lies on the mirror plane x = y: a move along +y
+    // keeps only its part on that plane.
+    const glm::vec3 admissible = symmetry.admissibleDelta(0, {0.0f, 1.0f, 0.0f});
+    requireNear(admissible, {0.5f, 0.5f, 0.0f});
+}
+
+TEST_CASE("a symmetric edit moves every image of the point and keeps the donut symmetric") {
+    EditorDriver d;
+    d.tap("m");
+    REQUIRE(d.editor.symmetric());
+    d.tap("tab");  // point 0, (2, 2, -2)
+    d.hold("right", 0.5);  // 1 unit along world +y; admissible: (0.5, 0.5, 0)
+    // All eight inner points move out along their diagonals by (0.5, 0.5).
+    requireNetNear(d.editor.net(), innerScaled(1.25f));
+    REQUIRE(NetSymmetry(d.editor.net()).maps().size() == 16);
+    d.chordTap("left_control", "z");  // one step for all of them
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+}
+
+TEST_CASE("symmetric editing uses only the symmetries the net has, and is refused with none") {
+    ControlNet net = ControlNet::defaultDonut();
+    net.setPoint(1, {6.3f, 6.1f, -2.0f});
+    net.setPoint(2, {6.3f, 6.1f, 2.0f});  // the z -> -z image of point 1: only that mirror is left
+    EditorDriver d(net);
+    REQUIRE(d.editor.setSymmetric(true));
+    REQUIRE(d.editor.symmetry()->maps().size() == 2);
+    d.tap("tab");
+    d.tap("tab");  // point 1
+    d.hold("up", 0.5);  // 1 unit along +z; its mirror image goes along -z
+    requireNear(d.editor.net().point(1), {6.3f, 6.1f, -1.0f});
+    requireNear(d.editor.net().point(2), {6.3f, 6.1f, 1.0f});
+
+    ControlNet lopsided = ControlNet::defaultDonut();
+    lopsided.setPoint(1, {6.3f, 6.1f, -2.0f});
+    EditorDriver e(lopsided);
+    e.tap("m");
+    REQUIRE_FALSE(e.editor.symmetric());
+    REQUIRE_THAT(e.editor.status(), Catch::Contains("refused"));
+    e.tap("tab");
+    e.hold("right", 0.5);  // edits as usual, without symmetry
+    requireNear(e.editor.net().point(0), {2.0f, 3.0f, -2.0f});
+}
+
+TEST_CASE("undo and redo step through whole grabs and held nudges") {
+    EditorDriver d;
+    const glm::vec2 at = d.pixelOf(1);
+    d.mouseTo(at);
+    d.mouseButton(true);
+    for (int k = 1; k <= 5; ++k) d.mouseTo(at + glm::vec2(10.0f * float(k), 0.0f));
+    d.mouseButton(false);
+    const ControlNet afterGrab = d.editor.net();
+    REQUIRE(afterGrab != ControlNet::defaultDonut());
+    d.hold("up", 0.5);  // point 1 (still selected) + 1 along z
+    requireNear(d.editor.net().point(1), afterGrab.point(1) + glm::vec3(0.0f, 0.0f, 1.0f));
+
+    d.chordTap("left_control", "z");
+    REQUIRE(d.editor.net() == afterGrab);
+    d.chordTap("left_control", "z");
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+    d.chordTap("left_control", "z");  // nothing left: no change
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+    d.chordTap("left_control", "y");
+    REQUIRE(d.editor.net() == afterGrab);
+    REQUIRE(d.editor.axisLock() == AxisLock::none);  // Ctrl+Z / Ctrl+Y did not also lock Z / Y
+}
+
+TEST_CASE("reset brings back the default donut and can be undone") {
+    EditorDriver d;
+    d.tap("tab");
+    d.hold("right", 0.5);
+    const ControlNet edited = d.editor.net();
+    d.chordTap("left_control", "r");
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+    d.chordTap("left_control", "z");
+    REQUIRE(d.editor.net() == edited);
+}
+
+TEST_CASE("tessellation level goes up and down by one per press, clamped to 2 .. max") {
+    EditorDriver d;
+    REQUIRE(d.editor.level() == 33);
+    d.tap("right_bracket");
+    REQUIRE(d.editor.level() == 34);
+    for (int k = 0; k < 3; ++k) d.tap("left_bracket");
+    REQUIRE(d.editor.level() == 31);
+
+    d.editor.setMaxLevel(32);
+    for (int k = 0; k < 3; ++k) d.tap("right_bracket");
+    REQUIRE(d.editor.level() == 32);
+    d.editor.setLevel(3);
+    for (int k = 0; k < 3; ++k) d.tap("left_bracket");
+    REQUIRE(d.editor.level() == 2);
+
+    // A level the GPU refuses goes back to the one it kept.
+    d.editor.setLevel(30);
+    d.editor.levelRefused(2, "over the memory budget");
+    REQUIRE(d.editor.level() == 2);
+    REQUIRE_THAT(d.editor.status(), Catch::Contains("refused"));
+}
+
+TEST_CASE("save and load round-trip the net; a bad file is refused and the net kept") {
+    const auto dir = donut::test::scratchDir("editor_save_load");
+    EditorSettings settings = EditorDriver::defaultSettings();
+    settings.savePath = (dir / "edited.json").string();
+    EditorDriver d(ControlNet::defaultDonut(), settings);
+    d.tap("tab");
+    d.hold("right", 0.5);
+    const ControlNet saved = d.editor.net();
+    d.chordTap("left_control", "s");
+    REQUIRE(loadNet(settings.savePath) == saved);
+    REQUIRE_FALSE(d.editor.unsavedChanges());
+
+    d.hold("up", 0.5);
+    const ControlNet unsaved = d.editor.net();
+    REQUIRE(d.editor.unsavedChanges());
+    const std::string bad = (dir / "bad.json").string();
+    std::ofstream(bad) << R"({"rows": 4, "cols": 4, "points": [[1, 2)";
+    REQUIRE_FALSE(d.editor.load(bad));
+    REQUIRE(d.editor.net() == unsaved);
+    REQUIRE_THAT(d.editor.status(), Catch::Contains("bad.json") && Catch::Contains("keeping the current net"));
+
+    REQUIRE(d.editor.load(settings.savePath));
+    REQUIRE(d.editor.net() == saved);
+    d.chordTap("left_control", "z");  // loading is a step too
+    REQUIRE(d.editor.net() == unsaved);
+}
+
+TEST_CASE("a save into a folder that does not exist fails with a message and keeps the net") {
+    EditorSettings settings = EditorDriver::defaultSettings();
+    settings.savePath = (donut::test::scratchDir("editor_save_fail") / "missing" / "net.json").string();
+    EditorDriver d(ControlNet::defaultDonut(), settings);
+    d.tap("tab");
+    d.hold("right", 0.5);
+    const ControlNet edited = d.editor.net();
+    REQUIRE_FALSE(d.editor.save());
+    REQUIRE(d.editor.net() == edited);
+    REQUIRE(d.editor.unsavedChanges());
+}
+
+TEST_CASE("typed coordinates set the point as one undo step") {
+    EditorDriver d;
+    REQUIRE(d.editor.setPointPosition(5, {-7.0f, 5.5f, -1.0f}));
+    REQUIRE(d.editor.net().point(5) == glm::vec3(-7.0f, 5.5f, -1.0f));
+    REQUIRE_FALSE(d.editor.setPointPosition(5, {std::nanf(""), 0.0f, 0.0f}));
+    d.editor.undo();
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+}
