@@ -4,6 +4,14 @@ target_include_directories(donut_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_cli PUBLIC donut_passes CLI11::CLI11 PRIVATE donut_warnings)
 target_compile_definitions(donut_cli PUBLIC DONUT_DEFAULT_CONFIG_DIR="${DONUT_CONFIG_DIR}"
                                             DONUT_DEFAULT_ASSET_DIR="${DONUT_ASSET_DIR}")
+# With VTK: `donut check` and .vtp / .ply export (reference/).
+if(TARGET donut_reference)
+  target_sources(donut_cli PRIVATE check_command.cpp)
+  target_link_libraries(donut_cli PRIVATE donut_reference)
+  target_compile_definitions(donut_cli PUBLIC DONUT_WITH_REFERENCE=1)
+else()
+  target_compile_definitions(donut_cli PUBLIC DONUT_WITH_REFERENCE=0)
+endif()
 
 add_executable(donut main.cpp)
 target_link_libraries(donut PRIVATE donut_cli donut_warnings)

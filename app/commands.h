@@ -15,5 +15,8 @@ using CommandAction = std::function<int(const Logger&)>;
 // Registers the subcommand; sets `chosen` when it is selected.
 void addExportCommand(CLI::App& cli, CommandAction& chosen);
 void addRenderCommand(CLI::App& cli, CommandAction& chosen);
+#if DONUT_WITH_REFERENCE
+void addCheckCommand(CLI::App& cli, CommandAction& chosen);  // needs VTK
+#endif
 
 }  // namespace donut::app

@@ -12,6 +12,9 @@ int main(int argc, char** argv) {
     app::CommandAction chosen;
     app::addExportCommand(cli, chosen);
     app::addRenderCommand(cli, chosen);
+#if DONUT_WITH_REFERENCE
+    app::addCheckCommand(cli, chosen);
+#endif
     try {
         cli.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

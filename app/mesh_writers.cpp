@@ -5,6 +5,10 @@
 
 #include <fmt/format.h>
 
+#if DONUT_WITH_REFERENCE
+#include "reference/vtk_export.h"
+#endif
+
 #include <algorithm>
 #include <filesystem>
 
@@ -20,17 +24,23 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
-std::string supportedMeshExtensions() { return ".obj"; }
+std::string supportedMeshExtensions() { return DONUT_WITH_REFERENCE ? ".obj, .vtp, .ply" : ".obj"; }
 
 void checkMeshFormat(const std::string& path) {
     const std::string ext = lowerExtension(path);
     if (ext == ".obj") return;
+#if DONUT_WITH_REFERENCE
+    if (reference::isVtkMeshPath(path)) return;
+#endif
     throw Error(fmt::format("'{}': unknown mesh format '{}' (this build writes {})", path,
                             ext.empty() ? std::string("(no extension)") : ext, supportedMeshExtensions()));
 }
 
 void writeMeshFile(const std::string& path, const SurfaceMesh& mesh) {
     checkMeshFormat(path);
+#if DONUT_WITH_REFERENCE
+    if (reference::isVtkMeshPath(path)) return reference::writeMesh(path, mesh);
+#endif
     writeFileAtomically(path, formatObj(mesh));
 }
 

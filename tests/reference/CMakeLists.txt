@@ -7,4 +7,11 @@ if(TARGET donut_reference)
   if(TARGET donut_passes)
     donut_add_tests(reference_gl_tests KIND gl SOURCES gl_reference_test.cpp LIBS donut_reference donut_passes)
   endif()
+  # `donut check`, the real binary.
+  if(TARGET donut)
+    donut_add_tests(reference_cli_tests KIND gl SOURCES check_command_test.cpp
+                      LIBS donut_reference nlohmann_json::nlohmann_json)
+    target_compile_definitions(reference_cli_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
+    add_dependencies(reference_cli_tests donut)
+  endif()
 endif()

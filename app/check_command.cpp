@@ -1,0 +1,48 @@
+// `donut check`: the GPU compute pass against the VTK reference (built only
+// with VTK; the report itself is reference/check_report.h).
+#include "app/cli_common.h"
+#include "app/commands.h"
+#include "passes/evaluate_pass.h"
+#include "reference/check_report.h"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+namespace donut::app {
+
+namespace {
+
+struct CheckOptions {
+    CommonOptions common;
+    bool json = false;
+};
+
+int runCheckCommand(const CheckOptions& options, const Logger& log) {
+    const ControlNet net = loadNetOrDefault(options.common);
+    const auto context = openHeadless(options.common, log);
+    EvaluatePass pass({resolveShaderDir(options.common)});
+    pass.evaluate(net, options.common.tessellation);  // a bad N fails here, before any report
+    log.debug(fmt::format("checking on {}", context->info().renderer));
+    const reference::SampleSource gpu = [&pass](const ControlNet& n, int level) {
+        pass.evaluate(n, level);
+        return pass.readBack();
+    };
+    return reference::runCheck(net, options.common.tessellation, gpu, options.json, std::cout);
+}
+
+}  // namespace
+
+void addCheckCommand(CLI::App& cli, CommandAction& chosen) {
+    auto options = std::make_shared<CheckOptions>();
+    CLI::App* command = cli.add_subcommand(
+        "check", "Compare the GPU evaluation with the VTK reference tessellation; exits 1 naming failed checks");
+    addNetOption(*command, options->common);
+    addTessellationOption(*command, options->common);
+    command->add_flag("--json", options->json, "Print the report as JSON");
+    addGlOptions(*command, options->common);
+    command->callback([options, &chosen] { chosen = [options](const Logger& log) { return runCheckCommand(*options, log); }; });
+}
+
+}  // namespace donut::app

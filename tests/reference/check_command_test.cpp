@@ -1,0 +1,99 @@
+// `donut check` as a user runs it: the real binary, headless.
+#include "reference_test_support.h"
+
+#include "engine/net_file.h"
+#include "support/scratch_dir.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+using namespace donut;
+
+namespace {
+
+struct Run {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr together
+};
+
+Run runDonut(const std::string& arguments) {
+    Run run;
+    FILE* pipe = ::popen((std::string(DONUT_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::array<char, 4096> buffer{};
+    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) run.output.append(buffer.data(), n);
+    const int status = ::pclose(pipe);
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return run;
+}
+
+}  // namespace
+
+TEST_CASE("donut check passes on the default donut and prints the table", "[cli][check]") {
+    const Run run = runDonut("check --tess 9");
+    INFO(run.output);
+    CHECK(run.exitCode == 0);
+    CHECK(run.output.find("level N = 9") != std::string::npos);
+    for (const char* name : {"pointwise.position", "pointwise.tangent", "pointwise.normal", "mesh.closed",
+                             "mesh.orientation", "mesh.hausdorff", "convergence"})
+        CHECK(run.output.find(std::string(name)) != std::string::npos);
+    CHECK(run.output.find("FAIL") == std::string::npos);
+    CHECK(run.output.find("rel.error") != std::string::npos);  // the convergence table
+    CHECK(run.output.find("all checks passed") != std::string::npos);
+}
+
+TEST_CASE("donut check --json prints one JSON report", "[cli][check]") {
+    const auto dir = test::scratchDir("check_json");
+    const auto path = dir / "net.json";
+    saveNet(path.string(), test::randomNet(5, 7, 101));
+    const Run run = runDonut("check --tess 5 --json --net " + path.string());
+    INFO(run.output);
+    CHECK(run.exitCode == 0);
+    const auto doc = nlohmann::json::parse(run.output);
+    CHECK(doc["passed"] == true);
+    CHECK(doc["rows"] == 5);
+    CHECK(doc["cols"] == 7);
+    CHECK(doc["checks"].size() == 7);
+    CHECK(doc["convergence"]["rows"].size() >= 3);
+}
+
+TEST_CASE("donut check fails naming the checks a folded net fails", "[cli][check]") {
+    // A planar periodic net folds the surface onto itself: it encloses no
+    // volume and its vertices coincide, so the mesh is not a manifold torus.
+    std::vector<glm::vec3> points;
+    for (int i = 0; i < 30; ++i) points.emplace_back(float(i % 6), float(i / 6), 0.0f);
+    const auto dir = test::scratchDir("check_folded");
+    const auto path = dir / "flat.json";
+    saveNet(path.string(), ControlNet(5, 6, points));
+    const Run run = runDonut("check --tess 9 --net " + path.string());
+    INFO(run.output);
+    CHECK(run.exitCode == 1);
+    const auto failedAt = run.output.rfind("FAILED: ");
+    REQUIRE(failedAt != std::string::npos);
+    const std::string failed = run.output.substr(failedAt);
+    CHECK(failed.find("mesh.closed") != std::string::npos);
+    CHECK(run.output.find("mesh.closed          FAIL") != std::string::npos);
+}
+
+TEST_CASE("donut check refuses a bad net file or level with one line and exit 1", "[cli][check]") {
+    const auto dir = test::scratchDir("check_bad");
+    const auto bad = dir / "bad.json";
+    { std::ofstream(bad) << R"({"rows": 4, "cols": 4, "points": [[0, 0]]})"; }
+    for (const auto& [arguments, message] :
+         std::vector<std::pair<std::string, std::string>>{{"check --net " + bad.string(), "bad.json"},
+                                                          {"check --net " + (dir / "missing.json").string(), "missing.json"},
+                                                          {"check --tess 1", "below the minimum 2"},
+                                                          {"check --tess 100000", "above the maximum"}}) {
+        const Run run = runDonut(arguments);
+        INFO(arguments << "\n" << run.output);
+        CHECK(run.exitCode == 1);
+        CHECK(run.output.find(message) != std::string::npos);
+        CHECK(run.output.find("donut check:") == std::string::npos);  // no report started
+    }
+}
