@@ -42,7 +42,8 @@ void addCheckCommand(CLI::App& cli, CommandAction& chosen) {
     addTessellationOption(*command, options->common);
     command->add_flag("--json", options->json, "Print the report as JSON");
     addGlOptions(*command, options->common);
-    command->callback([options, &chosen] { chosen = [options](const Logger& log) { return runCheckCommand(*options, log); }; });
+    command->callback(
+        [options, &chosen] { chosen = [options](const Logger& log) { return runCheckCommand(*options, log); }; });
 }
 
 }  // namespace donut::app

@@ -81,8 +81,8 @@ SurfaceSamples referenceSamples(const ControlNet& net, int level) {
     for (int ring = 0; ring < grid.ringCount(); ++ring)
         for (int tube = 0; tube < grid.tubeCount(); ++tube) {
             const PatchId patch{ring / span, tube / span};
-            const ReferencePoint p = evaluate(net, patch, weights[std::size_t(ring % span)],
-                                             weights[std::size_t(tube % span)]);
+            const ReferencePoint p =
+                evaluate(net, patch, weights[std::size_t(ring % span)], weights[std::size_t(tube % span)]);
             const std::size_t index = grid.globalIndex(ring, tube);
             samples.positions[index] = glm::vec4(glm::vec3(p.position), 1.0f);
             samples.tangentsU[index] = glm::vec4(glm::vec3(p.tangentU), 0.0f);

@@ -52,7 +52,9 @@ std::string formatTable(const Report& report) {
     line(fmt::format("{:>5} {:>16} {:>11} {:>7} {:>16} {:>11} {:>7}", "N", "area", "rel.error", "order", "volume",
                      "rel.error", "order"));
     for (const auto& r : conv.rows) {
-        const auto order = [&](double o) { return &r == &conv.rows.front() ? std::string("-") : fmt::format("{:.3f}", o); };
+        const auto order = [&](double o) {
+            return &r == &conv.rows.front() ? std::string("-") : fmt::format("{:.3f}", o);
+        };
         line(fmt::format("{:>5} {:>16.10g} {:>11.3e} {:>7} {:>16.10g} {:>11.3e} {:>7}", r.level, r.area, r.areaError,
                          order(r.areaOrder), r.volume, r.volumeError, order(r.volumeOrder)));
     }

@@ -104,9 +104,9 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
                           samples.tangentsU.size() == grid.vertexCount() &&
                           samples.tangentsV.size() == grid.vertexCount();
     if (!layoutOk) {
-        const std::string why = fmt::format(
-            "the samples ({} x {} patches, level {}, {} positions) do not match the {} x {} net's grid", grid.rows,
-            grid.cols, grid.level, samples.positions.size(), net.rows(), net.cols());
+        const std::string why =
+            fmt::format("the samples ({} x {} patches, level {}, {} positions) do not match the {} x {} net's grid",
+                        grid.rows, grid.cols, grid.level, samples.positions.size(), net.rows(), net.cols());
         return {{"pointwise.position", false, why, {}},
                 {"pointwise.tangent", false, why, {}},
                 {"pointwise.normal", false, why, {}}};
@@ -128,7 +128,8 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
             const double e = glm::length(p - exact.position) / extent;
             maxPosition = worst(maxPosition, e);
             sumSquares += e * e;
-            maxTangent = worst(maxTangent, std::max(glm::length(tu - exact.tangentU), glm::length(tv - exact.tangentV)) / extent);
+            maxTangent = worst(maxTangent,
+                               std::max(glm::length(tu - exact.tangentU), glm::length(tv - exact.tangentV)) / extent);
             normals.emplace_back(glm::cross(tu, tv), glm::cross(exact.tangentU, exact.tangentV));
             maxNormalLength = std::max(maxNormalLength, glm::length(normals.back().second));
         }
@@ -145,18 +146,25 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
     const double rms = std::sqrt(sumSquares / double(grid.vertexCount()));
     const double n = double(grid.vertexCount());
 
-    CheckResult position{"pointwise.position", maxPosition <= tolerances.position,
+    CheckResult position{"pointwise.position",
+                         maxPosition <= tolerances.position,
                          fmt::format("max position error {:.3g} (rms {:.3g}) of the net's extent {:.4g}, limit {:.3g}",
                                      maxPosition, rms, extent, tolerances.position),
-                         {{"max_relative_error", maxPosition}, {"rms_relative_error", std::isfinite(rms) ? rms : infinity},
-                          {"limit", tolerances.position}, {"vertices", n}}};
-    CheckResult tangent{"pointwise.tangent", maxTangent <= tolerances.tangent,
-                        fmt::format("max tangent error {:.3g} of the extent, limit {:.3g}", maxTangent, tolerances.tangent),
-                        {{"max_relative_error", maxTangent}, {"limit", tolerances.tangent}}};
-    CheckResult normal{"pointwise.normal", maxAngle <= tolerances.normalDegrees,
+                         {{"max_relative_error", maxPosition},
+                          {"rms_relative_error", std::isfinite(rms) ? rms : infinity},
+                          {"limit", tolerances.position},
+                          {"vertices", n}}};
+    CheckResult tangent{
+        "pointwise.tangent",
+        maxTangent <= tolerances.tangent,
+        fmt::format("max tangent error {:.3g} of the extent, limit {:.3g}", maxTangent, tolerances.tangent),
+        {{"max_relative_error", maxTangent}, {"limit", tolerances.tangent}}};
+    CheckResult normal{"pointwise.normal",
+                       maxAngle <= tolerances.normalDegrees,
                        fmt::format("max normal angle {:.3g} deg, limit {:.3g} deg ({} singular points not compared)",
                                    maxAngle, tolerances.normalDegrees, skipped),
-                       {{"max_angle_degrees", maxAngle}, {"limit_degrees", tolerances.normalDegrees},
+                       {{"max_angle_degrees", maxAngle},
+                        {"limit_degrees", tolerances.normalDegrees},
                         {"singular_points", double(skipped)}}};
     return {position, tangent, normal};
 }
@@ -180,7 +188,8 @@ CheckResult checkClosedManifold(vtkPolyData* mesh) {
     const vtkIdType merged = mesh->GetNumberOfPoints() - cleaned->GetNumberOfPoints();
     const vtkIdType dropped = mesh->GetNumberOfPolys() - faces;
     const bool passed = faces > 0 && boundary == 0 && nonManifold == 0 && euler == 0;
-    return {"mesh.closed", passed,
+    return {"mesh.closed",
+            passed,
             fmt::format("{} boundary and {} non-manifold edges, Euler characteristic {} (torus: 0); cleaning merged {} "
                         "points and dropped {} faces",
                         boundary, nonManifold, euler, merged, dropped),
@@ -231,7 +240,8 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
         const glm::dvec3 winding = newellNormal(mesh->GetPoints(), ids->GetNumberOfIds(), ids->GetPointer(0));
         if (!(glm::dot(winding, tuple3(cellNormals, cell)) > 0.0)) ++flippedFaces;
     }
-    return {"mesh.orientation", inwardPoints == 0 && flippedFaces == 0,
+    return {"mesh.orientation",
+            inwardPoints == 0 && flippedFaces == 0,
             fmt::format("{} vertex normals and {} faces disagree with the outward orientation; max angle of the "
                         "vertex normals to VTK's {:.3g} deg",
                         inwardPoints, flippedFaces, maxAngle),
@@ -268,7 +278,8 @@ CheckResult checkHausdorff(const ControlNet& net, vtkPolyData* mesh, int level, 
     const double distance = hausdorff(triangulated(mesh), finer) / extent;
     const double baseline = hausdorff(triangulated(tessellate(net, level).polyData), finer) / extent;
     const double limit = tolerances.hausdorffRatio * baseline + tolerances.hausdorffSlack;
-    return {"mesh.hausdorff", distance <= limit,
+    return {"mesh.hausdorff",
+            distance <= limit,
             fmt::format("Hausdorff distance to the level-{} reference {:.3g} of the extent; the exact-vertex "
                         "tessellation's is {:.3g}, limit {:.3g}",
                         fine, distance, baseline, limit),
@@ -329,12 +340,9 @@ Convergence checkConvergence(const ControlNet& net, const SampleSource& source, 
     check.summary = fmt::format("observed order {:.3f} (area) and {:.3f} (volume) from level {} to {}, expected {}..{}",
                                 last.areaOrder, last.volumeOrder, out.rows[out.rows.size() - 2].level, last.level,
                                 tolerances.minOrder, tolerances.maxOrder);
-    check.figures = {{"area_order", last.areaOrder},
-                     {"volume_order", last.volumeOrder},
-                     {"finest_area_error", last.areaError},
-                     {"finest_volume_error", last.volumeError},
-                     {"exact_area", out.exact.area},
-                     {"exact_volume", out.exact.volume}};
+    check.figures = {{"area_order", last.areaOrder},        {"volume_order", last.volumeOrder},
+                     {"finest_area_error", last.areaError}, {"finest_volume_error", last.volumeError},
+                     {"exact_area", out.exact.area},        {"exact_volume", out.exact.volume}};
     return out;
 }
 

@@ -35,11 +35,11 @@ struct CheckResult {
 };
 
 struct Tolerances {
-    double position = 1e-5;        // max position error / net extent
-    double tangent = 1e-5;         // max tangent error / net extent
-    double normalDegrees = 0.05;   // max angle between sampled and exact t_u x t_v
-    double hausdorffRatio = 1.25;  // allowed distance over the exact-vertex tessellation's own
-    double hausdorffSlack = 1e-5;  // plus this, relative to the extent (float rounding)
+    double position = 1e-5;                 // max position error / net extent
+    double tangent = 1e-5;                  // max tangent error / net extent
+    double normalDegrees = 0.05;            // max angle between sampled and exact t_u x t_v
+    double hausdorffRatio = 1.25;           // allowed distance over the exact-vertex tessellation's own
+    double hausdorffSlack = 1e-5;           // plus this, relative to the extent (float rounding)
     double minOrder = 1.6, maxOrder = 2.6;  // observed convergence order of area and volume
 };
 

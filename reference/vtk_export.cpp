@@ -58,11 +58,10 @@ std::string plyBytes(const SurfaceMesh& mesh) {
         "property float tvx\nproperty float tvy\nproperty float tvz\n"
         "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
         mesh.positions.size(), mesh.quads.size());
-    const auto append = [&out](const auto& value) {
-        out.append(reinterpret_cast<const char*>(&value), sizeof(value));
-    };
+    const auto append = [&out](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-        for (const glm::vec3* v : {&mesh.positions[i], &mesh.normals.at(i), &mesh.tangentsU.at(i), &mesh.tangentsV.at(i)})
+        for (const glm::vec3* v :
+             {&mesh.positions[i], &mesh.normals.at(i), &mesh.tangentsU.at(i), &mesh.tangentsV.at(i)})
             for (int k = 0; k < 3; ++k) append(float((*v)[k]));
     for (const auto& q : mesh.quads) {
         append(std::uint8_t(4));

@@ -27,7 +27,8 @@ Run runDonut(const std::string& arguments) {
     FILE* pipe = ::popen((std::string(DONUT_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
     REQUIRE(pipe != nullptr);
     std::array<char, 4096> buffer{};
-    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) run.output.append(buffer.data(), n);
+    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+        run.output.append(buffer.data(), n);
     const int status = ::pclose(pipe);
     run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return run;
@@ -85,11 +86,11 @@ TEST_CASE("donut check refuses a bad net file or level with one line and exit 1"
     const auto dir = test::scratchDir("check_bad");
     const auto bad = dir / "bad.json";
     { std::ofstream(bad) << R"({"rows": 4, "cols": 4, "points": [[0, 0]]})"; }
-    for (const auto& [arguments, message] :
-         std::vector<std::pair<std::string, std::string>>{{"check --net " + bad.string(), "bad.json"},
-                                                          {"check --net " + (dir / "missing.json").string(), "missing.json"},
-                                                          {"check --tess 1", "below the minimum 2"},
-                                                          {"check --tess 100000", "above the maximum"}}) {
+    for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
+             {"check --net " + bad.string(), "bad.json"},
+             {"check --net " + (dir / "missing.json").string(), "missing.json"},
+             {"check --tess 1", "below the minimum 2"},
+             {"check --tess 100000", "above the maximum"}}) {
         const Run run = runDonut(arguments);
         INFO(arguments << "\n" << run.output);
         CHECK(run.exitCode == 1);

@@ -51,7 +51,8 @@ TEST_CASE("GPU mesh is closed, outward and close to the fine reference", "[refer
             CAPTURE(net.rows(), net.cols(), level);
             pass.evaluate(net, level);
             const auto mesh = toPolyData(buildSurfaceMesh(pass.readBack()));
-            for (const auto& check : {checkClosedManifold(mesh), checkOrientation(mesh), checkHausdorff(net, mesh, level)}) {
+            for (const auto& check :
+                 {checkClosedManifold(mesh), checkOrientation(mesh), checkHausdorff(net, mesh, level)}) {
                 INFO(check.name << ": " << check.summary);
                 CHECK(check.passed);
             }

@@ -53,7 +53,8 @@ TEST_CASE("whole-mesh checks pass for the CPU evaluator, either orientation of t
         for (int level : {2, 5, 17}) {
             CAPTURE(net.rows(), net.cols(), level);
             const auto mesh = meshOf(test::cpuSamples(net, level));
-            for (const auto& check : {checkClosedManifold(mesh), checkOrientation(mesh), checkHausdorff(net, mesh, level)}) {
+            for (const auto& check :
+                 {checkClosedManifold(mesh), checkOrientation(mesh), checkHausdorff(net, mesh, level)}) {
                 INFO(check.name << ": " << check.summary);
                 CHECK(check.passed);
             }
@@ -162,7 +163,8 @@ TEST_CASE("the report passes for a correct evaluation and prints the table and J
     INFO(table.str());
     CHECK(table.str().find("all checks passed") != std::string::npos);
     CHECK(table.str().find("FAIL") == std::string::npos);
-    for (int level : convergenceLevels(net)) CHECK(table.str().find(fmt::format("\n{:>5} ", level)) != std::string::npos);
+    for (int level : convergenceLevels(net))
+        CHECK(table.str().find(fmt::format("\n{:>5} ", level)) != std::string::npos);
 
     CHECK(runCheck(net, 17, test::cpuSource, true, json) == 0);
     const auto doc = nlohmann::json::parse(json.str());
