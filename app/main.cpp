@@ -1,5 +1,6 @@
 // donut: the B-spline donut editor and its command-line tools.
 #include "app/commands.h"
+#include "app/editor_command.h"
 #include "engine/error.h"
 
 #include <CLI/CLI.hpp>
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
     app::CommandAction chosen;
     app::addExportCommand(cli, chosen);
     app::addRenderCommand(cli, chosen);
+    app::EditorOptions editorOptions;
+    app::addEditorOptions(cli, editorOptions);
 #if DONUT_WITH_REFERENCE
     app::addCheckCommand(cli, chosen);
 #endif
@@ -27,10 +30,8 @@ int main(int argc, char** argv) {
         return 2;
     }
     Logger log;
-    if (!chosen) {
-        fmt::print(stderr, "donut: the interactive editor is not built yet; see `donut --help` for the commands\n");
-        return 2;
-    }
+    // No subcommand: the interactive editor.
+    if (!chosen) chosen = [&editorOptions](const Logger& l) { return app::runEditor(editorOptions, l); };
     try {
         return chosen(log);
     } catch (const Error& e) {

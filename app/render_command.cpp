@@ -5,10 +5,8 @@
 #include "engine/image.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
-#include "engine/surface_mesh.h"
-#include "passes/evaluate_pass.h"
+#include "editor/scene/scene_renderer.h"
 #include "passes/offscreen_target.h"
-#include "passes/surface_pass.h"
 
 #include <fmt/format.h>
 
@@ -62,12 +60,9 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const HeightField bump = o.noBump ? HeightField{} : loadBumpOrWarn(o.bumpPath, log);
 
     const auto context = openHeadless(o.common, log);
-    const std::string shaderDir = resolveShaderDir(o.common);
-    EvaluatePass evaluate({shaderDir});
-    SurfacePass surface({shaderDir});
+    SceneRenderer scene({resolveShaderDir(o.common), &bump});
     OffscreenTarget target({"render", width, height, o.samples});
-    evaluate.evaluate(net, o.common.tessellation);
-    surface.setBumpMap(&bump);
+    scene.evaluate(net, o.common.tessellation);
 
     const float aspect = float(width) / float(height);
     OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), o.yaw.value_or(config.camera.yawDegrees),
@@ -75,27 +70,22 @@ int runRender(const RenderOptions& o, const Logger& log) {
     if (o.distance) camera.setDistance(*o.distance);
     else if (config.camera.distance > 0.0f) camera.setDistance(config.camera.distance);
 
-    SurfaceDrawParams params;
-    params.view = camera.view();
-    params.projection = camera.projection(aspect);
-    params.light = config.light;
-    params.material = config.material;
-    params.shading = shading;
-    params.bump = config.bump.enabled && !bump.empty();
-    params.bumpStrength = config.bump.strength;
-    params.fill = !o.wireOnly;
-    params.wireframe = o.wire || o.wireOnly;
-    params.wireColour = o.wireOnly ? glm::vec3(0.85f, 0.7f, 0.3f) : glm::vec3(0.08f);
-    params.orientation = netOrientation(net);
+    SceneStyle style;
+    style.light = config.light;
+    style.material = config.material;
+    style.shading = shading;
+    style.bump = config.bump.enabled && !bump.empty();
+    style.bumpStrength = config.bump.strength;
+    style.fill = !o.wireOnly;
+    style.wireframe = o.wire || o.wireOnly;
 
     target.bind();
-    glClearColor(config.background.x, config.background.y, config.background.z, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    surface.draw(evaluate, params);
+    clearFrame(config.background);
+    scene.draw(camera, aspect, style);
     const Image image = target.read();
     writePng(o.out, image);
     log.info(fmt::format("wrote {} ({} x {}, N = {}, {}, {} samples per pixel, on {})", o.out, width, height,
-                         o.common.tessellation, params.bump ? "bump on" : "bump off", o.samples, context->info().renderer));
+                         o.common.tessellation, style.bump ? "bump on" : "bump off", o.samples, context->info().renderer));
     return 0;
 }
 

@@ -7,3 +7,18 @@ add_library(donut_editor STATIC
   core/picking.cpp core/symmetry.cpp)
 target_include_directories(donut_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_editor PUBLIC donut_engine donut_input PRIVATE fmt::fmt donut_warnings)
+
+add_library(donut_scene STATIC scene/scene_renderer.cpp)
+target_include_directories(donut_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(donut_scene PUBLIC donut_passes PRIVATE donut_warnings)
+
+# Debian's libimgui-dev (1.86) ships imgui with its GLFW and OpenGL 3 backends.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(donut_imgui INTERFACE)
+target_link_libraries(donut_imgui INTERFACE PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+# SYSTEM: warnings in ImGui's headers are not ours.
+target_include_directories(donut_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIRS})
+
+add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_renderer.cpp app/editor_session.cpp)
+target_link_libraries(donut_editor_app PUBLIC donut_editor donut_scene donut_input_glfw PRIVATE donut_imgui fmt::fmt donut_warnings)

@@ -11,6 +11,7 @@
 #define BINDING_TANGENTS_U 3
 #define BINDING_TANGENTS_V 4
 #define BINDING_SCRATCH 5
+#define BINDING_OVERLAY_POINTS 6 /* overlay.vert: the control points */
 
 /* Uniform blocks */
 #define BINDING_FRAME_UNIFORMS 0

@@ -399,8 +399,10 @@ void Editor::resetLightAndMaterial() {
 
 void Editor::frameCamera() {
     const CameraSettings& c = settings_.config.camera;
-    camera_ = OrbitCamera::framing(surfaceBounds(net_), c.yawDegrees, c.pitchDegrees, c.fovDegrees,
-                                   settings_.viewport.aspect());
+    // The control points are what the user edits: frame them and the surface.
+    BoundingSphere bounds = surfaceBounds(net_);
+    for (const auto& p : net_.points()) bounds.radius = std::max(bounds.radius, glm::length(p - bounds.centre));
+    camera_ = OrbitCamera::framing(bounds, c.yawDegrees, c.pitchDegrees, c.fovDegrees, settings_.viewport.aspect());
     if (c.distance > 0.0f) camera_.setDistance(c.distance);
 }
 

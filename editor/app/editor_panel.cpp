@@ -1,0 +1,195 @@
+#include "editor/app/editor_panel.h"
+
+#include "input/legend.h"
+
+#include <fmt/format.h>
+#include <glm/gtc/type_ptr.hpp>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstring>
+
+namespace donut::editor {
+
+namespace {
+
+void copyInto(std::array<char, 1024>& buffer, const std::string& text) {
+    const std::size_t n = std::min(text.size(), buffer.size() - 1);
+    std::memcpy(buffer.data(), text.data(), n);
+    buffer[n] = '\0';
+}
+
+}  // namespace
+
+EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restorable) : restorable_(std::move(restorable)) {
+    copyInto(savePath_, editor.savePath());
+    copyInto(loadPath_, editor.savePath());
+}
+
+void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const FrameStats& stats, const Autosave& autosave,
+                       const Logger& log) {
+    drawHud(editor, stats);
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    if (ImGui::Begin("donut editor")) {
+        drawRestoreOffer(editor, autosave, log);
+        drawDisplay(editor);
+        drawSelection(editor);
+        drawFile(editor);
+        drawLighting(editor);
+        drawLegend(input);
+    }
+    ImGui::End();
+}
+
+void EditorPanel::drawHud(const Editor& editor, const FrameStats& stats) const {
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 10, viewport->WorkPos.y + 10),
+                            ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowBgAlpha(0.45f);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(380.0f, viewport->WorkSize.y));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    if (ImGui::Begin("hud", nullptr, flags)) {
+        ImGui::Text("N = %d   %zu vertices, %zu triangles", editor.level(), stats.vertices, stats.triangles);
+        ImGui::Text("evaluation %.3f ms   frame %.2f ms", stats.evaluationMilliseconds, stats.frameMilliseconds);
+        const auto selected = editor.selected();
+        if (selected) {
+            const glm::vec3 p = editor.net().point(*selected);
+            ImGui::Text("point %d (%.3f, %.3f, %.3f)", *selected, p.x, p.y, p.z);
+        } else {
+            ImGui::TextUnformatted("no point selected");
+        }
+        ImGui::Text("axis %s%s%s", toString(editor.axisLock()), editor.symmetric() ? "   symmetric" : "",
+                    editor.unsavedChanges() ? "   unsaved" : "");
+        if (!editor.status().empty()) {
+            ImGui::PushTextWrapPos(360.0f);
+            ImGui::TextWrapped("%s", editor.status().c_str());
+            ImGui::PopTextWrapPos();
+        }
+    }
+    ImGui::End();
+}
+
+void EditorPanel::drawRestoreOffer(Editor& editor, const Autosave& autosave, const Logger& log) {
+    if (!restorable_) return;
+    ImGui::TextWrapped("An autosaved net from an earlier session (%s) differs from this one.", autosave.path().c_str());
+    if (ImGui::Button("Restore it")) {
+        editor.replaceNet(std::move(*restorable_), "restore autosave");
+        restorable_.reset();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard it")) {
+        autosave.discard(log);
+        restorable_.reset();
+    }
+    ImGui::Separator();
+}
+
+void EditorPanel::drawDisplay(Editor& editor) {
+    if (!ImGui::CollapsingHeader("Surface", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    int level = editor.level();
+    if (ImGui::SliderInt("N", &level, Editor::minLevel, editor.maxLevel(), "%d", ImGuiSliderFlags_AlwaysClamp))
+        editor.setLevel(level);
+    DisplaySettings& d = editor.display();
+    int style = int(d.style);
+    ImGui::RadioButton("shaded", &style, int(SurfaceStyle::shaded));
+    ImGui::SameLine();
+    ImGui::RadioButton("both", &style, int(SurfaceStyle::shadedWire));
+    ImGui::SameLine();
+    ImGui::RadioButton("wire", &style, int(SurfaceStyle::wire));
+    d.style = SurfaceStyle(style);
+    int shading = int(d.shading);
+    ImGui::Combo("shading", &shading, "Phong\0normals\0patch id\0");
+    d.shading = DebugShading(shading);
+    ImGui::Checkbox("bump", &d.bump);
+    ImGui::SameLine();
+    ImGui::SliderFloat("strength", &d.bumpStrength, 0.0f, 1.0f);
+    ImGui::Checkbox("control net", &d.controlNet);
+    ImGui::SameLine();
+    ImGui::Checkbox("x-ray", &d.xray);
+    if (ImGui::Button("Frame the donut")) editor.frameCamera();
+}
+
+void EditorPanel::drawSelection(Editor& editor) {
+    if (!ImGui::CollapsingHeader("Control point", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (ImGui::Button("< previous")) editor.selectPrevious();
+    ImGui::SameLine();
+    if (ImGui::Button("next >")) editor.selectNext();
+    const auto selected = editor.selected();
+    if (selected) {
+        // Follows the point unless the user is typing in the field.
+        if (typedFor_ != selected || !ImGui::IsAnyItemActive()) typed_ = editor.net().point(*selected);
+        typedFor_ = selected;
+        ImGui::Text("point %d (row %d, col %d)", *selected, *selected / editor.net().cols(), *selected % editor.net().cols());
+        if (ImGui::InputFloat3("position", glm::value_ptr(typed_), "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
+            editor.setPointPosition(*selected, typed_);
+    } else {
+        ImGui::TextUnformatted("click a point, or Tab");
+    }
+    int lock = int(editor.axisLock());
+    const int before = lock;
+    ImGui::RadioButton("free", &lock, int(AxisLock::none));
+    ImGui::SameLine();
+    ImGui::RadioButton("X", &lock, int(AxisLock::x));
+    ImGui::SameLine();
+    ImGui::RadioButton("Y", &lock, int(AxisLock::y));
+    ImGui::SameLine();
+    ImGui::RadioButton("Z", &lock, int(AxisLock::z));
+    if (lock != before) editor.toggleAxisLock(lock == int(AxisLock::none) ? editor.axisLock() : AxisLock(lock));
+    bool symmetric = editor.symmetric();
+    if (ImGui::Checkbox("symmetric editing", &symmetric)) editor.setSymmetric(symmetric);
+}
+
+void EditorPanel::drawFile(Editor& editor) {
+    if (!ImGui::CollapsingHeader("Edit and file", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::BeginDisabled(!editor.history().canUndo());
+    if (ImGui::Button("Undo")) editor.undo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!editor.history().canRedo());
+    if (ImGui::Button("Redo")) editor.redo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Reset net")) editor.resetNet();
+    ImGui::InputText("##save", savePath_.data(), savePath_.size());
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) editor.saveAs(savePath_.data());
+    ImGui::InputText("##load", loadPath_.data(), loadPath_.size());
+    ImGui::SameLine();
+    if (ImGui::Button("Load") && editor.load(loadPath_.data())) copyInto(savePath_, editor.savePath());
+    if (ImGui::Button("Screenshot")) editor.requestScreenshot();
+}
+
+void EditorPanel::drawLighting(Editor& editor) {
+    if (!ImGui::CollapsingHeader("Light and material")) return;
+    DisplaySettings& d = editor.display();
+    if (ImGui::DragFloat3("light direction (eye)", glm::value_ptr(d.light.direction), 0.01f, -1.0f, 1.0f) &&
+        glm::length(d.light.direction) > 1e-4f)
+        d.light.direction = glm::normalize(d.light.direction);
+    ImGui::ColorEdit3("light ambient", glm::value_ptr(d.light.ambient), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("light diffuse", glm::value_ptr(d.light.diffuse), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("light specular", glm::value_ptr(d.light.specular), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("ambient", glm::value_ptr(d.material.ambient), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("diffuse", glm::value_ptr(d.material.diffuse), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("specular", glm::value_ptr(d.material.specular), ImGuiColorEditFlags_Float);
+    ImGui::SliderFloat("shininess", &d.material.shininess, 1.0f, 256.0f);
+    if (ImGui::Button("Reset light and material")) editor.resetLightAndMaterial();
+}
+
+void EditorPanel::drawLegend(const input::InputSystem& input) const {
+    if (!ImGui::CollapsingHeader("Controls")) return;
+    if (!ImGui::BeginTable("legend", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) return;
+    for (const auto& entry : input::bindingLegend(input)) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextWrapped("%s", entry.description.c_str());
+        ImGui::TableNextColumn();
+        std::string inputs;
+        for (const auto& name : entry.inputs) inputs += (inputs.empty() ? "" : ", ") + name;
+        ImGui::TextWrapped("%s", inputs.c_str());
+    }
+    ImGui::EndTable();
+}
+
+}  // namespace donut::editor

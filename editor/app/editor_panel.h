@@ -1,0 +1,47 @@
+#pragma once
+// The Dear ImGui panel and HUD of the windowed editor: statistics, display
+// switches, light and material, the selected point's typed coordinates,
+// undo / save / load, the autosave restore offer and the binding legend. It
+// only calls Editor commands, like the input actions do.
+#include "editor/core/autosave.h"
+#include "editor/core/editor.h"
+
+#include "input/input_system.h"
+
+#include <array>
+#include <optional>
+
+namespace donut::editor {
+
+struct FrameStats {
+    double frameMilliseconds = 0.0;
+    double evaluationMilliseconds = 0.0;
+    std::size_t vertices = 0;
+    std::size_t triangles = 0;
+};
+
+class EditorPanel {
+public:
+    // `restorable`: an autosaved net to offer (never in replays).
+    EditorPanel(const Editor& editor, std::optional<ControlNet> restorable);
+
+    // Between ImGui::NewFrame() and ImGui::Render().
+    void draw(Editor& editor, const input::InputSystem& input, const FrameStats& stats, const Autosave& autosave,
+              const Logger& log);
+
+private:
+    void drawHud(const Editor& editor, const FrameStats& stats) const;
+    void drawRestoreOffer(Editor& editor, const Autosave& autosave, const Logger& log);
+    void drawDisplay(Editor& editor);
+    void drawSelection(Editor& editor);
+    void drawFile(Editor& editor);
+    void drawLighting(Editor& editor);
+    void drawLegend(const input::InputSystem& input) const;
+
+    std::optional<ControlNet> restorable_;
+    std::array<char, 1024> savePath_{}, loadPath_{};
+    glm::vec3 typed_{0.0f};
+    std::optional<int> typedFor_;
+};
+
+}  // namespace donut::editor

@@ -1,0 +1,304 @@
+#include "editor/app/editor_session.h"
+
+#include "editor/app/editor_panel.h"
+#include "editor/app/editor_renderer.h"
+#include "editor/core/autosave.h"
+#include "editor/core/editor_input.h"
+
+#include "engine/error.h"
+#include "engine/image.h"
+#include "input/editor_actions.h"
+#include "input/glfw/glfw_backend.h"
+#include "input/input_system.h"
+#include "input/trace.h"
+#include "passes/context/gl_context.h"
+#include "passes/context/window_context.h"
+#include "passes/offscreen_target.h"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <functional>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+namespace donut::editor {
+
+namespace {
+
+// The default framebuffer (or the bound one) as an Image, top row first.
+Image readFramebuffer(int width, int height) {
+    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height) * 4)};
+    std::vector<std::uint8_t> rows(image.rgba.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    const std::size_t stride = std::size_t(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(rows.data() + std::size_t(height - 1 - y) * stride, stride, image.rgba.data() + std::size_t(y) * stride);
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+    return image;
+}
+
+class ScreenshotNamer {
+public:
+    std::string next() { return fmt::format("donut-screenshot-{:03d}.png", ++count_); }
+
+private:
+    int count_ = 0;
+};
+
+bool writeScreenshot(const std::string& path, const Image& image, const Logger& log) {
+    try {
+        writePng(path, image);
+        log.info(fmt::format("wrote {} ({} x {})", path, image.width, image.height));
+        return true;
+    } catch (const Error& e) {
+        log.error(e.what());
+        return false;
+    }
+}
+
+// Clicks and keys that ImGui takes (typing in a field, pressing a button)
+// must not also edit the net.
+void maskForUi(input::InputSnapshot& snapshot) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantCaptureMouse) {
+        snapshot.mouse.buttons = {};
+        snapshot.mouse.scroll = glm::vec2(0.0f);
+    }
+    if (io.WantCaptureKeyboard) snapshot.keyboard = {};
+}
+
+struct Replay {
+    input::TracePlayer player;
+    bool done = false;
+};
+
+class Session {
+public:
+    Session(const SessionDesc& desc, const Logger& log)
+        : desc_(desc), log_(log), editor_(desc.net, desc.settings, log),
+          input_(input::editorActions(), desc.bindings), autosave_(desc.autosavePath) {
+        log.info(fmt::format("bindings: {}", desc.bindings.source));
+        driver_.attach(input_, editor_);
+        if (!desc.replayPath.empty()) {
+            replay_.emplace(Replay{input::TracePlayer::load(desc.replayPath)});
+            replay_->player.setStep(desc.replayStep);
+        }
+        if (!desc.recordPath.empty()) {
+            record_.open(desc.recordPath);
+            if (!record_) throw Error(fmt::format("--record {}: cannot open the file for writing", desc.recordPath));
+            recorder_.emplace(record_);
+        }
+        // A replay never asks: it restores only when told to.
+        auto restorable = autosave_.restorable(editor_.net(), log);
+        if (restorable && (desc.restoreAutosave)) {
+            editor_.replaceNet(std::move(*restorable), "restore autosave");
+            restorable.reset();
+            log.info(fmt::format("restored the autosave {}", autosave_.path()));
+        } else if (restorable && replay_) {
+            restorable.reset();
+        } else if (restorable) {
+            log.info(fmt::format("an autosave ({}) differs from the opened net: the panel offers it", autosave_.path()));
+        }
+        restorable_ = std::move(restorable);
+    }
+
+    int run() { return desc_.headless ? runHeadless() : runWindow(); }
+
+private:
+    // One update from the trace or the devices; false once a replay that
+    // should exit has ended.
+    bool step(const std::function<input::InputSnapshot()>& live, double liveTime) {
+        input::InputSnapshot snapshot;
+        double time = liveTime;
+        if (replay_ && !replay_->done) {
+            if (replay_->player.finished()) {
+                replay_->done = true;
+                log_.info(fmt::format("replay of {} finished", desc_.replayPath));
+                if (desc_.exitAfterReplay || !live) return false;
+                liveStart_ = liveTime - replay_->player.time();
+            } else {
+                time = replay_->player.time();
+                snapshot = replay_->player.next();
+            }
+        }
+        if (!replay_ || replay_->done) {
+            if (!live) return false;
+            snapshot = live();
+            time = liveTime - liveStart_;
+        }
+        if (recorder_) recorder_->record(time, snapshot);
+        input_.update(snapshot, time);
+        driver_.apply(input_, editor_);
+        autosave_.update(editor_.net(), editor_.editRevision(), log_);
+        return true;
+    }
+
+    void screenshotIfAsked(const std::function<Image()>& read) {
+        if (!editor_.takeScreenshotRequest()) return;
+        writeScreenshot(desc_.finalScreenshotPath.empty() ? namer_.next() : desc_.finalScreenshotPath, read(), log_);
+    }
+
+    int finish(const std::function<Image()>& lastFrame) {
+        int code = 0;
+        if (!desc_.finalSavePath.empty() && !editor_.saveAs(desc_.finalSavePath)) code = 1;
+        if (!desc_.finalScreenshotPath.empty() && !writeScreenshot(desc_.finalScreenshotPath, lastFrame(), log_))
+            code = 1;
+        return code;
+    }
+
+    int runHeadless() {
+        ContextDesc contextDesc;
+        contextDesc.debug = desc_.glDebug;
+        const auto context = createHeadlessContext(contextDesc, log_);
+        const Viewport vp = editor_.viewport();
+        OffscreenTarget target({"editor", vp.width, vp.height, 4});
+        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background});
+        const auto frame = [&] {
+            target.bind();
+            renderer.draw(editor_);
+            return target.read();
+        };
+        log_.info(fmt::format("headless editor on {} ({} x {}, no panel)", context->info().renderer, vp.width, vp.height));
+        while (step({}, 0.0)) {
+            renderer.prepare(editor_);
+            // Drawing is only needed for a picture: the replay's state is the point.
+            screenshotIfAsked(frame);
+        }
+        renderer.prepare(editor_);
+        const int code = finish(frame);
+        if (context->debugErrorCount() > 0) {
+            log_.error(fmt::format("{} GL errors reported", context->debugErrorCount()));
+            return 1;
+        }
+        return code;
+    }
+
+    int runWindow() {
+        ContextDesc contextDesc;
+        contextDesc.debug = desc_.glDebug;
+        contextDesc.width = editor_.viewport().width;
+        contextDesc.height = editor_.viewport().height;
+        contextDesc.title = "donut editor";
+        WindowContext window(contextDesc, log_);
+        input::GlfwInputBackend devices(window.window(), log_);
+        if (!desc_.gamepadMappingsPath.empty()) devices.loadGamepadMappings(desc_.gamepadMappingsPath);
+        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background});
+
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window.window(), true);  // chains to the input backend's scroll callback
+        ImGui_ImplOpenGL3_Init("#version 430 core");
+        EditorPanel panel(editor_, std::move(restorable_));
+        log_.info(fmt::format("editor window on {}", window.info().renderer));
+
+        const auto live = [&] {
+            input::InputSnapshot s = devices.poll();
+            maskForUi(s);
+            return s;
+        };
+        const bool liveAfterReplay = !desc_.exitAfterReplay;
+        auto previous = std::chrono::steady_clock::now();
+        FrameStats stats;
+        int width = 0, height = 0;
+        const auto readBack = [&] { return readFramebuffer(width, height); };
+        if (!replay_) liveStart_ = glfwGetTime();
+        while (!window.shouldClose()) {
+            window.framebufferSize(width, height);
+            if (width == 0 || height == 0) {
+                // Minimised: nothing to draw; wait for events instead of spinning.
+                glfwWaitEventsTimeout(0.1);
+            } else {
+                glfwPollEvents();
+                editor_.setViewport({width, height});
+            }
+            if (!step(liveAfterReplay || !replay_ ? std::function<input::InputSnapshot()>(live) : nullptr, glfwGetTime()))
+                break;
+            renderer.prepare(editor_);
+            if (width == 0 || height == 0) continue;
+
+            const auto now = std::chrono::steady_clock::now();
+            stats.frameMilliseconds = std::chrono::duration<double, std::milli>(now - previous).count();
+            previous = now;
+            stats.evaluationMilliseconds = renderer.evaluationMilliseconds();
+            stats.vertices = renderer.vertexCount();
+            stats.triangles = renderer.triangleCount();
+
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, width, height);
+            renderer.draw(editor_);
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            panel.draw(editor_, input_, stats, autosave_, log_);
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            screenshotIfAsked(readBack);
+            window.swapBuffers();
+        }
+        // The final picture is drawn once more, panel included.
+        const auto lastFrame = [&] {
+            window.framebufferSize(width, height);
+            if (width == 0 || height == 0) throw Error("the window is minimised: no screenshot");
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, width, height);
+            renderer.prepare(editor_);
+            // Twice: auto-sized ImGui windows settle one frame late.
+            for (int pass = 0; pass < 2; ++pass) {
+                renderer.draw(editor_);
+                ImGui_ImplOpenGL3_NewFrame();
+                ImGui_ImplGlfw_NewFrame();
+                ImGui::NewFrame();
+                panel.draw(editor_, input_, stats, autosave_, log_);
+                ImGui::Render();
+                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            }
+            return readFramebuffer(width, height);
+        };
+        int code = 0;
+        try {
+            code = finish(lastFrame);
+        } catch (const Error& e) {
+            log_.error(e.what());
+            code = 1;
+        }
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        if (window.debugErrorCount() > 0) {
+            log_.error(fmt::format("{} GL errors reported", window.debugErrorCount()));
+            return 1;
+        }
+        return code;
+    }
+
+    const SessionDesc& desc_;
+    const Logger& log_;
+    Editor editor_;
+    input::InputSystem input_;
+    EditorInput driver_;
+    Autosave autosave_;
+    std::optional<ControlNet> restorable_;
+    std::optional<Replay> replay_;
+    std::ofstream record_;
+    std::optional<input::TraceRecorder> recorder_;
+    double liveStart_ = 0.0;
+    ScreenshotNamer namer_;
+};
+
+}  // namespace
+
+int runSession(const SessionDesc& desc, const Logger& log) {
+    Session session(desc, log);
+    return session.run();
+}
+
+}  // namespace donut::editor

@@ -1,0 +1,59 @@
+#pragma once
+// The donut's scene set-up, shared by `donut render` and the editor: the
+// compute pass, the surface pass with its bump map, and the mapping from a
+// camera plus a style to the surface pass's draw parameters.
+#include "engine/bump_image.h"
+#include "engine/control_net.h"
+#include "engine/orbit_camera.h"
+#include "engine/shading.h"
+#include "passes/evaluate_pass.h"
+#include "passes/surface_pass.h"
+
+#include <glm/vec3.hpp>
+
+#include <string>
+
+namespace donut {
+
+struct SceneStyle {
+    SurfaceShading shading = SurfaceShading::shaded;
+    bool bump = true;
+    float bumpStrength = 0.15f;
+    bool fill = true;
+    bool wireframe = false;
+    Light light;
+    Material material;
+};
+
+struct SceneRendererDesc {
+    std::string shaderDir;
+    const HeightField* bump = nullptr;  // empty or nullptr: no bump
+};
+
+class SceneRenderer {
+public:
+    explicit SceneRenderer(const SceneRendererDesc& desc);
+
+    // Re-evaluates only when the net or the level changed; returns whether it
+    // dispatched. Throws donut::Error for a level the GPU refuses, keeping
+    // the previous surface.
+    bool evaluate(const ControlNet& net, int level);
+    // Into the bound framebuffer (depth test on); clears nothing.
+    void draw(const OrbitCamera& camera, float aspect, const SceneStyle& style);
+
+    const EvaluatePass& evaluatePass() const { return evaluate_; }
+    int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
+    std::size_t vertexCount() const { return evaluate_.grid().vertexCount(); }
+    std::size_t triangleCount() const { return surface_.triangleCount(evaluate_.grid()); }
+
+private:
+    EvaluatePass evaluate_;
+    SurfacePass surface_;
+    float orientation_ = 1.0f;
+};
+
+// The wire colour that reads over the fill, or alone.
+glm::vec3 wireColour(bool overFill);
+void clearFrame(const glm::vec3& background);
+
+}  // namespace donut

@@ -1,0 +1,96 @@
+#include "passes/overlay_pass.h"
+
+#include "shaders/bindings.h"
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace donut {
+
+namespace {
+
+gl::VertexArrayName makeVertexArray() {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    gl::setLabel(GL_VERTEX_ARRAY, id, "overlay (vertex pulling, no attributes)");
+    return gl::VertexArrayName(id);
+}
+
+std::vector<std::uint32_t> netEdges(const ControlNet& net) {
+    std::vector<std::uint32_t> indices;
+    indices.reserve(std::size_t(net.pointCount()) * 4);
+    for (int r = 0; r < net.rows(); ++r)
+        for (int c = 0; c < net.cols(); ++c) {
+            const auto here = std::uint32_t(net.index(r, c));
+            indices.insert(indices.end(), {here, std::uint32_t(net.index(r + 1, c)), here, std::uint32_t(net.index(r, c + 1))});
+        }
+    return indices;
+}
+
+}  // namespace
+
+OverlayPass::OverlayPass(const OverlayPassDesc& desc)
+    : program_({"overlay", desc.shaderDir,
+                {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}}),
+      vertexArray_(makeVertexArray()) {}
+
+void OverlayPass::setNet(const ControlNet& net) {
+    if (uploaded_ && *uploaded_ == net) return;
+    std::vector<glm::vec4> points;
+    points.reserve(net.points().size());
+    for (const auto& p : net.points()) points.emplace_back(p, 1.0f);
+    const std::size_t bytes = points.size() * sizeof(glm::vec4);
+    if (!points_ || points_.size() != bytes)
+        points_ = gl::Buffer({"overlay control points", bytes, points.data(), GL_DYNAMIC_DRAW});
+    else
+        points_.update(0, bytes, points.data());
+    if (!uploaded_ || uploaded_->rows() != net.rows() || uploaded_->cols() != net.cols()) {
+        const auto edges = netEdges(net);
+        edges_ = gl::Buffer({"overlay net edges", edges.size() * sizeof(std::uint32_t), edges.data(), GL_STATIC_DRAW});
+        edgeIndexCount_ = GLsizei(edges.size());
+    }
+    pointCount_ = GLsizei(points.size());
+    uploaded_ = net;
+}
+
+void OverlayPass::drawAll(bool hiddenPass) const {
+    glUniform1i(program_.uniform("uHiddenPass"), hiddenPass ? 1 : 0);
+    glUniform1i(program_.uniform("uDrawingPoints"), 0);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges_.id());
+    glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
+    glUniform1i(program_.uniform("uDrawingPoints"), 1);
+    glDrawArrays(GL_POINTS, 0, pointCount_);
+}
+
+void OverlayPass::draw(const OverlayDrawParams& p) const {
+    if (pointCount_ == 0) return;
+    program_.use();
+    const glm::mat4 viewProjection = p.projection * p.view;
+    glUniformMatrix4fv(program_.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform1i(program_.uniform("uSelected"), p.selected);
+    glUniform1i(program_.uniform("uHovered"), p.hovered);
+    glUniform1f(program_.uniform("uPointSize"), p.pointSize);
+    glUniform3fv(program_.uniform("uPointColour"), 1, glm::value_ptr(p.pointColour));
+    glUniform3fv(program_.uniform("uHoverColour"), 1, glm::value_ptr(p.hoverColour));
+    glUniform3fv(program_.uniform("uSelectedColour"), 1, glm::value_ptr(p.selectedColour));
+    glUniform3fv(program_.uniform("uLineColour"), 1, glm::value_ptr(p.lineColour));
+    points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_OVERLAY_POINTS);
+    glBindVertexArray(vertexArray_.id());
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);  // the overlay never hides the surface or itself
+    if (p.xray) {
+        glDepthFunc(GL_GREATER);
+        drawAll(true);
+    }
+    glDepthFunc(GL_LEQUAL);
+    drawAll(false);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    glBindVertexArray(0);
+}
+
+}  // namespace donut

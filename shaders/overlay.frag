@@ -1,0 +1,27 @@
+#version 430 core
+// Round points with a dark rim, flat lines; uHiddenPass draws what the
+// surface hides (x-ray), dimmer.
+#include "bindings.h"
+
+flat in int vRole;
+
+uniform int uDrawingPoints;
+uniform int uHiddenPass;
+uniform vec3 uPointColour;
+uniform vec3 uHoverColour;
+uniform vec3 uSelectedColour;
+uniform vec3 uLineColour;
+
+out vec4 fragColour;
+
+void main() {
+    vec3 colour = uLineColour;
+    if (uDrawingPoints != 0) {
+        vec2 offset = gl_PointCoord * 2.0 - 1.0;
+        float r = dot(offset, offset);
+        if (r > 1.0) discard;
+        colour = vRole == 2 ? uSelectedColour : (vRole == 1 ? uHoverColour : uPointColour);
+        if (r > 0.55) colour *= 0.25;  // rim: points read against the gold
+    }
+    fragColour = vec4(uHiddenPass != 0 ? colour * 0.45 : colour, 1.0);
+}

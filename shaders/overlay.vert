@@ -1,0 +1,23 @@
+#version 430 core
+// The control net overlay: points and net edges, pulled by gl_VertexID from
+// the control point buffer (no vertex attributes). Lines use an element
+// buffer of point index pairs, so gl_VertexID is the point there too.
+#include "bindings.h"
+
+layout(std430, binding = BINDING_OVERLAY_POINTS) readonly buffer OverlayPoints { vec4 overlayPoints[]; };
+
+uniform mat4 uViewProjection;
+uniform int uSelected;  // -1: none
+uniform int uHovered;   // -1: none
+uniform float uPointSize;
+uniform int uDrawingPoints;
+
+flat out int vRole;  // 0 plain, 1 hovered, 2 selected
+
+void main() {
+    gl_Position = uViewProjection * vec4(overlayPoints[gl_VertexID].xyz, 1.0);
+    vRole = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : 0);
+    // Lines stay plain; points grow when hovered or selected.
+    if (uDrawingPoints == 0) vRole = 0;
+    gl_PointSize = uPointSize * (vRole == 2 ? 1.6 : (vRole == 1 ? 1.35 : 1.0));
+}
