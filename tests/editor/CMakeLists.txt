@@ -4,3 +4,13 @@
 donut_add_tests(editor_tests KIND pure SOURCES
   editor_mouse_test.cpp editor_keyboard_gamepad_test.cpp editor_document_test.cpp editor_autosave_test.cpp
   LIBS donut_editor)
+
+donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp LIBS donut_engine)
+add_dependencies(editor_gl_tests donut)
+target_compile_definitions(editor_gl_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
+find_program(DONUT_XVFB_RUN xvfb-run)
+if(DONUT_XVFB_RUN)
+  target_compile_definitions(editor_gl_tests PRIVATE DONUT_XVFB_RUN="${DONUT_XVFB_RUN}")
+else()
+  message(WARNING "donut: xvfb-run not found (install xvfb): the windowed editor smoke test is left out")
+endif()
