@@ -79,7 +79,7 @@ TEST_CASE("faults: an error in an included shader file names that file and its l
                             Catch::Contains("notDeclaredAnywhere"));
 }
 
-TEST_CASE("faults: a level above the GPU memory budget is refused with the reason; the previous level stays",
+TEST_CASE("faults: a level above the GPU memory budget is refused with the reason, the previous level stays",
           "[faults]") {
     test::GlErrorGuard guard;
     EvaluatePassDesc desc{test::shaderDir()};
