@@ -12,6 +12,8 @@ using namespace donut::editor::test;
 TEST_CASE("a click selects the point under the mouse and the selection stays after release") {
     EditorDriver d;
     d.mouseTo(d.pixelOf(1));
+    REQUIRE(d.editor.hovered() == 1);
+    REQUIRE_FALSE(d.editor.selected());  // hovering is not selecting
     d.mouseButton(true);
     d.mouseButton(false);
     d.run(0.25);

@@ -38,7 +38,7 @@ Run runDonut(const std::string& name, const std::string& trace, const std::strin
     Run run{-1, dir / "net.json", dir / "screenshot.png", dir / "log.txt"};
     const std::string command = prefix + " '" DONUT_BINARY "' --replay '" +
                                 donut::test::sourcePath("tests/editor/traces/" + trace).string() +
-                                "' --replay-step 0.015625 --exit-after-replay --size " + size + " --save '" + run.net.string() +
+                                "' --replay-step 0.015625 --exit-after-replay --gl-debug --size " + size + " --save '" + run.net.string() +
                                 "' --screenshot '" + run.screenshot.string() + "' " + extra + " > '" + run.log.string() +
                                 "' 2>&1";
     INFO(command);
@@ -129,6 +129,24 @@ TEST_CASE("headless replay: hiding the control net removes the overlay from the 
     const Image image = readPng(hidden.screenshot.string());
     REQUIRE(selectedPointPixels(image) == 0);
     REQUIRE(goldPixels(image) > 20000);
+}
+
+TEST_CASE("headless replay: a session recorded with --record replays to the same net") {
+    // Recording while replaying writes what the editor saw; replaying that
+    // recording must give the same edit as the original trace.
+    const auto dir = donut::test::scratchDir("editor_replay_recorded");
+    const std::string recorded = (dir / "recorded.jsonl").string();
+    const Run first = runDonut("record_first", "nudge.jsonl", "", "--headless --record '" + recorded + "'");
+    REQUIRE(first.exitCode == 0);
+    REQUIRE(std::filesystem::file_size(recorded) > 0);
+    const std::string log = (dir / "log.txt").string(), net = (dir / "net.json").string();
+    const std::string command = "'" DONUT_BINARY "' --headless --replay '" + recorded +
+                                "' --replay-step 0.015625 --exit-after-replay --save '" + net + "' > '" + log + "' 2>&1";
+    INFO(command);
+    REQUIRE(std::system(command.c_str()) == 0);
+    const ControlNet again = loadNet(net);
+    requireNear(again.point(2), glm::vec3(6.0f, 6.0f, 2.0f) + cameraRight);
+    REQUIRE(again == loadNet(first.net.string()));
 }
 
 TEST_CASE("headless replay: a trace that does not exist fails with a message and writes nothing") {
