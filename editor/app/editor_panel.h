@@ -25,6 +25,8 @@ public:
     // `restorable`: an autosaved net to offer (never in replays).
     EditorPanel(const Editor& editor, std::optional<ControlNet> restorable);
 
+    bool offerPending() const { return restorable_.has_value(); }
+
     // Between ImGui::NewFrame() and ImGui::Render().
     void draw(Editor& editor, const input::InputSystem& input, const FrameStats& stats, const Autosave& autosave,
               const Logger& log);

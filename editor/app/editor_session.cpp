@@ -26,6 +26,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace donut::editor {
 
@@ -107,6 +108,7 @@ public:
             log.info(fmt::format("an autosave ({}) differs from the opened net: the panel offers it", autosave_.path()));
         }
         restorable_ = std::move(restorable);
+        autosave_.skip(editor_.editRevision());
     }
 
     int run() { return desc_.headless ? runHeadless() : runWindow(); }
@@ -145,9 +147,13 @@ private:
         writeScreenshot(desc_.finalScreenshotPath.empty() ? namer_.next() : desc_.finalScreenshotPath, read(), log_);
     }
 
-    int finish(const std::function<Image()>& lastFrame) {
+    // `offerOpen`: the panel still offers an earlier autosave; keep that file.
+    int finish(const std::function<Image()>& lastFrame, bool offerOpen = false) {
         int code = 0;
         if (!desc_.finalSavePath.empty() && !editor_.saveAs(desc_.finalSavePath)) code = 1;
+        // A clean exit with everything saved needs no restore next time;
+        // unsaved edits stay in the autosave to be offered.
+        if (!editor_.unsavedChanges() && !offerOpen) autosave_.discard(log_);
         if (!desc_.finalScreenshotPath.empty() && !writeScreenshot(desc_.finalScreenshotPath, lastFrame(), log_))
             code = 1;
         return code;
@@ -197,7 +203,7 @@ private:
         ImGui::StyleColorsDark();
         ImGui_ImplGlfw_InitForOpenGL(window.window(), true);  // chains to the input backend's scroll callback
         ImGui_ImplOpenGL3_Init("#version 430 core");
-        EditorPanel panel(editor_, std::move(restorable_));
+        EditorPanel panel(editor_, std::exchange(restorable_, std::nullopt));
         log_.info(fmt::format("editor window on {}", window.info().renderer));
 
         const auto live = [&] {
@@ -265,7 +271,7 @@ private:
         };
         int code = 0;
         try {
-            code = finish(lastFrame);
+            code = finish(lastFrame, panel.offerPending());
         } catch (const Error& e) {
             log_.error(e.what());
             code = 1;

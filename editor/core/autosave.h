@@ -28,6 +28,9 @@ public:
     // The autosaved net when there is one that can be read and differs from
     // `opened`; an unreadable one is reported and ignored.
     std::optional<ControlNet> restorable(const ControlNet& opened, const Logger& log) const;
+    // The net at `revision` needs no autosave (it is the one opened): the
+    // file, perhaps an earlier session's, is left alone until an edit.
+    void skip(std::uint64_t revision) { written_ = revision; }
     void discard(const Logger& log) const;  // removes the file
 
 private:

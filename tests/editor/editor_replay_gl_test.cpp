@@ -149,6 +149,27 @@ TEST_CASE("headless replay: a session recorded with --record replays to the same
     REQUIRE(again == loadNet(first.net.string()));
 }
 
+TEST_CASE("autosave: unsaved edits survive the session and --restore brings them back") {
+    const auto dir = donut::test::scratchDir("editor_replay_autosave");
+    const std::string autosave = (dir / "state" / "autosave.json").string(), saved = (dir / "restored.json").string();
+    const std::string replay = "' --replay-step 0.015625 --exit-after-replay --autosave '" + autosave + "'";
+    const std::string edit = "'" DONUT_BINARY "' --headless --replay '" +
+                             donut::test::sourcePath("tests/editor/traces/nudge.jsonl").string() + replay + " > '" +
+                             (dir / "edit.log").string() + "' 2>&1";
+    INFO(edit);
+    REQUIRE(std::system(edit.c_str()) == 0);  // quits without saving
+    requireNear(loadNet(autosave).point(2), glm::vec3(6.0f, 6.0f, 2.0f) + cameraRight);
+
+    // A trace that edits nothing, restoring first and saving at the end.
+    const std::string restore = "'" DONUT_BINARY "' --headless --replay '" +
+                                donut::test::sourcePath("tests/editor/traces/hide_net.jsonl").string() + replay +
+                                " --restore --save '" + saved + "' > '" + (dir / "restore.log").string() + "' 2>&1";
+    INFO(restore);
+    REQUIRE(std::system(restore.c_str()) == 0);
+    requireNear(loadNet(saved).point(2), glm::vec3(6.0f, 6.0f, 2.0f) + cameraRight);
+    REQUIRE_FALSE(std::filesystem::exists(autosave));  // saved: nothing left to offer
+}
+
 TEST_CASE("headless replay: a trace that does not exist fails with a message and writes nothing") {
     const auto dir = donut::test::scratchDir("editor_replay_missing");
     const std::string log = (dir / "log.txt").string();
