@@ -135,7 +135,10 @@ private:
             snapshot = live();
             time = liveTime - liveStart_;
         }
-        if (recorder_) recorder_->record(time, snapshot);
+        if (recorder_) {
+            recorder_->record(time, snapshot);
+            record_.flush();  // a crash keeps the trace up to the last frame
+        }
         input_.update(snapshot, time);
         driver_.apply(input_, editor_);
         autosave_.update(editor_.net(), editor_.editRevision(), log_);
