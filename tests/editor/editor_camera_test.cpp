@@ -1,0 +1,52 @@
+// Camera actions: orbit with the right mouse button or the right stick,
+// zoom with the wheel, frame the donut again.
+#include "editor_test_support.h"
+
+using namespace donut;
+using namespace donut::editor;
+using namespace donut::editor::test;
+
+TEST_CASE("right-drag orbits, the wheel zooms, F frames the donut again") {
+    EditorDriver d;
+    const float distance = d.editor.camera().distance();
+    d.snap.mouse.buttons[std::size_t(input::MouseButton::right)] = true;
+    d.step();
+    // 0.01 rad per pixel (config): 50 px right turns the donut right, so the
+    // eye goes the other way by 0.5 rad.
+    d.mouseTo(d.snap.mouse.position + glm::vec2(50.0f, 0.0f));
+    d.snap.mouse.buttons[std::size_t(input::MouseButton::right)] = false;
+    d.step();
+    REQUIRE(d.editor.camera().yawDegrees() == Approx(-glm::degrees(0.5f)).margin(1e-3));
+    REQUIRE(d.editor.camera().pitchDegrees() == Approx(0.0f).margin(1e-4));
+
+    d.snap.mouse.scroll = {0.0f, 1.0f};  // one step towards the screen: closer by 0.9
+    d.step();
+    d.snap.mouse.scroll = glm::vec2(0.0f);
+    d.step();
+    REQUIRE(d.editor.camera().distance() == Approx(distance * 0.9f));
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());  // the camera moved, not the net
+
+    d.tap("f");  // the config's yaw 30, pitch 35, whole net in view
+    REQUIRE(d.editor.camera().yawDegrees() == Approx(30.0f));
+    REQUIRE(d.editor.camera().pitchDegrees() == Approx(35.0f));
+    for (int i = 0; i < d.editor.net().pointCount(); ++i) {
+        const glm::vec2 p = d.pixelOf(i);
+        INFO("point " << i << " at (" << p.x << ", " << p.y << ")");
+        REQUIRE(p.x >= 0.0f);
+        REQUIRE(p.x <= 800.0f);
+        REQUIRE(p.y >= 0.0f);
+        REQUIRE(p.y <= 600.0f);
+    }
+}
+
+TEST_CASE("the right stick orbits the camera") {
+    EditorDriver d;
+    input::GamepadState& pad = d.snap.connectGamepad(0, "Test Pad");
+    d.step();
+    pad.sticks[std::size_t(input::GamepadStick::right)] = {0.0f, 1.0f};  // up: 2.5 rad/s (config)
+    d.run(0.25);
+    d.snap.gamepads[0].sticks[std::size_t(input::GamepadStick::right)] = {0.0f, 0.0f};
+    d.step();
+    // The eye goes down as the donut tips towards the viewer.
+    REQUIRE(d.editor.camera().pitchDegrees() == Approx(-glm::degrees(0.625f)).margin(1e-3));
+}
