@@ -7,13 +7,10 @@
 // or vertex work (it reads about 0 ms).
 #include "agreement.h"
 #include "bench_nets.h"
-#include "full_frame.h"
+#include "bench_session.h"
 #include "engine/error.h"
 #include "engine/log.h"
-#include "passes/context/gl_context.h"
 #include "passes/gpu_limits.h"
-#include "store_roof.h"
-#include "surface_evaluator.h"
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -21,10 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
-#include <map>
-#include <set>
 #include <thread>
 
 using namespace donut;
@@ -34,79 +28,7 @@ namespace {
 
 constexpr int levels[] = {17, 33, 65, 129, 257, 513};
 constexpr int netSides[] = {4, 16, 64};  // 16, 256, 4096 patches
-constexpr int roofRepetitions = 11;
 constexpr std::size_t exactCheckSamples = 20'000;  // vertices checked against the exact formula per size
-
-double seconds(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-template <class F>
-double medianSeconds(int runs, F&& run) {
-    std::vector<double> times;
-    for (int i = 0; i < runs; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        run();
-        times.push_back(seconds(start));
-    }
-    std::nth_element(times.begin(), times.begin() + runs / 2, times.end());
-    return times[std::size_t(runs / 2)];
-}
-
-// What every benchmark shares: the context, one evaluator of each kind (its
-// programs compile once), the roofs measured so far.
-struct Bench {
-    std::string shaderDir = DONUT_DEFAULT_SHADER_DIR;
-    std::unique_ptr<GlContext> context;
-    GpuLimits limits;
-    std::map<std::string, std::unique_ptr<SurfaceEvaluator>> evaluators;
-    std::unique_ptr<GlStoreRoof> glRoof;
-    CpuStoreRoof cpuRoof;
-    struct Roof {
-        double bytesPerSecond = 0.0;
-        int pattern = 0;  // the faster GL store pattern
-    };
-    std::map<std::string, Roof> roofs;  // by kind and grid
-    std::set<std::string> checked;
-    std::unique_ptr<FullFrame> fullFrame;
-
-    SurfaceEvaluator& evaluator(const EvaluatorEntry& entry) {
-        auto& slot = evaluators[entry.name];
-        if (!slot) slot = entry.create(shaderDir);
-        return *slot;
-    }
-
-    // Median over roofRepetitions of the faster store pattern, measured once
-    // per size and kind in this run.
-    Roof roof(EvaluatorKind kind, const SurfaceGrid& grid) {
-        const std::string key = fmt::format("{}/{}x{}/{}", int(kind), grid.rows, grid.cols, grid.level);
-        if (auto it = roofs.find(key); it != roofs.end()) return it->second;
-        Roof best;
-        double runsPerSecond = 0.0;
-        if (kind == EvaluatorKind::gpu) {
-            glRoof->prepare(grid);
-            for (int pattern = 0; pattern < GlStoreRoof::patternCount; ++pattern) {
-                const double rate = 1.0 / medianSeconds(roofRepetitions, [&] { glRoof->runPattern(pattern); });
-                if (rate > runsPerSecond) {
-                    runsPerSecond = rate;
-                    best.pattern = pattern;
-                }
-            }
-        } else {
-            cpuRoof.prepare(grid.vertexCount());
-            cpuRoof.run();
-            runsPerSecond = 1.0 / medianSeconds(roofRepetitions, [&] { cpuRoof.run(); });
-            cpuRoof.prepare(0);
-        }
-        best.bytesPerSecond = runsPerSecond * double(grid.vertexCount() * bytesPerSurfaceVertex);
-        return roofs[key] = best;
-    }
-};
-
-Bench& session() {
-    static Bench instance;
-    return instance;
-}
 
 std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
     if (auto problem = checkTessellationLevel(grid.level, grid.rows, grid.cols, session().limits); !problem.empty())
@@ -153,7 +75,7 @@ void benchEvaluate(benchmark::State& state, const EvaluatorEntry* entry, int sid
     for (auto _ : state) {
         const auto start = std::chrono::steady_clock::now();
         evaluator.run();
-        const double s = seconds(start);
+        const double s = secondsSince(start);
         state.SetIterationTime(s);
         timed += s;
     }
@@ -166,7 +88,7 @@ void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level)
         state.SkipWithError(problem.c_str());
         return;
     }
-    const Bench::Roof roof = session().roof(kind, grid);
+    const BenchSession::Roof roof = session().roof(kind, grid);
     double timed = 0.0;
     if (kind == EvaluatorKind::gpu) session().glRoof->prepare(grid);
     else session().cpuRoof.prepare(grid.vertexCount());
@@ -174,7 +96,7 @@ void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level)
         const auto start = std::chrono::steady_clock::now();
         if (kind == EvaluatorKind::gpu) session().glRoof->runPattern(roof.pattern);
         else session().cpuRoof.run();
-        const double s = seconds(start);
+        const double s = secondsSince(start);
         state.SetIterationTime(s);
         timed += s;
     }
@@ -199,7 +121,7 @@ void benchFrame(benchmark::State& state, int side, int level) {
     for (auto _ : state) {
         const auto start = std::chrono::steady_clock::now();
         frame.frame();
-        const double s = seconds(start);
+        const double s = secondsSince(start);
         state.SetIterationTime(s);
         timed += s;
     }

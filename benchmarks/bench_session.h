@@ -1,0 +1,63 @@
+#pragma once
+// What every donut-bench benchmark shares: the context, one evaluator of
+// each kind (programs compile once), the store roofs measured so far, the
+// sizes already checked against the exact formula.
+#include "engine/tessellation_limits.h"
+#include "full_frame.h"
+#include "passes/context/gl_context.h"
+#include "store_roof.h"
+#include "surface_evaluator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace donut::bench {
+
+inline constexpr int roofRepetitions = 11;
+
+double secondsSince(std::chrono::steady_clock::time_point start);
+
+struct BenchSession {
+    std::string shaderDir = DONUT_DEFAULT_SHADER_DIR;
+    std::unique_ptr<GlContext> context;
+    GpuLimits limits;
+    std::map<std::string, std::unique_ptr<SurfaceEvaluator>> evaluators;
+    std::unique_ptr<GlStoreRoof> glRoof;
+    CpuStoreRoof cpuRoof;
+    std::set<std::string> checked;
+    std::unique_ptr<FullFrame> fullFrame;
+
+    struct Roof {
+        double bytesPerSecond = 0.0;
+        int pattern = 0;  // the faster GL store pattern
+    };
+    std::map<std::string, Roof> roofs;  // by kind and grid
+
+    SurfaceEvaluator& evaluator(const EvaluatorEntry& entry);
+    // Median over roofRepetitions of the faster store pattern, measured once
+    // per size and kind in this run.
+    Roof roof(EvaluatorKind kind, const SurfaceGrid& grid);
+};
+
+// The one session of the process (destroyed at exit, context last).
+BenchSession& session();
+
+// Median wall time of `runs` calls of run().
+template <class F>
+double medianSeconds(int runs, F&& run) {
+    std::vector<double> times;
+    for (int i = 0; i < runs; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        run();
+        times.push_back(secondsSince(start));
+    }
+    std::nth_element(times.begin(), times.begin() + runs / 2, times.end());
+    return times[std::size_t(runs / 2)];
+}
+
+}  // namespace donut::bench
