@@ -102,7 +102,7 @@ void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level)
     }
     if (kind == EvaluatorKind::cpu) session().cpuRoof.prepare(0);
     reportRates(state, grid.vertexCount(), grid.vertexCount() * bytesPerSurfaceVertex, timed, roof.bytesPerSecond);
-    if (kind == EvaluatorKind::gpu) state.SetLabel(roof.pattern == 0 ? "one vertex per invocation" : "column sweep");
+    if (kind == EvaluatorKind::gpu) state.SetLabel(GlStoreRoof::patternName(roof.pattern));
 }
 
 // Evaluation + bump-mapped draw at 1280 x 720, and the evaluation's share

@@ -11,20 +11,29 @@ namespace donut::bench {
 
 namespace {
 
-gl::Program roofProgram(const std::string& shaderDir, int run) {
-    return gl::Program(gl::ProgramDesc{fmt::format("store roof: runs of {}", run), shaderDir,
-                                       {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp", fmt::format("#define ROOF_RUN {}", run)}}});
+// evaluate.comp's workgroup on llvmpipe (EvaluatePass picks 8 there, 32 on GPUs)
+// and about as many workgroups as the pass aims for.
+constexpr int rowGroupSize = 8;
+constexpr int targetWorkgroups = 64;
+
+gl::Program roofProgram(const std::string& shaderDir, bool rowsPerWorkgroup) {
+    return gl::Program(gl::ProgramDesc{
+        std::string("store roof: ") + GlStoreRoof::patternName(rowsPerWorkgroup ? 1 : 0), shaderDir,
+        {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp",
+          rowsPerWorkgroup ? fmt::format("#define ROOF_ROWS_PER_WORKGROUP 1\n#define ROOF_GROUP_SIZE {}", rowGroupSize)
+                           : std::string()}}});
 }
 
 }  // namespace
 
-GlStoreRoof::GlStoreRoof(const std::string& shaderDir) : shaderDir_(shaderDir), perVertex_(roofProgram(shaderDir, 1)) {}
+const char* GlStoreRoof::patternName(int pattern) {
+    return pattern == 0 ? "one vertex per invocation" : "rows per workgroup, like evaluate.comp";
+}
+
+GlStoreRoof::GlStoreRoof(const std::string& shaderDir)
+    : perVertex_(roofProgram(shaderDir, false)), rowsPerWorkgroup_(roofProgram(shaderDir, true)) {}
 
 void GlStoreRoof::prepare(const SurfaceGrid& grid) {
-    if (grid.span() != sweepRun_) {
-        sweep_ = roofProgram(shaderDir_, grid.span());
-        sweepRun_ = grid.span();
-    }
     if (grid.vertexCount() != grid_.vertexCount() || !positions_) {
         const std::size_t bytes = grid.vertexCount() * sizeof(glm::vec4);
         positions_ = {};
@@ -39,15 +48,20 @@ void GlStoreRoof::prepare(const SurfaceGrid& grid) {
 }
 
 void GlStoreRoof::runPattern(int pattern) {
-    const gl::Program& program = pattern == 0 ? perVertex_ : sweep_;
-    const int run = pattern == 0 ? 1 : sweepRun_;
+    const gl::Program& program = pattern == 0 ? perVertex_ : rowsPerWorkgroup_;
     program.use();
     glUniform2i(program.uniform("uRoofGrid"), grid_.ringCount(), grid_.tubeCount());
     positions_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_POSITIONS);
     tangentsU_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_U);
     tangentsV_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_V);
-    glDispatchCompute(GLuint((grid_.tubeCount() + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE),
-                      GLuint((grid_.ringCount() + run - 1) / run), 1);
+    if (pattern == 0) {
+        glDispatchCompute(GLuint((grid_.tubeCount() + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE),
+                          GLuint(grid_.ringCount()), 1);
+    } else {
+        const int rowsPerGroup = std::max(1, grid_.ringCount() / targetWorkgroups);
+        glUniform1i(program.uniform("uRowsPerGroup"), rowsPerGroup);
+        glDispatchCompute(GLuint((grid_.ringCount() + rowsPerGroup - 1) / rowsPerGroup), 1, 1);
+    }
     glFinish();
 }
 

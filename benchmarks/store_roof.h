@@ -19,15 +19,14 @@ class GlStoreRoof {
 public:
     explicit GlStoreRoof(const std::string& shaderDir);
     void prepare(const SurfaceGrid& grid);  // allocates, and runs both patterns once
-    // 0: one vertex per invocation; 1: each invocation sweeps down a
-    // patch's worth (N - 1) of ring rows, as evaluate.comp does.
+    // 0: one vertex per invocation; 1: evaluate.comp's stores (workgroups of
+    // whole ring rows, invocations striding along each row).
     void runPattern(int pattern);
     static constexpr int patternCount = 2;
+    static const char* patternName(int pattern);
 
 private:
-    std::string shaderDir_;
-    gl::Program perVertex_, sweep_;
-    int sweepRun_ = 0;  // ring rows per invocation sweep_ was built for
+    gl::Program perVertex_, rowsPerWorkgroup_;
     gl::Buffer positions_, tangentsU_, tangentsV_;
     SurfaceGrid grid_{};
 };

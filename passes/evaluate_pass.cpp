@@ -149,7 +149,7 @@ void EvaluatePass::dispatchBands() {
     const GLint firstRow = program_.uniform("uBandFirstRow");
     glUniform1i(program_.uniform("uBandRowStride"), bands_.rowStride);
     // Enough rows per workgroup that one band makes about targetWorkgroups_.
-    const std::int64_t rowsInBand = std::int64_t(grid_.span()) * grid_.cols * std::min(bands_.rowsPerBand, grid_.rows);
+    const std::int64_t rowsInBand = std::int64_t(grid_.span()) * std::min(bands_.rowsPerBand, grid_.rows);
     const int rowsPerGroup = int(std::clamp<std::int64_t>(rowsInBand / targetWorkgroups_, 1, grid_.span()));
     glUniform1i(program_.uniform("uRowsPerGroup"), rowsPerGroup);
     const GLuint rowBlocks = groupsFor(grid_.span(), rowsPerGroup);
@@ -159,7 +159,7 @@ void EvaluatePass::dispatchBands() {
         const auto offset = GLintptr(std::size_t(first) * std::size_t(bands_.rowStride) * sizeof(glm::vec4));
         glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND, pointBands_.id(), offset, blockBytes);
         glUniform1i(firstRow, first);
-        glDispatchCompute(rowBlocks, GLuint(grid_.cols), GLuint(bandRows));
+        glDispatchCompute(rowBlocks, GLuint(bandRows), 1);
     }
 }
 

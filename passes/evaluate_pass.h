@@ -16,9 +16,9 @@ namespace donut {
 // How a kernel covers the grid and where it reads the net: a property of the
 // kernel file, from which the pass sizes its dispatch and picks its inputs.
 enum class EvaluateKernelShape {
-    // One workgroup of EVALUATE_ROW_GROUP_SIZE invocations per (a few ring
-    // rows u, patch), striding along each row; the net in uniform-block
-    // bands (evaluate.comp, production).
+    // One workgroup of EVALUATE_ROW_GROUP_SIZE invocations per few whole
+    // ring rows u, striding along each row; the net in uniform-block bands
+    // (evaluate.comp, production).
     rowPerWorkgroup,
     // One invocation per unique vertex, gl_GlobalInvocationID = (tube, ring),
     // EVALUATE_GROUP_SIZE per workgroup; control points and connectivity in

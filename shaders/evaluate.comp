@@ -1,16 +1,16 @@
 #version 430 core
 // Production evaluation kernel (EvaluateKernelShape::rowPerWorkgroup).
-// One workgroup per (uRowsPerGroup ring rows u, patch): gl_WorkGroupID =
-// (block of rows inside the patch, patch column, patch row inside the band).
-// For each of its rows the workgroup contracts the patch's 4 x 4 control
-// points with B(u) and B'(u) (the same values in every invocation, read from
-// a uniform block), then its invocations stride along the row: invocation l
-// writes v = l, l + G, l + 2G, ... (G = EVALUATE_ROW_GROUP_SIZE), three
-// 4-term sums and three vec4 stores each. The pass picks uRowsPerGroup so
+// One workgroup per uRowsPerGroup whole ring rows u of one patch row:
+// gl_WorkGroupID = (block of rows inside the patch row, patch row inside the
+// band). For each of its rows the workgroup contracts the control columns
+// with B(u) and B'(u) (the same values in every invocation, read from a
+// uniform block), then walks the patches along the row; in each patch its
+// invocations stride along the row: invocation l writes v = l, l + G, ...
+// (G = EVALUATE_ROW_GROUP_SIZE), three 4-term sums and three vec4 stores. The pass picks uRowsPerGroup so
 // there are enough workgroups for the device but not so many that their
 // start-up cost shows (llvmpipe: small N).
 // Why (llvmpipe, measured): neighbouring invocations storing to neighbouring
-// vec4s, each moving forward through memory, streams 2x faster than lanes
+// vec4s, moving forward through whole rows, streams 2x faster than lanes
 // that each write their own run or that step a whole row at a time (TLB);
 // per-lane storage-buffer loads run one lane at a time, uniform-block loads
 // of the same address do not. On a GPU the same layout is a coalesced store.
@@ -39,12 +39,20 @@ layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 po
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
 
+// Control column m of the band's patch row r, contracted down its 4 control
+// rows with weights w: sum_i w_i P[r + i][m].
+vec3 contractColumn(int firstPoint, int m, vec4 w) {
+    return w.x * bandPoints[firstPoint + m].xyz + w.y * bandPoints[firstPoint + uBandRowStride + m].xyz +
+           w.z * bandPoints[firstPoint + 2 * uBandRowStride + m].xyz +
+           w.w * bandPoints[firstPoint + 3 * uBandRowStride + m].xyz;
+}
+
 void main() {
     int span = gridSpan();
-    int patchCol = int(gl_WorkGroupID.y);
-    int bandRow = int(gl_WorkGroupID.z);
+    int cols = uGrid.y;
+    int bandRow = int(gl_WorkGroupID.y);
     int patchRow = uBandFirstRow + bandRow;
-    int firstPoint = bandRow * uBandRowStride + patchCol;
+    int firstPoint = bandRow * uBandRowStride;
     int firstRow = int(gl_WorkGroupID.x) * uRowsPerGroup;
     int endRow = min(firstRow + uRowsPerGroup, span);
     float dt = 1.0 / float(span);
@@ -52,26 +60,31 @@ void main() {
     for (int rowInPatch = firstRow; rowInPatch < endRow; ++rowInPatch) {
         float u = float(rowInPatch) / float(span);
         vec4 bu = bsplineBasis(u), du = bsplineDerivative(u);
-        vec3 row[4], rowDu[4];  // indexed by j, the column of the patch
-        for (int j = 0; j < 4; ++j) {
-            vec3 p0 = bandPoints[firstPoint + j].xyz;
-            vec3 p1 = bandPoints[firstPoint + uBandRowStride + j].xyz;
-            vec3 p2 = bandPoints[firstPoint + 2 * uBandRowStride + j].xyz;
-            vec3 p3 = bandPoints[firstPoint + 3 * uBandRowStride + j].xyz;
-            row[j] = bu.x * p0 + bu.y * p1 + bu.z * p2 + bu.w * p3;
-            rowDu[j] = du.x * p0 + du.y * p1 + du.z * p2 + du.w * p3;
-        }
-        // The patch's vertices of this ring row are contiguous (no wrap inside).
-        int rowStart = (patchRow * span + rowInPatch) * gridTubeCount() + patchCol * span;
-        for (int k = int(gl_LocalInvocationID.x); k < span; k += EVALUATE_ROW_GROUP_SIZE) {
-            float v = float(k) * dt;
-            vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v);
-            vec3 position = bv.x * row[0] + bv.y * row[1] + bv.z * row[2] + bv.w * row[3];
-            vec3 tangentU = bv.x * rowDu[0] + bv.y * rowDu[1] + bv.z * rowDu[2] + bv.w * rowDu[3];
-            vec3 tangentV = dv.x * row[0] + dv.y * row[1] + dv.z * row[2] + dv.w * row[3];
-            positions[rowStart + k] = vec4(position, 1.0);
-            tangentsU[rowStart + k] = vec4(tangentU, 0.0);
-            tangentsV[rowStart + k] = vec4(tangentV, 0.0);
+        // Patch column c uses contracted control columns c .. c+3: slide the
+        // window, so each column is loaded once per ring row, not 4 times.
+        vec3 q0 = contractColumn(firstPoint, 0, bu), q1 = contractColumn(firstPoint, 1, bu);
+        vec3 q2 = contractColumn(firstPoint, 2, bu);
+        vec3 d0 = contractColumn(firstPoint, 0, du), d1 = contractColumn(firstPoint, 1, du);
+        vec3 d2 = contractColumn(firstPoint, 2, du);
+        int rowStart = (patchRow * span + rowInPatch) * gridTubeCount();
+        for (int patchCol = 0; patchCol < cols; ++patchCol) {
+            vec3 q3 = contractColumn(firstPoint, patchCol + 3, bu);
+            vec3 d3 = contractColumn(firstPoint, patchCol + 3, du);
+            // The patch's vertices of this ring row are contiguous, and so
+            // are consecutive patches': the workgroup writes whole rows.
+            int segment = rowStart + patchCol * span;
+            for (int k = int(gl_LocalInvocationID.x); k < span; k += EVALUATE_ROW_GROUP_SIZE) {
+                float v = float(k) * dt;
+                vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v);
+                vec3 position = bv.x * q0 + bv.y * q1 + bv.z * q2 + bv.w * q3;
+                vec3 tangentU = bv.x * d0 + bv.y * d1 + bv.z * d2 + bv.w * d3;
+                vec3 tangentV = dv.x * q0 + dv.y * q1 + dv.z * q2 + dv.w * q3;
+                positions[segment + k] = vec4(position, 1.0);
+                tangentsU[segment + k] = vec4(tangentU, 0.0);
+                tangentsV[segment + k] = vec4(tangentV, 0.0);
+            }
+            q0 = q1; q1 = q2; q2 = q3;
+            d0 = d1; d1 = d2; d2 = d3;
         }
     }
 }
