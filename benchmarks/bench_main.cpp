@@ -185,8 +185,8 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
                   "llvmpipe it does not count compute or vertex work (reads ~0 ms)");
     benchmark::AddCustomContext(
         "store_roof", "pct_of_store_roof = bytes written per second / the roof of the same kind measured in this run "
-                      "for the same vertex count: gl = streaming-write compute kernel (faster of per-vertex and "
-                      "sweep store patterns), cpu = std::fill of the three arrays on cpu_threads threads");
+                      "for the same grid: gl = streaming-write compute kernel (faster of one vertex per invocation "
+                      "and evaluate.comp's store pattern), cpu = std::fill of the three arrays on cpu_threads threads");
     benchmark::AddCustomContext("vertices", "unique surface vertices per evaluation (rows*cols*(N-1)^2); bytes "
                                             "count what is written (the seed technique writes seams twice)");
     benchmark::AddCustomContext("memory_budget_mib", std::to_string(session().limits.memoryBudgetBytes >> 20));
