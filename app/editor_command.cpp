@@ -3,13 +3,16 @@
 #include "editor/app/editor_session.h"
 #include "editor/core/autosave.h"
 
+#include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "input/bindings_file.h"
 #include "input/default_bindings.h"
 #include "input/editor_actions.h"
+#include "input/legend.h"
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <regex>
 
 namespace donut::app {
@@ -39,6 +42,7 @@ void addEditorOptions(CLI::App& cli, EditorOptions& o) {
     cli.add_option("--record", o.recordPath, "Record the session's input as a trace");
     cli.add_option("--size", o.size, "Window (or headless image) size WIDTHxHEIGHT")->capture_default_str();
     cli.add_option("--bindings-file", o.bindingsPath, "Bindings JSON (default: config/bindings.json)");
+    cli.add_flag("--bindings", o.printBindings, "Print the binding legend (action -> inputs) of the bindings file and exit");
     cli.add_option("--config", o.configPath, "Render settings JSON (default: config/render.json)");
     cli.add_option("--bump", o.bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
     cli.add_flag("--no-bump", o.noBump, "Start with bump mapping off and no texture");
@@ -48,7 +52,23 @@ void addEditorOptions(CLI::App& cli, EditorOptions& o) {
     cli.add_option("--gamepad-mappings", o.gamepadMappingsPath, "Extra SDL_GameControllerDB mappings file");
 }
 
+namespace {
+
+// `donut --bindings`: the legend of the file in force. A bad file is an error
+// here (exit 1), where the editor would warn and keep the defaults.
+int printBindingLegend(const EditorOptions& o, const Logger& log) {
+    const std::string path = resolveConfigPath(o.bindingsPath, "bindings.json");
+    const input::BindingSet bindings =
+        std::filesystem::exists(path) ? input::parseBindings(readFile(path), path, input::editorActions())
+                                      : input::loadBindingsOr(path, input::editorActions(), input::defaultBindings(), log);
+    fmt::print("{}", input::formatLegend(input::bindingLegend(bindings, input::editorActions(), {}, {})));
+    return 0;
+}
+
+}  // namespace
+
 int runEditor(const EditorOptions& o, const Logger& log) {
+    if (o.printBindings) return printBindingLegend(o, log);
     editor::SessionDesc desc;
     desc.net = loadNetOrDefault(o.common);
     desc.settings.level = o.common.tessellation;

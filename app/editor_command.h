@@ -22,6 +22,7 @@ struct EditorOptions {
     std::string recordPath;
     std::string size = "1280x720";
     std::string bindingsPath;
+    bool printBindings = false;  // --bindings: print the legend and exit
     std::string configPath;
     std::string bumpPath;
     bool noBump = false;
