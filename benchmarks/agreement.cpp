@@ -26,7 +26,7 @@ AgreementReport checkAgreement(const std::string& shaderDir) {
                 evaluators[e]->prepare(net, level);
                 const SurfaceSamples samples = evaluators[e]->result();
                 const double exact = maxErrorAgainstExact(net, samples);
-                const double toProduction = production ? maxDifference(net, samples, *production) : 0.0;
+                const double toProduction = production ? maxSampleDifference(net, samples, *production) : 0.0;
                 if (!production) production = samples;
                 report.worstAgainstExact = std::max(report.worstAgainstExact, exact);
                 report.worstAgainstProduction = std::max(report.worstAgainstProduction, toProduction);

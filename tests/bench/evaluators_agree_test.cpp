@@ -24,6 +24,6 @@ TEST_CASE("benchmark evaluators: a 64 x 64 net (4096 patches, several uniform ba
         INFO(entry.name);
         auto evaluator = entry.create(test::shaderDir());
         evaluator->prepare(net, 5);
-        CHECK(bench::maxErrorAgainstExact(net, evaluator->result(), 7) < bench::agreementTolerance);
+        CHECK(maxErrorAgainstExact(net, evaluator->result(), 7) < bench::agreementTolerance);
     }
 }

@@ -1,11 +1,11 @@
 #include "engine/basis.h"
 #include "engine/control_net.h"
 #include "engine/cpu_evaluator.h"
+#include "engine/sample_nets.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
-#include <random>
 
 using namespace donut;
 
@@ -56,14 +56,6 @@ TEST_CASE("basis: the segments join with C2 continuity", "[basis]") {
 }
 
 namespace {
-
-ControlNet randomNet(int rows, int cols, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> coord(-5.0f, 5.0f);
-    std::vector<glm::vec3> points;
-    for (int i = 0; i < rows * cols; ++i) points.emplace_back(coord(rng), coord(rng), coord(rng));
-    return ControlNet(rows, cols, points);
-}
 
 void requireClose(const glm::dvec3& a, const glm::dvec3& b, double tolerance) {
     INFO("a = (" << a.x << ", " << a.y << ", " << a.z << "), b = (" << b.x << ", " << b.y << ", " << b.z << ")");

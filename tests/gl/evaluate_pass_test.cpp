@@ -1,41 +1,13 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
+#include "engine/sample_nets.h"
+#include "engine/surface_error.h"
 #include "gl_fixture.h"
 #include "passes/evaluate_pass.h"
 
 #include <glm/geometric.hpp>
 
-#include <random>
-
 using namespace donut;
-
-namespace {
-
-ControlNet randomNet(int rows, int cols, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> coord(-6.0f, 6.0f);
-    std::vector<glm::vec3> points;
-    for (int i = 0; i < rows * cols; ++i) points.emplace_back(coord(rng), coord(rng), coord(rng));
-    return ControlNet(rows, cols, points);
-}
-
-// Largest error of the GPU read-back against the exact (double) formula at
-// every vertex, relative to the net's extent (tangents scale with it too).
-double maxRelativeError(const ControlNet& net, const SurfaceSamples& gpu) {
-    double worst = 0.0;
-    const double scale = net.extent();
-    for (int a = 0; a < gpu.grid.ringCount(); ++a)
-        for (int b = 0; b < gpu.grid.tubeCount(); ++b) {
-            const auto exact = evaluateGridVertex(net, gpu.grid, a, b);
-            const auto i = gpu.grid.globalIndex(a, b);
-            worst = std::max(worst, glm::length(glm::dvec3(glm::vec3(gpu.positions[i])) - exact.position) / scale);
-            worst = std::max(worst, glm::length(glm::dvec3(glm::vec3(gpu.tangentsU[i])) - exact.tangentU) / scale);
-            worst = std::max(worst, glm::length(glm::dvec3(glm::vec3(gpu.tangentsV[i])) - exact.tangentV) / scale);
-        }
-    return worst;
-}
-
-}  // namespace
 
 TEST_CASE("evaluate pass: GPU read-back equals the CPU evaluation", "[evaluate]") {
     test::GlErrorGuard guard;
@@ -46,7 +18,7 @@ TEST_CASE("evaluate pass: GPU read-back equals the CPU evaluation", "[evaluate]"
             REQUIRE(pass.evaluate(net, level));
             const SurfaceSamples gpu = pass.readBack();
             REQUIRE(gpu.positions.size() == std::size_t(net.patchCount()) * std::size_t((level - 1) * (level - 1)));
-            CHECK(maxRelativeError(net, gpu) < 1e-5);
+            CHECK(maxErrorAgainstExact(net, gpu) < 1e-5);
         }
 }
 
@@ -58,13 +30,13 @@ TEST_CASE("evaluate pass: re-evaluates only when the net or the level changes", 
     CHECK_FALSE(pass.evaluate(net, 9));
     net.setPoint(5, glm::vec3(1.0f, 2.0f, 3.0f));
     CHECK(pass.evaluate(net, 9));
-    CHECK(maxRelativeError(net, pass.readBack()) < 1e-5);
+    CHECK(maxErrorAgainstExact(net, pass.readBack()) < 1e-5);
     CHECK(pass.evaluate(net, 12));  // a new level reallocates
     CHECK(pass.grid().level == 12);
-    CHECK(maxRelativeError(net, pass.readBack()) < 1e-5);
+    CHECK(maxErrorAgainstExact(net, pass.readBack()) < 1e-5);
     const ControlNet other = randomNet(6, 9, 7);  // a new topology
     CHECK(pass.evaluate(other, 12));
-    CHECK(maxRelativeError(other, pass.readBack()) < 1e-5);
+    CHECK(maxErrorAgainstExact(other, pass.readBack()) < 1e-5);
 }
 
 TEST_CASE("evaluate pass: a level out of range is refused and the previous surface stays", "[evaluate]") {

@@ -1,0 +1,50 @@
+#include "surface_error.h"
+
+#include "cpu_evaluator.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace donut {
+
+namespace {
+
+double distance(const glm::vec4& a, const glm::dvec3& b) { return glm::length(glm::dvec3(glm::vec3(a)) - b); }
+
+bool sameGrid(const SurfaceGrid& a, const SurfaceGrid& b) {
+    return a.rows == b.rows && a.cols == b.cols && a.level == b.level;
+}
+
+}  // namespace
+
+double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples, std::size_t stride) {
+    const SurfaceGrid& grid = samples.grid;
+    if (!sameGrid(grid, SurfaceGrid{net.rows(), net.cols(), grid.level}) || samples.positions.size() != grid.vertexCount() ||
+        samples.tangentsU.size() != grid.vertexCount() || samples.tangentsV.size() != grid.vertexCount())
+        return std::numeric_limits<double>::infinity();
+    double worst = 0.0;
+    auto check = [&](std::size_t i) {
+        const int ring = int(i / std::size_t(grid.tubeCount())), tube = int(i % std::size_t(grid.tubeCount()));
+        const SurfacePoint exact = evaluateGridVertex(net, grid, ring, tube);
+        worst = std::max({worst, distance(samples.positions[i], exact.position),
+                          distance(samples.tangentsU[i], exact.tangentU), distance(samples.tangentsV[i], exact.tangentV)});
+    };
+    const std::size_t count = grid.vertexCount();
+    for (std::size_t i = 0; i < count; i += std::max<std::size_t>(stride, 1)) check(i);
+    check(count - 1);
+    return worst / net.extent();
+}
+
+double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const SurfaceSamples& b) {
+    if (!sameGrid(a.grid, b.grid) || a.positions.size() != b.positions.size()) return std::numeric_limits<double>::infinity();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.positions.size(); ++i)
+        worst = std::max({worst, double(glm::length(a.positions[i] - b.positions[i])),
+                          double(glm::length(a.tangentsU[i] - b.tangentsU[i])),
+                          double(glm::length(a.tangentsV[i] - b.tangentsV[i]))});
+    return worst / net.extent();
+}
+
+}  // namespace donut

@@ -1,0 +1,20 @@
+#pragma once
+// How far an evaluation is from the truth or from another evaluation, as a
+// fraction of the net's extent (tangents scale with the net too).
+#include "control_net.h"
+#include "surface_samples.h"
+
+#include <cstddef>
+
+namespace donut {
+
+// Largest distance of position, t_u or t_v from the exact (double) formula,
+// over every `stride`-th vertex and the last; infinity when the samples'
+// grid does not belong to the net or is incomplete.
+double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples, std::size_t stride = 1);
+
+// Largest distance between two evaluations of the same grid; infinity when
+// the grids differ.
+double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const SurfaceSamples& b);
+
+}  // namespace donut
