@@ -219,6 +219,16 @@ private:
         FrameStats stats;
         int width = 0, height = 0;
         const auto readBack = [&] { return readFramebuffer(width, height); };
+        // The scene, then the panel and HUD over it, into the bound framebuffer.
+        const auto drawWithPanel = [&] {
+            renderer.draw(editor_);
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            panel.draw(editor_, input_, stats, autosave_, log_);
+            ImGui::Render();
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        };
         if (!replay_) liveStart_ = glfwGetTime();
         while (!window.shouldClose()) {
             window.framebufferSize(width, height);
@@ -243,13 +253,7 @@ private:
 
             glBindFramebuffer(GL_FRAMEBUFFER, 0);
             glViewport(0, 0, width, height);
-            renderer.draw(editor_);
-            ImGui_ImplOpenGL3_NewFrame();
-            ImGui_ImplGlfw_NewFrame();
-            ImGui::NewFrame();
-            panel.draw(editor_, input_, stats, autosave_, log_);
-            ImGui::Render();
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            drawWithPanel();
             screenshotIfAsked(readBack);
             window.swapBuffers();
         }
@@ -261,15 +265,7 @@ private:
             glViewport(0, 0, width, height);
             renderer.prepare(editor_);
             // Twice: auto-sized ImGui windows settle one frame late.
-            for (int pass = 0; pass < 2; ++pass) {
-                renderer.draw(editor_);
-                ImGui_ImplOpenGL3_NewFrame();
-                ImGui_ImplGlfw_NewFrame();
-                ImGui::NewFrame();
-                panel.draw(editor_, input_, stats, autosave_, log_);
-                ImGui::Render();
-                ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            }
+            for (int pass = 0; pass < 2; ++pass) drawWithPanel();
             return readFramebuffer(width, height);
         };
         int code = 0;

@@ -130,9 +130,7 @@ TEST_CASE("export: bad arguments give one clear line, exit non-zero and write no
     const auto dir = test::scratchDir("export_bad");
     const auto out = (dir / "x.obj").string();
     std::ofstream(dir / "bad.json") << "{\"rows\": 4, \"cols\": 4, \"points\": [[1,2,3]]}";
-    const struct {
-        std::string args, message;
-    } cases[] = {
+    const std::vector<test::FailingRun> cases = {
         {"export --out " + out + " --tess 1", "tessellation level 1 is below the minimum 2"},
         {"export --out " + out + " --tess 99999", "is above the maximum"},
         {"export --out " + out + " --tess many", "--tess"},
@@ -142,12 +140,6 @@ TEST_CASE("export: bad arguments give one clear line, exit non-zero and write no
         {"export --out " + out + " --net " + (dir / "bad.json").string(), "expected rows x cols = 4 x 4 = 16 points, got 1"},
         {"export", "--out is required"},
     };
-    for (const auto& c : cases) {
-        const auto run = test::runDonut(c.args);
-        INFO(c.args << "\n" << run.output);
-        CHECK(run.exitCode != 0);
-        CHECK_THAT(run.output, Catch::Contains(c.message));
-        CHECK(std::count(run.output.begin(), run.output.end(), '\n') == 1);
-    }
+    test::checkEachFailsWithOneLine(cases);
     CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);  // only bad.json
 }

@@ -77,9 +77,7 @@ TEST_CASE("render command: an unusable bump file warns and renders without bump"
 TEST_CASE("render command: bad arguments fail with one line and no file", "[render]") {
     const auto dir = test::scratchDir("render_bad_args");
     const auto out = (dir / "x.png").string();
-    const struct {
-        std::string args, message;
-    } cases[] = {
+    const std::vector<test::FailingRun> cases = {
         {"render --out " + out + " --size 12", "--size '12': expected WIDTHxHEIGHT"},
         {"render --out " + out + " --size 0x10", "image size 0 x 10 is out of range"},
         {"render --out " + (dir / "x.jpg").string(), "must be a .png file"},
@@ -88,12 +86,6 @@ TEST_CASE("render command: bad arguments fail with one line and no file", "[rend
         {"render --out " + out + " --samples 64", "samples per pixel is out of range"},
         {"render --out /nonexistent-dir/x.png --size 16x16", "cannot write '/nonexistent-dir/x.png'"},
     };
-    for (const auto& c : cases) {
-        const auto run = test::runDonut(c.args);
-        INFO(c.args << "\n" << run.output);
-        CHECK(run.exitCode != 0);
-        CHECK_THAT(run.output, Catch::Contains(c.message));
-        CHECK(std::count(run.output.begin(), run.output.end(), '\n') == 1);
-    }
+    test::checkEachFailsWithOneLine(cases);
     CHECK(std::filesystem::is_empty(dir));
 }

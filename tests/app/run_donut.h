@@ -1,9 +1,13 @@
 #pragma once
 // Runs the real `donut` binary and captures its exit code and output.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace donut::test {
 
@@ -23,6 +27,22 @@ inline RunResult runDonut(const std::string& arguments) {
     const int status = ::pclose(pipe);
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
+}
+
+struct FailingRun {
+    std::string args;
+    std::string message;  // part of the one line the run must print
+};
+
+// Every run fails (non-zero exit) with exactly one line containing its message.
+inline void checkEachFailsWithOneLine(const std::vector<FailingRun>& runs) {
+    for (const auto& c : runs) {
+        const auto run = runDonut(c.args);
+        INFO(c.args << "\n" << run.output);
+        CHECK(run.exitCode != 0);
+        CHECK_THAT(run.output, Catch::Contains(c.message));
+        CHECK(std::count(run.output.begin(), run.output.end(), '\n') == 1);
+    }
 }
 
 }  // namespace donut::test
