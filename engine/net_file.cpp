@@ -22,10 +22,13 @@ int readSize(const Json& doc, const char* key, const std::string& source) {
     const Json& value = doc[key];
     if (!value.is_number_integer())
         fail(source, key, fmt::format("expected an integer 4..256, got {}", value.type_name()));
-    const auto n = value.get<long long>();
-    if (n < ControlNet::minSize || n > ControlNet::maxSize)
-        fail(source, key, fmt::format("{} is out of range ({}..{})", n, ControlNet::minSize, ControlNet::maxSize));
-    return int(n);
+    // Unsigned values above the signed range would wrap in get<long long>().
+    const bool inRange = value.is_number_unsigned() ? value.get<unsigned long long>() <= ControlNet::maxSize
+                                                    : value.get<long long>() <= ControlNet::maxSize;
+    if (!inRange || value.get<long long>() < ControlNet::minSize)
+        fail(source, key,
+             fmt::format("{} is out of range ({}..{})", value.dump(), ControlNet::minSize, ControlNet::maxSize));
+    return value.get<int>();
 }
 
 }  // namespace

@@ -46,8 +46,9 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum sev
     if (isError) ++state->errors;
     const std::string text = fmt::format("GL {} ({}, id {}): {}", typeName(type), sourceName(source), id,
                                          std::string_view(message, length < 0 ? std::strlen(message) : std::size_t(length)));
+    // --gl-debug asks for every message, so notifications are shown (info).
     if (isError) state->log->error(text);
-    else if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) state->log->debug(text);
+    else if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) state->log->info(text);
     else state->log->warning(text);
 }
 
@@ -93,6 +94,11 @@ void GlContext::finishSetUp(void* (*getProc)(const char*), const ContextDesc& de
         glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // messages arrive on the calling thread, in order
         glDebugMessageCallback(onDebugMessage, debug_.get());
         glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+        // One message of our own, so the route to the log is visible even on a
+        // driver that has nothing to say (llvmpipe is quiet).
+        const std::string marker = fmt::format("KHR_debug messages are logged ({}, {})", info_.renderer, info_.platform);
+        glDebugMessageInsert(GL_DEBUG_SOURCE_APPLICATION, GL_DEBUG_TYPE_MARKER, 1, GL_DEBUG_SEVERITY_NOTIFICATION,
+                             GLsizei(marker.size()), marker.c_str());
     }
 }
 

@@ -143,3 +143,14 @@ TEST_CASE("export: bad arguments give one clear line, exit non-zero and write no
     test::checkEachFailsWithOneLine(cases);
     CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);  // only bad.json
 }
+
+TEST_CASE("export: --gl-debug routes KHR_debug messages to the log", "[export]") {
+    const auto dir = test::scratchDir("export_gl_debug");
+    const auto out = (dir / "donut.obj").string();
+    const auto withDebug = test::runDonut("export --gl-debug --tess 4 --out " + out);
+    INFO(withDebug.output);
+    REQUIRE(withDebug.exitCode == 0);
+    CHECK_THAT(withDebug.output, Catch::Contains("GL marker (application, id 1): KHR_debug messages are logged"));
+    const auto without = test::runDonut("export --tess 4 --out " + out);
+    CHECK_THAT(without.output, !Catch::Contains("GL marker"));
+}

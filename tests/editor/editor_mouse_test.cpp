@@ -129,3 +129,28 @@ TEST_CASE("a point hidden by the surface is picked only with x-ray") {
     }
     REQUIRE(hiddenChecked > 0);  // from above, the far bottom points are behind the donut
 }
+
+TEST_CASE("a window minimised to 0 x 0 keeps the editor running and its net intact") {
+    EditorDriver d;
+    d.tap("tab");  // point 0 selected while the window was open
+    d.editor.setViewport({0, 0});
+    d.snap.mouse.windowSize = {0.0f, 0.0f};
+    // Keyboard edits still apply (camera-relative: right = world +y)...
+    d.hold("right", 0.5);
+    requireNear(d.editor.net().point(0), {2.0f, 3.0f, -2.0f});
+    const ControlNet afterNudge = d.editor.net();
+    // ...while mouse events pick nothing and move nothing (no division by a
+    // zero-sized viewport, no NaN in the net).
+    d.mouseTo({0.0f, 0.0f});
+    d.mouseButton(true);
+    d.mouseTo({10.0f, 10.0f});
+    d.mouseButton(false);
+    REQUIRE_FALSE(d.editor.hovered());
+    REQUIRE_FALSE(d.editor.grabbing());
+    REQUIRE(d.editor.net() == afterNudge);
+    // Restored: picking works again.
+    d.editor.setViewport({800, 600});
+    d.snap.mouse.windowSize = {800.0f, 600.0f};
+    d.mouseTo(d.pixelOf(1));
+    REQUIRE(d.editor.hovered() == 1);
+}

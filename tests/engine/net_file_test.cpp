@@ -47,6 +47,10 @@ TEST_CASE("net file: every bad input is refused with where and why", "[netfile]"
                       Contains("a.json: points: expected rows x cols = 4 x 4 = 16 points, got 15"));
     CHECK_THROWS_WITH(parseNet(netJson(3, 4, points(12)), "a.json"), Contains("a.json: rows: 3 is out of range (4..256)"));
     CHECK_THROWS_WITH(parseNet(netJson(4, 300, points(1200)), "a.json"), Contains("a.json: cols: 300 is out of range"));
+    CHECK_THROWS_WITH(parseNet("{\"rows\": 18446744073709551615, \"cols\": 4, \"points\": []}", "a.json"),
+                      Contains("a.json: rows: 18446744073709551615 is out of range (4..256)"));
+    CHECK_THROWS_WITH(parseNet("{\"rows\": -9223372036854775808, \"cols\": 4, \"points\": []}", "a.json"),
+                      Contains("a.json: rows: -9223372036854775808 is out of range (4..256)"));
     CHECK_THROWS_WITH(parseNet("{\"rows\": 4.5, \"cols\": 4, \"points\": []}", "a.json"),
                       Contains("a.json: rows: expected an integer 4..256, got number"));
     CHECK_THROWS_WITH(parseNet("{\"cols\": 4, \"points\": []}", "a.json"), Contains("a.json: rows: missing"));
