@@ -64,6 +64,7 @@ NetSymmetry::NetSymmetry(const ControlNet& net) {
 
 std::string NetSymmetry::describe() const {
     if (trivial()) return "the net has none of the donut's symmetries (x, y, z mirrors, 90-degree turn about z)";
+    if (maps_.size() == 16) return "all 16 of the donut's symmetries (x, y, z mirrors and 90-degree turns about z)";
     std::string names;
     for (std::size_t k = 1; k < maps_.size(); ++k) names += (k > 1 ? "; " : "") + maps_[k].name;
     return fmt::format("{} of the donut's 16 symmetries: {}", maps_.size(), names);
