@@ -10,13 +10,10 @@
 #define BINDING_POSITIONS 2
 #define BINDING_TANGENTS_U 3
 #define BINDING_TANGENTS_V 4
-#define BINDING_SCRATCH 5
-#define BINDING_OVERLAY_POINTS 6 /* overlay.vert: the control points */
+#define BINDING_OVERLAY_POINTS 5 /* overlay.vert: the control points */
 
 /* Uniform blocks */
-#define BINDING_FRAME_UNIFORMS 0
-#define BINDING_MATERIAL_UNIFORMS 1
-#define BINDING_CONTROL_POINT_BAND 2 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
+#define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
 
 /* Transform feedback buffers (the benchmarks' vertex-shader evaluator) */
 #define XFB_BUFFER_POSITIONS 0
