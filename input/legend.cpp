@@ -15,7 +15,10 @@ std::string describeBinding(const Binding& b) {
         text += b.path->displayName();
     } else {
         std::string parts;
-        for (const auto& p : b.composite->parts) parts += (parts.empty() ? "" : "/") + p.displayName();
+        for (const auto& p : b.composite->parts) {
+            if (!parts.empty()) parts += '/';
+            parts += p.displayName();
+        }
         text += parts;
     }
     using T = TriggerSpec::Type;

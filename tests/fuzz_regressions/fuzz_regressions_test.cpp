@@ -28,7 +28,7 @@ namespace {
 
 std::vector<fs::path> inputsOf(const std::string& target) {
     std::vector<fs::path> files;
-    for (const fs::path dir : {fs::path(DONUT_FUZZ_REGRESSIONS_DIR) / target, fs::path(DONUT_FUZZ_CORPUS_DIR) / target})
+    for (const fs::path& dir : {fs::path(DONUT_FUZZ_REGRESSIONS_DIR) / target, fs::path(DONUT_FUZZ_CORPUS_DIR) / target})
         if (fs::is_directory(dir))
             for (const auto& entry : fs::directory_iterator(dir))
                 if (entry.is_regular_file()) files.push_back(entry.path());
