@@ -1,6 +1,7 @@
 // GL-side faults at start-up and at run time: a kernel that does not compile
 // is reported by file and line and gives no pass; a tessellation level above
 // the GPU memory budget is refused with the reason and the previous level stays.
+#include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "gl_fixture.h"
 #include "passes/evaluate_pass.h"
@@ -15,10 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
+// The file's bytes (engine's readFile, which names the path if it fails).
+std::string readText(const fs::path& path) { return readFile(path.string()); }
 
 void writeText(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 

@@ -1,5 +1,6 @@
 // A save that fails (full device, read-only place) reports why and leaves
 // both the previous file and no stray temporary behind. Works as root too.
+#include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "engine/net_file.h"
 #include "support/scratch_dir.h"
@@ -18,10 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
+// The file's bytes (engine's readFile, which names the path if it fails).
+std::string readText(const fs::path& path) { return readFile(path.string()); }
 
 int fileCount(const fs::path& dir) {
     int n = 0;
