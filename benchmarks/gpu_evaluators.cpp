@@ -67,10 +67,7 @@ void SeedVertexShaderEvaluator::prepare(const ControlNet& net, int level) {
     for (int i = 0; i < net.pointCount(); ++i) points[std::size_t(i)] = glm::vec4(net.point(i), 1.0f);
     points_ = gl::Buffer({"seed control points", points.size() * sizeof(glm::vec4), points.data(), GL_STATIC_DRAW});
     grid_ = SurfaceGrid{net.rows(), net.cols(), level};
-    const std::size_t bytes = std::size_t(net.patchCount()) * std::size_t(level * level) * sizeof(glm::vec4);
-    positions_ = gl::Buffer({"seed positions", bytes, nullptr, GL_DYNAMIC_COPY});
-    tangentsU_ = gl::Buffer({"seed tangents u", bytes, nullptr, GL_DYNAMIC_COPY});
-    tangentsV_ = gl::Buffer({"seed tangents v", bytes, nullptr, GL_DYNAMIC_COPY});
+    captured_.allocate(std::size_t(net.patchCount()) * std::size_t(level * level), "seed");
     run();
 }
 
@@ -78,9 +75,7 @@ void SeedVertexShaderEvaluator::run() {
     program_.use();
     glUniform3i(program_.uniform("uGrid"), grid_.rows, grid_.cols, grid_.level);
     points_.bindBase(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND);
-    positions_.bindBase(GL_TRANSFORM_FEEDBACK_BUFFER, XFB_BUFFER_POSITIONS);
-    tangentsU_.bindBase(GL_TRANSFORM_FEEDBACK_BUFFER, XFB_BUFFER_TANGENTS_U);
-    tangentsV_.bindBase(GL_TRANSFORM_FEEDBACK_BUFFER, XFB_BUFFER_TANGENTS_V);
+    captured_.bindTransformFeedback();
     glBindVertexArray(vertexArray_.id());
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glEnable(GL_RASTERIZER_DISCARD);
@@ -100,21 +95,20 @@ std::size_t SeedVertexShaderEvaluator::bytesWritten() const {
 SurfaceSamples SeedVertexShaderEvaluator::result() {
     // Captured patch by patch, N x N each; pick every unique vertex from the
     // patch that owns it (i, j < N - 1).
-    const auto positions = positions_.read<glm::vec4>();
-    const auto tangentsU = tangentsU_.read<glm::vec4>();
-    const auto tangentsV = tangentsV_.read<glm::vec4>();
+    SurfaceSamples captured;
+    captured_.readInto(captured);
     SurfaceSamples samples;
     samples.resize(grid_);
     const int span = grid_.span(), level = grid_.level;
     for (int ring = 0; ring < grid_.ringCount(); ++ring)
         for (int tube = 0; tube < grid_.tubeCount(); ++tube) {
             const int patch = (ring / span) * grid_.cols + tube / span;
-            const std::size_t captured = std::size_t(patch) * std::size_t(level * level) +
+            const std::size_t at = std::size_t(patch) * std::size_t(level * level) +
                                          std::size_t((ring % span) * level + tube % span);
             const std::size_t index = grid_.globalIndex(ring, tube);
-            samples.positions[index] = positions[captured];
-            samples.tangentsU[index] = tangentsU[captured];
-            samples.tangentsV[index] = tangentsV[captured];
+            samples.positions[index] = captured.positions[at];
+            samples.tangentsU[index] = captured.tangentsU[at];
+            samples.tangentsV[index] = captured.tangentsV[at];
         }
     return samples;
 }

@@ -3,8 +3,10 @@
 // seed's vertex shader + transform feedback technique.
 #include "passes/evaluate_pass.h"
 #include "passes/gl/buffer.h"
+#include "passes/surface_buffers.h"
 #include "passes/gl/object.h"
 #include "passes/gl/program.h"
+#include "passes/surface_buffers.h"
 #include "surface_evaluator.h"
 
 #include <optional>
@@ -38,7 +40,8 @@ private:
     // complete one even with the rasterizer discarded: 1 x 1 colour.
     gl::RenderbufferName colour_;
     gl::FramebufferName framebuffer_;
-    gl::Buffer points_, positions_, tangentsU_, tangentsV_;
+    gl::Buffer points_;
+    SurfaceBuffers captured_;  // patch by patch, N x N each (seams twice)
     SurfaceGrid grid_{};
 };
 

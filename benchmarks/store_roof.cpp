@@ -34,15 +34,7 @@ GlStoreRoof::GlStoreRoof(const std::string& shaderDir)
     : perVertex_(roofProgram(shaderDir, false)), rowsPerWorkgroup_(roofProgram(shaderDir, true)) {}
 
 void GlStoreRoof::prepare(const SurfaceGrid& grid) {
-    if (grid.vertexCount() != grid_.vertexCount() || !positions_) {
-        const std::size_t bytes = grid.vertexCount() * sizeof(glm::vec4);
-        positions_ = {};
-        tangentsU_ = {};
-        tangentsV_ = {};
-        positions_ = gl::Buffer({"roof positions", bytes, nullptr, GL_DYNAMIC_COPY});
-        tangentsU_ = gl::Buffer({"roof tangents u", bytes, nullptr, GL_DYNAMIC_COPY});
-        tangentsV_ = gl::Buffer({"roof tangents v", bytes, nullptr, GL_DYNAMIC_COPY});
-    }
+    if (grid.vertexCount() != outputs_.vertexCount() || !outputs_) outputs_.allocate(grid.vertexCount(), "roof");
     grid_ = grid;
     for (int pattern = 0; pattern < patternCount; ++pattern) runPattern(pattern);  // JIT + first touch
 }
@@ -51,9 +43,7 @@ void GlStoreRoof::runPattern(int pattern) {
     const gl::Program& program = pattern == 0 ? perVertex_ : rowsPerWorkgroup_;
     program.use();
     glUniform2i(program.uniform("uRoofGrid"), grid_.ringCount(), grid_.tubeCount());
-    positions_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_POSITIONS);
-    tangentsU_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_U);
-    tangentsV_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_V);
+    outputs_.bindStorage();
     if (pattern == 0) {
         glDispatchCompute(GLuint((grid_.tubeCount() + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE),
                           GLuint(grid_.ringCount()), 1);

@@ -6,6 +6,7 @@
 #include "engine/surface_grid.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
+#include "passes/surface_buffers.h"
 
 #include <glm/vec4.hpp>
 
@@ -27,7 +28,7 @@ public:
 
 private:
     gl::Program perVertex_, rowsPerWorkgroup_;
-    gl::Buffer positions_, tangentsU_, tangentsV_;
+    SurfaceBuffers outputs_;
     SurfaceGrid grid_{};
 };
 

@@ -121,14 +121,7 @@ void EvaluatePass::uploadNet(const ControlNet& net) {
 }
 
 void EvaluatePass::allocate(const SurfaceGrid& grid) {
-    const std::size_t bytes = grid.vertexCount() * sizeof(glm::vec4);
-    // Release the old arrays first so the peak stays within the budget.
-    positions_ = {};
-    tangentsU_ = {};
-    tangentsV_ = {};
-    positions_ = gl::Buffer({"surface positions", bytes, nullptr, GL_DYNAMIC_COPY});
-    tangentsU_ = gl::Buffer({"surface tangents u", bytes, nullptr, GL_DYNAMIC_COPY});
-    tangentsV_ = gl::Buffer({"surface tangents v", bytes, nullptr, GL_DYNAMIC_COPY});
+    outputs_.allocate(grid.vertexCount(), "surface");
     grid_ = grid;
 }
 
@@ -196,17 +189,13 @@ void EvaluatePass::dispatch() {
 }
 
 void EvaluatePass::bindOutputs() const {
-    positions_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_POSITIONS);
-    tangentsU_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_U);
-    tangentsV_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_V);
+    outputs_.bindStorage();
 }
 
 SurfaceSamples EvaluatePass::readBack() const {
     SurfaceSamples samples;
     samples.grid = grid_;
-    samples.positions = positions_.read<glm::vec4>();
-    samples.tangentsU = tangentsU_.read<glm::vec4>();
-    samples.tangentsV = tangentsV_.read<glm::vec4>();
+    outputs_.readInto(samples);
     return samples;
 }
 

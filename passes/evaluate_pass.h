@@ -7,6 +7,7 @@
 #include "engine/tessellation_limits.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
+#include "passes/surface_buffers.h"
 
 #include <optional>
 #include <string>
@@ -54,9 +55,7 @@ public:
 
     SurfaceSamples readBack() const;
     const SurfaceGrid& grid() const { return grid_; }
-    const gl::Buffer& positions() const { return positions_; }
-    const gl::Buffer& tangentsU() const { return tangentsU_; }
-    const gl::Buffer& tangentsV() const { return tangentsV_; }
+    const SurfaceBuffers& outputs() const { return outputs_; }
     // Binds the three output arrays at their BINDING_* points (for drawing).
     void bindOutputs() const;
 
@@ -88,7 +87,7 @@ private:
     int uniformAlignment_ = 1;   // GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT in vec4 slots
     BandLayout bands_;
     gl::Buffer controlPoints_, connectivity_, pointBands_;
-    gl::Buffer positions_, tangentsU_, tangentsV_;
+    SurfaceBuffers outputs_;
     std::optional<ControlNet> uploadedNet_;
     SurfaceGrid grid_{};
     bool evaluated_ = false;
