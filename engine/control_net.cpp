@@ -7,9 +7,51 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
-#include <limits>
+#include <utility>
 
 namespace donut {
+
+std::string describePoint(int index, int cols) {
+    return fmt::format("point {} (row {}, col {})", index, index / cols, index % cols);
+}
+
+std::string checkCoordinate(double value) {
+    if (!std::isfinite(value)) return "is not a finite number";
+    if (std::abs(value) > ControlNet::maxCoordinate)
+        return fmt::format("is beyond +-{:g}, the largest coordinate a net may have (docs/nets.md: beyond it float "
+                           "evaluation of the surface and its derivatives can overflow)",
+                           ControlNet::maxCoordinate);
+    return {};
+}
+
+double boundingDiagonal(const std::vector<glm::vec3>& points) {
+    if (points.empty()) return 0.0;
+    glm::dvec3 lo(points.front()), hi(points.front());
+    for (const auto& p : points) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    return glm::length(hi - lo);
+}
+
+namespace {
+
+// Why the net's points span too little to make a surface ("" when they do not).
+std::string checkExtent(const std::vector<glm::vec3>& points) {
+    const double extent = boundingDiagonal(points);
+    if (extent >= ControlNet::minExtent) return {};
+    const glm::vec3 p = points.front();
+    if (extent == 0.0)
+        return fmt::format("all {} points coincide at ({:g}, {:g}, {:g}): the net has no extent, so its surface is that "
+                           "one point, with no area and no normal",
+                           points.size(), p.x, p.y, p.z);
+    return fmt::format("the points span only {:.3g} (bounding-box diagonal), below the smallest extent a net may have, "
+                       "{:g} (docs/nets.md: smaller surfaces fall below float precision, into subnormal numbers that "
+                       "GPUs flush to zero)",
+                       extent, ControlNet::minExtent);
+}
+
+}  // namespace
 
 std::string checkNet(int rows, int cols, const std::vector<glm::vec3>& points) {
     if (rows < ControlNet::minSize || rows > ControlNet::maxSize)
@@ -20,9 +62,9 @@ std::string checkNet(int rows, int cols, const std::vector<glm::vec3>& points) {
         return fmt::format("expected rows x cols = {} points, got {}", rows * cols, points.size());
     for (std::size_t i = 0; i < points.size(); ++i)
         for (int k = 0; k < 3; ++k)
-            if (!std::isfinite(points[i][k]))
-                return fmt::format("point {} has a non-finite coordinate {}", i, "xyz"[k]);
-    return {};
+            if (auto why = checkCoordinate(double(points[i][k])); !why.empty())
+                return fmt::format("{}: {} = {:g} {}", describePoint(int(i), cols), "xyz"[k], points[i][k], why);
+    return checkExtent(points);
 }
 
 ControlNet::ControlNet(int rows, int cols, std::vector<glm::vec3> points)
@@ -51,9 +93,13 @@ void ControlNet::setPoint(int i, const glm::vec3& position) {
     if (i < 0 || i >= pointCount())
         throw Error(fmt::format("control point {} does not exist (the net has {})", i, pointCount()));
     for (int k = 0; k < 3; ++k)
-        if (!std::isfinite(position[k]))
-            throw Error(fmt::format("control point {}: coordinate {} is not finite", i, "xyz"[k]));
-    points_[std::size_t(i)] = position;
+        if (auto why = checkCoordinate(double(position[k])); !why.empty())
+            throw Error(fmt::format("control {}: {} = {:g} {}", describePoint(i, cols_), "xyz"[k], position[k], why));
+    const glm::vec3 previous = std::exchange(points_[std::size_t(i)], position);
+    if (auto why = checkExtent(points_); !why.empty()) {
+        points_[std::size_t(i)] = previous;
+        throw Error(fmt::format("control {} cannot move there: {}", describePoint(i, cols_), why));
+    }
 }
 
 std::vector<std::int32_t> ControlNet::connectivity() const {
@@ -66,13 +112,6 @@ std::vector<std::int32_t> ControlNet::connectivity() const {
     return result;
 }
 
-double ControlNet::extent() const {
-    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    for (const auto& p : points_) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    return double(glm::length(hi - lo));
-}
+double ControlNet::extent() const { return boundingDiagonal(points_); }
 
 }  // namespace donut

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 
 namespace donut {
 
@@ -63,14 +62,16 @@ ControlNet parseNet(std::string_view text, const std::string& source) {
         for (std::size_t k = 0; k < 3; ++k) {
             if (!p[k].is_number())
                 fail(source, fmt::format("{}[{}]", where, k), fmt::format("expected a number, got {}", p[k].type_name()));
+            // JSON has no NaN or infinity; the bound also keeps the value within float.
             const double value = p[k].get<double>();
-            // JSON has no NaN or infinity, but huge values overflow float.
-            if (!std::isfinite(value) || !std::isfinite(float(value)))
-                fail(source, fmt::format("{}[{}]", where, k), "coordinate is not a finite float");
+            if (auto why = checkCoordinate(value); !why.empty())
+                fail(source, fmt::format("{} (row {}, col {})", where, i / std::size_t(cols), i % std::size_t(cols)),
+                     fmt::format("{} = {:g} {}", "xyz"[k], value, why));
             point[int(k)] = float(value);
         }
         points.push_back(point);
     }
+    if (auto why = checkNet(rows, cols, points); !why.empty()) fail(source, "points", why);
     return ControlNet(rows, cols, std::move(points));
 }
 

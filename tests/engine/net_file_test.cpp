@@ -3,6 +3,7 @@
 #include "support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,9 +17,13 @@ std::string netJson(int rows, int cols, const std::string& pointsText) {
     return "{\"rows\": " + std::to_string(rows) + ", \"cols\": " + std::to_string(cols) + ", \"points\": " + pointsText + "}";
 }
 
-std::string points(int n, const std::string& one = "[1, 2, 3]") {
+// n copies of `one`, or n distinct points [i, 2, 3] when it is empty.
+std::string points(int n, const std::string& one = "") {
     std::string s = "[";
-    for (int i = 0; i < n; ++i) s += (i ? "," : "") + one;
+    for (int i = 0; i < n; ++i) {
+        if (i > 0) s += ",";
+        s += one.empty() ? fmt::format("[{}, 2, 3]", i) : one;
+    }
     return s + "]";
 }
 
@@ -59,11 +64,18 @@ TEST_CASE("net file: every bad input is refused with where and why", "[netfile]"
     CHECK_THROWS_WITH(parseNet(netJson(4, 4, points(16, "[1, 2]")), "a.json"),
                       Contains("a.json: points[0]: expected [x, y, z], got 2 numbers"));
     CHECK_THROWS_WITH(parseNet(netJson(4, 4, points(16, "[1, 2, 1e39]")), "a.json"),
-                      Contains("a.json: points[0][2]: coordinate is not a finite float"));
+                      Contains("a.json: points[0] (row 0, col 0): z = 1e+39 is beyond +-1e+18"));
     // JSON has no NaN/Infinity literals: nlohmann rejects them as malformed.
     CHECK_THROWS_WITH(parseNet(netJson(4, 4, points(16, "[1, 2, NaN]")), "a.json"), Contains("malformed JSON"));
     CHECK_THROWS_WITH(parseNet(netJson(4, 4, points(16, "[1, 2, Infinity]")), "a.json"), Contains("malformed JSON"));
     CHECK_THROWS_WITH(loadNet("/nonexistent/dir/x.json"), Contains("cannot read '/nonexistent/dir/x.json'"));
+    // The acceptance rule of docs/nets.md, named with the file and the point.
+    CHECK_THROWS_WITH(parseNet(netJson(4, 4, points(16, "[0, 0, 0]")), "zeros.json"),
+                      Contains("zeros.json: points: all 16 points coincide at (0, 0, 0): the net has no extent"));
+    std::string big = "[";
+    for (int i = 0; i < 16; ++i) big += fmt::format("{}{}", i ? "," : "", i == 5 ? "[2e37, 0, 0]" : "[0, 0, 0]");
+    CHECK_THROWS_WITH(parseNet(netJson(4, 4, big + "]"), "big.json"),
+                      Contains("big.json: points[5] (row 1, col 1): x = 2e+37 is beyond +-1e+18"));
 }
 
 TEST_CASE("net file: a save interrupted before the rename leaves the old file intact", "[netfile]") {
