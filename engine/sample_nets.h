@@ -11,4 +11,17 @@ ControlNet randomNet(int rows, int cols, unsigned seed, float halfRange = 6.0f);
 // surface of any size (the benchmarks' large nets).
 ControlNet wobblyTorus(int rows, int cols);
 
+// A torus whose tube is pinched to a point: rows 0, 1 and 2 have tube radius
+// 0, so the surface's grid row at patch row 0, u = 0 is one point, where
+// t_v = 0 (a singular circle of the parameter domain, a cone point in space).
+ControlNet pinchedTorus(int rows, int cols);
+
+// `net` with every point of ring row `row` moved to the row's centroid (the
+// first ring row of the default donut collapsed: issue 12's fourth net).
+ControlNet collapseRingRow(const ControlNet& net, int row);
+
+// `net` with every coordinate multiplied by `factor` (in double, then rounded
+// to float).
+ControlNet scaledNet(const ControlNet& net, double factor);
+
 }  // namespace donut

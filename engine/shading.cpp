@@ -1,5 +1,7 @@
 #include "shading.h"
 
+#include "robust_normal.h"
+
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -16,11 +18,15 @@ glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, 
            light.specular * material.specular * specular;
 }
 
-glm::vec3 bumpedNormal(glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv) {
+glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 normal, glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv) {
+    const glm::vec3 perturbed = N + dTdu * crossDirection(N, tangentV) - dTdv * crossDirection(N, tangentU);
+    const glm::vec3 bumped = unitOrZero(perturbed);
+    return bumped == glm::vec3(0.0f) ? normal : bumped;
+}
+
+glm::vec3 bumpedNormal(glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv, glm::vec3 fallback) {
     const glm::vec3 N = glm::cross(tangentU, tangentV);
-    const glm::vec3 perturbed =
-        N + dTdu * glm::normalize(glm::cross(N, tangentV)) - dTdv * glm::normalize(glm::cross(N, tangentU));
-    return glm::normalize(perturbed);
+    return bumpedNormal(N, robustNormal(tangentU, tangentV, fallback), tangentU, tangentV, dTdu, dTdv);
 }
 
 }  // namespace donut

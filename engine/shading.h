@@ -13,6 +13,7 @@
 // Bump mapping is the seed's formula (4), on the unnormalised N = t_u x t_v:
 //   N' = N + dTdu * normalize(N x t_v) - dTdv * normalize(N x t_u),
 //   then normalize(N'). dTdu, dTdv come from bumpGradient (bump_image.h).
+//   The normalisations are robust_normal.h's (no overflow, no NaN).
 #include <glm/vec3.hpp>
 
 namespace donut {
@@ -35,7 +36,14 @@ struct Material {
 // normal and toEye: unit vectors in eye space; the light gives L.
 glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, glm::vec3 toEye);
 
-// Formula (4), normalised; with dTdu = dTdv = 0 it is normalize(t_u x t_v).
-glm::vec3 bumpedNormal(glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv);
+// Formula (4), normalised, on N = t_u x t_v (finite for every accepted net,
+// docs/nets.md). `normal` is the unbumped unit normal (robustNormal), kept
+// where formula (4) gives no direction: N = 0 at a singular point, or a
+// perturbation that cancels N. Each normalisation is robust_normal.h's, so
+// nothing overflows or underflows at any accepted scale.
+glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 normal, glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv);
+// As the fragment shader calls it: N and the normal from the tangents;
+// with dTdu = dTdv = 0 it is robustNormal(t_u, t_v, fallback).
+glm::vec3 bumpedNormal(glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv, glm::vec3 fallback = {});
 
 }  // namespace donut

@@ -1,9 +1,14 @@
 #include "surface_mesh.h"
 
 #include "cpu_evaluator.h"
+#include "robust_normal.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace donut {
 
@@ -24,7 +29,75 @@ double gridVolume(const SurfaceSamples& s) {
     return volume / 6.0;
 }
 
+// A tangent below this is rounding noise (a zero tangent of a singular point
+// evaluated in float), not a direction: a millionth of the largest tangent, or
+// a few float steps of the largest coordinate, whichever is larger.
+float negligibleTangent(const SurfaceSamples& s) {
+    float tangents = 0.0f, coordinates = 0.0f;
+    const auto largest = [](const glm::vec4& v) { return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)}); };
+    for (std::size_t i = 0; i < s.positions.size(); ++i) {
+        tangents = std::max({tangents, largest(s.tangentsU[i]), largest(s.tangentsV[i])});
+        coordinates = std::max(coordinates, largest(s.positions[i]));
+    }
+    return std::max(1e-6f * tangents, 32.0f * std::numeric_limits<float>::epsilon() * coordinates);
+}
+
+glm::vec3 significant(const glm::vec4& tangent, float negligible) {
+    const glm::vec3 t(tangent);
+    return std::max({std::abs(t.x), std::abs(t.y), std::abs(t.z)}) > negligible ? t : glm::vec3(0.0f);
+}
+
 }  // namespace
+
+std::vector<glm::vec3> gridNormals(const SurfaceSamples& s) {
+    const SurfaceGrid& g = s.grid;
+    const std::size_t n = g.vertexCount();
+    const float negligible = negligibleTangent(s);
+    std::vector<glm::vec3> normals(n);
+    // Breadth-first from every regular vertex: a singular one takes the
+    // normalised sum of its neighbours one step nearer the regular surface
+    // (the first of them where that sum cancels), so each gets the limit of
+    // the nearest surface that has a normal.
+    constexpr int unreached = -1;
+    std::vector<int> distance(n, unreached);
+    std::vector<std::size_t> queue;
+    queue.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        normals[i] = crossDirection(significant(s.tangentsU[i], negligible), significant(s.tangentsV[i], negligible));
+        if (normals[i] != glm::vec3(0.0f)) {
+            distance[i] = 0;
+            queue.push_back(i);
+        }
+    }
+    const auto neighbours = [&g](std::size_t i) {
+        const int a = int(i / std::size_t(g.tubeCount())), b = int(i % std::size_t(g.tubeCount()));
+        return std::array<std::size_t, 4>{g.globalIndex(a + 1, b), g.globalIndex(a - 1, b), g.globalIndex(a, b + 1),
+                                          g.globalIndex(a, b - 1)};
+    };
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::size_t i = queue[head];
+        if (distance[i] > 0) {
+            glm::vec3 sum(0.0f), first(0.0f);
+            for (const std::size_t j : neighbours(i))
+                if (distance[j] == distance[i] - 1) {
+                    sum += normals[j];
+                    if (first == glm::vec3(0.0f)) first = normals[j];
+                }
+            const glm::vec3 average = unitOrZero(sum);
+            normals[i] = average != glm::vec3(0.0f) ? average : first;
+        }
+        for (const std::size_t j : neighbours(i))
+            if (distance[j] == unreached) {
+                distance[j] = distance[i] + 1;
+                queue.push_back(j);
+            }
+    }
+    // No regular vertex at all (a surface with no area anywhere): the rule's
+    // last resort, from the vertex's own tangents.
+    for (std::size_t i = 0; i < n; ++i)
+        if (distance[i] == unreached) normals[i] = robustNormal(glm::vec3(s.tangentsU[i]), glm::vec3(s.tangentsV[i]), {});
+    return normals;
+}
 
 float outwardOrientation(const SurfaceSamples& samples) { return gridVolume(samples) >= 0.0 ? 1.0f : -1.0f; }
 
@@ -43,12 +116,11 @@ SurfaceMesh buildSurfaceMesh(const SurfaceSamples& s) {
     mesh.tangentsU.reserve(n);
     mesh.tangentsV.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const glm::vec3 tu(s.tangentsU[i]), tv(s.tangentsV[i]);
         mesh.positions.emplace_back(s.positions[i]);
-        mesh.tangentsU.push_back(tu);
-        mesh.tangentsV.push_back(tv);
-        mesh.normals.push_back(mesh.orientation * glm::normalize(glm::cross(tu, tv)));
+        mesh.tangentsU.emplace_back(s.tangentsU[i]);
+        mesh.tangentsV.emplace_back(s.tangentsV[i]);
     }
+    for (const glm::vec3& normal : gridNormals(s)) mesh.normals.push_back(mesh.orientation * normal);
     const SurfaceGrid& g = s.grid;
     mesh.quads.reserve(g.cellCount());
     for (int a = 0; a < g.ringCount(); ++a)

@@ -1,6 +1,7 @@
 #pragma once
 // The evaluated surface as a closed polygon mesh: one vertex per unique grid
-// vertex, unit normals along +-(t_u x t_v) oriented out of the donut, and
+// vertex, unit normals along +-(t_u x t_v) oriented out of the donut (at
+// singular points the limit of the surface around them), and
 // quads wound so that their geometric normals agree with the vertex normals.
 #include "control_net.h"
 #include "surface_samples.h"
@@ -31,6 +32,13 @@ float outwardOrientation(const SurfaceSamples& samples);
 // (cheap enough to call whenever the net changes).
 float netOrientation(const ControlNet& net);
 
+// The unit direction of t_u x t_v at every grid vertex by robust_normal.h's
+// rule (not yet oriented outward). At a singular vertex (a tangent that is
+// rounding noise, or parallel tangents) the limit of the neighbouring surface:
+// the normals of the nearest regular vertices on the grid. Never NaN or zero.
+std::vector<glm::vec3> gridNormals(const SurfaceSamples& samples);
+
+// Normals are gridNormals() oriented outward.
 SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples);
 
 // Signed volume enclosed by the mesh's quads (split into triangles).

@@ -34,6 +34,7 @@ Report buildReport(const ControlNet& net, int level, const SampleSource& source,
     report.checks.push_back(checkHausdorff(net, mesh, level, tolerances));
     report.convergence = checkConvergence(net, source, tolerances);
     report.checks.push_back(report.convergence.check);
+    report.diagnosis = diagnose(net, samples, mesh, report.checks);
     return report;
 }
 
@@ -45,6 +46,7 @@ std::string formatTable(const Report& report) {
     line(fmt::format("{:<20} {:<6} {}", "check", "result", "details"));
     for (const auto& c : report.checks)
         line(fmt::format("{:<20} {:<6} {}", c.name, c.passed ? "pass" : "FAIL", c.summary));
+    for (const auto& diagnosis : formatDiagnosis(report.diagnosis)) line(diagnosis);
     const Convergence& conv = report.convergence;
     line("");
     line(fmt::format("convergence of area and volume (vtkMassProperties) to the exact area {:.10g} and volume {:.10g}",
@@ -65,6 +67,33 @@ namespace {
 
 // JSON has no NaN or infinity: those become null.
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json locationJson(const SurfaceLocation& at) {
+    return {{"patch", {at.patch.row, at.patch.col}},
+            {"u", at.u},
+            {"v", at.v},
+            {"position", {number(at.position.x), number(at.position.y), number(at.position.z)}}};
+}
+
+// Lists are cut to a bounded length; the counts are whole.
+nlohmann::json diagnosisJson(const Diagnosis& d) {
+    constexpr std::size_t listed = 100;
+    nlohmann::json singular = nlohmann::json::array(), touching = nlohmann::json::array(),
+                   explanations = nlohmann::json::object();
+    for (std::size_t i = 0; i < std::min(listed, d.singular.size()); ++i) singular.push_back(locationJson(d.singular[i]));
+    for (std::size_t i = 0; i < std::min(listed, d.touching.size()); ++i)
+        touching.push_back({locationJson(d.touching[i].first), locationJson(d.touching[i].second)});
+    for (const auto& [check, why] : d.explanations) explanations[check] = why;
+    return {{"singular_point_count", d.singular.size()},
+            {"singular_points", singular},
+            {"touching_pair_count", d.touching.size()},
+            {"touching_pairs", touching},
+            {"closed_as_built", d.closedAsBuilt()},
+            {"as_built", {{"boundary_edges", d.boundaryEdgesAsBuilt},
+                          {"non_manifold_edges", d.nonManifoldEdgesAsBuilt},
+                          {"euler_characteristic", d.eulerAsBuilt}}},
+            {"explanations", explanations}};
+}
 
 }  // namespace
 
@@ -92,6 +121,7 @@ std::string formatJson(const Report& report) {
                         {"volume", number(r.volume)},
                         {"volume_error", number(r.volumeError)},
                         {"volume_order", number(r.volumeOrder)}});
+    doc["diagnosis"] = diagnosisJson(report.diagnosis);
     doc["convergence"] = {{"exact_area", number(report.convergence.exact.area)},
                           {"exact_volume", number(report.convergence.exact.volume)},
                           {"rows", rows}};

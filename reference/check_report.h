@@ -3,6 +3,7 @@
 // evaluation, plus the convergence table, printable as a table or as JSON.
 // The CLI is a thin wrapper around runCheck().
 #include "mesh_checks.h"
+#include "surface_diagnosis.h"
 
 #include <ostream>
 #include <string>
@@ -15,6 +16,7 @@ struct Report {
     double extent = 0.0;
     std::vector<CheckResult> checks;  // the convergence check included, last
     Convergence convergence;
+    Diagnosis diagnosis;  // where the surface is singular or touches itself
 
     bool passed() const;
     std::vector<std::string> failedChecks() const;

@@ -137,7 +137,7 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
     // undefined to float precision: those points are counted, not compared.
     int skipped = 0;
     for (const auto& [sampled, exact] : normals) {
-        if (glm::length(exact) < 1e-6 * maxNormalLength) {
+        if (glm::length(exact) < singularRelativeCross * maxNormalLength) {
             ++skipped;
             continue;
         }
@@ -169,6 +169,11 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
     return {position, tangent, normal};
 }
 
+MeshTopology meshTopology(vtkPolyData* mesh) {
+    return {countFeatureEdges(mesh, true), countFeatureEdges(mesh, false),
+            mesh->GetNumberOfPoints() - countUniqueEdges(mesh) + mesh->GetNumberOfPolys()};
+}
+
 CheckResult checkClosedManifold(vtkPolyData* mesh) {
     auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
     clean->SetInputData(mesh);
@@ -181,10 +186,8 @@ CheckResult checkClosedManifold(vtkPolyData* mesh) {
     clean->Update();
     vtkPolyData* cleaned = clean->GetOutput();
 
-    const vtkIdType boundary = countFeatureEdges(cleaned, true);
-    const vtkIdType nonManifold = countFeatureEdges(cleaned, false);
+    const auto [boundary, nonManifold, euler] = meshTopology(cleaned);
     const vtkIdType faces = cleaned->GetNumberOfPolys();
-    const vtkIdType euler = cleaned->GetNumberOfPoints() - countUniqueEdges(cleaned) + faces;
     const vtkIdType merged = mesh->GetNumberOfPoints() - cleaned->GetNumberOfPoints();
     const vtkIdType dropped = mesh->GetNumberOfPolys() - faces;
     const bool passed = faces > 0 && boundary == 0 && nonManifold == 0 && euler == 0;
@@ -224,14 +227,15 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
         pointNormals->GetNumberOfTuples() != mesh->GetNumberOfPoints())
         return {"mesh.orientation", false, "vtkPolyDataNormals produced no normals for this mesh", {}};
 
-    vtkIdType inwardPoints = 0;
+    std::vector<std::size_t> inward;
     double maxAngle = 0.0;
     for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i) {
         const glm::dvec3 a = tuple3(analytic, i), b = tuple3(pointNormals, i);
         const double angle = angleDegrees(a, b);
-        if (!(angle < 90.0)) ++inwardPoints;  // NaN counts as wrong
+        if (!(angle < 90.0)) inward.push_back(std::size_t(i));  // NaN counts as wrong
         maxAngle = worst(maxAngle, angle);
     }
+    const auto inwardPoints = inward.size();
     vtkIdType flippedFaces = 0;
     vtkCellArray* polys = mesh->GetPolys();
     auto ids = vtkSmartPointer<vtkIdList>::New();
@@ -247,7 +251,8 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
                         inwardPoints, flippedFaces, maxAngle),
             {{"inward_vertex_normals", double(inwardPoints)},
              {"inward_faces", double(flippedFaces)},
-             {"max_angle_to_vtk_normals_degrees", maxAngle}}};
+             {"max_angle_to_vtk_normals_degrees", maxAngle}},
+            std::move(inward)};
 }
 
 namespace {

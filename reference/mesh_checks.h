@@ -29,6 +29,7 @@ struct CheckResult {
     bool passed = false;
     std::string summary;  // one line a user can read
     std::vector<Figure> figures;
+    std::vector<std::size_t> vertices{};  // the mesh vertices it failed at, where the check can say
 
     // The figure's value; throws donut::Error when it has none of that name.
     double figure(std::string_view figureName) const;
@@ -43,6 +44,11 @@ struct Tolerances {
     double minOrder = 1.6, maxOrder = 2.6;  // observed convergence order of area and volume
 };
 
+// A point is singular where the exact |t_u x t_v| is below this fraction of
+// its largest value on the grid: its normal direction is undefined to float
+// precision there (pointwise.normal does not compare it; the diagnosis lists it).
+inline constexpr double singularRelativeCross = 1e-6;
+
 // Samples of the surface at one level, from any evaluator (GPU read-back,
 // CPU, the reference): the convergence check needs several levels.
 using SampleSource = std::function<SurfaceSamples(const ControlNet&, int level)>;
@@ -50,6 +56,13 @@ using SampleSource = std::function<SurfaceSamples(const ControlNet&, int level)>
 // pointwise.position, pointwise.tangent, pointwise.normal.
 std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamples& samples,
                                         const Tolerances& tolerances = {});
+
+// A polygon mesh's topology as it is (no points merged): vtkFeatureEdges'
+// boundary and non-manifold edges, and V - E + F.
+struct MeshTopology {
+    long long boundaryEdges = 0, nonManifoldEdges = 0, euler = 0;
+};
+MeshTopology meshTopology(vtkPolyData* mesh);
 
 // mesh.closed: after vtkCleanPolyData, vtkFeatureEdges finds no boundary and no
 // non-manifold edges, and the Euler characteristic is that of a torus (0).

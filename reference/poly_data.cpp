@@ -3,6 +3,7 @@
 #include "bspline_reference.h"
 
 #include "engine/error.h"
+#include "engine/robust_normal.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -28,6 +29,14 @@ vtkSmartPointer<Array> vectorArray(const char* name, int components, vtkIdType c
     array->SetNumberOfComponents(components);
     array->SetNumberOfTuples(count);
     return array;
+}
+
+// In double no accepted net overflows; where t_u x t_v is zero the engine's rule
+// gives the (finite) normal.
+glm::dvec3 unitNormal(const ReferencePoint& p) {
+    const glm::dvec3 n = glm::cross(p.tangentU, p.tangentV);
+    const double length = glm::length(n);
+    return length > 0.0 ? n / length : glm::dvec3(robustNormal(glm::vec3(p.tangentU), glm::vec3(p.tangentV), {}));
 }
 
 }  // namespace
@@ -56,7 +65,7 @@ ReferenceTessellation tessellate(const ControlNet& net, int level) {
             const GridParameter at = gridParameter(grid, ring, tube);
             const ReferencePoint p = evaluate(net, at.patch, weights[std::size_t(ring % grid.span())],
                                               weights[std::size_t(tube % grid.span())]);
-            const glm::dvec3 n = out.orientation * glm::normalize(glm::cross(p.tangentU, p.tangentV));
+            const glm::dvec3 n = out.orientation * unitNormal(p);
             const auto id = vtkIdType(grid.globalIndex(ring, tube));
             points->SetPoint(id, p.position.x, p.position.y, p.position.z);
             normals->SetTuple3(id, n.x, n.y, n.z);

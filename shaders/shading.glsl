@@ -1,5 +1,6 @@
 // Mirror of engine/shading.h (Phong, one directional light) and of the
 // finite-difference rule in engine/bump_image.h; all in eye space.
+#include "robust_normal.glsl"
 struct Light { vec3 direction; vec3 ambient; vec3 diffuse; vec3 specular; };
 struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };
 
@@ -13,10 +14,12 @@ vec3 phong(Light light, Material material, vec3 normal, vec3 toEye) {
            light.specular * material.specular * specular;
 }
 
-// Formula (4) of the seed on the unnormalised N = t_u x t_v, normalised.
-vec3 bumpedNormal(vec3 N, vec3 tangentU, vec3 tangentV, float dTdu, float dTdv) {
-    vec3 perturbed = N + dTdu * normalize(cross(N, tangentV)) - dTdv * normalize(cross(N, tangentU));
-    return normalize(perturbed);
+// Formula (4) of the seed on the unnormalised N = t_u x t_v, normalised with
+// robust_normal.glsl's rule; `normal` (unbumped) where it gives no direction.
+vec3 bumpedNormal(vec3 N, vec3 normal, vec3 tangentU, vec3 tangentV, float dTdu, float dTdv) {
+    vec3 perturbed = N + dTdu * crossDirection(N, tangentV) - dTdv * crossDirection(N, tangentU);
+    vec3 bumped = unitOrZero(perturbed);
+    return bumped == vec3(0.0) ? normal : bumped;
 }
 
 // (dT/du, dT/dv): central differences one texel either side in s and t, by

@@ -39,10 +39,11 @@ void main() {
         return;
     }
     vec3 N = uOrientation * cross(vTangentU, vTangentV);
-    vec3 normal = normalize(N);
+    // Where t_u x t_v vanishes: the plane of this triangle (which faces the eye).
+    vec3 normal = robustNormal(uOrientation * vTangentU, vTangentV, cross(dFdx(vEyePosition), dFdy(vEyePosition)));
     if (uBumpStrength != 0.0) {
         vec2 gradient = bumpGradient(uBump, vTexCoord, uGrid.xy, uBumpStrength);
-        normal = bumpedNormal(N, vTangentU, vTangentV, gradient.x, gradient.y);
+        normal = bumpedNormal(N, normal, vTangentU, vTangentV, gradient.x, gradient.y);
     }
     if (uMode == MODE_NORMALS) {
         fragColour = vec4(normal * 0.5 + 0.5, 1.0);
