@@ -41,7 +41,13 @@ void writeMeshFile(const std::string& path, const SurfaceMesh& mesh) {
 #if DONUT_WITH_REFERENCE
     if (reference::isVtkMeshPath(path)) return reference::writeMesh(path, mesh);
 #endif
-    writeFileAtomically(path, formatObj(mesh));
+    std::string text;
+    try {
+        text = formatObj(mesh);
+    } catch (const Error& e) {
+        throw Error(fmt::format("cannot write '{}': {}", path, e.what()));
+    }
+    writeFileAtomically(path, text);
 }
 
 }  // namespace donut::app

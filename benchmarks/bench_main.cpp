@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
@@ -39,11 +40,20 @@ std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
     return {};
 }
 
+// Every rate divides by the time measured: without a positive, finite time
+// they would not be finite numbers, which the JSON must never carry.
+bool measuredTime(benchmark::State& state, double timedSeconds) {
+    if (timedSeconds > 0.0 && std::isfinite(timedSeconds)) return true;
+    state.SkipWithError(fmt::format("no time measured ({} s): no rate reported", timedSeconds).c_str());
+    return false;
+}
+
 void reportRates(benchmark::State& state, std::size_t vertices, std::size_t bytes, double timedSeconds, double roof) {
+    if (!measuredTime(state, timedSeconds)) return;
     state.counters["vertices_per_second"] = benchmark::Counter(double(vertices), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["vertices"] = double(vertices);
     state.SetBytesProcessed(std::int64_t(bytes) * std::int64_t(state.iterations()));
-    if (timedSeconds > 0 && roof > 0)
+    if (roof > 0)
         state.counters["pct_of_store_roof"] = 100.0 * double(bytes) * double(state.iterations()) / timedSeconds / roof;
 }
 
@@ -125,11 +135,12 @@ void benchFrame(benchmark::State& state, int side, int level) {
         state.SetIterationTime(s);
         timed += s;
     }
+    if (!measuredTime(state, timed)) return;
     state.counters["frames_per_second"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
     state.counters["vertices_per_second"] =
         benchmark::Counter(double(grid.vertexCount()), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["vertices"] = double(grid.vertexCount());
-    if (timed > 0) state.counters["evaluation_share_pct"] = 100.0 * evaluation * double(state.iterations()) / timed;
+    state.counters["evaluation_share_pct"] = 100.0 * evaluation * double(state.iterations()) / timed;
 }
 
 void registerBenchmarks() {

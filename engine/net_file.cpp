@@ -78,6 +78,9 @@ ControlNet parseNet(std::string_view text, const std::string& source) {
 ControlNet loadNet(const std::string& path) { return parseNet(readFile(path), path); }
 
 std::string formatNet(const ControlNet& net) {
+    // A ControlNet cannot hold such a net; this is the saves' last line of defence.
+    if (auto why = checkNet(net.rows(), net.cols(), net.points()); !why.empty())
+        throw Error("refusing to save the net: " + why);
     std::string out = fmt::format("{{\n  \"rows\": {},\n  \"cols\": {},\n  \"points\": [\n", net.rows(), net.cols());
     for (int i = 0; i < net.pointCount(); ++i) {
         const auto& p = net.point(i);

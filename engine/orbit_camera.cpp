@@ -24,8 +24,10 @@ BoundingSphere surfaceBounds(const ControlNet& net) {
     }
     BoundingSphere sphere{0.5f * (lo + hi), 0.0f};
     for (const auto& p : points) sphere.radius = std::max(sphere.radius, glm::length(glm::vec3(p) - sphere.centre));
-    // The surface bulges a little between samples 1/8 of a patch apart.
-    sphere.radius = std::max(sphere.radius * 1.02f, 1e-3f);
+    // The surface bulges a little between samples 1/8 of a patch apart. The
+    // floor only keeps the radius positive: the smallest net docs/nets.md
+    // accepts (extent 1e-18) is framed like any other.
+    sphere.radius = std::max(sphere.radius * 1.02f, 1e-20f);
     return sphere;
 }
 

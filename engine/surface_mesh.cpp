@@ -1,6 +1,7 @@
 #include "surface_mesh.h"
 
 #include "cpu_evaluator.h"
+#include "error.h"
 #include "robust_normal.h"
 
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace donut {
 
@@ -144,7 +146,26 @@ double enclosedVolume(const SurfaceMesh& mesh) {
     return volume / 6.0;
 }
 
+std::string firstNonFinite(const SurfaceMesh& mesh) {
+    const auto finite = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+    const std::pair<const char*, const std::vector<glm::vec3>*> arrays[] = {
+        {"position", &mesh.positions}, {"normal", &mesh.normals}, {"t_u", &mesh.tangentsU}, {"t_v", &mesh.tangentsV}};
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+        for (const auto& [name, values] : arrays)
+            if (i < values->size() && !finite((*values)[i])) {
+                const glm::vec3& v = (*values)[i];
+                return fmt::format("vertex {}: {} ({}, {}, {})", i, name, v.x, v.y, v.z);
+            }
+    return {};
+}
+
+void requireFinite(const SurfaceMesh& mesh) {
+    if (auto where = firstNonFinite(mesh); !where.empty())
+        throw Error(fmt::format("the mesh holds a number that is not finite ({}): refused, nothing written", where));
+}
+
 std::string formatObj(const SurfaceMesh& mesh) {
+    requireFinite(mesh);
     fmt::memory_buffer out;
     fmt::format_to(std::back_inserter(out), "# donut: bi-cubic B-spline surface, {} vertices, {} quads\n",
                    mesh.positions.size(), mesh.quads.size());

@@ -44,6 +44,14 @@ SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples);
 // Signed volume enclosed by the mesh's quads (split into triangles).
 double enclosedVolume(const SurfaceMesh& mesh);
 
+// The writers' last line of defence: the first number of the mesh that is
+// not finite, e.g. "vertex 17: normal (nan, nan, nan)", or "" when all are.
+std::string firstNonFinite(const SurfaceMesh& mesh);
+// Throws donut::Error "the mesh holds a number that is not finite (...)" when
+// firstNonFinite() finds one; every mesh writer calls it before writing.
+void requireFinite(const SurfaceMesh& mesh);
+
+// Throws (requireFinite) rather than print NaN or infinity.
 std::string formatObj(const SurfaceMesh& mesh);
 
 }  // namespace donut

@@ -42,8 +42,10 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 // in std::max.
 double worst(double current, double error) { return std::isfinite(error) ? std::max(current, error) : infinity; }
 
+// A vector with no direction (zero, or not finite) agrees with none: 180.
 double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
     const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
+    if (!std::isfinite(c)) return 180.0;
     return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
@@ -294,6 +296,23 @@ CheckResult checkHausdorff(const ControlNet& net, vtkPolyData* mesh, int level, 
              {"fine_level", double(fine)}}};
 }
 
+namespace {
+
+// Relative to the exact value, or to the net's size (extent^2 for an area,
+// extent^3 for a volume) where the exact value is 0: a flat or collapsed
+// surface encloses no volume, and the error must still be a number.
+double relativeError(double value, double exact, double scale) {
+    return std::abs(value - exact) / (exact > 0.0 ? exact : scale);
+}
+
+// 0 where an error is already 0 (no order can be seen; the check accepts
+// errors at rounding level anyway).
+double observedOrder(double previousError, double error, double refinement) {
+    return previousError > 0.0 && error > 0.0 ? std::log(previousError / error) / refinement : 0.0;
+}
+
+}  // namespace
+
 std::vector<int> convergenceLevels(const ControlNet& net) {
     constexpr double budget = 1.1e6;
     std::vector<int> levels;
@@ -308,6 +327,7 @@ Convergence checkConvergence(const ControlNet& net, const SampleSource& source, 
     std::sort(levels.begin(), levels.end());
     Convergence out;
     out.exact = integrate(net);
+    const double extent = net.extent();
     for (const int level : levels) {
         auto mass = vtkSmartPointer<vtkMassProperties>::New();
         mass->SetInputData(triangulated(toPolyData(buildSurfaceMesh(source(net, level)))));
@@ -316,13 +336,13 @@ Convergence checkConvergence(const ControlNet& net, const SampleSource& source, 
         row.level = level;
         row.area = mass->GetSurfaceArea();
         row.volume = std::abs(mass->GetVolume());
-        row.areaError = std::abs(row.area - out.exact.area) / out.exact.area;
-        row.volumeError = std::abs(row.volume - out.exact.volume) / out.exact.volume;
+        row.areaError = relativeError(row.area, out.exact.area, extent * extent);
+        row.volumeError = relativeError(row.volume, out.exact.volume, extent * extent * extent);
         if (!out.rows.empty()) {
             const ConvergenceRow& previous = out.rows.back();
             const double refinement = std::log(double(level - 1) / double(previous.level - 1));
-            row.areaOrder = std::log(previous.areaError / row.areaError) / refinement;
-            row.volumeOrder = std::log(previous.volumeError / row.volumeError) / refinement;
+            row.areaOrder = observedOrder(previous.areaError, row.areaError, refinement);
+            row.volumeOrder = observedOrder(previous.volumeError, row.volumeError, refinement);
         }
         out.rows.push_back(row);
     }

@@ -76,6 +76,7 @@ void writeMesh(const std::string& path, const SurfaceMesh& mesh, const AtomicWri
     const MeshFormat format = meshFormatFor(path);
     std::string bytes;
     try {
+        requireFinite(mesh);
         bytes = format == MeshFormat::vtp ? vtpBytes(toPolyData(mesh)) : plyBytes(mesh);
         if (bytes.empty()) throw Error("the VTK writer produced no output");
     } catch (const Error& e) {

@@ -2,6 +2,7 @@
 #include "reference_test_support.h"
 
 #include "engine/net_file.h"
+#include "engine/sample_nets.h"
 #include "support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
@@ -97,4 +98,31 @@ TEST_CASE("donut check refuses a bad net file or level with one line and exit 1"
         CHECK(run.output.find(message) != std::string::npos);
         CHECK(run.output.find("donut check:") == std::string::npos);  // no report started
     }
+}
+
+TEST_CASE("donut check explains a collapsed ring row and refuses a net with no extent", "[cli][check]") {
+    const auto dir = test::scratchDir("check_collapsed");
+    const auto path = dir / "collapsed.json";
+    saveNet(path.string(), collapseRingRow(ControlNet::defaultDonut(), 0));
+    const Run run = runDonut("check --tess 9 --net " + path.string());
+    INFO(run.output);
+    CHECK(run.exitCode == 1);
+    CHECK(run.output.find("FAILED: mesh.closed\n") != std::string::npos);
+    CHECK(run.output.find("mesh.closed fails because the surface touches itself: 12 pairs") != std::string::npos);
+    CHECK(run.output.find("2 singular points") != std::string::npos);
+    CHECK(run.output.find("Euler characteristic 0: closed") != std::string::npos);
+    for (const char* notFinite : {"nan", "inf"}) CHECK(run.output.find(notFinite) == std::string::npos);
+    const Run json = runDonut("check --tess 9 --json --net " + path.string());
+    INFO(json.output);
+    const auto doc = nlohmann::json::parse(json.output);
+    CHECK(doc["diagnosis"]["touching_pair_count"] == 12);
+    CHECK(json.output.find("null") == std::string::npos);  // every figure has a value
+
+    std::string zeros = R"({"rows": 4, "cols": 4, "points": [[0,0,0])";
+    for (int i = 1; i < 16; ++i) zeros += ",[0,0,0]";
+    { std::ofstream(dir / "zeros.json") << zeros << "]}"; }
+    const Run refused = runDonut("check --net " + (dir / "zeros.json").string());
+    CHECK(refused.exitCode == 1);
+    CHECK(refused.output.find("zeros.json: points: all 16 points coincide at (0, 0, 0)") != std::string::npos);
+    CHECK(refused.output.find("donut check:") == std::string::npos);
 }

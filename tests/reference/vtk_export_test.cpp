@@ -10,6 +10,7 @@
 #include "support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include <vtkDataArray.h>
 #include <vtkPLYReader.h>
@@ -21,6 +22,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <utility>
 
 using namespace donut;
 using namespace donut::reference;
@@ -115,4 +118,30 @@ TEST_CASE("a failed export leaves the existing file intact and no temporary file
     CHECK(readFile(path.string()) == "old");
     CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
     CHECK_THROWS_AS(writeMesh((dir / "missing" / "donut.ply").string(), mesh), Error);
+}
+
+TEST_CASE("export refuses a mesh holding NaN or infinity and writes no file", "[export]") {
+    // The last line of defence: no accepted net gives such a mesh, so the
+    // numbers are injected here directly.
+    const auto dir = test::scratchDir("reference_non_finite");
+    const SurfaceMesh good = buildSurfaceMesh(test::cpuSamples(ControlNet::defaultDonut(), 3));
+    const std::pair<std::vector<glm::vec3> SurfaceMesh::*, const char*> arrays[] = {
+        {&SurfaceMesh::positions, "position"}, {&SurfaceMesh::normals, "normal"},
+        {&SurfaceMesh::tangentsU, "t_u"}, {&SurfaceMesh::tangentsV, "t_v"}};
+    for (const auto& [array, name] : arrays)
+        for (const float bad : {std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::infinity()}) {
+            SurfaceMesh mesh = good;
+            (mesh.*array)[5].y = bad;
+            for (const char* file : {"donut.vtp", "donut.ply"}) {
+                INFO(name << " " << bad << " " << file);
+                CHECK_THROWS_WITH(writeMesh((dir / file).string(), mesh),
+                                  Catch::Contains(fmt::format("cannot write '{}': the mesh holds a number that is not "
+                                                              "finite (vertex 5: {} (",
+                                                              (dir / file).string(), name)) &&
+                                      Catch::Contains("refused, nothing written"));
+            }
+            CHECK_THROWS_WITH(formatObj(mesh), Catch::Contains(fmt::format("vertex 5: {}", name)));
+        }
+    CHECK(std::filesystem::is_empty(dir));
+    CHECK(firstNonFinite(good).empty());
 }
