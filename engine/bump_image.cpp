@@ -2,31 +2,26 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "png_reader.h"
 
 #include <fmt/format.h>
-#include <stb_image.h>
 
+#include <algorithm>
 #include <cmath>
-#include <limits>
-#include <memory>
+#include <cstdint>
 
 namespace donut {
 
 namespace {
 
-struct StbFree {
-    void operator()(void* p) const { stbi_image_free(p); }
-};
-
-// Channels -> height: grey as is, alpha ignored, colour by Rec. 709 luminance.
-template <class Pixel>
-std::vector<float> toHeights(const Pixel* data, int count, int channels, float maxValue) {
-    std::vector<float> out(static_cast<std::size_t>(count));
-    for (int i = 0; i < count; ++i) {
-        const Pixel* p = data + std::size_t(i) * std::size_t(channels);
-        const float h = channels >= 3 ? 0.2126f * float(p[0]) + 0.7152f * float(p[1]) + 0.0722f * float(p[2])
-                                      : float(p[0]);
-        out[std::size_t(i)] = std::min(h / maxValue, 1.0f);
+// RGBA16 pixels -> heights in 0..1: grey as is (R = G = B), alpha ignored,
+// colour by Rec. 709 luminance.
+std::vector<float> toHeights(const std::vector<std::uint16_t>& rgba, bool grey) {
+    std::vector<float> out(rgba.size() / 4);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const std::uint16_t* p = &rgba[i * 4];
+        const float h = grey ? float(p[0]) : 0.2126f * float(p[0]) + 0.7152f * float(p[1]) + 0.0722f * float(p[2]);
+        out[i] = std::min(h / 65535.0f, 1.0f);
     }
     return out;
 }
@@ -47,26 +42,15 @@ float HeightField::texel(int x, int y) const {
 }
 
 HeightField decodeBumpImage(std::string_view bytes, const std::string& source) {
-    if (bytes.size() > std::size_t(std::numeric_limits<int>::max())) throw Error(source + ": file is too large");
-    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
-    const int size = int(bytes.size());
-    int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_memory(data, size, &w, &h, &channels))
-        throw Error(fmt::format("{}: not a readable PNG image ({})", source, stbi_failure_reason()));
-    if (w != bumpWidth || h != bumpHeight)
-        throw Error(fmt::format("{}: is {} x {}, expected {} x {}", source, w, h, bumpWidth, bumpHeight));
-
-    HeightField field{w, h, {}};
-    if (stbi_is_16_bit_from_memory(data, size)) {
-        std::unique_ptr<stbi_us, StbFree> pixels(stbi_load_16_from_memory(data, size, &w, &h, &channels, 0));
-        if (!pixels) throw Error(fmt::format("{}: cannot decode the PNG ({})", source, stbi_failure_reason()));
-        field.values = toHeights(pixels.get(), w * h, channels, 65535.0f);
-    } else {
-        std::unique_ptr<stbi_uc, StbFree> pixels(stbi_load_from_memory(data, size, &w, &h, &channels, 0));
-        if (!pixels) throw Error(fmt::format("{}: cannot decode the PNG ({})", source, stbi_failure_reason()));
-        field.values = toHeights(pixels.get(), w * h, channels, 255.0f);
-    }
-    return field;
+    // No bump texture is larger than this; the limits stop a hostile file
+    // before it is decoded (png_reader.h).
+    PngLimits limits;
+    limits.maxFileBytes = std::size_t(32) << 20;
+    limits.maxDecodedBytes = std::size_t(bumpWidth) * bumpHeight * 4 * sizeof(std::uint16_t);
+    PngReader png(bytes, source, limits);
+    if (png.width() != bumpWidth || png.height() != bumpHeight)
+        throw Error(fmt::format("{}: is {} x {}, expected {} x {}", source, png.width(), png.height(), bumpWidth, bumpHeight));
+    return HeightField{bumpWidth, bumpHeight, toHeights(png.decodeRgba16(), png.grey())};
 }
 
 HeightField loadBumpImage(const std::string& path) {

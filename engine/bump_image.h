@@ -3,7 +3,7 @@
 // fragment shader mirrors (shaders/ must use the same formulas).
 //
 // Layout: texel (x, y) is values[y * width + x]; y = 0 is the FIRST row of the
-// PNG file (stb order). Upload `values` as-is (GL_R32F, no flip) so that GL
+// PNG file. Upload `values` as-is (GL_R32F, no flip) so that GL
 // texture row 0 is file row 0; texel centres are at ((x+0.5)/W, (y+0.5)/H).
 // Wrap is GL_REPEAT in both directions, filtering GL_LINEAR without mipmaps.
 //
@@ -39,9 +39,10 @@ struct HeightField {
     float texel(int x, int y) const;
 };
 
-// PNG bytes -> height field (grey as is, grey+alpha ignores alpha, RGB(A) by
-// Rec. 709 luminance; 8- or 16-bit). Throws donut::Error "<source>: <why>" for
-// data that is not a PNG or not bumpWidth x bumpHeight.
+// PNG bytes -> height field (grey as is, grey+alpha ignores alpha, RGB(A) and
+// palette by Rec. 709 luminance; any bit depth), decoded by libspng with
+// limits for a file of this size set first (png_reader.h). Throws donut::Error
+// "<source>: <why>" for data that is not a PNG or not bumpWidth x bumpHeight.
 HeightField decodeBumpImage(std::string_view bytes, const std::string& source);
 // As above from a file; a missing or unreadable file also throws.
 HeightField loadBumpImage(const std::string& path);

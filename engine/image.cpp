@@ -2,9 +2,9 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "png_reader.h"
 
 #include <fmt/format.h>
-#include <stb_image.h>
 #include <stb_image_write.h>
 
 namespace donut {
@@ -23,13 +23,9 @@ void writePng(const std::string& path, const Image& image) {
 
 Image readPng(const std::string& path) {
     const std::string bytes = readFile(path);
-    int w = 0, h = 0, channels = 0;
-    stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h,
-                                          &channels, 4);
-    if (data == nullptr) throw Error(fmt::format("'{}' is not a readable PNG: {}", path, stbi_failure_reason()));
-    Image image{w, h, std::vector<std::uint8_t>(data, data + std::size_t(w) * std::size_t(h) * 4)};
-    stbi_image_free(data);
-    return image;
+    PngReader png(bytes, fmt::format("'{}'", path));
+    const int width = png.width(), height = png.height();
+    return Image{width, height, png.decodeRgba8()};
 }
 
 }  // namespace donut

@@ -17,7 +17,8 @@ struct Image {
 
 // Atomic: a failed write leaves no partial file. Throws donut::Error.
 void writePng(const std::string& path, const Image& image);
-// Any PNG, converted to RGBA. Throws donut::Error naming the path and why.
+// Any PNG, converted to RGBA (libspng, png_reader.h's limits). Throws
+// donut::Error naming the path and why.
 Image readPng(const std::string& path);
 
 }  // namespace donut

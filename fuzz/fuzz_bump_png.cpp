@@ -1,4 +1,4 @@
-// decodeBumpImage (stb_image) on arbitrary bytes: either a bumpWidth x
+// decodeBumpImage (libspng, with limits) on arbitrary bytes: either a bumpWidth x
 // bumpHeight height field with values in 0..1, or donut::Error.
 #include "fuzz_common.h"
 

@@ -67,6 +67,15 @@ TEST_CASE("fuzz regressions: bump PNGs are read or refused with a message", "[fu
     replayAll("bump_png", [](std::string_view bytes, const std::string& name) { decodeBumpImage(bytes, name); });
 }
 
+// Found by `scripts/fuzz 120` in fuzz_bump_png when PNGs were read with
+// stb_image: a PNG whose first IDAT chunk is empty made UBSan report "applying
+// zero offset to null pointer" in stbi__parse_png_file. libspng now decodes
+// user PNGs; it refuses the file.
+TEST_CASE("fuzz regressions: a PNG whose first IDAT chunk is empty is refused naming the file", "[fuzz]") {
+    const auto bytes = readFile(std::string(DONUT_FUZZ_REGRESSIONS_DIR) + "/bump_png/empty_first_idat_stb_ubsan.png");
+    CHECK_THROWS_WITH(decodeBumpImage(bytes, "empty_idat.png"), Catch::Contains("empty_idat.png: cannot decode the PNG"));
+}
+
 // Found by fuzz_net / fuzz_render_config: nlohmann::json throws out_of_range
 // (not parse_error) for a number beyond a double, which escaped both parsers.
 TEST_CASE("fuzz regressions: a number beyond the range of a double is refused, not thrown through", "[fuzz]") {

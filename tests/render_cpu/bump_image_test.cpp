@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <stb_image_write.h>
 
+#include <cstdint>
 #include <string>
 
 using namespace donut;
@@ -21,6 +22,36 @@ std::string rgbPng(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b)
     stbi_write_png_to_func([](void* c, void* d, int n) { static_cast<std::string*>(c)->append(static_cast<char*>(d), std::size_t(n)); },
                            &out, w, h, 3, pixels.data(), 3 * w);
     return out;
+}
+
+// PNG chunks by hand, for headers and chunks no encoder would write.
+std::uint32_t crc32(const std::string& bytes) {
+    std::uint32_t crc = 0xffffffffu;
+    for (const char c : bytes) {
+        crc ^= std::uint8_t(c);
+        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return ~crc;
+}
+
+std::string bigEndian(std::uint32_t v) {
+    return {char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
+}
+
+// Built with append: operator+ chains trip GCC 12's -Wrestrict false positive.
+std::string chunk(const std::string& type, const std::string& data) {
+    std::string typed = type;
+    typed.append(data);
+    std::string out = bigEndian(std::uint32_t(data.size()));
+    out.append(typed).append(bigEndian(crc32(typed)));
+    return out;
+}
+
+// Signature and IHDR of an 8-bit grey image, nothing after it.
+std::string greyHeader(std::uint32_t w, std::uint32_t h) {
+    std::string header = bigEndian(w);
+    header.append(bigEndian(h)).append(std::string("\x08\0\0\0\0", 5));
+    return std::string("\x89PNG\r\n\x1a\n", 8).append(chunk("IHDR", header));
 }
 
 HeightField field(int w, int h, float value = 0.0f) {
@@ -113,4 +144,20 @@ TEST_CASE("bump texture coordinates: s around the ring, t around the tube", "[bu
     const glm::vec2 st = bumpTexCoord({2, 1}, 0.5f, 0.25f, 4, 8);
     CHECK(st.x == Approx(0.625f));
     CHECK(st.y == Approx(0.15625f));
+}
+
+TEST_CASE("bump image: libspng's limits refuse a hostile file before it is decoded", "[bump]") {
+    // A header claiming 100000 x 100000 (40 GB of pixels) stops at the header.
+    CHECK_THROWS_WITH(decodeBumpImage(greyHeader(100000, 100000), "huge.png"),
+                      Contains("huge.png: the image is larger than 16384 x 16384"));
+    CHECK_THROWS_WITH(decodeBumpImage(greyHeader(2048, 1024), "big.png"), Contains("big.png: is 2048 x 1024, expected 1024 x 512"));
+    // A 20 MiB text chunk before the image data: beyond the chunk limit.
+    std::string keyword("k\0", 2);
+    const std::string text = greyHeader(bumpWidth, bumpHeight).append(chunk("tEXt", keyword.append(20u << 20, 'x')));
+    CHECK_THROWS_WITH(decodeBumpImage(text, "text.png"), Contains("text.png: cannot decode the PNG"));
+    // A file larger than any bump texture is not even looked at.
+    CHECK_THROWS_WITH(decodeBumpImage(std::string(33u << 20, '\0'), "large.png"),
+                      Contains("large.png: the file is 34603008 bytes, more than the 33554432"));
+    // A header and nothing after it.
+    CHECK_THROWS_WITH(decodeBumpImage(greyHeader(bumpWidth, bumpHeight), "cut.png"), Contains("cut.png: cannot decode the PNG"));
 }
