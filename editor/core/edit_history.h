@@ -12,7 +12,12 @@ namespace donut::editor {
 
 class EditHistory {
 public:
-    explicit EditHistory(std::size_t maxSteps = 256) : maxSteps_(maxSteps) {}
+    // At most maxSteps undo steps and maxBytes of snapshots (undo and redo
+    // together); past either, the oldest steps are forgotten (one is always
+    // kept). 256 steps of the default net take 50 KiB; 64 MiB holds 85 steps
+    // of the largest, 256 x 256, net.
+    explicit EditHistory(std::size_t maxSteps = 256, std::size_t maxBytes = std::size_t(64) << 20)
+        : maxSteps_(maxSteps), maxBytes_(maxBytes) {}
 
     // Records one finished edit: `before` is what undo brings back. Clears
     // the redo list.
@@ -26,13 +31,21 @@ public:
     std::string redo(ControlNet& current);
     std::size_t undoCount() const { return undo_.size(); }
     std::size_t redoCount() const { return redo_.size(); }
+    // What the stored snapshots take: points and labels.
+    std::size_t bytes() const { return bytes_; }
+    std::size_t maxSteps() const { return maxSteps_; }
+    std::size_t maxBytes() const { return maxBytes_; }
+    // Steps forgotten so far to stay within the limits.
+    std::size_t droppedSteps() const { return dropped_; }
 
 private:
     struct Step {
         ControlNet net;
         std::string label;
+        std::size_t bytes() const { return net.points().size() * sizeof(glm::vec3) + label.size(); }
     };
-    std::size_t maxSteps_;
+    std::size_t maxSteps_, maxBytes_;
+    std::size_t bytes_ = 0, dropped_ = 0;
     std::deque<Step> undo_;
     std::vector<Step> redo_;
 };

@@ -119,10 +119,21 @@ glm::vec3 Editor::lockedAxis() const {
 
 // --- editing
 
-void Editor::movePoint(int point, const glm::vec3& delta) {
-    if (symmetry_) symmetry_->movePoint(net_, point, delta);
-    else net_.setPoint(point, net_.point(point) + delta);
+bool Editor::movePoint(int point, const glm::vec3& delta) {
+    // On a copy: a move the net rule refuses (docs/nets.md: a coordinate
+    // beyond 1e18, or every point on one spot) leaves the whole net as it was,
+    // symmetric images included.
+    ControlNet moved = net_;
+    try {
+        if (symmetry_) symmetry_->movePoint(moved, point, delta);
+        else moved.setPoint(point, moved.point(point) + delta);
+    } catch (const Error& e) {
+        say(LogLevel::warning, fmt::format("move refused: {}", e.what()));
+        return false;
+    }
+    net_ = std::move(moved);
     ++netRevision_;
+    return true;
 }
 
 void Editor::commit(ControlNet before, const std::string& label) {
@@ -191,8 +202,7 @@ void Editor::dragTo(glm::vec2 screen, bool fine) {
         g.lastHit = hit;
     }
     if (delta == glm::vec3(0.0f)) return;
-    movePoint(g.point, delta);
-    g.moved = true;
+    if (movePoint(g.point, delta)) g.moved = true;
 }
 
 void Editor::dragDepth(float units, bool fine) {
@@ -207,8 +217,7 @@ void Editor::dragDepth(float units, bool fine) {
     g.lastHit = hitPlane(pointerRay(g.lastScreen), g.planePoint, g.planeNormal);
     g.lastParam.reset();
     if (delta == glm::vec3(0.0f)) return;
-    movePoint(g.point, delta);
-    g.moved = true;
+    if (movePoint(g.point, delta)) g.moved = true;
 }
 
 void Editor::finishGrab() {
@@ -239,8 +248,8 @@ void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
                       (fine ? settings_.fineFactor : 1.0f);
     if (axisLock_ != AxisLock::none) delta = lockedAxis() * glm::dot(delta, lockedAxis());
     if (delta == glm::vec3(0.0f)) return;
-    if (!nudge_) nudge_ = Nudge{*selected_, net_};
-    movePoint(*selected_, delta);
+    ControlNet before = net_;
+    if (movePoint(*selected_, delta) && !nudge_) nudge_ = Nudge{*selected_, std::move(before)};
 }
 
 void Editor::endNudge() {

@@ -150,7 +150,8 @@ private:
     };
 
     void say(LogLevel level, const std::string& message);
-    void movePoint(int point, const glm::vec3& delta);  // symmetric when on
+    // Symmetric when on; false (a message, the net unchanged) when refused.
+    bool movePoint(int point, const glm::vec3& delta);
     void commit(ControlNet before, const std::string& label);
     void netReplaced();  // after undo / redo / reset / load: checks selection and symmetry
     void finishEdits();  // ends a grab or nudge in progress, keeping it

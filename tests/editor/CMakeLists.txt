@@ -3,7 +3,7 @@
 # in a window under Xvfb).
 donut_add_tests(editor_tests KIND pure SOURCES
   editor_mouse_test.cpp editor_keyboard_gamepad_test.cpp editor_document_test.cpp editor_autosave_test.cpp
-  editor_camera_test.cpp
+  editor_camera_test.cpp editor_limits_test.cpp
   LIBS donut_editor)
 
 donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp LIBS donut_engine)
