@@ -15,10 +15,10 @@ float largestMagnitude(glm::vec3 v) { return std::max({std::abs(v.x), std::abs(v
 }  // namespace
 
 glm::vec3 unitOrZero(glm::vec3 v) {
+    // Each component: std::max would pass a NaN over (found by fuzz_surface).
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) return glm::vec3(0.0f);
     const float scale = largestMagnitude(v);
-    // Written so that NaN fails both tests.
-    if (!(scale >= std::numeric_limits<float>::min() && scale <= std::numeric_limits<float>::max()))
-        return glm::vec3(0.0f);
+    if (!(scale >= std::numeric_limits<float>::min())) return glm::vec3(0.0f);
     const glm::vec3 w = v / scale;  // largest |component| 1: squaring cannot overflow or underflow
     return w / std::sqrt(glm::dot(w, w));
 }

@@ -1,4 +1,5 @@
-# libFuzzer targets, one per parser of outside data (-DDONUT_FUZZ=ON with
+# libFuzzer targets, one per parser of outside data plus two past the parsers
+# (fuzz_surface, fuzz_editor) (-DDONUT_FUZZ=ON with
 # clang; cmake/DonutSanitizers.cmake instruments the libraries). Run them with
 # scripts/fuzz; seed corpora are in fuzz/corpus/<target>/.
 function(donut_add_fuzzer name)
@@ -13,6 +14,11 @@ endfunction()
 donut_add_fuzzer(fuzz_net SOURCES fuzz_net.cpp LIBS donut_engine)
 donut_add_fuzzer(fuzz_render_config SOURCES fuzz_render_config.cpp LIBS donut_engine)
 donut_add_fuzzer(fuzz_bump_png SOURCES fuzz_bump_png.cpp LIBS donut_engine)
+# Past the parsers: evaluation, mesh and writers; the editor core.
+donut_add_fuzzer(fuzz_surface SOURCES fuzz_surface.cpp LIBS donut_engine)
+if(TARGET donut_editor)
+  donut_add_fuzzer(fuzz_editor SOURCES fuzz_editor.cpp LIBS donut_editor)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_bindings.cpp)
   donut_add_fuzzer(fuzz_bindings SOURCES fuzz_bindings.cpp LIBS donut_input)
 endif()

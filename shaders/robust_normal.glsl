@@ -6,14 +6,14 @@
 // zero.
 const float minNormalSine = 1e-5;
 const float smallestNormalFloat = 1.17549435e-38;
-const float largestFloat = 3.40282347e38;
 
 float largestMagnitude(vec3 v) { return max(max(abs(v.x), abs(v.y)), abs(v.z)); }
 
 // The unit vector along v; zero when v is zero, subnormal or not finite.
 vec3 unitOrZero(vec3 v) {
+    if (any(isnan(v)) || any(isinf(v))) return vec3(0.0);
     float scale = largestMagnitude(v);
-    if (!(scale >= smallestNormalFloat && scale <= largestFloat)) return vec3(0.0);
+    if (!(scale >= smallestNormalFloat)) return vec3(0.0);
     vec3 w = v / scale;
     return w / sqrt(dot(w, w));
 }

@@ -74,6 +74,10 @@ TEST_CASE("robust normal: unitOrZero is exact in direction and zero for zero, su
     CHECK(unitOrZero(glm::vec3(0.0f)) == glm::vec3(0.0f));
     CHECK(unitOrZero({infinity, 0.0f, 0.0f}) == glm::vec3(0.0f));
     CHECK(unitOrZero({notANumber, 1.0f, 0.0f}) == glm::vec3(0.0f));
+    // Found by fuzz_surface: a NaN after a finite component slipped past std::max.
+    CHECK(unitOrZero({1.0f, notANumber, 0.0f}) == glm::vec3(0.0f));
+    CHECK(unitOrZero({1.0f, 0.0f, infinity}) == glm::vec3(0.0f));
+    CHECK(unit(robustNormal({1.0f, notANumber, 0.0f}, glm::vec3(0.0f), {})));
 }
 
 TEST_CASE("robust normal: the bumped normal is finite at every scale and unbumped at a singular point", "[normal]") {

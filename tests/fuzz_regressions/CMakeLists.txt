@@ -7,7 +7,20 @@ if(TARGET donut_input AND EXISTS ${PROJECT_SOURCE_DIR}/input/bindings_file.h)
   list(APPEND fuzz_regression_libs donut_input)
   list(APPEND fuzz_regression_defs DONUT_FUZZ_WITH_INPUT=1)
 endif()
-donut_add_tests(fuzz_regression_tests KIND pure SOURCES fuzz_regressions_test.cpp LIBS ${fuzz_regression_libs})
+# The targets past the parsers run here as plain functions (their invariants
+# abort on failure) over their seeds and regressions.
+set(fuzz_regression_sources fuzz_regressions_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/fuzz_surface.cpp)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/fuzz/fuzz_surface.cpp PROPERTIES
+  COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=fuzzSurfaceInput)
+if(TARGET donut_editor)
+  list(APPEND fuzz_regression_sources ${PROJECT_SOURCE_DIR}/fuzz/fuzz_editor.cpp)
+  list(APPEND fuzz_regression_libs donut_editor)
+  list(APPEND fuzz_regression_defs DONUT_FUZZ_WITH_EDITOR=1)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/fuzz/fuzz_editor.cpp PROPERTIES
+    COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=fuzzEditorInput)
+endif()
+donut_add_tests(fuzz_regression_tests KIND pure SOURCES ${fuzz_regression_sources} LIBS ${fuzz_regression_libs})
+target_include_directories(fuzz_regression_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(fuzz_regression_tests PRIVATE
   DONUT_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}" DONUT_FUZZ_CORPUS_DIR="${PROJECT_SOURCE_DIR}/fuzz/corpus"
   ${fuzz_regression_defs})

@@ -2,6 +2,7 @@
 // seed corpora (fuzz/corpus/<target>/) through the parsers with the fuzz
 // targets' contract: a file is either read or refused with donut::Error, never
 // another exception or a crash (the ASan build of scripts/test runs this too).
+// fuzz_surface and fuzz_editor are linked in and run as they are.
 #include "engine/atomic_file.h"
 #include "engine/bump_image.h"
 #include "engine/error.h"
@@ -16,6 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -90,6 +92,24 @@ TEST_CASE("fuzz regressions: a number beyond the range of a double is refused, n
     CHECK_THROWS_WITH(parseRenderConfig("{\"material\": {\"shininess\": -1e400}}", "r.json"),
                       Contains("r.json: number: too large to read"));
 }
+
+extern "C" int fuzzSurfaceInput(const std::uint8_t* data, std::size_t size);
+
+TEST_CASE("fuzz regressions: surface inputs keep fuzz_surface's invariants", "[fuzz]") {
+    replayAll("surface", [](std::string_view bytes, const std::string&) {
+        fuzzSurfaceInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    });
+}
+
+#if DONUT_FUZZ_WITH_EDITOR
+extern "C" int fuzzEditorInput(const std::uint8_t* data, std::size_t size);
+
+TEST_CASE("fuzz regressions: editing sequences keep fuzz_editor's invariants", "[fuzz]") {
+    replayAll("editor", [](std::string_view bytes, const std::string&) {
+        fuzzEditorInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    });
+}
+#endif
 
 #if DONUT_FUZZ_WITH_INPUT
 TEST_CASE("fuzz regressions: bindings files are read or refused with a message", "[fuzz]") {

@@ -1,0 +1,102 @@
+#pragma once
+// Typed values from a fuzzer's bytes, for the targets past the parsers
+// (fuzz_surface, fuzz_editor): a reader that yields zeros past the end, and a
+// control net built from bytes with every kind of coordinate the net rule
+// has to judge (docs/nets.md): small and fractional values, values at and
+// beyond +-1e18, tiny ones near 1e-18, raw float bits (NaN and infinity
+// included), copies of earlier points, and collapsed rows and columns.
+#include "engine/control_net.h"
+#include "engine/error.h"
+
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <vector>
+
+namespace donut::fuzz {
+
+class ByteReader {
+public:
+    ByteReader(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+
+    bool empty() const { return at_ >= size_; }
+    std::uint8_t byte() { return at_ < size_ ? data_[at_++] : 0; }
+    // lo..hi inclusive.
+    int range(int lo, int hi) { return lo + int(word() % std::uint32_t(hi - lo + 1)); }
+    std::uint32_t word() {
+        std::uint32_t w = 0;
+        for (int k = 0; k < 4; ++k) w = (w << 8) | byte();
+        return w;
+    }
+    float rawFloat() {
+        const std::uint32_t w = word();
+        float f;
+        std::memcpy(&f, &w, sizeof f);
+        return f;
+    }
+
+    // A coordinate of one of the kinds above; finite unless `anyBits`.
+    float coordinate(bool anyBits = true) {
+        const std::uint8_t kind = byte();
+        const float unit = float(byte()) / 255.0f * 2.0f - 1.0f;  // -1..1
+        switch (kind % 8) {
+            case 0: return float(int(byte()) - 128);
+            case 1: return unit * 8.0f;
+            case 2: return unit * 1e18f;                     // within the bound, up to it
+            case 3: return (kind & 0x80 ? -1.0f : 1.0f) * (1e18f * (1.0f + float(byte()) / 64.0f));  // at or past it
+            case 4: return unit * 1e-18f;
+            case 5: return unit * 1e-38f;                    // down to subnormal
+            case 6: {
+                const float f = rawFloat();
+                return anyBits || std::isfinite(f) ? f : 0.0f;
+            }
+            default: return 0.0f;
+        }
+    }
+    glm::vec3 point(bool anyBits = true) { return {coordinate(anyBits), coordinate(anyBits), coordinate(anyBits)}; }
+
+private:
+    const std::uint8_t* data_;
+    std::size_t size_;
+    std::size_t at_ = 0;
+};
+
+// rows and cols 4..maxSide (mostly small), points as above; then up to three
+// rows or columns collapsed to one point. Empty when the net rule refuses it
+// (which must be by donut::Error).
+inline std::optional<ControlNet> netFromBytes(ByteReader& in, int maxSide = ControlNet::maxSize) {
+    const std::uint8_t shape = in.byte();
+    const int small = std::min(maxSide, 12);
+    const int rows = shape & 0x80 ? in.range(4, maxSide) : 4 + int(shape & 0x07) % (small - 3);
+    const int cols = shape & 0x40 ? in.range(4, maxSide) : 4 + int((shape >> 3) & 0x07) % (small - 3);
+    std::vector<glm::vec3> points;
+    points.reserve(std::size_t(rows) * std::size_t(cols));
+    for (int i = 0; i < rows * cols; ++i) {
+        const std::uint8_t how = in.byte();
+        if (how % 4 == 0 && i > 0) points.push_back(points[std::size_t(in.range(0, i - 1))]);  // coincident
+        else if (how % 4 == 1) points.emplace_back(float(i % cols), float(i / cols), float(how >> 2) / 16.0f);
+        else points.push_back(in.point());
+    }
+    for (int collapses = in.byte() % 4; collapses > 0; --collapses) {
+        const bool row = in.byte() % 2 == 0;
+        const int line = in.range(0, (row ? rows : cols) - 1);
+        const int count = row ? cols : rows;
+        const auto at = [&](int k) -> glm::vec3& {
+            return points[std::size_t(row ? line * cols + k : k * cols + line)];
+        };
+        const glm::vec3 onto = at(0);
+        for (int k = 0; k < count; ++k) at(k) = onto;
+    }
+    try {
+        return ControlNet(rows, cols, std::move(points));
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+}
+
+}  // namespace donut::fuzz

@@ -1,0 +1,117 @@
+// The editor core (editor/core: Editor, EditHistory) from bytes: a starting
+// net (the donut, a pinched tube, a collapsed ring row, or one from
+// fuzz_bytes.h), then up to 200 editing actions: pick, grab, drag (axis locks,
+// depth, fine), cancel, nudges, typed coordinates (extremes included),
+// symmetric editing on and off, undo, redo, reset, level up and down, camera
+// turns and reframing. After every action the net is one the rule accepts
+// and the history within its limits; at the end, undoing everything gives the
+// starting net bit for bit, and redoing everything then undoing the steps that
+// were undone at the end gives the final net.
+#include "fuzz_bytes.h"
+#include "fuzz_common.h"
+
+#include "editor/core/editor.h"
+#include "engine/sample_nets.h"
+
+#include <cstring>
+
+namespace {
+
+using namespace donut;
+using namespace donut::editor;
+
+const Logger& quiet() {
+    static const Logger log([](LogLevel, std::string_view) {}, LogLevel::error);
+    return log;
+}
+
+bool sameBits(const ControlNet& a, const ControlNet& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           std::memcmp(a.points().data(), b.points().data(), a.points().size() * sizeof(glm::vec3)) == 0;
+}
+
+ControlNet startingNet(fuzz::ByteReader& in) {
+    switch (in.byte() % 4) {
+        case 0: return pinchedTorus(8, 6);
+        case 1: return collapseRingRow(ControlNet::defaultDonut(), 0);
+        case 2:
+            if (auto net = fuzz::netFromBytes(in, 12)) return *net;
+            [[fallthrough]];
+        default: return ControlNet::defaultDonut();
+    }
+}
+
+// A pointer position in normalised device coordinates: mostly on screen,
+// sometimes far off it.
+glm::vec2 screen(fuzz::ByteReader& in) {
+    const float x = float(in.byte()) / 127.5f - 1.0f, y = float(in.byte()) / 127.5f - 1.0f;
+    const std::uint8_t far = in.byte();
+    return far >= 240 ? glm::vec2(x, y) * float(far - 239) * 1e6f : glm::vec2(x, y) * 1.2f;
+}
+
+void act(Editor& e, fuzz::ByteReader& in) {
+    switch (in.byte() % 22) {
+        case 0: e.pickAt(screen(in)); break;
+        case 1: e.beginGrab(screen(in)); break;
+        case 2:
+        case 3: e.dragTo(screen(in), in.byte() % 2 == 0); break;
+        case 4: e.dragDepth(in.coordinate(false), in.byte() % 2 == 0); break;
+        case 5: e.finishGrab(); break;
+        case 6: e.cancelGrab(); break;
+        case 7:
+        case 8: e.nudge(in.point(false), in.byte() % 2 == 0); break;
+        case 9: e.endNudge(); break;
+        case 10: e.setPointPosition(in.range(0, e.net().pointCount() - 1), in.point(false)); break;
+        case 11: e.toggleAxisLock(AxisLock(in.range(1, 3))); break;
+        case 12: e.setSymmetric(in.byte() % 2 == 0); break;
+        case 13:
+        case 14: e.undo(); break;
+        case 15: e.redo(); break;
+        case 16: e.resetNet(); break;
+        case 17: e.levelUp(); break;
+        case 18: e.levelDown(); break;
+        case 19: e.camera().setYaw(in.coordinate(false)); e.camera().setPitch(in.coordinate(false)); break;
+        case 20: e.frameCamera(); break;
+        default: e.select(in.range(-1, e.net().pointCount())); break;
+    }
+}
+
+void checkState(const Editor& e) {
+    const ControlNet& net = e.net();
+    fuzz::require(checkNet(net.rows(), net.cols(), net.points()).empty(), "the net is one the rule accepts");
+    const EditHistory& h = e.history();
+    fuzz::require(h.undoCount() <= h.maxSteps() && h.redoCount() <= h.maxSteps(), "history steps bounded");
+    fuzz::require(h.bytes() <= h.maxBytes(), "history bytes bounded");
+    fuzz::require(e.level() >= Editor::minLevel && e.level() <= e.maxLevel(), "level in range");
+    fuzz::require(std::isfinite(e.camera().distance()) && std::isfinite(e.camera().eye().x), "camera finite");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    fuzz::ByteReader in(data, size);
+    EditorSettings settings;
+    settings.viewport = {640, 480};
+    settings.level = 9;
+    settings.maxLevel = 17;
+    Editor editor(startingNet(in), settings, quiet());
+    const ControlNet start = editor.net();
+    for (int actions = 0; actions < 200 && !in.empty(); ++actions) {
+        act(editor, in);
+        checkState(editor);
+    }
+    editor.finishGrab();
+    editor.endNudge();
+    // The end may sit below the tip of the history (undone steps not redone).
+    const ControlNet end = editor.net();
+    const std::size_t belowTip = editor.history().redoCount();
+    // 200 actions make at most 200 steps of at most 12 x 12 points: none dropped.
+    fuzz::require(editor.history().droppedSteps() == 0, "no step dropped");
+    while (editor.history().canUndo()) editor.undo();
+    fuzz::require(sameBits(editor.net(), start), "undo all gives the starting net bit for bit");
+    while (editor.history().canRedo()) editor.redo();
+    for (std::size_t k = 0; k < belowTip; ++k) editor.undo();
+    fuzz::require(sameBits(editor.net(), end), "redo all, then undo the steps that were undone, gives the end bit for bit");
+    checkState(editor);
+    return 0;
+}
