@@ -66,14 +66,16 @@ private:
     std::size_t at_ = 0;
 };
 
-// rows and cols 4..maxSide (mostly small), points as above; then up to three
+// rows and cols 4..maxSide each (mostly small; at most maxPoints together, so
+// that one run stays well under a second), points as above; then up to three
 // rows or columns collapsed to one point. Empty when the net rule refuses it
 // (which must be by donut::Error).
-inline std::optional<ControlNet> netFromBytes(ByteReader& in, int maxSide = ControlNet::maxSize) {
+inline std::optional<ControlNet> netFromBytes(ByteReader& in, int maxSide = ControlNet::maxSize, int maxPoints = 8192) {
     const std::uint8_t shape = in.byte();
     const int small = std::min(maxSide, 12);
     const int rows = shape & 0x80 ? in.range(4, maxSide) : 4 + int(shape & 0x07) % (small - 3);
-    const int cols = shape & 0x40 ? in.range(4, maxSide) : 4 + int((shape >> 3) & 0x07) % (small - 3);
+    const int most = std::min(maxSide, std::max(ControlNet::minSize, maxPoints / rows));
+    const int cols = shape & 0x40 ? in.range(4, most) : 4 + int((shape >> 3) & 0x07) % (std::min(small, most) - 3);
     std::vector<glm::vec3> points;
     points.reserve(std::size_t(rows) * std::size_t(cols));
     for (int i = 0; i < rows * cols; ++i) {
