@@ -85,7 +85,20 @@ std::optional<int> Editor::pointUnder(glm::vec2 screen) const {
     return pickControlPoint(net_, camera_, settings_.viewport, query, [this] { return occluder(); });
 }
 
-void Editor::hoverAt(std::optional<glm::vec2> screen) { hovered_ = screen ? pointUnder(*screen) : std::nullopt; }
+void Editor::hoverAt(std::optional<glm::vec2> screen) {
+    if (!screen) {
+        hovered_.reset();
+        hoverKey_.reset();
+        return;
+    }
+    // Called every frame: a resting pointer over an unchanged scene is not
+    // picked again (picking casts rays against the surface).
+    const HoverKey key{*screen, netRevision_, camera_.view(), camera_.fovDegrees(), settings_.viewport.width,
+                       settings_.viewport.height, display_.xray};
+    if (hoverKey_ && *hoverKey_ == key) return;
+    hovered_ = pointUnder(*screen);
+    hoverKey_ = key;
+}
 
 bool Editor::pickAt(glm::vec2 screen) {
     finishEdits();

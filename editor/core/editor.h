@@ -16,6 +16,7 @@
 #include "engine/render_config.h"
 #include "engine/surface_raycast.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -165,6 +166,16 @@ private:
     std::uint64_t netRevision_ = 1, editRevision_ = 1, savedRevision_ = 1;
     EditHistory history_;
     std::optional<int> selected_, hovered_;
+    struct HoverKey {  // what hovered_ was picked for
+        glm::vec2 screen;
+        std::uint64_t netRevision;
+        glm::mat4 view;
+        float fov;
+        int width, height;
+        bool xray;
+        bool operator==(const HoverKey&) const = default;
+    };
+    std::optional<HoverKey> hoverKey_;
     std::optional<Grab> grab_;
     std::optional<Nudge> nudge_;
     AxisLock axisLock_ = AxisLock::none;
