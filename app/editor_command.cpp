@@ -50,6 +50,11 @@ void addEditorOptions(CLI::App& cli, EditorOptions& o) {
                    "Autosave file (default: ~/.local/state/donut/autosave.json; none in replays; \"\" turns it off)");
     cli.add_flag("--restore", o.restore, "Restore the autosaved net without asking");
     cli.add_option("--gamepad-mappings", o.gamepadMappingsPath, "Extra SDL_GameControllerDB mappings file");
+    cli.add_option("--frame-stats", o.frameStatsPath,
+                   "Write every presented frame's interval and levels as JSON to this file when the editor exits");
+    cli.add_option("--samples", o.samples, "Multisampling while editing (default: the device's, see docs/editor.md)")
+        ->check(CLI::Range(1, 64));
+    cli.add_flag("--exact", o.exact, "Start with 'draw every vertex' on (no level of detail in the draw)");
 }
 
 namespace {
@@ -95,6 +100,9 @@ int runEditor(const EditorOptions& o, const Logger& log) {
     desc.autosavePath = o.autosavePath ? *o.autosavePath : o.replayPath.empty() ? editor::defaultAutosavePath() : "";
     desc.restoreAutosave = o.restore;
     desc.gamepadMappingsPath = o.gamepadMappingsPath;
+    desc.frameStatsPath = o.frameStatsPath;
+    desc.samples = o.samples;
+    desc.settings.exactDraw = o.exact;
     return editor::runSession(desc, log);
 }
 

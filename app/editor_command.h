@@ -29,6 +29,9 @@ struct EditorOptions {
     std::optional<std::string> autosavePath;  // "" turns autosave off
     bool restore = false;
     std::string gamepadMappingsPath;
+    std::string frameStatsPath;
+    int samples = 0;  // 0: the device's
+    bool exact = false;
 };
 
 void addEditorOptions(CLI::App& cli, EditorOptions& options);

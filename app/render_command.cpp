@@ -6,6 +6,7 @@
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "editor/scene/scene_renderer.h"
+#include "passes/device_profile.h"
 #include "passes/offscreen_target.h"
 
 #include <fmt/format.h>
@@ -29,7 +30,8 @@ struct RenderOptions {
     bool wire = false;
     bool wireOnly = false;
     std::string shading = "phong";
-    int samples = 4;
+    std::optional<int> samples;  // default: DeviceProfile::pictureSamples
+    bool exact = false;
     std::string configPath;
 };
 
@@ -60,8 +62,10 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const HeightField bump = o.noBump ? HeightField{} : loadBumpOrWarn(o.bumpPath, log);
 
     const auto context = openHeadless(o.common, log);
+    const DeviceProfile device = deviceProfile(context->info());
+    const int samples = o.samples.value_or(device.pictureSamples);
     SceneRenderer scene({resolveShaderDir(o.common), &bump});
-    OffscreenTarget target({"render", width, height, o.samples});
+    OffscreenTarget target({"render", width, height, samples});
     scene.evaluate(net, o.common.tessellation);
 
     const float aspect = float(width) / float(height);
@@ -78,14 +82,17 @@ int runRender(const RenderOptions& o, const Logger& log) {
     style.bumpStrength = config.bump.strength;
     style.fill = !o.wireOnly;
     style.wireframe = o.wire || o.wireOnly;
+    style.drawEdgePixels = device.drawEdgePixels;
+    style.exact = o.exact;
 
     target.bind();
     clearFrame(config.background);
-    scene.draw(camera, aspect, style);
+    const DrawLevel drawn = scene.draw(camera, width, height, style);
     const Image image = target.read();
     writePng(o.out, image);
-    log.info(fmt::format("wrote {} ({} x {}, N = {}, {}, {} samples per pixel, on {})", o.out, width, height,
-                         o.common.tessellation, style.bump ? "bump on" : "bump off", o.samples, context->info().renderer));
+    log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height,
+                         describeDrawLevel(drawn), style.bump ? "bump on" : "bump off", samples,
+                         context->info().renderer));
     return 0;
 }
 
@@ -106,7 +113,9 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
     command->add_flag("--wire", o->wire, "Draw the tessellation's lines over the surface");
     command->add_flag("--wire-only", o->wireOnly, "Draw only the tessellation's lines");
     command->add_option("--shading", o->shading, "phong, normals or patches")->capture_default_str();
-    command->add_option("--samples", o->samples, "Multisampling: samples per pixel (1 = off)")->capture_default_str();
+    command->add_option("--samples", o->samples, "Multisampling: samples per pixel (1 = off; default 4)");
+    command->add_flag("--exact", o->exact,
+                      "Draw every evaluated vertex (by default triangles finer than the device's pixel target are merged)");
     command->add_option("--config", o->configPath, "Render settings JSON (default: config/render.json)");
     addGlOptions(*command, o->common);
     command->callback([o, &chosen] { chosen = [o](const Logger& log) { return runRender(*o, log); }; });

@@ -25,6 +25,9 @@ public:
     int height() const { return height_; }
     // Resolves (if multisampled) and reads back, top row first.
     Image read() const;
+    // Copies (resolving samples) the colour into the framebuffer `target`
+    // (0: the window's) of the same size, and leaves that one bound.
+    void blitTo(GLuint target) const;
 
 private:
     int width_, height_, samples_;

@@ -1,8 +1,12 @@
 #include "passes/surface_pass.h"
 
+#include "engine/bump_gradient.h"
+#include "engine/error.h"
 #include "shaders/bindings.h"
 
-#include <glm/gtc/type_ptr.hpp>
+#include <glm/vec4.hpp>
+
+#include <fmt/format.h>
 
 #include <vector>
 
@@ -11,6 +15,18 @@ namespace donut {
 namespace {
 
 constexpr int modeFlatColour = 3;  // surface.frag's MODE_FLAT_COLOUR
+
+// shaders/surface_block.glsl, std140: vec4s and mat4s only, no padding rules.
+struct SurfaceBlock {
+    glm::mat4 view;
+    glm::mat4 projection;
+    glm::vec4 lightDirection, lightAmbient, lightDiffuse, lightSpecular;
+    glm::vec4 materialAmbient, materialDiffuse, materialSpecular;  // w: shininess
+    glm::vec4 flatColour;
+    glm::vec4 shape;  // orientation, bump strength
+    glm::ivec4 draw;  // drawn level, stride
+};
+static_assert(sizeof(SurfaceBlock) == 2 * 64 + 10 * 16, "SurfaceBlock must match surface_block.glsl");
 
 gl::VertexArrayName makeVertexArray() {
     GLuint id = 0;
@@ -24,20 +40,24 @@ gl::VertexArrayName makeVertexArray() {
 SurfacePass::SurfacePass(const SurfacePassDesc& desc)
     : program_({"surface", desc.shaderDir,
                 {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", ""}}}),
-      vertexArray_(makeVertexArray()) {}
+      gridLocation_(program_.uniform("uGrid")),
+      modeLocation_(program_.uniform("uMode")),
+      vertexArray_(makeVertexArray()),
+      block_({"surface pass state (SurfaceBlock)", sizeof(SurfaceBlock), nullptr, GL_DYNAMIC_DRAW}) {}
 
 void SurfacePass::setBumpMap(const HeightField* field) {
     if (field == nullptr || field->empty()) {
-        bump_ = {};
+        bumpSlopes_ = {};
         return;
     }
-    bump_ = gl::Texture2D({"bump map", field->width, field->height, GL_R32F, GL_RED, GL_FLOAT, field->values.data(),
-                           GL_LINEAR, GL_REPEAT});
+    const BumpSlopes slopes = bumpSlopes(*field);
+    bumpSlopes_ = gl::Texture2D({"bump slopes (dT/ds, dT/dt)", slopes.width, slopes.height, GL_RG32F, GL_RG, GL_FLOAT,
+                                 slopes.values.data(), GL_LINEAR, GL_REPEAT});
 }
 
 void SurfacePass::ensureGridIndices(int level) {
     if (level == indexedLevel_) return;
-    // One N x N grid, vertex id i * N + j (i along u, j along v); triangles
+    // One level x level grid, vertex id i * level + j (i along u, j along v); triangles
     // wound (u, then v) so that t_u x t_v is their front.
     std::vector<std::uint32_t> indices;
     const auto id = [level](int i, int j) { return std::uint32_t(i * level + j); };
@@ -52,38 +72,48 @@ void SurfacePass::ensureGridIndices(int level) {
     indexedLevel_ = level;
 }
 
-void SurfacePass::setUniforms(const SurfaceGrid& grid, const SurfaceDrawParams& p) const {
-    const auto& u = program_;
-    glUniform3i(u.uniform("uGrid"), grid.rows, grid.cols, grid.level);
-    glUniformMatrix4fv(u.uniform("uView"), 1, GL_FALSE, glm::value_ptr(p.view));
-    glUniformMatrix4fv(u.uniform("uProjection"), 1, GL_FALSE, glm::value_ptr(p.projection));
-    glUniform3fv(u.uniform("uLight.direction"), 1, glm::value_ptr(p.light.direction));
-    glUniform3fv(u.uniform("uLight.ambient"), 1, glm::value_ptr(p.light.ambient));
-    glUniform3fv(u.uniform("uLight.diffuse"), 1, glm::value_ptr(p.light.diffuse));
-    glUniform3fv(u.uniform("uLight.specular"), 1, glm::value_ptr(p.light.specular));
-    glUniform3fv(u.uniform("uMaterial.ambient"), 1, glm::value_ptr(p.material.ambient));
-    glUniform3fv(u.uniform("uMaterial.diffuse"), 1, glm::value_ptr(p.material.diffuse));
-    glUniform3fv(u.uniform("uMaterial.specular"), 1, glm::value_ptr(p.material.specular));
-    glUniform1f(u.uniform("uMaterial.shininess"), p.material.shininess);
-    glUniform1f(u.uniform("uOrientation"), p.orientation);
-    glUniform1f(u.uniform("uBumpStrength"), p.bump && bump_ ? p.bumpStrength : 0.0f);
-    glUniform3fv(u.uniform("uFlatColour"), 1, glm::value_ptr(p.wireColour));
+void SurfacePass::upload(const SurfaceGrid& grid, const SurfaceDrawParams& p, int drawnLevel) const {
+    const float bumpStrength = p.bump && bumpSlopes_ ? p.bumpStrength : 0.0f;
+    const SurfaceBlock block{p.view,
+                             p.projection,
+                             glm::vec4(p.light.direction, 0.0f),
+                             glm::vec4(p.light.ambient, 0.0f),
+                             glm::vec4(p.light.diffuse, 0.0f),
+                             glm::vec4(p.light.specular, 0.0f),
+                             glm::vec4(p.material.ambient, 0.0f),
+                             glm::vec4(p.material.diffuse, 0.0f),
+                             glm::vec4(p.material.specular, p.material.shininess),
+                             glm::vec4(p.wireColour, 1.0f),
+                             glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
+                             glm::ivec4(drawnLevel, p.drawStride, 0, 0)};
+    block_.update(0, sizeof(block), &block);
+    block_.bindBase(GL_UNIFORM_BUFFER, BINDING_SURFACE_BLOCK);
+    glUniform3i(gridLocation_, grid.rows, grid.cols, grid.level);
 }
 
 void SurfacePass::draw(const EvaluatePass& surface, const SurfaceDrawParams& params) {
     const SurfaceGrid& grid = surface.grid();
-    ensureGridIndices(grid.level);
+    if (params.drawStride < 1 || grid.span() % params.drawStride != 0)
+        throw Error(fmt::format("draw stride {} does not divide N - 1 = {}", params.drawStride, grid.span()));
+    const int drawnLevel = grid.span() / params.drawStride + 1;
+    ensureGridIndices(drawnLevel);
     program_.use();
-    setUniforms(grid, params);
+    upload(grid, params, drawnLevel);
     surface.bindOutputs();
-    if (bump_) bump_.bind(TEXTURE_UNIT_BUMP);
+    if (bumpSlopes_) bumpSlopes_.bind(TEXTURE_UNIT_BUMP);
     glBindVertexArray(vertexArray_.id());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
+    // Triangles are wound so that t_u x t_v is their front; the orientation
+    // says whether that is the outside.
+    if (params.cullBackFaces && params.fill) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(params.orientation >= 0.0f ? GL_BACK : GL_FRONT);
+    }
     const GLsizei instances = GLsizei(grid.rows * grid.cols);
     if (params.fill) {
-        glUniform1i(program_.uniform("uMode"), int(params.shading));
+        glUniform1i(modeLocation_, int(params.shading));
         // Push the fill back a little so wire lines on it win the depth test.
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
@@ -91,11 +121,12 @@ void SurfacePass::draw(const EvaluatePass& surface, const SurfaceDrawParams& par
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
     if (params.wireframe) {
-        glUniform1i(program_.uniform("uMode"), modeFlatColour);
+        glUniform1i(modeLocation_, modeFlatColour);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
+    glDisable(GL_CULL_FACE);
     glBindVertexArray(0);
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// Draws the evaluated surface: one index buffer for a single N x N grid,
+// Draws the evaluated surface: one index buffer for a single grid,
 // glDrawElementsInstanced with one instance per patch, vertices pulled from
 // the EvaluatePass's storage buffers, shaded with the seed's bump-mapped Phong.
+// The drawn grid is the evaluated N x N one, or every stride-th vertex of it
+// (engine/draw_level.h). The pass's state goes to the GPU as one uniform block.
 #include "engine/bump_image.h"
 #include "engine/shading.h"
 #include "passes/evaluate_pass.h"
@@ -25,6 +27,10 @@ struct SurfaceDrawParams {
     bool wireframe = false;  // grid lines, over the fill or alone
     glm::vec3 wireColour{0.1f, 0.1f, 0.1f};
     float orientation = 1.0f;  // outwardOrientation() of the surface
+    int drawStride = 1;        // divides N - 1; 1 draws every evaluated vertex
+    // The surface is closed: its inside never shows, so the fill skips the
+    // triangles facing away (about half). Wire alone keeps them (see-through).
+    bool cullBackFaces = true;
 };
 
 struct SurfacePassDesc {
@@ -35,27 +41,32 @@ class SurfacePass {
 public:
     explicit SurfacePass(const SurfacePassDesc& desc);
 
-    // nullptr (or an empty field) draws without bump.
+    // nullptr (or an empty field) draws without bump. Takes the slopes once
+    // (engine/bump_gradient.h): the shader samples those.
     void setBumpMap(const HeightField* field);
-    bool hasBumpMap() const { return bool(bump_); }
+    bool hasBumpMap() const { return bool(bumpSlopes_); }
 
     // Draws into the bound framebuffer with depth test on.
     void draw(const EvaluatePass& surface, const SurfaceDrawParams& params);
 
-    std::size_t triangleCount(const SurfaceGrid& grid) const {
-        return std::size_t(grid.span()) * std::size_t(grid.span()) * 2 * std::size_t(grid.rows * grid.cols);
+    // Triangles of the grid drawn with `stride` (before culling).
+    static std::size_t triangleCount(const SurfaceGrid& grid, int stride = 1) {
+        const std::size_t cells = std::size_t(grid.span() / stride);
+        return cells * cells * 2 * std::size_t(grid.rows * grid.cols);
     }
 
 private:
     void ensureGridIndices(int level);
-    void setUniforms(const SurfaceGrid& grid, const SurfaceDrawParams& params) const;
+    void upload(const SurfaceGrid& grid, const SurfaceDrawParams& params, int drawnLevel) const;
 
     gl::Program program_;
+    GLint gridLocation_ = -1, modeLocation_ = -1;
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
+    gl::Buffer block_;
     int indexedLevel_ = 0;
     GLsizei indexCount_ = 0;
-    gl::Texture2D bump_;
+    gl::Texture2D bumpSlopes_;
 };
 
 }  // namespace donut

@@ -14,6 +14,7 @@
 
 /* Uniform blocks */
 #define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
+#define BINDING_SURFACE_BLOCK 1      /* surface.vert / .frag: the surface pass's state (surface_block.glsl) */
 
 /* Transform feedback buffers (the benchmarks' vertex-shader evaluator) */
 #define XFB_BUFFER_POSITIONS 0
@@ -21,7 +22,7 @@
 #define XFB_BUFFER_TANGENTS_V 2
 
 /* Texture units */
-#define TEXTURE_UNIT_BUMP 0
+#define TEXTURE_UNIT_BUMP 0 /* the bump slopes, engine/bump_gradient.h */
 
 /* Workgroup size of the one-invocation-per-vertex kernels (evaluate.comp
    sets its own, EVALUATE_ROW_GROUP_SIZE, from the pass) */

@@ -1,5 +1,5 @@
 // Mirror of engine/shading.h (Phong, one directional light) and of the
-// finite-difference rule in engine/bump_image.h; all in eye space.
+// finite-difference rule in engine/bump_image.h / bump_gradient.h; all in eye space.
 struct Light { vec3 direction; vec3 ambient; vec3 diffuse; vec3 specular; };
 struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };
 
@@ -19,11 +19,10 @@ vec3 bumpedNormal(vec3 N, vec3 tangentU, vec3 tangentV, float dTdu, float dTdv) 
     return normalize(perturbed);
 }
 
-// (dT/du, dT/dv): central differences one texel either side in s and t, by
-// the chain rule ds/du = 1/rows, dt/dv = 1/cols, scaled by the strength.
-vec2 bumpGradient(sampler2D bump, vec2 st, ivec2 netSize, float strength) {
-    vec2 texel = 1.0 / vec2(textureSize(bump, 0));
-    float dTds = (texture(bump, st + vec2(texel.x, 0.0)).r - texture(bump, st - vec2(texel.x, 0.0)).r) / (2.0 * texel.x);
-    float dTdt = (texture(bump, st + vec2(0.0, texel.y)).r - texture(bump, st - vec2(0.0, texel.y)).r) / (2.0 * texel.y);
-    return vec2(strength * dTds / float(netSize.x), strength * dTdt / float(netSize.y));
+// (dT/du, dT/dv): the central differences of formula (4), one texel either
+// side in s and t, sampled from the slope texture made once when the bump
+// image loads (engine/bump_gradient.h: one fetch instead of four, the same
+// values), by the chain rule ds/du = 1/rows, dt/dv = 1/cols, times the strength.
+vec2 bumpGradient(sampler2D slopes, vec2 st, ivec2 netSize, float strength) {
+    return strength * texture(slopes, st).rg / vec2(netSize);
 }

@@ -2,6 +2,7 @@
 // Bump-mapped Phong shading of the seed, plus debug views.
 #include "bindings.h"
 #include "shading.glsl"
+#include "surface_block.glsl"
 
 #define MODE_SHADED 0
 #define MODE_NORMALS 1
@@ -14,14 +15,9 @@ in vec3 vTangentV;
 in vec2 vTexCoord;
 flat in int vPatch;
 
-uniform ivec3 uGrid;
-uniform Light uLight;
-uniform Material uMaterial;
-uniform float uOrientation;   // +1 when t_u x t_v points out of the donut, else -1
-uniform float uBumpStrength;  // 0: no bump (off, or no texture)
-uniform int uMode;
-uniform vec3 uFlatColour;
-layout(binding = TEXTURE_UNIT_BUMP) uniform sampler2D uBump;
+uniform ivec3 uGrid;  // (rows, cols, N) as in surface_grid.glsl
+uniform int uMode;    // set per draw: the fill, then the wireframe
+layout(binding = TEXTURE_UNIT_BUMP) uniform sampler2D uBumpSlopes;
 
 out vec4 fragColour;
 
@@ -35,13 +31,13 @@ vec3 patchColour(int patchIndex) {
 
 void main() {
     if (uMode == MODE_FLAT_COLOUR) {
-        fragColour = vec4(uFlatColour, 1.0);
+        fragColour = vec4(uFlatColour.xyz, 1.0);
         return;
     }
-    vec3 N = uOrientation * cross(vTangentU, vTangentV);
+    vec3 N = uShape.x * cross(vTangentU, vTangentV);
     vec3 normal = normalize(N);
-    if (uBumpStrength != 0.0) {
-        vec2 gradient = bumpGradient(uBump, vTexCoord, uGrid.xy, uBumpStrength);
+    if (uShape.y != 0.0) {
+        vec2 gradient = bumpGradient(uBumpSlopes, vTexCoord, uGrid.xy, uShape.y);
         normal = bumpedNormal(N, vTangentU, vTangentV, gradient.x, gradient.y);
     }
     if (uMode == MODE_NORMALS) {
@@ -49,6 +45,6 @@ void main() {
     } else if (uMode == MODE_PATCH_ID) {
         fragColour = vec4(patchColour(vPatch) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
     } else {
-        fragColour = vec4(phong(uLight, uMaterial, normal, normalize(-vEyePosition)), 1.0);
+        fragColour = vec4(phong(blockLight(), blockMaterial(), normal, normalize(-vEyePosition)), 1.0);
     }
 }

@@ -1,16 +1,17 @@
 #version 430 core
-// The seed's draw: one N x N grid, one instance per patch. Each vertex is
-// fetched from the compute pass's storage buffers (shared seam vertices, so
-// no cracks) by gl_InstanceID (the patch) and gl_VertexID (i * N + j).
+// The seed's draw: one grid, one instance per patch. Each vertex is fetched
+// from the compute pass's storage buffers (shared seam vertices, so no
+// cracks) by gl_InstanceID (the patch) and gl_VertexID (i * drawn + j). The
+// drawn grid may be a sub-grid of the evaluated one (every stride-th vertex,
+// stride dividing N - 1): its seam vertices are still the shared ones.
 #include "bindings.h"
+#include "shading.glsl"
 #include "surface_grid.glsl"
+#include "surface_block.glsl"
 
 layout(std430, binding = BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) readonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) readonly buffer TangentsV { vec4 tangentsV[]; };
-
-uniform mat4 uView;
-uniform mat4 uProjection;
 
 out vec3 vEyePosition;
 out vec3 vTangentU;
@@ -19,8 +20,8 @@ out vec2 vTexCoord;
 flat out int vPatch;
 
 void main() {
-    int n = uGrid.z, span = gridSpan();
-    int i = gl_VertexID / n, j = gl_VertexID % n;
+    int drawn = uDraw.x, stride = uDraw.y, span = gridSpan();
+    int i = (gl_VertexID / drawn) * stride, j = (gl_VertexID % drawn) * stride;
     int patchRow = gl_InstanceID / uGrid.y, patchCol = gl_InstanceID % uGrid.y;
     int index = gridGlobalIndex(patchRow * span + i, patchCol * span + j);
 

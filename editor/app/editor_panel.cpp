@@ -26,7 +26,7 @@ EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restora
     copyInto(loadPath_, editor.savePath());
 }
 
-void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const FrameStats& stats, const Autosave& autosave,
+void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const HudNumbers& stats, const Autosave& autosave,
                        const Logger& log) {
     drawHud(editor, stats);
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
@@ -42,7 +42,7 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Fr
     ImGui::End();
 }
 
-void EditorPanel::drawHud(const Editor& editor, const FrameStats& stats) const {
+void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 10, viewport->WorkPos.y + 10),
                             ImGuiCond_Always, ImVec2(1.0f, 0.0f));
@@ -51,8 +51,12 @@ void EditorPanel::drawHud(const Editor& editor, const FrameStats& stats) const {
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     if (ImGui::Begin("hud", nullptr, flags)) {
-        ImGui::Text("N = %d   %zu vertices, %zu triangles", editor.level(), stats.vertices, stats.triangles);
-        ImGui::Text("evaluation %.3f ms   frame %.2f ms", stats.evaluationMilliseconds, stats.frameMilliseconds);
+        const std::string level = stats.drawLevel.evaluated == editor.level() ? describeDrawLevel(stats.drawLevel)
+                                                                             : fmt::format("N = {}", editor.level());
+        ImGui::TextUnformatted(level.c_str());
+        ImGui::Text("%zu vertices, %zu triangles drawn", stats.vertices, stats.triangles);
+        ImGui::Text("frame %.1f ms (%.0f fps)   evaluation %.2f ms", stats.frameMilliseconds, stats.framesPerSecond,
+                    stats.evaluationMilliseconds);
         const auto selected = editor.selected();
         if (selected) {
             const glm::vec3 p = editor.net().point(*selected);
@@ -108,6 +112,9 @@ void EditorPanel::drawDisplay(Editor& editor) {
     ImGui::Checkbox("control net", &d.controlNet);
     ImGui::SameLine();
     ImGui::Checkbox("x-ray", &d.xray);
+    ImGui::Checkbox("draw every vertex", &d.exactDraw);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Off: triangles finer than the screen shows are merged (the evaluated N is kept for export)");
     if (ImGui::Button("Frame the donut")) editor.frameCamera();
 }
 

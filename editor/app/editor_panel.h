@@ -5,19 +5,24 @@
 // only calls Editor commands, like the input actions do.
 #include "editor/core/autosave.h"
 #include "editor/core/editor.h"
+#include "engine/draw_level.h"
 
 #include "input/input_system.h"
 
 #include <array>
+#include <string>
 #include <optional>
 
 namespace donut::editor {
 
-struct FrameStats {
-    double frameMilliseconds = 0.0;
-    double evaluationMilliseconds = 0.0;
-    std::size_t vertices = 0;
-    std::size_t triangles = 0;
+// What the HUD reports about the frames, from the session.
+struct HudNumbers {
+    double frameMilliseconds = 0.0;  // moving median of real frame-to-frame intervals
+    double framesPerSecond = 0.0;
+    double evaluationMilliseconds = 0.0;  // wall clock + glFinish of the last evaluation
+    std::size_t vertices = 0;             // evaluated
+    std::size_t triangles = 0;            // drawn, before culling
+    DrawLevel drawLevel;
 };
 
 class EditorPanel {
@@ -28,11 +33,11 @@ public:
     bool offerPending() const { return restorable_.has_value(); }
 
     // Between ImGui::NewFrame() and ImGui::Render().
-    void draw(Editor& editor, const input::InputSystem& input, const FrameStats& stats, const Autosave& autosave,
+    void draw(Editor& editor, const input::InputSystem& input, const HudNumbers& stats, const Autosave& autosave,
               const Logger& log);
 
 private:
-    void drawHud(const Editor& editor, const FrameStats& stats) const;
+    void drawHud(const Editor& editor, const HudNumbers& stats) const;
     void drawRestoreOffer(Editor& editor, const Autosave& autosave, const Logger& log);
     void drawDisplay(Editor& editor);
     void drawSelection(Editor& editor);

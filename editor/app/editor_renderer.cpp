@@ -2,15 +2,11 @@
 
 #include "engine/error.h"
 
+#include <chrono>
+
 namespace donut::editor {
 
 namespace {
-
-gl::QueryName makeQuery() {
-    GLuint id = 0;
-    glGenQueries(1, &id);
-    return gl::QueryName(id);
-}
 
 SurfaceShading toSurfaceShading(DebugShading shading) {
     switch (shading) {
@@ -24,39 +20,25 @@ SurfaceShading toSurfaceShading(DebugShading shading) {
 }  // namespace
 
 EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
-    : scene_({desc.shaderDir, desc.bump}), overlay_({desc.shaderDir}), background_(desc.background), timer_(makeQuery()) {}
-
-void EditorRenderer::collectTimer() {
-    if (!timerPending_) return;
-    GLint available = 0;
-    glGetQueryObjectiv(timer_.id(), GL_QUERY_RESULT_AVAILABLE, &available);
-    if (!available) return;
-    GLuint64 nanoseconds = 0;
-    glGetQueryObjectui64v(timer_.id(), GL_QUERY_RESULT, &nanoseconds);
-    evaluationMs_ = double(nanoseconds) * 1e-6;
-    timerPending_ = false;
-}
+    : scene_({desc.shaderDir, desc.bump}), overlay_({desc.shaderDir}), background_(desc.background),
+      drawEdgePixels_(desc.drawEdgePixels) {}
 
 void EditorRenderer::prepare(Editor& editor) {
-    collectTimer();
     const ControlNet& net = editor.net();
     if (net.rows() != netRows_ || net.cols() != netCols_) {
         netRows_ = net.rows();
         netCols_ = net.cols();
         editor.setMaxLevel(scene_.maxLevel(net));
     }
-    const bool timing = !timerPending_;
-    if (timing) glBeginQuery(GL_TIME_ELAPSED, timer_.id());
-    bool dispatched = false;
+    const auto start = std::chrono::steady_clock::now();
     try {
-        dispatched = scene_.evaluate(net, editor.level());
+        if (scene_.evaluate(net, editor.level())) {
+            glFinish();  // only after a dispatch: the time is the evaluation's
+            evaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
         evaluatedLevel_ = editor.level();
     } catch (const Error& e) {
         editor.levelRefused(evaluatedLevel_ > 0 ? evaluatedLevel_ : Editor::minLevel, e.what());
-    }
-    if (timing) {
-        glEndQuery(GL_TIME_ELAPSED);
-        timerPending_ = dispatched;
     }
     overlay_.setNet(net);
 }
@@ -73,7 +55,9 @@ void EditorRenderer::draw(const Editor& editor) {
     style.wireframe = d.style != SurfaceStyle::shaded;
     style.light = d.light;
     style.material = d.material;
-    scene_.draw(editor.camera(), vp.aspect(), style);
+    style.drawEdgePixels = drawEdgePixels_;
+    style.exact = d.exactDraw;
+    scene_.draw(editor.camera(), vp.width, vp.height, style);
     if (!d.controlNet) return;
     OverlayDrawParams overlay;
     overlay.view = editor.camera().view();

@@ -1,7 +1,8 @@
 #pragma once
 // Draws one editor frame: the surface (re-evaluated only when the net or N
 // changed) and the control net overlay, from the Editor's state. Times the
-// evaluation with a GL timer query, read back a frame later so it never stalls.
+// evaluation by the wall clock around the dispatch and a glFinish, only when
+// it ran (llvmpipe's GL_TIME_ELAPSED does not see compute work).
 #include "editor/core/editor.h"
 #include "editor/scene/scene_renderer.h"
 
@@ -16,6 +17,7 @@ struct EditorRendererDesc {
     std::string shaderDir;
     const HeightField* bump = nullptr;
     glm::vec3 background{0.12f, 0.12f, 0.14f};
+    float drawEdgePixels = 2.0f;  // DeviceProfile::drawEdgePixels
 };
 
 class EditorRenderer {
@@ -28,19 +30,18 @@ public:
     // Into the bound framebuffer, viewport set by the caller.
     void draw(const Editor& editor);
 
+    // Of the last evaluation that ran (0 before the first).
     double evaluationMilliseconds() const { return evaluationMs_; }
     std::size_t vertexCount() const { return scene_.vertexCount(); }
     std::size_t triangleCount() const { return scene_.triangleCount(); }
     int evaluatedLevel() const { return evaluatedLevel_; }
+    const DrawLevel& lastDraw() const { return scene_.lastDraw(); }
 
 private:
-    void collectTimer();
-
     SceneRenderer scene_;
     OverlayPass overlay_;
     glm::vec3 background_;
-    gl::QueryName timer_;
-    bool timerPending_ = false;
+    float drawEdgePixels_;
     double evaluationMs_ = 0.0;
     int evaluatedLevel_ = 0;
     int netRows_ = 0, netCols_ = 0;

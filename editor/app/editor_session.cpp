@@ -4,6 +4,7 @@
 #include "editor/app/editor_renderer.h"
 #include "editor/core/autosave.h"
 #include "editor/core/editor_input.h"
+#include "editor/core/frame_stats.h"
 
 #include "engine/error.h"
 #include "engine/image.h"
@@ -13,6 +14,7 @@
 #include "input/trace.h"
 #include "passes/context/gl_context.h"
 #include "passes/context/window_context.h"
+#include "passes/device_profile.h"
 #include "passes/offscreen_target.h"
 
 #include <GLFW/glfw3.h>
@@ -22,6 +24,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <csignal>
 #include <functional>
 #include <fstream>
 #include <memory>
@@ -78,6 +81,95 @@ void maskForUi(input::InputSnapshot& snapshot) {
 struct Replay {
     input::TracePlayer player;
     bool done = false;
+};
+
+// SIGINT / SIGTERM ask the loop to end after the frame in progress.
+volatile std::sig_atomic_t stopRequested = 0;
+extern "C" void requestStop(int) { stopRequested = 1; }
+
+class StopSignals {
+public:
+    StopSignals() {
+        stopRequested = 0;
+        struct sigaction action {};
+        action.sa_handler = requestStop;
+        sigemptyset(&action.sa_mask);
+        sigaction(SIGINT, &action, &previousInt_);
+        sigaction(SIGTERM, &action, &previousTerm_);
+    }
+    ~StopSignals() {
+        sigaction(SIGINT, &previousInt_, nullptr);
+        sigaction(SIGTERM, &previousTerm_, nullptr);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+    bool requested() const { return stopRequested != 0; }
+
+private:
+    struct sigaction previousInt_ {};
+    struct sigaction previousTerm_ {};
+};
+
+// Render on demand: a window with nothing happening sleeps in
+// glfwWaitEventsTimeout instead of drawing. Input wakes it; held keys,
+// buttons or sticks, a replay and the frames ImGui needs to settle after a
+// change keep it drawing.
+class FramePacer {
+public:
+    // Frames drawn after the last change: ImGui lays out hover and auto-sized
+    // windows a frame late.
+    static constexpr int settleFrames = 3;
+    // The longest sleep: signals and gamepad state are looked at this often.
+    static constexpr double idleWaitSeconds = 0.25;
+    static constexpr double gamepadPollSeconds = 1.0 / 60.0;
+
+    void noteActivity() { quietFrames_ = 0; }
+    bool shouldDraw() const { return quietFrames_ < settleFrames; }
+    void drew() { ++quietFrames_; }
+    // Waits for events unless busy; true when it slept.
+    bool waitOrPoll(bool busy, bool gamepadsConnected) {
+        if (busy || shouldDraw()) {
+            glfwPollEvents();
+            return false;
+        }
+        glfwWaitEventsTimeout(gamepadsConnected ? gamepadPollSeconds : idleWaitSeconds);
+        return true;
+    }
+
+private:
+    int quietFrames_ = 0;
+};
+
+// Something is held: time alone moves the edit or the camera.
+bool inputHeld(const input::InputSnapshot& s) {
+    if (s.keyboard.down.any()) return true;
+    for (bool b : s.mouse.buttons)
+        if (b) return true;
+    for (const auto& pad : s.gamepads) {
+        for (bool b : pad.buttons)
+            if (b) return true;
+        for (const auto& stick : pad.sticks)
+            if (stick != glm::vec2(0.0f)) return true;
+        for (float t : pad.triggers)
+            if (t != 0.0f) return true;
+    }
+    return false;
+}
+
+// Interval between presented frames, with the levels in force.
+class FrameTimer {
+public:
+    void presented(int level, int drawnLevel, bool afterIdle) {
+        const auto now = std::chrono::steady_clock::now();
+        stats_.add({std::chrono::duration<double, std::milli>(now - previous_).count(), level, drawnLevel, afterIdle});
+        previous_ = now;
+    }
+    void start() { previous_ = std::chrono::steady_clock::now(); }
+    const FrameStats& stats() const { return stats_; }
+
+private:
+    FrameStats stats_;
+    std::chrono::steady_clock::time_point previous_ = std::chrono::steady_clock::now();
 };
 
 class Session {
@@ -145,43 +237,79 @@ private:
         return true;
     }
 
+    bool replaying() const { return replay_ && !replay_->done; }
+
     void screenshotIfAsked(const std::function<Image()>& read) {
         if (!editor_.takeScreenshotRequest()) return;
         writeScreenshot(desc_.finalScreenshotPath.empty() ? namer_.next() : desc_.finalScreenshotPath, read(), log_);
     }
 
     // `offerOpen`: the panel still offers an earlier autosave; keep that file.
-    int finish(const std::function<Image()>& lastFrame, bool offerOpen = false) {
+    int finish(const std::function<Image()>& lastFrame, const FrameStats& frames, bool offerOpen = false) {
         int code = 0;
+        // A drag or a held nudge in progress (a signal came) is kept as an edit.
+        editor_.finishGrab();
+        editor_.endNudge();
+        autosave_.update(editor_.net(), editor_.editRevision(), log_);
+        if (record_.is_open()) record_.flush();
         if (!desc_.finalSavePath.empty() && !editor_.saveAs(desc_.finalSavePath)) code = 1;
         // A clean exit with everything saved needs no restore next time;
         // unsaved edits stay in the autosave to be offered.
         if (!editor_.unsavedChanges() && !offerOpen) autosave_.discard(log_);
         if (!desc_.finalScreenshotPath.empty() && !writeScreenshot(desc_.finalScreenshotPath, lastFrame(), log_))
             code = 1;
+        if (!desc_.frameStatsPath.empty()) {
+            try {
+                frames.write(desc_.frameStatsPath);
+                log_.info(fmt::format("wrote {} ({} frames, median {:.1f} ms)", desc_.frameStatsPath, frames.frames().size(),
+                                      frames.medianMilliseconds()));
+            } catch (const Error& e) {
+                log_.error(e.what());
+                code = 1;
+            }
+        }
         return code;
+    }
+
+    void logStop() const {
+        if (signals_.requested()) log_.info("stop requested by a signal: finishing the session");
     }
 
     int runHeadless() {
         ContextDesc contextDesc;
         contextDesc.debug = desc_.glDebug;
         const auto context = createHeadlessContext(contextDesc, log_);
+        const DeviceProfile device = deviceProfile(context->info());
         const Viewport vp = editor_.viewport();
-        OffscreenTarget target({"editor", vp.width, vp.height, 4});
-        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background});
-        const auto frame = [&] {
+        OffscreenTarget target({"editor", vp.width, vp.height, desc_.samples > 0 ? desc_.samples : device.interactiveSamples});
+        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels});
+        FrameTimer timer;
+        const auto draw = [&] {
             target.bind();
             renderer.draw(editor_);
+        };
+        const auto frame = [&] {
+            draw();
             return target.read();
         };
-        log_.info(fmt::format("headless editor on {} ({} x {}, no panel)", context->info().renderer, vp.width, vp.height));
-        while (step({}, 0.0)) {
+        log_.info(fmt::format("headless editor on {} ({} x {}, no panel; {})", context->info().renderer, vp.width, vp.height,
+                              device.reason));
+        // Without frame statistics drawing is only needed for a picture: the
+        // replay's state is the point. With them, every step is a frame.
+        const bool everyFrame = !desc_.frameStatsPath.empty();
+        timer.start();
+        while (!signals_.requested() && step({}, 0.0)) {
             renderer.prepare(editor_);
-            // Drawing is only needed for a picture: the replay's state is the point.
+            if (everyFrame) {
+                draw();
+                glFinish();
+                timer.presented(editor_.level(), renderer.lastDraw().drawn, false);
+            }
             screenshotIfAsked(frame);
         }
+        logStop();
         renderer.prepare(editor_);
-        const int code = finish(frame);
+        const int code = finish(frame, timer.stats());
         if (context->debugErrorCount() > 0) {
             log_.error(fmt::format("{} GL errors reported", context->debugErrorCount()));
             return 1;
@@ -196,9 +324,11 @@ private:
         contextDesc.height = editor_.viewport().height;
         contextDesc.title = "donut editor";
         WindowContext window(contextDesc, log_);
+        const DeviceProfile device = deviceProfile(window.info());
+        const int samples = desc_.samples > 0 ? desc_.samples : device.interactiveSamples;
         input::GlfwInputBackend devices(window.window(), log_);
         if (!desc_.gamepadMappingsPath.empty()) devices.loadGamepadMappings(desc_.gamepadMappingsPath);
-        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background});
+        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels});
 
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
@@ -207,62 +337,90 @@ private:
         ImGui_ImplGlfw_InitForOpenGL(window.window(), true);  // chains to the input backend's scroll callback
         ImGui_ImplOpenGL3_Init("#version 430 core");
         EditorPanel panel(editor_, std::exchange(restorable_, std::nullopt));
-        log_.info(fmt::format("editor window on {}", window.info().renderer));
+        log_.info(fmt::format("editor window on {} ({}; {} sample{} per pixel)", window.info().renderer, device.reason,
+                              samples, samples == 1 ? "" : "s"));
 
+        FramePacer pacer;
+        // A window uncovered or resized needs its picture again.
+        glfwSetWindowUserPointer(window.window(), &pacer);
+        glfwSetWindowRefreshCallback(window.window(),
+                                     [](GLFWwindow* w) { static_cast<FramePacer*>(glfwGetWindowUserPointer(w))->noteActivity(); });
+        input::InputSnapshot lastRaw;
         const auto live = [&] {
             input::InputSnapshot s = devices.poll();
+            if (!(s == lastRaw) || s.mouse.scroll != glm::vec2(0.0f)) pacer.noteActivity();
+            lastRaw = s;
             maskForUi(s);
             return s;
         };
         const bool liveAfterReplay = !desc_.exitAfterReplay;
-        auto previous = std::chrono::steady_clock::now();
-        FrameStats stats;
+        FrameTimer timer;
+        HudNumbers hud;
         int width = 0, height = 0;
+        std::optional<OffscreenTarget> multisampled;  // when the device profile multisamples
         const auto readBack = [&] { return readFramebuffer(width, height); };
-        // The scene, then the panel and HUD over it, into the bound framebuffer.
+        // The scene (multisampled offscreen and resolved, or straight into the
+        // window), then the panel and HUD over it, into the window.
         const auto drawWithPanel = [&] {
-            renderer.draw(editor_);
+            if (samples > 1) {
+                if (!multisampled || multisampled->width() != width || multisampled->height() != height)
+                    multisampled.emplace(OffscreenTargetDesc{"editor frame", width, height, samples});
+                multisampled->bind();
+                renderer.draw(editor_);
+                multisampled->blitTo(0);
+            } else {
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                glViewport(0, 0, width, height);
+                renderer.draw(editor_);
+            }
+            glViewport(0, 0, width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
-            panel.draw(editor_, input_, stats, autosave_, log_);
+            panel.draw(editor_, input_, hud, autosave_, log_);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         };
         if (!replay_) liveStart_ = glfwGetTime();
-        while (!window.shouldClose()) {
+        bool slept = false;
+        int lastWidth = 0, lastHeight = 0;
+        timer.start();
+        while (!window.shouldClose() && !signals_.requested()) {
             window.framebufferSize(width, height);
-            if (width == 0 || height == 0) {
-                // Minimised: nothing to draw; wait for events instead of spinning.
-                glfwWaitEventsTimeout(0.1);
-            } else {
-                glfwPollEvents();
-                editor_.setViewport({width, height});
-            }
+            const bool minimised = width == 0 || height == 0;
+            // Minimised: nothing to draw; wait for events instead of spinning.
+            const bool busy = !minimised && (replaying() || inputHeld(input_.snapshot()));
+            slept = pacer.waitOrPoll(busy, !input_.snapshot().gamepads.empty()) || slept;
+            window.framebufferSize(width, height);
+            if (width != lastWidth || height != lastHeight) pacer.noteActivity();
+            lastWidth = width;
+            lastHeight = height;
+            if (width > 0 && height > 0) editor_.setViewport({width, height});
             if (!step(liveAfterReplay || !replay_ ? std::function<input::InputSnapshot()>(live) : nullptr, glfwGetTime()))
                 break;
+            if (replaying()) pacer.noteActivity();
             renderer.prepare(editor_);
-            if (width == 0 || height == 0) continue;
+            if (width == 0 || height == 0 || !pacer.shouldDraw()) continue;
 
-            const auto now = std::chrono::steady_clock::now();
-            stats.frameMilliseconds = std::chrono::duration<double, std::milli>(now - previous).count();
-            previous = now;
-            stats.evaluationMilliseconds = renderer.evaluationMilliseconds();
-            stats.vertices = renderer.vertexCount();
-            stats.triangles = renderer.triangleCount();
+            hud.frameMilliseconds = timer.stats().medianMilliseconds();
+            hud.framesPerSecond = timer.stats().framesPerSecond();
+            hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
+            hud.vertices = renderer.vertexCount();
+            hud.triangles = renderer.triangleCount();
+            hud.drawLevel = renderer.lastDraw();
 
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glViewport(0, 0, width, height);
             drawWithPanel();
             screenshotIfAsked(readBack);
             window.swapBuffers();
+            pacer.drew();
+            timer.presented(editor_.level(), renderer.lastDraw().drawn, slept);
+            slept = false;
         }
+        logStop();
         // The final picture is drawn once more, panel included.
         const auto lastFrame = [&] {
             window.framebufferSize(width, height);
             if (width == 0 || height == 0) throw Error("the window is minimised: no screenshot");
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glViewport(0, 0, width, height);
             renderer.prepare(editor_);
             // Twice: auto-sized ImGui windows settle one frame late.
             for (int pass = 0; pass < 2; ++pass) drawWithPanel();
@@ -270,7 +428,7 @@ private:
         };
         int code = 0;
         try {
-            code = finish(lastFrame, panel.offerPending());
+            code = finish(lastFrame, timer.stats(), panel.offerPending());
         } catch (const Error& e) {
             log_.error(e.what());
             code = 1;
@@ -297,6 +455,7 @@ private:
     std::optional<input::TraceRecorder> recorder_;
     double liveStart_ = 0.0;
     ScreenshotNamer namer_;
+    StopSignals signals_;
 };
 
 }  // namespace

@@ -33,9 +33,14 @@ struct SessionDesc {
     std::string autosavePath;         // empty: no autosave
     bool restoreAutosave = false;     // restore without asking
     std::string gamepadMappingsPath;
+    std::string frameStatsPath;  // --frame-stats: every presented frame, written at exit
+    int samples = 0;             // multisampling; 0: the device's (passes/device_profile.h)
 };
 
 // Returns the process exit code; throws donut::Error for a set-up failure.
+// SIGINT and SIGTERM end the session as closing the window does: the frame
+// finishes, a drag in progress is kept as an edit, the frame stats, the
+// recording and the autosave are written, and the exit code is 0.
 int runSession(const SessionDesc& desc, const Logger& log);
 
 }  // namespace donut::editor

@@ -17,6 +17,7 @@ struct DisplaySettings {
     float bumpStrength = 0.15f;
     bool controlNet = true;
     bool xray = false;  // overlay drawn through the surface, and hidden points pickable
+    bool exactDraw = false;  // draw every evaluated vertex, not the level of detail (engine/draw_level.h)
     Light light;
     Material material;
 

@@ -55,6 +55,7 @@ const char* toString(AxisLock lock) {
 Editor::Editor(ControlNet net, EditorSettings settings, const Logger& log)
     : log_(log), settings_(std::move(settings)), net_(std::move(net)), level_(settings_.level),
       display_(DisplaySettings::fromConfig(settings_.config)) {
+    display_.exactDraw = settings_.exactDraw;
     setMaxLevel(settings_.maxLevel);
     setLevel(settings_.level);
     frameCamera();

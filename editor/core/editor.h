@@ -32,12 +32,15 @@ const char* toString(AxisLock lock);
 
 struct EditorSettings {
     int level = 33;
-    int maxLevel = 64;  // the GPU's limit for the net; the host sets the real one
+    // The GPU's limit for the net; the host sets the real one once it has a
+    // context (until then any requested level is kept, not clamped).
+    int maxLevel = 1 << 20;
     std::string savePath = "donut_net.json";
     RenderConfig config;     // the defaults that the reset buttons return to
     float fineFactor = 0.1f; // moves while "fine" is held
     float pickRadiusPixels = 12.0f;
     Viewport viewport;
+    bool exactDraw = false;  // the display's "draw every vertex" at start
 };
 
 class Editor {

@@ -2,6 +2,8 @@
 
 #include "engine/surface_mesh.h"
 
+#include <algorithm>
+
 namespace donut {
 
 SceneRenderer::SceneRenderer(const SceneRendererDesc& desc) : evaluate_({desc.shaderDir}), surface_({desc.shaderDir}) {
@@ -11,14 +13,23 @@ SceneRenderer::SceneRenderer(const SceneRendererDesc& desc) : evaluate_({desc.sh
 bool SceneRenderer::evaluate(const ControlNet& net, int level) {
     const bool dispatched = evaluate_.evaluate(net, level);
     // The orientation only changes with the net; a coarse CPU evaluation.
-    if (dispatched) orientation_ = netOrientation(net);
+    if (dispatched) {
+        orientation_ = netOrientation(net);
+        net_ = net;
+    }
     return dispatched;
 }
 
-void SceneRenderer::draw(const OrbitCamera& camera, float aspect, const SceneStyle& style) {
+DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style) {
+    const float aspect = float(std::max(width, 1)) / float(std::max(height, 1));
     SurfaceDrawParams params;
     params.view = camera.view();
     params.projection = camera.projection(aspect);
+    const int level = evaluate_.grid().level;
+    lastDraw_ = style.exact ? DrawLevel{level, 1, level, 0.0f}
+                            : chooseDrawLevel(level, longestNetEdgePixels(net_, params.projection * params.view, width, height),
+                                              style.drawEdgePixels);
+    params.drawStride = lastDraw_.stride;
     params.light = style.light;
     params.material = style.material;
     params.shading = style.shading;
@@ -29,6 +40,7 @@ void SceneRenderer::draw(const OrbitCamera& camera, float aspect, const SceneSty
     params.wireColour = wireColour(style.fill);
     params.orientation = orientation_;
     surface_.draw(evaluate_, params);
+    return lastDraw_;
 }
 
 glm::vec3 wireColour(bool overFill) { return overFill ? glm::vec3(0.08f) : glm::vec3(0.85f, 0.7f, 0.3f); }

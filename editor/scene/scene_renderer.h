@@ -4,6 +4,7 @@
 // camera plus a style to the surface pass's draw parameters.
 #include "engine/bump_image.h"
 #include "engine/control_net.h"
+#include "engine/draw_level.h"
 #include "engine/orbit_camera.h"
 #include "engine/shading.h"
 #include "passes/evaluate_pass.h"
@@ -23,6 +24,11 @@ struct SceneStyle {
     bool wireframe = false;
     Light light;
     Material material;
+    // The draw's level of detail (engine/draw_level.h): drawn edges of at most
+    // about this many pixels (DeviceProfile::drawEdgePixels); `exact` draws
+    // every evaluated vertex.
+    float drawEdgePixels = 2.0f;
+    bool exact = false;
 };
 
 struct SceneRendererDesc {
@@ -38,18 +44,23 @@ public:
     // dispatched. Throws donut::Error for a level the GPU refuses, keeping
     // the previous surface.
     bool evaluate(const ControlNet& net, int level);
-    // Into the bound framebuffer (depth test on); clears nothing.
-    void draw(const OrbitCamera& camera, float aspect, const SceneStyle& style);
+    // Into the bound framebuffer of width x height pixels (depth test on);
+    // clears nothing. Returns the level it drew.
+    DrawLevel draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style);
 
     const EvaluatePass& evaluatePass() const { return evaluate_; }
     int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
     std::size_t vertexCount() const { return evaluate_.grid().vertexCount(); }
-    std::size_t triangleCount() const { return surface_.triangleCount(evaluate_.grid()); }
+    // Of the last draw, before back faces are culled.
+    std::size_t triangleCount() const { return SurfacePass::triangleCount(evaluate_.grid(), lastDraw_.stride); }
+    const DrawLevel& lastDraw() const { return lastDraw_; }
 
 private:
     EvaluatePass evaluate_;
     SurfacePass surface_;
+    ControlNet net_ = ControlNet::defaultDonut();  // the evaluated one, for the level of detail
     float orientation_ = 1.0f;
+    DrawLevel lastDraw_;
 };
 
 // The wire colour that reads over the fill, or alone.

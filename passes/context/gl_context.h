@@ -27,6 +27,9 @@ struct ContextDesc {
     std::string title = "donut";
     bool visible = true;
     bool vsync = true;
+    // Of the window's own framebuffer; 1 = none. The editor multisamples in
+    // an offscreen target of its own when the device profile asks for it.
+    int samples = 1;
 };
 
 class GlContext {

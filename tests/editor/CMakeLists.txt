@@ -3,8 +3,8 @@
 # in a window under Xvfb).
 donut_add_tests(editor_tests KIND pure SOURCES
   editor_mouse_test.cpp editor_keyboard_gamepad_test.cpp editor_document_test.cpp editor_autosave_test.cpp
-  editor_camera_test.cpp
-  LIBS donut_editor)
+  editor_camera_test.cpp frame_stats_test.cpp
+  LIBS donut_editor nlohmann_json::nlohmann_json)
 
 donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp LIBS donut_engine)
 add_dependencies(editor_gl_tests donut)

@@ -1,0 +1,22 @@
+// The surface pass's state, one std140 block uploaded once per draw (mirror
+// of SurfaceBlock in passes/surface_pass.cpp; vec4s only, so the layout is
+// the same in both languages without padding rules).
+layout(std140, binding = BINDING_SURFACE_BLOCK) uniform SurfaceBlock {
+    mat4 uView;
+    mat4 uProjection;
+    vec4 uLightDirection;   // eye space, xyz
+    vec4 uLightAmbient;
+    vec4 uLightDiffuse;
+    vec4 uLightSpecular;
+    vec4 uMaterialAmbient;
+    vec4 uMaterialDiffuse;
+    vec4 uMaterialSpecular; // w: shininess
+    vec4 uFlatColour;       // the wireframe
+    vec4 uShape;            // x: +1 when t_u x t_v points out of the donut, else -1; y: bump strength (0: none)
+    ivec4 uDraw;            // x: drawn level, y: stride through the evaluated grid
+};
+
+Light blockLight() { return Light(uLightDirection.xyz, uLightAmbient.xyz, uLightDiffuse.xyz, uLightSpecular.xyz); }
+Material blockMaterial() {
+    return Material(uMaterialAmbient.xyz, uMaterialDiffuse.xyz, uMaterialSpecular.xyz, uMaterialSpecular.w);
+}
