@@ -1,7 +1,7 @@
 # The engine core: control net, B-spline maths, files, meshes. No GL.
 add_library(donut_engine STATIC
   atomic_file.cpp image.cpp control_net.cpp cpu_evaluator.cpp log.cpp net_file.cpp surface_mesh.cpp
-  tessellation_limits.cpp parallel_cpu_evaluator.cpp
+  tessellation_limits.cpp parallel_cpu_evaluator.cpp edit_region.cpp
   sample_nets.cpp surface_error.cpp bump_image.cpp orbit_camera.cpp reference_render.cpp render_config.cpp shading.cpp surface_raycast.cpp)
 target_include_directories(donut_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(donut_engine PUBLIC glm::glm fmt::fmt PRIVATE nlohmann_json::nlohmann_json donut_stb donut_warnings)

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <limits>
 
 namespace donut {
@@ -45,6 +46,20 @@ double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const
                           double(glm::length(a.tangentsU[i] - b.tangentsU[i])),
                           double(glm::length(a.tangentsV[i] - b.tangentsV[i]))});
     return worst / net.extent();
+}
+
+std::size_t bitwiseDifferentVertices(const SurfaceSamples& a, const SurfaceSamples& b) {
+    const std::size_t n = a.positions.size();
+    if (!sameGrid(a.grid, b.grid) || b.positions.size() != n || a.tangentsU.size() != n || b.tangentsU.size() != n ||
+        a.tangentsV.size() != n || b.tangentsV.size() != n)
+        return std::numeric_limits<std::size_t>::max();
+    const auto same = [](const glm::vec4& x, const glm::vec4& y) { return std::memcmp(&x, &y, sizeof(x)) == 0; };
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!same(a.positions[i], b.positions[i]) || !same(a.tangentsU[i], b.tangentsU[i]) ||
+            !same(a.tangentsV[i], b.tangentsV[i]))
+            ++count;
+    return count;
 }
 
 }  // namespace donut

@@ -17,4 +17,9 @@ double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples
 // the grids differ.
 double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const SurfaceSamples& b);
 
+// Vertices whose position, t_u or t_v differ from the other evaluation's in
+// any bit (a partial re-evaluation must equal a full one exactly); SIZE_MAX
+// when the grids differ.
+std::size_t bitwiseDifferentVertices(const SurfaceSamples& a, const SurfaceSamples& b);
+
 }  // namespace donut

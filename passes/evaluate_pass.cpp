@@ -65,6 +65,7 @@ gl::Program buildProgram(const EvaluatePassDesc& desc, EvaluateKernelShape shape
 EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
     : shape_(desc.shape ? *desc.shape : knownKernelShape(desc.kernel)),
       rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : defaultRowGroupSize()),
+      partialUpdates_(desc.partialUpdates && shape_ == EvaluateKernelShape::rowPerWorkgroup),
       targetWorkgroups_(targetWorkgroups()),
       uniformCapacity_(std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)))),
       uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))) {
@@ -100,6 +101,31 @@ void EvaluatePass::uploadBands(const ControlNet& net) {
     bands_ = layout;
 }
 
+std::optional<EvaluatePass::PartialEdit> EvaluatePass::partialEdit(const ControlNet& net) const {
+    if (!partialUpdates_ || !evaluated_ || !uploadedNet_ || uploadedNet_->rows() != net.rows() ||
+        uploadedNet_->cols() != net.cols())
+        return std::nullopt;
+    PartialEdit edit;
+    edit.moved = movedPoints(*uploadedNet_, net, maxPartialPoints);
+    if (edit.moved.empty() || edit.moved.size() > maxPartialPoints) return std::nullopt;
+    edit.patches = patchesUsing(net.rows(), net.cols(), edit.moved);
+    if (edit.patches.size() > maxPartialRects || 2 * patchCount(edit.patches) > net.patchCount()) return std::nullopt;
+    return edit;
+}
+
+void EvaluatePass::uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved) {
+    // A point of the first 3 rows or columns is also in the padding after
+    // the last (uploadBands): up to 4 copies.
+    for (int i : moved) {
+        const glm::vec4 point(net.point(i), 1.0f);
+        const int row = i / net.cols(), col = i % net.cols();
+        for (int r = row; r < net.rows() + 3; r += net.rows())
+            for (int c = col; c < net.cols() + 3; c += net.cols())
+                pointBands_.update(std::size_t(r * bands_.rowStride + c) * sizeof(glm::vec4), sizeof(point), &point);
+        uploadedNet_->setPoint(i, net.point(i));
+    }
+}
+
 void EvaluatePass::uploadNet(const ControlNet& net) {
     if (shape_ == EvaluateKernelShape::rowPerWorkgroup) {
         uploadBands(net);
@@ -132,23 +158,32 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level) {
     const bool gridChanged = grid.rows != grid_.rows || grid.cols != grid_.cols || grid.level != grid_.level;
     const bool netChanged = !uploadedNet_ || !(*uploadedNet_ == net);
     if (evaluated_ && !gridChanged && !netChanged) return false;
+    if (!gridChanged) {
+        if (const auto edit = partialEdit(net)) {
+            uploadMovedPoints(net, edit->moved);
+            dispatchPatches(edit->patches);
+            return true;
+        }
+    }
     if (netChanged) uploadNet(net);
     if (gridChanged) allocate(grid);
     dispatch();
     return true;
 }
 
-void EvaluatePass::dispatchBands() {
+void EvaluatePass::dispatchBands(const PatchRect& patches) {
     const GLint firstRow = program_.uniform("uBandFirstRow");
     glUniform1i(program_.uniform("uBandRowStride"), bands_.rowStride);
+    glUniform2i(program_.uniform("uPatchColumns"), patches.col, patches.col + patches.cols);
     // Enough rows per workgroup that one band makes about targetWorkgroups_.
-    const std::int64_t rowsInBand = std::int64_t(grid_.span()) * std::min(bands_.rowsPerBand, grid_.rows);
+    const std::int64_t rowsInBand = std::int64_t(grid_.span()) * std::min(bands_.rowsPerBand, patches.rows);
     const int rowsPerGroup = int(std::clamp<std::int64_t>(rowsInBand / targetWorkgroups_, 1, grid_.span()));
     glUniform1i(program_.uniform("uRowsPerGroup"), rowsPerGroup);
     const GLuint rowBlocks = groupsFor(grid_.span(), rowsPerGroup);
     const auto blockBytes = GLsizeiptr(std::size_t(bands_.capacity) * sizeof(glm::vec4));
-    for (int first = 0; first < grid_.rows; first += bands_.rowsPerBand) {
-        const int bandRows = std::min(bands_.rowsPerBand, grid_.rows - first);
+    const int endRow = patches.row + patches.rows;
+    for (int first = patches.row; first < endRow; first += bands_.rowsPerBand) {
+        const int bandRows = std::min(bands_.rowsPerBand, endRow - first);
         const auto offset = GLintptr(std::size_t(first) * std::size_t(bands_.rowStride) * sizeof(glm::vec4));
         glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND, pointBands_.id(), offset, blockBytes);
         glUniform1i(firstRow, first);
@@ -163,12 +198,17 @@ void EvaluatePass::bindNetBuffers() const {
 
 void EvaluatePass::dispatch() {
     if (!uploadedNet_) throw Error("EvaluatePass::dispatch before any net was evaluated");
+    dispatchPatches({PatchRect{0, 0, grid_.rows, grid_.cols}});
+}
+
+// Only the rowPerWorkgroup kernel is ever given less than the whole net (partialEdit).
+void EvaluatePass::dispatchPatches(const std::vector<PatchRect>& patches) {
     program_.use();
     glUniform3i(program_.uniform("uGrid"), grid_.rows, grid_.cols, grid_.level);
     bindOutputs();
     switch (shape_) {
     case EvaluateKernelShape::rowPerWorkgroup:
-        dispatchBands();
+        for (const PatchRect& rect : patches) dispatchBands(rect);
         break;
     case EvaluateKernelShape::perVertex:
         bindNetBuffers();
@@ -186,6 +226,7 @@ void EvaluatePass::dispatch() {
     // Later passes read the arrays as storage buffers (vertex fetch) or copy them back.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     evaluated_ = true;
+    lastDispatchedPatches_ = patchCount(patches);
 }
 
 void EvaluatePass::bindOutputs() const {

@@ -2,7 +2,11 @@
 // The compute pass: evaluates every patch of the net on an N x N grid into
 // storage buffers (position, t_u, t_v per unique vertex, laid out as
 // engine/surface_grid.h says). Same call shape as donut::CpuEvaluator.
+// When only a few control points moved since the last call (a drag, a nudge),
+// the production kernel re-evaluates only the patches that use them
+// (engine/edit_region.h), bit for bit what a full pass writes there.
 #include "engine/control_net.h"
+#include "engine/edit_region.h"
 #include "engine/surface_samples.h"
 #include "engine/tessellation_limits.h"
 #include "passes/gl/buffer.h"
@@ -39,10 +43,20 @@ struct EvaluatePassDesc {
     std::int64_t memoryBudgetBytes = GpuLimits{}.memoryBudgetBytes;
     std::optional<EvaluateKernelShape> shape = std::nullopt;  // empty: knownKernelShape(kernel)
     int rowGroupSize = 0;  // rowPerWorkgroup invocations per workgroup; 0: chosen for the driver
+    // Re-evaluate only the patches around moved points (rowPerWorkgroup
+    // only); false: every change is a full pass (a reference for tests).
+    bool partialUpdates = true;
 };
 
 class EvaluatePass {
 public:
+    // A partial pass takes at most this many moved points (symmetric editing
+    // moves up to 16) in at most this many rectangles of patches (one dispatch
+    // per band each), covering at most half the net; beyond that one full
+    // pass costs about the same.
+    static constexpr std::size_t maxPartialPoints = 64;
+    static constexpr std::size_t maxPartialRects = 64;
+
     // Throws donut::Error when the kernel does not compile.
     explicit EvaluatePass(const EvaluatePassDesc& desc);
 
@@ -50,8 +64,11 @@ public:
     // from the last call; returns whether it dispatched. Throws donut::Error
     // for a level out of range, leaving the previous surface in place.
     bool evaluate(const ControlNet& net, int level);
-    // Dispatches again even if nothing changed (benchmarks).
+    // Dispatches a full pass again even if nothing changed (benchmarks).
     void dispatch();
+    // Patches the last dispatch evaluated: all of them for a full pass, fewer
+    // when only the patches around moved points were re-evaluated.
+    int lastDispatchedPatches() const { return lastDispatchedPatches_; }
 
     SurfaceSamples readBack() const;
     const SurfaceGrid& grid() const { return grid_; }
@@ -71,15 +88,25 @@ private:
         int rowStride = 0;    // points per padded row (cols + 3, aligned)
         int rowsPerBand = 0;  // patch rows per dispatch
     };
+    // The moved points of an edit and the patches that use them.
+    struct PartialEdit {
+        std::vector<int> moved;
+        std::vector<PatchRect> patches;
+    };
     BandLayout bandLayout(int cols) const;
     void uploadNet(const ControlNet& net);
     void uploadBands(const ControlNet& net);
+    // Empty when a full pass is due: no net yet, another kernel, too many points moved or patches touched.
+    std::optional<PartialEdit> partialEdit(const ControlNet& net) const;
+    void uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved);
     void allocate(const SurfaceGrid& grid);
-    void dispatchBands();
+    void dispatchPatches(const std::vector<PatchRect>& patches);
+    void dispatchBands(const PatchRect& patches);
     void bindNetBuffers() const;
 
     EvaluateKernelShape shape_;
     int rowGroupSize_;
+    bool partialUpdates_;
     int targetWorkgroups_;
     gl::Program program_;
     GpuLimits limits_;
@@ -91,6 +118,7 @@ private:
     std::optional<ControlNet> uploadedNet_;
     SurfaceGrid grid_{};
     bool evaluated_ = false;
+    int lastDispatchedPatches_ = 0;
 };
 
 }  // namespace donut

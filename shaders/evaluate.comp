@@ -9,6 +9,10 @@
 // (G = EVALUATE_ROW_GROUP_SIZE), three 4-term sums and three vec4 stores. The pass picks uRowsPerGroup so
 // there are enough workgroups for the device but not so many that their
 // start-up cost shows (llvmpipe: small N).
+// A partial pass (one moved point) writes only patch columns uPatchColumns
+// of the band's rows: it still contracts every control column where the full
+// pass does, at the same place in the code (column m at loop step m - 3), so
+// each vertex it writes is the full pass's arithmetic, bit for bit.
 // Why (llvmpipe, measured): neighbouring invocations storing to neighbouring
 // vec4s, moving forward through whole rows, streams 2x faster than lanes
 // that each write their own run or that step a whole row at a time (TLB);
@@ -31,9 +35,10 @@ layout(local_size_x = EVALUATE_ROW_GROUP_SIZE) in;
 // points again, so patch (r, c) reads rows r-uBandFirstRow+i, columns c+j
 // with no modulo (see EvaluatePass::uploadBands).
 layout(std140, binding = BINDING_CONTROL_POINT_BAND) uniform ControlPointBand { vec4 bandPoints[CONTROL_POINT_CAPACITY]; };
-uniform int uBandFirstRow;   // patch row of gl_WorkGroupID.z == 0
+uniform int uBandFirstRow;   // patch row of gl_WorkGroupID.y == 0
 uniform int uBandRowStride;  // points per padded row
 uniform int uRowsPerGroup;   // ring rows each workgroup evaluates
+uniform ivec2 uPatchColumns; // patch columns [x, y) written; the full pass: [0, cols)
 
 layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
@@ -49,7 +54,6 @@ vec3 contractColumn(int firstPoint, int m, vec4 w) {
 
 void main() {
     int span = gridSpan();
-    int cols = uGrid.y;
     int bandRow = int(gl_WorkGroupID.y);
     int patchRow = uBandFirstRow + bandRow;
     int firstPoint = bandRow * uBandRowStride;
@@ -67,21 +71,25 @@ void main() {
         vec3 d0 = contractColumn(firstPoint, 0, du), d1 = contractColumn(firstPoint, 1, du);
         vec3 d2 = contractColumn(firstPoint, 2, du);
         int rowStart = (patchRow * span + rowInPatch) * gridTubeCount();
-        for (int patchCol = 0; patchCol < cols; ++patchCol) {
+        // Steps before uPatchColumns.x only fill the window: q0..q2 above
+        // are shifted out before the first write.
+        for (int patchCol = max(uPatchColumns.x - 3, 0); patchCol < uPatchColumns.y; ++patchCol) {
             vec3 q3 = contractColumn(firstPoint, patchCol + 3, bu);
             vec3 d3 = contractColumn(firstPoint, patchCol + 3, du);
-            // The patch's vertices of this ring row are contiguous, and so
-            // are consecutive patches': the workgroup writes whole rows.
-            int segment = rowStart + patchCol * span;
-            for (int k = int(gl_LocalInvocationID.x); k < span; k += EVALUATE_ROW_GROUP_SIZE) {
-                float v = float(k) * dt;
-                vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v);
-                vec3 position = bv.x * q0 + bv.y * q1 + bv.z * q2 + bv.w * q3;
-                vec3 tangentU = bv.x * d0 + bv.y * d1 + bv.z * d2 + bv.w * d3;
-                vec3 tangentV = dv.x * q0 + dv.y * q1 + dv.z * q2 + dv.w * q3;
-                positions[segment + k] = vec4(position, 1.0);
-                tangentsU[segment + k] = vec4(tangentU, 0.0);
-                tangentsV[segment + k] = vec4(tangentV, 0.0);
+            if (patchCol >= uPatchColumns.x) {
+                // The patch's vertices of this ring row are contiguous, and so
+                // are consecutive patches': the workgroup writes whole rows.
+                int segment = rowStart + patchCol * span;
+                for (int k = int(gl_LocalInvocationID.x); k < span; k += EVALUATE_ROW_GROUP_SIZE) {
+                    float v = float(k) * dt;
+                    vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v);
+                    vec3 position = bv.x * q0 + bv.y * q1 + bv.z * q2 + bv.w * q3;
+                    vec3 tangentU = bv.x * d0 + bv.y * d1 + bv.z * d2 + bv.w * d3;
+                    vec3 tangentV = dv.x * q0 + dv.y * q1 + dv.z * q2 + dv.w * q3;
+                    positions[segment + k] = vec4(position, 1.0);
+                    tangentsU[segment + k] = vec4(tangentU, 0.0);
+                    tangentsV[segment + k] = vec4(tangentV, 0.0);
+                }
             }
             q0 = q1; q1 = q2; q2 = q3;
             d0 = d1; d1 = d2; d2 = d3;

@@ -1,0 +1,207 @@
+// A moved control point re-evaluates only the patches that use it: the
+// result must be bit for bit what a full pass over the new net writes.
+#include "engine/edit_region.h"
+#include "engine/sample_nets.h"
+#include "engine/surface_error.h"
+#include "gl_fixture.h"
+#include "passes/evaluate_pass.h"
+
+#include <random>
+
+using namespace donut;
+
+namespace {
+
+EvaluatePass fullOnlyPass() {
+    EvaluatePassDesc desc{test::shaderDir()};
+    desc.partialUpdates = false;
+    return EvaluatePass(desc);
+}
+
+// `pass` holds `net` at `level`; `full` evaluates it afresh, every patch.
+void checkSameAsFullPass(const EvaluatePass& pass, EvaluatePass& full, const ControlNet& net, int level) {
+    full.evaluate(net, level);
+    REQUIRE(full.lastDispatchedPatches() == net.patchCount());
+    CHECK(bitwiseDifferentVertices(pass.readBack(), full.readBack()) == 0);
+}
+
+// Moves `count` random points (any of them, seams included) by up to `step`.
+void moveRandomPoints(ControlNet& net, std::mt19937& rng, int count, float step) {
+    std::uniform_real_distribution<float> offset(-step, step);
+    for (int k = 0; k < count; ++k) {
+        const int i = int(rng() % unsigned(net.pointCount()));
+        const float dx = offset(rng), dy = offset(rng), dz = offset(rng);  // named: argument order is unspecified
+        net.setPoint(i, net.point(i) + glm::vec3(dx, dy, dz));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("evaluate pass: one moved point re-evaluates its 16 patches and equals a full pass bit for bit",
+          "[evaluate][partial]") {
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    EvaluatePass full = fullOnlyPass();
+    // The corners' patches wrap over both seams; (3, 3) is the first whose do not wrap.
+    const std::vector<std::pair<int, int>> points = {{0, 0}, {0, 63}, {63, 0}, {63, 63}, {1, 62},
+                                                     {62, 2}, {3, 3}, {30, 41}, {2, 0}};
+    for (int level : {2, 3, 17}) {
+        ControlNet net = wobblyTorus(64, 64);
+        pass.evaluate(net, level);
+        for (const auto& [row, col] : points) {
+            INFO("N = " << level << ", point (" << row << ", " << col << ")");
+            const int i = net.index(row, col);
+            net.setPoint(i, net.point(i) + glm::vec3(0.7f, -0.4f, 1.1f));
+            REQUIRE(pass.evaluate(net, level));
+            CHECK(pass.lastDispatchedPatches() == 16);
+            checkSameAsFullPass(pass, full, net, level);
+        }
+    }
+}
+
+TEST_CASE("evaluate pass: one moved point on the 64 x 64 net at N = 33 equals a full pass bit for bit",
+          "[evaluate][partial]") {
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    EvaluatePass full = fullOnlyPass();
+    ControlNet net = randomNet(64, 64, 11);
+    pass.evaluate(net, 33);
+    for (const auto& [row, col] : std::vector<std::pair<int, int>>{{0, 0}, {63, 62}, {20, 33}}) {
+        INFO("point (" << row << ", " << col << ")");
+        const int i = net.index(row, col);
+        net.setPoint(i, -net.point(i));
+        REQUIRE(pass.evaluate(net, 33));
+        CHECK(pass.lastDispatchedPatches() == 16);
+    }
+    checkSameAsFullPass(pass, full, net, 33);
+}
+
+TEST_CASE("evaluate pass: 200 random edits on small nets stay bit-identical to a full pass", "[evaluate][partial]") {
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    EvaluatePass full = fullOnlyPass();
+    for (const ControlNet& start : {ControlNet::defaultDonut(), randomNet(7, 5, 42), randomNet(9, 8, 5)})
+        for (int level : {2, 3, 17, 33}) {
+            ControlNet net = start;
+            std::mt19937 rng(unsigned(level * 100 + net.rows()));
+            pass.evaluate(net, level);
+            int partial = 0;
+            for (int move = 0; move < 200; ++move) {
+                INFO(net.rows() << " x " << net.cols() << " net, N = " << level << ", move " << move);
+                moveRandomPoints(net, rng, move % 7 == 0 ? 2 : 1, 0.5f);
+                REQUIRE(pass.evaluate(net, level));
+                if (pass.lastDispatchedPatches() < net.patchCount()) ++partial;
+                checkSameAsFullPass(pass, full, net, level);
+            }
+            // On 4 x 4 every point is used by every patch; on the larger nets one point's 16 are a minority.
+            if (net.rows() > 4) CHECK(partial > 100);
+        }
+}
+
+TEST_CASE("evaluate pass: 200 random edits on the 64 x 64 net stay bit-identical to a full pass",
+          "[evaluate][partial]") {
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    EvaluatePass full = fullOnlyPass();
+    ControlNet net = randomNet(64, 64, 8);
+    std::mt19937 rng(99);
+    const int level = 17;
+    pass.evaluate(net, level);
+    for (int move = 1; move <= 200; ++move) {
+        moveRandomPoints(net, rng, 1 + move % 3, 2.0f);
+        REQUIRE(pass.evaluate(net, level));
+        REQUIRE(pass.lastDispatchedPatches() <= 48);
+        if (move % 50 == 0) {
+            INFO("after " << move << " moves");
+            checkSameAsFullPass(pass, full, net, level);
+        }
+    }
+    // The level changes: a full pass, still the same surface as a fresh one.
+    pass.evaluate(net, 9);
+    CHECK(pass.lastDispatchedPatches() == net.patchCount());
+    checkSameAsFullPass(pass, full, net, 9);
+}
+
+TEST_CASE("evaluate pass: symmetric edits of 16 points are partial, larger edits one full pass", "[evaluate][partial]") {
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    EvaluatePass full = fullOnlyPass();
+    ControlNet net = wobblyTorus(64, 64);
+    const int level = 9;
+    pass.evaluate(net, level);
+
+    // 16 points spread over the net, as mirror-symmetric editing moves them.
+    std::vector<int> moved;
+    for (int k = 0; k < 16; ++k) moved.push_back(net.index(16 * (k / 4), 16 * (k % 4) + 1));
+    for (int i : moved) net.setPoint(i, net.point(i) * 1.1f);
+    REQUIRE(pass.evaluate(net, level));
+    CHECK(pass.lastDispatchedPatches() == 16 * 16);
+    CHECK(pass.lastDispatchedPatches() == patchCount(patchesUsing(64, 64, moved)));
+    checkSameAsFullPass(pass, full, net, level);
+
+    // More moved points than a partial pass takes.
+    for (int i = 0; i <= int(EvaluatePass::maxPartialPoints); ++i) net.setPoint(i * 61, net.point(i * 61) * 0.9f);
+    REQUIRE(pass.evaluate(net, level));
+    CHECK(pass.lastDispatchedPatches() == net.patchCount());
+    checkSameAsFullPass(pass, full, net, level);
+
+    // Few enough points, but their patches make too many rectangles.
+    moved.clear();
+    for (int k = 0; k < 60; ++k) moved.push_back(net.index(k, 5 * k));
+    REQUIRE(patchesUsing(64, 64, moved).size() > EvaluatePass::maxPartialRects);
+    for (int i : moved) net.setPoint(i, net.point(i) * 1.05f);
+    REQUIRE(pass.evaluate(net, level));
+    CHECK(pass.lastDispatchedPatches() == net.patchCount());
+    checkSameAsFullPass(pass, full, net, level);
+
+    // 16 points whose patches tile a 16 x 16 net: more than half of it.
+    ControlNet small = randomNet(16, 16, 2);
+    pass.evaluate(small, level);
+    for (int k = 0; k < 16; ++k) small.setPoint(small.index(4 * (k / 4), 4 * (k % 4)), glm::vec3(float(k)));
+    REQUIRE(pass.evaluate(small, level));
+    CHECK(pass.lastDispatchedPatches() == small.patchCount());
+    checkSameAsFullPass(pass, full, small, level);
+}
+
+TEST_CASE("evaluate pass: edits on nets of several uniform-block bands equal a full pass bit for bit",
+          "[evaluate][partial]") {
+    // 256 columns: 12 patch rows per band, so a column of moved points gives
+    // a rectangle dispatched in several bands; 256 rows: 2 bands of 19 columns.
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    EvaluatePass full = fullOnlyPass();
+    for (ControlNet net : {randomNet(64, 256, 6), randomNet(256, 19, 7)}) {
+        INFO(net.rows() << " x " << net.cols() << " net");
+        const int level = 5;
+        pass.evaluate(net, level);
+        std::vector<int> column;
+        for (int k = 0; k < net.rows() / 4; ++k) column.push_back(net.index(4 * k + 1, net.cols() - 2));
+        if (column.size() > EvaluatePass::maxPartialPoints) column.resize(EvaluatePass::maxPartialPoints);
+        for (int i : column) net.setPoint(i, net.point(i) + glm::vec3(0.25f));
+        REQUIRE(pass.evaluate(net, level));
+        CHECK(pass.lastDispatchedPatches() == patchCount(patchesUsing(net.rows(), net.cols(), column)));
+        CHECK(pass.lastDispatchedPatches() < net.patchCount());
+        checkSameAsFullPass(pass, full, net, level);
+        std::mt19937 rng(unsigned(net.cols()));
+        for (int move = 0; move < 20; ++move) {
+            moveRandomPoints(net, rng, 3, 1.0f);
+            REQUIRE(pass.evaluate(net, level));
+        }
+        checkSameAsFullPass(pass, full, net, level);
+    }
+}
+
+TEST_CASE("evaluate pass: the other kernels and a pass asked for full passes always evaluate every patch",
+          "[evaluate][partial]") {
+    test::GlErrorGuard guard;
+    EvaluatePassDesc naive{test::shaderDir(), "evaluate_naive.comp"};
+    EvaluatePass naivePass(naive);
+    EvaluatePass fullPass = fullOnlyPass();
+    ControlNet net = randomNet(9, 9, 4);
+    for (EvaluatePass* pass : {&naivePass, &fullPass}) {
+        pass->evaluate(net, 5);
+        net.setPoint(40, net.point(40) + glm::vec3(1.0f));
+        REQUIRE(pass->evaluate(net, 5));
+        CHECK(pass->lastDispatchedPatches() == net.patchCount());
+    }
+}
