@@ -8,6 +8,7 @@
 #include "agreement.h"
 #include "bench_nets.h"
 #include "bench_session.h"
+#include "edit_benchmarks.h"
 #include "engine/error.h"
 #include "engine/log.h"
 #include "passes/gpu_limits.h"
@@ -158,6 +159,7 @@ void registerBenchmarks() {
                 [=](benchmark::State& state) { benchFrame(state, 4, level); })
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
+    registerEditBenchmarks(levels, netSides);
 }
 
 // Our defaults go first so that the same flags given by the user win.

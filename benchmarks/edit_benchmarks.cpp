@@ -1,0 +1,121 @@
+#include "edit_benchmarks.h"
+
+#include "bench_nets.h"
+#include "bench_session.h"
+#include "passes/evaluate_pass.h"
+
+#include <benchmark/benchmark.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+
+namespace donut::bench {
+
+namespace {
+
+// Created after the session's context, so destroyed before it.
+EvaluatePass& editPass() {
+    static std::unique_ptr<EvaluatePass> pass;
+    if (!pass) pass = std::make_unique<EvaluatePass>(EvaluatePassDesc{session().shaderDir});
+    return *pass;
+}
+
+// Moves point after point of a fixed pseudo-random walk over the whole net
+// (seams and corners included), each by a small step.
+class PointWalk {
+public:
+    explicit PointWalk(ControlNet net) : net_(std::move(net)) {}
+    const ControlNet& next() {
+        const int i = int(rng_() % unsigned(net_.pointCount()));
+        const float step = rng_() % 2 ? 0.05f : -0.05f;
+        net_.setPoint(i, net_.point(i) + glm::vec3(step, -step, step));
+        return net_;
+    }
+    const ControlNet& net() const { return net_; }
+
+private:
+    ControlNet net_;
+    std::mt19937 rng_{17};
+};
+
+void editAndFinish(EvaluatePass& pass, const ControlNet& net, int level) {
+    pass.evaluate(net, level);
+    glFinish();
+}
+
+// A few edits, then the partial result against a full pass of the same net;
+// once per size.
+std::string partialProblem(EvaluatePass& pass, PointWalk& walk, int level) {
+    const SurfaceGrid& grid = pass.grid();
+    if (!session().checked.insert(fmt::format("edit/{}x{}/{}", grid.rows, grid.cols, grid.level)).second) return {};
+    for (int k = 0; k < 8; ++k) editAndFinish(pass, walk.next(), level);
+    const SurfaceSamples partial = pass.readBack();
+    pass.dispatch();
+    const std::size_t different = bitwiseDifferentVertices(partial, pass.readBack());
+    if (different == 0) return {};
+    return fmt::format("wrong result: the partial pass differs from a full pass in {} vertices", different);
+}
+
+// The full pass of the same size, timed in this benchmark's own run.
+double fullPassSeconds(EvaluatePass& pass, const SurfaceGrid& grid) {
+    static std::map<std::string, double> measured;
+    const std::string key = fmt::format("{}x{}/{}", grid.rows, grid.cols, grid.level);
+    if (auto it = measured.find(key); it != measured.end()) return it->second;
+    return measured[key] = medianSeconds(roofRepetitions, [&] {
+               pass.dispatch();
+               glFinish();
+           });
+}
+
+void benchEditOnePoint(benchmark::State& state, int side, int level) {
+    EvaluatePass& pass = editPass();
+    PointWalk walk(benchmarkNet(side, side));
+    editAndFinish(pass, walk.net(), level);  // the full pass of a new size
+    if (auto problem = partialProblem(pass, walk, level); !problem.empty()) {
+        state.SkipWithError(problem.c_str());
+        return;
+    }
+    const double full = fullPassSeconds(pass, pass.grid());
+    editAndFinish(pass, walk.next(), level);  // untimed: the full passes above leave the partial path cold
+    double timed = 0.0;
+    std::int64_t patches = 0;
+    for (auto _ : state) {
+        const ControlNet& net = walk.next();
+        const auto start = std::chrono::steady_clock::now();
+        editAndFinish(pass, net, level);
+        const double s = secondsSince(start);
+        state.SetIterationTime(s);
+        timed += s;
+        patches += pass.lastDispatchedPatches();
+    }
+    const double iterations = double(state.iterations());
+    const auto span = double(pass.grid().span());
+    state.counters["patches_evaluated"] = double(patches) / iterations;
+    state.counters["vertices"] = double(patches) / iterations * span * span;
+    state.counters["full_pass_ms"] = 1e3 * full;
+    if (timed > 0) state.counters["speedup_vs_full_pass"] = full * iterations / timed;
+}
+
+}  // namespace
+
+void registerEditBenchmarks(std::span<const int> levels, std::span<const int> netSides) {
+    // Only the sizes the GPU holds: the evaluate/* rows already list the others with the reason.
+    for (int side : netSides)
+        for (int level : levels)
+            if (checkTessellationLevel(level, side, side, session().limits).empty())
+                benchmark::RegisterBenchmark(fmt::format("edit/one_point/patches:{}/N:{}", side * side, level).c_str(),
+                                             [=](benchmark::State& state) { benchEditOnePoint(state, side, level); })
+                    ->UseManualTime()
+                    ->Unit(benchmark::kMillisecond);
+    benchmark::AddCustomContext(
+        "edit", "edit/one_point/*: one control point of a pseudo-random walk over the net moved, then "
+                "EvaluatePass::evaluate (find the moved point, upload it, re-evaluate the patches using it) + "
+                "glFinish; patches_evaluated per edit; full_pass_ms = a full production pass of the same size timed "
+                "in the same benchmark; every size first checked bit for bit against a full pass");
+}
+
+}  // namespace donut::bench
