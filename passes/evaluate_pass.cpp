@@ -109,7 +109,8 @@ std::optional<EvaluatePass::PartialEdit> EvaluatePass::partialEdit(const Control
     edit.moved = movedPoints(*uploadedNet_, net, maxPartialPoints);
     if (edit.moved.empty() || edit.moved.size() > maxPartialPoints) return std::nullopt;
     edit.patches = patchesUsing(net.rows(), net.cols(), edit.moved);
-    if (edit.patches.size() > maxPartialRects || 2 * patchCount(edit.patches) > net.patchCount()) return std::nullopt;
+    if (edit.patches.size() > maxPartialRects || 2 * patchCount(edit.patches) > net.patchCount())
+        edit.patches = {PatchRect{0, 0, net.rows(), net.cols()}};  // still only the moved points uploaded
     return edit;
 }
 

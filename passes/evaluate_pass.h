@@ -50,10 +50,11 @@ struct EvaluatePassDesc {
 
 class EvaluatePass {
 public:
-    // A partial pass takes at most this many moved points (symmetric editing
-    // moves up to 16) in at most this many rectangles of patches (one dispatch
-    // per band each), covering at most half the net; beyond that one full
-    // pass costs about the same.
+    // Up to maxPartialPoints moved points (symmetric editing moves up to 16)
+    // are uploaded one by one, and only their patches dispatched when they
+    // make at most maxPartialRects rectangles (one dispatch per band each)
+    // covering at most half the net; past that a full pass costs about the
+    // same. More moved points: the whole net is uploaded.
     static constexpr std::size_t maxPartialPoints = 64;
     static constexpr std::size_t maxPartialRects = 64;
 
@@ -88,7 +89,8 @@ private:
         int rowStride = 0;    // points per padded row (cols + 3, aligned)
         int rowsPerBand = 0;  // patch rows per dispatch
     };
-    // The moved points of an edit and the patches that use them.
+    // The moved points of an edit and the patches to dispatch: those that
+    // use them, or all when that is about as cheap.
     struct PartialEdit {
         std::vector<int> moved;
         std::vector<PatchRect> patches;
@@ -96,7 +98,7 @@ private:
     BandLayout bandLayout(int cols) const;
     void uploadNet(const ControlNet& net);
     void uploadBands(const ControlNet& net);
-    // Empty when a full pass is due: no net yet, another kernel, too many points moved or patches touched.
+    // Empty when the whole net is to be uploaded: no net yet, another kernel, another size, too many points moved.
     std::optional<PartialEdit> partialEdit(const ControlNet& net) const;
     void uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved);
     void allocate(const SurfaceGrid& grid);
