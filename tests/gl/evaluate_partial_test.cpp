@@ -18,12 +18,19 @@ EvaluatePass fullOnlyPass() {
     return EvaluatePass(desc);
 }
 
-// `pass` holds `net` at `level`; `full` evaluates it afresh, every patch.
-void checkSameAsFullPass(const EvaluatePass& pass, EvaluatePass& full, const ControlNet& net, int level) {
-    full.evaluate(net, level);
-    REQUIRE(full.lastDispatchedPatches() == net.patchCount());
-    CHECK(bitwiseDifferentVertices(pass.readBack(), full.readBack()) == 0);
-}
+// The pass under test, and one that evaluates every patch afresh.
+struct PartialAndFull {
+    test::GlErrorGuard guard;
+    EvaluatePass pass{EvaluatePassDesc{test::shaderDir()}};
+    EvaluatePass full = fullOnlyPass();
+
+    // `pass` holds `net` at `level`.
+    void checkSameAsFullPass(const ControlNet& net, int level) {
+        full.evaluate(net, level);
+        REQUIRE(full.lastDispatchedPatches() == net.patchCount());
+        CHECK(bitwiseDifferentVertices(pass.readBack(), full.readBack()) == 0);
+    }
+};
 
 // Moves `count` random points (any of them, seams included) by up to `step`.
 void moveRandomPoints(ControlNet& net, std::mt19937& rng, int count, float step) {
@@ -37,11 +44,9 @@ void moveRandomPoints(ControlNet& net, std::mt19937& rng, int count, float step)
 
 }  // namespace
 
-TEST_CASE("evaluate pass: one moved point re-evaluates its 16 patches and equals a full pass bit for bit",
-          "[evaluate][partial]") {
-    test::GlErrorGuard guard;
-    EvaluatePass pass({test::shaderDir()});
-    EvaluatePass full = fullOnlyPass();
+TEST_CASE_METHOD(PartialAndFull,
+                 "evaluate pass: one moved point re-evaluates its 16 patches bit for bit as a full pass",
+                 "[evaluate][partial]") {
     // The corners' patches wrap over both seams; (3, 3) is the first whose do not wrap.
     const std::vector<std::pair<int, int>> points = {{0, 0}, {0, 63}, {63, 0}, {63, 63}, {1, 62},
                                                      {62, 2}, {3, 3}, {30, 41}, {2, 0}};
@@ -54,16 +59,14 @@ TEST_CASE("evaluate pass: one moved point re-evaluates its 16 patches and equals
             net.setPoint(i, net.point(i) + glm::vec3(0.7f, -0.4f, 1.1f));
             REQUIRE(pass.evaluate(net, level));
             CHECK(pass.lastDispatchedPatches() == 16);
-            checkSameAsFullPass(pass, full, net, level);
+            checkSameAsFullPass(net, level);
         }
     }
 }
 
-TEST_CASE("evaluate pass: one moved point on the 64 x 64 net at N = 33 equals a full pass bit for bit",
-          "[evaluate][partial]") {
-    test::GlErrorGuard guard;
-    EvaluatePass pass({test::shaderDir()});
-    EvaluatePass full = fullOnlyPass();
+TEST_CASE_METHOD(PartialAndFull,
+                 "evaluate pass: one moved point on the 64 x 64 net at N = 33 is bit for bit a full pass",
+                 "[evaluate][partial]") {
     ControlNet net = randomNet(64, 64, 11);
     pass.evaluate(net, 33);
     for (const auto& [row, col] : std::vector<std::pair<int, int>>{{0, 0}, {63, 62}, {20, 33}}) {
@@ -73,13 +76,11 @@ TEST_CASE("evaluate pass: one moved point on the 64 x 64 net at N = 33 equals a 
         REQUIRE(pass.evaluate(net, 33));
         CHECK(pass.lastDispatchedPatches() == 16);
     }
-    checkSameAsFullPass(pass, full, net, 33);
+    checkSameAsFullPass(net, 33);
 }
 
-TEST_CASE("evaluate pass: 200 random edits on small nets stay bit-identical to a full pass", "[evaluate][partial]") {
-    test::GlErrorGuard guard;
-    EvaluatePass pass({test::shaderDir()});
-    EvaluatePass full = fullOnlyPass();
+TEST_CASE_METHOD(PartialAndFull, "evaluate pass: 200 random edits on small nets stay bit-identical to a full pass",
+                 "[evaluate][partial]") {
     for (const ControlNet& start : {ControlNet::defaultDonut(), randomNet(7, 5, 42), randomNet(9, 8, 5)})
         for (int level : {2, 3, 17, 33}) {
             ControlNet net = start;
@@ -91,18 +92,15 @@ TEST_CASE("evaluate pass: 200 random edits on small nets stay bit-identical to a
                 moveRandomPoints(net, rng, move % 7 == 0 ? 2 : 1, 0.5f);
                 REQUIRE(pass.evaluate(net, level));
                 if (pass.lastDispatchedPatches() < net.patchCount()) ++partial;
-                checkSameAsFullPass(pass, full, net, level);
+                checkSameAsFullPass(net, level);
             }
             // On 4 x 4 every point is used by every patch; on the larger nets one point's 16 are a minority.
             if (net.rows() > 4) CHECK(partial > 100);
         }
 }
 
-TEST_CASE("evaluate pass: 200 random edits on the 64 x 64 net stay bit-identical to a full pass",
-          "[evaluate][partial]") {
-    test::GlErrorGuard guard;
-    EvaluatePass pass({test::shaderDir()});
-    EvaluatePass full = fullOnlyPass();
+TEST_CASE_METHOD(PartialAndFull, "evaluate pass: 200 random edits on the 64 x 64 net stay bit-identical to a full pass",
+                 "[evaluate][partial]") {
     ControlNet net = randomNet(64, 64, 8);
     std::mt19937 rng(99);
     const int level = 17;
@@ -113,19 +111,17 @@ TEST_CASE("evaluate pass: 200 random edits on the 64 x 64 net stay bit-identical
         REQUIRE(pass.lastDispatchedPatches() <= 48);
         if (move % 50 == 0) {
             INFO("after " << move << " moves");
-            checkSameAsFullPass(pass, full, net, level);
+            checkSameAsFullPass(net, level);
         }
     }
     // The level changes: a full pass, still the same surface as a fresh one.
     pass.evaluate(net, 9);
     CHECK(pass.lastDispatchedPatches() == net.patchCount());
-    checkSameAsFullPass(pass, full, net, 9);
+    checkSameAsFullPass(net, 9);
 }
 
-TEST_CASE("evaluate pass: symmetric edits of 16 points are partial, larger edits one full pass", "[evaluate][partial]") {
-    test::GlErrorGuard guard;
-    EvaluatePass pass({test::shaderDir()});
-    EvaluatePass full = fullOnlyPass();
+TEST_CASE_METHOD(PartialAndFull, "evaluate pass: symmetric edits of 16 points are partial and larger ones dispatch all",
+                 "[evaluate][partial]") {
     ControlNet net = wobblyTorus(64, 64);
     const int level = 9;
     pass.evaluate(net, level);
@@ -137,13 +133,13 @@ TEST_CASE("evaluate pass: symmetric edits of 16 points are partial, larger edits
     REQUIRE(pass.evaluate(net, level));
     CHECK(pass.lastDispatchedPatches() == 16 * 16);
     CHECK(pass.lastDispatchedPatches() == patchCount(patchesUsing(64, 64, moved)));
-    checkSameAsFullPass(pass, full, net, level);
+    checkSameAsFullPass(net, level);
 
     // More moved points than a partial pass takes.
     for (int i = 0; i <= int(EvaluatePass::maxPartialPoints); ++i) net.setPoint(i * 61, net.point(i * 61) * 0.9f);
     REQUIRE(pass.evaluate(net, level));
     CHECK(pass.lastDispatchedPatches() == net.patchCount());
-    checkSameAsFullPass(pass, full, net, level);
+    checkSameAsFullPass(net, level);
 
     // Few enough points, but their patches make too many rectangles.
     moved.clear();
@@ -152,7 +148,7 @@ TEST_CASE("evaluate pass: symmetric edits of 16 points are partial, larger edits
     for (int i : moved) net.setPoint(i, net.point(i) * 1.05f);
     REQUIRE(pass.evaluate(net, level));
     CHECK(pass.lastDispatchedPatches() == net.patchCount());
-    checkSameAsFullPass(pass, full, net, level);
+    checkSameAsFullPass(net, level);
 
     // 16 points whose patches tile a 16 x 16 net: more than half of it.
     ControlNet small = randomNet(16, 16, 2);
@@ -160,16 +156,14 @@ TEST_CASE("evaluate pass: symmetric edits of 16 points are partial, larger edits
     for (int k = 0; k < 16; ++k) small.setPoint(small.index(4 * (k / 4), 4 * (k % 4)), glm::vec3(float(k)));
     REQUIRE(pass.evaluate(small, level));
     CHECK(pass.lastDispatchedPatches() == small.patchCount());
-    checkSameAsFullPass(pass, full, small, level);
+    checkSameAsFullPass(small, level);
 }
 
-TEST_CASE("evaluate pass: edits on nets of several uniform-block bands equal a full pass bit for bit",
-          "[evaluate][partial]") {
+TEST_CASE_METHOD(PartialAndFull,
+                 "evaluate pass: edits on nets of several uniform-block bands are bit for bit a full pass",
+                 "[evaluate][partial]") {
     // 256 columns: 12 patch rows per band, so a column of moved points gives
     // a rectangle dispatched in several bands; 256 rows: 2 bands of 19 columns.
-    test::GlErrorGuard guard;
-    EvaluatePass pass({test::shaderDir()});
-    EvaluatePass full = fullOnlyPass();
     for (ControlNet net : {randomNet(64, 256, 6), randomNet(256, 19, 7)}) {
         INFO(net.rows() << " x " << net.cols() << " net");
         const int level = 5;
@@ -181,13 +175,13 @@ TEST_CASE("evaluate pass: edits on nets of several uniform-block bands equal a f
         REQUIRE(pass.evaluate(net, level));
         CHECK(pass.lastDispatchedPatches() == patchCount(patchesUsing(net.rows(), net.cols(), column)));
         CHECK(pass.lastDispatchedPatches() < net.patchCount());
-        checkSameAsFullPass(pass, full, net, level);
+        checkSameAsFullPass(net, level);
         std::mt19937 rng(unsigned(net.cols()));
         for (int move = 0; move < 20; ++move) {
             moveRandomPoints(net, rng, 3, 1.0f);
             REQUIRE(pass.evaluate(net, level));
         }
-        checkSameAsFullPass(pass, full, net, level);
+        checkSameAsFullPass(net, level);
     }
 }
 
