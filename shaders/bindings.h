@@ -23,6 +23,7 @@
 
 /* Texture units */
 #define TEXTURE_UNIT_BUMP 0 /* the bump slopes, engine/bump_gradient.h */
+#define TEXTURE_UNIT_LAYER 1 /* layer_composite.frag: a cached layer (the editor panel) */
 
 /* Workgroup size of the one-invocation-per-vertex kernels (evaluate.comp
    sets its own, EVALUATE_ROW_GROUP_SIZE, from the pass) */

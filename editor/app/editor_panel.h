@@ -20,6 +20,7 @@ struct HudNumbers {
     double frameMilliseconds = 0.0;  // moving median of real frame-to-frame intervals
     double framesPerSecond = 0.0;
     double evaluationMilliseconds = 0.0;  // wall clock + glFinish of the last evaluation
+    bool evaluationIncludesCompile = false;
     std::size_t vertices = 0;             // evaluated
     std::size_t triangles = 0;            // drawn, before culling
     DrawLevel drawLevel;

@@ -35,6 +35,7 @@ void EditorRenderer::prepare(Editor& editor) {
         if (scene_.evaluate(net, editor.level())) {
             glFinish();  // only after a dispatch: the time is the evaluation's
             evaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            ++evaluations_;
         }
         evaluatedLevel_ = editor.level();
     } catch (const Error& e) {

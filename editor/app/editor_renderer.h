@@ -32,6 +32,9 @@ public:
 
     // Of the last evaluation that ran (0 before the first).
     double evaluationMilliseconds() const { return evaluationMs_; }
+    // Only one evaluation so far: its time includes compiling the kernel
+    // (llvmpipe compiles at the first dispatch).
+    bool evaluationIncludesCompile() const { return evaluations_ == 1; }
     std::size_t vertexCount() const { return scene_.vertexCount(); }
     std::size_t triangleCount() const { return scene_.triangleCount(); }
     int evaluatedLevel() const { return evaluatedLevel_; }
@@ -43,6 +46,7 @@ private:
     glm::vec3 background_;
     float drawEdgePixels_;
     double evaluationMs_ = 0.0;
+    int evaluations_ = 0;
     int evaluatedLevel_ = 0;
     int netRows_ = 0, netCols_ = 0;
 };

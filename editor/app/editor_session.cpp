@@ -2,6 +2,7 @@
 
 #include "editor/app/editor_panel.h"
 #include "editor/app/editor_renderer.h"
+#include "editor/app/ui_layer.h"
 #include "editor/core/autosave.h"
 #include "editor/core/editor_input.h"
 #include "editor/core/frame_stats.h"
@@ -337,6 +338,7 @@ private:
         ImGui_ImplGlfw_InitForOpenGL(window.window(), true);  // chains to the input backend's scroll callback
         ImGui_ImplOpenGL3_Init("#version 430 core");
         EditorPanel panel(editor_, std::exchange(restorable_, std::nullopt));
+        UiLayer ui(desc_.shaderDir);
         log_.info(fmt::format("editor window on {} ({}; {} sample{} per pixel)", window.info().renderer, device.reason,
                               samples, samples == 1 ? "" : "s"));
 
@@ -356,6 +358,7 @@ private:
         const bool liveAfterReplay = !desc_.exitAfterReplay;
         FrameTimer timer;
         HudNumbers hud;
+        double hudUpdated = -1.0;
         int width = 0, height = 0;
         std::optional<OffscreenTarget> multisampled;  // when the device profile multisamples
         const auto readBack = [&] { return readFramebuffer(width, height); };
@@ -379,7 +382,7 @@ private:
             ImGui::NewFrame();
             panel.draw(editor_, input_, hud, autosave_, log_);
             ImGui::Render();
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            ui.draw(ImGui::GetDrawData(), width, height);
         };
         if (!replay_) liveStart_ = glfwGetTime();
         bool slept = false;
@@ -402,9 +405,15 @@ private:
             renderer.prepare(editor_);
             if (width == 0 || height == 0 || !pacer.shouldDraw()) continue;
 
-            hud.frameMilliseconds = timer.stats().medianMilliseconds();
-            hud.framesPerSecond = timer.stats().framesPerSecond();
-            hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
+            // The timings change every frame; shown 4 times a second, the panel
+            // is redrawn only then (UiLayer) and stays readable.
+            if (glfwGetTime() - hudUpdated >= 0.25) {
+                hud.frameMilliseconds = timer.stats().medianMilliseconds();
+                hud.framesPerSecond = timer.stats().framesPerSecond();
+                hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
+                hud.evaluationIncludesCompile = renderer.evaluationIncludesCompile();
+                hudUpdated = glfwGetTime();
+            }
             hud.vertices = renderer.vertexCount();
             hud.triangles = renderer.triangleCount();
             hud.drawLevel = renderer.lastDraw();

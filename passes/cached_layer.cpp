@@ -1,0 +1,67 @@
+#include "passes/cached_layer.h"
+
+#include "engine/error.h"
+#include "shaders/bindings.h"
+
+#include <fmt/format.h>
+
+namespace donut {
+
+namespace {
+
+gl::VertexArrayName makeVertexArray(const std::string& label) {
+    GLuint id = 0;
+    glGenVertexArrays(1, &id);
+    gl::setLabel(GL_VERTEX_ARRAY, id, label + " (no attributes)");
+    return gl::VertexArrayName(id);
+}
+
+}  // namespace
+
+CachedLayer::CachedLayer(const CachedLayerDesc& desc)
+    : label_(desc.label),
+      program_({desc.label + " composite", desc.shaderDir,
+                {{GL_VERTEX_SHADER, "layer_composite.vert", ""}, {GL_FRAGMENT_SHADER, "layer_composite.frag", ""}}}),
+      vertexArray_(makeVertexArray(desc.label)) {}
+
+void CachedLayer::beginRedraw(int width, int height) {
+    if (!sized(width, height)) {
+        texture_ = gl::Texture2D({label_ + " colour", width, height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, nullptr, GL_NEAREST,
+                                  GL_CLAMP_TO_EDGE});
+        GLuint id = 0;
+        glGenFramebuffers(1, &id);
+        framebuffer_ = gl::FramebufferName(id);
+        glBindFramebuffer(GL_FRAMEBUFFER, id);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.id(), 0);
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+            throw Error(fmt::format("framebuffer '{}' is incomplete (0x{:x})", label_, status));
+        gl::setLabel(GL_FRAMEBUFFER, id, label_);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void CachedLayer::composite(GLuint target, const PixelRect& rect) const {
+    if (!texture_ || rect.empty()) return;
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+    glViewport(0, 0, texture_.width(), texture_.height());
+    program_.use();
+    glUniform4i(program_.uniform("uRect"), rect.x0, rect.y0, rect.x1, rect.y1);
+    glUniform2i(program_.uniform("uSize"), texture_.width(), texture_.height());
+    texture_.bind(TEXTURE_UNIT_LAYER);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glBindVertexArray(vertexArray_.id());
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    glBindVertexArray(0);
+    glDisable(GL_BLEND);
+}
+
+}  // namespace donut

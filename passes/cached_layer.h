@@ -1,0 +1,46 @@
+#pragma once
+// A layer that changes rarely but is shown every frame (the editor's ImGui
+// panel and HUD): drawn into a texture of its own only when its content
+// changed, and blended over each frame inside the rectangle it covers. On a
+// software rasteriser the panel's thousands of small glyph triangles cost
+// more than the donut; a textured rectangle costs a fraction of that.
+// The layer holds premultiplied colour (what ImGui's blending leaves on a
+// transparent target) and is composited with (ONE, ONE_MINUS_SRC_ALPHA).
+#include "passes/gl/object.h"
+#include "passes/gl/program.h"
+#include "passes/gl/texture.h"
+
+#include <string>
+
+namespace donut {
+
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // GL window pixels (y up), half-open
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+};
+
+struct CachedLayerDesc {
+    std::string label = "cached layer";
+    std::string shaderDir;
+};
+
+class CachedLayer {
+public:
+    explicit CachedLayer(const CachedLayerDesc& desc);
+
+    // Binds the layer's framebuffer at width x height (reallocating on a new
+    // size) and clears it to transparent: draw the content next.
+    void beginRedraw(int width, int height);
+    // Blends the layer's `rect` over the framebuffer `target` (same size).
+    void composite(GLuint target, const PixelRect& rect) const;
+    bool sized(int width, int height) const { return texture_ && texture_.width() == width && texture_.height() == height; }
+
+private:
+    std::string label_;
+    gl::Program program_;
+    gl::VertexArrayName vertexArray_;
+    gl::Texture2D texture_;
+    gl::FramebufferName framebuffer_;
+};
+
+}  // namespace donut
