@@ -9,6 +9,7 @@
 #include "bench_nets.h"
 #include "bench_session.h"
 #include "edit_benchmarks.h"
+#include "editor_frame.h"
 #include "engine/error.h"
 #include "engine/log.h"
 #include "passes/gpu_limits.h"
@@ -160,6 +161,7 @@ void registerBenchmarks() {
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
     registerEditBenchmarks(levels, netSides);
+    registerEditorFrameBenchmarks();
 }
 
 // Our defaults go first so that the same flags given by the user win.

@@ -30,17 +30,32 @@ float longestNetEdgePixels(const ControlNet& net, const glm::mat4& viewProjectio
     return std::isfinite(longest) ? longest : infinite;
 }
 
-DrawLevel chooseDrawLevel(int evaluatedLevel, float patchPixels, float edgePixels) {
-    DrawLevel choice{evaluatedLevel, 1, evaluatedLevel, patchPixels};
-    const int span = evaluatedLevel - 1;
-    if (span < 2 || !(edgePixels > 0.0f) || !std::isfinite(patchPixels)) return choice;
-    const double needed = std::max(1.0, std::ceil(double(patchPixels) / double(edgePixels)));
-    for (int stride = span; stride > 1; --stride) {
-        if (span % stride != 0 || double(span / stride) < needed) continue;
-        choice.stride = stride;
-        choice.drawn = span / stride + 1;
-        break;
+namespace {
+
+// 1, 2, 3, 4, 6, 8, 12, 16, 24, 32, ...: steps of about 1.5x.
+long nextOnLadder(long wanted) {
+    for (long power = 1;; power *= 2) {
+        if (power >= wanted) return power;
+        if (power * 3 / 2 >= wanted && power >= 2) return power * 3 / 2;
     }
+}
+
+}  // namespace
+
+DrawLevel chooseDrawLevel(int evaluatedLevel, float patchPixels, float edgePixels) {
+    DrawLevel choice{evaluatedLevel, evaluatedLevel, patchPixels};
+    const long span = evaluatedLevel - 1;
+    if (span < 2 || !(edgePixels > 0.0f) || !std::isfinite(patchPixels)) return choice;
+    const double neededSegments = std::max(1.0, std::ceil(double(patchPixels) / double(edgePixels)));
+    if (neededSegments >= double(span)) return choice;
+    const long needed = long(neededSegments);
+    long segments = std::min(span, nextOnLadder(needed));
+    for (long d = needed; d * 2 <= needed * 3 && d <= span; ++d)
+        if (span % d == 0) {
+            segments = d;
+            break;
+        }
+    choice.drawn = int(segments) + 1;
     return choice;
 }
 

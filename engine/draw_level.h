@@ -1,8 +1,11 @@
 #pragma once
-// The level the draw uses, apart from the evaluated level N: a stride through
-// the evaluated grid, taken from the divisors of N - 1, so the drawn grid is a
-// sub-grid of the shared-seam grid (watertight) and stops growing once its
-// triangles would be smaller than the device's target edge on screen.
+// The level the draw uses, apart from the evaluated level N: a sub-grid of
+// the evaluated grid whose triangles stop getting smaller once they would be
+// finer than the device's target edge on screen. Drawn vertex k of a patch
+// edge (0 .. drawn - 1) is evaluated vertex drawnToEvaluated(k): the nearest
+// to k (N - 1) / (drawn - 1), exact every stride-th vertex when drawn - 1
+// divides N - 1. Both patch corners are always kept and every patch uses the
+// same selection, so neighbours share their seam vertices: watertight.
 // Export, check and benchmarks keep N; only the draw coarsens.
 #include "engine/control_net.h"
 
@@ -13,11 +16,13 @@
 namespace donut {
 
 struct DrawLevel {
-    int evaluated = 0;        // N
-    int stride = 1;           // drawn vertex k is evaluated vertex k * stride
-    int drawn = 0;            // (N - 1) / stride + 1
-    float patchPixels = 0.0f; // the longest control-net edge on screen, pixels (infinite: behind the eye)
-    bool coarsened() const { return stride > 1; }
+    int evaluated = 0;         // N
+    int drawn = 0;             // vertices per drawn patch edge, 2 .. N
+    float patchPixels = 0.0f;  // the longest control-net edge on screen, pixels (infinite: behind the eye)
+    bool coarsened() const { return drawn < evaluated; }
+    // Evaluated vertex index (0 .. N - 1) of drawn vertex k (0 .. drawn - 1);
+    // shaders/surface.vert computes the same in integers.
+    int drawnToEvaluated(int k) const { return (k * (evaluated - 1) + (drawn - 1) / 2) / (drawn - 1); }
 };
 
 // The longest edge of the control net (periodic: rows and columns wrap)
@@ -26,9 +31,11 @@ struct DrawLevel {
 // Infinite when an edge reaches behind the eye (no projection bounds it).
 float longestNetEdgePixels(const ControlNet& net, const glm::mat4& viewProjection, int width, int height);
 
-// The largest divisor s of N - 1 that still gives every patch edge enough
-// segments to keep them at most `edgePixels` long on screen:
-// (N - 1) / s >= patchPixels / edgePixels. s = 1 when nothing coarser fits.
+// Enough segments per patch edge to keep them at most `edgePixels` long on
+// screen (patchPixels / edgePixels), never more than N - 1. The count is
+// rounded up to a divisor of N - 1 when one is within 1.5x (uniform spacing),
+// else to the next of 1, 2, 3, 4, 6, 8, 12, 16, 24, ... so that zooming does
+// not change the drawn grid on every frame.
 DrawLevel chooseDrawLevel(int evaluatedLevel, float patchPixels, float edgePixels);
 
 // "N = 33", or "N = 257, drawn at 65: finer than pixels" for the HUD and logs.

@@ -24,7 +24,7 @@ struct SurfaceBlock {
     glm::vec4 materialAmbient, materialDiffuse, materialSpecular;  // w: shininess
     glm::vec4 flatColour;
     glm::vec4 shape;  // orientation, bump strength
-    glm::ivec4 draw;  // drawn level, stride
+    glm::ivec4 draw;  // drawn level
 };
 static_assert(sizeof(SurfaceBlock) == 2 * 64 + 10 * 16, "SurfaceBlock must match surface_block.glsl");
 
@@ -85,7 +85,7 @@ void SurfacePass::upload(const SurfaceGrid& grid, const SurfaceDrawParams& p, in
                              glm::vec4(p.material.specular, p.material.shininess),
                              glm::vec4(p.wireColour, 1.0f),
                              glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
-                             glm::ivec4(drawnLevel, p.drawStride, 0, 0)};
+                             glm::ivec4(drawnLevel, 0, 0, 0)};
     block_.update(0, sizeof(block), &block);
     block_.bindBase(GL_UNIFORM_BUFFER, BINDING_SURFACE_BLOCK);
     glUniform3i(gridLocation_, grid.rows, grid.cols, grid.level);
@@ -93,9 +93,9 @@ void SurfacePass::upload(const SurfaceGrid& grid, const SurfaceDrawParams& p, in
 
 void SurfacePass::draw(const EvaluatePass& surface, const SurfaceDrawParams& params) {
     const SurfaceGrid& grid = surface.grid();
-    if (params.drawStride < 1 || grid.span() % params.drawStride != 0)
-        throw Error(fmt::format("draw stride {} does not divide N - 1 = {}", params.drawStride, grid.span()));
-    const int drawnLevel = grid.span() / params.drawStride + 1;
+    if (params.drawnLevel != 0 && (params.drawnLevel < 2 || params.drawnLevel > grid.level))
+        throw Error(fmt::format("drawn level {} is out of range (2 .. N = {})", params.drawnLevel, grid.level));
+    const int drawnLevel = params.drawnLevel != 0 ? params.drawnLevel : grid.level;
     ensureGridIndices(drawnLevel);
     program_.use();
     upload(grid, params, drawnLevel);

@@ -2,7 +2,7 @@
 // Draws the evaluated surface: one index buffer for a single grid,
 // glDrawElementsInstanced with one instance per patch, vertices pulled from
 // the EvaluatePass's storage buffers, shaded with the seed's bump-mapped Phong.
-// The drawn grid is the evaluated N x N one, or every stride-th vertex of it
+// The drawn grid is the evaluated N x N one, or a sub-grid of it
 // (engine/draw_level.h). The pass's state goes to the GPU as one uniform block.
 #include "engine/bump_image.h"
 #include "engine/shading.h"
@@ -27,7 +27,7 @@ struct SurfaceDrawParams {
     bool wireframe = false;  // grid lines, over the fill or alone
     glm::vec3 wireColour{0.1f, 0.1f, 0.1f};
     float orientation = 1.0f;  // outwardOrientation() of the surface
-    int drawStride = 1;        // divides N - 1; 1 draws every evaluated vertex
+    int drawnLevel = 0;        // 2 .. N vertices per drawn patch edge; 0 draws every evaluated vertex
     // The surface is closed: its inside never shows, so the fill skips the
     // triangles facing away (about half). Wire alone keeps them (see-through).
     bool cullBackFaces = true;
@@ -49,9 +49,9 @@ public:
     // Draws into the bound framebuffer with depth test on.
     void draw(const EvaluatePass& surface, const SurfaceDrawParams& params);
 
-    // Triangles of the grid drawn with `stride` (before culling).
-    static std::size_t triangleCount(const SurfaceGrid& grid, int stride = 1) {
-        const std::size_t cells = std::size_t(grid.span() / stride);
+    // Triangles of the grid drawn at `drawnLevel` (0: N), before culling.
+    static std::size_t triangleCount(const SurfaceGrid& grid, int drawnLevel = 0) {
+        const std::size_t cells = std::size_t(drawnLevel > 0 ? drawnLevel - 1 : grid.span());
         return cells * cells * 2 * std::size_t(grid.rows * grid.cols);
     }
 

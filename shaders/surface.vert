@@ -1,9 +1,10 @@
 #version 430 core
 // The seed's draw: one grid, one instance per patch. Each vertex is fetched
 // from the compute pass's storage buffers (shared seam vertices, so no
-// cracks) by gl_InstanceID (the patch) and gl_VertexID (i * drawn + j). The
-// drawn grid may be a sub-grid of the evaluated one (every stride-th vertex,
-// stride dividing N - 1): its seam vertices are still the shared ones.
+// cracks) by gl_InstanceID (the patch) and gl_VertexID (k * drawn + l). The
+// drawn grid may be a sub-grid of the evaluated one (engine/draw_level.h):
+// drawn vertex k is evaluated vertex round(k (N - 1) / (drawn - 1)), the same
+// for every patch, corners included, so seam vertices are still shared.
 #include "bindings.h"
 #include "shading.glsl"
 #include "surface_grid.glsl"
@@ -20,8 +21,9 @@ out vec2 vTexCoord;
 flat out int vPatch;
 
 void main() {
-    int drawn = uDraw.x, stride = uDraw.y, span = gridSpan();
-    int i = (gl_VertexID / drawn) * stride, j = (gl_VertexID % drawn) * stride;
+    int drawn = uDraw.x, span = gridSpan();
+    int i = ((gl_VertexID / drawn) * span + (drawn - 1) / 2) / (drawn - 1);
+    int j = ((gl_VertexID % drawn) * span + (drawn - 1) / 2) / (drawn - 1);
     int patchRow = gl_InstanceID / uGrid.y, patchCol = gl_InstanceID % uGrid.y;
     int index = gridGlobalIndex(patchRow * span + i, patchCol * span + j);
 

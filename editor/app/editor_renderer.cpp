@@ -25,11 +25,8 @@ EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
 
 void EditorRenderer::prepare(Editor& editor) {
     const ControlNet& net = editor.net();
-    if (net.rows() != netRows_ || net.cols() != netCols_) {
-        netRows_ = net.rows();
-        netCols_ = net.cols();
-        editor.setMaxLevel(scene_.maxLevel(net));
-    }
+    // Cheap (arithmetic on the GPU's limits), and an editor may be new.
+    if (const int max = scene_.maxLevel(net); max != editor.maxLevel()) editor.setMaxLevel(max);
     const auto start = std::chrono::steady_clock::now();
     try {
         if (scene_.evaluate(net, editor.level())) {

@@ -48,7 +48,6 @@ private:
     double evaluationMs_ = 0.0;
     int evaluations_ = 0;
     int evaluatedLevel_ = 0;
-    int netRows_ = 0, netCols_ = 0;
 };
 
 }  // namespace donut::editor

@@ -26,10 +26,10 @@ DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, 
     params.view = camera.view();
     params.projection = camera.projection(aspect);
     const int level = evaluate_.grid().level;
-    lastDraw_ = style.exact ? DrawLevel{level, 1, level, 0.0f}
+    lastDraw_ = style.exact ? DrawLevel{level, level, 0.0f}
                             : chooseDrawLevel(level, longestNetEdgePixels(net_, params.projection * params.view, width, height),
                                               style.drawEdgePixels);
-    params.drawStride = lastDraw_.stride;
+    params.drawnLevel = lastDraw_.drawn;
     params.light = style.light;
     params.material = style.material;
     params.shading = style.shading;

@@ -52,7 +52,7 @@ public:
     int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
     std::size_t vertexCount() const { return evaluate_.grid().vertexCount(); }
     // Of the last draw, before back faces are culled.
-    std::size_t triangleCount() const { return SurfacePass::triangleCount(evaluate_.grid(), lastDraw_.stride); }
+    std::size_t triangleCount() const { return SurfacePass::triangleCount(evaluate_.grid(), lastDraw_.drawn); }
     const DrawLevel& lastDraw() const { return lastDraw_; }
 
 private:

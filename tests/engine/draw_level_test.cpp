@@ -42,30 +42,29 @@ TEST_CASE("draw level: a net reaching behind the eye is not bounded", "[draw_lev
     CHECK(std::isinf(longestNetEdgePixels(unitGrid(), straddling, 800, 600)));
 }
 
-TEST_CASE("draw level: the coarsest divisor of N - 1 that keeps edges within the target", "[draw_level]") {
-    // 300 px patches at 8 px edges need 38 segments: of 256's divisors, 64
-    // segments (stride 4) is the fewest that is enough.
+TEST_CASE("draw level: enough segments for the target, a divisor of N - 1 when one is near", "[draw_level]") {
+    // 300 px patches at 8 px need 38 segments: 256's nearest divisor above
+    // is 64, beyond 1.5 x 38 = 57, so the ladder gives 48.
     const DrawLevel at257 = chooseDrawLevel(257, 300.0f, 8.0f);
-    CHECK(at257.stride == 4);
-    CHECK(at257.drawn == 65);
+    CHECK(at257.drawn == 49);
     CHECK(at257.coarsened());
+    // 240 px at 8 px: 30 segments; 32 divides 256 and is within 1.5x.
+    CHECK(chooseDrawLevel(257, 240.0f, 8.0f).drawn == 33);
     // N = 33 has only 32 segments: drawn as evaluated.
     const DrawLevel at33 = chooseDrawLevel(33, 300.0f, 8.0f);
-    CHECK(at33.stride == 1);
     CHECK(at33.drawn == 33);
     CHECK_FALSE(at33.coarsened());
-    // 31 segments (prime): 1 or 31; a 20 px patch needs 3, so all 31 stay.
-    CHECK(chooseDrawLevel(32, 20.0f, 8.0f).stride == 1);
-    // A tiny patch needs one segment: N - 1 = 36 can go down to the corners.
+    // 724 = 4 * 181 (the largest N of the default net on llvmpipe): no useful
+    // divisor, 43 segments needed -> 48 from the ladder.
+    CHECK(chooseDrawLevel(725, 430.0f, 10.0f).drawn == 49);
+    // A tiny patch needs one segment: only the corners.
     CHECK(chooseDrawLevel(37, 3.0f, 8.0f).drawn == 2);
-    // 36 = 2 * 2 * 3 * 3, a 100 px patch needs 13 segments: 18 (stride 2).
-    CHECK(chooseDrawLevel(37, 100.0f, 8.0f).drawn == 19);
     // Unbounded (behind the eye) or no target: everything is drawn.
-    CHECK(chooseDrawLevel(257, INFINITY, 8.0f).stride == 1);
-    CHECK(chooseDrawLevel(257, 300.0f, 0.0f).stride == 1);
+    CHECK(chooseDrawLevel(257, INFINITY, 8.0f).drawn == 257);
+    CHECK(chooseDrawLevel(257, 300.0f, 0.0f).drawn == 257);
 }
 
-TEST_CASE("draw level: every drawn grid is a sub-grid of the evaluated one", "[draw_level]") {
+TEST_CASE("draw level: every drawn grid is a sub-grid of the evaluated one with its corners", "[draw_level]") {
     std::mt19937 random(7);
     std::uniform_real_distribution<float> pixels(0.0f, 2000.0f), edge(0.5f, 16.0f);
     for (int level = 2; level <= 300; ++level)
@@ -73,14 +72,26 @@ TEST_CASE("draw level: every drawn grid is a sub-grid of the evaluated one", "[d
             const float patch = pixels(random), target = edge(random);
             const DrawLevel choice = chooseDrawLevel(level, patch, target);
             INFO("N " << level << " patch " << patch << " px, target " << target << " px");
-            REQUIRE((level - 1) % choice.stride == 0);
-            REQUIRE((choice.drawn - 1) * choice.stride == level - 1);
+            REQUIRE(choice.drawn >= 2);
+            REQUIRE(choice.drawn <= level);
             // Enough segments, unless even every vertex is not enough.
             if (choice.coarsened()) REQUIRE(float(choice.drawn - 1) * target >= patch);
+            // Corners kept, strictly increasing, every step within one of the ideal.
+            REQUIRE(choice.drawnToEvaluated(0) == 0);
+            REQUIRE(choice.drawnToEvaluated(choice.drawn - 1) == level - 1);
+            for (int d = 1; d < choice.drawn; ++d) {
+                REQUIRE(choice.drawnToEvaluated(d) > choice.drawnToEvaluated(d - 1));
+                const double ideal = double(d) * (level - 1) / (choice.drawn - 1);
+                REQUIRE(std::abs(choice.drawnToEvaluated(d) - ideal) <= 0.5);
+            }
+            // A divisor of N - 1 gives the uniform stride.
+            if ((level - 1) % (choice.drawn - 1) == 0)
+                for (int d = 0; d < choice.drawn; ++d)
+                    REQUIRE(choice.drawnToEvaluated(d) == d * ((level - 1) / (choice.drawn - 1)));
         }
 }
 
 TEST_CASE("draw level: the description says when the draw is coarser than the evaluation", "[draw_level]") {
     CHECK(describeDrawLevel(chooseDrawLevel(33, 300.0f, 8.0f)) == "N = 33");
-    CHECK(describeDrawLevel(chooseDrawLevel(257, 300.0f, 8.0f)) == "N = 257, drawn at 65: finer than pixels");
+    CHECK(describeDrawLevel(chooseDrawLevel(257, 240.0f, 8.0f)) == "N = 257, drawn at 33: finer than pixels");
 }

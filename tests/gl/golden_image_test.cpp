@@ -3,6 +3,7 @@
 // a diff next to the build (tests/output/golden/) so a person can look again.
 // DONUT_UPDATE_GOLDEN=1 rewrites the references (then look at them!).
 #include "engine/error.h"
+#include "image_compare.h"
 #include "render_scene.h"
 #include "support/scratch_dir.h"
 
@@ -10,39 +11,10 @@
 #include <filesystem>
 
 using namespace donut;
+using test::compare;
+using test::Comparison;
 
 namespace {
-
-struct Comparison {
-    int maxDifference = 0;      // largest channel difference, 0..255
-    double meanDifference = 0;  // over all channels
-    double fractionOver = 0;    // of pixels with a channel off by more than `loose`
-    Image diff;
-};
-
-Comparison compare(const Image& expected, const Image& actual, int loose) {
-    Comparison c;
-    c.diff = Image{actual.width, actual.height, std::vector<std::uint8_t>(actual.rgba.size(), 255)};
-    long long sum = 0, over = 0;
-    for (int y = 0; y < actual.height; ++y)
-        for (int x = 0; x < actual.width; ++x) {
-            int worst = 0;
-            for (int k = 0; k < 3; ++k) {
-                const int d = std::abs(int(expected.pixel(x, y)[k]) - int(actual.pixel(x, y)[k]));
-                worst = std::max(worst, d);
-                sum += d;
-            }
-            c.maxDifference = std::max(c.maxDifference, worst);
-            if (worst > loose) ++over;
-            auto* out = c.diff.pixel(x, y);
-            out[0] = std::uint8_t(std::min(255, worst * 8));  // amplified so small changes show
-            out[1] = out[2] = std::uint8_t(worst > loose ? 0 : std::min(255, worst * 8));
-        }
-    const double pixels = double(actual.width) * actual.height;
-    c.meanDifference = double(sum) / (pixels * 3);
-    c.fractionOver = double(over) / pixels;
-    return c;
-}
 
 void checkGolden(const std::string& name, const Image& actual) {
     const auto goldenPath = test::sourcePath("tests/golden/" + name + ".png");

@@ -1,0 +1,78 @@
+// The draw's level of detail (engine/draw_level.h) on the GPU: a coarser
+// drawn grid looks like the exact one, and never opens a crack.
+#include "engine/sample_nets.h"
+#include "image_compare.h"
+#include "render_scene.h"
+#include "support/scratch_dir.h"
+
+#include <catch2/catch.hpp>
+
+using namespace donut;
+
+namespace {
+
+// A pixel of the exact render whose 5 x 5 neighbourhood is all surface must
+// be surface in the coarse one too (silhouettes may move by two pixels).
+int cracks(const Image& exact, const Image& coarse) {
+    const auto background = [](const Image& image, int x, int y) {
+        const auto* p = image.pixel(x, y);
+        return p[0] == 0 && p[1] == 0 && p[2] == 0;
+    };
+    int count = 0;
+    for (int y = 2; y + 2 < exact.height; ++y)
+        for (int x = 2; x + 2 < exact.width; ++x) {
+            bool inside = true;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) inside = inside && !background(exact, x + dx, y + dy);
+            if (inside && background(coarse, x, y)) ++count;
+        }
+    return count;
+}
+
+}  // namespace
+
+TEST_CASE("draw level: the bump-mapped donut drawn coarser than N looks as drawn exactly", "[draw_level]") {
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    scene.level = 129;
+    const HeightField bump = loadBumpImage(test::sourcePath("assets/bump.png").string());
+    scene.surface.setBumpMap(&bump);
+    auto params = scene.params(true, scene.config.bump.strength);
+    const Image exact = scene.render(params);
+    // 33: every 4th vertex (a divisor of 128); 49: nearest vertices, uneven steps.
+    for (int drawn : {33, 49}) {
+        params.drawnLevel = drawn;
+        const test::Comparison c = test::compare(exact, scene.render(params), 24);
+        INFO("drawn at " << drawn << ": max " << c.maxDifference << "/255, mean " << c.meanDifference << "/255, "
+                         << c.fractionOver * 100 << "% over 24/255");
+        // The golden images' thresholds: what a rounding change may move.
+        CHECK(c.meanDifference <= 0.5);
+        CHECK(c.fractionOver <= 0.005);
+    }
+}
+
+TEST_CASE("draw level: coarse drawn grids of random nets have no cracks", "[draw_level]") {
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    scene.net = randomNet(7, 5, 21, 1.5f);
+    scene.camera = OrbitCamera::framing(surfaceBounds(scene.net), 20.0f, 30.0f, 40.0f, 200.0f / 150.0f);
+    scene.level = 65;
+    auto params = scene.params(false);
+    params.shading = SurfaceShading::normals;  // never black on the surface
+    params.cullBackFaces = false;              // a random net folds: its back faces show
+    const Image exact = scene.render(params);
+    // Coarse enough to need the shared seams, fine enough that the surface
+    // stays within two pixels of the exact one (drawn at 2 or 3 it does not).
+    for (int drawn : {9, 13, 17, 33, 64}) {
+        params.drawnLevel = drawn;
+        INFO("drawn at " << drawn);
+        CHECK(cracks(exact, scene.render(params)) == 0);
+    }
+    // The check can fail: the same surface turned by 40 degrees leaves
+    // background where the first one was.
+    scene.camera.orbit(40.0f, 0.0f);
+    auto turned = scene.params(false);
+    turned.shading = SurfaceShading::normals;
+    turned.cullBackFaces = false;
+    CHECK(cracks(exact, scene.render(turned)) > 0);
+}
