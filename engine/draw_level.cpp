@@ -11,23 +11,32 @@
 
 namespace donut {
 
-float longestNetEdgePixels(const ControlNet& net, const glm::mat4& viewProjection, int width, int height) {
+float longestPatchEdgePixels(const ControlNet& net, const glm::mat4& viewProjection, int width, int height) {
     constexpr float infinite = std::numeric_limits<float>::infinity();
-    std::vector<glm::vec2> pixels(net.points().size());
-    for (std::size_t k = 0; k < pixels.size(); ++k) {
-        const glm::vec4 clip = viewProjection * glm::vec4(net.points()[k], 1.0f);
-        // At or behind the eye plane the projection does not bound the edge.
-        if (!(clip.w > 1e-6f)) return infinite;
-        pixels[k] = glm::vec2(clip.x / clip.w * 0.5f * float(width), clip.y / clip.w * 0.5f * float(height));
-    }
-    float longest = 0.0f;
-    for (int r = 0; r < net.rows(); ++r)
-        for (int c = 0; c < net.cols(); ++c) {
-            const glm::vec2 here = pixels[std::size_t(net.index(r, c))];
-            longest = std::max({longest, glm::length(pixels[std::size_t(net.index(r + 1, c))] - here),
-                                glm::length(pixels[std::size_t(net.index(r, c + 1))] - here)});
+    const int rows = net.rows(), cols = net.cols();
+    // Corner (r, c) of the surface: patch (r, c) at u = v = 0, the (1, 4, 1) / 6
+    // tensor weights of the uniform cubic B-spline over points r..r+2, c..c+2.
+    constexpr float weight[3] = {1.0f / 6.0f, 4.0f / 6.0f, 1.0f / 6.0f};
+    std::vector<glm::vec2> pixels(std::size_t(rows) * std::size_t(cols));
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            glm::vec3 corner(0.0f);
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) corner += weight[a] * weight[b] * net.at(r + a, c + b);
+            const glm::vec4 clip = viewProjection * glm::vec4(corner, 1.0f);
+            // At or behind the eye plane the projection does not bound the edge.
+            if (!(clip.w > 1e-6f)) return infinite;
+            pixels[std::size_t(r * cols + c)] =
+                glm::vec2(clip.x / clip.w * 0.5f * float(width), clip.y / clip.w * 0.5f * float(height));
         }
-    return std::isfinite(longest) ? longest : infinite;
+    float longest = 0.0f;
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const glm::vec2 here = pixels[std::size_t(r * cols + c)];
+            longest = std::max({longest, glm::length(pixels[std::size_t(((r + 1) % rows) * cols + c)] - here),
+                                glm::length(pixels[std::size_t(r * cols + (c + 1) % cols)] - here)});
+        }
+    return std::isfinite(longest) ? longest * chordToArc : infinite;
 }
 
 namespace {

@@ -18,18 +18,22 @@ namespace donut {
 struct DrawLevel {
     int evaluated = 0;         // N
     int drawn = 0;             // vertices per drawn patch edge, 2 .. N
-    float patchPixels = 0.0f;  // the longest control-net edge on screen, pixels (infinite: behind the eye)
+    float patchPixels = 0.0f;  // the longest patch edge on screen, pixels (infinite: behind the eye)
     bool coarsened() const { return drawn < evaluated; }
     // Evaluated vertex index (0 .. N - 1) of drawn vertex k (0 .. drawn - 1);
     // shaders/surface.vert computes the same in integers.
     int drawnToEvaluated(int k) const { return (k * (evaluated - 1) + (drawn - 1) / 2) / (drawn - 1); }
 };
 
-// The longest edge of the control net (periodic: rows and columns wrap)
-// projected to a width x height viewport, in pixels. A uniform B-spline
-// patch spans about one control edge, so this bounds a patch edge on screen.
-// Infinite when an edge reaches behind the eye (no projection bounds it).
-float longestNetEdgePixels(const ControlNet& net, const glm::mat4& viewProjection, int width, int height);
+// The longest patch edge on a width x height viewport, in pixels: the
+// chord between neighbouring patch corners (the surface at u, v in {0, 1}:
+// (P0 + 4 P1 + P2) / 6 each way), times chordToArc for the curve's bulge.
+// Infinite when a corner lies at or behind the eye (no projection bounds it).
+float longestPatchEdgePixels(const ControlNet& net, const glm::mat4& viewProjection, int width, int height);
+
+// A patch edge that turns by 90 degrees (the default donut's) is 1.11 times
+// its chord; a little more covers the other nets the editor makes.
+inline constexpr float chordToArc = 1.2f;
 
 // Enough segments per patch edge to keep them at most `edgePixels` long on
 // screen (patchPixels / edgePixels), never more than N - 1. The count is

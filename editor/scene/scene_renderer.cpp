@@ -27,7 +27,7 @@ DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, 
     params.projection = camera.projection(aspect);
     const int level = evaluate_.grid().level;
     lastDraw_ = style.exact ? DrawLevel{level, level, 0.0f}
-                            : chooseDrawLevel(level, longestNetEdgePixels(net_, params.projection * params.view, width, height),
+                            : chooseDrawLevel(level, longestPatchEdgePixels(net_, params.projection * params.view, width, height),
                                               style.drawEdgePixels);
     params.drawnLevel = lastDraw_.drawn;
     params.light = style.light;

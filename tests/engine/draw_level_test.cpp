@@ -23,23 +23,24 @@ ControlNet unitGrid() {
 
 }  // namespace
 
-TEST_CASE("draw level: the longest net edge includes the edges that wrap around", "[draw_level]") {
-    // Neighbours inside the grid are 1 apart; the closing edges (col 3 -> 0,
-    // row 3 -> 0) are 3 long.
-    CHECK(longestNetEdgePixels(unitGrid(), glm::mat4(1.0f), 2, 2) == Approx(3.0f));
+TEST_CASE("draw level: the longest patch edge is a chord between surface corners, wrap included", "[draw_level]") {
+    // Along a row the periodic points are x = 0, 1, 2, 3; the corners are
+    // (x_c + 4 x_c+1 + x_c+2) / 6 = 1, 2, 7/3, 2/3: chords 1, 1/3, 5/3 and
+    // (wrapping) 1/3. The longest, 5/3, times chordToArc; the same by rows.
+    CHECK(longestPatchEdgePixels(unitGrid(), glm::mat4(1.0f), 2, 2) == Approx(5.0f / 3.0f * chordToArc));
     // Twice the viewport, twice the pixels.
-    CHECK(longestNetEdgePixels(unitGrid(), glm::mat4(1.0f), 4, 4) == Approx(6.0f));
+    CHECK(longestPatchEdgePixels(unitGrid(), glm::mat4(1.0f), 4, 4) == Approx(10.0f / 3.0f * chordToArc));
 }
 
 TEST_CASE("draw level: a net reaching behind the eye is not bounded", "[draw_level]") {
     const glm::mat4 projection = glm::perspective(glm::radians(45.0f), 1.0f, 0.1f, 100.0f);
     // Looking down -z from z = 1.5: the grid at z = 0 lies in front...
     const glm::mat4 inFront = projection * glm::translate(glm::mat4(1.0f), glm::vec3(-1.5f, -1.5f, -5.0f));
-    CHECK(std::isfinite(longestNetEdgePixels(unitGrid(), inFront, 800, 600)));
+    CHECK(std::isfinite(longestPatchEdgePixels(unitGrid(), inFront, 800, 600)));
     // ...and with the eye inside the grid's plane half of it is behind.
     const glm::mat4 straddling = projection * glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(1, 0, 0)) *
                                  glm::translate(glm::mat4(1.0f), glm::vec3(-1.5f, -1.5f, 0.0f));
-    CHECK(std::isinf(longestNetEdgePixels(unitGrid(), straddling, 800, 600)));
+    CHECK(std::isinf(longestPatchEdgePixels(unitGrid(), straddling, 800, 600)));
 }
 
 TEST_CASE("draw level: enough segments for the target, a divisor of N - 1 when one is near", "[draw_level]") {
