@@ -55,8 +55,9 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
                                                                              : fmt::format("N = {}", editor.level());
         ImGui::TextUnformatted(level.c_str());
         ImGui::Text("%zu vertices, %zu triangles drawn", stats.vertices, stats.triangles);
-        ImGui::Text("frame %.1f ms (%.0f fps)   evaluation %.2f ms%s", stats.frameMilliseconds, stats.framesPerSecond,
-                    stats.evaluationMilliseconds, stats.evaluationIncludesCompile ? " (with compile)" : "");
+        ImGui::Text("frame %.1f ms (%.0f fps, median)", stats.frameMilliseconds, stats.framesPerSecond);
+        ImGui::Text("evaluation %.2f ms%s", stats.evaluationMilliseconds,
+                    stats.evaluationIncludesCompile ? " (first: includes the compile)" : "");
         const auto selected = editor.selected();
         if (selected) {
             const glm::vec3 p = editor.net().point(*selected);
