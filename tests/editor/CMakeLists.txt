@@ -6,7 +6,8 @@ donut_add_tests(editor_tests KIND pure SOURCES
   editor_camera_test.cpp frame_stats_test.cpp
   LIBS donut_editor nlohmann_json::nlohmann_json)
 
-donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp LIBS donut_engine)
+donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp editor_session_gl_test.cpp
+  LIBS donut_engine nlohmann_json::nlohmann_json)
 add_dependencies(editor_gl_tests donut)
 target_compile_definitions(editor_gl_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
 find_program(DONUT_XVFB_RUN xvfb-run)
