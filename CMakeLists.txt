@@ -27,6 +27,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 include(DonutGlad)
 include(DonutStb)
+if(DONUT_BENCHMARKS)
+  include(DonutOpenSubdiv)
+endif()
 
 # Where the program finds shaders/ and config/ at run time (overridable with
 # DONUT_SHADER_DIR / DONUT_CONFIG_DIR or command-line flags).

@@ -1,12 +1,22 @@
 # donut-bench (Google Benchmark) and the evaluators it times. The evaluator
 # library is shared with tests/bench, which checks that they agree.
 add_library(donut_bench_evaluators STATIC
-  agreement.cpp bench_nets.cpp cpu_evaluators.cpp evaluator_registry.cpp gpu_evaluators.cpp store_roof.cpp)
+  agreement.cpp bench_nets.cpp cpu_evaluators.cpp evaluator_registry.cpp gpu_evaluators.cpp osd_evaluators.cpp
+  store_roof.cpp)
 target_include_directories(donut_bench_evaluators PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_bench_evaluators PUBLIC donut_passes donut_engine PRIVATE fmt::fmt donut_warnings)
 if(TARGET donut_reference)
   target_link_libraries(donut_bench_evaluators PRIVATE donut_reference)
   target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_WITH_REFERENCE)
+endif()
+
+# OpenSubdiv's rows (cmake/DonutOpenSubdiv.cmake): built, or skipped with the reason.
+if(DONUT_OPENSUBDIV_MISSING STREQUAL "")
+  target_sources(donut_bench_evaluators PRIVATE osd_patches.cpp)
+  target_link_libraries(donut_bench_evaluators PUBLIC donut_opensubdiv)
+  target_compile_definitions(donut_bench_evaluators PUBLIC DONUT_BENCH_WITH_OPENSUBDIV)
+else()
+  target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_OPENSUBDIV_MISSING="${DONUT_OPENSUBDIV_MISSING}")
 endif()
 
 add_executable(donut-bench bench_main.cpp bench_session.cpp)

@@ -15,10 +15,15 @@ AgreementReport checkAgreement(const std::string& shaderDir) {
     AgreementReport report;
     const std::vector<ControlNet> nets = {benchmarkNet(4, 4), randomNet(7, 5, 42), benchmarkNet(16, 16)};
     const int levels[] = {2, 3, 9, 17};
-    const auto& registry = evaluatorRegistry();
+    std::vector<const EvaluatorEntry*> registry;  // the runnable ones; production first
+    std::string unavailable;
+    for (const auto& entry : evaluatorRegistry()) {
+        if (entry.unavailable.empty()) registry.push_back(&entry);
+        else unavailable += (unavailable.empty() ? "; not run: " : ", ") + entry.name;
+    }
     report.evaluators = int(registry.size());
     std::vector<std::unique_ptr<SurfaceEvaluator>> evaluators;
-    for (const auto& entry : registry) evaluators.push_back(entry.create(shaderDir));
+    for (const auto* entry : registry) evaluators.push_back(entry->create(shaderDir));
     for (const ControlNet& net : nets)
         for (int level : levels) {
             std::optional<SurfaceSamples> production;  // registry entry 0
@@ -33,16 +38,16 @@ AgreementReport checkAgreement(const std::string& shaderDir) {
                 if (!(exact < agreementTolerance) || !(toProduction < 2 * agreementTolerance)) {
                     report.ok = false;
                     report.failures += fmt::format("{} on the {} x {} net at N = {}: {:.2e} from exact, {:.2e} from {}\n",
-                                                   registry[e].name, net.rows(), net.cols(), level, exact, toProduction,
-                                                   registry[0].name);
+                                                   registry[e]->name, net.rows(), net.cols(), level, exact, toProduction,
+                                                   registry[0]->name);
                 }
             }
         }
     report.summary = fmt::format(
         "{} evaluators checked on 4x4, 7x5 (random), 16x16 nets at N = 2, 3, 9, 17: max error vs exact {:.1e}, "
-        "max difference to {} {:.1e} (relative to the net's extent; tolerance {:.0e}){}",
-        report.evaluators, report.worstAgainstExact, registry[0].name, report.worstAgainstProduction, agreementTolerance,
-        report.ok ? "" : ": FAILED");
+        "max difference to {} {:.1e} (relative to the net's extent; tolerance {:.0e}){}{}",
+        report.evaluators, report.worstAgainstExact, registry[0]->name, report.worstAgainstProduction, agreementTolerance,
+        unavailable, report.ok ? "" : ": FAILED");
     return report;
 }
 

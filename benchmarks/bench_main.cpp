@@ -8,6 +8,8 @@
 #include "agreement.h"
 #include "bench_nets.h"
 #include "bench_session.h"
+#include "osd_evaluators.h"
+#include "patch_major.h"
 #include "engine/error.h"
 #include "engine/log.h"
 #include "passes/gpu_limits.h"
@@ -31,6 +33,7 @@ constexpr int netSides[] = {4, 16, 64};  // 16, 256, 4096 patches
 constexpr std::size_t exactCheckSamples = 20'000;  // vertices checked against the exact formula per size
 
 std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
+    if (entry && !entry->unavailable.empty()) return "skipped: " + entry->unavailable;
     if (auto problem = checkTessellationLevel(grid.level, grid.rows, grid.cols, session().limits); !problem.empty())
         return "skipped: " + problem;
     if (entry && grid.vertexCount() > entry->maxVertices)
@@ -39,9 +42,18 @@ std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
     return {};
 }
 
-void reportRates(benchmark::State& state, std::size_t vertices, std::size_t bytes, double timedSeconds, double roof) {
-    state.counters["vertices_per_second"] = benchmark::Counter(double(vertices), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["vertices"] = double(vertices);
+// Both counts of the surface every row delivers: unique vertices, and the
+// N x N samples per patch that per-patch evaluators (the seed, OpenSubdiv) compute.
+void countSurface(benchmark::State& state, const SurfaceGrid& grid) {
+    const double vertices = double(grid.vertexCount()), samples = double(patchMajorSampleCount(grid));
+    state.counters["vertices_per_second"] = benchmark::Counter(vertices, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["vertices"] = vertices;
+    state.counters["samples_per_second"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["samples"] = samples;
+}
+
+void reportRates(benchmark::State& state, const SurfaceGrid& grid, std::size_t bytes, double timedSeconds, double roof) {
+    countSurface(state, grid);
     state.SetBytesProcessed(std::int64_t(bytes) * std::int64_t(state.iterations()));
     if (timedSeconds > 0 && roof > 0)
         state.counters["pct_of_store_roof"] = 100.0 * double(bytes) * double(state.iterations()) / timedSeconds / roof;
@@ -79,7 +91,7 @@ void benchEvaluate(benchmark::State& state, const EvaluatorEntry* entry, int sid
         state.SetIterationTime(s);
         timed += s;
     }
-    reportRates(state, grid.vertexCount(), evaluator.bytesWritten(), timed, roof);
+    reportRates(state, grid, evaluator.bytesWritten(), timed, roof);
 }
 
 void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level) {
@@ -101,7 +113,7 @@ void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level)
         timed += s;
     }
     if (kind == EvaluatorKind::cpu) session().cpuRoof.prepare(0);
-    reportRates(state, grid.vertexCount(), grid.vertexCount() * bytesPerSurfaceVertex, timed, roof.bytesPerSecond);
+    reportRates(state, grid, grid.vertexCount() * bytesPerSurfaceVertex, timed, roof.bytesPerSecond);
     if (kind == EvaluatorKind::gpu) state.SetLabel(GlStoreRoof::patternName(roof.pattern));
 }
 
@@ -126,9 +138,7 @@ void benchFrame(benchmark::State& state, int side, int level) {
         timed += s;
     }
     state.counters["frames_per_second"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["vertices_per_second"] =
-        benchmark::Counter(double(grid.vertexCount()), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["vertices"] = double(grid.vertexCount());
+    countSurface(state, grid);
     if (timed > 0) state.counters["evaluation_share_pct"] = 100.0 * evaluation * double(state.iterations()) / timed;
 }
 
@@ -162,7 +172,8 @@ void registerBenchmarks() {
 
 // Our defaults go first so that the same flags given by the user win.
 std::vector<char*> withDefaultFlags(int argc, char** argv) {
-    static const char* defaults[] = {"--benchmark_repetitions=11", "--benchmark_report_aggregates_only=true",
+    // Every repetition goes to --benchmark_out (scripts/bench-report takes spreads from them), aggregates to the console.
+    static const char* defaults[] = {"--benchmark_repetitions=11", "--benchmark_display_aggregates_only=true",
                                      "--benchmark_min_time=0.05"};
     std::vector<char*> args{argv[0]};
     for (const char* flag : defaults) args.push_back(const_cast<char*>(flag));
@@ -187,8 +198,11 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
         "store_roof", "pct_of_store_roof = bytes written per second / the roof of the same kind measured in this run "
                       "for the same grid: gl = streaming-write compute kernel (faster of one vertex per invocation "
                       "and evaluate.comp's store pattern), cpu = std::fill of the three arrays on cpu_threads threads");
-    benchmark::AddCustomContext("vertices", "unique surface vertices per evaluation (rows*cols*(N-1)^2); bytes "
-                                            "count what is written (the seed technique writes seams twice)");
+    benchmark::AddCustomContext("vertices", "vertices = unique surface vertices per evaluation (rows*cols*(N-1)^2), "
+                                            "samples = rows*cols*N^2 (what per-patch evaluators compute: the seed "
+                                            "technique and OpenSubdiv evaluate seams twice); bytes count what is "
+                                            "written");
+    benchmark::AddCustomContext("opensubdiv", openSubdivSummary());
     benchmark::AddCustomContext("memory_budget_mib", std::to_string(session().limits.memoryBudgetBytes >> 20));
     benchmark::AddCustomContext("agreement", agreement.summary);
     benchmark::AddCustomContext("full_frame", fmt::format("frame/*: production evaluation + clear + bump-mapped Phong "

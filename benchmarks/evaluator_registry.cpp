@@ -1,5 +1,6 @@
 #include "cpu_evaluators.h"
 #include "gpu_evaluators.h"
+#include "osd_evaluators.h"
 
 namespace donut::bench {
 
@@ -42,6 +43,7 @@ std::vector<EvaluatorEntry> buildRegistry() {
         entries.push_back({"cpu_reference", "reference/: double precision, Cox-de Boor weights, one thread",
                            EvaluatorKind::cpu, std::size_t(300'000),
                            [](const std::string&) { return createReferenceEvaluator(); }});
+    addOpenSubdivEvaluators(entries);
     return entries;
 }
 

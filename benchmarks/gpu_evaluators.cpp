@@ -1,6 +1,7 @@
 #include "gpu_evaluators.h"
 
 #include "engine/error.h"
+#include "patch_major.h"
 #include "shaders/bindings.h"
 
 #include <fmt/format.h>
@@ -67,7 +68,7 @@ void SeedVertexShaderEvaluator::prepare(const ControlNet& net, int level) {
     for (int i = 0; i < net.pointCount(); ++i) points[std::size_t(i)] = glm::vec4(net.point(i), 1.0f);
     points_ = gl::Buffer({"seed control points", points.size() * sizeof(glm::vec4), points.data(), GL_STATIC_DRAW});
     grid_ = SurfaceGrid{net.rows(), net.cols(), level};
-    captured_.allocate(std::size_t(net.patchCount()) * std::size_t(level * level), "seed");
+    captured_.allocate(patchMajorSampleCount(grid_), "seed");
     run();
 }
 
@@ -89,27 +90,19 @@ void SeedVertexShaderEvaluator::run() {
 }
 
 std::size_t SeedVertexShaderEvaluator::bytesWritten() const {
-    return std::size_t(grid_.rows * grid_.cols) * std::size_t(grid_.level * grid_.level) * bytesPerSurfaceVertex;
+    return patchMajorSampleCount(grid_) * bytesPerSurfaceVertex;
 }
 
 SurfaceSamples SeedVertexShaderEvaluator::result() {
-    // Captured patch by patch, N x N each; pick every unique vertex from the
-    // patch that owns it (i, j < N - 1).
     SurfaceSamples captured;
     captured_.readInto(captured);
     SurfaceSamples samples;
     samples.resize(grid_);
-    const int span = grid_.span(), level = grid_.level;
-    for (int ring = 0; ring < grid_.ringCount(); ++ring)
-        for (int tube = 0; tube < grid_.tubeCount(); ++tube) {
-            const int patch = (ring / span) * grid_.cols + tube / span;
-            const std::size_t at = std::size_t(patch) * std::size_t(level * level) +
-                                         std::size_t((ring % span) * level + tube % span);
-            const std::size_t index = grid_.globalIndex(ring, tube);
-            samples.positions[index] = captured.positions[at];
-            samples.tangentsU[index] = captured.tangentsU[at];
-            samples.tangentsV[index] = captured.tangentsV[at];
-        }
+    forEachOwnedSample(grid_, [&](std::size_t unique, std::size_t sample) {
+        samples.positions[unique] = captured.positions[sample];
+        samples.tangentsU[unique] = captured.tangentsU[sample];
+        samples.tangentsV[unique] = captured.tangentsV[sample];
+    });
     return samples;
 }
 

@@ -32,9 +32,11 @@ struct EvaluatorEntry {
     EvaluatorKind kind;
     std::size_t maxVertices;  // larger grids are skipped (slow references)
     std::unique_ptr<SurfaceEvaluator> (*create)(const std::string& shaderDir);
+    std::string unavailable = {};  // non-empty: why this build cannot run it (create is null; rows skipped)
 };
 
-// Every evaluator this build has (GL ones need a current context to create).
+// Every evaluator (GL ones need a current context to create), the
+// unavailable ones included.
 const std::vector<EvaluatorEntry>& evaluatorRegistry();
 
 }  // namespace donut::bench

@@ -7,7 +7,11 @@ if(NOT DONUT_BENCHMARKS OR NOT benchmark_FOUND)
   return()
 endif()
 
-donut_add_tests(bench_pure_tests KIND pure SOURCES parallel_cpu_evaluator_test.cpp LIBS donut_bench_evaluators)
+set(bench_pure_sources parallel_cpu_evaluator_test.cpp patch_major_test.cpp)
+if(DONUT_OPENSUBDIV_MISSING STREQUAL "")
+  list(APPEND bench_pure_sources osd_patches_test.cpp)
+endif()
+donut_add_tests(bench_pure_tests KIND pure SOURCES ${bench_pure_sources} LIBS donut_bench_evaluators)
 donut_add_tests(bench_gl_tests KIND gl SOURCES evaluators_agree_test.cpp LIBS donut_bench_evaluators)
 
 # Every benchmark kind once at the smallest size, plus a size over the memory

@@ -3,6 +3,8 @@
 #include "benchmarks/surface_evaluator.h"
 #include "gl/gl_fixture.h"
 
+#include <algorithm>
+
 using namespace donut;
 
 TEST_CASE("benchmark evaluators: all agree with the exact formula and with the production pass", "[bench]") {
@@ -20,10 +22,25 @@ TEST_CASE("benchmark evaluators: a 64 x 64 net (4096 patches, several uniform ba
     test::headlessContext();
     const ControlNet net = bench::benchmarkNet(64, 64);
     for (const auto& entry : bench::evaluatorRegistry()) {
-        if (entry.name == "cpu_reference") continue;  // slow; covered at small N above
+        if (entry.name == "cpu_reference" || !entry.unavailable.empty()) continue;  // slow; or not in this build
         INFO(entry.name);
         auto evaluator = entry.create(test::shaderDir());
         evaluator->prepare(net, 5);
         CHECK(maxErrorAgainstExact(net, evaluator->result(), 7) < bench::agreementTolerance);
+    }
+}
+
+TEST_CASE("benchmark evaluators: OpenSubdiv's rows are registered, runnable when built with OpenSubdiv", "[bench]") {
+    const auto& registry = bench::evaluatorRegistry();
+    for (const char* name : {"osd_cpu", "osd_omp", "osd_glcompute"}) {
+        INFO(name);
+        const auto entry = std::find_if(registry.begin(), registry.end(), [&](const auto& e) { return e.name == name; });
+        REQUIRE(entry != registry.end());
+        CHECK((entry->create == nullptr) == !entry->unavailable.empty());
+#ifdef DONUT_BENCH_WITH_OPENSUBDIV
+        if (std::string(name) == "osd_cpu") CHECK(entry->unavailable.empty());
+#else
+        CHECK(!entry->unavailable.empty());
+#endif
     }
 }
