@@ -9,9 +9,10 @@
 #include "bench_nets.h"
 #include "bench_session.h"
 #include "osd_evaluators.h"
-#include "patch_major.h"
+#include "tuning_sweep.h"
 #include "engine/error.h"
 #include "engine/log.h"
+#include "passes/device_tuning.h"
 #include "passes/gpu_limits.h"
 
 #include <benchmark/benchmark.h>
@@ -30,7 +31,6 @@ namespace {
 
 constexpr int levels[] = {17, 33, 65, 129, 257, 513};
 constexpr int netSides[] = {4, 16, 64};  // 16, 256, 4096 patches
-constexpr std::size_t exactCheckSamples = 20'000;  // vertices checked against the exact formula per size
 
 std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
     if (entry && !entry->unavailable.empty()) return "skipped: " + entry->unavailable;
@@ -40,16 +40,6 @@ std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
         return fmt::format("skipped: {} runs only up to {} vertices (this size has {})", entry->name,
                            entry->maxVertices, grid.vertexCount());
     return {};
-}
-
-// Both counts of the surface every row delivers: unique vertices, and the
-// N x N samples per patch that per-patch evaluators (the seed, OpenSubdiv) compute.
-void countSurface(benchmark::State& state, const SurfaceGrid& grid) {
-    const double vertices = double(grid.vertexCount()), samples = double(patchMajorSampleCount(grid));
-    state.counters["vertices_per_second"] = benchmark::Counter(vertices, benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["vertices"] = vertices;
-    state.counters["samples_per_second"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["samples"] = samples;
 }
 
 void reportRates(benchmark::State& state, const SurfaceGrid& grid, std::size_t bytes, double timedSeconds, double roof) {
@@ -73,25 +63,9 @@ void benchEvaluate(benchmark::State& state, const EvaluatorEntry* entry, int sid
         state.SkipWithError(fmt::format("skipped: {}", e.what()).c_str());
         return;
     }
-    const std::string key = fmt::format("{}/{}/{}", entry->name, side, level);
-    if (session().checked.insert(key).second) {
-        const std::size_t stride = std::max<std::size_t>(1, grid.vertexCount() / exactCheckSamples);
-        const double error = maxErrorAgainstExact(net, evaluator.result(), stride);
-        if (!(error < agreementTolerance)) {
-            state.SkipWithError(fmt::format("wrong result: {:.2e} from the exact surface", error).c_str());
-            return;
-        }
-    }
     const double roof = session().roof(entry->kind, grid).bytesPerSecond;
-    double timed = 0.0;
-    for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
-        evaluator.run();
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-    }
-    reportRates(state, grid, evaluator.bytesWritten(), timed, roof);
+    const auto timed = timeCheckedEvaluator(state, evaluator, fmt::format("{}/{}/{}", entry->name, side, level), net, grid);
+    if (timed) reportRates(state, grid, evaluator.bytesWritten(), *timed, roof);
 }
 
 void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level) {
@@ -203,6 +177,10 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
                                             "technique and OpenSubdiv evaluate seams twice); bytes count what is "
                                             "written");
     benchmark::AddCustomContext("opensubdiv", openSubdivSummary());
+    const EvaluateTuning tuning = evaluateTuning();
+    benchmark::AddCustomContext("evaluate_tuning", fmt::format("{}: workgroups of {} invocations, about {} per dispatch: "
+                                                               "{}", tuning.device, tuning.rowGroupSize,
+                                                               tuning.targetWorkgroups, tuning.reason));
     benchmark::AddCustomContext("memory_budget_mib", std::to_string(session().limits.memoryBudgetBytes >> 20));
     benchmark::AddCustomContext("agreement", agreement.summary);
     benchmark::AddCustomContext("full_frame", fmt::format("frame/*: production evaluation + clear + bump-mapped Phong "
@@ -230,6 +208,7 @@ int main(int argc, char** argv) {
         }
         addContext(session().context->info(), agreement);
         registerBenchmarks();
+        registerTuningSweep();
         benchmark::RunSpecifiedBenchmarks();
         benchmark::Shutdown();
     } catch (const std::exception& e) {

@@ -1,5 +1,8 @@
 #include "bench_session.h"
 
+#include "bench_nets.h"
+#include "patch_major.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -38,6 +41,37 @@ BenchSession::Roof BenchSession::roof(EvaluatorKind kind, const SurfaceGrid& gri
     }
     best.bytesPerSecond = runsPerSecond * double(grid.vertexCount() * bytesPerSurfaceVertex);
     return roofs[key] = best;
+}
+
+std::optional<double> timeCheckedEvaluator(benchmark::State& state, SurfaceEvaluator& evaluator, const std::string& key,
+                                           const ControlNet& net, const SurfaceGrid& grid) {
+    constexpr std::size_t exactCheckSamples = 20'000;
+    if (session().checked.insert(key).second) {
+        const std::size_t stride = std::max<std::size_t>(1, grid.vertexCount() / exactCheckSamples);
+        const double error = maxErrorAgainstExact(net, evaluator.result(), stride);
+        if (!(error < agreementTolerance)) {
+            session().checked.erase(key);
+            state.SkipWithError(fmt::format("wrong result: {:.2e} from the exact surface", error).c_str());
+            return std::nullopt;
+        }
+    }
+    double timed = 0.0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        evaluator.run();
+        const double s = secondsSince(start);
+        state.SetIterationTime(s);
+        timed += s;
+    }
+    return timed;
+}
+
+void countSurface(benchmark::State& state, const SurfaceGrid& grid) {
+    const double vertices = double(grid.vertexCount()), samples = double(patchMajorSampleCount(grid));
+    state.counters["vertices_per_second"] = benchmark::Counter(vertices, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["vertices"] = vertices;
+    state.counters["samples_per_second"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["samples"] = samples;
 }
 
 BenchSession& session() {

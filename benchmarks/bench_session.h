@@ -8,10 +8,13 @@
 #include "store_roof.h"
 #include "surface_evaluator.h"
 
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -46,6 +49,17 @@ struct BenchSession {
 
 // The one session of the process (destroyed at exit, context last).
 BenchSession& session();
+
+// Checks a prepared evaluator against the exact surface (at up to 20 000
+// vertices, once per key in this run), then times run() in the benchmark
+// loop. Empty, with the row skipped and the error given, when it disagrees;
+// else the seconds timed.
+std::optional<double> timeCheckedEvaluator(benchmark::State& state, SurfaceEvaluator& evaluator, const std::string& key,
+                                           const ControlNet& net, const SurfaceGrid& grid);
+
+// Both counts of the surface every row delivers: unique vertices, and the
+// N x N samples per patch that per-patch evaluators (the seed, OpenSubdiv) compute.
+void countSurface(benchmark::State& state, const SurfaceGrid& grid);
 
 // Median wall time of `runs` calls of run().
 template <class F>

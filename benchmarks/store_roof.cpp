@@ -11,16 +11,13 @@ namespace donut::bench {
 
 namespace {
 
-// evaluate.comp's workgroup on llvmpipe (EvaluatePass picks 8 there, 32 on GPUs)
-// and about as many workgroups as the pass aims for.
-constexpr int rowGroupSize = 8;
-constexpr int targetWorkgroups = 64;
-
-gl::Program roofProgram(const std::string& shaderDir, bool rowsPerWorkgroup) {
+// The rows-per-workgroup pattern uses evaluate.comp's workgroup size and
+// workgroup target for this device (passes/device_tuning.h).
+gl::Program roofProgram(const std::string& shaderDir, bool rowsPerWorkgroup, int groupSize) {
     return gl::Program(gl::ProgramDesc{
         std::string("store roof: ") + GlStoreRoof::patternName(rowsPerWorkgroup ? 1 : 0), shaderDir,
         {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp",
-          rowsPerWorkgroup ? fmt::format("#define ROOF_ROWS_PER_WORKGROUP 1\n#define ROOF_GROUP_SIZE {}", rowGroupSize)
+          rowsPerWorkgroup ? fmt::format("#define ROOF_ROWS_PER_WORKGROUP 1\n#define ROOF_GROUP_SIZE {}", groupSize)
                            : std::string()}}});
 }
 
@@ -31,7 +28,9 @@ const char* GlStoreRoof::patternName(int pattern) {
 }
 
 GlStoreRoof::GlStoreRoof(const std::string& shaderDir)
-    : perVertex_(roofProgram(shaderDir, false)), rowsPerWorkgroup_(roofProgram(shaderDir, true)) {}
+    : tuning_(evaluateTuning()),
+      perVertex_(roofProgram(shaderDir, false, tuning_.rowGroupSize)),
+      rowsPerWorkgroup_(roofProgram(shaderDir, true, tuning_.rowGroupSize)) {}
 
 void GlStoreRoof::prepare(const SurfaceGrid& grid) {
     if (grid.vertexCount() != outputs_.vertexCount() || !outputs_) outputs_.allocate(grid.vertexCount(), "roof");
@@ -48,7 +47,7 @@ void GlStoreRoof::runPattern(int pattern) {
         glDispatchCompute(GLuint((grid_.tubeCount() + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE),
                           GLuint(grid_.ringCount()), 1);
     } else {
-        const int rowsPerGroup = std::max(1, grid_.ringCount() / targetWorkgroups);
+        const int rowsPerGroup = rowsPerWorkgroup(grid_.ringCount(), tuning_.targetWorkgroups, grid_.ringCount());
         glUniform1i(program.uniform("uRowsPerGroup"), rowsPerGroup);
         glDispatchCompute(GLuint((grid_.ringCount() + rowsPerGroup - 1) / rowsPerGroup), 1, 1);
     }

@@ -4,6 +4,7 @@
 // else to do. GL: a streaming-write compute kernel (two store patterns, the
 // faster counts); CPU: std::fill on the hardware threads.
 #include "engine/surface_grid.h"
+#include "passes/device_tuning.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
 #include "passes/surface_buffers.h"
@@ -27,6 +28,7 @@ public:
     static const char* patternName(int pattern);
 
 private:
+    EvaluateTuning tuning_;
     gl::Program perVertex_, rowsPerWorkgroup_;
     SurfaceBuffers outputs_;
     SurfaceGrid grid_{};

@@ -1,6 +1,7 @@
 #include "passes/evaluate_pass.h"
 
 #include "engine/error.h"
+#include "passes/device_tuning.h"
 #include "passes/gpu_limits.h"
 #include "shaders/bindings.h"
 
@@ -8,7 +9,6 @@
 #include <glm/vec4.hpp>
 
 #include <algorithm>
-#include <cstring>
 
 namespace donut {
 
@@ -22,20 +22,6 @@ GLint glInteger(GLenum name) {
     glGetIntegerv(name, &value);
     return value;
 }
-
-bool isLlvmpipe() {
-    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    return renderer && std::strstr(renderer, "llvmpipe");
-}
-
-// llvmpipe runs 8 invocations per SIMD step (AVX2): one step per workgroup;
-// GPUs want at least a warp.
-int defaultRowGroupSize() { return isLlvmpipe() ? 8 : 32; }
-
-// Workgroups per dispatch to aim for: llvmpipe pays a start-up cost per
-// workgroup (measured: at N = 17..33 one row per workgroup ran at half the
-// speed) and needs only a few per thread; a GPU wants thousands in flight.
-int targetWorkgroups() { return isLlvmpipe() ? 64 : 4096; }
 
 GLuint groupsFor(std::int64_t invocations, std::int64_t groupSize) {
     return GLuint((invocations + groupSize - 1) / groupSize);
@@ -64,8 +50,8 @@ gl::Program buildProgram(const EvaluatePassDesc& desc, EvaluateKernelShape shape
 
 EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
     : shape_(desc.shape ? *desc.shape : knownKernelShape(desc.kernel)),
-      rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : defaultRowGroupSize()),
-      targetWorkgroups_(targetWorkgroups()),
+      rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : evaluateTuning().rowGroupSize),
+      targetWorkgroups_(desc.targetWorkgroups > 0 ? desc.targetWorkgroups : evaluateTuning().targetWorkgroups),
       uniformCapacity_(std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)))),
       uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))) {
     program_ = buildProgram(desc, shape_, rowGroupSize_, uniformCapacity_);
@@ -143,7 +129,7 @@ void EvaluatePass::dispatchBands() {
     glUniform1i(program_.uniform("uBandRowStride"), bands_.rowStride);
     // Enough rows per workgroup that one band makes about targetWorkgroups_.
     const std::int64_t rowsInBand = std::int64_t(grid_.span()) * std::min(bands_.rowsPerBand, grid_.rows);
-    const int rowsPerGroup = int(std::clamp<std::int64_t>(rowsInBand / targetWorkgroups_, 1, grid_.span()));
+    const int rowsPerGroup = rowsPerWorkgroup(rowsInBand, targetWorkgroups_, grid_.span());
     glUniform1i(program_.uniform("uRowsPerGroup"), rowsPerGroup);
     const GLuint rowBlocks = groupsFor(grid_.span(), rowsPerGroup);
     const auto blockBytes = GLsizeiptr(std::size_t(bands_.capacity) * sizeof(glm::vec4));

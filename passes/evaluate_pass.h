@@ -39,6 +39,7 @@ struct EvaluatePassDesc {
     std::int64_t memoryBudgetBytes = GpuLimits{}.memoryBudgetBytes;
     std::optional<EvaluateKernelShape> shape = std::nullopt;  // empty: knownKernelShape(kernel)
     int rowGroupSize = 0;  // rowPerWorkgroup invocations per workgroup; 0: chosen for the driver
+    int targetWorkgroups = 0;  // rowPerWorkgroup workgroups per dispatch to aim for; 0: chosen for the driver
 };
 
 class EvaluatePass {

@@ -1,5 +1,6 @@
 #include "benchmarks/agreement.h"
 #include "benchmarks/bench_nets.h"
+#include "benchmarks/gpu_evaluators.h"
 #include "benchmarks/surface_evaluator.h"
 #include "gl/gl_fixture.h"
 
@@ -43,4 +44,20 @@ TEST_CASE("benchmark evaluators: OpenSubdiv's rows are registered, runnable when
         CHECK(!entry->unavailable.empty());
 #endif
     }
+}
+
+TEST_CASE("benchmark evaluators: the production kernel agrees at every workgroup size and target the sweep times",
+          "[bench]") {
+    test::GlErrorGuard guard;
+    test::headlessContext();
+    for (int group : {4, 8, 16, 32, 64, 128})
+        for (int workgroups : {1, 16, 64, 4096}) {
+            INFO("group " << group << ", target " << workgroups << " workgroups");
+            bench::ComputePassEvaluator evaluator(
+                EvaluatePassDesc{.shaderDir = test::shaderDir(), .rowGroupSize = group, .targetWorkgroups = workgroups});
+            for (const ControlNet& net : {bench::benchmarkNet(4, 4), bench::benchmarkNet(64, 64)}) {
+                evaluator.prepare(net, 9);
+                CHECK(maxErrorAgainstExact(net, evaluator.result(), 3) < bench::agreementTolerance);
+            }
+        }
 }

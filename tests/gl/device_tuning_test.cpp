@@ -1,0 +1,33 @@
+#include "passes/device_tuning.h"
+
+#include <catch2/catch.hpp>
+
+using namespace donut;
+
+TEST_CASE("device tuning: llvmpipe gets one AVX2 step per workgroup and few workgroups", "[tuning]") {
+    const EvaluateTuning t = evaluateTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)");
+    CHECK(t.device == "llvmpipe");
+    CHECK(t.rowGroupSize == 8);
+    CHECK(t.targetWorkgroups == 64);
+    CHECK(!t.reason.empty());
+}
+
+TEST_CASE("device tuning: NVIDIA gets a warp per workgroup; AMD a wavefront; others a warp", "[tuning]") {
+    const EvaluateTuning nvidia = evaluateTuningFor("NVIDIA Corporation", "NVIDIA H100 80GB HBM3/PCIe/SSE2");
+    CHECK(nvidia.device == "NVIDIA");
+    CHECK(nvidia.rowGroupSize == 32);
+    CHECK(nvidia.targetWorkgroups == 4096);
+    const EvaluateTuning amd = evaluateTuningFor("AMD", "AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.7)");
+    CHECK(amd.device == "AMD");
+    CHECK(amd.rowGroupSize == 64);
+    const EvaluateTuning other = evaluateTuningFor("Intel", "Mesa Intel(R) UHD Graphics 620 (KBL GT2)");
+    CHECK(other.device == "other GPU");
+    CHECK(other.rowGroupSize == 32);
+}
+
+TEST_CASE("device tuning: rows per workgroup aim at the workgroup target within 1 .. N - 1", "[tuning]") {
+    CHECK(rowsPerWorkgroup(4096, 64, 32) == 32);   // 128 wanted, capped at the patch's rows
+    CHECK(rowsPerWorkgroup(1024, 64, 32) == 16);
+    CHECK(rowsPerWorkgroup(100, 4096, 16) == 1);   // fewer rows than the target: one each
+    CHECK(rowsPerWorkgroup(100, 0, 16) == 16);     // a zero target does not divide by zero
+}
