@@ -189,9 +189,23 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
                                                           frameWidth, frameHeight));
 }
 
+// --gl-info: the context donut-bench would time on, in one line (scripts/bench-gpu checks it).
+int printGlInfo() {
+    try {
+        const GlInfo info = createHeadlessContext(ContextDesc{}, Logger{})->info();
+        std::cout << fmt::format("renderer: {}; vendor: {}; OpenGL {}; platform: {}\n", info.renderer, info.vendor,
+                                 info.version, info.platform);
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "donut-bench: " << e.what() << "\n";
+        return 1;
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc == 2 && std::string(argv[1]) == "--gl-info") return printGlInfo();
     auto args = withDefaultFlags(argc, argv);
     int count = int(args.size());
     benchmark::Initialize(&count, args.data());

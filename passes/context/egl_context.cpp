@@ -5,6 +5,7 @@
 #include <EGL/eglext.h>
 #include <fmt/format.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -35,25 +36,41 @@ std::string eglErrorName(EGLint error) {
     }
 }
 
+// DONUT_EGL_PLATFORM=surfaceless or =device allows that platform alone
+// (scripts/bench-gpu asks for the device platform, so that Mesa's
+// surfaceless llvmpipe cannot stand in for the GPU); unset or empty: both,
+// surfaceless first.
+std::string requestedPlatform() {
+    const char* value = std::getenv("DONUT_EGL_PLATFORM");
+    const std::string platform = value ? value : "";
+    if (!platform.empty() && platform != "surfaceless" && platform != "device")
+        throw Error(fmt::format("DONUT_EGL_PLATFORM is '{}': expected surfaceless or device, or unset for either",
+                                platform));
+    return platform;
+}
+
 class EglContext final : public GlContext {
 public:
     EglContext(const ContextDesc& desc, const Logger& log) {
+        const std::string only = requestedPlatform();
         const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
         auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
             eglGetProcAddress("eglGetPlatformDisplayEXT"));
         if (getPlatformDisplay == nullptr) throw Error("EGL: eglGetPlatformDisplayEXT is not available");
 
         std::string tried;
-        if (hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
+        if (only != "device" && hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
             display_ = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
             if (initialize()) info_.platform = "EGL surfaceless";
             else tried += "surfaceless (" + eglErrorName(eglGetError()) + ") ";
         }
-        if (info_.platform.empty() && hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
+        if (info_.platform.empty() && only != "surfaceless" && hasExtension(clientExtensions, "EGL_EXT_platform_device")) {
             tryDevicePlatform(getPlatformDisplay, tried);
         }
         if (info_.platform.empty())
-            throw Error("EGL: no headless display could be initialised; tried: " + (tried.empty() ? std::string("none available") : tried));
+            throw Error("EGL: no headless display could be initialised; tried: " +
+                        (tried.empty() ? std::string("none available") : tried) +
+                        (only.empty() ? "" : " (DONUT_EGL_PLATFORM=" + only + ")"));
 
         if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw Error("EGL: the driver has no desktop OpenGL API");
         const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};

@@ -1,5 +1,8 @@
+#include "engine/error.h"
 #include "gl_fixture.h"
 #include "passes/gl/buffer.h"
+
+#include <cstdlib>
 
 using namespace donut;
 
@@ -45,4 +48,18 @@ TEST_CASE("buffers: move-only ownership, contents round trip", "[context]") {
     CHECK_THROWS_WITH(b.update(12, 8, replacement), Catch::Contains("overruns"));
     b = gl::Buffer();
     CHECK(glIsBuffer(id) == GL_FALSE);
+}
+
+TEST_CASE("context: an unknown DONUT_EGL_PLATFORM is refused naming the value and the choices", "[context]") {
+    ::setenv("DONUT_EGL_PLATFORM", "wayland", 1);
+    const Logger log;
+    std::string message;
+    try {
+        createHeadlessContext(ContextDesc{}, log);
+    } catch (const Error& e) {
+        message = e.what();
+    }
+    ::unsetenv("DONUT_EGL_PLATFORM");
+    CHECK(message.find("DONUT_EGL_PLATFORM is 'wayland'") != std::string::npos);
+    CHECK(message.find("surfaceless or device") != std::string::npos);
 }
