@@ -8,18 +8,17 @@
 #include "agreement.h"
 #include "bench_nets.h"
 #include "bench_session.h"
-#include "osd_evaluators.h"
-#include "tuning_sweep.h"
 #include "engine/error.h"
 #include "engine/log.h"
+#include "osd_evaluators.h"
 #include "passes/device_tuning.h"
 #include "passes/gpu_limits.h"
+#include "tuning_sweep.h"
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
@@ -75,17 +74,12 @@ void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level)
         return;
     }
     const BenchSession::Roof roof = session().roof(kind, grid);
-    double timed = 0.0;
     if (kind == EvaluatorKind::gpu) session().glRoof->prepare(grid);
     else session().cpuRoof.prepare(grid.vertexCount());
-    for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
+    const double timed = timeIterations(state, [&] {
         if (kind == EvaluatorKind::gpu) session().glRoof->runPattern(roof.pattern);
         else session().cpuRoof.run();
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-    }
+    });
     if (kind == EvaluatorKind::cpu) session().cpuRoof.prepare(0);
     reportRates(state, grid, grid.vertexCount() * bytesPerSurfaceVertex, timed, roof.bytesPerSecond);
     if (kind == EvaluatorKind::gpu) state.SetLabel(GlStoreRoof::patternName(roof.pattern));
@@ -103,14 +97,7 @@ void benchFrame(benchmark::State& state, int side, int level) {
     FullFrame& frame = *session().fullFrame;
     frame.prepare(benchmarkNet(side, side), level);
     const double evaluation = medianSeconds(roofRepetitions, [&] { frame.evaluateOnly(); });
-    double timed = 0.0;
-    for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
-        frame.frame();
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-    }
+    const double timed = timeIterations(state, [&] { frame.frame(); });
     state.counters["frames_per_second"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
     countSurface(state, grid);
     if (timed > 0) state.counters["evaluation_share_pct"] = 100.0 * evaluation * double(state.iterations()) / timed;
@@ -164,6 +151,8 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
                                 lpThreads ? lpThreads : fmt::format("unset (llvmpipe then uses one thread per CPU: {})",
                                                                     std::thread::hardware_concurrency()));
     benchmark::AddCustomContext("cpu_threads", std::to_string(session().cpuRoof.threads()));
+    const char* ompWait = std::getenv("OMP_WAIT_POLICY");  // osd_omp: libgomp spins a while after each region unless passive
+    benchmark::AddCustomContext("OMP_WAIT_POLICY", ompWait ? ompWait : "unset (libgomp's default: spin, then sleep)");
     benchmark::AddCustomContext(
         "timing", "wall clock (steady_clock) around one whole evaluation: GL dispatch or draw + glFinish; first run "
                   "per size discarded (JIT); median and spread over repetitions. GL_TIME_ELAPSED is not used: on "

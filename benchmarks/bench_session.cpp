@@ -55,15 +55,7 @@ std::optional<double> timeCheckedEvaluator(benchmark::State& state, SurfaceEvalu
             return std::nullopt;
         }
     }
-    double timed = 0.0;
-    for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
-        evaluator.run();
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-    }
-    return timed;
+    return timeIterations(state, [&] { evaluator.run(); });
 }
 
 void countSurface(benchmark::State& state, const SurfaceGrid& grid) {

@@ -50,6 +50,21 @@ struct BenchSession {
 // The one session of the process (destroyed at exit, context last).
 BenchSession& session();
 
+// The benchmark loop: run() once per iteration, each timed by wall clock
+// (manual time); returns the seconds timed in all.
+template <class F>
+double timeIterations(benchmark::State& state, F&& run) {
+    double timed = 0.0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        run();
+        const double s = secondsSince(start);
+        state.SetIterationTime(s);
+        timed += s;
+    }
+    return timed;
+}
+
 // Checks a prepared evaluator against the exact surface (at up to 20 000
 // vertices, once per key in this run), then times run() in the benchmark
 // loop. Empty, with the row skipped and the error given, when it disagrees;
