@@ -16,9 +16,10 @@ else()
   find_path(DONUT_OSD_INCLUDE_DIR opensubdiv/version.h)
   find_library(DONUT_OSD_CPU_LIBRARY osdCPU)
   find_library(DONUT_OSD_GPU_LIBRARY osdGPU)
-  if(NOT DONUT_OSD_INCLUDE_DIR OR NOT DONUT_OSD_CPU_LIBRARY OR NOT DONUT_OSD_GPU_LIBRARY)
-    set(DONUT_OPENSUBDIV_MISSING "OpenSubdiv was not found at configure time (opensubdiv/version.h, libosdCPU, "
-                                 "libosdGPU; Debian: libosd-dev, which scripts/setup installs)")
+  if(NOT EXISTS "${DONUT_OSD_INCLUDE_DIR}/opensubdiv/version.h" OR NOT EXISTS "${DONUT_OSD_CPU_LIBRARY}"
+     OR NOT EXISTS "${DONUT_OSD_GPU_LIBRARY}")
+    string(CONCAT DONUT_OPENSUBDIV_MISSING "OpenSubdiv was not found at configure time (opensubdiv/version.h, "
+                                          "libosdCPU, libosdGPU; Debian: libosd-dev, which scripts/setup installs)")
   endif()
 endif()
 
@@ -51,8 +52,8 @@ if(DONUT_OPENSUBDIV_MISSING STREQUAL "")
   unset(CMAKE_REQUIRED_LIBRARIES)
   unset(CMAKE_REQUIRED_QUIET)
   if(NOT DONUT_OSD_LINKS)
-    set(DONUT_OPENSUBDIV_MISSING "OpenSubdiv ${DONUT_OSD_VERSION} was found (${DONUT_OSD_CPU_LIBRARY}) but a program "
-                                 "using its Far and Osd::CpuEvaluator does not build against it")
+    string(CONCAT DONUT_OPENSUBDIV_MISSING "OpenSubdiv ${DONUT_OSD_VERSION} was found (${DONUT_OSD_CPU_LIBRARY}) but "
+                                          "a program using its Far and Osd::CpuEvaluator does not build against it")
   endif()
 endif()
 
