@@ -43,6 +43,7 @@ struct EvaluatePassDesc {
     std::int64_t memoryBudgetBytes = GpuLimits{}.memoryBudgetBytes;
     std::optional<EvaluateKernelShape> shape = std::nullopt;  // empty: knownKernelShape(kernel)
     int rowGroupSize = 0;  // rowPerWorkgroup invocations per workgroup; 0: chosen for the driver
+    int targetWorkgroups = 0;  // rowPerWorkgroup workgroups per dispatch to aim for; 0: chosen for the driver
     // Re-evaluate only the patches around moved points (rowPerWorkgroup
     // only); false: every change is a full pass (a reference for tests).
     bool partialUpdates = true;
