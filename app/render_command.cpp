@@ -6,7 +6,7 @@
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "editor/scene/scene_renderer.h"
-#include "passes/device_profile.h"
+#include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
 
 #include <fmt/format.h>
@@ -30,7 +30,7 @@ struct RenderOptions {
     bool wire = false;
     bool wireOnly = false;
     std::string shading = "phong";
-    std::optional<int> samples;  // default: DeviceProfile::pictureSamples
+    std::optional<int> samples;  // default: DrawTuning::pictureSamples
     bool exact = false;
     std::string configPath;
 };
@@ -62,7 +62,7 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const HeightField bump = o.noBump ? HeightField{} : loadBumpOrWarn(o.bumpPath, log);
 
     const auto context = openHeadless(o.common, log);
-    const DeviceProfile device = deviceProfile(context->info());
+    const DrawTuning device = drawTuning();
     const int samples = o.samples.value_or(device.pictureSamples);
     SceneRenderer scene({resolveShaderDir(o.common), &bump});
     OffscreenTarget target({"render", width, height, samples});

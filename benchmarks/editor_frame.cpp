@@ -5,7 +5,7 @@
 #include "editor/app/editor_renderer.h"
 #include "editor/core/editor.h"
 #include "engine/bump_image.h"
-#include "passes/device_profile.h"
+#include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
 
 #include <benchmark/benchmark.h>
@@ -22,12 +22,12 @@ constexpr int width = 1280, height = 720;
 
 struct EditorFrame {
     explicit EditorFrame(const std::string& shaderDir)
-        : device(deviceProfile(session().context->info())),
+        : device(drawTuning()),
           bump(loadBumpImage(DONUT_BENCH_ASSET_DIR "/bump.png")),
           renderer({shaderDir, &bump, {0.12f, 0.12f, 0.14f}, device.drawEdgePixels}),
           target({"bench editor frame", width, height, device.interactiveSamples}) {}
 
-    DeviceProfile device;
+    DrawTuning device;
     Logger log{[](LogLevel, std::string_view) {}, LogLevel::error};
     HeightField bump;
     editor::EditorRenderer renderer;

@@ -3,6 +3,8 @@
 #include "passes/gl/gl.h"
 
 #include <algorithm>
+#include <cctype>
+#include <string>
 
 namespace donut {
 
@@ -28,12 +30,48 @@ EvaluateTuning evaluateTuningFor(std::string_view vendor, std::string_view rende
     return {32, 4096, "other GPU", "32 invocations, the most common subgroup width; 4096 workgroups; not measured"};
 }
 
-EvaluateTuning evaluateTuning() {
-    const auto text = [](GLenum name) {
-        const auto* value = reinterpret_cast<const char*>(glGetString(name));
-        return std::string_view(value ? value : "");
-    };
-    return evaluateTuningFor(text(GL_VENDOR), text(GL_RENDERER));
+namespace {
+
+std::string_view glText(GLenum name) {
+    const auto* value = reinterpret_cast<const char*>(glGetString(name));
+    return std::string_view(value ? value : "");
 }
+
+bool contains(std::string_view haystack, std::string_view needle) {
+    std::string lower(haystack);
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return lower.find(needle) != std::string::npos;
+}
+
+}  // namespace
+
+EvaluateTuning evaluateTuning() { return evaluateTuningFor(glText(GL_VENDOR), glText(GL_RENDERER)); }
+
+DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
+    DrawTuning p;
+    p.softwareRasteriser = contains(renderer, "llvmpipe") || contains(renderer, "softpipe") || contains(renderer, "swrast") ||
+                           contains(renderer, "software");
+    if (!p.softwareRasteriser) {
+        // A GPU resolves 4x MSAA in fixed-function hardware and shades 2 x 2
+        // quads: edges of about 2 px keep the quads mostly covered.
+        p.reason = "GPU: 4x MSAA, drawn edges up to 2 px";
+        return p;
+    }
+    // llvmpipe shades each triangle in whole 4 x 4 pixel blocks on the CPU,
+    // so below ~12 px edges a frame pays for partly covered blocks rather than
+    // pixels. Shading is per pixel from interpolated tangents, so what a
+    // coarser grid changes is the silhouette: 12 px segments of the default
+    // donut's outer rim (radius ~220 px at 1280 x 720) deviate from the exact
+    // curve by 12^2 / (8 * 220) = 0.08 px. Multisampling multiplies rasterising and
+    // depth work by the sample count and adds a resolve on the CPU: the
+    // editor draws one sample, pictures keep 4.
+    p.interactiveSamples = 1;
+    p.pictureSamples = 4;
+    p.drawEdgePixels = 12.0f;
+    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 12 px";
+    return p;
+}
+
+DrawTuning drawTuning() { return drawTuningFor(glText(GL_VENDOR), glText(GL_RENDERER)); }
 
 }  // namespace donut

@@ -1,8 +1,10 @@
 #pragma once
-// The device-dependent choices of the production evaluation kernel
-// (shaders/evaluate.comp through EvaluatePass), made here and nowhere else,
-// each with its reason. donut-bench's tuning/ rows time the alternatives
-// (scripts/bench-gpu runs them on an NVIDIA machine).
+// The device-dependent choices, made here and nowhere else, each with its
+// reason: the production evaluation kernel's workgroups (shaders/evaluate.comp
+// through EvaluatePass; donut-bench's tuning/ rows time the alternatives,
+// scripts/bench-gpu runs them on an NVIDIA machine), and the draw's
+// multisampling and level of detail (what is cheap on a GPU can dominate a
+// frame on a software rasteriser, and the other way round).
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -24,5 +26,18 @@ int rowsPerWorkgroup(std::int64_t rows, int targetWorkgroups, int maxRows);
 EvaluateTuning evaluateTuningFor(std::string_view vendor, std::string_view renderer);
 // The choice for the current context.
 EvaluateTuning evaluateTuning();
+
+struct DrawTuning {
+    bool softwareRasteriser = false;  // Mesa llvmpipe / softpipe / swrast
+    int interactiveSamples = 4;       // multisampling of the editor's frames
+    int pictureSamples = 4;           // of single pictures (`donut render`)
+    // The draw's level of detail: drawn patch-edge segments of at most about
+    // this many pixels (engine/draw_level.h).
+    float drawEdgePixels = 2.0f;
+    std::string reason;  // one line for the log
+};
+
+DrawTuning drawTuningFor(std::string_view vendor, std::string_view renderer);
+DrawTuning drawTuning();  // for the current context
 
 }  // namespace donut

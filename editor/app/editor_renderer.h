@@ -17,7 +17,7 @@ struct EditorRendererDesc {
     std::string shaderDir;
     const HeightField* bump = nullptr;
     glm::vec3 background{0.12f, 0.12f, 0.14f};
-    float drawEdgePixels = 2.0f;  // DeviceProfile::drawEdgePixels
+    float drawEdgePixels = 2.0f;  // DrawTuning::drawEdgePixels
 };
 
 class EditorRenderer {

@@ -15,7 +15,7 @@
 #include "input/trace.h"
 #include "passes/context/gl_context.h"
 #include "passes/context/window_context.h"
-#include "passes/device_profile.h"
+#include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
 
 #include <GLFW/glfw3.h>
@@ -280,7 +280,7 @@ private:
         ContextDesc contextDesc;
         contextDesc.debug = desc_.glDebug;
         const auto context = createHeadlessContext(contextDesc, log_);
-        const DeviceProfile device = deviceProfile(context->info());
+        const DrawTuning device = drawTuning();
         const Viewport vp = editor_.viewport();
         OffscreenTarget target({"editor", vp.width, vp.height, desc_.samples > 0 ? desc_.samples : device.interactiveSamples});
         EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels});
@@ -325,7 +325,7 @@ private:
         contextDesc.height = editor_.viewport().height;
         contextDesc.title = "donut editor";
         WindowContext window(contextDesc, log_);
-        const DeviceProfile device = deviceProfile(window.info());
+        const DrawTuning device = drawTuning();
         const int samples = desc_.samples > 0 ? desc_.samples : device.interactiveSamples;
         input::GlfwInputBackend devices(window.window(), log_);
         if (!desc_.gamepadMappingsPath.empty()) devices.loadGamepadMappings(desc_.gamepadMappingsPath);
@@ -360,7 +360,7 @@ private:
         HudNumbers hud;
         double hudUpdated = -1.0;
         int width = 0, height = 0;
-        std::optional<OffscreenTarget> multisampled;  // when the device profile multisamples
+        std::optional<OffscreenTarget> multisampled;  // when the draw tuning multisamples (passes/device_tuning.h)
         const auto readBack = [&] { return readFramebuffer(width, height); };
         // The scene (multisampled offscreen and resolved, or straight into the
         // window), then the panel and HUD over it, into the window.

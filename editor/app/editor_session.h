@@ -34,7 +34,7 @@ struct SessionDesc {
     bool restoreAutosave = false;     // restore without asking
     std::string gamepadMappingsPath;
     std::string frameStatsPath;  // --frame-stats: every presented frame, written at exit
-    int samples = 0;             // multisampling; 0: the device's (passes/device_profile.h)
+    int samples = 0;             // multisampling; 0: the device's (passes/device_tuning.h)
 };
 
 // Returns the process exit code; throws donut::Error for a set-up failure.

@@ -25,7 +25,7 @@ struct SceneStyle {
     Light light;
     Material material;
     // The draw's level of detail (engine/draw_level.h): drawn edges of at most
-    // about this many pixels (DeviceProfile::drawEdgePixels); `exact` draws
+    // about this many pixels (DrawTuning::drawEdgePixels); `exact` draws
     // every evaluated vertex.
     float drawEdgePixels = 2.0f;
     bool exact = false;

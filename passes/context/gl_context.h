@@ -28,7 +28,7 @@ struct ContextDesc {
     bool visible = true;
     bool vsync = true;
     // Of the window's own framebuffer; 1 = none. The editor multisamples in
-    // an offscreen target of its own when the device profile asks for it.
+    // an offscreen target of its own when DrawTuning asks for it.
     int samples = 1;
 };
 
