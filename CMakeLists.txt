@@ -28,6 +28,9 @@ find_package(fmt REQUIRED)
 include(DonutGlad)
 include(DonutStb)
 include(DonutSpng)
+if(DONUT_BENCHMARKS)
+  include(DonutOpenSubdiv)
+endif()
 
 # Where the program finds shaders/ and config/ at run time (overridable with
 # DONUT_SHADER_DIR / DONUT_CONFIG_DIR or command-line flags).

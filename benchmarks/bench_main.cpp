@@ -8,16 +8,19 @@
 #include "agreement.h"
 #include "bench_nets.h"
 #include "bench_session.h"
+#include "edit_benchmarks.h"
+#include "editor_frame.h"
 #include "engine/error.h"
 #include "engine/log.h"
+#include "osd_evaluators.h"
+#include "passes/device_tuning.h"
 #include "passes/gpu_limits.h"
+#include "tuning_sweep.h"
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <thread>
@@ -29,9 +32,9 @@ namespace {
 
 constexpr int levels[] = {17, 33, 65, 129, 257, 513};
 constexpr int netSides[] = {4, 16, 64};  // 16, 256, 4096 patches
-constexpr std::size_t exactCheckSamples = 20'000;  // vertices checked against the exact formula per size
 
 std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
+    if (entry && !entry->unavailable.empty()) return "skipped: " + entry->unavailable;
     if (auto problem = checkTessellationLevel(grid.level, grid.rows, grid.cols, session().limits); !problem.empty())
         return "skipped: " + problem;
     if (entry && grid.vertexCount() > entry->maxVertices)
@@ -40,20 +43,10 @@ std::string sizeProblem(const EvaluatorEntry* entry, const SurfaceGrid& grid) {
     return {};
 }
 
-// Every rate divides by the time measured: without a positive, finite time
-// they would not be finite numbers, which the JSON must never carry.
-bool measuredTime(benchmark::State& state, double timedSeconds) {
-    if (timedSeconds > 0.0 && std::isfinite(timedSeconds)) return true;
-    state.SkipWithError(fmt::format("no time measured ({} s): no rate reported", timedSeconds).c_str());
-    return false;
-}
-
-void reportRates(benchmark::State& state, std::size_t vertices, std::size_t bytes, double timedSeconds, double roof) {
-    if (!measuredTime(state, timedSeconds)) return;
-    state.counters["vertices_per_second"] = benchmark::Counter(double(vertices), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["vertices"] = double(vertices);
+void reportRates(benchmark::State& state, const SurfaceGrid& grid, std::size_t bytes, double timedSeconds, double roof) {
+    countSurface(state, grid);
     state.SetBytesProcessed(std::int64_t(bytes) * std::int64_t(state.iterations()));
-    if (roof > 0)
+    if (timedSeconds > 0 && roof > 0)
         state.counters["pct_of_store_roof"] = 100.0 * double(bytes) * double(state.iterations()) / timedSeconds / roof;
 }
 
@@ -71,25 +64,9 @@ void benchEvaluate(benchmark::State& state, const EvaluatorEntry* entry, int sid
         state.SkipWithError(fmt::format("skipped: {}", e.what()).c_str());
         return;
     }
-    const std::string key = fmt::format("{}/{}/{}", entry->name, side, level);
-    if (session().checked.insert(key).second) {
-        const std::size_t stride = std::max<std::size_t>(1, grid.vertexCount() / exactCheckSamples);
-        const double error = maxErrorAgainstExact(net, evaluator.result(), stride);
-        if (!(error < agreementTolerance)) {
-            state.SkipWithError(fmt::format("wrong result: {:.2e} from the exact surface", error).c_str());
-            return;
-        }
-    }
     const double roof = session().roof(entry->kind, grid).bytesPerSecond;
-    double timed = 0.0;
-    for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
-        evaluator.run();
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-    }
-    reportRates(state, grid.vertexCount(), evaluator.bytesWritten(), timed, roof);
+    const auto timed = timeCheckedEvaluator(state, evaluator, fmt::format("{}/{}/{}", entry->name, side, level), net, grid);
+    if (timed) reportRates(state, grid, evaluator.bytesWritten(), *timed, roof);
 }
 
 void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level) {
@@ -99,19 +76,14 @@ void benchRoof(benchmark::State& state, EvaluatorKind kind, int side, int level)
         return;
     }
     const BenchSession::Roof roof = session().roof(kind, grid);
-    double timed = 0.0;
     if (kind == EvaluatorKind::gpu) session().glRoof->prepare(grid);
     else session().cpuRoof.prepare(grid.vertexCount());
-    for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
+    const double timed = timeIterations(state, [&] {
         if (kind == EvaluatorKind::gpu) session().glRoof->runPattern(roof.pattern);
         else session().cpuRoof.run();
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-    }
+    });
     if (kind == EvaluatorKind::cpu) session().cpuRoof.prepare(0);
-    reportRates(state, grid.vertexCount(), grid.vertexCount() * bytesPerSurfaceVertex, timed, roof.bytesPerSecond);
+    reportRates(state, grid, grid.vertexCount() * bytesPerSurfaceVertex, timed, roof.bytesPerSecond);
     if (kind == EvaluatorKind::gpu) state.SetLabel(GlStoreRoof::patternName(roof.pattern));
 }
 
@@ -127,20 +99,10 @@ void benchFrame(benchmark::State& state, int side, int level) {
     FullFrame& frame = *session().fullFrame;
     frame.prepare(benchmarkNet(side, side), level);
     const double evaluation = medianSeconds(roofRepetitions, [&] { frame.evaluateOnly(); });
-    double timed = 0.0;
-    for (auto _ : state) {
-        const auto start = std::chrono::steady_clock::now();
-        frame.frame();
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-    }
-    if (!measuredTime(state, timed)) return;
+    const double timed = timeIterations(state, [&] { frame.frame(); });
     state.counters["frames_per_second"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["vertices_per_second"] =
-        benchmark::Counter(double(grid.vertexCount()), benchmark::Counter::kIsIterationInvariantRate);
-    state.counters["vertices"] = double(grid.vertexCount());
-    state.counters["evaluation_share_pct"] = 100.0 * evaluation * double(state.iterations()) / timed;
+    countSurface(state, grid);
+    if (timed > 0) state.counters["evaluation_share_pct"] = 100.0 * evaluation * double(state.iterations()) / timed;
 }
 
 void registerBenchmarks() {
@@ -169,11 +131,14 @@ void registerBenchmarks() {
                 [=](benchmark::State& state) { benchFrame(state, 4, level); })
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
+    registerEditBenchmarks(levels, netSides);
+    registerEditorFrameBenchmarks();
 }
 
 // Our defaults go first so that the same flags given by the user win.
 std::vector<char*> withDefaultFlags(int argc, char** argv) {
-    static const char* defaults[] = {"--benchmark_repetitions=11", "--benchmark_report_aggregates_only=true",
+    // Every repetition goes to --benchmark_out (scripts/bench-report takes spreads from them), aggregates to the console.
+    static const char* defaults[] = {"--benchmark_repetitions=11", "--benchmark_display_aggregates_only=true",
                                      "--benchmark_min_time=0.05"};
     std::vector<char*> args{argv[0]};
     for (const char* flag : defaults) args.push_back(const_cast<char*>(flag));
@@ -190,6 +155,8 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
                                 lpThreads ? lpThreads : fmt::format("unset (llvmpipe then uses one thread per CPU: {})",
                                                                     std::thread::hardware_concurrency()));
     benchmark::AddCustomContext("cpu_threads", std::to_string(session().cpuRoof.threads()));
+    const char* ompWait = std::getenv("OMP_WAIT_POLICY");  // osd_omp: libgomp spins a while after each region unless passive
+    benchmark::AddCustomContext("OMP_WAIT_POLICY", ompWait ? ompWait : "unset (libgomp's default: spin, then sleep)");
     benchmark::AddCustomContext(
         "timing", "wall clock (steady_clock) around one whole evaluation: GL dispatch or draw + glFinish; first run "
                   "per size discarded (JIT); median and spread over repetitions. GL_TIME_ELAPSED is not used: on "
@@ -198,8 +165,15 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
         "store_roof", "pct_of_store_roof = bytes written per second / the roof of the same kind measured in this run "
                       "for the same grid: gl = streaming-write compute kernel (faster of one vertex per invocation "
                       "and evaluate.comp's store pattern), cpu = std::fill of the three arrays on cpu_threads threads");
-    benchmark::AddCustomContext("vertices", "unique surface vertices per evaluation (rows*cols*(N-1)^2); bytes "
-                                            "count what is written (the seed technique writes seams twice)");
+    benchmark::AddCustomContext("vertices", "vertices = unique surface vertices per evaluation (rows*cols*(N-1)^2), "
+                                            "samples = rows*cols*N^2 (what per-patch evaluators compute: the seed "
+                                            "technique and OpenSubdiv evaluate seams twice); bytes count what is "
+                                            "written");
+    benchmark::AddCustomContext("opensubdiv", openSubdivSummary());
+    const EvaluateTuning tuning = evaluateTuning();
+    benchmark::AddCustomContext("evaluate_tuning", fmt::format("{}: workgroups of {} invocations, about {} per dispatch: "
+                                                               "{}", tuning.device, tuning.rowGroupSize,
+                                                               tuning.targetWorkgroups, tuning.reason));
     benchmark::AddCustomContext("memory_budget_mib", std::to_string(session().limits.memoryBudgetBytes >> 20));
     benchmark::AddCustomContext("agreement", agreement.summary);
     benchmark::AddCustomContext("full_frame", fmt::format("frame/*: production evaluation + clear + bump-mapped Phong "
@@ -208,9 +182,23 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
                                                           frameWidth, frameHeight));
 }
 
+// --gl-info: the context donut-bench would time on, in one line (scripts/bench-gpu checks it).
+int printGlInfo() {
+    try {
+        const GlInfo info = createHeadlessContext(ContextDesc{}, Logger{})->info();
+        std::cout << fmt::format("renderer: {}; vendor: {}; OpenGL {}; platform: {}\n", info.renderer, info.vendor,
+                                 info.version, info.platform);
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "donut-bench: " << e.what() << "\n";
+        return 1;
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    if (argc == 2 && std::string(argv[1]) == "--gl-info") return printGlInfo();
     auto args = withDefaultFlags(argc, argv);
     int count = int(args.size());
     benchmark::Initialize(&count, args.data());
@@ -227,6 +215,7 @@ int main(int argc, char** argv) {
         }
         addContext(session().context->info(), agreement);
         registerBenchmarks();
+        registerTuningSweep();
         benchmark::RunSpecifiedBenchmarks();
         benchmark::Shutdown();
     } catch (const std::exception& e) {

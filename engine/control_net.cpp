@@ -95,6 +95,14 @@ void ControlNet::setPoint(int i, const glm::vec3& position) {
     for (int k = 0; k < 3; ++k)
         if (auto why = checkCoordinate(double(position[k])); !why.empty())
             throw Error(fmt::format("control {}: {} = {:g} {}", describePoint(i, cols_), "xyz"[k], position[k], why));
+    // The extent is at least the distance between any two points: one other
+    // point far enough away settles it without a pass over the net (edits
+    // move points one at a time, on nets of up to 65 536 points).
+    const glm::vec3& other = points_[std::size_t((i + 1) % pointCount())];
+    if (glm::length(glm::dvec3(position) - glm::dvec3(other)) >= minExtent) {
+        points_[std::size_t(i)] = position;
+        return;
+    }
     const glm::vec3 previous = std::exchange(points_[std::size_t(i)], position);
     if (auto why = checkExtent(points_); !why.empty()) {
         points_[std::size_t(i)] = previous;

@@ -1,0 +1,77 @@
+#include "passes/device_tuning.h"
+
+#include "passes/gl/gl.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+namespace donut {
+
+int rowsPerWorkgroup(std::int64_t rows, int targetWorkgroups, int maxRows) {
+    return int(std::clamp<std::int64_t>(rows / std::max(1, targetWorkgroups), 1, std::max(1, maxRows)));
+}
+
+EvaluateTuning evaluateTuningFor(std::string_view vendor, std::string_view renderer) {
+    const auto has = [](std::string_view text, std::string_view word) { return text.find(word) != text.npos; };
+    if (has(renderer, "llvmpipe"))
+        return {8, 64, "llvmpipe",
+                "8 invocations are one 256-bit (AVX2) step of llvmpipe's SIMD loop; about 64 workgroups, because "
+                "each costs a start-up on the CPU (one ring row per workgroup ran at half the speed at N = 17..33) "
+                "and 64 are plenty for its threads (measured, docs/benchmarks.md)"};
+    if (has(vendor, "NVIDIA"))
+        return {32, 4096, "NVIDIA",
+                "32 invocations are one warp, so a workgroup's neighbouring vec4 stores coalesce; 4096 workgroups "
+                "(one ring row each at most sizes) to fill every SM; not yet measured on NVIDIA (scripts/bench-gpu "
+                "runs the tuning/ sweep)"};
+    if (has(vendor, "AMD") || has(vendor, "ATI") || has(renderer, "Radeon"))
+        return {64, 4096, "AMD", "64 invocations are one GCN wavefront (RDNA runs it as two wave32); 4096 workgroups "
+                                 "to fill the compute units; not measured"};
+    return {32, 4096, "other GPU", "32 invocations, the most common subgroup width; 4096 workgroups; not measured"};
+}
+
+namespace {
+
+std::string_view glText(GLenum name) {
+    const auto* value = reinterpret_cast<const char*>(glGetString(name));
+    return std::string_view(value ? value : "");
+}
+
+bool contains(std::string_view haystack, std::string_view needle) {
+    std::string lower(haystack);
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return lower.find(needle) != std::string::npos;
+}
+
+}  // namespace
+
+EvaluateTuning evaluateTuning() { return evaluateTuningFor(glText(GL_VENDOR), glText(GL_RENDERER)); }
+
+DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
+    DrawTuning p;
+    p.softwareRasteriser = contains(renderer, "llvmpipe") || contains(renderer, "softpipe") || contains(renderer, "swrast") ||
+                           contains(renderer, "software");
+    if (!p.softwareRasteriser) {
+        // A GPU resolves 4x MSAA in fixed-function hardware and shades 2 x 2
+        // quads: edges of about 2 px keep the quads mostly covered.
+        p.reason = "GPU: 4x MSAA, drawn edges up to 2 px";
+        return p;
+    }
+    // llvmpipe shades each triangle in whole 4 x 4 pixel blocks on the CPU,
+    // so below ~12 px edges a frame pays for partly covered blocks rather than
+    // pixels. Shading is per pixel from interpolated tangents, so what a
+    // coarser grid changes is the silhouette: 12 px segments of the default
+    // donut's outer rim (radius ~220 px at 1280 x 720) deviate from the exact
+    // curve by 12^2 / (8 * 220) = 0.08 px. Multisampling multiplies rasterising and
+    // depth work by the sample count and adds a resolve on the CPU: the
+    // editor draws one sample, pictures keep 4.
+    p.interactiveSamples = 1;
+    p.pictureSamples = 4;
+    p.drawEdgePixels = 12.0f;
+    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 12 px";
+    return p;
+}
+
+DrawTuning drawTuning() { return drawTuningFor(glText(GL_VENDOR), glText(GL_RENDERER)); }
+
+}  // namespace donut

@@ -1,0 +1,43 @@
+#pragma once
+// The device-dependent choices, made here and nowhere else, each with its
+// reason: the production evaluation kernel's workgroups (shaders/evaluate.comp
+// through EvaluatePass; donut-bench's tuning/ rows time the alternatives,
+// scripts/bench-gpu runs them on an NVIDIA machine), and the draw's
+// multisampling and level of detail (what is cheap on a GPU can dominate a
+// frame on a software rasteriser, and the other way round).
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace donut {
+
+struct EvaluateTuning {
+    int rowGroupSize = 32;        // invocations per workgroup (EVALUATE_ROW_GROUP_SIZE)
+    int targetWorkgroups = 4096;  // workgroups per dispatch to aim for: sets the ring rows per workgroup
+    std::string device;           // the rule that chose these
+    std::string reason;           // why, in one line
+};
+
+// Ring rows per workgroup so that `rows` ring rows make about
+// `targetWorkgroups` workgroups; at least 1, at most maxRows.
+int rowsPerWorkgroup(std::int64_t rows, int targetWorkgroups, int maxRows);
+
+// The choice for a driver, from its GL_VENDOR and GL_RENDERER strings.
+EvaluateTuning evaluateTuningFor(std::string_view vendor, std::string_view renderer);
+// The choice for the current context.
+EvaluateTuning evaluateTuning();
+
+struct DrawTuning {
+    bool softwareRasteriser = false;  // Mesa llvmpipe / softpipe / swrast
+    int interactiveSamples = 4;       // multisampling of the editor's frames
+    int pictureSamples = 4;           // of single pictures (`donut render`)
+    // The draw's level of detail: drawn patch-edge segments of at most about
+    // this many pixels (engine/draw_level.h).
+    float drawEdgePixels = 2.0f;
+    std::string reason;  // one line for the log
+};
+
+DrawTuning drawTuningFor(std::string_view vendor, std::string_view renderer);
+DrawTuning drawTuning();  // for the current context
+
+}  // namespace donut
