@@ -55,7 +55,9 @@ std::vector<PatchRect> patchesUsing(int rows, int cols, const std::vector<int>& 
     std::vector<PatchRect> done, open;
     for (int r = 0; r < rows; ++r) {
         std::vector<PatchRect> next;
-        for (const auto& [first, end] : rowRuns(used, r, cols)) {
+        for (const auto& run : rowRuns(used, r, cols)) {
+            // Named copies: clang 14 (the fuzz build) cannot capture structured bindings.
+            const int first = run.first, end = run.second;
             auto above = std::find_if(open.begin(), open.end(),
                                       [&](const PatchRect& o) { return o.col == first && o.cols == end - first; });
             if (above != open.end()) {
