@@ -19,6 +19,7 @@ glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, 
 }
 
 glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 normal, glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv) {
+    if (dTdu == 0.0f && dTdv == 0.0f) return normal;  // flat: exactly the unbumped normal
     const glm::vec3 perturbed = N + dTdu * crossDirection(N, tangentV) - dTdv * crossDirection(N, tangentU);
     const glm::vec3 bumped = unitOrZero(perturbed);
     return bumped == glm::vec3(0.0f) ? normal : bumped;

@@ -17,6 +17,7 @@ vec3 phong(Light light, Material material, vec3 normal, vec3 toEye) {
 // Formula (4) of the seed on the unnormalised N = t_u x t_v, normalised with
 // robust_normal.glsl's rule; `normal` (unbumped) where it gives no direction.
 vec3 bumpedNormal(vec3 N, vec3 normal, vec3 tangentU, vec3 tangentV, float dTdu, float dTdv) {
+    if (dTdu == 0.0 && dTdv == 0.0) return normal;  // flat: exactly the unbumped normal
     vec3 perturbed = N + dTdu * crossDirection(N, tangentV) - dTdv * crossDirection(N, tangentU);
     vec3 bumped = unitOrZero(perturbed);
     return bumped == vec3(0.0) ? normal : bumped;
