@@ -17,30 +17,31 @@ ControlNet randomNet(int rows, int cols, unsigned seed, float halfRange) {
     return ControlNet(rows, cols, points);
 }
 
-ControlNet wobblyTorus(int rows, int cols) {
+namespace {
+
+// rows x cols points of a torus about +z, ring radius 6, with the tube's
+// radius at each (row, ring angle, tube angle) from `tubeRadius`.
+template <class TubeRadius>
+ControlNet torus(int rows, int cols, TubeRadius tubeRadius) {
     std::vector<glm::vec3> points;
     const double twoPi = 2.0 * std::numbers::pi;
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const double ring = twoPi * r / rows, tube = twoPi * c / cols;
-            const double wobble = 0.3 * std::sin(5.0 * ring + 3.0 * tube);
-            const double radius = 6.0 + (2.5 + wobble) * std::cos(tube);
-            points.emplace_back(radius * std::cos(ring), radius * std::sin(ring), (2.5 + wobble) * std::sin(tube));
+            const double t = tubeRadius(r, ring, tube), radius = 6.0 + t * std::cos(tube);
+            points.emplace_back(radius * std::cos(ring), radius * std::sin(ring), t * std::sin(tube));
         }
     return ControlNet(rows, cols, points);
 }
 
+}  // namespace
+
+ControlNet wobblyTorus(int rows, int cols) {
+    return torus(rows, cols, [](int, double ring, double tube) { return 2.5 + 0.3 * std::sin(5.0 * ring + 3.0 * tube); });
+}
+
 ControlNet pinchedTorus(int rows, int cols) {
-    std::vector<glm::vec3> points;
-    const double twoPi = 2.0 * std::numbers::pi;
-    for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c) {
-            const double ring = twoPi * r / rows, tube = twoPi * c / cols;
-            const double tubeRadius = r < 3 ? 0.0 : 2.5;
-            const double radius = 6.0 + tubeRadius * std::cos(tube);
-            points.emplace_back(radius * std::cos(ring), radius * std::sin(ring), tubeRadius * std::sin(tube));
-        }
-    return ControlNet(rows, cols, points);
+    return torus(rows, cols, [](int row, double, double) { return row < 3 ? 0.0 : 2.5; });
 }
 
 ControlNet collapseRingRow(const ControlNet& net, int row) {
