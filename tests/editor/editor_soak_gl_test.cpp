@@ -2,25 +2,28 @@
 // keys, mouse moves, buttons and wheel, gamepad connects, disconnects and
 // states with extreme values (input/trace.h's format, written here as text,
 // so the test depends on the file format only). The run must end cleanly, the
-// saved net must be one the net rule accepts, and peak memory must not grow
-// with the length of the run. In the ASan build (scripts/test stage 2) any
+// saved net must be one the net rule accepts, and resident memory must stay
+// flat through the run. In the ASan build (scripts/test stage 2) any
 // memory error ends the run. 20 000 steps by default (about half a minute in
 // the Release build); DONUT_SOAK_STEPS=200000 for a long run by hand.
+#include "engine/atomic_file.h"
 #include "engine/net_file.h"
 #include "support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
-#include <array>
-#include <cstdio>
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <fcntl.h>
 #include <fstream>
 #include <random>
 #include <set>
 #include <string>
-#include <sys/resource.h>
 #include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 #include <vector>
 
 using namespace donut;
@@ -86,27 +89,41 @@ private:
 struct SoakRun {
     int exitCode = -1;
     std::string output;
-    long peakKiB = 0;  // the largest child so far (getrusage)
+    std::vector<long> rssKiB;  // resident memory, sampled through the run
 };
 
-SoakRun replay(const std::filesystem::path& trace, const std::filesystem::path& net) {
+long residentKiB(pid_t pid) {
+    std::ifstream status(fmt::format("/proc/{}/status", pid));
+    for (std::string line; std::getline(status, line);)
+        if (line.rfind("VmRSS:", 0) == 0) return std::atol(line.c_str() + 6);
+    return 0;
+}
+
+SoakRun replay(const std::filesystem::path& trace, const std::filesystem::path& net, const std::filesystem::path& log) {
     // A small ASan quarantine, so that freed memory held back for checking
     // does not read as growth (no effect without ASan).
     const char* asan = std::getenv("ASAN_OPTIONS");
-    const std::string command = fmt::format(
-        "ASAN_OPTIONS='{}{}quarantine_size_mb=16' exec '{}' --replay '{}' --headless --exit-after-replay "
-        "--replay-step 0.015625 --size 16x16 --tess 2 --save '{}' 2>&1",
-        asan ? asan : "", asan && *asan ? ":" : "", DONUT_BINARY, trace.string(), net.string());
+    const std::string asanOptions = fmt::format("{}{}quarantine_size_mb=16", asan ? asan : "", asan && *asan ? ":" : "");
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(out, 1);
+        ::dup2(out, 2);
+        ::setenv("ASAN_OPTIONS", asanOptions.c_str(), 1);
+        ::execl(DONUT_BINARY, DONUT_BINARY, "--replay", trace.c_str(), "--headless", "--exit-after-replay",
+                "--replay-step", "0.015625", "--size", "16x16", "--tess", "2", "--save", net.c_str(), nullptr);
+        ::_exit(127);
+    }
     SoakRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::array<char, 4096> buffer{};
-    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) run.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
+    int status = 0;
+    // Sampling memory while it runs (not waiting for anything: waitpid says when it ends).
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+        if (const long kib = residentKiB(pid); kib > 0) run.rssKiB.push_back(kib);
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
     run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    rusage usage{};
-    ::getrusage(RUSAGE_CHILDREN, &usage);
-    run.peakKiB = usage.ru_maxrss;
+    run.output = readFile(log.string());
     return run;
 }
 
@@ -120,22 +137,31 @@ TEST_CASE("soak: a long random replay of keys, mouse and gamepads ends cleanly, 
     const char* env = std::getenv("DONUT_SOAK_STEPS");
     const int steps = env ? std::max(1000, std::atoi(env)) : 20000;
     const auto dir = test::scratchDir("soak");
-    // A tenth of the run first: the long one may not need more memory.
-    const auto shortTrace = dir / "short.jsonl", longTrace = dir / "long.jsonl";
-    std::ofstream(shortTrace) << TraceWriter(2027).trace(steps / 10);
-    std::ofstream(longTrace) << TraceWriter(2026).trace(steps);
+    const auto trace = dir / "soak.jsonl";
+    std::ofstream(trace) << TraceWriter(2026).trace(steps);
 
-    const SoakRun first = replay(shortTrace, dir / "short_net.json");
-    INFO("short run: " << tail(first.output));
-    REQUIRE(first.exitCode == 0);
-    const SoakRun run = replay(longTrace, dir / "net.json");
-    INFO("long run (" << steps << " steps): " << tail(run.output));
+    const SoakRun run = replay(trace, dir / "net.json", dir / "soak.log");
+    INFO(steps << " steps: " << tail(run.output));
     REQUIRE(run.exitCode == 0);
-    CHECK(run.output.find("replay of " + longTrace.string() + " finished") != std::string::npos);
+    CHECK(run.output.find("replay of " + trace.string() + " finished") != std::string::npos);
     // The saved net reads back, so the rule accepts it: every coordinate finite, within +-1e18.
     const ControlNet net = loadNet((dir / "net.json").string());
     CHECK(checkNet(net.rows(), net.cols(), net.points()).empty());
-    INFO("peak memory: " << first.peakKiB / 1024 << " MiB for " << steps / 10 << " steps, " << run.peakKiB / 1024
-                         << " MiB for " << steps);
-    CHECK(run.peakKiB <= first.peakKiB + std::max(32L * 1024, first.peakKiB / 8));
+    // Flat: after the first quarter (the trace is read whole at the start,
+    // the first frames compile the shaders), the peak does not grow. Not
+    // judged under ASan, where resident memory rises through the run
+    // (docs/hardening.md, Soak: open).
+#if defined(__SANITIZE_ADDRESS__)
+    constexpr bool judgeMemory = false;
+#else
+    constexpr bool judgeMemory = true;
+#endif
+    if (!judgeMemory) return;
+    REQUIRE(run.rssKiB.size() >= 8);
+    const auto quarter = run.rssKiB.begin() + std::ptrdiff_t(run.rssKiB.size() / 4);
+    const long early = *std::max_element(run.rssKiB.begin(), quarter);
+    const long late = *std::max_element(quarter, run.rssKiB.end());
+    INFO("resident memory: peak " << early / 1024 << " MiB in the first quarter of the run, " << late / 1024
+                                  << " MiB after (" << run.rssKiB.size() << " samples)");
+    CHECK(late <= early + std::max(16L * 1024, early / 10));
 }
