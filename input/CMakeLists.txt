@@ -1,6 +1,6 @@
 # The input layer. donut_input is the pure core (snapshots + time -> actions,
-# bindings, traces, legend; no GLFW or GL); donut_input_glfw fills snapshots
-# from GLFW.
+# bindings, traces, the event timeline, keyboard routing, legend; no GLFW or
+# GL); donut_input_glfw is the thin GLFW adapter (callbacks -> events).
 
 # The built-in defaults are config/bindings.json, embedded at configure time.
 set(DONUT_BINDINGS_JSON ${PROJECT_SOURCE_DIR}/config/bindings.json)
@@ -10,7 +10,7 @@ configure_file(default_bindings_json.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/
 
 add_library(donut_input STATIC
   action.cpp bindings.cpp bindings_file.cpp controls.cpp default_bindings.cpp editor_actions.cpp
-  gamepad_normalize.cpp input_path.cpp input_system.cpp legend.cpp modifiers.cpp trace_format.cpp
+  gamepad_normalize.cpp input_path.cpp input_system.cpp input_timeline.cpp keyboard_router.cpp legend.cpp modifiers.cpp trace_format.cpp
   trace_player.cpp trace_recorder.cpp triggers.cpp)
 target_include_directories(donut_input PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(donut_input PUBLIC donut_engine glm::glm PRIVATE nlohmann_json::nlohmann_json fmt::fmt donut_warnings)

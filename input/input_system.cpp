@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <variant>
 
 namespace donut::input {
 namespace {
@@ -21,6 +22,11 @@ namespace {
 bool longer(glm::vec2 a, glm::vec2 b) { return glm::dot(a, a) > glm::dot(b, b); }
 
 float magnitude(glm::vec2 v) { return glm::length(v); }
+
+bool scalesWithTime(const Binding& b) {
+    return std::any_of(b.modifiers.begin(), b.modifiers.end(),
+                       [](const Modifier& m) { return std::holds_alternative<DeltaTime>(m); });
+}
 
 // Composite: each part is a scalar; gamepad parts read the strongest pad.
 glm::vec2 compositeValue(const Composite& c, const std::vector<float>& parts) {
@@ -90,7 +96,7 @@ void InputSystem::rebuild() {
         std::vector<BindingRuntime> inContext;
         const auto& bindings = bindings_.contexts[std::size_t(ci)].bindings;
         for (std::size_t bi = 0; bi < bindings.size(); ++bi)
-            inContext.push_back({ci, int(bi), actionIndex(bindings[bi].action), {}, false, false});
+            inContext.push_back({ci, int(bi), actionIndex(bindings[bi].action), {}, scalesWithTime(bindings[bi]), false, false});
         // More chord keys first: a held chord must claim its input before the
         // plain binding of the same input is evaluated.
         std::stable_sort(inContext.begin(), inContext.end(), [this](const BindingRuntime& a, const BindingRuntime& b) {
@@ -182,6 +188,36 @@ InputSystem::Evaluated InputSystem::evaluate(const Binding& b, const InputSnapsh
     }
     out.value = applyModifiers(b.modifiers, compositeValue(*b.composite, parts), isVector, dt);
     return out;
+}
+
+// A binding scaled by delta_time reads zero in an update with no time step;
+// whether it is actuated, and which controls it uses, come from its rate (the
+// value over one second), so two updates at one moment do not end a nudge.
+InputSystem::Evaluated InputSystem::evaluateTimed(const BindingRuntime& r, const InputSnapshot& s,
+                                                  const std::set<long>& hidden, float dt) const {
+    const Binding& b = bindingOf(r);
+    if (!r.timed) {
+        Evaluated e = evaluate(b, s, hidden, dt);
+        e.strength = magnitude(e.value);
+        return e;
+    }
+    Evaluated rate = evaluate(b, s, hidden, 1.0f);
+    rate.strength = magnitude(rate.value);
+    rate.value = evaluate(b, s, hidden, dt).value;
+    return rate;
+}
+
+bool InputSystem::continuous() const {
+    return std::any_of(runtimes_.begin(), runtimes_.end(), [](const BindingRuntime& r) { return r.actuated && r.timed; });
+}
+
+std::optional<double> InputSystem::nextDeadline() const {
+    std::optional<double> earliest;
+    for (const auto& r : runtimes_) {
+        const auto due = r.trigger.deadline(bindingOf(r).trigger);
+        if (due && (!earliest || *due < *earliest)) earliest = due;
+    }
+    return earliest;
 }
 
 void InputSystem::noteLastUsed(const InputSnapshot& s) {
@@ -278,19 +314,19 @@ void InputSystem::update(const InputSnapshot& s, double time) {
             std::set<long> hidden = consumed;
             for (const auto& [control, chordSize] : claims)
                 if (chordSize > b.chord.size()) hidden.insert(control);
-            e = evaluate(b, s, hidden, dt);
+            e = evaluateTimed(r, s, hidden, dt);
             for (const auto& p : b.inputs())
                 claimed = claimed || (hidden.count(p.controlId()) && !consumed.count(p.controlId()));
         }
         const float defaultThreshold = type == ActionType::button ? 0.5f : 0.0f;
         const float press = b.threshold.value_or(defaultThreshold);
         const Hysteresis hysteresis{press, b.releaseThreshold.value_or(press)};
-        bool actuated = hysteresis.next(r.actuated, magnitude(e.value));
+        bool actuated = hysteresis.next(r.actuated, e.strength);
         r.actuated = actuated;
         // An input a held chord took (Ctrl+Z) or a canceled one stays ignored
         // until it is released, so letting go of Ctrl first does not fire Z.
         if (claimed || r.latched) {
-            const bool stillHeld = (b.chord.empty() || chordHeld(b, s)) && evaluate(b, s, consumed, dt).value != glm::vec2(0.0f);
+            const bool stillHeld = (b.chord.empty() || chordHeld(b, s)) && evaluateTimed(r, s, consumed, dt).strength > 0.0f;
             r.latched = stillHeld;
             actuated = false;
             r.actuated = false;

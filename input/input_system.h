@@ -16,6 +16,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -62,7 +63,17 @@ public:
     void setPointerProjection(PointerProjection projection) { projection_ = std::move(projection); }
 
     // `time` in seconds, never decreasing; the first update has a zero step.
+    // Two updates at one moment are fine (InputTimeline makes them): a
+    // binding scaled by delta_time then moves nothing but stays actuated.
     void update(const InputSnapshot& snapshot, double time);
+
+    // What time alone can change, for a caller that sleeps while nothing
+    // happens. continuous(): a held binding scaled by delta_time (a nudge, a
+    // stick) moves something on every update. nextDeadline(): the earliest
+    // moment a held repeat or hold fires; InputTimeline updates exactly then.
+    bool continuous() const;
+    std::optional<double> nextDeadline() const;
+    bool needsTime() const { return continuous() || nextDeadline().has_value(); }
 
     const ActionState& state(std::string_view action) const;  // throws donut::Error for an unknown action
     bool triggered(std::string_view action) const { return state(action).triggered; }
@@ -80,6 +91,7 @@ private:
         int binding = 0;
         int action = 0;
         TriggerState trigger;
+        bool timed = false;  // scaled by delta_time: actuation is read from the rate
         bool actuated = false;
         bool latched = false;  // canceled by a disconnect: ignored until released
     };
@@ -91,6 +103,7 @@ private:
     };
     struct Evaluated {
         glm::vec2 value{0.0f};
+        float strength = 0.0f;  // what thresholds compare: the magnitude, of the rate when timed
         std::set<long> usedControls;
         std::set<int> gamepads;
     };
@@ -102,6 +115,7 @@ private:
     int actionIndex(std::string_view name) const;
     bool chordHeld(const Binding& b, const InputSnapshot& s) const;
     Evaluated evaluate(const Binding& b, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
+    Evaluated evaluateTimed(const BindingRuntime& r, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
     void noteLastUsed(const InputSnapshot& s);
     void updatePose(int action, const InputSnapshot& s);
 

@@ -40,6 +40,8 @@ struct TraceEvent {
     GamepadState gamepad;  // id and name for connect / disconnect
 };
 
+class InputTimeline;
+
 // Replays a trace with a fixed time step: step k is the snapshot at k * step
 // after every line with t <= k * step is applied. Deterministic: the same
 // trace and step give the same snapshots on every machine.
@@ -55,8 +57,14 @@ public:
     double duration() const { return events_.empty() ? 0.0 : events_.back().time; }
     bool finished() const { return next_ >= events_.size(); }  // every line has been applied
     InputSnapshot next();  // the snapshot at time(); then advances one step
+    // The same step through a timeline: every line inside it in order, each
+    // at its own time (a tap shorter than the step fires), then an update at
+    // time(); then advances one step.
+    void deliverStep(InputTimeline& timeline);
 
 private:
+    void applyLine(const TraceEvent& e);  // to state_; its scroll replaces state_'s
+
     std::vector<TraceEvent> events_;
     std::size_t next_ = 0;
     long stepIndex_ = 0;

@@ -1,10 +1,13 @@
 #include "input/trace.h"
 
+#include "input/input_timeline.h"
+
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <set>
 
 namespace donut::input {
@@ -51,40 +54,59 @@ void TracePlayer::setStep(double seconds) {
     step_ = seconds;
 }
 
+void TracePlayer::applyLine(const TraceEvent& e) {
+    using K = TraceEvent::Kind;
+    switch (e.kind) {
+        case K::keyboard: state_.keyboard = e.keyboard; break;
+        case K::mouse: {
+            MouseState m = e.mouse;
+            if (!e.hasPosition) m.position = state_.mouse.position;
+            if (!e.hasWindow) m.windowSize = state_.mouse.windowSize;
+            state_.mouse = m;
+            break;
+        }
+        case K::connect: state_.connectGamepad(e.gamepad.id, e.gamepad.name); break;
+        case K::disconnect: state_.disconnectGamepad(e.gamepad.id); break;
+        case K::gamepad: {
+            GamepadState& g = state_.connectGamepad(e.gamepad.id);
+            const std::string padName = g.name;
+            g = e.gamepad;
+            g.name = padName;
+            break;
+        }
+    }
+}
+
+// A tiny tolerance so a line recorded at k * step lands on step k.
+constexpr double kLineTolerance = 1e-9;
+
 InputSnapshot TracePlayer::next() {
     const double now = time();
     const glm::vec2 positionBefore = state_.mouse.position;
-    state_.mouse.scroll = glm::vec2(0.0f);
     glm::vec2 scroll{0.0f};
-    // A tiny tolerance so a line recorded at k * step lands on step k.
-    while (next_ < events_.size() && events_[next_].time <= now + 1e-9) {
-        const TraceEvent& e = events_[next_++];
-        using K = TraceEvent::Kind;
-        switch (e.kind) {
-            case K::keyboard: state_.keyboard = e.keyboard; break;
-            case K::mouse: {
-                MouseState m = e.mouse;
-                if (!e.hasPosition) m.position = state_.mouse.position;
-                if (!e.hasWindow) m.windowSize = state_.mouse.windowSize;
-                scroll += m.scroll;  // wheel steps between two replay steps add up
-                state_.mouse = m;
-                break;
-            }
-            case K::connect: state_.connectGamepad(e.gamepad.id, e.gamepad.name); break;
-            case K::disconnect: state_.disconnectGamepad(e.gamepad.id); break;
-            case K::gamepad: {
-                GamepadState& g = state_.connectGamepad(e.gamepad.id);
-                const std::string padName = g.name;
-                g = e.gamepad;
-                g.name = padName;
-                break;
-            }
-        }
+    while (next_ < events_.size() && events_[next_].time <= now + kLineTolerance) {
+        state_.mouse.scroll = glm::vec2(0.0f);
+        applyLine(events_[next_++]);
+        scroll += state_.mouse.scroll;  // wheel steps between two replay steps add up
     }
     state_.mouse.scroll = scroll;
     state_.mouse.delta = stepIndex_ == 0 ? glm::vec2(0.0f) : state_.mouse.position - positionBefore;
     ++stepIndex_;
     return state_;
+}
+
+void TracePlayer::deliverStep(InputTimeline& timeline) {
+    const double now = time();
+    state_.mouse.delta = glm::vec2(0.0f);
+    while (next_ < events_.size() && events_[next_].time <= now + kLineTolerance) {
+        const TraceEvent& e = events_[next_++];
+        state_.mouse.scroll = glm::vec2(0.0f);
+        applyLine(e);
+        timeline.change(std::min(e.time, now), state_);
+    }
+    state_.mouse.scroll = glm::vec2(0.0f);
+    ++stepIndex_;
+    timeline.advance(now);
 }
 
 }  // namespace donut::input

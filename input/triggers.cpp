@@ -23,7 +23,9 @@ TriggerResult TriggerState::update(const TriggerSpec& spec, bool actuated, doubl
         since_ = time;
         holdFired_ = false;
         tapExpired_ = false;
-        nextRepeat_ = time + spec.delay;
+        // A zero delay means the press itself: the next firing is an interval on.
+        nextRepeat_ = time + (spec.delay > 0.0 ? spec.delay : spec.interval);
+        holdAt_ = time + spec.duration;
     }
     TriggerResult r;
     using T = TriggerSpec::Type;
@@ -33,7 +35,7 @@ TriggerResult TriggerState::update(const TriggerSpec& spec, bool actuated, doubl
         case T::released: r = {actuated, releasedNow}; break;
         case T::hold:
             r.active = actuated;
-            if (actuated && !holdFired_ && time - since_ >= spec.duration) r.fired = holdFired_ = true;
+            if (actuated && !holdFired_ && time >= holdAt_) r.fired = holdFired_ = true;
             break;
         case T::tap:
             if (actuated && time - since_ > spec.duration) tapExpired_ = true;
@@ -53,6 +55,14 @@ TriggerResult TriggerState::update(const TriggerSpec& spec, bool actuated, doubl
     }
     wasActuated_ = actuated;
     return r;
+}
+
+std::optional<double> TriggerState::deadline(const TriggerSpec& spec) const {
+    if (!wasActuated_) return std::nullopt;
+    if (spec.type == TriggerSpec::Type::repeat) return nextRepeat_;
+    if (spec.type == TriggerSpec::Type::hold && !holdFired_) return holdAt_;
+    // A tap's expiry only ends it (canceled), it never fires: not a deadline.
+    return std::nullopt;
 }
 
 }  // namespace donut::input

@@ -1,6 +1,7 @@
 #pragma once
 // When a binding fires. A trigger sees one boolean per update (is the input
 // actuated, after thresholds and hysteresis) and the explicit time.
+#include <optional>
 #include <string_view>
 
 namespace donut::input {
@@ -26,17 +27,23 @@ struct TriggerResult {
 //           action ends canceled.
 // tap:      fires on release if released within `duration`; held longer, it
 //           stops being active (canceled) and does not fire.
-// repeat:   fires on the press, after `delay`, then every `interval`; when an
-//           update is late it fires once and keeps the interval's rhythm.
+// repeat:   fires on the press, after `delay` (0: no extra firing at the
+//           press), then every `interval`; when an
+//           update is late it fires once and keeps the interval's rhythm
+//           (InputTimeline never lets it be late: it updates at deadline()).
 class TriggerState {
 public:
     TriggerResult update(const TriggerSpec& spec, bool actuated, double time);
     void reset() { *this = TriggerState{}; }
+    // The next moment at which time alone makes this trigger fire (a repeat
+    // or a hold still held); none when only an input change can.
+    std::optional<double> deadline(const TriggerSpec& spec) const;
 
 private:
     bool wasActuated_ = false;
     double since_ = 0.0;
     double nextRepeat_ = 0.0;
+    double holdAt_ = 0.0;  // stored, so an update at exactly this time fires whatever the rounding
     bool holdFired_ = false;
     bool tapExpired_ = false;
 };

@@ -62,6 +62,9 @@ void EditorPanel::drawHud(const Editor& editor, const FrameStats& stats) const {
         }
         ImGui::Text("axis %s%s%s", toString(editor.axisLock()), editor.symmetric() ? "   symmetric" : "",
                     editor.unsavedChanges() ? "   unsaved" : "");
+        // The same rule the input backend routes keys by (KeyboardRouter).
+        ImGui::TextUnformatted(ImGui::GetIO().WantTextInput ? "keyboard: panel field (Enter or Esc gives it back)"
+                                                            : "keyboard: editor");
         if (!editor.status().empty()) {
             ImGui::PushTextWrapPos(360.0f);
             ImGui::TextWrapped("%s", editor.status().c_str());

@@ -10,6 +10,7 @@
 #include "input/editor_actions.h"
 #include "input/glfw/glfw_backend.h"
 #include "input/input_system.h"
+#include "input/input_timeline.h"
 #include "input/trace.h"
 #include "passes/context/gl_context.h"
 #include "passes/context/window_context.h"
@@ -64,15 +65,23 @@ bool writeScreenshot(const std::string& path, const Image& image, const Logger& 
     }
 }
 
-// Clicks and keys that ImGui takes (typing in a field, pressing a button)
-// must not also edit the net.
+// Clicks and the wheel that ImGui takes (the mouse is over the panel) must
+// not also edit the net. The keyboard needs no mask: GlfwInputBackend gives
+// it to the panel only while a text field is being edited.
 void maskForUi(input::InputSnapshot& snapshot) {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantCaptureMouse) {
+    if (ImGui::GetIO().WantCaptureMouse) {
         snapshot.mouse.buttons = {};
         snapshot.mouse.scroll = glm::vec2(0.0f);
     }
-    if (io.WantCaptureKeyboard) snapshot.keyboard = {};
+}
+
+// ImGui is initialised without its callbacks: the input backend forwards
+// them, by its keyboard-ownership rules.
+input::PanelCallbacks imguiCallbacks() {
+    return {ImGui_ImplGlfw_KeyCallback,         ImGui_ImplGlfw_CharCallback,
+            ImGui_ImplGlfw_MouseButtonCallback, ImGui_ImplGlfw_ScrollCallback,
+            ImGui_ImplGlfw_CursorEnterCallback, ImGui_ImplGlfw_WindowFocusCallback,
+            [] { return ImGui::GetIO().WantTextInput; }};
 }
 
 struct Replay {
@@ -84,9 +93,17 @@ class Session {
 public:
     Session(const SessionDesc& desc, const Logger& log)
         : desc_(desc), log_(log), editor_(desc.net, desc.settings, log),
-          input_(input::editorActions(), desc.bindings), autosave_(desc.autosavePath) {
+          input_(input::editorActions(), desc.bindings), timeline_(input_), autosave_(desc.autosavePath) {
         log.info(fmt::format("bindings: {}", desc.bindings.source));
         driver_.attach(input_, editor_);
+        // Every update (one per event, deadline and frame) drives the editor.
+        timeline_.setListener([this](const input::InputSnapshot& seen, double time) {
+            if (recorder_) {
+                recorder_->record(time, seen);
+                record_.flush();  // a crash keeps the trace up to the last event
+            }
+            driver_.apply(input_, editor_);
+        });
         if (!desc.replayPath.empty()) {
             replay_.emplace(Replay{input::TracePlayer::load(desc.replayPath)});
             replay_->player.setStep(desc.replayStep);
@@ -114,11 +131,11 @@ public:
     int run() { return desc_.headless ? runHeadless() : runWindow(); }
 
 private:
-    // One update from the trace or the devices; false once a replay that
-    // should exit has ended.
-    bool step(const std::function<input::InputSnapshot()>& live, double liveTime) {
-        input::InputSnapshot snapshot;
-        double time = liveTime;
+    // One step from the trace (its lines in order, each at its own time) or
+    // from the devices (their events since the last step, in order), then an
+    // update at the step's time; false once a replay that should exit has
+    // ended. `live`: the window's devices (none headless).
+    bool step(input::GlfwInputBackend* live, double liveTime) {
         if (replay_ && !replay_->done) {
             if (replay_->player.finished()) {
                 replay_->done = true;
@@ -126,21 +143,18 @@ private:
                 if (desc_.exitAfterReplay || !live) return false;
                 liveStart_ = liveTime - replay_->player.time();
             } else {
-                time = replay_->player.time();
-                snapshot = replay_->player.next();
+                if (live) live->discardPending();  // the replay drives the editor, not the user
+                timeline_.setFilter({});
+                replay_->player.deliverStep(timeline_);
             }
         }
         if (!replay_ || replay_->done) {
             if (!live) return false;
-            snapshot = live();
-            time = liveTime - liveStart_;
+            const double time = liveTime - liveStart_;
+            timeline_.setFilter(maskForUi);
+            live->deliver(timeline_, time, -liveStart_);
+            timeline_.advance(time);
         }
-        if (recorder_) {
-            recorder_->record(time, snapshot);
-            record_.flush();  // a crash keeps the trace up to the last frame
-        }
-        input_.update(snapshot, time);
-        driver_.apply(input_, editor_);
         autosave_.update(editor_.net(), editor_.editRevision(), log_);
         return true;
     }
@@ -175,7 +189,7 @@ private:
             return target.read();
         };
         log_.info(fmt::format("headless editor on {} ({} x {}, no panel)", context->info().renderer, vp.width, vp.height));
-        while (step({}, 0.0)) {
+        while (step(nullptr, 0.0)) {
             renderer.prepare(editor_);
             // Drawing is only needed for a picture: the replay's state is the point.
             screenshotIfAsked(frame);
@@ -204,16 +218,12 @@ private:
         ImGui::CreateContext();
         ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
         ImGui::StyleColorsDark();
-        ImGui_ImplGlfw_InitForOpenGL(window.window(), true);  // chains to the input backend's scroll callback
+        ImGui_ImplGlfw_InitForOpenGL(window.window(), false);  // `devices` forwards the callbacks
+        devices.setPanel(imguiCallbacks());
         ImGui_ImplOpenGL3_Init("#version 430 core");
         EditorPanel panel(editor_, std::exchange(restorable_, std::nullopt));
         log_.info(fmt::format("editor window on {}", window.info().renderer));
 
-        const auto live = [&] {
-            input::InputSnapshot s = devices.poll();
-            maskForUi(s);
-            return s;
-        };
         const bool liveAfterReplay = !desc_.exitAfterReplay;
         auto previous = std::chrono::steady_clock::now();
         FrameStats stats;
@@ -225,6 +235,7 @@ private:
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
+            devices.panelFrameStarted();
             panel.draw(editor_, input_, stats, autosave_, log_);
             ImGui::Render();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -239,7 +250,7 @@ private:
                 glfwPollEvents();
                 editor_.setViewport({width, height});
             }
-            if (!step(liveAfterReplay || !replay_ ? std::function<input::InputSnapshot()>(live) : nullptr, glfwGetTime()))
+            if (!step(liveAfterReplay || !replay_ ? &devices : nullptr, glfwGetTime()))
                 break;
             renderer.prepare(editor_);
             if (width == 0 || height == 0) continue;
@@ -275,6 +286,7 @@ private:
             log_.error(e.what());
             code = 1;
         }
+        devices.setPanel({});
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
@@ -289,6 +301,7 @@ private:
     const Logger& log_;
     Editor editor_;
     input::InputSystem input_;
+    input::InputTimeline timeline_;
     EditorInput driver_;
     Autosave autosave_;
     std::optional<ControlNet> restorable_;

@@ -239,7 +239,10 @@ void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
                       (fine ? settings_.fineFactor : 1.0f);
     if (axisLock_ != AxisLock::none) delta = lockedAxis() * glm::dot(delta, lockedAxis());
     if (delta == glm::vec3(0.0f)) return;
-    if (!nudge_) nudge_ = Nudge{*selected_, net_};
+    if (!nudge_) {
+        nudge_ = Nudge{*selected_, net_};
+        say(LogLevel::info, fmt::format("moving point {} (release the keys to finish)", *selected_));
+    }
     movePoint(*selected_, delta);
 }
 
@@ -247,7 +250,9 @@ void Editor::endNudge() {
     if (!nudge_) return;
     Nudge n = std::move(*nudge_);
     nudge_.reset();
+    const glm::vec3 p = net_.point(n.point);
     commit(std::move(n.before), fmt::format("nudge point {}", n.point));
+    say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f})", n.point, p.x, p.y, p.z));
 }
 
 bool Editor::setPointPosition(int point, const glm::vec3& position) {
@@ -378,6 +383,7 @@ bool Editor::setLevel(int level) {
     const int clamped = std::clamp(level, minLevel, settings_.maxLevel);
     if (clamped != level)
         say(LogLevel::info, fmt::format("N = {} is out of range; N stays within {} .. {}", level, minLevel, settings_.maxLevel));
+    if (clamped != level_) say(LogLevel::info, fmt::format("tessellation level N = {}", clamped));
     level_ = clamped;
     return clamped == level;
 }

@@ -1,6 +1,7 @@
 #include "input/glfw/glfw_backend.h"
 
 #include "input/glfw/glfw_keys.h"
+#include "input/input_timeline.h"
 
 #include "engine/atomic_file.h"
 #include "engine/error.h"
@@ -16,36 +17,58 @@ namespace {
 
 // GLFW's callbacks are plain functions with a window; this finds the backend
 // without claiming the window's user pointer, which the app may need.
-std::map<GLFWwindow*, GlfwInputBackend*>& scrollTargets() {
+std::map<GLFWwindow*, GlfwInputBackend*>& backends() {
     static std::map<GLFWwindow*, GlfwInputBackend*> targets;
     return targets;
 }
-std::map<GLFWwindow*, void (*)(GLFWwindow*, double, double)>& chainedCallbacks() {
-    static std::map<GLFWwindow*, void (*)(GLFWwindow*, double, double)> chained;
-    return chained;
+
+GlfwInputBackend* backendOf(GLFWwindow* window) {
+    auto it = backends().find(window);
+    return it == backends().end() ? nullptr : it->second;
 }
 
-void onScroll(GLFWwindow* window, double x, double y) {
-    if (auto it = scrollTargets().find(window); it != scrollTargets().end()) it->second->addScroll(x, y);
-    if (auto it = chainedCallbacks().find(window); it != chainedCallbacks().end() && it->second) it->second(window, x, y);
+void keyCallback(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    if (auto* b = backendOf(w)) b->onKey(key, scancode, action, mods);
+}
+void charCallback(GLFWwindow* w, unsigned int codepoint) {
+    if (auto* b = backendOf(w)) b->onCharacter(codepoint);
+}
+void mouseButtonCallback(GLFWwindow* w, int button, int action, int mods) {
+    if (auto* b = backendOf(w)) b->onMouseButton(button, action, mods);
+}
+void scrollCallback(GLFWwindow* w, double x, double y) {
+    if (auto* b = backendOf(w)) b->onScroll(x, y);
+}
+void cursorCallback(GLFWwindow* w, double x, double y) {
+    if (auto* b = backendOf(w)) b->onCursor(x, y);
+}
+void cursorEnterCallback(GLFWwindow* w, int entered) {
+    if (auto* b = backendOf(w)) b->onCursorEnter(entered);
+}
+void focusCallback(GLFWwindow* w, int focused) {
+    if (auto* b = backendOf(w)) b->onFocus(focused);
+}
+
+void setCallbacks(GLFWwindow* window, bool installed) {
+    glfwSetKeyCallback(window, installed ? keyCallback : nullptr);
+    glfwSetCharCallback(window, installed ? charCallback : nullptr);
+    glfwSetMouseButtonCallback(window, installed ? mouseButtonCallback : nullptr);
+    glfwSetScrollCallback(window, installed ? scrollCallback : nullptr);
+    glfwSetCursorPosCallback(window, installed ? cursorCallback : nullptr);
+    glfwSetCursorEnterCallback(window, installed ? cursorEnterCallback : nullptr);
+    glfwSetWindowFocusCallback(window, installed ? focusCallback : nullptr);
 }
 
 }  // namespace
 
-GlfwInputBackend::GlfwInputBackend(GLFWwindow* window, const Logger& logger, bool installScrollCallback)
-    : window_(window), logger_(logger) {
-    if (installScrollCallback) {
-        scrollTargets()[window] = this;
-        chainedCallbacks()[window] = glfwSetScrollCallback(window, onScroll);
-        installed_ = true;
-    }
+GlfwInputBackend::GlfwInputBackend(GLFWwindow* window, const Logger& logger) : window_(window), logger_(logger) {
+    backends()[window] = this;
+    setCallbacks(window, true);
 }
 
 GlfwInputBackend::~GlfwInputBackend() {
-    if (!installed_) return;
-    glfwSetScrollCallback(window_, chainedCallbacks()[window_]);
-    scrollTargets().erase(window_);
-    chainedCallbacks().erase(window_);
+    setCallbacks(window_, false);
+    backends().erase(window_);
 }
 
 bool GlfwInputBackend::loadGamepadMappings(const std::string& path) {
@@ -64,31 +87,108 @@ bool GlfwInputBackend::loadGamepadMappings(const std::string& path) {
     }
 }
 
-void GlfwInputBackend::addScroll(double x, double y) { scroll_ += glm::vec2(float(x), float(y)); }
+// --- callbacks (inside glfwPollEvents / glfwWaitEvents*)
 
-InputSnapshot GlfwInputBackend::poll() {
-    InputSnapshot s;
-    for (int k = 0; k < keyCount(); ++k) {
-        const int code = glfwKeyCode(Key(k));
-        if (code != GLFW_KEY_UNKNOWN) s.keyboard.press(Key(k), glfwGetKey(window_, code) == GLFW_PRESS);
+void GlfwInputBackend::followPanel() {
+    const bool editing = panel_.editingText && panel_.editingText();
+    const auto wanted = editing ? KeyboardRouter::Owner::panel : KeyboardRouter::Owner::editor;
+    if (wanted == router_.owner()) return;
+    const auto before = router_.owner();
+    for (int key : router_.handOver(wanted)) {
+        if (before == KeyboardRouter::Owner::panel) {
+            releaseOnPanel(key);
+        } else if (const auto k = keyFromGlfw(key)) {
+            queue_.push(InputEvent::keyChange(glfwGetTime(), *k, false));
+        }
     }
+    logger_.info(editing ? "keyboard: panel (editing a text field; Enter, Esc or a click outside gives it back)"
+                         : "keyboard: editor");
+}
 
+void GlfwInputBackend::releaseOnPanel(int key) {
+    if (panel_.key) panel_.key(window_, key, glfwGetKeyScancode(key), GLFW_RELEASE, 0);
+}
+
+void GlfwInputBackend::onKey(int key, int scancode, int action, int mods) {
+    followPanel();
+    if (key == GLFW_KEY_UNKNOWN) {  // no key code: only text editing can use it
+        if (router_.owner() == KeyboardRouter::Owner::panel && panel_.key) panel_.key(window_, key, scancode, action, mods);
+        return;
+    }
+    using A = KeyboardRouter::Action;
+    const A a = action == GLFW_PRESS ? A::press : action == GLFW_RELEASE ? A::release : A::repeat;
+    switch (router_.route(key, a)) {
+        case KeyboardRouter::Route::editor:
+            if (const auto k = keyFromGlfw(key)) queue_.push(InputEvent::keyChange(glfwGetTime(), *k, a == A::press));
+            break;
+        case KeyboardRouter::Route::panel:
+            if (panel_.key) panel_.key(window_, key, scancode, action, mods);
+            break;
+        case KeyboardRouter::Route::heldBack:
+        case KeyboardRouter::Route::dropped: break;
+    }
+}
+
+void GlfwInputBackend::onCharacter(unsigned int codepoint) {
+    followPanel();
+    if (router_.owner() == KeyboardRouter::Owner::panel && panel_.character) panel_.character(window_, codepoint);
+}
+
+void GlfwInputBackend::onMouseButton(int button, int action, int mods) {
+    // The panel always sees the mouse (a click outside a field ends its
+    // editing); the session masks what ImGui wants from the editor.
+    if (panel_.mouseButton) panel_.mouseButton(window_, button, action, mods);
+    if (button >= GLFW_MOUSE_BUTTON_1 && button < GLFW_MOUSE_BUTTON_1 + int(kMouseButtonCount) && action != GLFW_REPEAT)
+        queue_.push(InputEvent::button(glfwGetTime(), MouseButton(button - GLFW_MOUSE_BUTTON_1), action == GLFW_PRESS));
+}
+
+void GlfwInputBackend::onScroll(double x, double y) {
+    if (panel_.scroll) panel_.scroll(window_, x, y);
+    queue_.push(InputEvent::scroll(glfwGetTime(), {float(x), float(y)}));
+}
+
+void GlfwInputBackend::onCursor(double x, double y) { queue_.push(InputEvent::cursor(glfwGetTime(), {float(x), float(y)})); }
+
+void GlfwInputBackend::onCursorEnter(int entered) {
+    if (panel_.cursorEnter) panel_.cursorEnter(window_, entered);
+}
+
+void GlfwInputBackend::onFocus(int focused) {
+    // Losing the focus, GLFW has already released every key and button
+    // through the callbacks above.
+    if (panel_.focus) panel_.focus(window_, focused);
+}
+
+void GlfwInputBackend::panelFrameStarted() {
+    for (int key : router_.panelFrameStarted()) releaseOnPanel(key);
+}
+
+// --- between frames
+
+void GlfwInputBackend::deliver(InputTimeline& timeline, double time, double clockOffset) {
+    followPanel();  // the panel stopped (or started) editing without a key event
+    for (InputEvent e : queue_.take()) {
+        e.time += clockOffset;
+        timeline.apply(e);
+    }
+    pollDevices(timeline, time);
+}
+
+void GlfwInputBackend::pollDevices(InputTimeline& timeline, double time) {
+    InputSnapshot s = timeline.state();
+    // The cursor where it is now (also before it has ever moved).
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window_, &x, &y);
+    s.mouse.position = {float(x), float(y)};
     int width = 0, height = 0;
     glfwGetWindowSize(window_, &width, &height);
     // Minimised: no pointer (and no stale clicks).
     s.mouse.present = width > 0 && height > 0 && glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_FALSE;
-    s.mouse.position = {float(x), float(y)};
     s.mouse.windowSize = {float(std::max(width, 1)), float(std::max(height, 1))};
-    s.mouse.delta = first_ ? glm::vec2(0.0f) : s.mouse.position - previous_.mouse.position;
-    s.mouse.scroll = scroll_;
-    scroll_ = glm::vec2(0.0f);
-    for (int b = 0; b < int(kMouseButtonCount); ++b)
-        s.mouse.buttons[std::size_t(b)] = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_1 + b) == GLFW_PRESS;
 
     // Polling every id finds pads present at start-up and those that come and
     // go, without a global joystick callback.
+    s.gamepads.clear();
     for (int id = GLFW_JOYSTICK_1; id <= GLFW_JOYSTICK_LAST; ++id) {
         if (!glfwJoystickPresent(id)) continue;
         if (!glfwJoystickIsGamepad(id)) {
@@ -111,16 +211,14 @@ InputSnapshot GlfwInputBackend::poll() {
         s.gamepads.push_back(normalizer_.normalize(raw));
     }
     for (const auto& pad : s.gamepads)
-        if (!previous_.gamepad(pad.id)) logger_.info(fmt::format("gamepad {} connected: {}", pad.id, pad.name));
-    for (const auto& pad : previous_.gamepads) {
+        if (!timeline.state().gamepad(pad.id)) logger_.info(fmt::format("gamepad {} connected: {}", pad.id, pad.name));
+    for (const auto& pad : timeline.state().gamepads) {
         if (s.gamepad(pad.id)) continue;
         logger_.info(fmt::format("gamepad {} disconnected: {}", pad.id, pad.name));
         normalizer_.forget(pad.id);
         warnedNoMapping_[std::size_t(pad.id)] = false;
     }
-    previous_ = s;
-    first_ = false;
-    return s;
+    if (s != timeline.state()) timeline.change(time, s);
 }
 
 }  // namespace donut::input

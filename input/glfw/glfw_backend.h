@@ -1,44 +1,91 @@
 #pragma once
-// Fills InputSnapshots from GLFW: keyboard, mouse and every joystick that has
-// a gamepad mapping (GLFW's built-in SDL_GameControllerDB plus an optional
-// user file). Call poll() once per frame after glfwPollEvents().
+// The GLFW adapter: its key, mouse-button, wheel and cursor callbacks push
+// timestamped events (glfwGetTime) into an ordered queue, which deliver()
+// hands to an InputTimeline between two frames; gamepads (GLFW has no
+// callbacks for their state) and the window are polled there. It also owns
+// the window's other input callbacks and forwards them to the panel (Dear
+// ImGui, initialised without its own callbacks) by the rules of
+// KeyboardRouter: the panel gets keys only while it edits a text field, and
+// the mouse always (the session masks what ImGui wants from the editor).
 #include "input/gamepad_normalize.h"
+#include "input/input_event.h"
+#include "input/keyboard_router.h"
 #include "input/snapshot.h"
 
 #include "engine/log.h"
 
 #include <array>
+#include <functional>
 #include <string>
 
 struct GLFWwindow;
 
 namespace donut::input {
 
+class InputTimeline;
+
+// The panel's own GLFW callbacks (ImGui_ImplGlfw_*Callback) and whether it
+// is editing a text field now (ImGui's io.WantTextInput).
+struct PanelCallbacks {
+    void (*key)(GLFWwindow*, int key, int scancode, int action, int mods) = nullptr;
+    void (*character)(GLFWwindow*, unsigned int codepoint) = nullptr;
+    void (*mouseButton)(GLFWwindow*, int button, int action, int mods) = nullptr;
+    void (*scroll)(GLFWwindow*, double x, double y) = nullptr;
+    void (*cursorEnter)(GLFWwindow*, int entered) = nullptr;
+    void (*focus)(GLFWwindow*, int focused) = nullptr;
+    std::function<bool()> editingText;
+};
+
 class GlfwInputBackend {
 public:
-    // Installs a scroll callback on `window` that chains to any callback set
-    // before (so install it before ImGui's, or forward with addScroll).
-    GlfwInputBackend(GLFWwindow* window, const Logger& logger, bool installScrollCallback = true);
+    // Installs the key, character, mouse-button, scroll, cursor-position,
+    // cursor-enter and focus callbacks of `window` (and restores none: the
+    // window goes away with the session).
+    GlfwInputBackend(GLFWwindow* window, const Logger& logger);
     ~GlfwInputBackend();
     GlfwInputBackend(const GlfwInputBackend&) = delete;
     GlfwInputBackend& operator=(const GlfwInputBackend&) = delete;
+
+    void setPanel(PanelCallbacks panel) { panel_ = std::move(panel); }
 
     // SDL_GameControllerDB-format mappings (glfwUpdateGamepadMappings). A
     // missing file is fine (nothing to add); a bad one is logged, false.
     bool loadGamepadMappings(const std::string& path);
 
-    void addScroll(double x, double y);  // wheel steps, from a scroll callback
-    InputSnapshot poll();                // also logs gamepads that come and go
+    // Any event queued since the last deliver() or discardPending().
+    bool hasPendingEvents() const { return !queue_.empty(); }
+    KeyboardRouter::Owner keyboardOwner() const { return router_.owner(); }
+
+    // The queued events in order, each at glfwGetTime() + clockOffset, then
+    // the polled gamepads and window at `time` (a change only if they
+    // changed). The caller then calls timeline.advance(time).
+    void deliver(InputTimeline& timeline, double time, double clockOffset);
+    // Drops what is queued (a replay drives the editor).
+    void discardPending() { queue_.clear(); }
+    // Call right after ImGui::NewFrame(): releases held back for the panel reach it now.
+    void panelFrameStarted();
+
+    // The callbacks, public for the C trampolines.
+    void onKey(int key, int scancode, int action, int mods);
+    void onCharacter(unsigned int codepoint);
+    void onMouseButton(int button, int action, int mods);
+    void onScroll(double x, double y);
+    void onCursor(double x, double y);
+    void onCursorEnter(int entered);
+    void onFocus(int focused);
 
 private:
+    void followPanel();  // hands the keyboard over when the panel starts or stops editing text
+    void releaseOnPanel(int key);
+    void pollDevices(InputTimeline& timeline, double time);
+
     GLFWwindow* window_;
     const Logger& logger_;
+    PanelCallbacks panel_;
+    KeyboardRouter router_;
+    InputEventQueue queue_;
     GamepadNormalizer normalizer_;
-    InputSnapshot previous_;
-    glm::vec2 scroll_{0.0f};
-    bool first_ = true;
     std::array<bool, 16> warnedNoMapping_{};
-    bool installed_ = false;
 };
 
 }  // namespace donut::input

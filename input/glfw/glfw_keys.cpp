@@ -2,6 +2,7 @@
 
 #include <GLFW/glfw3.h>
 
+#include <array>
 #include <string_view>
 #include <utility>
 
@@ -46,6 +47,17 @@ int glfwKeyCode(Key key) {
     for (const auto& n : kNamed)
         if (n.name == name) return n.code;
     return GLFW_KEY_UNKNOWN;
+}
+
+std::optional<Key> keyFromGlfw(int code) {
+    static const auto table = [] {
+        std::array<std::optional<Key>, GLFW_KEY_LAST + 1> t{};
+        for (int k = 0; k < keyCount(); ++k)
+            if (const int c = glfwKeyCode(Key(k)); c >= 0) t[std::size_t(c)] = Key(k);
+        return t;
+    }();
+    if (code < 0 || code > GLFW_KEY_LAST) return std::nullopt;
+    return table[std::size_t(code)];
 }
 
 }  // namespace donut::input

@@ -5,5 +5,6 @@
 namespace donut::input {
 
 int glfwKeyCode(Key key);  // GLFW_KEY_UNKNOWN (-1) if the core has a key GLFW lacks
+std::optional<Key> keyFromGlfw(int code);  // none for a key the core does not name
 
 }  // namespace donut::input
