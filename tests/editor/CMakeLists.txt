@@ -1,12 +1,12 @@
 # The editor: pure tests of the core driven through the input layer, and
 # GL tests running the real `donut` binary on replays (headless EGL, and one
-# in a window under Xvfb).
+# in a window under Xvfb) and in a window under Xvfb driven by xdotool.
 donut_add_tests(editor_tests KIND pure SOURCES
   editor_mouse_test.cpp editor_keyboard_gamepad_test.cpp editor_document_test.cpp editor_autosave_test.cpp
-  editor_camera_test.cpp
+  editor_camera_test.cpp editor_events_test.cpp
   LIBS donut_editor)
 
-donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp LIBS donut_engine)
+donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp editor_xdotool_gl_test.cpp LIBS donut_engine)
 add_dependencies(editor_gl_tests donut)
 target_compile_definitions(editor_gl_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
 find_program(DONUT_XVFB_RUN xvfb-run)
@@ -14,4 +14,10 @@ if(DONUT_XVFB_RUN)
   target_compile_definitions(editor_gl_tests PRIVATE DONUT_XVFB_RUN="${DONUT_XVFB_RUN}")
 else()
   message(WARNING "donut: xvfb-run not found (install xvfb): the windowed editor smoke test is left out")
+endif()
+find_program(DONUT_XDOTOOL xdotool)
+if(DONUT_XDOTOOL)
+  target_compile_definitions(editor_gl_tests PRIVATE DONUT_XDOTOOL="${DONUT_XDOTOOL}")
+else()
+  message(WARNING "donut: xdotool not found (scripts/setup installs it): the real-window key tests are left out")
 endif()

@@ -1,6 +1,8 @@
 // The real `donut` binary on committed traces: headless (EGL, offscreen) and,
 // once, in a window under Xvfb. Checks the saved net against values worked
 // out by hand and looks for the overlay and the gold surface in the picture.
+#include "editor_gl_support.h"
+
 #include "support/scratch_dir.h"
 
 #include "engine/control_net.h"
@@ -19,13 +21,9 @@
 #include <sys/wait.h>
 
 using namespace donut;
+using namespace donut::editor::gltest;
 
 namespace {
-
-// The default camera (config/render.json): yaw 30, pitch 35 degrees.
-const float yaw = glm::radians(30.0f), pitch = glm::radians(35.0f);
-const glm::vec3 cameraRight(-std::sin(yaw), std::cos(yaw), 0.0f);
-const glm::vec3 cameraUp(-std::sin(pitch) * std::cos(yaw), -std::sin(pitch) * std::sin(yaw), std::cos(pitch));
 
 struct Run {
     int exitCode = -1;
@@ -68,11 +66,6 @@ int goldPixels(const Image& image) {
             count += p[0] > 90 && p[0] > p[1] && p[1] > p[2] + 20;
         }
     return count;
-}
-
-void requireNear(const glm::vec3& a, const glm::vec3& b) {
-    INFO("(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z << ")");
-    REQUIRE(glm::length(a - b) < 1e-3f);
 }
 
 // The symmetric trace moves point 2 = (6, 6, 2) by 1 unit along the camera's

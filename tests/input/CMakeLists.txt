@@ -1,4 +1,4 @@
 donut_add_tests(input_tests KIND pure SOURCES
   bindings_file_test.cpp controls_test.cpp defaults_test.cpp gamepad_test.cpp input_system_test.cpp
-  legend_test.cpp modifiers_test.cpp trace_test.cpp triggers_test.cpp
+  input_timeline_test.cpp keyboard_router_test.cpp legend_test.cpp modifiers_test.cpp trace_test.cpp triggers_test.cpp
   LIBS donut_input donut_input_glfw)

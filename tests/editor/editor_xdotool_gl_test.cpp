@@ -1,0 +1,99 @@
+// The real GLFW path: the windowed editor under Xvfb, driven with XTEST key
+// events by xdotool (tests/editor/xdotool_keys.sh), each as fast as a tool
+// or a fast typist sends them (press and release about 12 ms apart). The
+// script waits for what the editor logs; this checks what it saved and said.
+#include "editor_gl_support.h"
+
+#include "support/scratch_dir.h"
+
+#include "engine/control_net.h"
+#include "engine/net_file.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+
+using namespace donut;
+using namespace donut::editor::gltest;
+
+#if defined(DONUT_XVFB_RUN) && defined(DONUT_XDOTOOL)
+namespace {
+
+struct Session {
+    int exitCode = -1;
+    std::filesystem::path dir;
+    std::vector<std::string> log;
+
+    long count(const std::string& text) const {
+        return std::count_if(log.begin(), log.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+    }
+    std::string logText() const {
+        std::string all;
+        for (const auto& l : log) all += l + "\n";
+        return all;
+    }
+};
+
+Session runScenario(const std::string& scenario) {
+    Session s;
+    s.dir = donut::test::scratchDir("editor_xdotool_" + scenario);
+    saveNet((s.dir / "start.json").string(), ControlNet::defaultDonut());
+    const std::string command = "'" DONUT_XVFB_RUN "' -a -s '-screen 0 1280x1024x24' bash '" +
+                                donut::test::sourcePath("tests/editor/xdotool_keys.sh").string() + "' '" DONUT_BINARY
+                                "' '" + s.dir.string() + "' " + scenario + " > '" + (s.dir / "script.txt").string() +
+                                "' 2>&1";
+    INFO(command);
+    const int status = std::system(command.c_str());
+    s.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(s.dir / "log.txt");
+    for (std::string line; std::getline(in, line);) s.log.push_back(line);
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("xdotool: a fast Tab selects - a held Up nudges - fast ctrl+s ctrl+z ctrl+s save the edit then the original") {
+    const Session s = runScenario("edit");
+    INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
+    REQUIRE(s.exitCode == 0);
+
+    // Tab selected point 0 and Up moved it along the camera's up, by at
+    // least the 0.2 s hold at 2 units per second.
+    const ControlNet original = ControlNet::defaultDonut();
+    const ControlNet first = loadNet((s.dir / "first.json").string());
+    const glm::vec3 moved = first.point(0) - original.point(0);
+    CHECK(glm::length(moved) > 0.3f);
+    CHECK(glm::dot(glm::normalize(moved), cameraUp) > 0.9999f);
+    for (int i = 1; i < original.pointCount(); ++i) {
+        INFO("point " << i);
+        REQUIRE(first.point(i) == original.point(i));
+    }
+    // ctrl+z undid the nudge (Ctrl seen at Z's moment: no axis lock), so
+    // the second save is the original net, exactly.
+    CHECK(s.count("undid nudge point 0") == 1);
+    CHECK(s.count("axis lock") == 0);
+    REQUIRE(loadNet((s.dir / "second.json").string()) == original);
+    CHECK(s.count("keyboard: panel") == 0);
+}
+
+TEST_CASE("xdotool: three fast right-bracket taps raise N by three - Tabs never give the panel the keyboard") {
+    const Session s = runScenario("keys");
+    INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
+    REQUIRE(s.exitCode == 0);
+    CHECK(s.count("tessellation level N = 34") == 1);
+    CHECK(s.count("tessellation level N = 35") == 1);
+    CHECK(s.count("tessellation level N = 36") == 1);
+    CHECK(s.count("tessellation level N =") == 3);
+    // Five Tabs from no selection select point 4, and the Up after them still
+    // reaches the editor: the panel never took the keyboard.
+    CHECK(s.count("moving point 4") == 1);
+    CHECK(s.count("moved point 4") == 1);
+    CHECK(s.count("keyboard: panel") == 0);
+}
+#endif

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Drives the real editor window with XTEST key events (xdotool), inside an X
+# display (run it under xvfb-run). Every step waits for what the editor logs
+# (with a generous limit), never for a fixed time; the one sleep is the
+# duration a key is held, which is an input.
+#
+#   xdotool_keys.sh DONUT_BINARY DIR SCENARIO
+#     DIR/start.json    the net to open (written by the test)
+#     DIR/log.txt       the editor's log
+#     edit:  Tab, held Up, ctrl+s (-> DIR/first.json), ctrl+z, ctrl+s (-> DIR/second.json)
+#     keys:  three fast ] taps, five fast Tabs, held Up
+set -euo pipefail
+
+binary=$1 dir=$2 scenario=$3
+log="$dir/log.txt"
+limit_s=60   # per step: far above what a loaded 2-core machine needs
+
+"$binary" --net "$dir/start.json" --tess 33 --size 1024x768 --save "$dir/saved.json" \
+  --autosave "$dir/autosave.json" > "$log" 2>&1 &
+editor=$!
+trap 'kill "$editor" 2>/dev/null || true' EXIT
+
+# wait_for TEXT [COUNT]: until the log has COUNT (default 1) lines with TEXT.
+wait_for() {
+  local text=$1 count=${2:-1} deadline=$((SECONDS + limit_s))
+  while [ "$(grep -cF -- "$text" "$log" || true)" -lt "$count" ]; do
+    if ! kill -0 "$editor" 2>/dev/null; then echo "xdotool_keys: the editor exited while waiting for '$text'" >&2; exit 1; fi
+    if [ $SECONDS -ge $deadline ]; then echo "xdotool_keys: no '$text' (x$count) in the log after ${limit_s} s" >&2; exit 1; fi
+    sleep 0.05
+  done
+}
+
+# hold_up N: Up down until the editor says it moves a point (its Nth move),
+# a short hold, Up up, until it says the move is finished. The test reads
+# which point moved from the log.
+hold_up() {
+  local n=$1
+  xdotool keydown Up
+  wait_for "moving point" "$n"
+  sleep 0.2  # the hold duration (an input): the move is at least 0.4 units at 2 units/s
+  xdotool keyup Up
+  wait_for "moved point" "$n"
+}
+
+wait_for "editor window on"
+window=$(xdotool search --sync --name "donut editor" | head -n 1)
+# No window manager: XTEST keys go to the window with the input focus.
+xdotool windowfocus --sync "$window"
+xdotool mousemove --sync 1000 740  # a corner of the scene, away from the panel and the donut
+
+case $scenario in
+  edit)
+    xdotool key Tab
+    hold_up 1
+    xdotool key ctrl+s
+    wait_for "saved $dir/saved.json" 1
+    cp "$dir/saved.json" "$dir/first.json"
+    xdotool key ctrl+z
+    wait_for "undid nudge point 0"
+    xdotool key ctrl+s
+    wait_for "saved $dir/saved.json" 2
+    cp "$dir/saved.json" "$dir/second.json"
+    ;;
+  keys)
+    xdotool key bracketright bracketright bracketright
+    wait_for "tessellation level N = 36"
+    xdotool key Tab Tab Tab Tab Tab
+    hold_up 1
+    ;;
+  *) echo "xdotool_keys: unknown scenario '$scenario'" >&2; exit 2 ;;
+esac
