@@ -6,6 +6,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <algorithm>
 #include <vector>
 
 namespace donut::input {
@@ -41,6 +42,23 @@ public:
     std::vector<InputEvent> take() {
         std::vector<InputEvent> taken;
         taken.swap(events_);
+        return taken;
+    }
+    // The same for events stamped when they were dispatched (GLFW), which can
+    // be a whole slow frame after they happened; `since`: when the previous
+    // batch was taken, the earliest any of these can have happened. A release
+    // moves as early as the order allows (to the event before it, or
+    // `since`), so a key counts as held only for what is known: a quick tap
+    // that spans a slow frame stays a tap instead of a hold that fires a
+    // repeat, and a repeat or a nudge stops at most a frame early.
+    std::vector<InputEvent> take(double since) {
+        std::vector<InputEvent> taken = take();
+        double before = since;
+        for (InputEvent& e : taken) {
+            const bool release = (e.kind == InputEvent::Kind::key || e.kind == InputEvent::Kind::mouseButton) && !e.down;
+            e.time = release ? before : std::max(e.time, before);
+            before = e.time;
+        }
         return taken;
     }
     void clear() { events_.clear(); }

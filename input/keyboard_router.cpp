@@ -4,58 +4,72 @@
 
 namespace donut::input {
 
-KeyboardRouter::Route KeyboardRouter::route(int key, Action action) {
-    const bool editorHas = editorDown_.count(key) > 0, panelHas = panelDown_.count(key) > 0;
+KeyboardRouter::Route KeyboardRouter::route(int key, Action action) { return {toEditor(key, action), toPanel(key, action)}; }
+
+bool KeyboardRouter::toEditor(int key, Action action) {
+    const bool down = editorDown_.count(key) > 0;
     switch (action) {
         case Action::press:
-            if (editorHas) return Route::dropped;  // down already: a repeat in disguise
-            if (panelHas) {
-                // Pressed again before the panel saw its release: one long press to the panel.
+            if (down || owner_ != Owner::editor) return false;  // a press while down is a repeat in disguise
+            editorDown_.insert(key);
+            return true;
+        case Action::repeat: return false;
+        case Action::release: return editorDown_.erase(key) > 0;
+    }
+    return false;
+}
+
+KeyboardRouter::ToPanel KeyboardRouter::toPanel(int key, Action action) {
+    const bool down = panelDown_.count(key) > 0;
+    switch (action) {
+        case Action::press:
+            if (down) {
+                // Pressed again before the panel saw the release: one long press there.
                 std::erase(heldBack_, key);
-                return Route::panel;
+                return ToPanel::now;
             }
-            if (owner_ == Owner::editor) {
-                editorDown_.insert(key);
-                return Route::editor;
-            }
+            if (owner_ != Owner::panel && !shared_.count(key)) return ToPanel::no;
             panelDown_.insert(key);
             unseen_.insert(key);
-            return Route::panel;
-        case Action::repeat: return panelHas ? Route::panel : Route::dropped;
+            return ToPanel::now;
+        case Action::repeat: return down ? ToPanel::now : ToPanel::no;
         case Action::release:
-            if (editorHas) {
-                editorDown_.erase(key);
-                return Route::editor;
-            }
-            if (!panelHas) return Route::dropped;
-            if (unseen_.count(key)) {
+            if (!down) return ToPanel::no;
+            if (unseen_.count(key) || clickUnseen_) {
                 if (std::find(heldBack_.begin(), heldBack_.end(), key) == heldBack_.end()) heldBack_.push_back(key);
-                return Route::heldBack;
+                return ToPanel::heldBack;
             }
             panelDown_.erase(key);
-            return Route::panel;
+            return ToPanel::now;
     }
-    return Route::dropped;
+    return ToPanel::no;
 }
 
 std::vector<int> KeyboardRouter::handOver(Owner next) {
     if (next == owner_) return {};
-    std::set<int>& held = owner_ == Owner::editor ? editorDown_ : panelDown_;
-    std::vector<int> released(held.begin(), held.end());
-    held.clear();
-    if (owner_ == Owner::panel) {
-        unseen_.clear();
-        heldBack_.clear();
+    std::vector<int> released;
+    if (owner_ == Owner::editor) {
+        released.assign(editorDown_.begin(), editorDown_.end());
+        editorDown_.clear();
+    } else {
+        for (int key : panelDown_)
+            if (!shared_.count(key)) released.push_back(key);
+        for (int key : released) {
+            panelDown_.erase(key);
+            unseen_.erase(key);
+            std::erase(heldBack_, key);
+        }
     }
     owner_ = next;
     return released;
 }
 
-std::vector<int> KeyboardRouter::panelFrameStarted() {
+std::vector<int> KeyboardRouter::panelFrameDone() {
     std::vector<int> released;
     released.swap(heldBack_);
     for (int key : released) panelDown_.erase(key);
     unseen_.clear();
+    clickUnseen_ = false;
     return released;
 }
 

@@ -150,6 +150,10 @@ private:
         }
         if (!replay_ || replay_->done) {
             if (!live) return false;
+            // The loop draws after every step: by the third, two frames are
+            // on screen and the panel's widgets have their places. Tools that
+            // drive the window (tests/editor/xdotool_keys.sh) wait for this.
+            if (++liveSteps_ == 3) log_.info("window ready for input");
             const double time = liveTime - liveStart_;
             timeline_.setFilter(maskForUi);
             live->deliver(timeline_, time, -liveStart_);
@@ -235,9 +239,9 @@ private:
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
-            devices.panelFrameStarted();
             panel.draw(editor_, input_, stats, autosave_, log_);
             ImGui::Render();
+            devices.panelFrameDone();
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         };
         if (!replay_) liveStart_ = glfwGetTime();
@@ -309,6 +313,7 @@ private:
     std::ofstream record_;
     std::optional<input::TraceRecorder> recorder_;
     double liveStart_ = 0.0;
+    int liveSteps_ = 0;
     ScreenshotNamer namer_;
 };
 

@@ -61,7 +61,11 @@ void setCallbacks(GLFWwindow* window, bool installed) {
 
 }  // namespace
 
-GlfwInputBackend::GlfwInputBackend(GLFWwindow* window, const Logger& logger) : window_(window), logger_(logger) {
+GlfwInputBackend::GlfwInputBackend(GLFWwindow* window, const Logger& logger)
+    : window_(window), logger_(logger), lastDelivered_(glfwGetTime()),
+      // The panel needs the modifiers for its clicks (ctrl+click on a slider types a value).
+      router_({GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT, GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_ALT,
+               GLFW_KEY_RIGHT_ALT, GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER}) {
     backends()[window] = this;
     setCallbacks(window, true);
 }
@@ -117,16 +121,10 @@ void GlfwInputBackend::onKey(int key, int scancode, int action, int mods) {
     }
     using A = KeyboardRouter::Action;
     const A a = action == GLFW_PRESS ? A::press : action == GLFW_RELEASE ? A::release : A::repeat;
-    switch (router_.route(key, a)) {
-        case KeyboardRouter::Route::editor:
-            if (const auto k = keyFromGlfw(key)) queue_.push(InputEvent::keyChange(glfwGetTime(), *k, a == A::press));
-            break;
-        case KeyboardRouter::Route::panel:
-            if (panel_.key) panel_.key(window_, key, scancode, action, mods);
-            break;
-        case KeyboardRouter::Route::heldBack:
-        case KeyboardRouter::Route::dropped: break;
-    }
+    const KeyboardRouter::Route route = router_.route(key, a);
+    if (route.editor)
+        if (const auto k = keyFromGlfw(key)) queue_.push(InputEvent::keyChange(glfwGetTime(), *k, a == A::press));
+    if (route.panel == KeyboardRouter::ToPanel::now && panel_.key) panel_.key(window_, key, scancode, action, mods);
 }
 
 void GlfwInputBackend::onCharacter(unsigned int codepoint) {
@@ -138,6 +136,7 @@ void GlfwInputBackend::onMouseButton(int button, int action, int mods) {
     // The panel always sees the mouse (a click outside a field ends its
     // editing); the session masks what ImGui wants from the editor.
     if (panel_.mouseButton) panel_.mouseButton(window_, button, action, mods);
+    if (action == GLFW_PRESS) router_.panelClicked();
     if (button >= GLFW_MOUSE_BUTTON_1 && button < GLFW_MOUSE_BUTTON_1 + int(kMouseButtonCount) && action != GLFW_REPEAT)
         queue_.push(InputEvent::button(glfwGetTime(), MouseButton(button - GLFW_MOUSE_BUTTON_1), action == GLFW_PRESS));
 }
@@ -159,18 +158,20 @@ void GlfwInputBackend::onFocus(int focused) {
     if (panel_.focus) panel_.focus(window_, focused);
 }
 
-void GlfwInputBackend::panelFrameStarted() {
-    for (int key : router_.panelFrameStarted()) releaseOnPanel(key);
+void GlfwInputBackend::panelFrameDone() {
+    for (int key : router_.panelFrameDone()) releaseOnPanel(key);
 }
 
 // --- between frames
 
 void GlfwInputBackend::deliver(InputTimeline& timeline, double time, double clockOffset) {
     followPanel();  // the panel stopped (or started) editing without a key event
-    for (InputEvent e : queue_.take()) {
+    const double now = glfwGetTime();
+    for (InputEvent e : queue_.take(lastDelivered_)) {
         e.time += clockOffset;
         timeline.apply(e);
     }
+    lastDelivered_ = now;
     pollDevices(timeline, time);
 }
 

@@ -56,14 +56,16 @@ public:
     bool hasPendingEvents() const { return !queue_.empty(); }
     KeyboardRouter::Owner keyboardOwner() const { return router_.owner(); }
 
-    // The queued events in order, each at glfwGetTime() + clockOffset, then
-    // the polled gamepads and window at `time` (a change only if they
-    // changed). The caller then calls timeline.advance(time).
+    // The queued events in order, each at its glfwGetTime() + clockOffset
+    // (releases as early as known: InputEventQueue::take), then the polled
+    // gamepads and window at `time` (a change only if they changed). The
+    // caller then calls timeline.advance(time).
     void deliver(InputTimeline& timeline, double time, double clockOffset);
     // Drops what is queued (a replay drives the editor).
     void discardPending() { queue_.clear(); }
-    // Call right after ImGui::NewFrame(): releases held back for the panel reach it now.
-    void panelFrameStarted();
+    // Call after ImGui::Render(): releases held back for the panel (a key
+    // pressed and released before its frame) reach it now.
+    void panelFrameDone();
 
     // The callbacks, public for the C trampolines.
     void onKey(int key, int scancode, int action, int mods);
@@ -81,6 +83,7 @@ private:
 
     GLFWwindow* window_;
     const Logger& logger_;
+    double lastDelivered_;  // glfwGetTime() when the last batch was taken
     PanelCallbacks panel_;
     KeyboardRouter router_;
     InputEventQueue queue_;

@@ -9,6 +9,7 @@
 #     DIR/log.txt       the editor's log
 #     edit:  Tab, held Up, ctrl+s (-> DIR/first.json), ctrl+z, ctrl+s (-> DIR/second.json)
 #     keys:  three fast ] taps, five fast Tabs, held Up
+#     panel: ctrl+click on the panel's N slider (a text field then), ] 4 0 Enter, Tab, held Up
 set -euo pipefail
 
 binary=$1 dir=$2 scenario=$3
@@ -37,12 +38,12 @@ hold_up() {
   local n=$1
   xdotool keydown Up
   wait_for "moving point" "$n"
-  sleep 0.2  # the hold duration (an input): the move is at least 0.4 units at 2 units/s
+  sleep 0.3  # the hold duration (an input; 0.6 units at 2 units/s when frames are quick)
   xdotool keyup Up
   wait_for "moved point" "$n"
 }
 
-wait_for "editor window on"
+wait_for "window ready for input"
 window=$(xdotool search --sync --name "donut editor" | head -n 1)
 # No window manager: XTEST keys go to the window with the input focus.
 xdotool windowfocus --sync "$window"
@@ -65,6 +66,19 @@ case $scenario in
     xdotool key bracketright bracketright bracketright
     wait_for "tessellation level N = 36"
     xdotool key Tab Tab Tab Tab Tab
+    hold_up 1
+    ;;
+  panel)
+    # The N slider is the panel's first widget (the panel opens at 10, 10;
+    # no autosave offer above it with a fresh autosave path).
+    xdotool mousemove --window "$window" --sync 120 66
+    xdotool keydown ctrl click 1 keyup ctrl
+    wait_for "keyboard: panel"
+    xdotool key bracketright 4 0 Return  # ] is no digit: the field drops it, and the editor never sees it
+    wait_for "tessellation level N = 40"
+    wait_for "keyboard: editor"
+    xdotool mousemove --sync 1000 740
+    xdotool key Tab
     hold_up 1
     ;;
   *) echo "xdotool_keys: unknown scenario '$scenario'" >&2; exit 2 ;;

@@ -229,6 +229,38 @@ TEST_CASE("timeline: the queue coalesces cursor motion between other events", "[
     CHECK(queue.empty());
 }
 
+TEST_CASE("timeline: events stamped late by a slow frame count a key as held only for what is known", "[input][timeline]") {
+    // A frame took 0.6 s: GLFW dispatched a tap's press at 0.9 and its release
+    // (which happened at about 0.31) at 1.5, after the next frame at 0.9.
+    InputEventQueue first, second;
+    first.push(InputEvent::keyChange(0.9, key("tab"), true));
+    const auto pressBatch = first.take(0.3);
+    REQUIRE(pressBatch.size() == 1);
+    CHECK(pressBatch[0].time == 0.9);  // a press keeps its stamp: the latest it can have been
+    second.push(InputEvent::cursor(1.5, {10.0f, 0.0f}));
+    second.push(InputEvent::keyChange(1.5, key("tab"), false));
+    second.push(InputEvent::keyChange(1.5, key("space"), true));
+    second.push(InputEvent::keyChange(1.5, key("space"), false));
+    const auto releaseBatch = second.take(0.9);
+    REQUIRE(releaseBatch.size() == 4);
+    CHECK(releaseBatch[1].time == 1.5);  // after the motion before it: order is kept
+    CHECK(releaseBatch[3].time == 1.5);
+    InputEventQueue alone;
+    alone.push(InputEvent::keyChange(1.5, key("tab"), false));
+    const auto release = alone.take(0.9);
+    REQUIRE(release.size() == 1);
+    CHECK(release[0].time == 0.9);  // as early as the batch allows
+
+    // Fed so, the tap fires once: no phantom repeat at 0.9 + 0.4.
+    Fed fed;
+    fed.timeline.advance(0.3);
+    fed.timeline.apply(pressBatch[0]);
+    fed.timeline.advance(0.9);
+    fed.timeline.apply(release[0]);
+    fed.timeline.advance(1.5);
+    CHECK(fed.fired["step"] == 1);
+}
+
 TEST_CASE("timeline: what time alone can change is reported for an idle loop", "[input][timeline]") {
     Fed fed;
     fed.timeline.advance(0.0);
