@@ -8,15 +8,15 @@
 #include "input/trace.h"
 
 #include "engine/atomic_file.h"
+#include "support/key_trace.h"
 #include "support/scratch_dir.h"
-
-#include <fmt/format.h>
 
 #include <filesystem>
 
 using namespace donut;
 using namespace donut::editor;
 using namespace donut::editor::test;
+using namespace donut::test;  // keyTrace, tap, xdotoolChord
 
 namespace {
 
@@ -38,41 +38,21 @@ struct TimedEditor : EditorDriver {
 };
 
 // Tab at 0.1 s, Right held 0.25 .. 0.75 s (a 1 unit nudge of point 0 along
-// world +y), then ctrl+z as xdotool types it (each key 12 ms after the
-// last), then Z alone, all shorter than most steps below.
-const char* kUndoThenLock = R"({"t": 0, "device": "keyboard"}
-{"t": 0.1, "device": "keyboard", "keys": ["tab"]}
-{"t": 0.105, "device": "keyboard"}
-{"t": 0.25, "device": "keyboard", "keys": ["right"]}
-{"t": 0.75, "device": "keyboard"}
-{"t": 1.0, "device": "keyboard", "keys": ["left_control"]}
-{"t": 1.012, "device": "keyboard", "keys": ["left_control", "z"]}
-{"t": 1.024, "device": "keyboard", "keys": ["left_control"]}
-{"t": 1.036, "device": "keyboard"}
-{"t": 1.5, "device": "keyboard", "keys": ["z"]}
-{"t": 1.512, "device": "keyboard"}
-{"t": 2.0, "device": "keyboard"}
-)";
+// world +y), then ctrl+z as xdotool types it, then Z alone, all shorter than
+// most steps below.
+const std::string kUndoThenLock =
+    keyTrace(std::vector<KeyLine>{{0.0, {}}} + tap(0.1, "tab") + std::vector<KeyLine>{{0.25, {"right"}}, {0.75, {}}} +
+             xdotoolChord(1.0, "left_control", "z") + tap(1.5, "z") + std::vector<KeyLine>{{2.0, {}}});
 
 std::string heldBracket(double from, double to) {
-    return fmt::format(R"({{"t": 0, "device": "keyboard"}}
-{{"t": {}, "device": "keyboard", "keys": ["right_bracket"]}}
-{{"t": {}, "device": "keyboard"}}
-{{"t": {}, "device": "keyboard"}}
-)",
-                       from, to, to + 0.5);
+    return keyTrace({{0.0, {}}, {from, {"right_bracket"}}, {to, {}}, {to + 0.5, {}}});
 }
 
 }  // namespace
 
 TEST_CASE("replay: a 5 ms Tab tap inside one 0.1 s step selects a point") {
     TimedEditor d;
-    d.replay(R"({"t": 0, "device": "keyboard"}
-{"t": 0.132, "device": "keyboard", "keys": ["tab"]}
-{"t": 0.137, "device": "keyboard"}
-{"t": 0.3, "device": "keyboard"}
-)",
-             0.1);
+    d.replay(keyTrace({{0.0, {}}, {0.132, {"tab"}}, {0.137, {}}, {0.3, {}}}), 0.1);
     REQUIRE(d.editor.selected() == 0);
 }
 

@@ -6,6 +6,8 @@
 #include "input/input_timeline.h"
 #include "input/trace.h"
 
+#include "support/key_trace.h"
+
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
@@ -17,6 +19,7 @@
 using namespace donut;
 using namespace donut::input;
 using namespace donut::input::test;
+using namespace donut::test;  // keyTrace, tap, xdotoolChord
 
 namespace {
 
@@ -280,11 +283,7 @@ TEST_CASE("timeline: what time alone can change is reported for an idle loop", "
 }
 
 TEST_CASE("timeline replay: a 5 ms tap inside one 0.1 s step fires", "[input][timeline][trace]") {
-    const std::string trace = R"({"t": 0, "device": "keyboard"}
-{"t": 0.132, "device": "keyboard", "keys": ["space"]}
-{"t": 0.137, "device": "keyboard"}
-{"t": 0.3, "device": "keyboard"}
-)";
+    const std::string trace = keyTrace({{0.0, {}}, {0.132, {"space"}}, {0.137, {}}, {0.3, {}}});
     CHECK(replayFired(trace, 0.1)["jump"] == 1);
     CHECK(replayFired(trace, 1.0)["jump"] == 1);
     // The step snapshot alone (TracePlayer::next) never sees it.
@@ -294,15 +293,8 @@ TEST_CASE("timeline replay: a 5 ms tap inside one 0.1 s step fires", "[input][ti
 }
 
 TEST_CASE("timeline replay: Ctrl+Z and Z are told apart at any step", "[input][timeline][trace]") {
-    const std::string trace = R"({"t": 0, "device": "keyboard"}
-{"t": 0.10, "device": "keyboard", "keys": ["left_control"]}
-{"t": 0.112, "device": "keyboard", "keys": ["left_control", "z"]}
-{"t": 0.124, "device": "keyboard", "keys": ["left_control"]}
-{"t": 0.136, "device": "keyboard"}
-{"t": 0.5, "device": "keyboard", "keys": ["z"]}
-{"t": 0.512, "device": "keyboard"}
-{"t": 0.6, "device": "keyboard"}
-)";
+    const std::string trace = keyTrace(std::vector<KeyLine>{{0.0, {}}} + xdotoolChord(0.1, "left_control", "z") +
+                                       tap(0.5, "z") + std::vector<KeyLine>{{0.6, {}}});
     for (const double step : {1.0 / 240.0, 1.0 / 60.0, 0.1, 0.25, 1.0}) {
         INFO("step " << step);
         auto fired = replayFired(trace, step);
@@ -312,11 +304,7 @@ TEST_CASE("timeline replay: Ctrl+Z and Z are told apart at any step", "[input][t
 }
 
 TEST_CASE("timeline replay: held repeats count the same at every step", "[input][timeline][trace]") {
-    const std::string trace = R"({"t": 0, "device": "keyboard"}
-{"t": 0.25, "device": "keyboard", "keys": ["tab"]}
-{"t": 1.2, "device": "keyboard"}
-{"t": 1.5, "device": "keyboard"}
-)";
+    const std::string trace = keyTrace({{0.0, {}}, {0.25, {"tab"}}, {1.2, {}}, {1.5, {}}});
     for (const double step : {1.0 / 60.0, 1.0 / 10.0, 1.0 / 5.0, 0.5})
         CHECK(replayFired(trace, step)["step"] == 5);
 }
