@@ -55,6 +55,7 @@ const char* toString(AxisLock lock) {
 Editor::Editor(ControlNet net, EditorSettings settings, const Logger& log)
     : log_(log), settings_(std::move(settings)), net_(std::move(net)), level_(settings_.level),
       display_(DisplaySettings::fromConfig(settings_.config)) {
+    display_.exactDraw = settings_.exactDraw;
     setMaxLevel(settings_.maxLevel);
     setLevel(settings_.level);
     frameCamera();
@@ -63,6 +64,11 @@ Editor::Editor(ControlNet net, EditorSettings settings, const Logger& log)
 void Editor::say(LogLevel level, const std::string& message) {
     status_ = message;
     log_.log(level, message);
+}
+
+void Editor::sayMoved(int point) {
+    const glm::vec3 p = net_.point(point);
+    say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f})", point, p.x, p.y, p.z));
 }
 
 // --- selection
@@ -217,8 +223,7 @@ void Editor::finishGrab() {
     grab_.reset();
     if (g.moved) {
         commit(std::move(g.before), fmt::format("move point {}", g.point));
-        say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f})", g.point, net_.point(g.point).x,
-                                        net_.point(g.point).y, net_.point(g.point).z));
+        sayMoved(g.point);
     }
 }
 
@@ -250,9 +255,8 @@ void Editor::endNudge() {
     if (!nudge_) return;
     Nudge n = std::move(*nudge_);
     nudge_.reset();
-    const glm::vec3 p = net_.point(n.point);
     commit(std::move(n.before), fmt::format("nudge point {}", n.point));
-    say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f})", n.point, p.x, p.y, p.z));
+    sayMoved(n.point);
 }
 
 bool Editor::setPointPosition(int point, const glm::vec3& position) {

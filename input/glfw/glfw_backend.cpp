@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <map>
+#include <utility>
 
 namespace donut::input {
 namespace {
@@ -111,12 +112,13 @@ void GlfwInputBackend::followPanel() {
 
 void GlfwInputBackend::releaseOnPanel(int key) {
     if (panel_.key) panel_.key(window_, key, glfwGetKeyScancode(key), GLFW_RELEASE, 0);
+    panelInput_ = true;
 }
 
 void GlfwInputBackend::onKey(int key, int scancode, int action, int mods) {
     followPanel();
     if (key == GLFW_KEY_UNKNOWN) {  // no key code: only text editing can use it
-        if (router_.owner() == KeyboardRouter::Owner::panel && panel_.key) panel_.key(window_, key, scancode, action, mods);
+        if (router_.owner() == KeyboardRouter::Owner::panel) toPanel(panel_.key, key, scancode, action, mods);
         return;
     }
     using A = KeyboardRouter::Action;
@@ -124,38 +126,38 @@ void GlfwInputBackend::onKey(int key, int scancode, int action, int mods) {
     const KeyboardRouter::Route route = router_.route(key, a);
     if (route.editor)
         if (const auto k = keyFromGlfw(key)) queue_.push(InputEvent::keyChange(glfwGetTime(), *k, a == A::press));
-    if (route.panel == KeyboardRouter::ToPanel::now && panel_.key) panel_.key(window_, key, scancode, action, mods);
+    if (route.panel == KeyboardRouter::ToPanel::now) toPanel(panel_.key, key, scancode, action, mods);
 }
 
 void GlfwInputBackend::onCharacter(unsigned int codepoint) {
     followPanel();
-    if (router_.owner() == KeyboardRouter::Owner::panel && panel_.character) panel_.character(window_, codepoint);
+    if (router_.owner() == KeyboardRouter::Owner::panel) toPanel(panel_.character, codepoint);
 }
 
 void GlfwInputBackend::onMouseButton(int button, int action, int mods) {
     // The panel always sees the mouse (a click outside a field ends its
     // editing); the session masks what ImGui wants from the editor.
-    if (panel_.mouseButton) panel_.mouseButton(window_, button, action, mods);
+    toPanel(panel_.mouseButton, button, action, mods);
     if (action == GLFW_PRESS) router_.panelClicked();
     if (button >= GLFW_MOUSE_BUTTON_1 && button < GLFW_MOUSE_BUTTON_1 + int(kMouseButtonCount) && action != GLFW_REPEAT)
         queue_.push(InputEvent::button(glfwGetTime(), MouseButton(button - GLFW_MOUSE_BUTTON_1), action == GLFW_PRESS));
 }
 
 void GlfwInputBackend::onScroll(double x, double y) {
-    if (panel_.scroll) panel_.scroll(window_, x, y);
+    toPanel(panel_.scroll, x, y);
     queue_.push(InputEvent::scroll(glfwGetTime(), {float(x), float(y)}));
 }
 
 void GlfwInputBackend::onCursor(double x, double y) { queue_.push(InputEvent::cursor(glfwGetTime(), {float(x), float(y)})); }
 
 void GlfwInputBackend::onCursorEnter(int entered) {
-    if (panel_.cursorEnter) panel_.cursorEnter(window_, entered);
+    toPanel(panel_.cursorEnter, entered);
 }
 
 void GlfwInputBackend::onFocus(int focused) {
     // Losing the focus, GLFW has already released every key and button
     // through the callbacks above.
-    if (panel_.focus) panel_.focus(window_, focused);
+    toPanel(panel_.focus, focused);
 }
 
 void GlfwInputBackend::panelFrameDone() {
@@ -164,18 +166,21 @@ void GlfwInputBackend::panelFrameDone() {
 
 // --- between frames
 
-void GlfwInputBackend::deliver(InputTimeline& timeline, double time, double clockOffset) {
+bool GlfwInputBackend::deliver(InputTimeline& timeline, double time, double clockOffset) {
     followPanel();  // the panel stopped (or started) editing without a key event
     const double now = glfwGetTime();
-    for (InputEvent e : queue_.take(lastDelivered_)) {
+    const std::vector<InputEvent> events = queue_.take(lastDelivered_);
+    for (InputEvent e : events) {
         e.time += clockOffset;
         timeline.apply(e);
     }
     lastDelivered_ = now;
-    pollDevices(timeline, time);
+    const bool panelGotInput = std::exchange(panelInput_, false);
+    const bool polledChange = pollDevices(timeline, time);
+    return !events.empty() || panelGotInput || polledChange;
 }
 
-void GlfwInputBackend::pollDevices(InputTimeline& timeline, double time) {
+bool GlfwInputBackend::pollDevices(InputTimeline& timeline, double time) {
     InputSnapshot s = timeline.state();
     // The cursor where it is now (also before it has ever moved).
     double x = 0.0, y = 0.0;
@@ -219,7 +224,9 @@ void GlfwInputBackend::pollDevices(InputTimeline& timeline, double time) {
         normalizer_.forget(pad.id);
         warnedNoMapping_[std::size_t(pad.id)] = false;
     }
-    if (s != timeline.state()) timeline.change(time, s);
+    if (s == timeline.state()) return false;
+    timeline.change(time, s);
+    return true;
 }
 
 }  // namespace donut::input

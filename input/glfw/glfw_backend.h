@@ -52,17 +52,23 @@ public:
     // missing file is fine (nothing to add); a bad one is logged, false.
     bool loadGamepadMappings(const std::string& path);
 
-    // Any event queued since the last deliver() or discardPending().
-    bool hasPendingEvents() const { return !queue_.empty(); }
+    // Anything arrived since the last deliver() or discardPending(): an
+    // event for the editor, or one forwarded to the panel (the panel needs a
+    // frame to show it).
+    bool hasPendingEvents() const { return !queue_.empty() || panelInput_; }
     KeyboardRouter::Owner keyboardOwner() const { return router_.owner(); }
 
     // The queued events in order, each at its glfwGetTime() + clockOffset
     // (releases as early as known: InputEventQueue::take), then the polled
     // gamepads and window at `time` (a change only if they changed). The
-    // caller then calls timeline.advance(time).
-    void deliver(InputTimeline& timeline, double time, double clockOffset);
+    // caller then calls timeline.advance(time). True when anything arrived
+    // (hasPendingEvents(), a gamepad or window change): the picture may change.
+    bool deliver(InputTimeline& timeline, double time, double clockOffset);
     // Drops what is queued (a replay drives the editor).
-    void discardPending() { queue_.clear(); }
+    void discardPending() {
+        queue_.clear();
+        panelInput_ = false;
+    }
     // Call after ImGui::Render(): releases held back for the panel (a key
     // pressed and released before its frame) reach it now.
     void panelFrameDone();
@@ -78,8 +84,14 @@ public:
 
 private:
     void followPanel();  // hands the keyboard over when the panel starts or stops editing text
+    template <class Callback, class... Args>
+    void toPanel(Callback callback, Args... args) {
+        if (!callback) return;
+        callback(window_, args...);
+        panelInput_ = true;
+    }
     void releaseOnPanel(int key);
-    void pollDevices(InputTimeline& timeline, double time);
+    bool pollDevices(InputTimeline& timeline, double time);  // true: something changed
 
     GLFWwindow* window_;
     const Logger& logger_;
@@ -87,6 +99,7 @@ private:
     PanelCallbacks panel_;
     KeyboardRouter router_;
     InputEventQueue queue_;
+    bool panelInput_ = false;  // something went to the panel since the last deliver()
     GamepadNormalizer normalizer_;
     std::array<bool, 16> warnedNoMapping_{};
 };

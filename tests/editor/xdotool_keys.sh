@@ -19,7 +19,14 @@ limit_s=60   # per step: far above what a loaded 2-core machine needs
 "$binary" --net "$dir/start.json" --tess 33 --size 1024x768 --save "$dir/saved.json" \
   --autosave "$dir/autosave.json" > "$log" 2>&1 &
 editor=$!
-trap 'kill "$editor" 2>/dev/null || true' EXIT
+# SIGTERM ends the editor cleanly (it finishes its frame and saves to --save):
+# let it, before xvfb-run takes the display away.
+stop_editor() {
+  kill "$editor" 2>/dev/null || return 0
+  for _ in $(seq 1 200); do kill -0 "$editor" 2>/dev/null || return 0; sleep 0.05; done
+  kill -9 "$editor" 2>/dev/null || true
+}
+trap stop_editor EXIT
 
 # wait_for TEXT [COUNT]: until the log has COUNT (default 1) lines with TEXT.
 wait_for() {
