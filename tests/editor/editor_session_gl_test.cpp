@@ -93,11 +93,14 @@ TEST_CASE("signal: SIGTERM mid-nudge ends the editor with exit 0, keeping the ed
                                  " --exit-after-replay --autosave '' --save " + quoted(net) + " --frame-stats " +
                                  quoted(stats) + " --record " + quoted(record) + " > " + quoted(dir / "log.txt") + " 2>&1");
     REQUIRE(pid > 0);
-    // The recording is flushed every step: once it shows Right held, the
-    // nudge is under way. (Bounded: a broken editor fails here, not hangs.)
+    // The editor logs the nudge's first move: from then on it is under way.
+    // (The recording shows Right held a step earlier, at the key's own
+    // moment, before any time has passed.) Bounded: a broken editor fails
+    // here, not hangs.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!fileContains(record, "\"right\"") && std::chrono::steady_clock::now() < deadline)
+    while (!fileContains(dir / "log.txt", "moving point 0") && std::chrono::steady_clock::now() < deadline)
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    REQUIRE(fileContains(dir / "log.txt", "moving point 0"));
     REQUIRE(fileContains(record, "\"right\""));
     REQUIRE(kill(pid, SIGTERM) == 0);
     int status = 0;
