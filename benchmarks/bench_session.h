@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -51,7 +52,9 @@ struct BenchSession {
 BenchSession& session();
 
 // The benchmark loop: run() once per iteration, each timed by wall clock
-// (manual time); returns the seconds timed in all.
+// (manual time); returns the seconds timed in all. Without a positive, finite
+// time every rate of the row would be infinite or NaN, which the JSON must
+// never carry: the row is skipped with the reason instead.
 template <class F>
 double timeIterations(benchmark::State& state, F&& run) {
     double timed = 0.0;
@@ -62,6 +65,8 @@ double timeIterations(benchmark::State& state, F&& run) {
         state.SetIterationTime(s);
         timed += s;
     }
+    if (!(timed > 0.0 && timed < std::numeric_limits<double>::infinity()))
+        state.SkipWithError(("no time measured (" + std::to_string(timed) + " s): no rate reported").c_str());
     return timed;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The evaluated surface as a closed polygon mesh: one vertex per unique grid
-// vertex, unit normals along +-(t_u x t_v) oriented out of the donut, and
+// vertex, unit normals along +-(t_u x t_v) oriented out of the donut (at
+// singular points the limit of the surface around them), and
 // quads wound so that their geometric normals agree with the vertex normals.
 #include "control_net.h"
 #include "surface_samples.h"
@@ -31,11 +32,26 @@ float outwardOrientation(const SurfaceSamples& samples);
 // (cheap enough to call whenever the net changes).
 float netOrientation(const ControlNet& net);
 
+// The unit direction of t_u x t_v at every grid vertex by robust_normal.h's
+// rule (not yet oriented outward). At a singular vertex (a tangent that is
+// rounding noise, or parallel tangents) the limit of the neighbouring surface:
+// the normals of the nearest regular vertices on the grid. Never NaN or zero.
+std::vector<glm::vec3> gridNormals(const SurfaceSamples& samples);
+
+// Normals are gridNormals() oriented outward.
 SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples);
 
 // Signed volume enclosed by the mesh's quads (split into triangles).
 double enclosedVolume(const SurfaceMesh& mesh);
 
+// The writers' last line of defence: the first number of the mesh that is
+// not finite, e.g. "vertex 17: normal (nan, nan, nan)", or "" when all are.
+std::string firstNonFinite(const SurfaceMesh& mesh);
+// Throws donut::Error "the mesh holds a number that is not finite (...)" when
+// firstNonFinite() finds one; every mesh writer calls it before writing.
+void requireFinite(const SurfaceMesh& mesh);
+
+// Throws (requireFinite) rather than print NaN or infinity.
 std::string formatObj(const SurfaceMesh& mesh);
 
 }  // namespace donut

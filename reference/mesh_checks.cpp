@@ -42,8 +42,10 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 // in std::max.
 double worst(double current, double error) { return std::isfinite(error) ? std::max(current, error) : infinity; }
 
+// A vector with no direction (zero, or not finite) agrees with none: 180.
 double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
     const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
+    if (!std::isfinite(c)) return 180.0;
     return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
 }
 
@@ -137,7 +139,7 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
     // undefined to float precision: those points are counted, not compared.
     int skipped = 0;
     for (const auto& [sampled, exact] : normals) {
-        if (glm::length(exact) < 1e-6 * maxNormalLength) {
+        if (glm::length(exact) < singularRelativeCross * maxNormalLength) {
             ++skipped;
             continue;
         }
@@ -169,6 +171,11 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
     return {position, tangent, normal};
 }
 
+MeshTopology meshTopology(vtkPolyData* mesh) {
+    return {countFeatureEdges(mesh, true), countFeatureEdges(mesh, false),
+            mesh->GetNumberOfPoints() - countUniqueEdges(mesh) + mesh->GetNumberOfPolys()};
+}
+
 CheckResult checkClosedManifold(vtkPolyData* mesh) {
     auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
     clean->SetInputData(mesh);
@@ -181,10 +188,8 @@ CheckResult checkClosedManifold(vtkPolyData* mesh) {
     clean->Update();
     vtkPolyData* cleaned = clean->GetOutput();
 
-    const vtkIdType boundary = countFeatureEdges(cleaned, true);
-    const vtkIdType nonManifold = countFeatureEdges(cleaned, false);
+    const auto [boundary, nonManifold, euler] = meshTopology(cleaned);
     const vtkIdType faces = cleaned->GetNumberOfPolys();
-    const vtkIdType euler = cleaned->GetNumberOfPoints() - countUniqueEdges(cleaned) + faces;
     const vtkIdType merged = mesh->GetNumberOfPoints() - cleaned->GetNumberOfPoints();
     const vtkIdType dropped = mesh->GetNumberOfPolys() - faces;
     const bool passed = faces > 0 && boundary == 0 && nonManifold == 0 && euler == 0;
@@ -224,14 +229,15 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
         pointNormals->GetNumberOfTuples() != mesh->GetNumberOfPoints())
         return {"mesh.orientation", false, "vtkPolyDataNormals produced no normals for this mesh", {}};
 
-    vtkIdType inwardPoints = 0;
+    std::vector<std::size_t> inward;
     double maxAngle = 0.0;
     for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i) {
         const glm::dvec3 a = tuple3(analytic, i), b = tuple3(pointNormals, i);
         const double angle = angleDegrees(a, b);
-        if (!(angle < 90.0)) ++inwardPoints;  // NaN counts as wrong
+        if (!(angle < 90.0)) inward.push_back(std::size_t(i));  // NaN counts as wrong
         maxAngle = worst(maxAngle, angle);
     }
+    const auto inwardPoints = inward.size();
     vtkIdType flippedFaces = 0;
     vtkCellArray* polys = mesh->GetPolys();
     auto ids = vtkSmartPointer<vtkIdList>::New();
@@ -247,7 +253,8 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
                         inwardPoints, flippedFaces, maxAngle),
             {{"inward_vertex_normals", double(inwardPoints)},
              {"inward_faces", double(flippedFaces)},
-             {"max_angle_to_vtk_normals_degrees", maxAngle}}};
+             {"max_angle_to_vtk_normals_degrees", maxAngle}},
+            std::move(inward)};
 }
 
 namespace {
@@ -289,6 +296,23 @@ CheckResult checkHausdorff(const ControlNet& net, vtkPolyData* mesh, int level, 
              {"fine_level", double(fine)}}};
 }
 
+namespace {
+
+// Relative to the exact value, or to the net's size (extent^2 for an area,
+// extent^3 for a volume) where the exact value is 0: a flat or collapsed
+// surface encloses no volume, and the error must still be a number.
+double relativeError(double value, double exact, double scale) {
+    return std::abs(value - exact) / (exact > 0.0 ? exact : scale);
+}
+
+// 0 where an error is already 0 (no order can be seen; the check accepts
+// errors at rounding level anyway).
+double observedOrder(double previousError, double error, double refinement) {
+    return previousError > 0.0 && error > 0.0 ? std::log(previousError / error) / refinement : 0.0;
+}
+
+}  // namespace
+
 std::vector<int> convergenceLevels(const ControlNet& net) {
     constexpr double budget = 1.1e6;
     std::vector<int> levels;
@@ -303,6 +327,7 @@ Convergence checkConvergence(const ControlNet& net, const SampleSource& source, 
     std::sort(levels.begin(), levels.end());
     Convergence out;
     out.exact = integrate(net);
+    const double extent = net.extent();
     for (const int level : levels) {
         auto mass = vtkSmartPointer<vtkMassProperties>::New();
         mass->SetInputData(triangulated(toPolyData(buildSurfaceMesh(source(net, level)))));
@@ -311,13 +336,13 @@ Convergence checkConvergence(const ControlNet& net, const SampleSource& source, 
         row.level = level;
         row.area = mass->GetSurfaceArea();
         row.volume = std::abs(mass->GetVolume());
-        row.areaError = std::abs(row.area - out.exact.area) / out.exact.area;
-        row.volumeError = std::abs(row.volume - out.exact.volume) / out.exact.volume;
+        row.areaError = relativeError(row.area, out.exact.area, extent * extent);
+        row.volumeError = relativeError(row.volume, out.exact.volume, extent * extent * extent);
         if (!out.rows.empty()) {
             const ConvergenceRow& previous = out.rows.back();
             const double refinement = std::log(double(level - 1) / double(previous.level - 1));
-            row.areaOrder = std::log(previous.areaError / row.areaError) / refinement;
-            row.volumeOrder = std::log(previous.volumeError / row.volumeError) / refinement;
+            row.areaOrder = observedOrder(previous.areaError, row.areaError, refinement);
+            row.volumeOrder = observedOrder(previous.volumeError, row.volumeError, refinement);
         }
         out.rows.push_back(row);
     }

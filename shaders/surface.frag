@@ -35,10 +35,11 @@ void main() {
         return;
     }
     vec3 N = uShape.x * cross(vTangentU, vTangentV);
-    vec3 normal = normalize(N);
+    // Where t_u x t_v vanishes: the plane of this triangle (which faces the eye).
+    vec3 normal = robustNormal(uShape.x * vTangentU, vTangentV, cross(dFdx(vEyePosition), dFdy(vEyePosition)));
     if (uShape.y != 0.0) {
         vec2 gradient = bumpGradient(uBumpSlopes, vTexCoord, uGrid.xy, uShape.y);
-        normal = bumpedNormal(N, vTangentU, vTangentV, gradient.x, gradient.y);
+        normal = bumpedNormal(N, normal, vTangentU, vTangentV, gradient.x, gradient.y);
     }
     if (uMode == MODE_NORMALS) {
         fragColour = vec4(normal * 0.5 + 0.5, 1.0);

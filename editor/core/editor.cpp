@@ -91,7 +91,20 @@ std::optional<int> Editor::pointUnder(glm::vec2 screen) const {
     return pickControlPoint(net_, camera_, settings_.viewport, query, [this] { return occluder(); });
 }
 
-void Editor::hoverAt(std::optional<glm::vec2> screen) { hovered_ = screen ? pointUnder(*screen) : std::nullopt; }
+void Editor::hoverAt(std::optional<glm::vec2> screen) {
+    if (!screen) {
+        hovered_.reset();
+        hoverKey_.reset();
+        return;
+    }
+    // Called every frame: a resting pointer over an unchanged scene is not
+    // picked again (picking casts rays against the surface).
+    const HoverKey key{*screen, netRevision_, camera_.view(), camera_.fovDegrees(), settings_.viewport.width,
+                       settings_.viewport.height, display_.xray};
+    if (hoverKey_ && *hoverKey_ == key) return;
+    hovered_ = pointUnder(*screen);
+    hoverKey_ = key;
+}
 
 bool Editor::pickAt(glm::vec2 screen) {
     finishEdits();
@@ -125,10 +138,21 @@ glm::vec3 Editor::lockedAxis() const {
 
 // --- editing
 
-void Editor::movePoint(int point, const glm::vec3& delta) {
-    if (symmetry_) symmetry_->movePoint(net_, point, delta);
-    else net_.setPoint(point, net_.point(point) + delta);
+bool Editor::movePoint(int point, const glm::vec3& delta) {
+    // On a copy: a move the net rule refuses (docs/nets.md: a coordinate
+    // beyond 1e18, or every point on one spot) leaves the whole net as it was,
+    // symmetric images included.
+    ControlNet moved = net_;
+    try {
+        if (symmetry_) symmetry_->movePoint(moved, point, delta);
+        else moved.setPoint(point, moved.point(point) + delta);
+    } catch (const Error& e) {
+        say(LogLevel::warning, fmt::format("move refused: {}", e.what()));
+        return false;
+    }
+    net_ = std::move(moved);
     ++netRevision_;
+    return true;
 }
 
 void Editor::commit(ControlNet before, const std::string& label) {
@@ -197,8 +221,7 @@ void Editor::dragTo(glm::vec2 screen, bool fine) {
         g.lastHit = hit;
     }
     if (delta == glm::vec3(0.0f)) return;
-    movePoint(g.point, delta);
-    g.moved = true;
+    if (movePoint(g.point, delta)) g.moved = true;
 }
 
 void Editor::dragDepth(float units, bool fine) {
@@ -213,8 +236,7 @@ void Editor::dragDepth(float units, bool fine) {
     g.lastHit = hitPlane(pointerRay(g.lastScreen), g.planePoint, g.planeNormal);
     g.lastParam.reset();
     if (delta == glm::vec3(0.0f)) return;
-    movePoint(g.point, delta);
-    g.moved = true;
+    if (movePoint(g.point, delta)) g.moved = true;
 }
 
 void Editor::finishGrab() {
@@ -244,11 +266,11 @@ void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
                       (fine ? settings_.fineFactor : 1.0f);
     if (axisLock_ != AxisLock::none) delta = lockedAxis() * glm::dot(delta, lockedAxis());
     if (delta == glm::vec3(0.0f)) return;
-    if (!nudge_) {
-        nudge_ = Nudge{*selected_, net_};
+    ControlNet before = net_;
+    if (movePoint(*selected_, delta) && !nudge_) {
+        nudge_ = Nudge{*selected_, std::move(before)};
         say(LogLevel::info, fmt::format("moving point {} (release the keys to finish)", *selected_));
     }
-    movePoint(*selected_, delta);
 }
 
 void Editor::endNudge() {

@@ -2,6 +2,7 @@
 // seed corpora (fuzz/corpus/<target>/) through the parsers with the fuzz
 // targets' contract: a file is either read or refused with donut::Error, never
 // another exception or a crash (the ASan build of scripts/test runs this too).
+// fuzz_surface and fuzz_editor are linked in and run as they are.
 #include "engine/atomic_file.h"
 #include "engine/bump_image.h"
 #include "engine/error.h"
@@ -16,6 +17,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -67,6 +69,15 @@ TEST_CASE("fuzz regressions: bump PNGs are read or refused with a message", "[fu
     replayAll("bump_png", [](std::string_view bytes, const std::string& name) { decodeBumpImage(bytes, name); });
 }
 
+// Found by `scripts/fuzz 120` in fuzz_bump_png when PNGs were read with
+// stb_image: a PNG whose first IDAT chunk is empty made UBSan report "applying
+// zero offset to null pointer" in stbi__parse_png_file. libspng now decodes
+// user PNGs; it refuses the file.
+TEST_CASE("fuzz regressions: a PNG whose first IDAT chunk is empty is refused naming the file", "[fuzz]") {
+    const auto bytes = readFile(std::string(DONUT_FUZZ_REGRESSIONS_DIR) + "/bump_png/empty_first_idat_stb_ubsan.png");
+    CHECK_THROWS_WITH(decodeBumpImage(bytes, "empty_idat.png"), Catch::Contains("empty_idat.png: cannot decode the PNG"));
+}
+
 // Found by fuzz_net / fuzz_render_config: nlohmann::json throws out_of_range
 // (not parse_error) for a number beyond a double, which escaped both parsers.
 TEST_CASE("fuzz regressions: a number beyond the range of a double is refused, not thrown through", "[fuzz]") {
@@ -81,6 +92,24 @@ TEST_CASE("fuzz regressions: a number beyond the range of a double is refused, n
     CHECK_THROWS_WITH(parseRenderConfig("{\"material\": {\"shininess\": -1e400}}", "r.json"),
                       Contains("r.json: number: too large to read"));
 }
+
+extern "C" int fuzzSurfaceInput(const std::uint8_t* data, std::size_t size);
+
+TEST_CASE("fuzz regressions: surface inputs keep fuzz_surface's invariants", "[fuzz]") {
+    replayAll("surface", [](std::string_view bytes, const std::string&) {
+        fuzzSurfaceInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    });
+}
+
+#if DONUT_FUZZ_WITH_EDITOR
+extern "C" int fuzzEditorInput(const std::uint8_t* data, std::size_t size);
+
+TEST_CASE("fuzz regressions: editing sequences keep fuzz_editor's invariants", "[fuzz]") {
+    replayAll("editor", [](std::string_view bytes, const std::string&) {
+        fuzzEditorInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    });
+}
+#endif
 
 #if DONUT_FUZZ_WITH_INPUT
 TEST_CASE("fuzz regressions: bindings files are read or refused with a message", "[fuzz]") {
