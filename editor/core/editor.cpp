@@ -68,7 +68,10 @@ void Editor::say(LogLevel level, const std::string& message) {
 
 void Editor::sayMoved(int point) {
     const glm::vec3 p = net_.point(point);
-    say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f})", point, p.x, p.y, p.z));
+    // A refusal during the move stays in view: it is why the point stopped.
+    const std::string stopped = moveRefusal_.empty() ? "" : "; stopped, " + moveRefusal_;
+    moveRefusal_.clear();
+    say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f}){}", point, p.x, p.y, p.z, stopped));
 }
 
 // --- selection
@@ -147,7 +150,8 @@ bool Editor::movePoint(int point, const glm::vec3& delta) {
         if (symmetry_) symmetry_->movePoint(moved, point, delta);
         else moved.setPoint(point, moved.point(point) + delta);
     } catch (const Error& e) {
-        say(LogLevel::warning, fmt::format("move refused: {}", e.what()));
+        moveRefusal_ = fmt::format("move refused: {}", e.what());
+        say(LogLevel::warning, moveRefusal_);
         return false;
     }
     net_ = std::move(moved);

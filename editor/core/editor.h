@@ -155,6 +155,7 @@ private:
 
     void say(LogLevel level, const std::string& message);
     void sayMoved(int point);  // "moved point P to (x, y, z)": the end of a grab or a nudge
+    std::string moveRefusal_;  // of the move in progress, for sayMoved
     // Symmetric when on; false (a message, the net unchanged) when refused.
     bool movePoint(int point, const glm::vec3& delta);
     void commit(ControlNet before, const std::string& label);
