@@ -66,6 +66,14 @@ void Editor::say(LogLevel level, const std::string& message) {
     log_.log(level, message);
 }
 
+void Editor::sayMoved(int point) {
+    const glm::vec3 p = net_.point(point);
+    // A refusal during the move stays in view: it is why the point stopped.
+    const std::string stopped = moveRefusal_.empty() ? "" : "; stopped, " + moveRefusal_;
+    moveRefusal_.clear();
+    say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f}){}", point, p.x, p.y, p.z, stopped));
+}
+
 // --- selection
 
 void Editor::select(std::optional<int> point) {
@@ -142,7 +150,8 @@ bool Editor::movePoint(int point, const glm::vec3& delta) {
         if (symmetry_) symmetry_->movePoint(moved, point, delta);
         else moved.setPoint(point, moved.point(point) + delta);
     } catch (const Error& e) {
-        say(LogLevel::warning, fmt::format("move refused: {}", e.what()));
+        moveRefusal_ = fmt::format("move refused: {}", e.what());
+        say(LogLevel::warning, moveRefusal_);
         return false;
     }
     net_ = std::move(moved);
@@ -240,8 +249,7 @@ void Editor::finishGrab() {
     grab_.reset();
     if (g.moved) {
         commit(std::move(g.before), fmt::format("move point {}", g.point));
-        say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f})", g.point, net_.point(g.point).x,
-                                        net_.point(g.point).y, net_.point(g.point).z));
+        sayMoved(g.point);
     }
 }
 
@@ -263,7 +271,10 @@ void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
     if (axisLock_ != AxisLock::none) delta = lockedAxis() * glm::dot(delta, lockedAxis());
     if (delta == glm::vec3(0.0f)) return;
     ControlNet before = net_;
-    if (movePoint(*selected_, delta) && !nudge_) nudge_ = Nudge{*selected_, std::move(before)};
+    if (movePoint(*selected_, delta) && !nudge_) {
+        nudge_ = Nudge{*selected_, std::move(before)};
+        say(LogLevel::info, fmt::format("moving point {} (release the keys to finish)", *selected_));
+    }
 }
 
 void Editor::endNudge() {
@@ -271,6 +282,7 @@ void Editor::endNudge() {
     Nudge n = std::move(*nudge_);
     nudge_.reset();
     commit(std::move(n.before), fmt::format("nudge point {}", n.point));
+    sayMoved(n.point);
 }
 
 bool Editor::setPointPosition(int point, const glm::vec3& position) {
@@ -401,6 +413,7 @@ bool Editor::setLevel(int level) {
     const int clamped = std::clamp(level, minLevel, settings_.maxLevel);
     if (clamped != level)
         say(LogLevel::info, fmt::format("N = {} is out of range; N stays within {} .. {}", level, minLevel, settings_.maxLevel));
+    if (clamped != level_) say(LogLevel::info, fmt::format("tessellation level N = {}", clamped));
     level_ = clamped;
     return clamped == level;
 }
