@@ -23,11 +23,13 @@ glm::vec3 unitOrZero(glm::vec3 v) {
     return w / std::sqrt(glm::dot(w, w));
 }
 
-glm::vec3 crossDirection(glm::vec3 a, glm::vec3 b) {
-    const glm::vec3 c = glm::cross(unitOrZero(a), unitOrZero(b));  // |c| = sine of the angle
+glm::vec3 unitCrossDirection(glm::vec3 unitA, glm::vec3 unitB) {
+    const glm::vec3 c = glm::cross(unitA, unitB);  // |c| = sine of the angle
     const float sine2 = glm::dot(c, c);
     return sine2 > minNormalSine * minNormalSine ? c / std::sqrt(sine2) : glm::vec3(0.0f);
 }
+
+glm::vec3 crossDirection(glm::vec3 a, glm::vec3 b) { return unitCrossDirection(unitOrZero(a), unitOrZero(b)); }
 
 glm::vec3 robustNormal(glm::vec3 tangentU, glm::vec3 tangentV, glm::vec3 fallback) {
     const glm::vec3 normal = crossDirection(tangentU, tangentV);

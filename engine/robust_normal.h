@@ -29,6 +29,9 @@ glm::vec3 unitOrZero(glm::vec3 v);
 
 // The unit vector along a x b, or zero where it vanishes (see above).
 glm::vec3 crossDirection(glm::vec3 a, glm::vec3 b);
+// The same for factors that are unitOrZero() already (callers that need the
+// unit tangents anyway, such as the bumped normal, normalise them once).
+glm::vec3 unitCrossDirection(glm::vec3 unitA, glm::vec3 unitB);
 
 // The rule above: always a unit vector.
 glm::vec3 robustNormal(glm::vec3 tangentU, glm::vec3 tangentV, glm::vec3 fallback);

@@ -18,16 +18,18 @@ glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, 
            light.specular * material.specular * specular;
 }
 
-glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 normal, glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv) {
-    if (dTdu == 0.0f && dTdv == 0.0f) return normal;  // flat: exactly the unbumped normal
-    const glm::vec3 perturbed = N + dTdu * crossDirection(N, tangentV) - dTdv * crossDirection(N, tangentU);
-    const glm::vec3 bumped = unitOrZero(perturbed);
-    return bumped == glm::vec3(0.0f) ? normal : bumped;
+glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 regular, glm::vec3 normal, glm::vec3 unitU, glm::vec3 unitV, float dTdu,
+                       float dTdv) {
+    const glm::vec3 bumped = unitOrZero(N + dTdu * glm::cross(regular, unitV) - dTdv * glm::cross(regular, unitU));
+    const bool unbumped = (dTdu == 0.0f && dTdv == 0.0f) || regular == glm::vec3(0.0f) || bumped == glm::vec3(0.0f);
+    return unbumped ? normal : bumped;
 }
 
 glm::vec3 bumpedNormal(glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv, glm::vec3 fallback) {
-    const glm::vec3 N = glm::cross(tangentU, tangentV);
-    return bumpedNormal(N, robustNormal(tangentU, tangentV, fallback), tangentU, tangentV, dTdu, dTdv);
+    const glm::vec3 unitU = unitOrZero(tangentU), unitV = unitOrZero(tangentV);
+    const glm::vec3 regular = unitCrossDirection(unitU, unitV);
+    const glm::vec3 normal = regular != glm::vec3(0.0f) ? regular : robustNormal(tangentU, tangentV, fallback);
+    return bumpedNormal(glm::cross(tangentU, tangentV), regular, normal, unitU, unitV, dTdu, dTdv);
 }
 
 }  // namespace donut

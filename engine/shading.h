@@ -37,11 +37,17 @@ struct Material {
 glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, glm::vec3 toEye);
 
 // Formula (4), normalised, on N = t_u x t_v (finite for every accepted net,
-// docs/nets.md). `normal` is the unbumped unit normal (robustNormal), kept
-// where formula (4) gives no direction: N = 0 at a singular point, or a
-// perturbation that cancels N. Each normalisation is robust_normal.h's, so
-// nothing overflows or underflows at any accepted scale.
-glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 normal, glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv);
+// docs/nets.md): N + dT/du (N x t_v)^ - dT/dv (N x t_u)^, ^ the unit vector.
+// N is perpendicular to both tangents, so (N x t)^ = regular x t^, where
+// `regular` = unitCrossDirection(t_u^, t_v^) is the unit normal, zero at a
+// singular point: the unit tangents serve the normal and both offsets, which
+// keeps the fragment shader that mirrors this at three normalisations.
+// `normal` is the unbumped unit normal (robustNormal), kept for a zero slope
+// (bit for bit), at a singular point (no bump there) and where the
+// perturbation cancels N. Each normalisation is robust_normal.h's, so nothing
+// overflows or underflows at any accepted scale.
+glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 regular, glm::vec3 normal, glm::vec3 unitU, glm::vec3 unitV, float dTdu,
+                       float dTdv);
 // As the fragment shader calls it: N and the normal from the tangents;
 // with dTdu = dTdv = 0 it is robustNormal(t_u, t_v, fallback).
 glm::vec3 bumpedNormal(glm::vec3 tangentU, glm::vec3 tangentV, float dTdu, float dTdv, glm::vec3 fallback = {});

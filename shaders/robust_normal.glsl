@@ -1,9 +1,10 @@
 // Mirror of engine/robust_normal.h: the normal rule at any scale. Each factor
 // of t_u x t_v is made a unit vector (divided by its largest |component|
-// first) before the cross product, so nothing overflows or underflows; where
-// the product vanishes, `fallback` (the limit of the neighbouring surface),
-// then a vector perpendicular to the longer tangent, then +z. Never NaN, never
-// zero.
+// first) before the cross product, so nothing overflows or underflows. Where
+// the product vanishes, surface.frag falls back to the plane of the triangle
+// being drawn, then to the eye's direction (a rasterised triangle has a plane,
+// so the CPU rule's perpendicular-to-a-tangent step is left out: llvmpipe runs
+// every branch of a fragment shader, taken or not). Never NaN, never zero.
 const float minNormalSine = 1e-5;
 const float smallestNormalFloat = 1.17549435e-38;
 
@@ -18,21 +19,12 @@ vec3 unitOrZero(vec3 v) {
     return w / sqrt(dot(w, w));
 }
 
-// The unit vector along a x b, or zero where it vanishes.
-vec3 crossDirection(vec3 a, vec3 b) {
-    vec3 c = cross(unitOrZero(a), unitOrZero(b));
+// The unit vector along a x b, or zero where it vanishes; for factors that
+// are unitOrZero() already.
+vec3 unitCrossDirection(vec3 unitA, vec3 unitB) {
+    vec3 c = cross(unitA, unitB);
     float sine2 = dot(c, c);
     return sine2 > minNormalSine * minNormalSine ? c / sqrt(sine2) : vec3(0.0);
 }
 
-vec3 robustNormal(vec3 tangentU, vec3 tangentV, vec3 fallback) {
-    vec3 normal = crossDirection(tangentU, tangentV);
-    if (normal != vec3(0.0)) return normal;
-    vec3 limit = unitOrZero(fallback);
-    if (limit != vec3(0.0)) return limit;
-    vec3 t = unitOrZero(largestMagnitude(tangentU) >= largestMagnitude(tangentV) ? tangentU : tangentV);
-    if (t == vec3(0.0)) return vec3(0.0, 0.0, 1.0);
-    vec3 a = abs(t);
-    vec3 axis = a.x <= a.y && a.x <= a.z ? vec3(1, 0, 0) : a.y <= a.z ? vec3(0, 1, 0) : vec3(0, 0, 1);
-    return unitOrZero(cross(t, axis));
-}
+vec3 crossDirection(vec3 a, vec3 b) { return unitCrossDirection(unitOrZero(a), unitOrZero(b)); }

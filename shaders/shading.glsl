@@ -14,13 +14,15 @@ vec3 phong(Light light, Material material, vec3 normal, vec3 toEye) {
            light.specular * material.specular * specular;
 }
 
-// Formula (4) of the seed on the unnormalised N = t_u x t_v, normalised with
-// robust_normal.glsl's rule; `normal` (unbumped) where it gives no direction.
-vec3 bumpedNormal(vec3 N, vec3 normal, vec3 tangentU, vec3 tangentV, float dTdu, float dTdv) {
-    if (dTdu == 0.0 && dTdv == 0.0) return normal;  // flat: exactly the unbumped normal
-    vec3 perturbed = N + dTdu * crossDirection(N, tangentV) - dTdv * crossDirection(N, tangentU);
-    vec3 bumped = unitOrZero(perturbed);
-    return bumped == vec3(0.0) ? normal : bumped;
+// Mirror of engine/shading.cpp's bumpedNormal: formula (4) of the seed on the
+// unnormalised N = t_u x t_v, normalised with robust_normal.glsl's rule.
+// `regular` is the unit normal where t_u x t_v has a direction, zero at a
+// singular point; `normal` (unbumped) is kept there, for a zero slope and
+// where formula (4) gives no direction.
+vec3 bumpedNormal(vec3 N, vec3 regular, vec3 normal, vec3 unitU, vec3 unitV, float dTdu, float dTdv) {
+    vec3 bumped = unitOrZero(N + dTdu * cross(regular, unitV) - dTdv * cross(regular, unitU));
+    bool unbumped = (dTdu == 0.0 && dTdv == 0.0) || regular == vec3(0.0) || bumped == vec3(0.0);
+    return unbumped ? normal : bumped;
 }
 
 // (dT/du, dT/dv): the central differences of formula (4), one texel either

@@ -34,12 +34,17 @@ void main() {
         fragColour = vec4(uFlatColour.xyz, 1.0);
         return;
     }
-    vec3 N = uShape.x * cross(vTangentU, vTangentV);
-    // Where t_u x t_v vanishes: the plane of this triangle (which faces the eye).
-    vec3 normal = robustNormal(uShape.x * vTangentU, vTangentV, cross(dFdx(vEyePosition), dFdy(vEyePosition)));
+    float orientation = uShape.x;
+    vec3 unitU = unitOrZero(vTangentU), unitV = unitOrZero(vTangentV);
+    vec3 regular = orientation * unitCrossDirection(unitU, unitV);
+    // Where t_u x t_v has no direction: the plane of this triangle (which
+    // faces the eye), else the eye's direction (robust_normal.glsl).
+    vec3 plane = unitOrZero(cross(dFdx(vEyePosition), dFdy(vEyePosition)));
+    vec3 normal = regular != vec3(0.0) ? regular : plane != vec3(0.0) ? plane : vec3(0.0, 0.0, 1.0);
     if (uShape.y != 0.0) {
         vec2 gradient = bumpGradient(uBumpSlopes, vTexCoord, uGrid.xy, uShape.y);
-        normal = bumpedNormal(N, normal, vTangentU, vTangentV, gradient.x, gradient.y);
+        normal = bumpedNormal(orientation * cross(vTangentU, vTangentV), regular, normal, unitU, unitV, gradient.x,
+                              gradient.y);
     }
     if (uMode == MODE_NORMALS) {
         fragColour = vec4(normal * 0.5 + 0.5, 1.0);
