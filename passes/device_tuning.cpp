@@ -57,18 +57,22 @@ DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
         p.reason = "GPU: 4x MSAA, drawn edges up to 2 px";
         return p;
     }
-    // llvmpipe shades each triangle in whole 4 x 4 pixel blocks on the CPU,
-    // so below ~12 px edges a frame pays for partly covered blocks rather than
-    // pixels. Shading is per pixel from interpolated tangents, so what a
-    // coarser grid changes is the silhouette: 12 px segments of the default
-    // donut's outer rim (radius ~220 px at 1280 x 720) deviate from the exact
-    // curve by 12^2 / (8 * 220) = 0.08 px. Multisampling multiplies rasterising and
-    // depth work by the sample count and adds a resolve on the CPU: the
-    // editor draws one sample, pictures keep 4.
+    // llvmpipe sets up, bins and shades each triangle on the CPU, in whole
+    // 4 x 4 pixel blocks: its frame pays per triangle more than per pixel.
+    // Measured offscreen at 1280 x 720 (donut-bench frame/editor), the same
+    // pixels shaded: 4.5 ms with 2 048 triangles (N = 9), 12.8 ms with
+    // 32 768 (N = 33). Shading is per pixel from interpolated tangents, so a
+    // coarser grid changes the silhouette only: 24 px segments of the default
+    // donut's outer rim (radius ~220 px at 1280 x 720) deviate from the curve
+    // by 24^2 / (8 * 220) = 0.33 px, and `donut render --tess 65` drawn at 25
+    // differs from the exact draw by a mean of 0.14/255 (the golden images
+    // allow 0.5). Multisampling multiplies rasterising and depth work by the
+    // sample count and adds a resolve on the CPU: the editor draws one
+    // sample, pictures keep 4.
     p.interactiveSamples = 1;
     p.pictureSamples = 4;
-    p.drawEdgePixels = 12.0f;
-    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 12 px";
+    p.drawEdgePixels = 24.0f;
+    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 24 px";
     return p;
 }
 

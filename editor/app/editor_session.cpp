@@ -30,6 +30,7 @@
 #include <functional>
 #include <fstream>
 #include <memory>
+#include <algorithm>
 #include <optional>
 #include <utility>
 
@@ -121,9 +122,10 @@ private:
 };
 
 // Render on demand: a window with nothing happening sleeps in
-// glfwWaitEventsTimeout instead of drawing. Input wakes it; held keys,
-// buttons or sticks, a replay and the frames ImGui needs to settle after a
-// change keep it drawing.
+// glfwWaitEventsTimeout instead of drawing. Input wakes it; what time alone
+// moves (a held nudge or camera key, a stick: InputSystem::continuous), a
+// replay and the frames ImGui needs to settle after a change keep it drawing;
+// a held key's next repeat or hold (InputSystem::nextDeadline) ends the sleep.
 class FramePacer {
 public:
     // Frames drawn after the last change: ImGui lays out hover and auto-sized
@@ -136,35 +138,22 @@ public:
     void noteActivity() { quietFrames_ = 0; }
     bool shouldDraw() const { return quietFrames_ < settleFrames; }
     void drew() { ++quietFrames_; }
-    // Waits for events unless busy; true when it slept.
-    bool waitOrPoll(bool busy, bool gamepadsConnected) {
+    // Waits for events (at most until `deadline`, a glfwGetTime moment)
+    // unless busy; true when it slept.
+    bool waitOrPoll(bool busy, bool gamepadsConnected, std::optional<double> deadline) {
         if (busy || shouldDraw()) {
             glfwPollEvents();
             return false;
         }
-        glfwWaitEventsTimeout(gamepadsConnected ? gamepadPollSeconds : idleWaitSeconds);
+        double wait = gamepadsConnected ? gamepadPollSeconds : idleWaitSeconds;
+        if (deadline) wait = std::clamp(*deadline - glfwGetTime(), 0.0, wait);
+        glfwWaitEventsTimeout(wait);
         return true;
     }
 
 private:
     int quietFrames_ = 0;
 };
-
-// Something is held: time alone moves the edit or the camera.
-bool inputHeld(const input::InputSnapshot& s) {
-    if (s.keyboard.down.any()) return true;
-    for (bool b : s.mouse.buttons)
-        if (b) return true;
-    for (const auto& pad : s.gamepads) {
-        for (bool b : pad.buttons)
-            if (b) return true;
-        for (const auto& stick : pad.sticks)
-            if (stick != glm::vec2(0.0f)) return true;
-        for (float t : pad.triggers)
-            if (t != 0.0f) return true;
-    }
-    return false;
-}
 
 // Interval between presented frames, with the levels in force.
 class FrameTimer {
@@ -405,8 +394,11 @@ private:
             window.framebufferSize(width, height);
             const bool minimised = width == 0 || height == 0;
             // Minimised: nothing to draw; wait for events instead of spinning.
-            const bool busy = !minimised && (replaying() || inputHeld(input_.snapshot()));
-            slept = pacer.waitOrPoll(busy, !input_.snapshot().gamepads.empty()) || slept;
+            const bool busy = !minimised && (replaying() || input_.continuous());
+            // The input's clock is glfwGetTime() - liveStart_ (step).
+            std::optional<double> deadline = input_.nextDeadline();
+            if (deadline) *deadline += liveStart_;
+            slept = pacer.waitOrPoll(busy, !input_.snapshot().gamepads.empty(), deadline) || slept;
             window.framebufferSize(width, height);
             if (width != lastWidth || height != lastHeight) pacer.noteActivity();
             lastWidth = width;
@@ -414,7 +406,9 @@ private:
             if (width > 0 && height > 0) editor_.setViewport({width, height});
             if (!step(liveAfterReplay || !replay_ ? &devices : nullptr, glfwGetTime()))
                 break;
-            if (replaying() || std::exchange(inputArrived_, false)) pacer.noteActivity();
+            // A held nudge or camera key changes the picture with no event
+            // (X sends no repeats for it under Xvfb): draw while time moves it.
+            if (replaying() || input_.continuous() || std::exchange(inputArrived_, false)) pacer.noteActivity();
             renderer.prepare(editor_);
             if (width == 0 || height == 0 || !pacer.shouldDraw()) continue;
 
