@@ -158,9 +158,10 @@ private:
 // Interval between presented frames, with the levels in force.
 class FrameTimer {
 public:
-    void presented(int level, int drawnLevel, bool afterIdle) {
+    void presented(const Editor& editor, int drawnLevel, bool afterIdle) {
         const auto now = std::chrono::steady_clock::now();
-        stats_.add({std::chrono::duration<double, std::milli>(now - previous_).count(), level, drawnLevel, afterIdle});
+        stats_.add({std::chrono::duration<double, std::milli>(now - previous_).count(), editor.level(), drawnLevel,
+                    afterIdle, editor.netRevision()});
         previous_ = now;
     }
     void start() { previous_ = std::chrono::steady_clock::now(); }
@@ -312,7 +313,7 @@ private:
             if (everyFrame) {
                 draw();
                 glFinish();
-                timer.presented(editor_.level(), renderer.lastDraw().drawn, false);
+                timer.presented(editor_, renderer.lastDraw().drawn, false);
             }
             screenshotIfAsked(frame);
         }
@@ -429,7 +430,7 @@ private:
             screenshotIfAsked(readBack);
             window.swapBuffers();
             pacer.drew();
-            timer.presented(editor_.level(), renderer.lastDraw().drawn, slept);
+            timer.presented(editor_, renderer.lastDraw().drawn, slept);
             slept = false;
         }
         logStop();

@@ -4,6 +4,7 @@
 // level drawn. Feeds the HUD's moving median and `--frame-stats FILE.json`.
 // No GL, no clock of its own: the session passes the intervals in.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ struct FrameRecord {
     // The editor slept waiting for input before this frame: its interval is
     // the idle time, not a frame's cost, and stays out of the HUD's median.
     bool afterIdle = false;
+    std::uint64_t netRevision = 0;  // Editor::netRevision() shown: which frames showed an edit
 };
 
 class FrameStats {
@@ -30,7 +32,7 @@ public:
     double medianMilliseconds() const;
     double framesPerSecond() const;  // 1000 / median, 0 when unknown
 
-    // {"frames": [{"ms": 16.2, "level": 33, "drawn_level": 33}, ...]}, with
+    // {"frames": [{"ms": 16.2, "level": 33, "drawn_level": 33, "net_revision": 4}, ...]}, with
     // "after_idle": true on frames that followed an idle wait.
     std::string json() const;
     // Atomically; throws donut::Error naming the path and the reason.

@@ -10,10 +10,12 @@
 #include "engine/net_file.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -102,6 +104,17 @@ TEST_CASE("xdotool: three fast right-bracket taps raise N by three - Tabs never 
     CHECK(s.count("moving point 4") == 1);
     CHECK(s.count("moved point 4") == 1);
     CHECK(s.count("keyboard: panel") == 0);
+    // The held Up sends one key event; the window must still draw while it
+    // moves the point (it once drew only the 3 frames that follow an event,
+    // then nothing until the release: 5 nets shown in all). Held for 1 s, at
+    // even 150 ms a frame it shows more.
+    std::ifstream framesFile(s.dir / "frames.json");
+    REQUIRE(framesFile);
+    const auto stats = nlohmann::json::parse(framesFile);
+    std::set<std::uint64_t> shown;
+    for (const auto& frame : stats.at("frames"))
+        shown.insert(frame.at("net_revision").get<std::uint64_t>());
+    CHECK(shown.size() >= 8);
 }
 TEST_CASE("xdotool: a ctrl+click on the N slider gives the panel the keyboard until Enter gives it back") {
     const Session s = runScenario("panel");

@@ -26,7 +26,7 @@ TEST_CASE("frame stats: the HUD median is of the last frames and leaves idle wai
 
 TEST_CASE("frame stats: the file lists every presented frame with its levels", "[frame_stats]") {
     FrameStats stats;
-    stats.add({16.25, 33, 33, false});
+    stats.add({16.25, 33, 33, false, 7});
     stats.add({1200.0, 257, 65, true});
     stats.add({std::numeric_limits<double>::quiet_NaN(), 9, 9, false});  // never written as NaN
     const auto parsed = nlohmann::json::parse(stats.json());
@@ -35,6 +35,7 @@ TEST_CASE("frame stats: the file lists every presented frame with its levels", "
     CHECK(first.at("ms").get<double>() == Approx(16.25));
     CHECK(first.at("level").get<int>() == 33);
     CHECK(first.at("drawn_level").get<int>() == 33);
+    CHECK(first.at("net_revision").get<std::uint64_t>() == 7);
     CHECK_FALSE(first.contains("after_idle"));
     CHECK(parsed["frames"][1].at("drawn_level").get<int>() == 65);
     CHECK(parsed["frames"][1].at("after_idle").get<bool>());

@@ -7,8 +7,9 @@
 #   xdotool_keys.sh DONUT_BINARY DIR SCENARIO
 #     DIR/start.json    the net to open (written by the test)
 #     DIR/log.txt       the editor's log
+#     DIR/frames.json   its --frame-stats, written when it exits
 #     edit:  Tab, held Up, ctrl+s (-> DIR/first.json), ctrl+z, ctrl+s (-> DIR/second.json)
-#     keys:  three fast ] taps, five fast Tabs, held Up
+#     keys:  three fast ] taps, five fast Tabs, Up held for 1 s
 #     panel: ctrl+click on the panel's N slider (a text field then), ] 4 0 Enter, Tab, held Up
 set -euo pipefail
 
@@ -17,7 +18,7 @@ log="$dir/log.txt"
 limit_s=60   # per step: far above what a loaded 2-core machine needs
 
 "$binary" --net "$dir/start.json" --tess 33 --size 1024x768 --save "$dir/saved.json" \
-  --autosave "$dir/autosave.json" > "$log" 2>&1 &
+  --autosave "$dir/autosave.json" --frame-stats "$dir/frames.json" > "$log" 2>&1 &
 editor=$!
 # SIGTERM ends the editor cleanly (it finishes its frame and saves to --save):
 # let it, before xvfb-run takes the display away.
@@ -38,14 +39,14 @@ wait_for() {
   done
 }
 
-# hold_up N: Up down until the editor says it moves a point (its Nth move),
-# a short hold, Up up, until it says the move is finished. The test reads
-# which point moved from the log.
+# hold_up N [SECONDS]: Up down until the editor says it moves a point (its
+# Nth move), a hold (default 0.3 s), Up up, until it says the move is
+# finished. The test reads which point moved from the log.
 hold_up() {
-  local n=$1
+  local n=$1 hold=${2:-0.3}
   xdotool keydown Up
   wait_for "moving point" "$n"
-  sleep 0.3  # the hold duration (an input; 0.6 units at 2 units/s when frames are quick)
+  sleep "$hold"  # the hold duration (an input; 0.6 units at 2 units/s in 0.3 s)
   xdotool keyup Up
   wait_for "moved point" "$n"
 }
@@ -73,7 +74,7 @@ case $scenario in
     xdotool key bracketright bracketright bracketright
     wait_for "tessellation level N = 36"
     xdotool key Tab Tab Tab Tab Tab
-    hold_up 1
+    hold_up 1 1.0  # long enough for a slow (sanitised) build to draw it
     ;;
   panel)
     # The N slider is the panel's first widget (the panel opens at 10, 10;
