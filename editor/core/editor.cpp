@@ -270,9 +270,11 @@ void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
                       (fine ? settings_.fineFactor : 1.0f);
     if (axisLock_ != AxisLock::none) delta = lockedAxis() * glm::dot(delta, lockedAxis());
     if (delta == glm::vec3(0.0f)) return;
-    ControlNet before = net_;
-    if (movePoint(*selected_, delta) && !nudge_) {
-        nudge_ = Nudge{*selected_, std::move(before)};
+    // The net before the nudge: copied once when it starts, not every frame.
+    std::optional<ControlNet> before;
+    if (!nudge_) before = net_;
+    if (movePoint(*selected_, delta) && before) {
+        nudge_ = Nudge{*selected_, std::move(*before)};
         say(LogLevel::info, fmt::format("moving point {} (release the keys to finish)", *selected_));
     }
 }
