@@ -105,7 +105,7 @@ float outwardOrientation(const SurfaceSamples& samples) { return gridVolume(samp
 
 float netOrientation(const ControlNet& net) {
     CpuEvaluator cpu;
-    cpu.evaluate(net, 3);
+    cpu.evaluate(net, 2);
     return outwardOrientation(cpu.samples());
 }
 
