@@ -2,7 +2,6 @@
 
 #include "engine/error.h"
 
-#include <chrono>
 
 namespace donut::editor {
 
@@ -27,13 +26,8 @@ void EditorRenderer::prepare(Editor& editor) {
     const ControlNet& net = editor.net();
     // Cheap (arithmetic on the GPU's limits), and an editor may be new.
     if (const int max = scene_.maxLevel(net); max != editor.maxLevel()) editor.setMaxLevel(max);
-    const auto start = std::chrono::steady_clock::now();
     try {
-        if (scene_.evaluate(net, editor.level())) {
-            glFinish();  // only after a dispatch: the time is the evaluation's
-            evaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            ++evaluations_;
-        }
+        if (scene_.evaluate(net, editor.level())) ++evaluations_;
         evaluatedLevel_ = editor.level();
     } catch (const Error& e) {
         editor.levelRefused(evaluatedLevel_ > 0 ? evaluatedLevel_ : Editor::minLevel, e.what());

@@ -31,7 +31,7 @@ public:
     void draw(const Editor& editor);
 
     // Of the last evaluation that ran (0 before the first).
-    double evaluationMilliseconds() const { return evaluationMs_; }
+    double evaluationMilliseconds() const { return scene_.evaluationMilliseconds(); }
     // Only one evaluation so far: its time includes compiling the kernel
     // (llvmpipe compiles at the first dispatch).
     bool evaluationIncludesCompile() const { return evaluations_ == 1; }
@@ -45,7 +45,6 @@ private:
     OverlayPass overlay_;
     glm::vec3 background_;
     float drawEdgePixels_;
-    double evaluationMs_ = 0.0;
     int evaluations_ = 0;
     int evaluatedLevel_ = 0;
 };

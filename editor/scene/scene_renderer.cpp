@@ -3,6 +3,7 @@
 #include "engine/surface_mesh.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace donut {
 
@@ -11,13 +12,17 @@ SceneRenderer::SceneRenderer(const SceneRendererDesc& desc) : evaluate_({desc.sh
 }
 
 bool SceneRenderer::evaluate(const ControlNet& net, int level) {
-    const bool dispatched = evaluate_.evaluate(net, level);
-    // The orientation only changes with the net; a coarse CPU evaluation.
-    if (dispatched) {
-        orientation_ = netOrientation(net);
-        net_ = net;
-    }
-    return dispatched;
+    const auto start = std::chrono::steady_clock::now();
+    if (!evaluate_.evaluate(net, level)) return false;
+    // The wall clock to the dispatch's end: the compute pass's time, as
+    // donut-bench's evaluate rows take it (GL_TIME_ELAPSED does not time
+    // compute work on llvmpipe). The orientation (a CPU evaluation of the
+    // patch corners) only changes with the net, and comes after.
+    glFinish();
+    evaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    orientation_ = netOrientation(net);
+    net_ = net;
+    return true;
 }
 
 DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style) {

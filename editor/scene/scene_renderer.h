@@ -44,6 +44,8 @@ public:
     // dispatched. Throws donut::Error for a level the GPU refuses, keeping
     // the previous surface.
     bool evaluate(const ControlNet& net, int level);
+    // Wall clock of the last dispatch to its end (glFinish), ms.
+    double evaluationMilliseconds() const { return evaluationMs_; }
     // Into the bound framebuffer of width x height pixels (depth test on);
     // clears nothing. Returns the level it drew.
     DrawLevel draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style);
@@ -60,6 +62,7 @@ private:
     SurfacePass surface_;
     ControlNet net_ = ControlNet::defaultDonut();  // the evaluated one, for the level of detail
     float orientation_ = 1.0f;
+    double evaluationMs_ = 0.0;
     DrawLevel lastDraw_;
 };
 
