@@ -51,8 +51,9 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     if (ImGui::Begin("hud", nullptr, flags)) {
-        const std::string level = stats.drawLevel.evaluated == editor.level() ? describeDrawLevel(stats.drawLevel)
-                                                                             : fmt::format("N = {}", editor.level());
+        std::string level = stats.drawLevel.evaluated == editor.level() ? describeDrawLevel(stats.drawLevel)
+                                                                       : fmt::format("N = {}", editor.level());
+        if (stats.previewLevel > 0) level = fmt::format("N = {}, evaluated at {} while editing", editor.level(), stats.previewLevel);
         ImGui::TextUnformatted(level.c_str());
         ImGui::Text("%zu vertices, %zu triangles drawn", stats.vertices, stats.triangles);
         ImGui::Text("frame %.1f ms (%.0f fps, median)", stats.frameMilliseconds, stats.framesPerSecond);

@@ -24,6 +24,7 @@ struct HudNumbers {
     std::size_t vertices = 0;             // evaluated
     std::size_t triangles = 0;            // drawn, before culling
     DrawLevel drawLevel;
+    int previewLevel = 0;  // evaluated at this level while an edit runs; 0: at N
 };
 
 class EditorPanel {

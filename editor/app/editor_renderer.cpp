@@ -27,7 +27,11 @@ void EditorRenderer::prepare(Editor& editor) {
     // Cheap (arithmetic on the GPU's limits), and an editor may be new.
     if (const int max = scene_.maxLevel(net); max != editor.maxLevel()) editor.setMaxLevel(max);
     try {
-        if (scene_.evaluate(net, editor.level())) ++evaluations_;
+        // While a drag or nudge runs, only what the draw uses (SceneRenderer).
+        const bool editing = editor.grabbing() || editor.nudging();
+        const DrawLevel& drawn = scene_.lastDraw();
+        const int preview = editing && !editor.display().exactDraw && drawn.coarsened() ? drawn.drawn : 0;
+        if (scene_.evaluate(net, editor.level(), preview)) ++evaluations_;
         evaluatedLevel_ = editor.level();
     } catch (const Error& e) {
         editor.levelRefused(evaluatedLevel_ > 0 ? evaluatedLevel_ : Editor::minLevel, e.what());

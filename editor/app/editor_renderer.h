@@ -39,6 +39,7 @@ public:
     std::size_t triangleCount() const { return scene_.triangleCount(); }
     int evaluatedLevel() const { return evaluatedLevel_; }
     const DrawLevel& lastDraw() const { return scene_.lastDraw(); }
+    int previewLevel() const { return scene_.previewLevel(); }  // 0: N itself is evaluated
 
 private:
     SceneRenderer scene_;

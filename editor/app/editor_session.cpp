@@ -413,18 +413,21 @@ private:
             renderer.prepare(editor_);
             if (width == 0 || height == 0 || !pacer.shouldDraw()) continue;
 
-            // The timings change every frame; shown 4 times a second, the panel
-            // is redrawn only then (UiLayer) and stays readable.
+            // The frame time changes every frame; shown 4 times a second, the
+            // panel is redrawn only then (UiLayer) and stays readable. An
+            // evaluation's time is shown as soon as it ran: the last one before
+            // the window goes idle would otherwise never be.
             if (glfwGetTime() - hudUpdated >= 0.25) {
                 hud.frameMilliseconds = timer.stats().medianMilliseconds();
                 hud.framesPerSecond = timer.stats().framesPerSecond();
-                hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
-                hud.evaluationIncludesCompile = renderer.evaluationIncludesCompile();
                 hudUpdated = glfwGetTime();
             }
+            hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
+            hud.evaluationIncludesCompile = renderer.evaluationIncludesCompile();
             hud.vertices = renderer.vertexCount();
             hud.triangles = renderer.triangleCount();
             hud.drawLevel = renderer.lastDraw();
+            hud.previewLevel = renderer.previewLevel();
 
             drawWithPanel();
             screenshotIfAsked(readBack);

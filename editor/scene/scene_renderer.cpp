@@ -7,13 +7,19 @@
 
 namespace donut {
 
-SceneRenderer::SceneRenderer(const SceneRendererDesc& desc) : evaluate_({desc.shaderDir}), surface_({desc.shaderDir}) {
+SceneRenderer::SceneRenderer(const SceneRendererDesc& desc)
+    : evaluate_({desc.shaderDir}), preview_({desc.shaderDir}), surface_({desc.shaderDir}) {
     surface_.setBumpMap(desc.bump);
 }
 
-bool SceneRenderer::evaluate(const ControlNet& net, int level) {
+bool SceneRenderer::evaluate(const ControlNet& net, int level, int previewLevel) {
+    // A preview has a pass of its own: the full one keeps its buffers (and
+    // what it evaluated) for when the edit ends.
+    const bool preview = previewLevel >= 2 && previewLevel < level;
+    level_ = level;
+    previewing_ = preview;
     const auto start = std::chrono::steady_clock::now();
-    if (!evaluate_.evaluate(net, level)) return false;
+    if (!(preview ? preview_.evaluate(net, previewLevel) : evaluate_.evaluate(net, level))) return false;
     // The wall clock to the dispatch's end: the compute pass's time, as
     // donut-bench's evaluate rows take it (GL_TIME_ELAPSED does not time
     // compute work on llvmpipe). The orientation (a CPU evaluation of the
@@ -30,11 +36,12 @@ DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, 
     SurfaceDrawParams params;
     params.view = camera.view();
     params.projection = camera.projection(aspect);
-    const int level = evaluate_.grid().level;
-    lastDraw_ = style.exact ? DrawLevel{level, level, 0.0f}
-                            : chooseDrawLevel(level, longestPatchEdgePixels(net_, params.projection * params.view, width, height),
+    // The level of detail N's grid asks for; a preview draws all of its own
+    // (coarser) grid, which the next evaluate() follows.
+    lastDraw_ = style.exact ? DrawLevel{level_, level_, 0.0f}
+                            : chooseDrawLevel(level_, longestPatchEdgePixels(net_, params.projection * params.view, width, height),
                                               style.drawEdgePixels);
-    params.drawnLevel = lastDraw_.drawn;
+    params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
     params.light = style.light;
     params.material = style.material;
     params.shading = style.shading;
@@ -44,7 +51,7 @@ DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, 
     params.wireframe = style.wireframe;
     params.wireColour = wireColour(style.fill);
     params.orientation = orientation_;
-    surface_.draw(evaluate_, params);
+    surface_.draw(drawnPass(), params);
     return lastDraw_;
 }
 

@@ -42,24 +42,37 @@ public:
 
     // Re-evaluates only when the net or the level changed; returns whether it
     // dispatched. Throws donut::Error for a level the GPU refuses, keeping
-    // the previous surface.
-    bool evaluate(const ControlNet& net, int level);
+    // the previous surface. A `previewLevel` below `level` (the editor passes
+    // the drawn level while a drag or nudge runs) evaluates only that many
+    // vertices per patch edge, into a pass of its own, and draws all of them:
+    // an edit at N = 725 costs what one at N = 17 does, and the full level is
+    // evaluated again when the edit ends.
+    bool evaluate(const ControlNet& net, int level, int previewLevel = 0);
+    bool previewing() const { return previewing_; }
+    int previewLevel() const { return previewing_ ? preview_.grid().level : 0; }
     // Wall clock of the last dispatch to its end (glFinish), ms.
     double evaluationMilliseconds() const { return evaluationMs_; }
     // Into the bound framebuffer of width x height pixels (depth test on);
     // clears nothing. Returns the level it drew.
     DrawLevel draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style);
 
-    const EvaluatePass& evaluatePass() const { return evaluate_; }
     int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
-    std::size_t vertexCount() const { return evaluate_.grid().vertexCount(); }
+    std::size_t vertexCount() const { return drawnPass().grid().vertexCount(); }  // evaluated
     // Of the last draw, before back faces are culled.
-    std::size_t triangleCount() const { return SurfacePass::triangleCount(evaluate_.grid(), lastDraw_.drawn); }
+    std::size_t triangleCount() const {
+        return SurfacePass::triangleCount(drawnPass().grid(), previewing_ ? preview_.grid().level : lastDraw_.drawn);
+    }
+    // The level of detail N asks for (a preview draws its whole grid).
     const DrawLevel& lastDraw() const { return lastDraw_; }
 
 private:
+    const EvaluatePass& drawnPass() const { return previewing_ ? preview_ : evaluate_; }
+
     EvaluatePass evaluate_;
+    EvaluatePass preview_;
     SurfacePass surface_;
+    int level_ = 0;  // N
+    bool previewing_ = false;
     ControlNet net_ = ControlNet::defaultDonut();  // the evaluated one, for the level of detail
     float orientation_ = 1.0f;
     double evaluationMs_ = 0.0;

@@ -1,0 +1,72 @@
+// EditorRenderer's preview: while a drag or nudge runs, the surface is
+// evaluated only at the level the draw uses, into a pass of its own, and at
+// N again when the edit ends.
+#include "gl/gl_fixture.h"
+#include "gl/image_compare.h"
+
+#include "editor/app/editor_renderer.h"
+#include "editor/core/editor.h"
+#include "passes/offscreen_target.h"
+
+#include <catch2/catch.hpp>
+
+using namespace donut;
+
+namespace {
+
+constexpr int width = 1280, height = 720;
+
+// Shared seam vertices: (rows (n - 1)) x (cols (n - 1)) for the 4 x 4 net.
+std::size_t sharedVertices(int n) { return std::size_t(4 * (n - 1)) * std::size_t(4 * (n - 1)); }
+
+struct Frame {
+    explicit Frame(editor::Editor& e) : editor(e) {}
+    Image draw() {
+        renderer.prepare(editor);
+        target.bind();
+        renderer.draw(editor);
+        return target.read();
+    }
+    editor::Editor& editor;
+    editor::EditorRenderer renderer{{test::shaderDir(), nullptr, glm::vec3(0.0f), 24.0f}};
+    OffscreenTarget target{{"preview test", width, height, 1}};
+};
+
+}  // namespace
+
+TEST_CASE("editor renderer: a nudge at N = 257 is evaluated at the drawn level and at N when it ends", "[editor][preview]") {
+    test::GlErrorGuard guard;
+    editor::EditorSettings settings;
+    settings.viewport = {width, height};
+    editor::Editor editor(ControlNet::defaultDonut(), settings, test::glLog().logger);
+    Frame frame(editor);
+    frame.draw();  // learns the GPU's maximum N
+    REQUIRE(editor.setLevel(257));
+    frame.draw();
+    const DrawLevel drawn = frame.renderer.lastDraw();
+    REQUIRE(drawn.coarsened());
+    CHECK(frame.renderer.previewLevel() == 0);
+    CHECK(frame.renderer.vertexCount() == sharedVertices(257));
+
+    editor.select(5);
+    editor.nudge({0.0f, 0.4f, 0.0f}, false);
+    REQUIRE(editor.nudging());
+    const Image during = frame.draw();
+    CHECK(frame.renderer.previewLevel() == drawn.drawn);
+    CHECK(frame.renderer.vertexCount() == sharedVertices(drawn.drawn));
+
+    editor.endNudge();
+    const Image after = frame.draw();
+    CHECK(frame.renderer.previewLevel() == 0);
+    CHECK(frame.renderer.vertexCount() == sharedVertices(257));
+    // The preview drew the moved net: the same picture as N drawn at the
+    // same level (the golden images' threshold: what rounding may move).
+    const test::Comparison c = test::compare(after, during, 24);
+    INFO("max " << c.maxDifference << "/255, mean " << c.meanDifference << "/255");
+    CHECK(c.meanDifference <= 0.5);
+    editor.undo();
+    // ... and sees a moved point: undone, it differs.
+    const test::Comparison undone = test::compare(after, frame.draw(), 24);
+    INFO("undone: max " << undone.maxDifference << "/255, " << undone.fractionOver * 100.0 << "% of pixels over 24");
+    CHECK(undone.fractionOver > 0.001);  // 0.25% when this was written
+}
