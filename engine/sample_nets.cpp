@@ -20,7 +20,7 @@ ControlNet randomNet(int rows, int cols, unsigned seed, float halfRange) {
 namespace {
 
 // rows x cols points of a torus about +z, ring radius 6, with the tube's
-// radius at each (row, ring angle, tube angle) from `tubeRadius`.
+// radius at each (row, col, ring angle, tube angle) from `tubeRadius`.
 template <class TubeRadius>
 ControlNet torus(int rows, int cols, TubeRadius tubeRadius) {
     std::vector<glm::vec3> points;
@@ -28,7 +28,7 @@ ControlNet torus(int rows, int cols, TubeRadius tubeRadius) {
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const double ring = twoPi * r / rows, tube = twoPi * c / cols;
-            const double t = tubeRadius(r, ring, tube), radius = 6.0 + t * std::cos(tube);
+            const double t = tubeRadius(r, c, ring, tube), radius = 6.0 + t * std::cos(tube);
             points.emplace_back(radius * std::cos(ring), radius * std::sin(ring), t * std::sin(tube));
         }
     return ControlNet(rows, cols, points);
@@ -37,11 +37,18 @@ ControlNet torus(int rows, int cols, TubeRadius tubeRadius) {
 }  // namespace
 
 ControlNet wobblyTorus(int rows, int cols) {
-    return torus(rows, cols, [](int, double ring, double tube) { return 2.5 + 0.3 * std::sin(5.0 * ring + 3.0 * tube); });
+    return torus(rows, cols, [](int, int, double ring, double tube) { return 2.5 + 0.3 * std::sin(5.0 * ring + 3.0 * tube); });
 }
 
 ControlNet pinchedTorus(int rows, int cols) {
-    return torus(rows, cols, [](int row, double, double) { return row < 3 ? 0.0 : 2.5; });
+    return torus(rows, cols, [](int row, int, double, double) { return row < 3 ? 0.0 : 2.5; });
+}
+
+ControlNet bumpedTorus(int rows, int cols, double height) {
+    const int bumpRow = rows / 2, bumpCol = cols / 4;
+    return torus(rows, cols, [=](int row, int col, double, double) {
+        return row == bumpRow && col == bumpCol ? 2.5 + height : 2.5;
+    });
 }
 
 ControlNet collapseRingRow(const ControlNet& net, int row) {

@@ -16,6 +16,11 @@ ControlNet wobblyTorus(int rows, int cols);
 // t_v = 0 (a singular circle of the parameter domain, a cone point in space).
 ControlNet pinchedTorus(int rows, int cols);
 
+// A plain torus (tube radius 2.5) with one control point, (rows / 2,
+// cols / 4) on the top of the tube, pushed `height` further out: one sharp
+// local bump (issue 15's adaptive benchmark net at 24 x 24).
+ControlNet bumpedTorus(int rows, int cols, double height = 1.5);
+
 // `net` with every point of ring row `row` moved to the row's centroid (the
 // first ring row of the default donut collapsed: issue 12's fourth net).
 ControlNet collapseRingRow(const ControlNet& net, int row);

@@ -143,6 +143,9 @@ double enclosedVolume(const SurfaceMesh& mesh) {
             p3(mesh.positions[q[3]]);
         volume += glm::dot(p0, glm::cross(p1, p2)) + glm::dot(p0, glm::cross(p2, p3));
     }
+    for (const auto& t : mesh.triangles)
+        volume += glm::dot(glm::dvec3(mesh.positions[t[0]]),
+                           glm::cross(glm::dvec3(mesh.positions[t[1]]), glm::dvec3(mesh.positions[t[2]])));
     return volume / 6.0;
 }
 
@@ -167,13 +170,15 @@ void requireFinite(const SurfaceMesh& mesh) {
 std::string formatObj(const SurfaceMesh& mesh) {
     requireFinite(mesh);
     fmt::memory_buffer out;
-    fmt::format_to(std::back_inserter(out), "# donut: bi-cubic B-spline surface, {} vertices, {} quads\n",
-                   mesh.positions.size(), mesh.quads.size());
+    fmt::format_to(std::back_inserter(out), "# donut: bi-cubic B-spline surface, {} vertices, {} quads, {} triangles\n",
+                   mesh.positions.size(), mesh.quads.size(), mesh.triangles.size());
     for (const auto& p : mesh.positions) fmt::format_to(std::back_inserter(out), "v {} {} {}\n", p.x, p.y, p.z);
     for (const auto& n : mesh.normals) fmt::format_to(std::back_inserter(out), "vn {} {} {}\n", n.x, n.y, n.z);
     for (const auto& q : mesh.quads)
         fmt::format_to(std::back_inserter(out), "f {0}//{0} {1}//{1} {2}//{2} {3}//{3}\n", q[0] + 1, q[1] + 1,
                        q[2] + 1, q[3] + 1);
+    for (const auto& t : mesh.triangles)
+        fmt::format_to(std::back_inserter(out), "f {0}//{0} {1}//{1} {2}//{2}\n", t[0] + 1, t[1] + 1, t[2] + 1);
     return fmt::to_string(out);
 }
 

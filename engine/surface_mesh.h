@@ -20,7 +20,8 @@ struct SurfaceMesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec3> tangentsU;
     std::vector<glm::vec3> tangentsV;
-    std::vector<std::array<std::uint32_t, 4>> quads;  // 0-based
+    std::vector<std::array<std::uint32_t, 4>> quads;      // 0-based
+    std::vector<std::array<std::uint32_t, 3>> triangles;  // 0-based; the adaptive mesh's transition strips
     float orientation = 1.0f;  // +1 when t_u x t_v points outward, else -1
 };
 
@@ -41,7 +42,7 @@ std::vector<glm::vec3> gridNormals(const SurfaceSamples& samples);
 // Normals are gridNormals() oriented outward.
 SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples);
 
-// Signed volume enclosed by the mesh's quads (split into triangles).
+// Signed volume enclosed by the mesh's quads (split into triangles) and triangles.
 double enclosedVolume(const SurfaceMesh& mesh);
 
 // The writers' last line of defence: the first number of the mesh that is

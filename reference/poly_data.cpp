@@ -116,10 +116,15 @@ vtkSmartPointer<vtkPolyData> toPolyData(const SurfaceMesh& mesh) {
         tangentsV->SetTuple3(i, tv.x, tv.y, tv.z);
     }
     auto quads = vtkSmartPointer<vtkCellArray>::New();
-    quads->AllocateExact(vtkIdType(mesh.quads.size()), vtkIdType(mesh.quads.size()) * 4);
+    quads->AllocateExact(vtkIdType(mesh.quads.size() + mesh.triangles.size()),
+                         vtkIdType(mesh.quads.size()) * 4 + vtkIdType(mesh.triangles.size()) * 3);
     for (const auto& q : mesh.quads) {
         const vtkIdType ids[4] = {vtkIdType(q[0]), vtkIdType(q[1]), vtkIdType(q[2]), vtkIdType(q[3])};
         quads->InsertNextCell(4, ids);
+    }
+    for (const auto& t : mesh.triangles) {
+        const vtkIdType ids[3] = {vtkIdType(t[0]), vtkIdType(t[1]), vtkIdType(t[2])};
+        quads->InsertNextCell(3, ids);
     }
     auto polyData = vtkSmartPointer<vtkPolyData>::New();
     polyData->SetPoints(points);

@@ -57,7 +57,7 @@ std::string plyBytes(const SurfaceMesh& mesh) {
         "property float tux\nproperty float tuy\nproperty float tuz\n"
         "property float tvx\nproperty float tvy\nproperty float tvz\n"
         "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
-        mesh.positions.size(), mesh.quads.size());
+        mesh.positions.size(), mesh.quads.size() + mesh.triangles.size());
     const auto append = [&out](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
     for (std::size_t i = 0; i < mesh.positions.size(); ++i)
         for (const glm::vec3* v :
@@ -66,6 +66,10 @@ std::string plyBytes(const SurfaceMesh& mesh) {
     for (const auto& q : mesh.quads) {
         append(std::uint8_t(4));
         for (const std::uint32_t index : q) append(std::int32_t(index));
+    }
+    for (const auto& t : mesh.triangles) {
+        append(std::uint8_t(3));
+        for (const std::uint32_t index : t) append(std::int32_t(index));
     }
     return out;
 }

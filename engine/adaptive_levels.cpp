@@ -1,0 +1,141 @@
+#include "engine/adaptive_levels.h"
+
+#include "engine/adaptive_topology.h"
+#include "engine/error.h"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace donut {
+
+namespace {
+
+glm::dvec3 point(const ControlNet& net, PatchId patch, int i, int j) {
+    return glm::dvec3(net.at(patch.row + i, patch.col + j));
+}
+
+// (a + c) - 2 b: the same bits when a and c swap.
+double secondDifference(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    return glm::length((a + c) - 2.0 * b);
+}
+
+// The largest bound of any face of the patch at these levels.
+double patchBound(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch,
+                  const PatchCurvature& curvature) {
+    double worst = 0.0;
+    forEachPatchFace(levels, offsets, patch, [&](const AdaptiveFace& face) {
+        double uMin = 1.0, uMax = 0.0, vMin = 1.0, vMax = 0.0;
+        for (int k = 0; k < face.corners; ++k) {
+            const glm::dvec2 uv = face.uv[std::size_t(k)];
+            uMin = std::min(uMin, uv.x), uMax = std::max(uMax, uv.x);
+            vMin = std::min(vMin, uv.y), vMax = std::max(vMax, uv.y);
+        }
+        worst = std::max(worst, deviationBound(curvature, uMax - uMin, vMax - vMin));
+    });
+    return worst;
+}
+
+}  // namespace
+
+PatchCurvature patchCurvature(const ControlNet& net, PatchId patch) {
+    PatchCurvature m;
+    for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 2; ++b) {
+            m.uu = std::max(m.uu, secondDifference(point(net, patch, b, a), point(net, patch, b + 1, a),
+                                                   point(net, patch, b + 2, a)));
+            m.vv = std::max(m.vv, secondDifference(point(net, patch, a, b), point(net, patch, a, b + 1),
+                                                   point(net, patch, a, b + 2)));
+        }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            // (c00 + c11) - (c10 + c01): mirrored patches negate it exactly.
+            const glm::dvec3 mixed = (point(net, patch, i, j) + point(net, patch, i + 1, j + 1)) -
+                                     (point(net, patch, i + 1, j) + point(net, patch, i, j + 1));
+            m.uv = std::max(m.uv, glm::length(mixed));
+        }
+    return m;
+}
+
+int AdaptiveLevels::sideLevel(int patch, int side) const {
+    const int r = patch / cols, c = patch % cols;
+    switch (side) {
+        case 0: return edgeU[std::size_t(patch)];
+        case 1: return edgeU[std::size_t(patchIndex(r + 1, c))];
+        case 2: return edgeV[std::size_t(patch)];
+        default: return edgeV[std::size_t(patchIndex(r, c + 1))];
+    }
+}
+
+int AdaptiveLevels::minLevel() const {
+    int level = interior.empty() ? 0 : interior.front();
+    for (const auto* values : {&interior, &edgeU, &edgeV})
+        for (const int n : *values) level = std::min(level, n);
+    return level;
+}
+
+int AdaptiveLevels::maxLevel() const {
+    int level = 0;
+    for (const auto* values : {&interior, &edgeU, &edgeV})
+        for (const int n : *values) level = std::max(level, n);
+    return level;
+}
+
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested) {
+    if (rows < 1 || cols < 1 || requested.size() != std::size_t(rows) * std::size_t(cols))
+        throw Error(fmt::format("adaptive levels: {} requests for a {} x {} net", requested.size(), rows, cols));
+    for (std::size_t p = 0; p < requested.size(); ++p)
+        if (requested[p] < 2) throw Error(fmt::format("adaptive levels: patch {} requests level {} (minimum 2)", p, requested[p]));
+    AdaptiveLevels levels{rows, cols, {}, {}, {}};
+    const std::size_t count = requested.size();
+    levels.interior.resize(count);
+    levels.edgeU.resize(count);
+    levels.edgeV.resize(count);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t p = std::size_t(levels.patchIndex(r, c));
+            levels.edgeU[p] = std::max(requested[p], requested[std::size_t(levels.patchIndex(r - 1, c))]);
+            levels.edgeV[p] = std::max(requested[p], requested[std::size_t(levels.patchIndex(r, c - 1))]);
+        }
+    for (int p = 0; p < levels.patchCount(); ++p) {
+        bool allTwo = true;
+        for (int side = 0; side < 4; ++side) allTwo = allTwo && levels.sideLevel(p, side) == 2;
+        const int n = requested[std::size_t(p)];
+        levels.interior[std::size_t(p)] = n >= 3 || allTwo ? n : 3;
+    }
+    return levels;
+}
+
+std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
+    if (!std::isfinite(tolerance) || tolerance <= 0.0)
+        throw Error(fmt::format("deflection {} is not a positive number", tolerance));
+    std::vector<PatchCurvature> curvature;
+    std::vector<int> requested;
+    for (int p = 0; p < net.patchCount(); ++p) {
+        curvature.push_back(patchCurvature(net, net.patch(p)));
+        const PatchCurvature& m = curvature.back();
+        // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance.
+        const double spans = std::ceil(std::sqrt((m.uu + 2.0 * m.uv + m.vv) / (8.0 * tolerance)));
+        requested.push_back(int(std::clamp(spans + 1.0, 2.0, double(maxLevel) + 1.0)));
+    }
+    // The strips' triangles are not grid cells: raise a patch until every face of it meets the bound.
+    for (bool raised = true; raised;) {
+        raised = false;
+        for (std::size_t p = 0; p < requested.size(); ++p)
+            if (requested[p] > maxLevel)
+                throw Error(fmt::format("deflection {}: patch {} (row {}, col {}) needs a level above {}", tolerance, p,
+                                        net.patch(int(p)).row, net.patch(int(p)).col, maxLevel));
+        const AdaptiveLevels levels = levelsFromRequests(net.rows(), net.cols(), requested);
+        const std::vector<std::uint32_t> offsets = adaptiveVertexOffsets(levels);
+        for (int p = 0; p < net.patchCount(); ++p)
+            if (patchBound(levels, offsets, p, curvature[std::size_t(p)]) > tolerance) {
+                ++requested[std::size_t(p)];
+                raised = true;
+            }
+    }
+    return requested;
+}
+
+}  // namespace donut

@@ -1,0 +1,63 @@
+#pragma once
+// Adaptive tessellation, step one: a level per patch from a chordal-deviation
+// tolerance, and one level per shared edge (docs/adaptive.md). No GL in here.
+//
+// The bound: over a triangle whose vertices span Ru in u and Rv in v, the
+// linear interpolant of the patch p(u, v) is within
+//   (Muu Ru^2 + 2 Muv Ru Rv + Mvv Rv^2) / 8
+// of p at the same parameter (so of the surface), where Muu, Muv, Mvv bound
+// |p_uu|, |p_uv|, |p_vv| on the patch. For a cubic B-spline patch they are the
+// largest second differences of its 4 x 4 control points (p_uu is a
+// convex combination of c[i+2][j] - 2 c[i+1][j] + c[i][j], and so on).
+#include "engine/control_net.h"
+
+#include <vector>
+
+namespace donut {
+
+struct PatchCurvature {
+    double uu = 0.0, uv = 0.0, vv = 0.0;  // bounds of |p_uu|, |p_uv|, |p_vv| over the patch
+};
+
+// From the patch's control points. Mirror-symmetric patches get equal bounds
+// bit for bit (every difference is formed in an order that does not depend on
+// the direction the points are read in).
+PatchCurvature patchCurvature(const ControlNet& net, PatchId patch);
+
+// The bound above for a triangle spanning ru x rv of the parameter square.
+inline double deviationBound(const PatchCurvature& m, double ru, double rv) {
+    return (m.uu * ru * ru + 2.0 * m.uv * ru * rv + m.vv * rv * rv) / 8.0;
+}
+
+// Per-patch levels (vertices per patch edge, as SurfaceGrid's N) and the
+// shared edges' levels. Patch p = r * cols + c. edgeU[p] is the level of the
+// edge u = 0 of patch (r, c), shared with patch (r - 1, c) (its u = 1 edge);
+// edgeV[p] that of v = 0, shared with (r, c - 1). Each shared edge is the
+// finer of its two patches' requested levels; `interior` is the patch's own
+// level, at least 3 unless all four of its edges are 2 (then the patch is one
+// quad).
+struct AdaptiveLevels {
+    int rows = 0, cols = 0;
+    std::vector<int> interior, edgeU, edgeV;
+
+    int patchCount() const { return rows * cols; }
+    int patchIndex(int r, int c) const { return ((r % rows + rows) % rows) * cols + ((c % cols + cols) % cols); }
+    // The four sides of patch (r, c): u = 0, u = 1, v = 0, v = 1.
+    int sideLevel(int patch, int side) const;
+    int minLevel() const;
+    int maxLevel() const;
+};
+
+// Edges and interiors from requested per-patch levels (each >= 2).
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested);
+
+// The per-patch requests that meet `tolerance` by the bound (on every triangle
+// of the triangulation adaptive_mesh.h builds, transition strips included),
+// at most maxLevel; throws donut::Error naming the patch when the tolerance
+// needs more, or when the tolerance is not a positive finite number.
+std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel);
+
+// The level-selection defaults: the engine's cap on a patch level.
+inline constexpr int maxAdaptiveLevel = 1025;
+
+}  // namespace donut

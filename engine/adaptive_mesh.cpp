@@ -1,0 +1,205 @@
+#include "engine/adaptive_mesh.h"
+
+#include "engine/basis.h"
+#include "engine/cpu_evaluator.h"
+#include "engine/error.h"
+#include "engine/robust_normal.h"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace donut {
+
+namespace {
+
+// Samples one triangle (positions a, b, c at parameters ta, tb, tc) into `out`.
+void sampleTriangle(const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec2, 3>& t, PatchId patch,
+                    const ExactSurface& exact, int density, Deviation& out, double& patchWorst) {
+    for (int i = 0; i <= density; ++i)
+        for (int j = 0; i + j <= density; ++j) {
+            const double a = double(i) / density, b = double(j) / density, c = 1.0 - a - b;
+            const glm::dvec2 uv = a * t[0] + b * t[1] + c * t[2];
+            const double d = glm::length(a * p[0] + b * p[1] + c * p[2] - exact(patch, uv.x, uv.y));
+            ++out.samples;
+            patchWorst = std::max(patchWorst, d);
+            if (d > out.worst) out.worst = d, out.patch = patch, out.u = uv.x, out.v = uv.y;
+        }
+}
+
+// A face of `corners` corners: a triangle, or a quad on both diagonals.
+void sampleFace(const std::array<glm::dvec3, 4>& p, const std::array<glm::dvec2, 4>& t, int corners, PatchId patch,
+                const ExactSurface& exact, int density, Deviation& out, double& patchWorst) {
+    if (corners == 3) return sampleTriangle({p[0], p[1], p[2]}, {t[0], t[1], t[2]}, patch, exact, density, out, patchWorst);
+    for (const auto& [a, b, c] : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
+        sampleTriangle({p[std::size_t(a)], p[std::size_t(b)], p[std::size_t(c)]},
+                       {t[std::size_t(a)], t[std::size_t(b)], t[std::size_t(c)]}, patch, exact, density, out,
+                       patchWorst);
+}
+
+glm::dvec3 faceCross(const SurfaceMesh& mesh, const std::uint32_t* index, int corners) {
+    const auto at = [&](int k) { return glm::dvec3(mesh.positions[index[k]]); };
+    // Newell's sum: a triangle's cross product, a quad's across its diagonals.
+    return corners == 3 ? glm::cross(at(1) - at(0), at(2) - at(0)) : glm::cross(at(2) - at(0), at(3) - at(1));
+}
+
+// Normals t_u x t_v by the normal rule, with the faces around a vertex as the limit where it is singular.
+std::vector<glm::vec3> adaptiveNormals(const SurfaceMesh& mesh) {
+    std::vector<glm::dvec3> around(mesh.positions.size(), glm::dvec3(0.0));
+    for (const auto& q : mesh.quads)
+        for (const std::uint32_t i : q) around[i] += faceCross(mesh, q.data(), 4);
+    for (const auto& t : mesh.triangles)
+        for (const std::uint32_t i : t) around[i] += faceCross(mesh, t.data(), 3);
+    std::vector<glm::vec3> normals;
+    normals.reserve(mesh.positions.size());
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::dvec3 a = around[i];
+        const double largest = std::max({std::abs(a.x), std::abs(a.y), std::abs(a.z)});
+        const glm::vec3 fallback = largest > 0.0 ? unitOrZero(glm::vec3(a / largest)) : glm::vec3(0.0f);
+        normals.push_back(robustNormal(mesh.tangentsU[i], mesh.tangentsV[i], fallback));
+    }
+    return normals;
+}
+
+}  // namespace
+
+ExactSurface engineSurface(const ControlNet& net) {
+    // Formula (1) alone: the samples need no tangents.
+    return [&net](PatchId patch, double u, double v) {
+        const auto bu = cubicBSplineBasis(u), bv = cubicBSplineBasis(v);
+        glm::dvec3 sum(0.0);
+        for (int i = 0; i < 4; ++i) {
+            glm::dvec3 row(0.0);
+            for (int j = 0; j < 4; ++j) row += bv[std::size_t(j)] * glm::dvec3(net.at(patch.row + i, patch.col + j));
+            sum += bu[std::size_t(i)] * row;
+        }
+        return sum;
+    };
+}
+
+AdaptiveTessellation tessellateAdaptive(const ControlNet& net, const AdaptiveLevels& levels) {
+    if (levels.rows != net.rows() || levels.cols != net.cols())
+        throw Error(fmt::format("adaptive levels for a {} x {} net used on a {} x {} net", levels.rows, levels.cols,
+                                net.rows(), net.cols()));
+    AdaptiveTessellation out;
+    out.levels = levels;
+    out.offsets = adaptiveVertexOffsets(levels);
+    out.vertices = adaptiveVertices(levels, out.offsets);
+    SurfaceMesh& mesh = out.mesh;
+    for (const AdaptiveVertex& vertex : out.vertices) {
+        const SurfacePoint s = evaluateSurface(net, net.patch(vertex.patch), vertex.u, vertex.v);
+        mesh.positions.emplace_back(s.position);
+        mesh.tangentsU.emplace_back(s.tangentU);
+        mesh.tangentsV.emplace_back(s.tangentV);
+    }
+    for (int p = 0; p < levels.patchCount(); ++p)
+        forEachPatchFace(levels, out.offsets, p, [&mesh](const AdaptiveFace& f) {
+            if (f.corners == 4) mesh.quads.push_back(f.index);
+            else mesh.triangles.push_back({f.index[0], f.index[1], f.index[2]});
+        });
+    // Faces run counter-clockwise in (u, v), i.e. about t_u x t_v: flip all when that points inward.
+    mesh.orientation = enclosedVolume(mesh) >= 0.0 ? 1.0f : -1.0f;
+    if (mesh.orientation < 0) {
+        for (auto& q : mesh.quads) std::swap(q[1], q[3]);
+        for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
+    }
+    for (const glm::vec3& normal : adaptiveNormals(mesh)) mesh.normals.push_back(mesh.orientation * normal);
+    return out;
+}
+
+Deviation measureDeviation(const AdaptiveTessellation& t, const ExactSurface& exact, int density) {
+    Deviation out;
+    out.perPatch.assign(std::size_t(t.levels.patchCount()), 0.0);
+    for (int p = 0; p < t.levels.patchCount(); ++p) {
+        const PatchId patch{p / t.levels.cols, p % t.levels.cols};
+        forEachPatchFace(t.levels, t.offsets, p, [&](const AdaptiveFace& f) {
+            std::array<glm::dvec3, 4> positions{};
+            for (int k = 0; k < f.corners; ++k)
+                positions[std::size_t(k)] = glm::dvec3(t.mesh.positions[f.index[std::size_t(k)]]);
+            sampleFace(positions, f.uv, f.corners, patch, exact, density, out, out.perPatch[std::size_t(p)]);
+        });
+    }
+    return out;
+}
+
+namespace {
+
+// The worst sample of patch p's uniform level-N cells.
+double uniformPatchDeviation(const ControlNet& net, int p, int level, const ExactSurface& exact, int density,
+                             Deviation& out) {
+    const PatchId patch = net.patch(p);
+    const int span = level - 1;
+    std::vector<glm::dvec3> grid;
+    grid.reserve(std::size_t(level) * std::size_t(level));
+    for (int i = 0; i <= span; ++i)
+        for (int j = 0; j <= span; ++j)
+            grid.emplace_back(glm::vec3(evaluateSurface(net, patch, double(i) / span, double(j) / span).position));
+    double worst = 0.0;
+    const auto at = [&](int i, int j) { return grid[std::size_t(i) * std::size_t(level) + std::size_t(j)]; };
+    for (int i = 0; i < span; ++i)
+        for (int j = 0; j < span; ++j) {
+            const double u0 = double(i) / span, u1 = double(i + 1) / span, v0 = double(j) / span,
+                         v1 = double(j + 1) / span;
+            sampleFace({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)},
+                       {glm::dvec2(u0, v0), glm::dvec2(u1, v0), glm::dvec2(u1, v1), glm::dvec2(u0, v1)}, 4, patch,
+                       exact, density, out, worst);
+        }
+    return worst;
+}
+
+}  // namespace
+
+Deviation measureUniformDeviation(const ControlNet& net, int level, const ExactSurface& exact, int density) {
+    if (level < 2) throw Error(fmt::format("tessellation level {} is below the minimum 2", level));
+    Deviation out;
+    for (int p = 0; p < net.patchCount(); ++p)
+        out.perPatch.push_back(uniformPatchDeviation(net, p, level, exact, density, out));
+    return out;
+}
+
+AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel, const ExactSurface& exact) {
+    const ExactSurface truth = exact ? exact : engineSurface(net);
+    std::vector<int> requested = boundedRequests(net, tolerance, maxLevel);
+    AdaptiveChoice choice;
+    for (;;) {
+        choice.tessellation = tessellateAdaptive(net, levelsFromRequests(net.rows(), net.cols(), requested));
+        choice.deviation = measureDeviation(choice.tessellation, truth);
+        bool raised = false;
+        for (std::size_t p = 0; p < requested.size(); ++p)
+            if (choice.deviation.perPatch[p] > tolerance) {
+                if (++requested[p] > maxLevel)
+                    throw Error(fmt::format("deflection {}: patch {} still deviates {:.3g} at level {}", tolerance, p,
+                                            choice.deviation.perPatch[p], maxLevel));
+                ++choice.raisedBySampling;
+                raised = true;
+            }
+        if (!raised) return choice;
+    }
+}
+
+int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSurface& exact, int maxLevel) {
+    int level = 2;
+    for (int p = 0; p < net.patchCount(); ++p) {
+        Deviation scratch;
+        const auto meets = [&](int n) { return uniformPatchDeviation(net, p, n, exact, defaultSampleDensity, scratch) <= tolerance; };
+        if (meets(level)) continue;
+        // The patch needs more than `level`: double until it meets, then bisect.
+        int low = level, high = level;
+        while (!meets(high)) {
+            if (high >= maxLevel) return 0;
+            low = high;
+            high = std::min(maxLevel, 2 * high - 1);
+        }
+        while (high - low > 1) {
+            const int middle = (low + high) / 2;
+            (meets(middle) ? high : low) = middle;
+        }
+        level = high;
+    }
+    return level;
+}
+
+}  // namespace donut

@@ -1,0 +1,76 @@
+#pragma once
+// Adaptive tessellation, step three: the surface evaluated at the adaptive
+// levels (on the CPU, in double, rounded to float as written), its chordal
+// deviation measured by sampling, and the levels for a tolerance: the bound's
+// levels (adaptive_levels.h), confirmed by sampling against the exact surface.
+// No GL in here; docs/adaptive.md.
+#include "engine/adaptive_topology.h"
+#include "engine/surface_mesh.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace donut {
+
+// The exact surface point of (patch, u, v): the engine's evaluateSurface, or
+// the independent Cox-de Boor reference of reference/.
+using ExactSurface = std::function<glm::dvec3(PatchId, double u, double v)>;
+ExactSurface engineSurface(const ControlNet& net);
+
+struct AdaptiveTessellation {
+    AdaptiveLevels levels;
+    std::vector<std::uint32_t> offsets;    // packed layout, adaptive_topology.h
+    std::vector<AdaptiveVertex> vertices;  // (patch, u, v) of each mesh vertex
+    SurfaceMesh mesh;                      // closed, wound and normalled outward as buildSurfaceMesh's
+
+    std::size_t triangleCount() const { return 2 * mesh.quads.size() + mesh.triangles.size(); }
+};
+
+// Every vertex evaluated once (in double, rounded to float), faces wound
+// outward, normals by robust_normal.h's rule (at a singular vertex the
+// direction of the faces around it).
+AdaptiveTessellation tessellateAdaptive(const ControlNet& net, const AdaptiveLevels& levels);
+
+// The largest distance from a sampled point of a face to the exact surface at
+// the same parameter (an upper bound of its distance to the surface). Each
+// triangle is sampled at the barycentric points (i, j, k) / density,
+// i + j + k = density; each quad on both of its diagonals, since a reader may
+// split it either way.
+struct Deviation {
+    double worst = 0.0;
+    PatchId patch;
+    double u = 0.0, v = 0.0;   // where it is worst
+    std::size_t samples = 0;
+    std::vector<double> perPatch;  // worst per patch
+};
+inline constexpr int defaultSampleDensity = 4;
+Deviation measureDeviation(const AdaptiveTessellation& tessellation, const ExactSurface& exact,
+                           int density = defaultSampleDensity);
+
+// The same for the uniform level-N grid (today's export), from its float samples.
+Deviation measureUniformDeviation(const ControlNet& net, int level, const ExactSurface& exact,
+                                  int density = defaultSampleDensity);
+
+struct AdaptiveChoice {
+    AdaptiveTessellation tessellation;
+    Deviation deviation;     // measured on the result
+    int raisedBySampling = 0;  // patch raises the sampling needed after the bound
+};
+
+// Levels whose faces meet `tolerance` by the bound, then sampled: a patch
+// whose samples still exceed it (float rounding at tolerances near the
+// coordinates' precision) is raised until none does. Throws donut::Error for
+// a tolerance that is not positive, or one that needs a level above maxLevel.
+AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel = maxAdaptiveLevel,
+                              const ExactSurface& exact = {});
+
+// The coarsest uniform N whose sampled deviation is within `tolerance`
+// (each patch searched on its own: N meets it when every patch does), at
+// most maxLevel; 0 when none does.
+int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSurface& exact,
+                         int maxLevel = maxAdaptiveLevel);
+
+}  // namespace donut

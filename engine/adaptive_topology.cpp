@@ -1,0 +1,184 @@
+#include "engine/adaptive_topology.h"
+
+#include <cstdint>
+
+namespace donut {
+
+namespace {
+
+std::uint32_t interiorCount(int n) { return n > 2 ? std::uint32_t(n - 2) * std::uint32_t(n - 2) : 0u; }
+
+// Where patch p's own blocks start in the packed layout.
+struct PatchBlocks {
+    std::uint32_t corner = 0, edgeU = 0, edgeV = 0, interior = 0;
+};
+
+PatchBlocks blocksOf(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int p) {
+    PatchBlocks b;
+    b.corner = offsets[std::size_t(p)];
+    b.edgeU = b.corner + 1;
+    b.edgeV = b.edgeU + std::uint32_t(levels.edgeU[std::size_t(p)] - 2);
+    b.interior = b.edgeV + std::uint32_t(levels.edgeV[std::size_t(p)] - 2);
+    return b;
+}
+
+// One patch's vertex indices and parameters, read through its four sides.
+class PatchView {
+public:
+    PatchView(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch)
+        : levels_(levels), offsets_(offsets), patch_(patch), row_(patch / levels.cols), col_(patch % levels.cols),
+          n_(levels.interior[std::size_t(patch)]) {}
+
+    int interior() const { return n_; }
+    int side(int s) const { return levels_.sideLevel(patch_, s); }
+
+    // Vertex k (0 .. m - 1) of side s, running with increasing u or v.
+    std::uint32_t sideVertex(int s, int k) const {
+        const int m = side(s);
+        // The side's owner and its corners: sides 1 and 3 belong to the next patch.
+        const int ownerRow = s == 1 ? row_ + 1 : row_, ownerCol = s == 3 ? col_ + 1 : col_;
+        const bool alongV = s <= 1;
+        const int owner = levels_.patchIndex(ownerRow, ownerCol);
+        if (k == 0) return offsets_[std::size_t(owner)];
+        if (k == m - 1)
+            return offsets_[std::size_t(alongV ? levels_.patchIndex(ownerRow, ownerCol + 1)
+                                               : levels_.patchIndex(ownerRow + 1, ownerCol))];
+        const PatchBlocks b = blocksOf(levels_, offsets_, owner);
+        return (alongV ? b.edgeU : b.edgeV) + std::uint32_t(k - 1);
+    }
+    std::uint32_t interiorVertex(int i, int j) const {
+        return blocksOf(levels_, offsets_, patch_).interior + std::uint32_t(i - 1) * std::uint32_t(n_ - 2) +
+               std::uint32_t(j - 1);
+    }
+
+private:
+    const AdaptiveLevels& levels_;
+    const std::vector<std::uint32_t>& offsets_;
+    int patch_, row_, col_, n_;
+};
+
+double fraction(int k, int span) { return double(k) / double(span); }
+
+// Point t along side s (at u or v = 0 / 1), and `depth` into the patch from it.
+glm::dvec2 onSide(int s, double t, double depth) {
+    switch (s) {
+        case 0: return {depth, t};
+        case 1: return {1.0 - depth, t};
+        case 2: return {t, depth};
+        default: return {t, 1.0 - depth};
+    }
+}
+
+// The strip between side s's edge vertices A_0 .. A_{m-1} and the first
+// interior row B_1 .. B_{n-2}, merging their segments in the order of their
+// midpoints (k + 1/2) / (m - 1) and (j + 1/2) / (n - 1).
+void stripFaces(const PatchView& view, int patch, int s, const std::function<void(const AdaptiveFace&)>& emit) {
+    const int m = view.side(s), n = view.interior();
+    const double h = fraction(1, n - 1);
+    const auto bIndex = [&](int j) {
+        switch (s) {
+            case 0: return view.interiorVertex(1, j);
+            case 1: return view.interiorVertex(n - 2, j);
+            case 2: return view.interiorVertex(j, 1);
+            default: return view.interiorVertex(j, n - 2);
+        }
+    };
+    // Sides u = 0 and v = 1 run clockwise in (u, v) when read this way.
+    const bool reverse = s == 0 || s == 3;
+    const auto triangle = [&](std::uint32_t i0, glm::dvec2 p0, std::uint32_t i1, glm::dvec2 p1, std::uint32_t i2,
+                              glm::dvec2 p2) {
+        AdaptiveFace f;
+        f.patch = patch;
+        f.corners = 3;
+        if (reverse) std::swap(i1, i2), std::swap(p1, p2);
+        f.index = {i0, i1, i2, 0};
+        f.uv = {p0, p1, p2, glm::dvec2(0.0)};
+        emit(f);
+    };
+    const std::int64_t mSpan = m - 1, nSpan = n - 1;
+    int k = 0, j = 1;
+    while (k < m - 1 || j < n - 2) {
+        bool advanceA = j == n - 2;
+        if (k < m - 1 && j < n - 2) {
+            const std::int64_t midA = (2 * k + 1) * nSpan, midB = (2 * j + 1) * mSpan;
+            // At a tie, the segment nearer the side's middle goes second: mirrored patches mirror the strip.
+            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= mSpan);
+        }
+        const glm::dvec2 a = onSide(s, fraction(k, m - 1), 0.0), b = onSide(s, fraction(j, n - 1), h);
+        if (advanceA) {
+            triangle(view.sideVertex(s, k), a, view.sideVertex(s, k + 1), onSide(s, fraction(k + 1, m - 1), 0.0),
+                     bIndex(j), b);
+            ++k;
+        } else {
+            triangle(view.sideVertex(s, k), a, bIndex(j + 1), onSide(s, fraction(j + 1, n - 1), h), bIndex(j), b);
+            ++j;
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> adaptiveVertexOffsets(const AdaptiveLevels& levels) {
+    std::vector<std::uint32_t> offsets(std::size_t(levels.patchCount()) + 1, 0u);
+    for (int p = 0; p < levels.patchCount(); ++p) {
+        const std::size_t i = std::size_t(p);
+        offsets[i + 1] = offsets[i] + 1u + std::uint32_t(levels.edgeU[i] - 2) + std::uint32_t(levels.edgeV[i] - 2) +
+                         interiorCount(levels.interior[i]);
+    }
+    return offsets;
+}
+
+std::vector<AdaptiveVertex> adaptiveVertices(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets) {
+    std::vector<AdaptiveVertex> vertices(offsets.back());
+    for (int p = 0; p < levels.patchCount(); ++p) {
+        const PatchBlocks b = blocksOf(levels, offsets, p);
+        vertices[b.corner] = {p, 0.0, 0.0};
+        const int mu = levels.edgeU[std::size_t(p)], mv = levels.edgeV[std::size_t(p)];
+        const int n = levels.interior[std::size_t(p)];
+        for (int k = 1; k < mu - 1; ++k) vertices[b.edgeU + std::uint32_t(k - 1)] = {p, 0.0, fraction(k, mu - 1)};
+        for (int k = 1; k < mv - 1; ++k) vertices[b.edgeV + std::uint32_t(k - 1)] = {p, fraction(k, mv - 1), 0.0};
+        for (int i = 1; i < n - 1; ++i)
+            for (int j = 1; j < n - 1; ++j)
+                vertices[b.interior + std::uint32_t(i - 1) * std::uint32_t(n - 2) + std::uint32_t(j - 1)] = {
+                    p, fraction(i, n - 1), fraction(j, n - 1)};
+    }
+    return vertices;
+}
+
+void forEachPatchFace(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch,
+                      const std::function<void(const AdaptiveFace&)>& face) {
+    const PatchView view(levels, offsets, patch);
+    const int n = view.interior();
+    if (n == 2) {  // all sides 2: one quad of the four corners
+        face({patch, 4, {view.sideVertex(0, 0), view.sideVertex(1, 0), view.sideVertex(1, 1), view.sideVertex(0, 1)},
+              {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)}});
+        return;
+    }
+    for (int i = 1; i + 1 < n - 1; ++i)
+        for (int j = 1; j + 1 < n - 1; ++j) {
+            const double u0 = fraction(i, n - 1), u1 = fraction(i + 1, n - 1);
+            const double v0 = fraction(j, n - 1), v1 = fraction(j + 1, n - 1);
+            face({patch,
+                  4,
+                  {view.interiorVertex(i, j), view.interiorVertex(i + 1, j), view.interiorVertex(i + 1, j + 1),
+                   view.interiorVertex(i, j + 1)},
+                  {glm::dvec2(u0, v0), glm::dvec2(u1, v0), glm::dvec2(u1, v1), glm::dvec2(u0, v1)}});
+        }
+    for (int s = 0; s < 4; ++s) stripFaces(view, patch, s, face);
+}
+
+std::size_t adaptiveTriangleCount(const AdaptiveLevels& levels) {
+    std::size_t count = 0;
+    for (int p = 0; p < levels.patchCount(); ++p) {
+        const int n = levels.interior[std::size_t(p)];
+        if (n == 2) {
+            count += 2;
+            continue;
+        }
+        count += 2 * std::size_t(n - 3) * std::size_t(n - 3);
+        for (int s = 0; s < 4; ++s) count += std::size_t(levels.sideLevel(p, s) - 1) + std::size_t(n - 3);
+    }
+    return count;
+}
+
+}  // namespace donut

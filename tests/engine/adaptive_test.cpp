@@ -1,0 +1,225 @@
+// Adaptive tessellation (engine/adaptive_*.h): the mesh is closed for any
+// per-patch levels, shared edges are one set of vertices, the tolerance
+// holds at sampled points, and symmetric nets get symmetric levels.
+#include "engine/adaptive_mesh.h"
+#include "engine/cpu_evaluator.h"
+#include "engine/error.h"
+#include "engine/sample_nets.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+#include <utility>
+
+using namespace donut;
+
+namespace {
+
+AdaptiveLevels randomLevels(int rows, int cols, std::mt19937& rng) {
+    std::uniform_int_distribution<int> level(2, 9);
+    std::vector<int> requested;
+    for (int p = 0; p < rows * cols; ++p) requested.push_back(level(rng));
+    return levelsFromRequests(rows, cols, requested);
+}
+
+// Every face's edges, directed as wound.
+std::map<std::pair<std::uint32_t, std::uint32_t>, int> directedEdges(const SurfaceMesh& mesh) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+    for (const auto& q : mesh.quads)
+        for (std::size_t k = 0; k < 4; ++k) ++edges[{q[k], q[(k + 1) % 4]}];
+    for (const auto& t : mesh.triangles)
+        for (std::size_t k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+    return edges;
+}
+
+// The vertices patch p's faces put on side s (u = 0, u = 1, v = 0, v = 1), by parameter along it.
+std::map<double, std::uint32_t> sideVertices(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets,
+                                             int p, int s) {
+    std::map<double, std::uint32_t> out;
+    forEachPatchFace(levels, offsets, p, [&](const AdaptiveFace& f) {
+        for (int k = 0; k < f.corners; ++k) {
+            const glm::dvec2 uv = f.uv[std::size_t(k)];
+            const double across = s <= 1 ? uv.x : uv.y, along = s <= 1 ? uv.y : uv.x;
+            if (across == double(s % 2)) out[along] = f.index[std::size_t(k)];
+        }
+    });
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("adaptive: random per-patch levels give a closed mesh with no T-junction", "[adaptive]") {
+    std::mt19937 rng(15);
+    for (int trial = 0; trial < 20; ++trial) {
+        const int rows = 4 + trial % 3, cols = 4 + trial % 4;
+        const ControlNet net = randomNet(rows, cols, unsigned(trial));
+        const AdaptiveTessellation t = tessellateAdaptive(net, randomLevels(rows, cols, rng));
+        const auto edges = directedEdges(t.mesh);
+        std::size_t boundary = 0, repeated = 0;
+        for (const auto& [edge, count] : edges) {
+            if (count != 1) ++repeated;
+            if (!edges.count({edge.second, edge.first})) ++boundary;
+        }
+        CHECK(boundary == 0);  // a T-junction leaves the longer edge with no partner
+        CHECK(repeated == 0);
+        // A torus: V - E + F = 0, and every vertex is used.
+        const std::size_t faces = t.mesh.quads.size() + t.mesh.triangles.size();
+        CHECK(t.mesh.positions.size() + faces == edges.size() / 2);
+        CHECK(t.triangleCount() == adaptiveTriangleCount(t.levels));
+    }
+}
+
+TEST_CASE("adaptive: each patch's faces tile its parameter square without folds", "[adaptive]") {
+    std::mt19937 rng(3);
+    const AdaptiveLevels levels = randomLevels(5, 7, rng);
+    const auto offsets = adaptiveVertexOffsets(levels);
+    for (int p = 0; p < levels.patchCount(); ++p) {
+        double area = 0.0;
+        bool folded = false;
+        forEachPatchFace(levels, offsets, p, [&](const AdaptiveFace& f) {
+            for (int k = 1; k + 1 < f.corners; ++k) {
+                const glm::dvec2 a = f.uv[std::size_t(k)] - f.uv[0], b = f.uv[std::size_t(k + 1)] - f.uv[0];
+                const double twice = a.x * b.y - a.y * b.x;
+                folded = folded || twice <= 0.0;
+                area += twice / 2.0;
+            }
+        });
+        CHECK_FALSE(folded);
+        CHECK(area == Approx(1.0).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("adaptive: both sides of a shared edge use the same vertices bit for bit", "[adaptive]") {
+    std::mt19937 rng(8);
+    const ControlNet net = randomNet(6, 5, 21);
+    const AdaptiveTessellation t = tessellateAdaptive(net, randomLevels(6, 5, rng));
+    const AdaptiveLevels& levels = t.levels;
+    for (int p = 0; p < levels.patchCount(); ++p) {
+        const int r = p / levels.cols, c = p % levels.cols;
+        const std::pair<int, int> shared[] = {{levels.patchIndex(r + 1, c), 1}, {levels.patchIndex(r, c + 1), 3}};
+        for (const auto& [neighbour, side] : shared) {
+            const auto mine = sideVertices(levels, t.offsets, p, side);
+            const auto theirs = sideVertices(levels, t.offsets, neighbour, side - 1);
+            REQUIRE(int(mine.size()) == levels.sideLevel(p, side));
+            REQUIRE(mine.size() == theirs.size());
+            auto a = mine.begin();
+            for (auto b = theirs.begin(); b != theirs.end(); ++a, ++b) {
+                CHECK(a->first == b->first);  // the same parameter along the edge
+                CHECK(a->second == b->second);  // one vertex: its position is the same bits on both sides
+            }
+        }
+    }
+    // And that one vertex is the neighbour's own evaluation at u = 0 (or v = 0).
+    for (std::size_t i = 0; i < t.vertices.size(); ++i) {
+        const AdaptiveVertex& v = t.vertices[i];
+        if (v.u != 0.0 && v.v != 0.0) continue;
+        const glm::vec3 own(evaluateSurface(net, net.patch(v.patch), v.u, v.v).position);
+        REQUIRE(t.mesh.positions[i] == own);
+    }
+}
+
+TEST_CASE("adaptive: every sampled point is within the tolerance", "[adaptive]") {
+    struct Case {
+        ControlNet net;
+        double tolerance;
+    };
+    const Case cases[] = {{ControlNet::defaultDonut(), 1e-3}, {randomNet(4, 5, 2), 1e-2}, {randomNet(5, 4, 9), 3e-3},
+                          {wobblyTorus(8, 8), 2e-3}, {bumpedTorus(12, 12), 5e-3}};
+    for (const Case& k : cases) {
+        const AdaptiveChoice choice = chooseAdaptive(k.net, k.tolerance);
+        // Denser than the choice sampled, so not the points it was confirmed on.
+        const Deviation dense = measureDeviation(choice.tessellation, engineSurface(k.net), 7);
+        CHECK(dense.worst <= k.tolerance);
+        CHECK(choice.deviation.worst <= k.tolerance);
+        // Not refined for nothing: within a factor of the tolerance.
+        CHECK(dense.worst > k.tolerance / 8);
+    }
+}
+
+TEST_CASE("adaptive: the levels a tolerance needs grow as it shrinks", "[adaptive]") {
+    const ControlNet net = wobblyTorus(8, 8);
+    const auto coarse = boundedRequests(net, 1e-2, maxAdaptiveLevel), fine = boundedRequests(net, 1e-4, maxAdaptiveLevel);
+    for (std::size_t p = 0; p < coarse.size(); ++p) CHECK(fine[p] >= 2 * coarse[p] - 3);
+}
+
+TEST_CASE("adaptive: symmetric nets get symmetric levels", "[adaptive]") {
+    // The default donut: each ring row is the last one turned 90 degrees, and
+    // the tube is mirrored top to bottom (z -> -z reverses the cols).
+    const AdaptiveLevels donut = chooseAdaptive(ControlNet::defaultDonut(), 1e-3).tessellation.levels;
+    for (int p = 0; p < donut.patchCount(); ++p) {
+        CHECK(donut.interior[std::size_t(p)] == donut.interior[std::size_t(p % 4)]);
+        for (int s = 0; s < 4; ++s) CHECK(donut.sideLevel(p, s) == donut.sideLevel(p % 4, s));
+    }
+    // A random net mirrored in x across its rows: point (rows - 1 - r, c) is
+    // point (r, c) with x negated, so patch (r, c) mirrors patch (rows - 4 - r, c).
+    const int rows = 8, cols = 5;
+    const ControlNet half = randomNet(rows, cols, 77);
+    std::vector<glm::vec3> points(std::size_t(rows * cols));
+    for (int r = 0; r < rows / 2; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const glm::vec3 p = half.at(r, c);
+            points[std::size_t(r * cols + c)] = p;
+            points[std::size_t((rows - 1 - r) * cols + c)] = glm::vec3(-p.x, p.y, p.z);
+        }
+    const ControlNet net(rows, cols, points);
+    const AdaptiveChoice choice = chooseAdaptive(net, 5e-3);
+    const AdaptiveLevels& levels = choice.tessellation.levels;
+    CHECK(levels.minLevel() < levels.maxLevel());  // not symmetric merely by being uniform
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const int p = levels.patchIndex(r, c), q = levels.patchIndex(rows - 4 - r, c);
+            CHECK(levels.interior[std::size_t(p)] == levels.interior[std::size_t(q)]);
+            CHECK(levels.sideLevel(p, 0) == levels.sideLevel(q, 1));
+            CHECK(levels.sideLevel(p, 2) == levels.sideLevel(q, 2));
+            CHECK(levels.sideLevel(p, 3) == levels.sideLevel(q, 3));
+        }
+}
+
+TEST_CASE("adaptive: a uniform request is the uniform grid's triangles", "[adaptive]") {
+    for (int n : {2, 3, 4, 9}) {
+        const AdaptiveLevels levels = levelsFromRequests(4, 5, std::vector<int>(20, n));
+        CHECK(adaptiveTriangleCount(levels) == std::size_t(20 * 2 * (n - 1) * (n - 1)));
+        CHECK(levels.minLevel() == n);
+        CHECK(levels.maxLevel() == n);
+    }
+}
+
+TEST_CASE("adaptive: the mesh is wound and normalled outward", "[adaptive]") {
+    const ControlNet donut = ControlNet::defaultDonut();
+    std::vector<glm::vec3> reversed;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 3; c >= 0; --c) reversed.push_back(donut.at(r, c));
+    for (const ControlNet& net : {donut, ControlNet(4, 4, reversed)}) {
+        const SurfaceMesh mesh = chooseAdaptive(net, 1e-2).tessellation.mesh;
+        CHECK(enclosedVolume(mesh) > 0.0);
+        for (const auto& t : mesh.triangles) {
+            const glm::vec3 face = glm::normalize(glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
+                                                             mesh.positions[t[2]] - mesh.positions[t[0]]));
+            for (const std::uint32_t i : t) REQUIRE(glm::dot(face, mesh.normals[i]) > 0.8f);
+        }
+    }
+}
+
+TEST_CASE("adaptive: the sharp bump needs at most 60 percent of the uniform triangles", "[adaptive]") {
+    const ControlNet net = bumpedTorus(24, 24);
+    const AdaptiveChoice choice = chooseAdaptive(net, 2e-3);
+    const int uniform = coarsestUniformLevel(net, 2e-3, engineSurface(net));
+    REQUIRE(uniform > 0);
+    CHECK(measureUniformDeviation(net, uniform, engineSurface(net)).worst <= 2e-3);
+    CHECK(measureUniformDeviation(net, uniform - 1, engineSurface(net)).worst > 2e-3);
+    const double uniformTriangles = double(net.patchCount()) * 2.0 * (uniform - 1) * (uniform - 1);
+    CHECK(double(choice.tessellation.triangleCount()) <= 0.6 * uniformTriangles);
+}
+
+TEST_CASE("adaptive: a tolerance that is not a positive number, or too fine, is refused", "[adaptive]") {
+    const ControlNet net = ControlNet::defaultDonut();
+    for (double bad : {0.0, -1e-3, std::nan(""), std::numeric_limits<double>::infinity()})
+        CHECK_THROWS_WITH(chooseAdaptive(net, bad), Catch::Contains("is not a positive number"));
+    CHECK_THROWS_WITH(chooseAdaptive(net, 1e-9, 65), Catch::Contains("needs a level above 65"));
+    CHECK_THROWS_WITH(levelsFromRequests(4, 4, std::vector<int>(16, 1)), Catch::Contains("minimum 2"));
+}
