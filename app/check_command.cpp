@@ -1,8 +1,10 @@
 // `donut check`: the GPU compute pass against the VTK reference (built only
-// with VTK; the report itself is reference/check_report.h).
+// with VTK; the report itself is reference/check_report.h), or with
+// --deflection the adaptive mesh (reference/adaptive_check.h).
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "passes/evaluate_pass.h"
+#include "reference/adaptive_check.h"
 #include "reference/check_report.h"
 
 #include <fmt/format.h>
@@ -17,10 +19,12 @@ namespace {
 struct CheckOptions {
     CommonOptions common;
     bool json = false;
+    double deflection = 0.0;  // > 0: check the adaptive mesh instead
 };
 
 int runCheckCommand(const CheckOptions& options, const Logger& log) {
     const ControlNet net = loadNetOrDefault(options.common);
+    if (options.deflection > 0.0) return reference::runAdaptiveCheck(net, options.deflection, options.json, std::cout);
     const auto context = openHeadless(options.common, log);
     EvaluatePass pass({resolveShaderDir(options.common)});
     pass.evaluate(net, options.common.tessellation);  // a bad N fails here, before any report
@@ -39,7 +43,7 @@ void addCheckCommand(CLI::App& cli, CommandAction& chosen) {
     CLI::App* command = cli.add_subcommand(
         "check", "Compare the GPU evaluation with the VTK reference tessellation; exits 1 naming failed checks");
     addNetOption(*command, options->common);
-    addTessellationOption(*command, options->common);
+    addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);
     command->add_flag("--json", options->json, "Print the report as JSON");
     addGlOptions(*command, options->common);
     command->callback(

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <cstdlib>
 
 namespace donut::app {
@@ -13,9 +14,24 @@ void addNetOption(CLI::App& command, CommonOptions& options) {
     command.add_option("--net", options.netPath, "Control net JSON file (default: the seed's 4 x 4 donut)");
 }
 
-void addTessellationOption(CLI::App& command, CommonOptions& options) {
-    command.add_option("--tess", options.tessellation, "Tessellation level N: vertices per patch edge (2 .. GPU maximum)")
+CLI::Option* addTessellationOption(CLI::App& command, CommonOptions& options) {
+    return command.add_option("--tess", options.tessellation, "Tessellation level N: vertices per patch edge (2 .. GPU maximum)")
         ->capture_default_str();
+}
+
+void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection) {
+    command
+        .add_option("--deflection", deflection,
+                    "Adaptive tessellation: per-patch levels keeping every point of the mesh within this distance of "
+                    "the surface (object-space units)")
+        ->check(CLI::Validator(
+            [](const std::string& text) -> std::string {
+                double value = 0.0;
+                const bool parsed = CLI::detail::lexical_cast(text, value);
+                return parsed && std::isfinite(value) && value > 0.0 ? "" : "must be a positive distance, not " + text;
+            },
+            "D > 0"))
+        ->excludes(tessellation);
 }
 
 void addGlOptions(CLI::App& command, CommonOptions& options) {

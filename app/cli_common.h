@@ -22,7 +22,9 @@ struct CommonOptions {
 };
 
 void addNetOption(CLI::App& command, CommonOptions& options);
-void addTessellationOption(CLI::App& command, CommonOptions& options);
+CLI::Option* addTessellationOption(CLI::App& command, CommonOptions& options);
+// --deflection D (object-space units), the adaptive mesh instead of a uniform --tess.
+void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection);
 void addGlOptions(CLI::App& command, CommonOptions& options);
 
 ControlNet loadNetOrDefault(const CommonOptions& options);

@@ -1,6 +1,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/mesh_writers.h"
+#include "engine/adaptive_mesh.h"
 #include "engine/surface_mesh.h"
 #include "passes/evaluate_pass.h"
 
@@ -15,11 +16,24 @@ namespace {
 struct ExportOptions {
     CommonOptions common;
     std::string out;
+    double deflection = 0.0;  // > 0: the adaptive mesh
 };
+
+// The adaptive mesh is evaluated on the CPU, in double (docs/adaptive.md).
+int runAdaptiveExport(const ExportOptions& options, const ControlNet& net, const Logger& log) {
+    const AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
+    const AdaptiveTessellation& t = choice.tessellation;
+    writeMeshFile(options.out, t.mesh);
+    log.info(fmt::format("wrote {} ({} vertices, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
+                         options.out, t.mesh.positions.size(), t.triangleCount(), t.levels.minLevel(),
+                         t.levels.maxLevel(), choice.deviation.worst, options.deflection));
+    return 0;
+}
 
 int runExport(const ExportOptions& options, const Logger& log) {
     checkMeshFormat(options.out);
     const ControlNet net = loadNetOrDefault(options.common);
+    if (options.deflection > 0.0) return runAdaptiveExport(options, net, log);
     const auto context = openHeadless(options.common, log);
     EvaluatePass pass({resolveShaderDir(options.common)});
     pass.evaluate(net, options.common.tessellation);
@@ -38,7 +52,7 @@ void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     CLI::App* command = cli.add_subcommand("export", "Evaluate the surface on the GPU and write it as a mesh");
     command->add_option("--out", options->out, "Output file: .obj (plus .vtp and .ply with VTK)")->required();
     addNetOption(*command, options->common);
-    addTessellationOption(*command, options->common);
+    addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);
     addGlOptions(*command, options->common);
     command->callback([options, &chosen] { chosen = [options](const Logger& log) { return runExport(*options, log); }; });
 }

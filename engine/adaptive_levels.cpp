@@ -1,6 +1,7 @@
 #include "engine/adaptive_levels.h"
 
 #include "engine/adaptive_topology.h"
+#include "engine/cpu_evaluator.h"
 #include "engine/error.h"
 
 #include <fmt/format.h>
@@ -24,7 +25,7 @@ double secondDifference(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
 
 // The largest bound of any face of the patch at these levels.
 double patchBound(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch,
-                  const PatchCurvature& curvature) {
+                  const LocalCurvature& curvature) {
     double worst = 0.0;
     forEachPatchFace(levels, offsets, patch, [&](const AdaptiveFace& face) {
         double uMin = 1.0, uMax = 0.0, vMin = 1.0, vMax = 0.0;
@@ -33,7 +34,7 @@ double patchBound(const AdaptiveLevels& levels, const std::vector<std::uint32_t>
             uMin = std::min(uMin, uv.x), uMax = std::max(uMax, uv.x);
             vMin = std::min(vMin, uv.y), vMax = std::max(vMax, uv.y);
         }
-        worst = std::max(worst, deviationBound(curvature, uMax - uMin, vMax - vMin));
+        worst = std::max(worst, curvature.bound(uMin, uMax, vMin, vMax));
     });
     return worst;
 }
@@ -57,6 +58,59 @@ PatchCurvature patchCurvature(const ControlNet& net, PatchId patch) {
             m.uv = std::max(m.uv, glm::length(mixed));
         }
     return m;
+}
+
+namespace {
+
+// Bounds of the third derivatives: p_uuu is a convex combination of the
+// third differences along u, p_uuv of the second differences along u of the
+// first along v, and so on.
+struct ThirdDerivatives {
+    double uuu = 0.0, uuv = 0.0, uvv = 0.0, vvv = 0.0;
+};
+
+ThirdDerivatives thirdDerivatives(const ControlNet& net, PatchId patch) {
+    ThirdDerivatives t;
+    const auto c = [&](int i, int j) { return point(net, patch, i, j); };
+    for (int a = 0; a < 4; ++a) {
+        t.uuu = std::max(t.uuu, glm::length((c(3, a) - c(0, a)) - 3.0 * (c(2, a) - c(1, a))));
+        t.vvv = std::max(t.vvv, glm::length((c(a, 3) - c(a, 0)) - 3.0 * (c(a, 2) - c(a, 1))));
+    }
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const auto uu = [&](int col) { return (c(i, col) + c(i + 2, col)) - 2.0 * c(i + 1, col); };
+            const auto vv = [&](int row) { return (c(row, i) + c(row, i + 2)) - 2.0 * c(row, i + 1); };
+            t.uuv = std::max(t.uuv, glm::length(uu(j + 1) - uu(j)));
+            t.uvv = std::max(t.uvv, glm::length(vv(j + 1) - vv(j)));
+        }
+    return t;
+}
+
+}  // namespace
+
+LocalCurvature localCurvature(const ControlNet& net, PatchId patch) {
+    LocalCurvature out;
+    out.patch = patchCurvature(net, patch);
+    const ThirdDerivatives t = thirdDerivatives(net, patch);
+    const double half = 0.5 / localCells;
+    for (int a = 0; a < localCells; ++a)
+        for (int b = 0; b < localCells; ++b) {
+            const SurfaceSecondDerivatives d =
+                evaluateSecondDerivatives(net, patch, (a + 0.5) / localCells, (b + 0.5) / localCells);
+            out.cells.push_back({std::min(out.patch.uu, glm::length(d.uu) + half * (t.uuu + t.uuv)),
+                                 std::min(out.patch.uv, glm::length(d.uv) + half * (t.uuv + t.uvv)),
+                                 std::min(out.patch.vv, glm::length(d.vv) + half * (t.uvv + t.vvv))});
+        }
+    return out;
+}
+
+double LocalCurvature::bound(double u0, double u1, double v0, double v1) const {
+    const auto cell = [](double t) { return std::clamp(int(std::floor(t * localCells)), 0, localCells - 1); };
+    double worst = 0.0;
+    for (int a = cell(u0); a <= cell(u1); ++a)
+        for (int b = cell(v0); b <= cell(v1); ++b)
+            worst = std::max(worst, deviationBound(cells[std::size_t(a * localCells + b)], u1 - u0, v1 - v0));
+    return worst;
 }
 
 int AdaptiveLevels::sideLevel(int patch, int side) const {
@@ -111,11 +165,13 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& re
 std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
     if (!std::isfinite(tolerance) || tolerance <= 0.0)
         throw Error(fmt::format("deflection {} is not a positive number", tolerance));
-    std::vector<PatchCurvature> curvature;
+    std::vector<LocalCurvature> curvature;
     std::vector<int> requested;
     for (int p = 0; p < net.patchCount(); ++p) {
-        curvature.push_back(patchCurvature(net, net.patch(p)));
-        const PatchCurvature& m = curvature.back();
+        curvature.push_back(localCurvature(net, net.patch(p)));
+        PatchCurvature m;
+        for (const PatchCurvature& cell : curvature.back().cells)
+            m = {std::max(m.uu, cell.uu), std::max(m.uv, cell.uv), std::max(m.vv, cell.vv)};
         // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance.
         const double spans = std::ceil(std::sqrt((m.uu + 2.0 * m.uv + m.vv) / (8.0 * tolerance)));
         requested.push_back(int(std::clamp(spans + 1.0, 2.0, double(maxLevel) + 1.0)));

@@ -24,6 +24,19 @@ struct PatchCurvature {
 // the direction the points are read in).
 PatchCurvature patchCurvature(const ControlNet& net, PatchId patch);
 
+// Tighter, local bounds: the patch cut into localCells x localCells squares,
+// each bounded by the second derivatives at its centre plus half its side
+// times the third derivatives' bounds (third differences of the control
+// points), and never above the patch's own bound. A face uses the squares
+// its (u, v) box touches.
+inline constexpr int localCells = 8;
+struct LocalCurvature {
+    PatchCurvature patch;
+    std::vector<PatchCurvature> cells;  // localCells^2, u-major
+    double bound(double u0, double u1, double v0, double v1) const;  // over a face's box
+};
+LocalCurvature localCurvature(const ControlNet& net, PatchId patch);
+
 // The bound above for a triangle spanning ru x rv of the parameter square.
 inline double deviationBound(const PatchCurvature& m, double ru, double rv) {
     return (m.uu * ru * ru + 2.0 * m.uv * ru * rv + m.vv * rv * rv) / 8.0;

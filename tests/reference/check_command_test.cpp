@@ -126,3 +126,47 @@ TEST_CASE("donut check explains a collapsed ring row and refuses a net with no e
     CHECK(refused.output.find("zeros.json: points: all 16 points coincide at (0, 0, 0)") != std::string::npos);
     CHECK(refused.output.find("donut check:") == std::string::npos);
 }
+
+TEST_CASE("donut check --deflection: the default donut within 1e-3, with the uniform comparison", "[cli][check][adaptive]") {
+    const Run run = runDonut("check --deflection 1e-3 --json");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    const auto doc = nlohmann::json::parse(run.output);
+    CHECK(doc["passed"] == true);
+    CHECK(doc["max_deviation"].get<double>() <= 1e-3);
+    CHECK(doc["samples"].get<double>() > 1e6);
+    CHECK(doc["levels"]["min"].get<int>() >= 2);
+    CHECK(doc["levels"]["min"].get<int>() <= doc["levels"]["max"].get<int>());
+    // Today's export at N = 33 misses 1e-3 (issue 15: 2.4e-3), so the uniform level is finer.
+    CHECK(doc["uniform"]["level"].get<int>() > 33);
+    std::vector<std::string> names;
+    for (const auto& c : doc["checks"]) names.push_back(c["name"]);
+    CHECK(names == std::vector<std::string>{"adaptive.deviation", "mesh.closed", "mesh.orientation"});
+}
+
+TEST_CASE("donut check --deflection: random nets within 1e-3 of the reference", "[cli][check][adaptive]") {
+    const auto dir = test::scratchDir("check_adaptive_random");
+    for (unsigned seed : {3u, 14u}) {
+        const auto path = dir / ("net" + std::to_string(seed) + ".json");
+        saveNet(path.string(), test::randomNet(4 + int(seed % 2), 5, seed));
+        const Run run = runDonut("check --deflection 1e-3 --json --net " + path.string());
+        INFO(run.output);
+        REQUIRE(run.exitCode == 0);
+        const auto doc = nlohmann::json::parse(run.output);
+        CHECK(doc["max_deviation"].get<double>() <= 1e-3);
+        for (const auto& c : doc["checks"]) CHECK(c["passed"] == true);
+    }
+}
+
+TEST_CASE("donut check --deflection: the bumped 24 x 24 net needs at most 60 percent of uniform", "[cli][check][adaptive]") {
+    const auto dir = test::scratchDir("check_adaptive_bump");
+    const auto path = dir / "bumped.json";
+    saveNet(path.string(), bumpedTorus(24, 24));
+    const Run run = runDonut("check --deflection 2e-3 --net " + path.string());
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    CHECK(run.output.find("adaptive / uniform = 0.") != std::string::npos);
+    const Run json = runDonut("check --deflection 2e-3 --json --net " + path.string());
+    const auto doc = nlohmann::json::parse(json.output);
+    CHECK(doc["triangles"].get<double>() <= 0.6 * doc["uniform"]["triangles"].get<double>());
+}
