@@ -5,6 +5,7 @@
 // glFinish); the first run of every size is discarded (shader JIT, first
 // touch). GL_TIME_ELAPSED is not used: on llvmpipe it does not count compute
 // or vertex work (it reads about 0 ms).
+#include "adaptive_benchmarks.h"
 #include "agreement.h"
 #include "bench_nets.h"
 #include "bench_session.h"
@@ -133,6 +134,7 @@ void registerBenchmarks() {
                 ->Unit(benchmark::kMillisecond);
     registerEditBenchmarks(levels, netSides);
     registerEditorFrameBenchmarks();
+    registerAdaptiveBenchmarks();
 }
 
 // Our defaults go first so that the same flags given by the user win.
