@@ -11,6 +11,10 @@
 #define BINDING_TANGENTS_U 3
 #define BINDING_TANGENTS_V 4
 #define BINDING_OVERLAY_POINTS 5 /* overlay.vert: the control points */
+#define BINDING_ADAPTIVE_LEVELS 6   /* adaptive_*.comp: per patch (interior, edgeU, edgeV, 0) */
+#define BINDING_ADAPTIVE_OFFSETS 7  /* per patch (first vertex, first triangle, vertices, triangles) */
+#define BINDING_ADAPTIVE_INDICES 8  /* adaptive_index.comp: the triangles' vertex indices */
+#define BINDING_ADAPTIVE_COMMAND 9  /* adaptive_scan.comp: the draw's DrawElementsIndirectCommand */
 
 /* Uniform blocks */
 #define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
@@ -28,5 +32,7 @@
 /* Workgroup size of the one-invocation-per-vertex kernels (evaluate.comp
    sets its own, EVALUATE_ROW_GROUP_SIZE, from the pass) */
 #define EVALUATE_GROUP_SIZE 64
+/* The adaptive prefix sum runs in one workgroup of this size */
+#define ADAPTIVE_SCAN_GROUP_SIZE 1024
 
 #endif

@@ -1,0 +1,56 @@
+#version 430 core
+// Every vertex of the adaptive mesh, packed patch by patch
+// (engine/adaptive_topology.h): one workgroup per patch, its invocations
+// striding over the vertices it owns (its corner, the inner vertices of its
+// u = 0 and v = 0 edges, its interior grid). A shared edge's vertices are
+// evaluated here once, by their owner, so both patches draw the same ones.
+#include "bindings.h"
+#include "bspline_basis.glsl"
+
+layout(local_size_x = EVALUATE_GROUP_SIZE) in;
+uniform ivec2 uGrid;
+
+#include "adaptive_layout.glsl"
+
+layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
+layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) readonly buffer Offsets { uvec4 offsets[]; };
+layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 positions[]; };
+layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
+layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
+
+// (u, v) of the patch's k-th owned vertex.
+vec2 ownedParameter(int p, int k) {
+    int mu = levels[p].y, mv = levels[p].z, n = levels[p].x;
+    if (k == 0) return vec2(0.0);
+    k -= 1;
+    if (k < mu - 2) return vec2(0.0, float(k + 1) / float(mu - 1));
+    k -= mu - 2;
+    if (k < mv - 2) return vec2(float(k + 1) / float(mv - 1), 0.0);
+    k -= mv - 2;
+    return vec2(float(k / (n - 2) + 1), float(k % (n - 2) + 1)) / float(n - 1);
+}
+
+void main() {
+    int p = int(gl_WorkGroupID.x), r = p / uGrid.y, c = p % uGrid.y;
+    uint first = offsets[p].x, count = offsets[p].z;
+    for (uint k = gl_LocalInvocationID.x; k < count; k += EVALUATE_GROUP_SIZE) {
+        vec2 uv = ownedParameter(p, int(k));
+        vec4 bu = bsplineBasis(uv.x), du = bsplineDerivative(uv.x);
+        vec4 bv = bsplineBasis(uv.y), dv = bsplineDerivative(uv.y);
+        vec3 position = vec3(0.0), tu = vec3(0.0), tv = vec3(0.0);
+        for (int i = 0; i < 4; ++i) {
+            vec3 row = vec3(0.0), rowDv = vec3(0.0);
+            for (int j = 0; j < 4; ++j) {
+                vec3 point = points[patchIndex(r + i, c + j)].xyz;
+                row += bv[j] * point;
+                rowDv += dv[j] * point;
+            }
+            position += bu[i] * row;
+            tu += du[i] * row;
+            tv += bu[i] * rowDv;
+        }
+        positions[first + k] = vec4(position, 1.0);
+        tangentsU[first + k] = vec4(tu, 0.0);
+        tangentsV[first + k] = vec4(tv, 0.0);
+    }
+}

@@ -1,0 +1,103 @@
+#version 430 core
+// The adaptive mesh's triangles (engine/adaptive_topology.h, line for line):
+// one workgroup per patch; its invocations stride over the interior grid's
+// quads (two triangles each), and invocations 0 .. 3 each merge one side's
+// transition strip, writing from the patch's first triangle on.
+#include "bindings.h"
+
+layout(local_size_x = EVALUATE_GROUP_SIZE) in;
+uniform ivec2 uGrid;
+uniform int uFlip;  // 1: swap each triangle's last two corners (t_u x t_v points inward)
+
+#include "adaptive_layout.glsl"
+
+layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) readonly buffer Offsets { uvec4 offsets[]; };
+layout(std430, binding = BINDING_ADAPTIVE_INDICES) writeonly buffer Indices { uint indices[]; };
+
+uint blockEdgeU(int p) { return offsets[p].x + 1u; }
+uint blockEdgeV(int p) { return blockEdgeU(p) + uint(levels[p].y - 2); }
+uint blockInterior(int p) { return blockEdgeV(p) + uint(levels[p].z - 2); }
+
+uint interiorVertex(int p, int i, int j) {
+    return blockInterior(p) + uint(i - 1) * uint(levels[p].x - 2) + uint(j - 1);
+}
+
+// Vertex k of side s of patch (r, c), running with increasing u or v.
+uint sideVertex(int r, int c, int s, int k) {
+    int m = sideLevel(patchIndex(r, c), s);
+    int ownerRow = s == 1 ? r + 1 : r, ownerCol = s == 3 ? c + 1 : c;
+    bool alongV = s <= 1;
+    int owner = patchIndex(ownerRow, ownerCol);
+    if (k == 0) return offsets[owner].x;
+    if (k == m - 1)
+        return offsets[alongV ? patchIndex(ownerRow, ownerCol + 1) : patchIndex(ownerRow + 1, ownerCol)].x;
+    return (alongV ? blockEdgeU(owner) : blockEdgeV(owner)) + uint(k - 1);
+}
+
+void emit(uint triangle, uint a, uint b, uint c) {
+    if (uFlip != 0) {
+        uint t = b;
+        b = c;
+        c = t;
+    }
+    indices[3u * triangle] = a;
+    indices[3u * triangle + 1u] = b;
+    indices[3u * triangle + 2u] = c;
+}
+
+uint innerVertex(int p, int s, int j, int n) {
+    if (s == 0) return interiorVertex(p, 1, j);
+    if (s == 1) return interiorVertex(p, n - 2, j);
+    if (s == 2) return interiorVertex(p, j, 1);
+    return interiorVertex(p, j, n - 2);
+}
+
+void strip(int p, int r, int c, int s, uint triangle) {
+    int m = sideLevel(p, s), n = interiorLevel(p);
+    bool reverse = s == 0 || s == 3;  // these sides run clockwise in (u, v)
+    int k = 0, j = 1;
+    while (k < m - 1 || j < n - 2) {
+        bool advanceA = j == n - 2;
+        if (k < m - 1 && j < n - 2) {
+            int midA = (2 * k + 1) * (n - 1), midB = (2 * j + 1) * (m - 1);
+            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= m - 1);
+        }
+        uint a = sideVertex(r, c, s, k), b = innerVertex(p, s, j, n);
+        uint next = advanceA ? sideVertex(r, c, s, k + 1) : innerVertex(p, s, j + 1, n);
+        // A: (A_k, A_k+1, B_j); B: (A_k, B_j+1, B_j); reversed sides swap the last two.
+        if (reverse) emit(triangle, a, b, next);
+        else emit(triangle, a, next, b);
+        ++triangle;
+        if (advanceA) ++k;
+        else ++j;
+    }
+}
+
+void main() {
+    int p = int(gl_WorkGroupID.x), r = p / uGrid.y, c = p % uGrid.y;
+    int n = interiorLevel(p);
+    uint first = offsets[p].y;
+    int lane = int(gl_LocalInvocationID.x);
+    if (n == 2) {  // one quad of the four corners
+        if (lane == 0) {
+            uint a = sideVertex(r, c, 0, 0), b = sideVertex(r, c, 1, 0), d = sideVertex(r, c, 1, 1),
+                 e = sideVertex(r, c, 0, 1);
+            emit(first, a, b, d);
+            emit(first + 1u, a, d, e);
+        }
+        return;
+    }
+    int cells = n - 3;
+    for (int q = lane; q < cells * cells; q += EVALUATE_GROUP_SIZE) {
+        int i = q / cells + 1, j = q % cells + 1;
+        uint a = interiorVertex(p, i, j), b = interiorVertex(p, i + 1, j), d = interiorVertex(p, i + 1, j + 1),
+             e = interiorVertex(p, i, j + 1);
+        emit(first + 2u * uint(q), a, b, d);
+        emit(first + 2u * uint(q) + 1u, a, d, e);
+    }
+    if (lane < 4) {
+        uint triangle = first + 2u * uint(cells * cells);
+        for (int s = 0; s < lane; ++s) triangle += uint(sideLevel(p, s) - 1 + n - 3);
+        strip(p, r, c, lane, triangle);
+    }
+}

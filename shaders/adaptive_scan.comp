@@ -1,0 +1,46 @@
+#version 430 core
+// The adaptive mesh's prefix sums: each patch's first vertex and first
+// triangle in the packed buffers, and the draw's indirect command (all
+// triangles, one instance). One workgroup; each invocation sums a run of
+// patches, the workgroup scans the runs in shared memory.
+#include "bindings.h"
+
+layout(local_size_x = ADAPTIVE_SCAN_GROUP_SIZE) in;
+uniform ivec2 uGrid;  // patch rows, cols
+
+#include "adaptive_layout.glsl"
+
+layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) writeonly buffer Offsets { uvec4 offsets[]; };
+layout(std430, binding = BINDING_ADAPTIVE_COMMAND) writeonly buffer Command { uint command[5]; };
+
+shared uvec2 runTotals[ADAPTIVE_SCAN_GROUP_SIZE];
+
+void main() {
+    int patches = uGrid.x * uGrid.y, lane = int(gl_LocalInvocationID.x);
+    int run = (patches + ADAPTIVE_SCAN_GROUP_SIZE - 1) / ADAPTIVE_SCAN_GROUP_SIZE;
+    int first = lane * run, last = min(first + run, patches);
+    uvec2 sum = uvec2(0u);
+    for (int p = first; p < last; ++p) sum += uvec2(patchVertexCount(p), patchTriangleCount(p));
+    runTotals[lane] = sum;
+    barrier();
+    // Inclusive Hillis-Steele scan of the runs.
+    for (int step = 1; step < ADAPTIVE_SCAN_GROUP_SIZE; step *= 2) {
+        uvec2 add = lane >= step ? runTotals[lane - step] : uvec2(0u);
+        barrier();
+        runTotals[lane] += add;
+        barrier();
+    }
+    uvec2 offset = runTotals[lane] - sum;  // exclusive
+    for (int p = first; p < last; ++p) {
+        uvec2 count = uvec2(patchVertexCount(p), patchTriangleCount(p));
+        offsets[p] = uvec4(offset, count);
+        offset += count;
+    }
+    if (lane == ADAPTIVE_SCAN_GROUP_SIZE - 1) {
+        command[0] = 3u * runTotals[lane].y;  // index count
+        command[1] = 1u;                      // instances
+        command[2] = 0u;                      // first index
+        command[3] = 0u;                      // base vertex
+        command[4] = 0u;                      // base instance
+    }
+}
