@@ -19,18 +19,22 @@ CLI::Option* addTessellationOption(CLI::App& command, CommonOptions& options) {
         ->capture_default_str();
 }
 
+CLI::Validator positiveNumber(const std::string& what) {
+    return CLI::Validator(
+        [what](const std::string& text) -> std::string {
+            double value = 0.0;
+            const bool parsed = CLI::detail::lexical_cast(text, value);
+            return parsed && std::isfinite(value) && value > 0.0 ? "" : "must be a positive " + what + ", not " + text;
+        },
+        "> 0");
+}
+
 void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection) {
     command
         .add_option("--deflection", deflection,
                     "Adaptive tessellation: per-patch levels keeping every point of the mesh within this distance of "
                     "the surface (object-space units)")
-        ->check(CLI::Validator(
-            [](const std::string& text) -> std::string {
-                double value = 0.0;
-                const bool parsed = CLI::detail::lexical_cast(text, value);
-                return parsed && std::isfinite(value) && value > 0.0 ? "" : "must be a positive distance, not " + text;
-            },
-            "D > 0"))
+        ->check(positiveNumber("distance"))
         ->excludes(tessellation);
 }
 

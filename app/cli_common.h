@@ -23,6 +23,8 @@ struct CommonOptions {
 
 void addNetOption(CLI::App& command, CommonOptions& options);
 CLI::Option* addTessellationOption(CLI::App& command, CommonOptions& options);
+// Refuses what is not a finite number above 0: "must be a positive <what>, not -1".
+CLI::Validator positiveNumber(const std::string& what);
 // --deflection D (object-space units), the adaptive mesh instead of a uniform --tess.
 void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection);
 void addGlOptions(CLI::App& command, CommonOptions& options);

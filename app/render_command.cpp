@@ -6,6 +6,9 @@
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "editor/scene/scene_renderer.h"
+#include "engine/adaptive_screen.h"
+#include "engine/surface_mesh.h"
+#include "passes/adaptive_pass.h"
 #include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
 
@@ -33,7 +36,26 @@ struct RenderOptions {
     std::optional<int> samples;  // default: DrawTuning::pictureSamples
     bool exact = false;
     std::string configPath;
+    std::optional<float> adaptivePixels;  // the adaptive mesh, levels from this screen tolerance
 };
+
+// `--adaptive PX`: the adaptive mesh on the GPU (passes/adaptive_pass.h) at
+// the levels the camera needs for PX pixels, lit by the headlight in the
+// material's diffuse colour (the adaptive draw has no bump or Phong yet).
+std::string drawAdaptive(const ControlNet& net, const OrbitCamera& camera, int width, int height, float pixels,
+                         const RenderConfig& config, const std::string& shaderDir) {
+    const glm::mat4 projection = camera.projection(float(width) / float(height));
+    const AdaptiveLevels levels = screenLevels(net, camera.view(), projection, height, pixels, camera.nearPlane());
+    AdaptivePass pass({shaderDir});
+    pass.evaluate(net, levels, netOrientation(net));
+    AdaptiveDrawParams params;
+    params.view = camera.view();
+    params.projection = projection;
+    params.colour = glm::vec4(config.material.diffuse, 1.0f);
+    pass.draw(params);
+    return fmt::format("adaptive at {} px: levels {} .. {}, {} triangles", pixels, levels.minLevel(), levels.maxLevel(),
+                       pass.triangleCount());
+}
 
 void parseSize(const std::string& text, int& width, int& height) {
     static const std::regex pattern(R"(^(\d{1,5})x(\d{1,5})$)");
@@ -87,12 +109,14 @@ int runRender(const RenderOptions& o, const Logger& log) {
 
     target.bind();
     clearFrame(config.background);
-    const DrawLevel drawn = scene.draw(camera, width, height, style);
+    const std::string drawn = o.adaptivePixels
+                                  ? drawAdaptive(net, camera, width, height, *o.adaptivePixels, config,
+                                                 resolveShaderDir(o.common))
+                                  : describeDrawLevel(scene.draw(camera, width, height, style));
     const Image image = target.read();
     writePng(o.out, image);
-    log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height,
-                         describeDrawLevel(drawn), style.bump ? "bump on" : "bump off", samples,
-                         context->info().renderer));
+    log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height, drawn,
+                         style.bump && !o.adaptivePixels ? "bump on" : "bump off", samples, context->info().renderer));
     return 0;
 }
 
@@ -104,7 +128,7 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
     command->add_option("--out", o->out, "Output PNG")->required();
     command->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     addNetOption(*command, o->common);
-    addTessellationOption(*command, o->common);
+    CLI::Option* tessellation = addTessellationOption(*command, o->common);
     command->add_option("--bump", o->bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
     command->add_flag("--no-bump", o->noBump, "Render without bump mapping");
     command->add_option("--yaw", o->yaw, "Camera yaw in degrees about +z (default from config/render.json)");
@@ -117,6 +141,11 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
     command->add_flag("--exact", o->exact,
                       "Draw every evaluated vertex (by default triangles finer than the device's pixel target are merged)");
     command->add_option("--config", o->configPath, "Render settings JSON (default: config/render.json)");
+    command
+        ->add_option("--adaptive", o->adaptivePixels,
+                     "Draw the adaptive mesh, per-patch levels keeping it within PX pixels of the surface (e.g. 0.5)")
+        ->check(positiveNumber("number of pixels"))
+        ->excludes(tessellation);
     addGlOptions(*command, o->common);
     command->callback([o, &chosen] { chosen = [o](const Logger& log) { return runRender(*o, log); }; });
 }

@@ -163,8 +163,16 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& re
 }
 
 std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
-    if (!std::isfinite(tolerance) || tolerance <= 0.0)
-        throw Error(fmt::format("deflection {} is not a positive number", tolerance));
+    return boundedRequests(net, std::vector<double>(std::size_t(net.patchCount()), tolerance), maxLevel);
+}
+
+std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double>& tolerances, int maxLevel,
+                                 bool clampAtMax) {
+    if (tolerances.size() != std::size_t(net.patchCount()))
+        throw Error(fmt::format("{} tolerances for {} patches", tolerances.size(), net.patchCount()));
+    for (const double tolerance : tolerances)
+        if (!std::isfinite(tolerance) || tolerance <= 0.0)
+            throw Error(fmt::format("deflection {} is not a positive number", tolerance));
     std::vector<LocalCurvature> curvature;
     std::vector<int> requested;
     for (int p = 0; p < net.patchCount(); ++p) {
@@ -173,20 +181,26 @@ std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int ma
         for (const PatchCurvature& cell : curvature.back().cells)
             m = {std::max(m.uu, cell.uu), std::max(m.uv, cell.uv), std::max(m.vv, cell.vv)};
         // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance.
-        const double spans = std::ceil(std::sqrt((m.uu + 2.0 * m.uv + m.vv) / (8.0 * tolerance)));
+        const double spans = std::ceil(std::sqrt((m.uu + 2.0 * m.uv + m.vv) / (8.0 * tolerances[std::size_t(p)])));
         requested.push_back(int(std::clamp(spans + 1.0, 2.0, double(maxLevel) + 1.0)));
     }
     // The strips' triangles are not grid cells: raise a patch until every face of it meets the bound.
+    std::vector<bool> capped(requested.size(), false);
     for (bool raised = true; raised;) {
         raised = false;
         for (std::size_t p = 0; p < requested.size(); ++p)
-            if (requested[p] > maxLevel)
-                throw Error(fmt::format("deflection {}: patch {} (row {}, col {}) needs a level above {}", tolerance, p,
-                                        net.patch(int(p)).row, net.patch(int(p)).col, maxLevel));
+            if (requested[p] > maxLevel) {
+                if (!clampAtMax)
+                    throw Error(fmt::format("deflection {}: patch {} (row {}, col {}) needs a level above {}",
+                                            tolerances[p], p, net.patch(int(p)).row, net.patch(int(p)).col, maxLevel));
+                requested[p] = maxLevel;
+                capped[p] = true;
+            }
         const AdaptiveLevels levels = levelsFromRequests(net.rows(), net.cols(), requested);
         const std::vector<std::uint32_t> offsets = adaptiveVertexOffsets(levels);
         for (int p = 0; p < net.patchCount(); ++p)
-            if (patchBound(levels, offsets, p, curvature[std::size_t(p)]) > tolerance) {
+            if (!capped[std::size_t(p)] &&
+                patchBound(levels, offsets, p, curvature[std::size_t(p)]) > tolerances[std::size_t(p)]) {
                 ++requested[std::size_t(p)];
                 raised = true;
             }

@@ -69,6 +69,11 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& re
 // at most maxLevel; throws donut::Error naming the patch when the tolerance
 // needs more, or when the tolerance is not a positive finite number.
 std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel);
+// The same with a tolerance per patch; with clampAtMax a patch needing more
+// than maxLevel gets maxLevel instead of an error (screen-space tolerances
+// of patches at the eye).
+std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double>& tolerances, int maxLevel,
+                                 bool clampAtMax = false);
 
 // The level-selection defaults: the engine's cap on a patch level.
 inline constexpr int maxAdaptiveLevel = 1025;

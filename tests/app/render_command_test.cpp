@@ -89,3 +89,19 @@ TEST_CASE("render command: bad arguments fail with one line and no file", "[rend
     test::checkEachFailsWithOneLine(cases);
     CHECK(std::filesystem::is_empty(dir));
 }
+
+TEST_CASE("render command: --adaptive draws the adaptive mesh with as much coverage as the uniform one", "[render][adaptive]") {
+    const auto dir = test::scratchDir("render_adaptive");
+    const auto adaptive = (dir / "adaptive.png").string(), uniform = (dir / "uniform.png").string();
+    const auto run = test::runDonut("render --out " + adaptive + " --size 320x200 --adaptive 0.5");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    CHECK_THAT(run.output, Catch::Contains("adaptive at 0.5 px: levels"));
+    REQUIRE(test::runDonut("render --out " + uniform + " --size 320x200 --tess 33").exitCode == 0);
+    // The same silhouette, within a few edge pixels.
+    CHECK(coverage(readPng(adaptive)) == Approx(coverage(readPng(uniform))).margin(0.01));
+    test::checkEachFailsWithOneLine({
+        {"render --out " + adaptive + " --adaptive 0", "--adaptive: must be a positive number of pixels, not 0"},
+        {"render --out " + adaptive + " --adaptive 1 --tess 9", "--tess excludes --adaptive"},
+    });
+}

@@ -2,6 +2,8 @@
 // per-patch levels, shared edges are one set of vertices, the tolerance
 // holds at sampled points, and symmetric nets get symmetric levels.
 #include "engine/adaptive_mesh.h"
+#include "engine/adaptive_screen.h"
+#include "engine/orbit_camera.h"
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
 #include "engine/sample_nets.h"
@@ -222,4 +224,31 @@ TEST_CASE("adaptive: a tolerance that is not a positive number, or too fine, is 
         CHECK_THROWS_WITH(chooseAdaptive(net, bad), Catch::Contains("is not a positive number"));
     CHECK_THROWS_WITH(chooseAdaptive(net, 1e-9, 65), Catch::Contains("needs a level above 65"));
     CHECK_THROWS_WITH(levelsFromRequests(4, 4, std::vector<int>(16, 1)), Catch::Contains("minimum 2"));
+}
+
+TEST_CASE("adaptive: screen-space levels follow the camera and meet their tolerances", "[adaptive]") {
+    const ControlNet net = wobblyTorus(8, 8);
+    const OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, 1.5f);
+    const auto levelsAt = [&](float distance, float pixels) {
+        OrbitCamera c = camera;
+        c.setDistance(distance);
+        return screenLevels(net, c.view(), c.projection(1.5f), 720, pixels, c.nearPlane());
+    };
+    const AdaptiveLevels far = levelsAt(camera.distance() * 2.0f, 0.5f), near = levelsAt(camera.distance(), 0.5f),
+                         coarse = levelsAt(camera.distance(), 2.0f);
+    for (int p = 0; p < net.patchCount(); ++p) {
+        CHECK(near.interior[std::size_t(p)] >= far.interior[std::size_t(p)]);
+        CHECK(near.interior[std::size_t(p)] >= coarse.interior[std::size_t(p)]);
+    }
+    CHECK(near.maxLevel() > far.maxLevel());
+    // The nearer side of the donut needs more than the far side.
+    CHECK(near.minLevel() < near.maxLevel());
+    // Each patch within its own tolerance, sampled.
+    const auto tolerances = screenTolerances(net, camera.view(), camera.projection(1.5f), 720, 0.5f, camera.nearPlane());
+    const Deviation d = measureDeviation(tessellateAdaptive(net, near), engineSurface(net), 5);
+    for (int p = 0; p < net.patchCount(); ++p) CHECK(d.perPatch[std::size_t(p)] <= tolerances[std::size_t(p)]);
+    CHECK_THROWS_WITH(levelsAt(camera.distance(), 0.0f), Catch::Contains("is not a positive number"));
+    // A camera inside the net: the patches at the eye get the cap, not an error.
+    const AdaptiveLevels inside = levelsAt(camera.minDistance(), 0.01f);
+    CHECK(inside.maxLevel() <= 257);
 }
