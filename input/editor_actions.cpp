@@ -26,6 +26,7 @@ const ActionCatalog& editorActions() {
         {kToggleBump, T::button, "toggle bump mapping"},
         {kToggleWireframe, T::button, "toggle wireframe"},
         {kToggleControlNet, T::button, "toggle the control net"},
+        {kToggleAdaptive, T::button, "toggle adaptive tessellation"},
         {kToggleSymmetry, T::button, "toggle symmetric editing"},
         {kUndo, T::button, "undo"},
         {kRedo, T::button, "redo"},

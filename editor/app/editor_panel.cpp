@@ -53,7 +53,7 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
     if (ImGui::Begin("hud", nullptr, flags)) {
         const std::string level = stats.drawLevel.evaluated == editor.level() ? describeDrawLevel(stats.drawLevel)
                                                                              : fmt::format("N = {}", editor.level());
-        ImGui::TextUnformatted(level.c_str());
+        ImGui::TextUnformatted(stats.adaptive.empty() ? level.c_str() : stats.adaptive.c_str());
         ImGui::Text("%zu vertices, %zu triangles drawn", stats.vertices, stats.triangles);
         ImGui::Text("frame %.1f ms (%.0f fps, median)", stats.frameMilliseconds, stats.framesPerSecond);
         ImGui::Text("evaluation %.2f ms%s", stats.evaluationMilliseconds,
@@ -119,6 +119,14 @@ void EditorPanel::drawDisplay(Editor& editor) {
     ImGui::Checkbox("draw every vertex", &d.exactDraw);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Off: triangles finer than the screen shows are merged (the evaluated N is kept for export)");
+    ImGui::Checkbox("adaptive", &d.adaptive);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Per-patch levels within the tolerance on screen, crack-free (headlight shading only)");
+    if (d.adaptive) {
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(120.0f);
+        ImGui::SliderFloat("px", &d.adaptivePixels, 0.1f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    }
     if (ImGui::Button("Frame the donut")) editor.frameCamera();
 }
 

@@ -24,6 +24,7 @@ struct HudNumbers {
     std::size_t vertices = 0;             // evaluated
     std::size_t triangles = 0;            // drawn, before culling
     DrawLevel drawLevel;
+    std::string adaptive;  // EditorRenderer::adaptiveDescription(): empty unless adaptive
 };
 
 class EditorPanel {

@@ -1,6 +1,10 @@
 #include "editor/app/editor_renderer.h"
 
+#include "engine/adaptive_screen.h"
 #include "engine/error.h"
+#include "engine/surface_mesh.h"
+
+#include <fmt/format.h>
 
 #include <chrono>
 
@@ -20,7 +24,7 @@ SurfaceShading toSurfaceShading(DebugShading shading) {
 }  // namespace
 
 EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
-    : scene_({desc.shaderDir, desc.bump}), overlay_({desc.shaderDir}), background_(desc.background),
+    : shaderDir_(desc.shaderDir), scene_({desc.shaderDir, desc.bump}), overlay_({desc.shaderDir}), background_(desc.background),
       drawEdgePixels_(desc.drawEdgePixels) {}
 
 void EditorRenderer::prepare(Editor& editor) {
@@ -55,7 +59,9 @@ void EditorRenderer::draw(const Editor& editor) {
     style.material = d.material;
     style.drawEdgePixels = drawEdgePixels_;
     style.exact = d.exactDraw;
-    scene_.draw(editor.camera(), vp.width, vp.height, style);
+    adaptiveDrawn_ = d.adaptive;
+    if (d.adaptive) drawAdaptive(editor);
+    else scene_.draw(editor.camera(), vp.width, vp.height, style);
     if (!d.controlNet) return;
     OverlayDrawParams overlay;
     overlay.view = editor.camera().view();
@@ -64,6 +70,31 @@ void EditorRenderer::draw(const Editor& editor) {
     overlay.hovered = editor.hovered().value_or(-1);
     overlay.xray = d.xray;
     overlay_.draw(overlay);
+}
+
+void EditorRenderer::drawAdaptive(const Editor& editor) {
+    const DisplaySettings& d = editor.display();
+    const Viewport& vp = editor.viewport();
+    const OrbitCamera& camera = editor.camera();
+    AdaptiveKey key{editor.net().points(), camera.view(), camera.projection(vp.aspect()), vp.height, d.adaptivePixels};
+    if (!adaptive_) adaptive_ = std::make_unique<AdaptivePass>(AdaptivePassDesc{shaderDir_});
+    if (!(key == adaptiveKey_)) {
+        adaptiveLevels_ = screenLevels(editor.net(), key.view, key.projection, key.height, key.pixels, camera.nearPlane());
+        adaptive_->evaluate(editor.net(), adaptiveLevels_, netOrientation(editor.net()));
+        adaptiveKey_ = std::move(key);
+        adaptivePixels_ = d.adaptivePixels;
+    }
+    AdaptiveDrawParams params;
+    params.view = adaptiveKey_.view;
+    params.projection = adaptiveKey_.projection;
+    params.colour = glm::vec4(d.material.diffuse, 1.0f);
+    adaptive_->draw(params);
+}
+
+std::string EditorRenderer::adaptiveDescription() const {
+    if (!adaptiveDrawn_ || !adaptive_) return {};
+    return fmt::format("adaptive {:g} px: levels {} .. {}", adaptivePixels_, adaptiveLevels_.minLevel(),
+                       adaptiveLevels_.maxLevel());
 }
 
 }  // namespace donut::editor

@@ -424,6 +424,7 @@ private:
             hud.vertices = renderer.vertexCount();
             hud.triangles = renderer.triangleCount();
             hud.drawLevel = renderer.lastDraw();
+            hud.adaptive = renderer.adaptiveDescription();
 
             drawWithPanel();
             screenshotIfAsked(readBack);

@@ -18,6 +18,10 @@ struct DisplaySettings {
     bool controlNet = true;
     bool xray = false;  // overlay drawn through the surface, and hidden points pickable
     bool exactDraw = false;  // draw every evaluated vertex, not the level of detail (engine/draw_level.h)
+    // Adaptive tessellation (docs/adaptive.md): per-patch levels for this
+    // screen tolerance, instead of N; drawn lit by the headlight only.
+    bool adaptive = false;
+    float adaptivePixels = 0.5f;
     Light light;
     Material material;
 

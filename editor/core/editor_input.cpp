@@ -88,6 +88,7 @@ void EditorInput::applyCommands(const input::InputSystem& input, Editor& editor)
     if (input.triggered(a::kToggleBump)) display.bump = !display.bump;
     if (input.triggered(a::kToggleWireframe)) display.style = nextStyle(display.style);
     if (input.triggered(a::kToggleControlNet)) display.controlNet = !display.controlNet;
+    if (input.triggered(a::kToggleAdaptive)) display.adaptive = !display.adaptive;
     if (input.triggered(a::kUndo)) editor.undo();
     if (input.triggered(a::kRedo)) editor.redo();
     if (input.triggered(a::kReset)) editor.resetNet();
