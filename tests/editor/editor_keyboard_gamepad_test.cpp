@@ -108,3 +108,16 @@ TEST_CASE("a gamepad lost in the middle of a move ends it cleanly (replayed from
     d.chordTap("left_control", "z");
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
 }
+
+TEST_CASE("A toggles adaptive tessellation and leaves the net and N alone") {
+    EditorDriver d;
+    REQUIRE_FALSE(d.editor.display().adaptive);
+    CHECK(d.editor.display().adaptivePixels == 0.5f);  // issue 15's default tolerance
+    const int level = d.editor.level();
+    d.tap("a");
+    CHECK(d.editor.display().adaptive);
+    d.tap("a");
+    CHECK_FALSE(d.editor.display().adaptive);
+    CHECK(d.editor.level() == level);
+    CHECK(d.editor.history().undoCount() == 0);
+}
