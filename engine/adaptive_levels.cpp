@@ -1,13 +1,14 @@
 #include "engine/adaptive_levels.h"
 
 #include "engine/adaptive_topology.h"
-#include "engine/cpu_evaluator.h"
+#include "engine/basis.h"
 #include "engine/error.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace donut {
@@ -92,15 +93,28 @@ LocalCurvature localCurvature(const ControlNet& net, PatchId patch) {
     LocalCurvature out;
     out.patch = patchCurvature(net, patch);
     const ThirdDerivatives t = thirdDerivatives(net, patch);
+    std::array<std::array<glm::dvec3, 4>, 4> c;  // gathered once: the cells below read them 64 times
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) c[std::size_t(i)][std::size_t(j)] = point(net, patch, i, j);
     const double half = 0.5 / localCells;
-    for (int a = 0; a < localCells; ++a)
+    for (int a = 0; a < localCells; ++a) {
+        const double u = (a + 0.5) / localCells;
+        const auto bu = cubicBSplineBasis(u), du = cubicBSplineDerivative(u), ddu = cubicBSplineSecondDerivative(u);
         for (int b = 0; b < localCells; ++b) {
-            const SurfaceSecondDerivatives d =
-                evaluateSecondDerivatives(net, patch, (a + 0.5) / localCells, (b + 0.5) / localCells);
-            out.cells.push_back({std::min(out.patch.uu, glm::length(d.uu) + half * (t.uuu + t.uuv)),
-                                 std::min(out.patch.uv, glm::length(d.uv) + half * (t.uuv + t.uvv)),
-                                 std::min(out.patch.vv, glm::length(d.vv) + half * (t.uvv + t.vvv))});
+            const double v = (b + 0.5) / localCells;
+            const auto bv = cubicBSplineBasis(v), dv = cubicBSplineDerivative(v), ddv = cubicBSplineSecondDerivative(v);
+            glm::dvec3 uu(0.0), uv(0.0), vv(0.0);
+            for (std::size_t i = 0; i < 4; ++i)
+                for (std::size_t j = 0; j < 4; ++j) {
+                    uu += ddu[i] * bv[j] * c[i][j];
+                    uv += du[i] * dv[j] * c[i][j];
+                    vv += bu[i] * ddv[j] * c[i][j];
+                }
+            out.cells.push_back({std::min(out.patch.uu, glm::length(uu) + half * (t.uuu + t.uuv)),
+                                 std::min(out.patch.uv, glm::length(uv) + half * (t.uuv + t.uvv)),
+                                 std::min(out.patch.vv, glm::length(vv) + half * (t.uvv + t.vvv))});
         }
+    }
     return out;
 }
 
@@ -185,7 +199,8 @@ std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double
         requested.push_back(int(std::clamp(spans + 1.0, 2.0, double(maxLevel) + 1.0)));
     }
     // The strips' triangles are not grid cells: raise a patch until every face of it meets the bound.
-    std::vector<bool> capped(requested.size(), false);
+    // Each round re-checks only the patches whose own or neighbours' requests changed.
+    std::vector<bool> capped(requested.size(), false), dirty(requested.size(), true);
     for (bool raised = true; raised;) {
         raised = false;
         for (std::size_t p = 0; p < requested.size(); ++p)
@@ -198,12 +213,20 @@ std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double
             }
         const AdaptiveLevels levels = levelsFromRequests(net.rows(), net.cols(), requested);
         const std::vector<std::uint32_t> offsets = adaptiveVertexOffsets(levels);
+        std::vector<int> raisedPatches;
         for (int p = 0; p < net.patchCount(); ++p)
-            if (!capped[std::size_t(p)] &&
-                patchBound(levels, offsets, p, curvature[std::size_t(p)]) > tolerances[std::size_t(p)]) {
-                ++requested[std::size_t(p)];
-                raised = true;
-            }
+            if (dirty[std::size_t(p)] && !capped[std::size_t(p)] &&
+                patchBound(levels, offsets, p, curvature[std::size_t(p)]) > tolerances[std::size_t(p)])
+                raisedPatches.push_back(p);
+        std::fill(dirty.begin(), dirty.end(), false);
+        for (const int p : raisedPatches) {
+            ++requested[std::size_t(p)];
+            raised = true;
+            const int r = p / net.cols(), c = p % net.cols();
+            for (const int q : {p, levels.patchIndex(r - 1, c), levels.patchIndex(r + 1, c), levels.patchIndex(r, c - 1),
+                                levels.patchIndex(r, c + 1)})
+                dirty[std::size_t(q)] = true;
+        }
     }
     return requested;
 }

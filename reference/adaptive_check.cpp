@@ -1,6 +1,7 @@
 #include "adaptive_check.h"
 
 #include "bspline_reference.h"
+#include "check_report.h"
 #include "poly_data.h"
 
 #include <fmt/format.h>
@@ -93,17 +94,10 @@ std::string formatAdaptiveJson(const AdaptiveReport& r) {
 int runAdaptiveCheck(const ControlNet& net, double tolerance, bool json, std::ostream& out) {
     const AdaptiveReport report = buildAdaptiveReport(net, tolerance);
     out << (json ? formatAdaptiveJson(report) : formatAdaptiveTable(report));
-    if (report.passed()) {
-        if (!json) out << "all checks passed\n";
-        return 0;
-    }
-    if (!json) {
-        std::string names;
-        for (const auto& c : report.checks)
-            if (!c.passed) names += (names.empty() ? "" : ", ") + c.name;
-        out << "FAILED: " << names << "\n";
-    }
-    return 1;
+    std::vector<std::string> failed;
+    for (const auto& c : report.checks)
+        if (!c.passed) failed.push_back(c.name);
+    return finishReport(failed, json, out);
 }
 
 }  // namespace donut::reference

@@ -132,13 +132,17 @@ int runCheck(const ControlNet& net, int level, const SampleSource& source, bool 
              const Tolerances& tolerances) {
     const Report report = buildReport(net, level, source, tolerances);
     out << (json ? formatJson(report) : formatTable(report));
-    if (report.passed()) {
+    return finishReport(report.failedChecks(), json, out);
+}
+
+int finishReport(const std::vector<std::string>& failed, bool json, std::ostream& out) {
+    if (failed.empty()) {
         if (!json) out << "all checks passed\n";
         return 0;
     }
     if (!json) {
         std::string names;
-        for (const auto& name : report.failedChecks()) names += (names.empty() ? "" : ", ") + name;
+        for (const auto& name : failed) names += (names.empty() ? "" : ", ") + name;
         out << "FAILED: " << names << "\n";
     }
     return 1;

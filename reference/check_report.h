@@ -29,6 +29,10 @@ Report buildReport(const ControlNet& net, int level, const SampleSource& source,
 std::string formatTable(const Report& report);
 std::string formatJson(const Report& report);
 
+// The end of a printed report: 0 when nothing failed (with "all checks
+// passed" under a table), else 1 (with "FAILED: names" under a table).
+int finishReport(const std::vector<std::string>& failed, bool json, std::ostream& out);
+
 // Prints the report (table, or JSON when `json`) to `out`; returns 0 when
 // every check passed, else 1 after a last line naming the failed checks.
 int runCheck(const ControlNet& net, int level, const SampleSource& source, bool json, std::ostream& out,

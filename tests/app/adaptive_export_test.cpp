@@ -4,6 +4,7 @@
 #include "engine/net_file.h"
 #include "engine/sample_nets.h"
 #include "run_donut.h"
+#include "watertight.h"
 #include "support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
@@ -11,7 +12,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 using namespace donut;
@@ -50,16 +50,7 @@ std::size_t triangleCount(const ObjFaces& mesh) {
 }
 
 void checkClosedAndOutward(const ObjFaces& mesh) {
-    std::map<std::pair<std::size_t, std::size_t>, int> edges;
-    for (const auto& f : mesh.faces)
-        for (std::size_t i = 0; i < f.size(); ++i) ++edges[{f[i], f[(i + 1) % f.size()]}];
-    int boundary = 0, repeated = 0;
-    for (const auto& [e, count] : edges) {
-        boundary += edges.count({e.second, e.first}) == 0;
-        repeated += count != 1;
-    }
-    CHECK(boundary == 0);
-    CHECK(repeated == 0);
+    test::checkWatertight(mesh.faces);
     double volume = 0.0;
     int disagreeing = 0;
     for (const auto& f : mesh.faces) {

@@ -1,6 +1,7 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/net_file.h"
 #include "run_donut.h"
+#include "watertight.h"
 #include "support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
@@ -9,7 +10,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 using namespace donut;
@@ -67,17 +67,7 @@ void checkExport(const ControlNet& net, int level, const ObjMesh& mesh) {
     CHECK(worstPosition < 1e-5);
     CHECK(worstAngle < 0.05);
 
-    // Watertight: every directed edge has its opposite, none repeats.
-    std::map<std::pair<int, int>, int> edges;
-    for (const auto& f : mesh.faces)
-        for (int i = 0; i < 4; ++i) ++edges[{f[std::size_t(i)], f[std::size_t((i + 1) % 4)]}];
-    int boundary = 0, repeated = 0;
-    for (const auto& [e, count] : edges) {
-        boundary += edges.count({e.second, e.first}) == 0;
-        repeated += count != 1;
-    }
-    CHECK(boundary == 0);
-    CHECK(repeated == 0);
+    test::checkWatertight(mesh.faces);
 
     // Winding agrees with the normals, and the normals point out: the
     // enclosed volume by the divergence theorem is positive.

@@ -17,29 +17,10 @@ using namespace donut;
 
 namespace {
 
-bool background(const Image& image, int x, int y) {
-    const auto* p = image.pixel(x, y);
-    return p[0] == 0 && p[1] == 0 && p[2] == 0;
-}
-
-// Pixels of the exact render whose 5 x 5 neighbourhood is all surface but
-// that the adaptive render leaves background (silhouettes may move by two).
-int cracks(const Image& exact, const Image& adaptive) {
-    int count = 0;
-    for (int y = 2; y + 2 < exact.height; ++y)
-        for (int x = 2; x + 2 < exact.width; ++x) {
-            bool inside = true;
-            for (int dy = -2; dy <= 2; ++dy)
-                for (int dx = -2; dx <= 2; ++dx) inside = inside && !background(exact, x + dx, y + dy);
-            if (inside && background(adaptive, x, y)) ++count;
-        }
-    return count;
-}
-
 int surfacePixels(const Image& image) {
     int count = 0;
     for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x) count += !background(image, x, y);
+        for (int x = 0; x < image.width; ++x) count += !test::isBlack(image, x, y);
     return count;
 }
 
@@ -117,7 +98,7 @@ TEST_CASE("adaptive pass: a flat coloured adaptive render has no crack", "[adapt
         const AdaptiveLevels levels = chooseAdaptive(scene.net, 1e-2).tessellation.levels;
         const Image adaptive = renderAdaptive(scene, pass, levels, true);
         CHECK(surfacePixels(adaptive) > 5000);
-        CHECK(cracks(reference, adaptive) == 0);
+        CHECK(test::cracks(reference, adaptive) == 0);
         writePng((test::scratchDir("adaptive_pass_donut") / "flat.png").string(), adaptive);  // to look at
     }
     SECTION("a folded random net at random per-patch levels, both faces drawn") {
@@ -131,11 +112,11 @@ TEST_CASE("adaptive pass: a flat coloured adaptive render has no crack", "[adapt
         for (unsigned seed : {1u, 2u, 3u}) {
             INFO("levels seed " << seed);
             const Image adaptive = renderAdaptive(scene, pass, randomLevels(scene.net, seed, 12, 40), false);
-            CHECK(cracks(reference, adaptive) == 0);
+            CHECK(test::cracks(reference, adaptive) == 0);
             if (seed == 1) writePng((test::scratchDir("adaptive_pass_random") / "flat.png").string(), adaptive);
         }
         // The check can fail: the surface turned by 40 degrees leaves background where it was.
         scene.camera.orbit(40.0f, 0.0f);
-        CHECK(cracks(reference, renderAdaptive(scene, pass, randomLevels(scene.net, 1, 12, 40), false)) > 0);
+        CHECK(test::cracks(reference, renderAdaptive(scene, pass, randomLevels(scene.net, 1, 12, 40), false)) > 0);
     }
 }

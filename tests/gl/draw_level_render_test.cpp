@@ -9,27 +9,7 @@
 
 using namespace donut;
 
-namespace {
-
-// A pixel of the exact render whose 5 x 5 neighbourhood is all surface must
-// be surface in the coarse one too (silhouettes may move by two pixels).
-int cracks(const Image& exact, const Image& coarse) {
-    const auto background = [](const Image& image, int x, int y) {
-        const auto* p = image.pixel(x, y);
-        return p[0] == 0 && p[1] == 0 && p[2] == 0;
-    };
-    int count = 0;
-    for (int y = 2; y + 2 < exact.height; ++y)
-        for (int x = 2; x + 2 < exact.width; ++x) {
-            bool inside = true;
-            for (int dy = -2; dy <= 2; ++dy)
-                for (int dx = -2; dx <= 2; ++dx) inside = inside && !background(exact, x + dx, y + dy);
-            if (inside && background(coarse, x, y)) ++count;
-        }
-    return count;
-}
-
-}  // namespace
+using test::cracks;
 
 TEST_CASE("draw level: the bump-mapped donut drawn coarser than N looks as drawn exactly", "[draw_level]") {
     test::GlErrorGuard guard;

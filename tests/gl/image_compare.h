@@ -16,6 +16,26 @@ struct Comparison {
     Image diff;
 };
 
+inline bool isBlack(const Image& image, int x, int y) {
+    const auto* p = image.pixel(x, y);
+    return p[0] == 0 && p[1] == 0 && p[2] == 0;
+}
+
+// The no-crack check on a black background: pixels of `exact` whose 5 x 5
+// neighbourhood is all surface but that `drawn` leaves background
+// (silhouettes may move by two pixels).
+inline int cracks(const Image& exact, const Image& drawn) {
+    int count = 0;
+    for (int y = 2; y + 2 < exact.height; ++y)
+        for (int x = 2; x + 2 < exact.width; ++x) {
+            bool inside = true;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) inside = inside && !isBlack(exact, x + dx, y + dy);
+            if (inside && isBlack(drawn, x, y)) ++count;
+        }
+    return count;
+}
+
 inline Comparison compare(const Image& expected, const Image& actual, int loose) {
     Comparison c;
     c.diff = Image{actual.width, actual.height, std::vector<std::uint8_t>(actual.rgba.size(), 255)};
