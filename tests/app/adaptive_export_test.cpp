@@ -4,6 +4,7 @@
 #include "engine/net_file.h"
 #include "engine/sample_nets.h"
 #include "run_donut.h"
+#include "obj_reader.h"
 #include "watertight.h"
 #include "support/scratch_dir.h"
 
@@ -11,45 +12,18 @@
 #include <glm/geometric.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace donut;
 
 namespace {
 
-struct ObjFaces {
-    std::vector<glm::dvec3> positions, normals;
-    std::vector<std::vector<std::size_t>> faces;  // 0-based, 3 or 4 corners
-};
-
-ObjFaces readObjFaces(const std::filesystem::path& path) {
-    ObjFaces mesh;
-    std::ifstream in(path);
-    for (std::string line; std::getline(in, line);) {
-        std::istringstream s(line);
-        std::string tag;
-        s >> tag;
-        if (tag == "v" || tag == "vn") {
-            glm::dvec3 p;
-            s >> p.x >> p.y >> p.z;
-            (tag == "v" ? mesh.positions : mesh.normals).push_back(p);
-        } else if (tag == "f") {
-            std::vector<std::size_t> face;
-            for (std::string token; s >> token;) face.push_back(std::stoul(token.substr(0, token.find('/'))) - 1);
-            mesh.faces.push_back(face);
-        }
-    }
-    return mesh;
-}
-
-std::size_t triangleCount(const ObjFaces& mesh) {
+std::size_t triangleCount(const test::ObjFaces& mesh) {
     std::size_t count = 0;
     for (const auto& f : mesh.faces) count += f.size() - 2;
     return count;
 }
 
-void checkClosedAndOutward(const ObjFaces& mesh) {
+void checkClosedAndOutward(const test::ObjFaces& mesh) {
     test::checkWatertight(mesh.faces);
     double volume = 0.0;
     int disagreeing = 0;
@@ -78,7 +52,7 @@ TEST_CASE("export --deflection: a closed outward mesh with transition triangles"
         INFO(run.output);
         REQUIRE(run.exitCode == 0);
         CHECK_THAT(run.output, Catch::Contains("triangles, levels"));
-        const ObjFaces mesh = readObjFaces(out);
+        const test::ObjFaces mesh = test::readObjFaces(out);
         REQUIRE(mesh.normals.size() == mesh.positions.size());
         checkClosedAndOutward(mesh);
         // The file's triangles are what the log says.

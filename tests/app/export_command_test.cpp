@@ -1,5 +1,6 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/net_file.h"
+#include "obj_reader.h"
 #include "run_donut.h"
 #include "watertight.h"
 #include "support/scratch_dir.h"
@@ -16,35 +17,7 @@ using namespace donut;
 
 namespace {
 
-struct ObjMesh {
-    std::vector<glm::dvec3> positions, normals;
-    std::vector<std::array<int, 4>> faces;  // 0-based vertex indices
-};
-
-ObjMesh readObj(const std::filesystem::path& path) {
-    ObjMesh mesh;
-    std::ifstream in(path);
-    std::string line;
-    while (std::getline(in, line)) {
-        std::istringstream s(line);
-        std::string tag;
-        s >> tag;
-        if (tag == "v" || tag == "vn") {
-            glm::dvec3 p;
-            s >> p.x >> p.y >> p.z;
-            (tag == "v" ? mesh.positions : mesh.normals).push_back(p);
-        } else if (tag == "f") {
-            std::array<int, 4> f{};
-            for (auto& index : f) {
-                std::string token;
-                s >> token;
-                index = std::stoi(token.substr(0, token.find('/'))) - 1;
-            }
-            mesh.faces.push_back(f);
-        }
-    }
-    return mesh;
-}
+using ObjMesh = test::ObjFaces;
 
 // Checks an exported mesh against the exact surface: vertex k of the file is
 // global grid vertex k (engine/surface_grid.h), so its (patch, u, v) is known.
@@ -74,12 +47,13 @@ void checkExport(const ControlNet& net, int level, const ObjMesh& mesh) {
     double volume = 0.0;
     int disagreeing = 0;
     for (const auto& f : mesh.faces) {
+        REQUIRE(f.size() == 4);  // the uniform export writes quads only
         const auto& p0 = mesh.positions[std::size_t(f[0])];
         const auto& p1 = mesh.positions[std::size_t(f[1])];
         const auto& p2 = mesh.positions[std::size_t(f[2])];
         const auto& p3 = mesh.positions[std::size_t(f[3])];
         const glm::dvec3 faceNormal = glm::cross(p2 - p0, p3 - p1);
-        for (int i : f) disagreeing += glm::dot(faceNormal, mesh.normals[std::size_t(i)]) <= 0.0;
+        for (const std::size_t i : f) disagreeing += glm::dot(faceNormal, mesh.normals[i]) <= 0.0;
         volume += glm::dot(p0, glm::cross(p1, p2)) + glm::dot(p0, glm::cross(p2, p3));
     }
     CHECK(disagreeing == 0);
@@ -95,7 +69,7 @@ TEST_CASE("export: the default donut lies on the exact surface, closed, normals 
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
     CHECK_THAT(run.output, Catch::Contains("wrote " + out.string()));
-    checkExport(ControlNet::defaultDonut(), 17, readObj(out));
+    checkExport(ControlNet::defaultDonut(), 17, test::readObjFaces(out));
 }
 
 TEST_CASE("export: a perturbed net of another size, read from a file", "[export]") {
@@ -113,7 +87,7 @@ TEST_CASE("export: a perturbed net of another size, read from a file", "[export]
     const auto run = test::runDonut("export --out " + out.string() + " --tess 9 --net " + (dir / "net.json").string());
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
-    checkExport(net, 9, readObj(out));
+    checkExport(net, 9, test::readObjFaces(out));
 }
 
 TEST_CASE("export: bad arguments give one clear line, exit non-zero and write nothing", "[export]") {
