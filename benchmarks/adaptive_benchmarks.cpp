@@ -67,7 +67,8 @@ void benchAdaptive(benchmark::State& state, const AdaptiveCase& c, const std::st
     } else if (row == "uniform_same_path") {
         const AdaptiveLevels uniform = levelsFromRequests(c.net.rows(), c.net.cols(),
                                                           std::vector<int>(std::size_t(c.net.patchCount()), n));
-        timeIterations(state, [&] { benchmark::DoNotOptimize(tessellateAdaptive(c.net, uniform).mesh.positions.data()); });
+        timeIterations(state,
+                       [&] { benchmark::DoNotOptimize(tessellateAdaptive(c.net, uniform).mesh.positions.data()); });
         count(state, uniformTriangles, n, n, measureUniformDeviation(c.net, n, engineSurface(c.net)).worst, n);
     } else if (row == "uniform_cpu_engine") {
         CpuEvaluator cpu;
@@ -95,8 +96,9 @@ void registerAdaptiveBenchmarks() {
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
     benchmark::AddCustomContext(
-        "adaptive", "adaptive/*: adaptive tessellation (docs/adaptive.md) against the coarsest uniform level meeting the "
-                    "same deviation D, on one CPU thread; triangles, level range, sampled deviation, uniform_N");
+        "adaptive",
+        "adaptive/*: adaptive tessellation (docs/adaptive.md) against the coarsest uniform level meeting the "
+        "same deviation D, on one CPU thread; triangles, level range, sampled deviation, uniform_N");
 }
 
 }  // namespace donut::bench

@@ -155,7 +155,8 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& re
     if (rows < 1 || cols < 1 || requested.size() != std::size_t(rows) * std::size_t(cols))
         throw Error(fmt::format("adaptive levels: {} requests for a {} x {} net", requested.size(), rows, cols));
     for (std::size_t p = 0; p < requested.size(); ++p)
-        if (requested[p] < 2) throw Error(fmt::format("adaptive levels: patch {} requests level {} (minimum 2)", p, requested[p]));
+        if (requested[p] < 2)
+            throw Error(fmt::format("adaptive levels: patch {} requests level {} (minimum 2)", p, requested[p]));
     AdaptiveLevels levels{rows, cols, {}, {}, {}};
     const std::size_t count = requested.size();
     levels.interior.resize(count);
@@ -223,8 +224,8 @@ std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double
             ++requested[std::size_t(p)];
             raised = true;
             const int r = p / net.cols(), c = p % net.cols();
-            for (const int q : {p, levels.patchIndex(r - 1, c), levels.patchIndex(r + 1, c), levels.patchIndex(r, c - 1),
-                                levels.patchIndex(r, c + 1)})
+            for (const int q : {p, levels.patchIndex(r - 1, c), levels.patchIndex(r + 1, c),
+                                levels.patchIndex(r, c - 1), levels.patchIndex(r, c + 1)})
                 dirty[std::size_t(q)] = true;
         }
     }

@@ -33,7 +33,8 @@ void sampleTriangle(const std::array<glm::dvec3, 3>& p, const std::array<glm::dv
 // A face of `corners` corners: a triangle, or a quad on both diagonals.
 void sampleFace(const std::array<glm::dvec3, 4>& p, const std::array<glm::dvec2, 4>& t, int corners, PatchId patch,
                 const ExactSurface& exact, int density, Deviation& out, double& patchWorst) {
-    if (corners == 3) return sampleTriangle({p[0], p[1], p[2]}, {t[0], t[1], t[2]}, patch, exact, density, out, patchWorst);
+    if (corners == 3)
+        return sampleTriangle({p[0], p[1], p[2]}, {t[0], t[1], t[2]}, patch, exact, density, out, patchWorst);
     for (const auto& [a, b, c] : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
         sampleTriangle({p[std::size_t(a)], p[std::size_t(b)], p[std::size_t(c)]},
                        {t[std::size_t(a)], t[std::size_t(b)], t[std::size_t(c)]}, patch, exact, density, out,
@@ -184,7 +185,9 @@ int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSur
     int level = 2;
     for (int p = 0; p < net.patchCount(); ++p) {
         Deviation scratch;
-        const auto meets = [&](int n) { return uniformPatchDeviation(net, p, n, exact, defaultSampleDensity, scratch) <= tolerance; };
+        const auto meets = [&](int n) {
+            return uniformPatchDeviation(net, p, n, exact, defaultSampleDensity, scratch) <= tolerance;
+        };
         if (meets(level)) continue;
         // The patch needs more than `level`: double until it meets, then bisect.
         int low = level, high = level;

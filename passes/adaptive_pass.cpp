@@ -44,7 +44,8 @@ void AdaptivePass::resize(std::size_t patches, std::size_t vertices, std::size_t
         tangentsU_ = storage("adaptive t_u", bytes);
         tangentsV_ = storage("adaptive t_v", bytes);
     }
-    if (triangles != triangleCount_ || !indices_) indices_ = storage("adaptive indices", triangles * 3 * sizeof(std::uint32_t));
+    if (triangles != triangleCount_ || !indices_)
+        indices_ = storage("adaptive indices", triangles * 3 * sizeof(std::uint32_t));
     if (!offsets_ || offsets_.size() != patches * sizeof(glm::uvec4))
         offsets_ = storage("adaptive patch offsets", patches * sizeof(glm::uvec4));
     vertexCount_ = vertices;
@@ -65,7 +66,8 @@ void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels,
     for (const glm::vec3& p : net.points()) points.emplace_back(p, 1.0f);
     points_ = storage("adaptive control points", points.size() * sizeof(glm::vec4), points.data());
     std::vector<glm::ivec4> packed;
-    for (std::size_t p = 0; p < patches; ++p) packed.emplace_back(levels.interior[p], levels.edgeU[p], levels.edgeV[p], 0);
+    for (std::size_t p = 0; p < patches; ++p)
+        packed.emplace_back(levels.interior[p], levels.edgeU[p], levels.edgeV[p], 0);
     levels_ = storage("adaptive patch levels", packed.size() * sizeof(glm::ivec4), packed.data());
 
     points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);

@@ -23,15 +23,19 @@ SurfaceShading toSurfaceShading(DebugShading shading) {
 }  // namespace
 
 EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
-    : shaderDir_(desc.shaderDir), scene_({desc.shaderDir, desc.bump}), overlay_({desc.shaderDir}), background_(desc.background),
-      drawEdgePixels_(desc.drawEdgePixels) {}
+    : shaderDir_(desc.shaderDir), scene_({desc.shaderDir, desc.bump}), overlay_({desc.shaderDir}),
+      background_(desc.background), drawEdgePixels_(desc.drawEdgePixels) {}
 
 void EditorRenderer::prepare(Editor& editor) {
     const ControlNet& net = editor.net();
     // Cheap (arithmetic on the GPU's limits), and an editor may be new.
     if (const int max = scene_.maxLevel(net); max != editor.maxLevel()) editor.setMaxLevel(max);
     try {
-        if (scene_.evaluate(net, editor.level())) ++evaluations_;
+        // While a drag or nudge runs, only what the draw uses (SceneRenderer).
+        const bool editing = editor.grabbing() || editor.nudging();
+        const DrawLevel& drawn = scene_.lastDraw();
+        const int preview = editing && !editor.display().exactDraw && drawn.coarsened() ? drawn.drawn : 0;
+        if (scene_.evaluate(net, editor.level(), preview)) ++evaluations_;
         evaluatedLevel_ = editor.level();
     } catch (const Error& e) {
         editor.levelRefused(evaluatedLevel_ > 0 ? evaluatedLevel_ : Editor::minLevel, e.what());
@@ -73,7 +77,8 @@ void EditorRenderer::drawAdaptive(const Editor& editor) {
     AdaptiveKey key{editor.net().points(), camera.view(), camera.projection(vp.aspect()), vp.height, d.adaptivePixels};
     if (!adaptive_) adaptive_ = std::make_unique<AdaptivePass>(AdaptivePassDesc{shaderDir_});
     if (!(key == adaptiveKey_)) {
-        adaptiveLevels_ = screenLevels(editor.net(), key.view, key.projection, key.height, key.pixels, camera.nearPlane());
+        adaptiveLevels_ =
+            screenLevels(editor.net(), key.view, key.projection, key.height, key.pixels, camera.nearPlane());
         adaptive_->evaluate(editor.net(), adaptiveLevels_, netOrientation(editor.net()));
         adaptiveKey_ = std::move(key);
         adaptivePixels_ = d.adaptivePixels;

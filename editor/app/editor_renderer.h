@@ -46,6 +46,7 @@ public:
     std::string adaptiveDescription() const;
     int evaluatedLevel() const { return evaluatedLevel_; }
     const DrawLevel& lastDraw() const { return scene_.lastDraw(); }
+    int previewLevel() const { return scene_.previewLevel(); }  // 0: N itself is evaluated
 
 private:
     // The adaptive mesh for this frame's camera: levels recomputed (and the

@@ -145,7 +145,8 @@ TEST_CASE("adaptive: every sampled point is within the tolerance", "[adaptive]")
 
 TEST_CASE("adaptive: the levels a tolerance needs grow as it shrinks", "[adaptive]") {
     const ControlNet net = wobblyTorus(8, 8);
-    const auto coarse = boundedRequests(net, 1e-2, maxAdaptiveLevel), fine = boundedRequests(net, 1e-4, maxAdaptiveLevel);
+    const auto coarse = boundedRequests(net, 1e-2, maxAdaptiveLevel),
+               fine = boundedRequests(net, 1e-4, maxAdaptiveLevel);
     for (std::size_t p = 0; p < coarse.size(); ++p) CHECK(fine[p] >= 2 * coarse[p] - 3);
 }
 
@@ -244,7 +245,8 @@ TEST_CASE("adaptive: screen-space levels follow the camera and meet their tolera
     // The nearer side of the donut needs more than the far side.
     CHECK(near.minLevel() < near.maxLevel());
     // Each patch within its own tolerance, sampled.
-    const auto tolerances = screenTolerances(net, camera.view(), camera.projection(1.5f), 720, 0.5f, camera.nearPlane());
+    const auto tolerances =
+        screenTolerances(net, camera.view(), camera.projection(1.5f), 720, 0.5f, camera.nearPlane());
     const Deviation d = measureDeviation(tessellateAdaptive(net, near), engineSurface(net), 5);
     for (int p = 0; p < net.patchCount(); ++p) CHECK(d.perPatch[std::size_t(p)] <= tolerances[std::size_t(p)]);
     CHECK_THROWS_WITH(levelsAt(camera.distance(), 0.0f), Catch::Contains("is not a positive number"));
