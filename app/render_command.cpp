@@ -88,7 +88,7 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const int samples = o.samples.value_or(device.pictureSamples);
     SceneRenderer scene({resolveShaderDir(o.common), &bump});
     OffscreenTarget target({"render", width, height, samples});
-    scene.evaluate(net, o.common.tessellation);
+    if (!o.adaptivePixels) scene.evaluate(net, o.common.tessellation);  // the adaptive draw evaluates its own
 
     const float aspect = float(width) / float(height);
     OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), o.yaw.value_or(config.camera.yawDegrees),

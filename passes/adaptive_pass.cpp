@@ -85,11 +85,11 @@ void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels,
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     evaluate_.use();
     glUniform2i(evaluate_.uniform("uGrid"), rows_, cols_);
-    glDispatchCompute(GLuint(patches), 1, 1);
+    glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
     index_.use();
     glUniform2i(index_.uniform("uGrid"), rows_, cols_);
     glUniform1i(index_.uniform("uFlip"), orientation < 0.0f ? 1 : 0);
-    glDispatchCompute(GLuint(patches), 1, 1);
+    glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
                     GL_BUFFER_UPDATE_BARRIER_BIT);
 }

@@ -4,7 +4,8 @@
 //   adaptive_scan.comp      prefix sums of each patch's vertex and triangle
 //                           counts, and the draw's indirect command;
 //   adaptive_evaluate.comp  every packed vertex (position, t_u, t_v), one
-//                           workgroup per patch, each shared-edge vertex once;
+//                           workgroup per patch (cols x rows of them), each
+//                           shared-edge vertex once;
 //   adaptive_index.comp     the triangles (interior quads, transition strips)
 //                           into an index buffer;
 //   draw()                  glDrawElementsIndirect from the command buffer.

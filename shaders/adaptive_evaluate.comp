@@ -31,7 +31,8 @@ vec2 ownedParameter(int p, int k) {
 }
 
 void main() {
-    int p = int(gl_WorkGroupID.x), r = p / uGrid.y, c = p % uGrid.y;
+    // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
+    int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
     uint first = offsets[p].x, count = offsets[p].z;
     for (uint k = gl_LocalInvocationID.x; k < count; k += EVALUATE_GROUP_SIZE) {
         vec2 uv = ownedParameter(p, int(k));

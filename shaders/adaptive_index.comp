@@ -74,7 +74,8 @@ void strip(int p, int r, int c, int s, uint triangle) {
 }
 
 void main() {
-    int p = int(gl_WorkGroupID.x), r = p / uGrid.y, c = p % uGrid.y;
+    // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
+    int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
     int n = interiorLevel(p);
     uint first = offsets[p].y;
     int lane = int(gl_LocalInvocationID.x);
