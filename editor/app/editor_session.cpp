@@ -427,6 +427,7 @@ private:
             hud.vertices = renderer.vertexCount();
             hud.triangles = renderer.triangleCount();
             hud.drawLevel = renderer.lastDraw();
+            hud.adaptive = renderer.adaptiveDescription();
             hud.previewLevel = renderer.previewLevel();
 
             drawWithPanel();

@@ -1,0 +1,235 @@
+#include "engine/adaptive_levels.h"
+
+#include "engine/adaptive_topology.h"
+#include "engine/basis.h"
+#include "engine/error.h"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace donut {
+
+namespace {
+
+glm::dvec3 point(const ControlNet& net, PatchId patch, int i, int j) {
+    return glm::dvec3(net.at(patch.row + i, patch.col + j));
+}
+
+// (a + c) - 2 b: the same bits when a and c swap.
+double secondDifference(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    return glm::length((a + c) - 2.0 * b);
+}
+
+// The largest bound of any face of the patch at these levels.
+double patchBound(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch,
+                  const LocalCurvature& curvature) {
+    double worst = 0.0;
+    forEachPatchFace(levels, offsets, patch, [&](const AdaptiveFace& face) {
+        double uMin = 1.0, uMax = 0.0, vMin = 1.0, vMax = 0.0;
+        for (int k = 0; k < face.corners; ++k) {
+            const glm::dvec2 uv = face.uv[std::size_t(k)];
+            uMin = std::min(uMin, uv.x), uMax = std::max(uMax, uv.x);
+            vMin = std::min(vMin, uv.y), vMax = std::max(vMax, uv.y);
+        }
+        worst = std::max(worst, curvature.bound(uMin, uMax, vMin, vMax));
+    });
+    return worst;
+}
+
+}  // namespace
+
+PatchCurvature patchCurvature(const ControlNet& net, PatchId patch) {
+    PatchCurvature m;
+    for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 2; ++b) {
+            m.uu = std::max(m.uu, secondDifference(point(net, patch, b, a), point(net, patch, b + 1, a),
+                                                   point(net, patch, b + 2, a)));
+            m.vv = std::max(m.vv, secondDifference(point(net, patch, a, b), point(net, patch, a, b + 1),
+                                                   point(net, patch, a, b + 2)));
+        }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            // (c00 + c11) - (c10 + c01): mirrored patches negate it exactly.
+            const glm::dvec3 mixed = (point(net, patch, i, j) + point(net, patch, i + 1, j + 1)) -
+                                     (point(net, patch, i + 1, j) + point(net, patch, i, j + 1));
+            m.uv = std::max(m.uv, glm::length(mixed));
+        }
+    return m;
+}
+
+namespace {
+
+// Bounds of the third derivatives: p_uuu is a convex combination of the
+// third differences along u, p_uuv of the second differences along u of the
+// first along v, and so on.
+struct ThirdDerivatives {
+    double uuu = 0.0, uuv = 0.0, uvv = 0.0, vvv = 0.0;
+};
+
+ThirdDerivatives thirdDerivatives(const ControlNet& net, PatchId patch) {
+    ThirdDerivatives t;
+    const auto c = [&](int i, int j) { return point(net, patch, i, j); };
+    for (int a = 0; a < 4; ++a) {
+        t.uuu = std::max(t.uuu, glm::length((c(3, a) - c(0, a)) - 3.0 * (c(2, a) - c(1, a))));
+        t.vvv = std::max(t.vvv, glm::length((c(a, 3) - c(a, 0)) - 3.0 * (c(a, 2) - c(a, 1))));
+    }
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const auto uu = [&](int col) { return (c(i, col) + c(i + 2, col)) - 2.0 * c(i + 1, col); };
+            const auto vv = [&](int row) { return (c(row, i) + c(row, i + 2)) - 2.0 * c(row, i + 1); };
+            t.uuv = std::max(t.uuv, glm::length(uu(j + 1) - uu(j)));
+            t.uvv = std::max(t.uvv, glm::length(vv(j + 1) - vv(j)));
+        }
+    return t;
+}
+
+}  // namespace
+
+LocalCurvature localCurvature(const ControlNet& net, PatchId patch) {
+    LocalCurvature out;
+    out.patch = patchCurvature(net, patch);
+    const ThirdDerivatives t = thirdDerivatives(net, patch);
+    std::array<std::array<glm::dvec3, 4>, 4> c;  // gathered once: the cells below read them 64 times
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) c[std::size_t(i)][std::size_t(j)] = point(net, patch, i, j);
+    const double half = 0.5 / localCells;
+    for (int a = 0; a < localCells; ++a) {
+        const double u = (a + 0.5) / localCells;
+        const auto bu = cubicBSplineBasis(u), du = cubicBSplineDerivative(u), ddu = cubicBSplineSecondDerivative(u);
+        for (int b = 0; b < localCells; ++b) {
+            const double v = (b + 0.5) / localCells;
+            const auto bv = cubicBSplineBasis(v), dv = cubicBSplineDerivative(v), ddv = cubicBSplineSecondDerivative(v);
+            glm::dvec3 uu(0.0), uv(0.0), vv(0.0);
+            for (std::size_t i = 0; i < 4; ++i)
+                for (std::size_t j = 0; j < 4; ++j) {
+                    uu += ddu[i] * bv[j] * c[i][j];
+                    uv += du[i] * dv[j] * c[i][j];
+                    vv += bu[i] * ddv[j] * c[i][j];
+                }
+            out.cells.push_back({std::min(out.patch.uu, glm::length(uu) + half * (t.uuu + t.uuv)),
+                                 std::min(out.patch.uv, glm::length(uv) + half * (t.uuv + t.uvv)),
+                                 std::min(out.patch.vv, glm::length(vv) + half * (t.uvv + t.vvv))});
+        }
+    }
+    return out;
+}
+
+double LocalCurvature::bound(double u0, double u1, double v0, double v1) const {
+    const auto cell = [](double t) { return std::clamp(int(std::floor(t * localCells)), 0, localCells - 1); };
+    double worst = 0.0;
+    for (int a = cell(u0); a <= cell(u1); ++a)
+        for (int b = cell(v0); b <= cell(v1); ++b)
+            worst = std::max(worst, deviationBound(cells[std::size_t(a * localCells + b)], u1 - u0, v1 - v0));
+    return worst;
+}
+
+int AdaptiveLevels::sideLevel(int patch, int side) const {
+    const int r = patch / cols, c = patch % cols;
+    switch (side) {
+        case 0: return edgeU[std::size_t(patch)];
+        case 1: return edgeU[std::size_t(patchIndex(r + 1, c))];
+        case 2: return edgeV[std::size_t(patch)];
+        default: return edgeV[std::size_t(patchIndex(r, c + 1))];
+    }
+}
+
+int AdaptiveLevels::minLevel() const {
+    int level = interior.empty() ? 0 : interior.front();
+    for (const auto* values : {&interior, &edgeU, &edgeV})
+        for (const int n : *values) level = std::min(level, n);
+    return level;
+}
+
+int AdaptiveLevels::maxLevel() const {
+    int level = 0;
+    for (const auto* values : {&interior, &edgeU, &edgeV})
+        for (const int n : *values) level = std::max(level, n);
+    return level;
+}
+
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested) {
+    if (rows < 1 || cols < 1 || requested.size() != std::size_t(rows) * std::size_t(cols))
+        throw Error(fmt::format("adaptive levels: {} requests for a {} x {} net", requested.size(), rows, cols));
+    for (std::size_t p = 0; p < requested.size(); ++p)
+        if (requested[p] < 2)
+            throw Error(fmt::format("adaptive levels: patch {} requests level {} (minimum 2)", p, requested[p]));
+    AdaptiveLevels levels{rows, cols, {}, {}, {}};
+    const std::size_t count = requested.size();
+    levels.interior.resize(count);
+    levels.edgeU.resize(count);
+    levels.edgeV.resize(count);
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t p = std::size_t(levels.patchIndex(r, c));
+            levels.edgeU[p] = std::max(requested[p], requested[std::size_t(levels.patchIndex(r - 1, c))]);
+            levels.edgeV[p] = std::max(requested[p], requested[std::size_t(levels.patchIndex(r, c - 1))]);
+        }
+    for (int p = 0; p < levels.patchCount(); ++p) {
+        bool allTwo = true;
+        for (int side = 0; side < 4; ++side) allTwo = allTwo && levels.sideLevel(p, side) == 2;
+        const int n = requested[std::size_t(p)];
+        levels.interior[std::size_t(p)] = n >= 3 || allTwo ? n : 3;
+    }
+    return levels;
+}
+
+std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
+    return boundedRequests(net, std::vector<double>(std::size_t(net.patchCount()), tolerance), maxLevel);
+}
+
+std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double>& tolerances, int maxLevel,
+                                 bool clampAtMax) {
+    if (tolerances.size() != std::size_t(net.patchCount()))
+        throw Error(fmt::format("{} tolerances for {} patches", tolerances.size(), net.patchCount()));
+    for (const double tolerance : tolerances)
+        if (!std::isfinite(tolerance) || tolerance <= 0.0)
+            throw Error(fmt::format("deflection {} is not a positive number", tolerance));
+    std::vector<LocalCurvature> curvature;
+    std::vector<int> requested;
+    for (int p = 0; p < net.patchCount(); ++p) {
+        curvature.push_back(localCurvature(net, net.patch(p)));
+        PatchCurvature m;
+        for (const PatchCurvature& cell : curvature.back().cells)
+            m = {std::max(m.uu, cell.uu), std::max(m.uv, cell.uv), std::max(m.vv, cell.vv)};
+        // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance.
+        const double spans = std::ceil(std::sqrt((m.uu + 2.0 * m.uv + m.vv) / (8.0 * tolerances[std::size_t(p)])));
+        requested.push_back(int(std::clamp(spans + 1.0, 2.0, double(maxLevel) + 1.0)));
+    }
+    // The strips' triangles are not grid cells: raise a patch until every face of it meets the bound.
+    // Each round re-checks only the patches whose own or neighbours' requests changed.
+    std::vector<bool> capped(requested.size(), false), dirty(requested.size(), true);
+    for (bool raised = true; raised;) {
+        raised = false;
+        for (std::size_t p = 0; p < requested.size(); ++p)
+            if (requested[p] > maxLevel) {
+                if (!clampAtMax)
+                    throw Error(fmt::format("deflection {}: patch {} (row {}, col {}) needs a level above {}",
+                                            tolerances[p], p, net.patch(int(p)).row, net.patch(int(p)).col, maxLevel));
+                requested[p] = maxLevel;
+                capped[p] = true;
+            }
+        const AdaptiveLevels levels = levelsFromRequests(net.rows(), net.cols(), requested);
+        const std::vector<std::uint32_t> offsets = adaptiveVertexOffsets(levels);
+        std::vector<int> raisedPatches;
+        for (int p = 0; p < net.patchCount(); ++p)
+            if (dirty[std::size_t(p)] && !capped[std::size_t(p)] &&
+                patchBound(levels, offsets, p, curvature[std::size_t(p)]) > tolerances[std::size_t(p)])
+                raisedPatches.push_back(p);
+        std::fill(dirty.begin(), dirty.end(), false);
+        for (const int p : raisedPatches) {
+            ++requested[std::size_t(p)];
+            raised = true;
+            const int r = p / net.cols(), c = p % net.cols();
+            for (const int q : {p, levels.patchIndex(r - 1, c), levels.patchIndex(r + 1, c),
+                                levels.patchIndex(r, c - 1), levels.patchIndex(r, c + 1)})
+                dirty[std::size_t(q)] = true;
+        }
+    }
+    return requested;
+}
+
+}  // namespace donut

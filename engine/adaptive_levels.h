@@ -1,0 +1,81 @@
+#pragma once
+// Adaptive tessellation, step one: a level per patch from a chordal-deviation
+// tolerance, and one level per shared edge (docs/adaptive.md). No GL in here.
+//
+// The bound: over a triangle whose vertices span Ru in u and Rv in v, the
+// linear interpolant of the patch p(u, v) is within
+//   (Muu Ru^2 + 2 Muv Ru Rv + Mvv Rv^2) / 8
+// of p at the same parameter (so of the surface), where Muu, Muv, Mvv bound
+// |p_uu|, |p_uv|, |p_vv| on the patch. For a cubic B-spline patch they are the
+// largest second differences of its 4 x 4 control points (p_uu is a
+// convex combination of c[i+2][j] - 2 c[i+1][j] + c[i][j], and so on).
+#include "engine/control_net.h"
+
+#include <vector>
+
+namespace donut {
+
+struct PatchCurvature {
+    double uu = 0.0, uv = 0.0, vv = 0.0;  // bounds of |p_uu|, |p_uv|, |p_vv| over the patch
+};
+
+// From the patch's control points. Mirror-symmetric patches get equal bounds
+// bit for bit (every difference is formed in an order that does not depend on
+// the direction the points are read in).
+PatchCurvature patchCurvature(const ControlNet& net, PatchId patch);
+
+// Tighter, local bounds: the patch cut into localCells x localCells squares,
+// each bounded by the second derivatives at its centre plus half its side
+// times the third derivatives' bounds (third differences of the control
+// points), and never above the patch's own bound. A face uses the squares
+// its (u, v) box touches.
+inline constexpr int localCells = 8;
+struct LocalCurvature {
+    PatchCurvature patch;
+    std::vector<PatchCurvature> cells;  // localCells^2, u-major
+    double bound(double u0, double u1, double v0, double v1) const;  // over a face's box
+};
+LocalCurvature localCurvature(const ControlNet& net, PatchId patch);
+
+// The bound above for a triangle spanning ru x rv of the parameter square.
+inline double deviationBound(const PatchCurvature& m, double ru, double rv) {
+    return (m.uu * ru * ru + 2.0 * m.uv * ru * rv + m.vv * rv * rv) / 8.0;
+}
+
+// Per-patch levels (vertices per patch edge, as SurfaceGrid's N) and the
+// shared edges' levels. Patch p = r * cols + c. edgeU[p] is the level of the
+// edge u = 0 of patch (r, c), shared with patch (r - 1, c) (its u = 1 edge);
+// edgeV[p] that of v = 0, shared with (r, c - 1). Each shared edge is the
+// finer of its two patches' requested levels; `interior` is the patch's own
+// level, at least 3 unless all four of its edges are 2 (then the patch is one
+// quad).
+struct AdaptiveLevels {
+    int rows = 0, cols = 0;
+    std::vector<int> interior, edgeU, edgeV;
+
+    int patchCount() const { return rows * cols; }
+    int patchIndex(int r, int c) const { return ((r % rows + rows) % rows) * cols + ((c % cols + cols) % cols); }
+    // The four sides of patch (r, c): u = 0, u = 1, v = 0, v = 1.
+    int sideLevel(int patch, int side) const;
+    int minLevel() const;
+    int maxLevel() const;
+};
+
+// Edges and interiors from requested per-patch levels (each >= 2).
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested);
+
+// The per-patch requests that meet `tolerance` by the bound (on every triangle
+// of the triangulation adaptive_mesh.h builds, transition strips included),
+// at most maxLevel; throws donut::Error naming the patch when the tolerance
+// needs more, or when the tolerance is not a positive finite number.
+std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel);
+// The same with a tolerance per patch; with clampAtMax a patch needing more
+// than maxLevel gets maxLevel instead of an error (screen-space tolerances
+// of patches at the eye).
+std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double>& tolerances, int maxLevel,
+                                 bool clampAtMax = false);
+
+// The level-selection defaults: the engine's cap on a patch level.
+inline constexpr int maxAdaptiveLevel = 1025;
+
+}  // namespace donut
