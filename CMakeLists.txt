@@ -1,23 +1,31 @@
-cmake_minimum_required(VERSION 3.25)
-project(donut VERSION 0.1.0 LANGUAGES C CXX)
+cmake_minimum_required(VERSION 3.22)
+project(donut VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+# A default build type only for donut's own build; under add_subdirectory the
+# parent project decides.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type")
 endif()
 
 option(DONUT_WITH_VTK "Build the VTK reference tessellation and mesh checks" ON)
 option(DONUT_REQUIRE_VTK "Fail to configure when VTK is missing (scripts/test sets it)" OFF)
 option(DONUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Tests, donut-bench and the fuzzers are donut's own: off when donut is
+# included in another project with add_subdirectory.
+option(DONUT_TESTS "Build the tests (needs Catch2 2.13)" ${PROJECT_IS_TOP_LEVEL})
+option(DONUT_EXAMPLES "Build examples/ against donut's own targets" ${PROJECT_IS_TOP_LEVEL})
 option(DONUT_FUZZ "Build libFuzzer targets (needs clang)" OFF)
-option(DONUT_BENCHMARKS "Build donut-bench (needs Google Benchmark)" ON)
+option(DONUT_BENCHMARKS "Build donut-bench (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(DonutWarnings)
 include(DonutSanitizers)
+include(GNUInstallDirs)
+include(DonutPackage)
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -32,11 +40,15 @@ if(DONUT_BENCHMARKS)
   include(DonutOpenSubdiv)
 endif()
 
-# Where the program finds shaders/ and config/ at run time (overridable with
-# DONUT_SHADER_DIR / DONUT_CONFIG_DIR or command-line flags).
-set(DONUT_SHADER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
-set(DONUT_CONFIG_DIR ${CMAKE_CURRENT_SOURCE_DIR}/config)
-set(DONUT_ASSET_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
+# The binaries find shaders/, config/ and assets/ at run time in
+# <their dir>/../share/donut/ (installed) or <their dir>/share/donut/ (here):
+# engine/data_dirs.h. The build tree links them to the sources, so edited
+# shaders take effect without a rebuild.
+set(DONUT_DATA_DIRS shaders config assets)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/donut)
+foreach(dir IN LISTS DONUT_DATA_DIRS)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/donut/${dir} SYMBOLIC)
+endforeach()
 
 add_subdirectory(engine)
 add_subdirectory(input)
@@ -57,9 +69,15 @@ endif()
 add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tools)
+if(DONUT_EXAMPLES)
+  set(donut_DATA_DIR ${PROJECT_BINARY_DIR}/share/donut)  # what find_package(donut) gives
+  add_subdirectory(examples)
+endif()
 
-include(CTest)
-if(BUILD_TESTING)
+if(DONUT_TESTS)
+  include(CTest)
+endif()
+if(DONUT_TESTS AND BUILD_TESTING)
   find_package(Catch2 2.13 REQUIRED)
   include(Catch)
   add_subdirectory(tests)
@@ -74,6 +92,8 @@ if(DONUT_BENCHMARKS)
   endif()
 endif()
 
-if(DONUT_FUZZ)
+if(DONUT_FUZZ AND PROJECT_IS_TOP_LEVEL)
   add_subdirectory(fuzz)
 endif()
+
+donut_install_package()

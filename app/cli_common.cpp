@@ -1,11 +1,10 @@
 #include "app/cli_common.h"
 
+#include "engine/data_dirs.h"
 #include "engine/error.h"
 #include "engine/net_file.h"
 
 #include <fmt/format.h>
-
-#include <cstdlib>
 
 namespace donut::app {
 
@@ -29,20 +28,18 @@ ControlNet loadNetOrDefault(const CommonOptions& options) {
 
 std::string resolveShaderDir(const CommonOptions& options) {
     if (!options.shaderDir.empty()) return options.shaderDir;
-    if (const char* env = std::getenv("DONUT_SHADER_DIR"); env != nullptr && *env != '\0') return env;
-    return DONUT_DEFAULT_SHADER_DIR;
+    return findDataDir("shaders", "DONUT_SHADER_DIR").string();
 }
 
 std::string resolveConfigPath(const std::string& explicitPath, const std::string& name) {
     if (!explicitPath.empty()) return explicitPath;
-    if (const char* env = std::getenv("DONUT_CONFIG_DIR"); env != nullptr && *env != '\0') return std::string(env) + "/" + name;
-    return std::string(DONUT_DEFAULT_CONFIG_DIR) + "/" + name;
+    return (findDataDir("config", "DONUT_CONFIG_DIR") / name).string();
 }
 
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log) {
-    const std::string path = explicitPath.empty() ? std::string(DONUT_DEFAULT_ASSET_DIR) + "/bump.png" : explicitPath;
     try {
-        return loadBumpImage(path);
+        return loadBumpImage(explicitPath.empty() ? (findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string()
+                                                  : explicitPath);
     } catch (const Error& e) {
         log.warning(fmt::format("{}; drawing without bump mapping", e.what()));
         return {};

@@ -18,7 +18,7 @@ struct CommonOptions {
     std::string netPath;  // empty: the seed's default donut
     int tessellation = defaultTessellationLevel;
     bool glDebug = false;
-    std::string shaderDir;  // empty: $DONUT_SHADER_DIR, else the source tree's shaders/
+    std::string shaderDir;  // empty: $DONUT_SHADER_DIR, else the installed shaders (engine/data_dirs.h)
 };
 
 void addNetOption(CLI::App& command, CommonOptions& options);
@@ -27,9 +27,9 @@ void addGlOptions(CLI::App& command, CommonOptions& options);
 
 ControlNet loadNetOrDefault(const CommonOptions& options);
 std::string resolveShaderDir(const CommonOptions& options);
-// An explicit path, else $DONUT_CONFIG_DIR/name, else the source tree's config/name.
+// An explicit path, else $DONUT_CONFIG_DIR/name, else the installed config/name.
 std::string resolveConfigPath(const std::string& explicitPath, const std::string& name);
-// The bump texture (default: assets/bump.png); a file that cannot be used is
+// The bump texture (default: the installed assets/bump.png, $DONUT_ASSET_DIR overrides); a file that cannot be used is
 // reported as a warning and gives an empty field: the donut is drawn without bump.
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log);
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log);

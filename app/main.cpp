@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/editor_command.h"
 #include "engine/error.h"
+#include "engine/version.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -10,6 +11,7 @@ int main(int argc, char** argv) {
     using namespace donut;
     CLI::App cli{"donut: a bi-cubic B-spline donut editor (OpenGL 4.3 compute)", "donut"};
     cli.require_subcommand(0, 1);
+    cli.set_version_flag("--version", "donut " + versionString());
     app::CommandAction chosen;
     app::addExportCommand(cli, chosen);
     app::addRenderCommand(cli, chosen);
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return cli.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+        return cli.exit(e);
+    } catch (const CLI::CallForVersion& e) {
         return cli.exit(e);
     } catch (const CLI::ParseError& e) {
         // One line, like every other error; usage errors exit with 2.

@@ -21,9 +21,7 @@ endif()
 
 add_executable(donut-bench bench_main.cpp bench_session.cpp tuning_sweep.cpp editor_frame.cpp edit_benchmarks.cpp)
 target_link_libraries(donut-bench PRIVATE donut_bench_evaluators donut_editor_app benchmark::benchmark fmt::fmt donut_warnings)
-target_compile_definitions(donut-bench PRIVATE DONUT_BENCH_ASSET_DIR="${DONUT_ASSET_DIR}")
 set_target_properties(donut-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The full-frame benchmark draws with the surface pass and the bump texture.
 target_sources(donut_bench_evaluators PRIVATE full_frame.cpp)
-target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_ASSET_DIR="${DONUT_ASSET_DIR}")

@@ -2,6 +2,7 @@
 // What every donut-bench benchmark shares: the context, one evaluator of
 // each kind (programs compile once), the store roofs measured so far, the
 // sizes already checked against the exact formula.
+#include "engine/data_dirs.h"
 #include "engine/tessellation_limits.h"
 #include "full_frame.h"
 #include "passes/context/gl_context.h"
@@ -27,7 +28,7 @@ inline constexpr int roofRepetitions = 11;
 double secondsSince(std::chrono::steady_clock::time_point start);
 
 struct BenchSession {
-    std::string shaderDir = DONUT_DEFAULT_SHADER_DIR;
+    std::string shaderDir = findDataDir("shaders", "DONUT_SHADER_DIR").string();
     std::unique_ptr<GlContext> context;
     GpuLimits limits;
     std::map<std::string, std::unique_ptr<SurfaceEvaluator>> evaluators;

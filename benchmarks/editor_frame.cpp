@@ -5,6 +5,7 @@
 #include "editor/app/editor_renderer.h"
 #include "editor/core/editor.h"
 #include "engine/bump_image.h"
+#include "engine/data_dirs.h"
 #include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
 
@@ -23,7 +24,7 @@ constexpr int width = 1280, height = 720;
 struct EditorFrame {
     explicit EditorFrame(const std::string& shaderDir)
         : device(drawTuning()),
-          bump(loadBumpImage(DONUT_BENCH_ASSET_DIR "/bump.png")),
+          bump(loadBumpImage((findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string())),
           renderer({shaderDir, &bump, {0.12f, 0.12f, 0.14f}, device.drawEdgePixels}),
           target({"bench editor frame", width, height, device.interactiveSamples}) {}
 

@@ -1,5 +1,6 @@
 #include "full_frame.h"
 
+#include "engine/data_dirs.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "engine/surface_mesh.h"
@@ -10,7 +11,7 @@ FullFrame::FullFrame(const std::string& shaderDir)
     : evaluate_(EvaluatePassDesc{.shaderDir = shaderDir}),
       surface_(SurfacePassDesc{shaderDir}),
       target_(OffscreenTargetDesc{"bench frame", frameWidth, frameHeight, 1}),
-      bump_(loadBumpImage(DONUT_BENCH_ASSET_DIR "/bump.png")) {
+      bump_(loadBumpImage((findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string())) {
     surface_.setBumpMap(&bump_);
 }
 

@@ -13,5 +13,7 @@ if(NOT EXISTS ${DONUT_GLAD_DIR}/src/gl.c)
   endif()
 endif()
 add_library(donut_glad STATIC ${DONUT_GLAD_DIR}/src/gl.c)
-target_include_directories(donut_glad SYSTEM PUBLIC ${DONUT_GLAD_DIR}/include)
-set_target_properties(donut_glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Installed into include/donut/ with the headers of donut::gl (cmake/DonutPackage.cmake).
+target_include_directories(donut_glad SYSTEM PUBLIC $<BUILD_INTERFACE:${DONUT_GLAD_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/donut>)
+set_target_properties(donut_glad PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME detail_glad)

@@ -1,12 +1,25 @@
-# The engine core: control net, B-spline maths, files, meshes. No GL.
+# The engine core: control net, B-spline maths, files, meshes, CPU evaluators.
+# No GL. Installed as donut::engine (cmake/DonutInstall.cmake).
+find_package(Git QUIET)
+set(DONUT_GIT_DESCRIBE "")
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE DONUT_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+configure_file(donut_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/donut_version.h @ONLY)
+
 add_library(donut_engine STATIC
-  atomic_file.cpp image.cpp png_reader.cpp control_net.cpp cpu_evaluator.cpp log.cpp net_file.cpp surface_mesh.cpp
-  tessellation_limits.cpp parallel_cpu_evaluator.cpp edit_region.cpp robust_normal.cpp
+  atomic_file.cpp image.cpp png_reader.cpp control_net.cpp cpu_evaluator.cpp data_dirs.cpp log.cpp net_file.cpp
+  surface_mesh.cpp tessellation_limits.cpp parallel_cpu_evaluator.cpp edit_region.cpp robust_normal.cpp
   bump_gradient.cpp draw_level.cpp sample_nets.cpp surface_error.cpp bump_image.cpp orbit_camera.cpp reference_render.cpp
-  render_config.cpp shading.cpp surface_raycast.cpp)
-target_include_directories(donut_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(donut_engine PUBLIC glm::glm fmt::fmt PRIVATE nlohmann_json::nlohmann_json donut_stb donut_spng donut_warnings)
-target_compile_definitions(donut_engine PUBLIC GLM_FORCE_XYZW_ONLY)
+  render_config.cpp shading.cpp surface_raycast.cpp progress.cpp version.cpp)
+add_library(donut::engine ALIAS donut_engine)
+set_target_properties(donut_engine PROPERTIES EXPORT_NAME engine)
+donut_public_includes(donut_engine)
+target_include_directories(donut_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(donut_engine PUBLIC glm::glm fmt::fmt
+                      PRIVATE nlohmann_json::nlohmann_json donut_stb donut_spng)
+donut_private_warnings(donut_engine)
 # parallel_cpu_evaluator.cpp runs its rows on std::jthread.
 find_package(Threads REQUIRED)
 target_link_libraries(donut_engine PUBLIC Threads::Threads)

@@ -4,7 +4,7 @@
 # `ctest -L pure` or `ctest -R '^gl\.'` pick one kind.
 add_library(donut_test_main STATIC support/test_main.cpp)
 target_link_libraries(donut_test_main PUBLIC Catch2::Catch2 donut_engine)
-target_include_directories(donut_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(donut_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(donut_test_main PUBLIC
   DONUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DONUT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)

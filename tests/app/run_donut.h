@@ -16,9 +16,10 @@ struct RunResult {
     std::string output;  // stdout and stderr together
 };
 
-inline RunResult runDonut(const std::string& arguments) {
+// `command` is run by the shell as given, with stderr joined to stdout.
+inline RunResult runCommand(const std::string& commandLine) {
     RunResult result;
-    const std::string command = std::string(DONUT_BINARY) + " " + arguments + " 2>&1";
+    const std::string command = commandLine + " 2>&1";
     FILE* pipe = ::popen(command.c_str(), "r");
     if (pipe == nullptr) return result;
     std::array<char, 4096> buffer{};
@@ -28,6 +29,8 @@ inline RunResult runDonut(const std::string& arguments) {
     result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
 }
+
+inline RunResult runDonut(const std::string& arguments) { return runCommand(std::string(DONUT_BINARY) + " " + arguments); }
 
 struct FailingRun {
     std::string args;

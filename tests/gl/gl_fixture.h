@@ -30,7 +30,7 @@ inline GlContext& headlessContext() {
     return *context;
 }
 
-inline std::string shaderDir() { return DONUT_DEFAULT_SHADER_DIR; }
+inline std::string shaderDir() { return DONUT_SOURCE_DIR "/shaders"; }
 
 // Checks, at scope exit, that no GL error or high-severity message arrived.
 class GlErrorGuard {

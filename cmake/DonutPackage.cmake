@@ -1,0 +1,73 @@
+# donut as a package: the include roots of the exported libraries, and (at the
+# end of the top CMakeLists.txt) donut_install_package(): install rules for the
+# binaries, libraries, public headers and share/donut/, and the CMake package
+# that find_package(donut 0.2 CONFIG) reads (docs/api.md).
+#
+# Exported targets: donut::engine (no GL), donut::input (no GL) and donut::gl
+# (contexts and passes: GL, EGL, GLFW). donut::detail_* are their private
+# static dependencies, exported only because static libraries need them at
+# link time.
+
+# Public headers live in include/donut/{engine,input,passes}/ of a prefix. They
+# include each other as "engine/x.h", so include/donut is a root, and
+# include/ is one too, so that consumers can write <donut/engine/x.h>. The
+# build tree gets the same two roots with links to those three folders only,
+# not the whole repository (add_subdirectory consumers see what an installed
+# package shows).
+set(DONUT_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+set(DONUT_PUBLIC_HEADER_DIRS engine input passes)
+file(MAKE_DIRECTORY ${DONUT_BUILD_INCLUDE_DIR}/donut)
+foreach(dir IN LISTS DONUT_PUBLIC_HEADER_DIRS)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${DONUT_BUILD_INCLUDE_DIR}/donut/${dir} SYMBOLIC)
+endforeach()
+
+# donut's own targets include from the source root; consumers from the two roots above.
+function(donut_public_includes target)
+  target_include_directories(${target}
+    PRIVATE ${PROJECT_SOURCE_DIR}
+    INTERFACE $<BUILD_INTERFACE:${DONUT_BUILD_INCLUDE_DIR}/donut> $<BUILD_INTERFACE:${DONUT_BUILD_INCLUDE_DIR}>
+              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/donut> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endfunction()
+
+# donut_warnings' flags for an exported library, without a link to it (that
+# would be exported as a dependency consumers cannot resolve).
+function(donut_private_warnings target)
+  target_compile_options(${target} PRIVATE $<TARGET_PROPERTY:donut_warnings,INTERFACE_COMPILE_OPTIONS>)
+endfunction()
+
+function(donut_install_package)
+  include(CMakePackageConfigHelpers)
+  set(config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/donut)
+
+  install(TARGETS donut RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(TARGET donut-bench)
+    install(TARGETS donut-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+  foreach(dir IN LISTS DONUT_DATA_DIRS)
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/donut/${dir})
+  endforeach()
+
+  # Headers: engine/, input/ (not the GLFW adapter) and passes/.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/input ${PROJECT_SOURCE_DIR}/passes
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/donut FILES_MATCHING PATTERN "*.h" PATTERN glfw EXCLUDE)
+  install(DIRECTORY ${DONUT_GLAD_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/donut)
+
+  # Two export sets, so that a program using only donut::engine needs no GL
+  # packages to configure (donutConfig.cmake loads the second only when they
+  # are there).
+  install(TARGETS donut_engine donut_input donut_stb donut_spng EXPORT donutEngineTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS donut_passes donut_glad EXPORT donutGlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  foreach(set IN ITEMS donutEngineTargets donutGlTargets)
+    install(EXPORT ${set} NAMESPACE donut:: DESTINATION ${config_dir})
+  endforeach()
+
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/donutConfig.cmake.in
+                                ${PROJECT_BINARY_DIR}/package/donutConfig.cmake INSTALL_DESTINATION ${config_dir}
+                                PATH_VARS CMAKE_INSTALL_DATADIR)
+  # 0.x: a new minor version may change the API (docs/api.md).
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/package/donutConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/package/donutConfig.cmake ${PROJECT_BINARY_DIR}/package/donutConfigVersion.cmake
+          DESTINATION ${config_dir})
+endfunction()
