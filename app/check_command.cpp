@@ -2,6 +2,7 @@
 // with VTK; the report itself is reference/check_report.h).
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "engine/progress.h"
 #include "passes/evaluate_pass.h"
 #include "reference/check_report.h"
 
@@ -17,6 +18,7 @@ namespace {
 struct CheckOptions {
     CommonOptions common;
     bool json = false;
+    bool quiet = false;
 };
 
 int runCheckCommand(const CheckOptions& options, const Logger& log) {
@@ -29,7 +31,9 @@ int runCheckCommand(const CheckOptions& options, const Logger& log) {
         pass.evaluate(n, level);
         return pass.readBack();
     };
-    return reference::runCheck(net, options.common.tessellation, gpu, options.json, std::cout);
+    Progress progress("check", !options.quiet);
+    return reference::runCheck(net, options.common.tessellation, gpu, options.json, std::cout, {},
+                               [&progress](double fraction, std::string_view step) { progress.update(fraction, step); });
 }
 
 }  // namespace
@@ -41,6 +45,7 @@ void addCheckCommand(CLI::App& cli, CommandAction& chosen) {
     addNetOption(*command, options->common);
     addTessellationOption(*command, options->common);
     command->add_flag("--json", options->json, "Print the report as JSON");
+    command->add_flag("--quiet", options->quiet, "No progress line (shown only when stderr is a terminal)");
     addGlOptions(*command, options->common);
     command->callback(
         [options, &chosen] { chosen = [options](const Logger& log) { return runCheckCommand(*options, log); }; });

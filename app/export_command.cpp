@@ -1,6 +1,7 @@
 #include "app/cli_common.h"
 #include "app/commands.h"
 #include "app/mesh_writers.h"
+#include "engine/progress.h"
 #include "engine/surface_mesh.h"
 #include "passes/evaluate_pass.h"
 
@@ -15,19 +16,44 @@ namespace {
 struct ExportOptions {
     CommonOptions common;
     std::string out;
+    bool quiet = false;
 };
+
+struct GpuSurface {
+    SurfaceSamples samples;
+    std::string renderer;
+};
+
+// The context goes with its pass, before the mesh is built: llvmpipe's GPU
+// memory is the process's, and Mesa returns it only then. The samples go
+// before the mesh is written, which streams: at most two copies of the
+// surface live at once (docs/architecture.md has the figures).
+GpuSurface evaluateOnGpu(const ControlNet& net, const ExportOptions& options, const Logger& log) {
+    const auto context = openHeadless(options.common, log);
+    EvaluatePass pass({resolveShaderDir(options.common)});
+    pass.evaluate(net, options.common.tessellation);
+    return {pass.readBack(), context->info().renderer};
+}
 
 int runExport(const ExportOptions& options, const Logger& log) {
     checkMeshFormat(options.out);
     const ControlNet net = loadNetOrDefault(options.common);
-    const auto context = openHeadless(options.common, log);
-    EvaluatePass pass({resolveShaderDir(options.common)});
-    pass.evaluate(net, options.common.tessellation);
-    const SurfaceMesh mesh = buildSurfaceMesh(pass.readBack());
-    writeMeshFile(options.out, mesh);
+    Progress progress("export", !options.quiet);
+    progress.update(0.0, "evaluating");
+    SurfaceMesh mesh;
+    std::string renderer;
+    {
+        GpuSurface surface = evaluateOnGpu(net, options, log);
+        progress.update(0.1, "building the mesh");
+        mesh = buildSurfaceMesh(surface.samples,
+                                meshFormatStoresTangents(options.out) ? MeshTangents::kept : MeshTangents::dropped);
+        renderer = std::move(surface.renderer);
+    }
+    // Writing takes most of the time: 20% .. 100%.
+    progress.update(0.2, "writing");
+    writeMeshFile(options.out, mesh, [&progress](double written) { progress.update(0.2 + 0.8 * written, "writing"); });
     log.info(fmt::format("wrote {} ({} vertices, {} quads, N = {}, evaluated on {})", options.out,
-                         mesh.positions.size(), mesh.quads.size(), options.common.tessellation,
-                         context->info().renderer));
+                         mesh.positions.size(), mesh.quads.size(), options.common.tessellation, renderer));
     return 0;
 }
 
@@ -40,6 +66,7 @@ void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     addNetOption(*command, options->common);
     addTessellationOption(*command, options->common);
     addGlOptions(*command, options->common);
+    command->add_flag("--quiet", options->quiet, "No progress line (shown only when stderr is a terminal)");
     command->callback([options, &chosen] { chosen = [options](const Logger& log) { return runExport(*options, log); }; });
 }
 

@@ -26,6 +26,8 @@ std::string lowerExtension(const std::string& path) {
 
 std::string supportedMeshExtensions() { return DONUT_WITH_REFERENCE ? ".obj, .vtp, .ply" : ".obj"; }
 
+bool meshFormatStoresTangents(const std::string& path) { return lowerExtension(path) != ".obj"; }
+
 void checkMeshFormat(const std::string& path) {
     const std::string ext = lowerExtension(path);
     if (ext == ".obj") return;
@@ -36,18 +38,17 @@ void checkMeshFormat(const std::string& path) {
                             ext.empty() ? std::string("(no extension)") : ext, supportedMeshExtensions()));
 }
 
-void writeMeshFile(const std::string& path, const SurfaceMesh& mesh) {
+void writeMeshFile(const std::string& path, const SurfaceMesh& mesh, const std::function<void(double)>& onProgress) {
     checkMeshFormat(path);
 #if DONUT_WITH_REFERENCE
     if (reference::isVtkMeshPath(path)) return reference::writeMesh(path, mesh);
 #endif
-    std::string text;
     try {
-        text = formatObj(mesh);
+        requireFinite(mesh);
     } catch (const Error& e) {
         throw Error(fmt::format("cannot write '{}': {}", path, e.what()));
     }
-    writeFileAtomically(path, text);
+    streamFileAtomically(path, [&](const ByteSink& write) { writeObj(mesh, write, onProgress); });
 }
 
 }  // namespace donut::app

@@ -50,19 +50,26 @@ private:
 }  // namespace
 
 void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteHooks& hooks) {
+    streamFileAtomically(path, [bytes](const ByteSink& write) { write(bytes); }, hooks);
+}
+
+void streamFileAtomically(const std::string& path, const std::function<void(const ByteSink&)>& produce,
+                          const AtomicWriteHooks& hooks) {
     TemporaryFile temp(path);
     if (hooks.afterCreate) hooks.afterCreate(temp.fd(), temp.path());
-    const char* data = bytes.data();
-    std::size_t left = bytes.size();
-    while (left > 0) {
-        const ssize_t written = ::write(temp.fd(), data, left);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            throw Error(fmt::format("cannot write '{}': {}", path, systemReason()));
+    produce([&](std::string_view bytes) {
+        const char* data = bytes.data();
+        std::size_t left = bytes.size();
+        while (left > 0) {
+            const ssize_t written = ::write(temp.fd(), data, left);
+            if (written < 0) {
+                if (errno == EINTR) continue;
+                throw Error(fmt::format("cannot write '{}': {}", path, systemReason()));
+            }
+            data += written;
+            left -= std::size_t(written);
         }
-        data += written;
-        left -= std::size_t(written);
-    }
+    });
     if (::fsync(temp.fd()) != 0) throw Error(fmt::format("cannot write '{}': {}", path, systemReason()));
     // mkstemp creates 0600; a saved file should have the usual permissions.
     const mode_t mask = ::umask(0);

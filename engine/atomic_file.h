@@ -21,6 +21,13 @@ struct AtomicWriteHooks {
 // target is untouched and the temporary file removed.
 void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteHooks& hooks = {});
 
+// The same for a file made in pieces: `produce` passes each piece, in order,
+// to the sink it is given, which writes it at once (a big export never holds
+// the whole file). An exception from `produce` also leaves the target untouched.
+using ByteSink = std::function<void(std::string_view)>;
+void streamFileAtomically(const std::string& path, const std::function<void(const ByteSink&)>& produce,
+                          const AtomicWriteHooks& hooks = {});
+
 // Reads a whole file; throws donut::Error naming the path and the reason.
 std::string readFile(const std::string& path);
 

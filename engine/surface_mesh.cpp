@@ -109,20 +109,22 @@ float netOrientation(const ControlNet& net) {
     return outwardOrientation(cpu.samples());
 }
 
-SurfaceMesh buildSurfaceMesh(const SurfaceSamples& s) {
+SurfaceMesh buildSurfaceMesh(const SurfaceSamples& s, MeshTangents tangents) {
     SurfaceMesh mesh;
     mesh.orientation = outwardOrientation(s);
     const std::size_t n = s.grid.vertexCount();
     mesh.positions.reserve(n);
-    mesh.normals.reserve(n);
-    mesh.tangentsU.reserve(n);
-    mesh.tangentsV.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        mesh.positions.emplace_back(s.positions[i]);
-        mesh.tangentsU.emplace_back(s.tangentsU[i]);
-        mesh.tangentsV.emplace_back(s.tangentsV[i]);
+    for (std::size_t i = 0; i < n; ++i) mesh.positions.emplace_back(s.positions[i]);
+    if (tangents == MeshTangents::kept) {
+        mesh.tangentsU.reserve(n);
+        mesh.tangentsV.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            mesh.tangentsU.emplace_back(s.tangentsU[i]);
+            mesh.tangentsV.emplace_back(s.tangentsV[i]);
+        }
     }
-    for (const glm::vec3& normal : gridNormals(s)) mesh.normals.push_back(mesh.orientation * normal);
+    mesh.normals = gridNormals(s);
+    for (glm::vec3& normal : mesh.normals) normal *= mesh.orientation;
     const SurfaceGrid& g = s.grid;
     mesh.quads.reserve(g.cellCount());
     for (int a = 0; a < g.ringCount(); ++a)
@@ -164,17 +166,43 @@ void requireFinite(const SurfaceMesh& mesh) {
         throw Error(fmt::format("the mesh holds a number that is not finite ({}): refused, nothing written", where));
 }
 
-std::string formatObj(const SurfaceMesh& mesh) {
+void writeObj(const SurfaceMesh& mesh, const std::function<void(std::string_view)>& write,
+              const std::function<void(double)>& onProgress) {
     requireFinite(mesh);
+    constexpr std::size_t pieceBytes = std::size_t(1) << 20;
+    const std::size_t lines = mesh.positions.size() + mesh.normals.size() + mesh.quads.size();
+    std::size_t linesDone = 0;
     fmt::memory_buffer out;
+    const auto lineDone = [&] {
+        ++linesDone;
+        if (out.size() < pieceBytes) return;
+        write(std::string_view(out.data(), out.size()));
+        out.clear();
+        if (onProgress) onProgress(double(linesDone) / double(lines));
+    };
     fmt::format_to(std::back_inserter(out), "# donut: bi-cubic B-spline surface, {} vertices, {} quads\n",
                    mesh.positions.size(), mesh.quads.size());
-    for (const auto& p : mesh.positions) fmt::format_to(std::back_inserter(out), "v {} {} {}\n", p.x, p.y, p.z);
-    for (const auto& n : mesh.normals) fmt::format_to(std::back_inserter(out), "vn {} {} {}\n", n.x, n.y, n.z);
-    for (const auto& q : mesh.quads)
+    for (const auto& p : mesh.positions) {
+        fmt::format_to(std::back_inserter(out), "v {} {} {}\n", p.x, p.y, p.z);
+        lineDone();
+    }
+    for (const auto& n : mesh.normals) {
+        fmt::format_to(std::back_inserter(out), "vn {} {} {}\n", n.x, n.y, n.z);
+        lineDone();
+    }
+    for (const auto& q : mesh.quads) {
         fmt::format_to(std::back_inserter(out), "f {0}//{0} {1}//{1} {2}//{2} {3}//{3}\n", q[0] + 1, q[1] + 1,
                        q[2] + 1, q[3] + 1);
-    return fmt::to_string(out);
+        lineDone();
+    }
+    write(std::string_view(out.data(), out.size()));
+    if (onProgress) onProgress(1.0);
+}
+
+std::string formatObj(const SurfaceMesh& mesh) {
+    std::string text;
+    writeObj(mesh, [&text](std::string_view piece) { text += piece; });
+    return text;
 }
 
 }  // namespace donut

@@ -10,7 +10,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace donut {
@@ -38,8 +40,10 @@ float netOrientation(const ControlNet& net);
 // the normals of the nearest regular vertices on the grid. Never NaN or zero.
 std::vector<glm::vec3> gridNormals(const SurfaceSamples& samples);
 
-// Normals are gridNormals() oriented outward.
-SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples);
+// Normals are gridNormals() oriented outward. Without tangents (OBJ has no
+// place for them) a big mesh takes 40% less memory.
+enum class MeshTangents { kept, dropped };
+SurfaceMesh buildSurfaceMesh(const SurfaceSamples& samples, MeshTangents tangents = MeshTangents::kept);
 
 // Signed volume enclosed by the mesh's quads (split into triangles).
 double enclosedVolume(const SurfaceMesh& mesh);
@@ -53,5 +57,9 @@ void requireFinite(const SurfaceMesh& mesh);
 
 // Throws (requireFinite) rather than print NaN or infinity.
 std::string formatObj(const SurfaceMesh& mesh);
+// The same text passed to `write` in pieces of about a megabyte (checked
+// before the first), with `onProgress(fraction written)` after each piece.
+void writeObj(const SurfaceMesh& mesh, const std::function<void(std::string_view)>& write,
+              const std::function<void(double)>& onProgress = {});
 
 }  // namespace donut

@@ -20,20 +20,32 @@ std::vector<std::string> Report::failedChecks() const {
     return failed;
 }
 
-Report buildReport(const ControlNet& net, int level, const SampleSource& source, const Tolerances& tolerances) {
+Report buildReport(const ControlNet& net, int level, const SampleSource& source, const Tolerances& tolerances,
+                   const ReportProgress& onStep) {
+    // Rough shares of the time at N = 129 on the default net, for the progress line.
+    const auto step = [&onStep](double fraction, std::string_view name) {
+        if (onStep) onStep(fraction, name);
+    };
     Report report;
     report.rows = net.rows();
     report.cols = net.cols();
     report.level = level;
     report.extent = net.extent();
+    step(0.0, "evaluating");
     const SurfaceSamples samples = source(net, level);
+    step(0.05, "pointwise errors");
     report.checks = checkPointwise(net, samples, tolerances);
+    step(0.15, "closed and manifold");
     auto mesh = toPolyData(buildSurfaceMesh(samples));
     report.checks.push_back(checkClosedManifold(mesh));
+    step(0.25, "orientation");
     report.checks.push_back(checkOrientation(mesh));
+    step(0.3, "Hausdorff distance");
     report.checks.push_back(checkHausdorff(net, mesh, level, tolerances));
+    step(0.6, "convergence");
     report.convergence = checkConvergence(net, source, tolerances);
     report.checks.push_back(report.convergence.check);
+    step(0.9, "diagnosis");
     report.diagnosis = diagnose(net, samples, mesh, report.checks);
     return report;
 }
@@ -129,8 +141,8 @@ std::string formatJson(const Report& report) {
 }
 
 int runCheck(const ControlNet& net, int level, const SampleSource& source, bool json, std::ostream& out,
-             const Tolerances& tolerances) {
-    const Report report = buildReport(net, level, source, tolerances);
+             const Tolerances& tolerances, const ReportProgress& onStep) {
+    const Report report = buildReport(net, level, source, tolerances, onStep);
     out << (json ? formatJson(report) : formatTable(report));
     if (report.passed()) {
         if (!json) out << "all checks passed\n";

@@ -5,8 +5,10 @@
 #include "mesh_checks.h"
 #include "surface_diagnosis.h"
 
+#include <functional>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace donut::reference {
@@ -22,9 +24,14 @@ struct Report {
     std::vector<std::string> failedChecks() const;
 };
 
+// Told before each step of the report: the fraction done and the step's name
+// (a progress line, engine/progress.h).
+using ReportProgress = std::function<void(double fraction, std::string_view step)>;
+
 // Evaluates the net with `source` at `level` (and at the convergence levels)
 // and runs every check.
-Report buildReport(const ControlNet& net, int level, const SampleSource& source, const Tolerances& tolerances = {});
+Report buildReport(const ControlNet& net, int level, const SampleSource& source, const Tolerances& tolerances = {},
+                   const ReportProgress& onStep = {});
 
 std::string formatTable(const Report& report);
 std::string formatJson(const Report& report);
@@ -32,6 +39,6 @@ std::string formatJson(const Report& report);
 // Prints the report (table, or JSON when `json`) to `out`; returns 0 when
 // every check passed, else 1 after a last line naming the failed checks.
 int runCheck(const ControlNet& net, int level, const SampleSource& source, bool json, std::ostream& out,
-             const Tolerances& tolerances = {});
+             const Tolerances& tolerances = {}, const ReportProgress& onStep = {});
 
 }  // namespace donut::reference

@@ -1,4 +1,7 @@
 # Tests of the `donut` command line: they run the real binary headless.
-donut_add_tests(app_tests KIND gl SOURCES export_command_test.cpp extreme_nets_test.cpp render_command_test.cpp bindings_legend_test.cpp install_layout_test.cpp LIBS donut_engine)
+donut_add_tests(app_tests KIND gl SOURCES export_command_test.cpp extreme_nets_test.cpp render_command_test.cpp bindings_legend_test.cpp install_layout_test.cpp progress_line_test.cpp LIBS donut_engine)
 target_compile_definitions(app_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
 add_dependencies(app_tests donut)
+if(TARGET donut_reference)
+  target_compile_definitions(app_tests PRIVATE DONUT_TEST_WITH_CHECK=1)
+endif()
