@@ -1,6 +1,8 @@
 #pragma once
-// The normal rule, at any scale the net rule allows (docs/nets.md), mirrored
-// line for line by shaders/robust_normal.glsl. No GL in here.
+// The normal rule, at any scale the net rule allows (docs/nets.md). No GL in
+// here. shaders/robust_normal.glsl mirrors unitOrZero and the cross
+// directions line for line; its fallback at singular points is the fragment
+// shader's own (said there).
 //
 // The normal is the direction of t_u x t_v. Written out, the cross product
 // squares the tangents' size: for a net at 1e18 its squared length (what
@@ -29,6 +31,9 @@ glm::vec3 unitOrZero(glm::vec3 v);
 
 // The unit vector along a x b, or zero where it vanishes (see above).
 glm::vec3 crossDirection(glm::vec3 a, glm::vec3 b);
+// The same for factors that are unitOrZero() already (callers that need the
+// unit tangents anyway, such as the bumped normal, normalise them once).
+glm::vec3 unitCrossDirection(glm::vec3 unitA, glm::vec3 unitB);
 
 // The rule above: always a unit vector.
 glm::vec3 robustNormal(glm::vec3 tangentU, glm::vec3 tangentV, glm::vec3 fallback);
