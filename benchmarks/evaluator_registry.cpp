@@ -1,6 +1,7 @@
 #include "cpu_evaluators.h"
 #include "gpu_evaluators.h"
 #include "osd_evaluators.h"
+#include "storage_kernel_evaluator.h"
 
 namespace donut::bench {
 
@@ -8,8 +9,8 @@ namespace {
 
 constexpr std::size_t unlimited = std::size_t(-1);
 
-std::unique_ptr<SurfaceEvaluator> computeKernel(const std::string& shaderDir, const char* kernel) {
-    return std::make_unique<ComputePassEvaluator>(EvaluatePassDesc{.shaderDir = shaderDir, .kernel = kernel});
+std::unique_ptr<SurfaceEvaluator> storageKernel(const std::string& shaderDir, StorageKernel kernel) {
+    return std::make_unique<StorageKernelEvaluator>(shaderDir, kernel);
 }
 
 std::vector<EvaluatorEntry> buildRegistry() {
@@ -17,15 +18,17 @@ std::vector<EvaluatorEntry> buildRegistry() {
         {"gpu_production", "compute pass, evaluate.comp: (patch, u row) per invocation, rows contracted once, sweep "
                            "down v, control points in a uniform block",
          EvaluatorKind::gpu, unlimited,
-         [](const std::string& dir) { return computeKernel(dir, "evaluate.comp"); }},
+         [](const std::string& dir) -> std::unique_ptr<SurfaceEvaluator> {
+             return std::make_unique<ComputePassEvaluator>(EvaluatePassDesc{.shaderDir = dir});
+         }},
         {"gpu_rows_ssbo", "compute pass, evaluate_rows_ssbo.comp: the previous kernel, (ring row, patch column) per "
                           "invocation, sweep down v, points through connectivity in storage buffers",
          EvaluatorKind::gpu, unlimited,
-         [](const std::string& dir) { return computeKernel(dir, "evaluate_rows_ssbo.comp"); }},
+         [](const std::string& dir) { return storageKernel(dir, StorageKernel::ringRowPerPatchColumn); }},
         {"gpu_naive", "compute pass, evaluate_naive.comp: one invocation per vertex, 16-term tensor product, points "
                       "through connectivity (the baseline)",
          EvaluatorKind::gpu, unlimited,
-         [](const std::string& dir) { return computeKernel(dir, "evaluate_naive.comp"); }},
+         [](const std::string& dir) { return storageKernel(dir, StorageKernel::perVertex); }},
         {"gpu_seed_vertex", "the seed's technique: vertex shader over an instanced N x N grid, points in a uniform "
                             "block, transform feedback with rasterizer discard (seams written twice)",
          EvaluatorKind::gpu, unlimited,

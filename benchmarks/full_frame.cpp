@@ -33,7 +33,7 @@ void FullFrame::frame() {
     target_.bind();
     glClearColor(0.2f, 0.2f, 0.25f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    surface_.draw(evaluate_, params_);
+    surface_.draw(evaluate_.buffers(), evaluate_.grid(), params_);
     glFinish();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

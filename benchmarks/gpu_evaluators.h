@@ -1,6 +1,7 @@
 #pragma once
-// The GL evaluators: the compute pass with any of its kernels, and the
-// seed's vertex shader + transform feedback technique.
+// The GL evaluators: the production compute pass, and the seed's vertex
+// shader + transform feedback technique (the earlier compute kernels are
+// storage_kernel_evaluator.h).
 #include "passes/evaluate_pass.h"
 #include "passes/gl/buffer.h"
 #include "passes/surface_buffers.h"

@@ -29,33 +29,24 @@ GLuint groupsFor(std::int64_t invocations, std::int64_t groupSize) {
 
 }  // namespace
 
-EvaluateKernelShape knownKernelShape(const std::string& kernel) {
-    if (kernel == "evaluate.comp") return EvaluateKernelShape::rowPerWorkgroup;
-    if (kernel == "evaluate_naive.comp") return EvaluateKernelShape::perVertex;
-    if (kernel == "evaluate_rows_ssbo.comp") return EvaluateKernelShape::ringRowPerPatchColumn;
-    throw Error(fmt::format("unknown evaluation kernel '{}': give EvaluatePassDesc::shape", kernel));
-}
-
 namespace {
 
-gl::Program buildProgram(const EvaluatePassDesc& desc, EvaluateKernelShape shape, int rowGroupSize, int capacity) {
-    std::string defines;
-    if (shape == EvaluateKernelShape::rowPerWorkgroup)
-        defines = fmt::format("#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}", rowGroupSize,
-                              capacity);
-    return gl::Program(gl::ProgramDesc{"evaluate: " + desc.kernel, desc.shaderDir, {{GL_COMPUTE_SHADER, desc.kernel, defines}}});
+gl::Program buildProgram(const EvaluatePassDesc& desc, int rowGroupSize, int capacity) {
+    const std::string defines =
+        fmt::format("#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}", rowGroupSize, capacity);
+    return gl::Program(
+        gl::ProgramDesc{"evaluate: evaluate.comp", desc.shaderDir, {{GL_COMPUTE_SHADER, "evaluate.comp", defines}}});
 }
 
 }  // namespace
 
 EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
-    : shape_(desc.shape ? *desc.shape : knownKernelShape(desc.kernel)),
-      rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : evaluateTuning().rowGroupSize),
-      partialUpdates_(desc.partialUpdates && shape_ == EvaluateKernelShape::rowPerWorkgroup),
+    : rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : evaluateTuning().rowGroupSize),
+      partialUpdates_(desc.partialUpdates),
       targetWorkgroups_(desc.targetWorkgroups > 0 ? desc.targetWorkgroups : evaluateTuning().targetWorkgroups),
       uniformCapacity_(std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)))),
       uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))) {
-    program_ = buildProgram(desc, shape_, rowGroupSize_, uniformCapacity_);
+    program_ = buildProgram(desc, rowGroupSize_, uniformCapacity_);
     limits_ = queryGpuLimits(desc.memoryBudgetBytes);
 }
 
@@ -114,22 +105,7 @@ void EvaluatePass::uploadMovedPoints(const ControlNet& net, const std::vector<in
 }
 
 void EvaluatePass::uploadNet(const ControlNet& net) {
-    if (shape_ == EvaluateKernelShape::rowPerWorkgroup) {
-        uploadBands(net);
-        uploadedNet_ = net;
-        return;
-    }
-    std::vector<glm::vec4> points;
-    points.reserve(net.points().size());
-    for (const auto& p : net.points()) points.emplace_back(p, 1.0f);
-    const bool sameTopology = uploadedNet_ && uploadedNet_->rows() == net.rows() && uploadedNet_->cols() == net.cols();
-    if (sameTopology) {
-        controlPoints_.update(0, points.size() * sizeof(glm::vec4), points.data());
-    } else {
-        controlPoints_ = gl::Buffer({"control points", points.size() * sizeof(glm::vec4), points.data(), GL_DYNAMIC_DRAW});
-        const auto conn = net.connectivity();
-        connectivity_ = gl::Buffer({"connectivity", conn.size() * sizeof(std::int32_t), conn.data(), GL_STATIC_DRAW});
-    }
+    uploadBands(net);
     uploadedNet_ = net;
 }
 
@@ -178,46 +154,20 @@ void EvaluatePass::dispatchBands(const PatchRect& patches) {
     }
 }
 
-void EvaluatePass::bindNetBuffers() const {
-    controlPoints_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
-    connectivity_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONNECTIVITY);
-}
-
 void EvaluatePass::dispatch() {
     if (!uploadedNet_) throw Error("EvaluatePass::dispatch before any net was evaluated");
     dispatchPatches({PatchRect{0, 0, grid_.rows, grid_.cols}});
 }
 
-// Only the rowPerWorkgroup kernel is ever given less than the whole net (partialEdit).
 void EvaluatePass::dispatchPatches(const std::vector<PatchRect>& patches) {
     program_.use();
     glUniform3i(program_.uniform("uGrid"), grid_.rows, grid_.cols, grid_.level);
-    bindOutputs();
-    switch (shape_) {
-    case EvaluateKernelShape::rowPerWorkgroup:
-        for (const PatchRect& rect : patches) dispatchBands(rect);
-        break;
-    case EvaluateKernelShape::perVertex:
-        bindNetBuffers();
-        glDispatchCompute(groupsFor(grid_.tubeCount(), EVALUATE_GROUP_SIZE), GLuint(grid_.ringCount()), 1);
-        break;
-    case EvaluateKernelShape::ringRowPerPatchColumn: {
-        bindNetBuffers();
-        const GLuint groups = groupsFor(std::int64_t(grid_.ringCount()) * grid_.cols, EVALUATE_GROUP_SIZE);
-        if (std::int64_t(groups) > limits_.maxWorkGroupsX)
-            throw Error(fmt::format("{} workgroups are above the GPU's limit of {}", groups, limits_.maxWorkGroupsX));
-        glDispatchCompute(groups, 1, 1);
-        break;
-    }
-    }
+    outputs_.bindStorage();
+    for (const PatchRect& rect : patches) dispatchBands(rect);
     // Later passes read the arrays as storage buffers (vertex fetch) or copy them back.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     evaluated_ = true;
     lastDispatchedPatches_ = patchCount(patches);
-}
-
-void EvaluatePass::bindOutputs() const {
-    outputs_.bindStorage();
 }
 
 SurfaceSamples EvaluatePass::readBack() const {

@@ -18,34 +18,17 @@
 
 namespace donut {
 
-// How a kernel covers the grid and where it reads the net: a property of the
-// kernel file, from which the pass sizes its dispatch and picks its inputs.
-enum class EvaluateKernelShape {
-    // One workgroup of EVALUATE_ROW_GROUP_SIZE invocations per few whole
-    // ring rows u, striding along each row; the net in uniform-block bands
-    // (evaluate.comp, production).
-    rowPerWorkgroup,
-    // One invocation per unique vertex, gl_GlobalInvocationID = (tube, ring),
-    // EVALUATE_GROUP_SIZE per workgroup; control points and connectivity in
-    // storage buffers (evaluate_naive.comp).
-    perVertex,
-    // One invocation per (global ring row, patch column), sweeping v, same
-    // storage-buffer inputs (evaluate_rows_ssbo.comp: the previous production kernel).
-    ringRowPerPatchColumn,
-};
-
-// The shape of a kernel shipped in shaders/; throws donut::Error for another name.
-EvaluateKernelShape knownKernelShape(const std::string& kernel);
-
+// The kernel, shaders/evaluate.comp: one workgroup of EVALUATE_ROW_GROUP_SIZE
+// invocations per few whole ring rows u, striding along each row; the net in
+// uniform-block bands. (donut-bench keeps the earlier kernels as evaluators of
+// its own, benchmarks/storage_kernel_evaluator.h.)
 struct EvaluatePassDesc {
     std::string shaderDir;
-    std::string kernel = "evaluate.comp";  // another kernel with the same outputs (benchmarks)
     std::int64_t memoryBudgetBytes = GpuLimits{}.memoryBudgetBytes;
-    std::optional<EvaluateKernelShape> shape = std::nullopt;  // empty: knownKernelShape(kernel)
-    int rowGroupSize = 0;  // rowPerWorkgroup invocations per workgroup; 0: chosen for the driver
-    int targetWorkgroups = 0;  // rowPerWorkgroup workgroups per dispatch to aim for; 0: chosen for the driver
-    // Re-evaluate only the patches around moved points (rowPerWorkgroup
-    // only); false: every change is a full pass (a reference for tests).
+    int rowGroupSize = 0;  // invocations per workgroup; 0: chosen for the driver
+    int targetWorkgroups = 0;  // workgroups per dispatch to aim for; 0: chosen for the driver
+    // Re-evaluate only the patches around moved points; false: every change
+    // is a full pass (a reference for tests).
     bool partialUpdates = true;
 };
 
@@ -73,13 +56,10 @@ public:
     int lastDispatchedPatches() const { return lastDispatchedPatches_; }
 
     SurfaceSamples readBack() const;
+    // The evaluated surface, as SurfacePass draws it.
     const SurfaceGrid& grid() const { return grid_; }
-    const SurfaceBuffers& outputs() const { return outputs_; }
-    // Binds the three output arrays at their BINDING_* points (for drawing).
-    void bindOutputs() const;
+    const SurfaceBuffers& buffers() const { return outputs_; }
 
-    const GpuLimits& limits() const { return limits_; }
-    EvaluateKernelShape shape() const { return shape_; }
     int maxLevel(int rows, int cols) const { return maxTessellationLevel(rows, cols, limits_); }
 
 private:
@@ -99,15 +79,13 @@ private:
     BandLayout bandLayout(int cols) const;
     void uploadNet(const ControlNet& net);
     void uploadBands(const ControlNet& net);
-    // Empty when the whole net is to be uploaded: no net yet, another kernel, another size, too many points moved.
+    // Empty when the whole net is to be uploaded: no net yet, another size, too many points moved.
     std::optional<PartialEdit> partialEdit(const ControlNet& net) const;
     void uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved);
     void allocate(const SurfaceGrid& grid);
     void dispatchPatches(const std::vector<PatchRect>& patches);
     void dispatchBands(const PatchRect& patches);
-    void bindNetBuffers() const;
 
-    EvaluateKernelShape shape_;
     int rowGroupSize_;
     bool partialUpdates_;
     int targetWorkgroups_;
@@ -116,7 +94,7 @@ private:
     int uniformCapacity_ = 0;    // vec4 slots the kernel's uniform block declares
     int uniformAlignment_ = 1;   // GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT in vec4 slots
     BandLayout bands_;
-    gl::Buffer controlPoints_, connectivity_, pointBands_;
+    gl::Buffer pointBands_;
     SurfaceBuffers outputs_;
     std::optional<ControlNet> uploadedNet_;
     SurfaceGrid grid_{};

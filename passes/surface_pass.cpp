@@ -91,15 +91,14 @@ void SurfacePass::upload(const SurfaceGrid& grid, const SurfaceDrawParams& p, in
     glUniform3i(gridLocation_, grid.rows, grid.cols, grid.level);
 }
 
-void SurfacePass::draw(const EvaluatePass& surface, const SurfaceDrawParams& params) {
-    const SurfaceGrid& grid = surface.grid();
+void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, const SurfaceDrawParams& params) {
     if (params.drawnLevel != 0 && (params.drawnLevel < 2 || params.drawnLevel > grid.level))
         throw Error(fmt::format("drawn level {} is out of range (2 .. N = {})", params.drawnLevel, grid.level));
     const int drawnLevel = params.drawnLevel != 0 ? params.drawnLevel : grid.level;
     ensureGridIndices(drawnLevel);
     program_.use();
     upload(grid, params, drawnLevel);
-    surface.bindOutputs();
+    surface.bindStorage();
     if (bumpSlopes_) bumpSlopes_.bind(TEXTURE_UNIT_BUMP);
     glBindVertexArray(vertexArray_.id());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());

@@ -1,13 +1,16 @@
 #pragma once
 // Draws the evaluated surface: one index buffer for a single grid,
 // glDrawElementsInstanced with one instance per patch, vertices pulled from
-// the EvaluatePass's storage buffers, shaded with the seed's bump-mapped Phong.
+// the SurfaceBuffers an evaluator wrote, shaded with the seed's bump-mapped Phong.
 // The drawn grid is the evaluated N x N one, or a sub-grid of it
 // (engine/draw_level.h). The pass's state goes to the GPU as one uniform block.
 #include "engine/bump_image.h"
 #include "engine/shading.h"
-#include "passes/evaluate_pass.h"
+#include "engine/surface_grid.h"
+#include "passes/gl/buffer.h"
+#include "passes/gl/program.h"
 #include "passes/gl/texture.h"
+#include "passes/surface_buffers.h"
 
 #include <glm/mat4x4.hpp>
 
@@ -47,7 +50,7 @@ public:
     bool hasBumpMap() const { return bool(bumpSlopes_); }
 
     // Draws into the bound framebuffer with depth test on.
-    void draw(const EvaluatePass& surface, const SurfaceDrawParams& params);
+    void draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, const SurfaceDrawParams& params);
 
     // Triangles of the grid drawn at `drawnLevel` (0: N), before culling.
     static std::size_t triangleCount(const SurfaceGrid& grid, int drawnLevel = 0) {

@@ -44,7 +44,7 @@ DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, 
     params.wireframe = style.wireframe;
     params.wireColour = wireColour(style.fill);
     params.orientation = orientation_;
-    surface_.draw(evaluate_, params);
+    surface_.draw(evaluate_.buffers(), evaluate_.grid(), params);
     return lastDraw_;
 }
 

@@ -185,17 +185,12 @@ TEST_CASE_METHOD(PartialAndFull,
     }
 }
 
-TEST_CASE("evaluate pass: the other kernels and a pass asked for full passes always evaluate every patch",
-          "[evaluate][partial]") {
+TEST_CASE("evaluate pass: a pass asked for full passes always evaluates every patch", "[evaluate][partial]") {
     test::GlErrorGuard guard;
-    EvaluatePassDesc naive{test::shaderDir(), "evaluate_naive.comp"};
-    EvaluatePass naivePass(naive);
-    EvaluatePass fullPass = fullOnlyPass();
+    EvaluatePass pass = fullOnlyPass();
     ControlNet net = randomNet(9, 9, 4);
-    for (EvaluatePass* pass : {&naivePass, &fullPass}) {
-        pass->evaluate(net, 5);
-        net.setPoint(40, net.point(40) + glm::vec3(1.0f));
-        REQUIRE(pass->evaluate(net, 5));
-        CHECK(pass->lastDispatchedPatches() == net.patchCount());
-    }
+    pass.evaluate(net, 5);
+    net.setPoint(40, net.point(40) + glm::vec3(1.0f));
+    REQUIRE(pass.evaluate(net, 5));
+    CHECK(pass.lastDispatchedPatches() == net.patchCount());
 }

@@ -45,7 +45,7 @@ struct RenderScene {
         target.bind();
         glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        surface.draw(evaluate, p);
+        surface.draw(evaluate.buffers(), evaluate.grid(), p);
         return target.read();
     }
 };

@@ -20,7 +20,7 @@ Image renderOn(test::RenderScene& scene, const SurfaceDrawParams& params) {
     scene.target.bind();
     glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    scene.surface.draw(scene.evaluate, params);
+    scene.surface.draw(scene.evaluate.buffers(), scene.evaluate.grid(), params);
     return scene.target.read();
 }
 
