@@ -50,7 +50,6 @@ public:
     // clears nothing. Returns the level it drew.
     DrawLevel draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style);
 
-    const EvaluatePass& evaluatePass() const { return evaluate_; }
     int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
     std::size_t vertexCount() const { return evaluate_.grid().vertexCount(); }
     // Of the last draw, before back faces are culled.
