@@ -3,6 +3,7 @@
 // --deflection the adaptive mesh (reference/adaptive_check.h).
 #include "app/cli_common.h"
 #include "app/commands.h"
+#include "engine/progress.h"
 #include "passes/evaluate_pass.h"
 #include "reference/adaptive_check.h"
 #include "reference/check_report.h"
@@ -20,6 +21,7 @@ struct CheckOptions {
     CommonOptions common;
     bool json = false;
     double deflection = 0.0;  // > 0: check the adaptive mesh instead
+    bool quiet = false;
 };
 
 int runCheckCommand(const CheckOptions& options, const Logger& log) {
@@ -33,7 +35,9 @@ int runCheckCommand(const CheckOptions& options, const Logger& log) {
         pass.evaluate(n, level);
         return pass.readBack();
     };
-    return reference::runCheck(net, options.common.tessellation, gpu, options.json, std::cout);
+    Progress progress("check", !options.quiet);
+    return reference::runCheck(net, options.common.tessellation, gpu, options.json, std::cout, {},
+                               [&progress](double fraction, std::string_view step) { progress.update(fraction, step); });
 }
 
 }  // namespace
@@ -45,6 +49,7 @@ void addCheckCommand(CLI::App& cli, CommandAction& chosen) {
     addNetOption(*command, options->common);
     addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);
     command->add_flag("--json", options->json, "Print the report as JSON");
+    command->add_flag("--quiet", options->quiet, "No progress line (shown only when stderr is a terminal)");
     addGlOptions(*command, options->common);
     command->callback(
         [options, &chosen] { chosen = [options](const Logger& log) { return runCheckCommand(*options, log); }; });

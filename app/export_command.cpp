@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/mesh_writers.h"
 #include "engine/adaptive_mesh.h"
+#include "engine/progress.h"
 #include "engine/surface_mesh.h"
 #include "passes/evaluate_pass.h"
 
@@ -17,6 +18,7 @@ struct ExportOptions {
     CommonOptions common;
     std::string out;
     double deflection = 0.0;  // > 0: the adaptive mesh
+    bool quiet = false;
 };
 
 // The adaptive mesh is evaluated on the CPU, in double (docs/adaptive.md).
@@ -30,18 +32,42 @@ int runAdaptiveExport(const ExportOptions& options, const ControlNet& net, const
     return 0;
 }
 
+struct GpuSurface {
+    SurfaceSamples samples;
+    std::string renderer;
+};
+
+// The context goes with its pass, before the mesh is built: llvmpipe's GPU
+// memory is the process's, and Mesa returns it only then. The samples go
+// before the mesh is written, which streams: at most two copies of the
+// surface live at once (docs/architecture.md has the figures).
+GpuSurface evaluateOnGpu(const ControlNet& net, const ExportOptions& options, const Logger& log) {
+    const auto context = openHeadless(options.common, log);
+    EvaluatePass pass({resolveShaderDir(options.common)});
+    pass.evaluate(net, options.common.tessellation);
+    return {pass.readBack(), context->info().renderer};
+}
+
 int runExport(const ExportOptions& options, const Logger& log) {
     checkMeshFormat(options.out);
     const ControlNet net = loadNetOrDefault(options.common);
     if (options.deflection > 0.0) return runAdaptiveExport(options, net, log);
-    const auto context = openHeadless(options.common, log);
-    EvaluatePass pass({resolveShaderDir(options.common)});
-    pass.evaluate(net, options.common.tessellation);
-    const SurfaceMesh mesh = buildSurfaceMesh(pass.readBack());
-    writeMeshFile(options.out, mesh);
+    Progress progress("export", !options.quiet);
+    progress.update(0.0, "evaluating");
+    SurfaceMesh mesh;
+    std::string renderer;
+    {
+        GpuSurface surface = evaluateOnGpu(net, options, log);
+        progress.update(0.1, "building the mesh");
+        mesh = buildSurfaceMesh(surface.samples,
+                                meshFormatStoresTangents(options.out) ? MeshTangents::kept : MeshTangents::dropped);
+        renderer = std::move(surface.renderer);
+    }
+    // Writing takes most of the time: 20% .. 100%.
+    progress.update(0.2, "writing");
+    writeMeshFile(options.out, mesh, [&progress](double written) { progress.update(0.2 + 0.8 * written, "writing"); });
     log.info(fmt::format("wrote {} ({} vertices, {} quads, N = {}, evaluated on {})", options.out,
-                         mesh.positions.size(), mesh.quads.size(), options.common.tessellation,
-                         context->info().renderer));
+                         mesh.positions.size(), mesh.quads.size(), options.common.tessellation, renderer));
     return 0;
 }
 
@@ -54,6 +80,7 @@ void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     addNetOption(*command, options->common);
     addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);
     addGlOptions(*command, options->common);
+    command->add_flag("--quiet", options->quiet, "No progress line (shown only when stderr is a terminal)");
     command->callback([options, &chosen] { chosen = [options](const Logger& log) { return runExport(*options, log); }; });
 }
 

@@ -2,7 +2,7 @@
 # library is shared with tests/bench, which checks that they agree.
 add_library(donut_bench_evaluators STATIC
   agreement.cpp bench_nets.cpp cpu_evaluators.cpp evaluator_registry.cpp gpu_evaluators.cpp osd_evaluators.cpp
-  store_roof.cpp)
+  storage_kernel_evaluator.cpp store_roof.cpp)
 target_include_directories(donut_bench_evaluators PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_bench_evaluators PUBLIC donut_passes donut_engine PRIVATE fmt::fmt donut_warnings)
 if(TARGET donut_reference)
@@ -22,9 +22,7 @@ endif()
 add_executable(donut-bench bench_main.cpp bench_session.cpp tuning_sweep.cpp editor_frame.cpp edit_benchmarks.cpp
   adaptive_benchmarks.cpp)
 target_link_libraries(donut-bench PRIVATE donut_bench_evaluators donut_editor_app benchmark::benchmark fmt::fmt donut_warnings)
-target_compile_definitions(donut-bench PRIVATE DONUT_BENCH_ASSET_DIR="${DONUT_ASSET_DIR}")
 set_target_properties(donut-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The full-frame benchmark draws with the surface pass and the bump texture.
 target_sources(donut_bench_evaluators PRIVATE full_frame.cpp)
-target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_ASSET_DIR="${DONUT_ASSET_DIR}")

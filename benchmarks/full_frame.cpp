@@ -1,5 +1,6 @@
 #include "full_frame.h"
 
+#include "engine/data_dirs.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "engine/surface_mesh.h"
@@ -10,7 +11,7 @@ FullFrame::FullFrame(const std::string& shaderDir)
     : evaluate_(EvaluatePassDesc{.shaderDir = shaderDir}),
       surface_(SurfacePassDesc{shaderDir}),
       target_(OffscreenTargetDesc{"bench frame", frameWidth, frameHeight, 1}),
-      bump_(loadBumpImage(DONUT_BENCH_ASSET_DIR "/bump.png")) {
+      bump_(loadBumpImage((findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string())) {
     surface_.setBumpMap(&bump_);
 }
 
@@ -32,7 +33,7 @@ void FullFrame::frame() {
     target_.bind();
     glClearColor(0.2f, 0.2f, 0.25f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    surface_.draw(evaluate_, params_);
+    surface_.draw(evaluate_.buffers(), evaluate_.grid(), params_);
     glFinish();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

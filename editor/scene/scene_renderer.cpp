@@ -51,7 +51,8 @@ DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, 
     params.wireframe = style.wireframe;
     params.wireColour = wireColour(style.fill);
     params.orientation = orientation_;
-    surface_.draw(drawnPass(), params);
+    const EvaluatePass& drawn = drawnPass();
+    surface_.draw(drawn.buffers(), drawn.grid(), params);
     return lastDraw_;
 }
 
