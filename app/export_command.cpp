@@ -76,7 +76,7 @@ int runExport(const ExportOptions& options, const Logger& log) {
 void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     auto options = std::make_shared<ExportOptions>();
     CLI::App* command = cli.add_subcommand("export", "Evaluate the surface on the GPU and write it as a mesh");
-    command->add_option("--out", options->out, "Output file: .obj (plus .vtp and .ply with VTK)")->required();
+    command->add_option("--out", options->out, "Output file: .obj or .ply (binary; plus .vtp with VTK)")->required();
     addNetOption(*command, options->common);
     addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);
     addGlOptions(*command, options->common);

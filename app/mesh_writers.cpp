@@ -24,13 +24,13 @@ std::string lowerExtension(const std::string& path) {
 
 }  // namespace
 
-std::string supportedMeshExtensions() { return DONUT_WITH_REFERENCE ? ".obj, .vtp, .ply" : ".obj"; }
+std::string supportedMeshExtensions() { return DONUT_WITH_REFERENCE ? ".obj, .ply, .vtp" : ".obj, .ply"; }
 
 bool meshFormatStoresTangents(const std::string& path) { return lowerExtension(path) != ".obj"; }
 
 void checkMeshFormat(const std::string& path) {
     const std::string ext = lowerExtension(path);
-    if (ext == ".obj") return;
+    if (ext == ".obj" || ext == ".ply") return;
 #if DONUT_WITH_REFERENCE
     if (reference::isVtkMeshPath(path)) return;
 #endif
@@ -40,15 +40,20 @@ void checkMeshFormat(const std::string& path) {
 
 void writeMeshFile(const std::string& path, const SurfaceMesh& mesh, const std::function<void(double)>& onProgress) {
     checkMeshFormat(path);
+    const std::string ext = lowerExtension(path);
 #if DONUT_WITH_REFERENCE
-    if (reference::isVtkMeshPath(path)) return reference::writeMesh(path, mesh);
+    if (ext != ".obj" && ext != ".ply") return reference::writeMesh(path, mesh);  // .vtp through VTK
 #endif
     try {
         requireFinite(mesh);
     } catch (const Error& e) {
         throw Error(fmt::format("cannot write '{}': {}", path, e.what()));
     }
-    streamFileAtomically(path, [&](const ByteSink& write) { writeObj(mesh, write, onProgress); });
+    // Both streamed: the file never exists as a whole in memory.
+    streamFileAtomically(path, [&](const ByteSink& write) {
+        if (ext == ".ply") writePly(mesh, write, onProgress);
+        else writeObj(mesh, write, onProgress);
+    });
 }
 
 }  // namespace donut::app

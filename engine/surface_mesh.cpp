@@ -8,7 +8,9 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -169,41 +171,111 @@ void requireFinite(const SurfaceMesh& mesh) {
         throw Error(fmt::format("the mesh holds a number that is not finite ({}): refused, nothing written", where));
 }
 
+namespace {
+
+// What a writer makes, handed to `write` in pieces of about a megabyte, with
+// the share of its items done reported after each piece.
+class PieceStream {
+public:
+    PieceStream(const std::function<void(std::string_view)>& write, const std::function<void(double)>& onProgress,
+                std::size_t items)
+        : write_(write), onProgress_(onProgress), items_(std::max<std::size_t>(items, 1)) {}
+    fmt::memory_buffer& buffer() { return out_; }
+    template <class T>
+    void appendBytes(const T& value) {
+        const auto* bytes = reinterpret_cast<const char*>(&value);
+        out_.append(bytes, bytes + sizeof(value));
+    }
+    void itemDone() {
+        ++done_;
+        if (out_.size() < pieceBytes) return;
+        flush();
+        if (onProgress_) onProgress_(double(done_) / double(items_));
+    }
+    void finish() {
+        flush();
+        if (onProgress_) onProgress_(1.0);
+    }
+
+private:
+    static constexpr std::size_t pieceBytes = std::size_t(1) << 20;
+    void flush() {
+        write_(std::string_view(out_.data(), out_.size()));
+        out_.clear();
+    }
+    const std::function<void(std::string_view)>& write_;
+    const std::function<void(double)>& onProgress_;
+    std::size_t items_, done_ = 0;
+    fmt::memory_buffer out_;
+};
+
+}  // namespace
+
 void writeObj(const SurfaceMesh& mesh, const std::function<void(std::string_view)>& write,
               const std::function<void(double)>& onProgress) {
     requireFinite(mesh);
-    constexpr std::size_t pieceBytes = std::size_t(1) << 20;
-    const std::size_t lines = mesh.positions.size() + mesh.normals.size() + mesh.quads.size() + mesh.triangles.size();
-    std::size_t linesDone = 0;
-    fmt::memory_buffer out;
-    const auto lineDone = [&] {
-        ++linesDone;
-        if (out.size() < pieceBytes) return;
-        write(std::string_view(out.data(), out.size()));
-        out.clear();
-        if (onProgress) onProgress(double(linesDone) / double(lines));
-    };
-    fmt::format_to(std::back_inserter(out), "# donut: bi-cubic B-spline surface, {} vertices, {} quads, {} triangles\n",
+    PieceStream out(write, onProgress,
+                    mesh.positions.size() + mesh.normals.size() + mesh.quads.size() + mesh.triangles.size());
+    const auto text = std::back_inserter(out.buffer());
+    fmt::format_to(text, "# donut: bi-cubic B-spline surface, {} vertices, {} quads, {} triangles\n",
                    mesh.positions.size(), mesh.quads.size(), mesh.triangles.size());
     for (const auto& p : mesh.positions) {
-        fmt::format_to(std::back_inserter(out), "v {} {} {}\n", p.x, p.y, p.z);
-        lineDone();
+        fmt::format_to(text, "v {} {} {}\n", p.x, p.y, p.z);
+        out.itemDone();
     }
     for (const auto& n : mesh.normals) {
-        fmt::format_to(std::back_inserter(out), "vn {} {} {}\n", n.x, n.y, n.z);
-        lineDone();
+        fmt::format_to(text, "vn {} {} {}\n", n.x, n.y, n.z);
+        out.itemDone();
     }
     for (const auto& q : mesh.quads) {
-        fmt::format_to(std::back_inserter(out), "f {0}//{0} {1}//{1} {2}//{2} {3}//{3}\n", q[0] + 1, q[1] + 1,
-                       q[2] + 1, q[3] + 1);
-        lineDone();
+        fmt::format_to(text, "f {0}//{0} {1}//{1} {2}//{2} {3}//{3}\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+        out.itemDone();
     }
     for (const auto& t : mesh.triangles) {
-        fmt::format_to(std::back_inserter(out), "f {0}//{0} {1}//{1} {2}//{2}\n", t[0] + 1, t[1] + 1, t[2] + 1);
-        lineDone();
+        fmt::format_to(text, "f {0}//{0} {1}//{1} {2}//{2}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+        out.itemDone();
     }
-    write(std::string_view(out.data(), out.size()));
-    if (onProgress) onProgress(1.0);
+    out.finish();
+}
+
+void writePly(const SurfaceMesh& mesh, const std::function<void(std::string_view)>& write,
+              const std::function<void(double)>& onProgress) {
+    static_assert(std::endian::native == std::endian::little, "PLY bytes are written in host order");
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "a vec3 is written as its three floats");
+    requireFinite(mesh);
+    const std::size_t vertices = mesh.positions.size();
+    const bool tangents = mesh.tangentsU.size() == vertices && mesh.tangentsV.size() == vertices;
+    if (mesh.normals.size() != vertices)
+        throw Error(fmt::format("the mesh has {} normals for {} vertices: refused, nothing written", mesh.normals.size(),
+                                vertices));
+    PieceStream out(write, onProgress, vertices + mesh.quads.size() + mesh.triangles.size());
+    fmt::format_to(std::back_inserter(out.buffer()),
+                   "ply\nformat binary_little_endian 1.0\ncomment donut: bi-cubic B-spline surface\nelement vertex {}\n"
+                   "property float x\nproperty float y\nproperty float z\n"
+                   "property float nx\nproperty float ny\nproperty float nz\n{}"
+                   "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
+                   vertices,
+                   tangents ? "property float tux\nproperty float tuy\nproperty float tuz\n"
+                              "property float tvx\nproperty float tvy\nproperty float tvz\n"
+                            : "",
+                   mesh.quads.size() + mesh.triangles.size());
+    for (std::size_t i = 0; i < vertices; ++i) {
+        out.appendBytes(mesh.positions[i]);
+        out.appendBytes(mesh.normals[i]);
+        if (tangents) {
+            out.appendBytes(mesh.tangentsU[i]);
+            out.appendBytes(mesh.tangentsV[i]);
+        }
+        out.itemDone();
+    }
+    const auto face = [&out](const auto& indices) {
+        out.appendBytes(std::uint8_t(indices.size()));
+        for (const std::uint32_t index : indices) out.appendBytes(std::int32_t(index));
+        out.itemDone();
+    };
+    for (const auto& q : mesh.quads) face(q);
+    for (const auto& t : mesh.triangles) face(t);
+    out.finish();
 }
 
 std::string formatObj(const SurfaceMesh& mesh) {

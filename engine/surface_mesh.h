@@ -63,5 +63,10 @@ std::string formatObj(const SurfaceMesh& mesh);
 // before the first), with `onProgress(fraction written)` after each piece.
 void writeObj(const SurfaceMesh& mesh, const std::function<void(std::string_view)>& write,
               const std::function<void(double)>& onProgress = {});
+// Binary little-endian PLY, streamed the same way: x y z, nx ny nz (read by
+// vtkPLYReader, MeshLab, Blender), then tux tuy tuz tvx tvy tvz when the mesh
+// has its tangents; faces as lists of 4 (quads) or 3 (triangles) indices.
+void writePly(const SurfaceMesh& mesh, const std::function<void(std::string_view)>& write,
+              const std::function<void(double)>& onProgress = {});
 
 }  // namespace donut

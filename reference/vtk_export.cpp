@@ -45,32 +45,11 @@ std::string vtpBytes(vtkPolyData* polyData) {
     return writer->GetOutputString();
 }
 
-// vtkPLYWriter (VTK 9.1) writes neither normals nor other point data, so the
-// PLY is written here: binary little-endian, x y z, nx ny nz (read by
-// vtkPLYReader, MeshLab, Blender), then the tangents tux tuy tuz tvx tvy tvz.
+// vtkPLYWriter (VTK 9.1) writes neither normals nor other point data: the
+// PLY is the engine's (writePly), the bytes the editor's export streams.
 std::string plyBytes(const SurfaceMesh& mesh) {
-    static_assert(std::endian::native == std::endian::little, "PLY bytes are written in host order");
-    std::string out = fmt::format(
-        "ply\nformat binary_little_endian 1.0\ncomment donut: bi-cubic B-spline surface\nelement vertex {}\n"
-        "property float x\nproperty float y\nproperty float z\n"
-        "property float nx\nproperty float ny\nproperty float nz\n"
-        "property float tux\nproperty float tuy\nproperty float tuz\n"
-        "property float tvx\nproperty float tvy\nproperty float tvz\n"
-        "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
-        mesh.positions.size(), mesh.quads.size() + mesh.triangles.size());
-    const auto append = [&out](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i)
-        for (const glm::vec3* v :
-             {&mesh.positions[i], &mesh.normals.at(i), &mesh.tangentsU.at(i), &mesh.tangentsV.at(i)})
-            for (int k = 0; k < 3; ++k) append(float((*v)[k]));
-    for (const auto& q : mesh.quads) {
-        append(std::uint8_t(4));
-        for (const std::uint32_t index : q) append(std::int32_t(index));
-    }
-    for (const auto& t : mesh.triangles) {
-        append(std::uint8_t(3));
-        for (const std::uint32_t index : t) append(std::int32_t(index));
-    }
+    std::string out;
+    writePly(mesh, [&out](std::string_view piece) { out += piece; });
     return out;
 }
 

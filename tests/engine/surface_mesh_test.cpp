@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <cstring>
 #include <map>
+#include <string>
 #include <utility>
 
 using namespace donut;
@@ -62,4 +64,62 @@ TEST_CASE("mesh: normals are unit, outward and agree with the face winding", "[m
     }
     CHECK(meshOf(ControlNet::defaultDonut(), 5).orientation == 1.0f);
     CHECK(meshOf(mirroredDonut(), 5).orientation == -1.0f);
+}
+
+namespace {
+
+// The PLY header's "element NAME COUNT" line, or -1.
+long plyCount(const std::string& bytes, const std::string& element) {
+    const std::string key = "element " + element + " ";
+    const auto at = bytes.find(key);
+    return at == std::string::npos ? -1 : std::stol(bytes.substr(at + key.size()));
+}
+
+}  // namespace
+
+TEST_CASE("mesh: the binary PLY streams in pieces and holds every vertex and face in its stated size", "[mesh][ply]") {
+    const SurfaceMesh mesh = meshOf(ControlNet::defaultDonut(), 65);  // 65 536 vertices: several 1 MB pieces
+    std::string whole;
+    int pieces = 0;
+    double lastProgress = 0.0;
+    bool rising = true;
+    writePly(
+        mesh,
+        [&](std::string_view piece) {
+            whole += piece;
+            ++pieces;
+        },
+        [&](double fraction) {
+            rising = rising && fraction >= lastProgress;
+            lastProgress = fraction;
+        });
+    CHECK(pieces > 2);
+    CHECK(rising);
+    CHECK(lastProgress == 1.0);
+    REQUIRE(plyCount(whole, "vertex") == long(mesh.positions.size()));
+    REQUIRE(plyCount(whole, "face") == long(mesh.quads.size()));
+    const std::string end = "end_header\n";
+    const std::size_t body = whole.find(end) + end.size();
+    // 12 floats a vertex (position, normal, t_u, t_v); a count byte and 4 indices a quad.
+    CHECK(whole.size() - body == mesh.positions.size() * 48 + mesh.quads.size() * 17);
+    glm::vec3 first;
+    std::memcpy(&first, whole.data() + body, sizeof(first));
+    CHECK(first == mesh.positions[0]);
+    std::uint8_t corners = 0;
+    std::int32_t lastIndex = 0;
+    std::memcpy(&corners, whole.data() + whole.size() - 17, 1);
+    std::memcpy(&lastIndex, whole.data() + whole.size() - 4, 4);
+    CHECK(corners == 4);
+    CHECK(lastIndex == std::int32_t(mesh.quads.back()[3]));
+}
+
+TEST_CASE("mesh: a PLY of a mesh without tangents leaves their properties out", "[mesh][ply]") {
+    SurfaceMesh mesh = meshOf(ControlNet::defaultDonut(), 5);
+    mesh.tangentsU.clear();
+    mesh.tangentsV.clear();
+    std::string whole;
+    writePly(mesh, [&](std::string_view piece) { whole += piece; });
+    CHECK(whole.find("property float tux") == std::string::npos);
+    const std::size_t body = whole.find("end_header\n") + 11;
+    CHECK(whole.size() - body == mesh.positions.size() * 24 + mesh.quads.size() * 17);
 }
