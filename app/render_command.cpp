@@ -3,6 +3,7 @@
 #include "engine/bump_image.h"
 #include "engine/error.h"
 #include "engine/image.h"
+#include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "editor/scene/scene_renderer.h"
@@ -88,7 +89,8 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const int samples = o.samples.value_or(device.pictureSamples);
     SceneRenderer scene({resolveShaderDir(o.common), &bump});
     OffscreenTarget target({"render", width, height, samples});
-    if (!o.adaptivePixels) scene.evaluate(net, o.common.tessellation);  // the adaptive draw evaluates its own
+    // The adaptive draw evaluates its own.
+    if (!o.adaptivePixels) scene.evaluate(net, o.common.tessellation, nextNetRevision());
 
     const float aspect = float(width) / float(height);
     OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), o.yaw.value_or(config.camera.yawDegrees),
@@ -112,7 +114,7 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const std::string drawn = o.adaptivePixels
                                   ? drawAdaptive(net, camera, width, height, *o.adaptivePixels, config,
                                                  resolveShaderDir(o.common))
-                                  : describeDrawLevel(scene.draw(camera, width, height, style));
+                                  : describeDrawLevel(scene.draw(net, camera, width, height, style));
     const Image image = target.read();
     writePng(o.out, image);
     log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height, drawn,

@@ -114,7 +114,16 @@ void EvaluatePass::allocate(const SurfaceGrid& grid) {
     grid_ = grid;
 }
 
+bool EvaluatePass::evaluate(const ControlNet& net, int level, std::uint64_t revision) {
+    const bool sameGrid = grid_.rows == net.rows() && grid_.cols == net.cols() && grid_.level == level;
+    if (revision != 0 && revision == evaluatedRevision_ && evaluated_ && sameGrid) return false;
+    const bool dispatched = evaluate(net, level);
+    evaluatedRevision_ = revision;
+    return dispatched;
+}
+
 bool EvaluatePass::evaluate(const ControlNet& net, int level) {
+    evaluatedRevision_ = 0;  // the net is compared; a caller with a revision sets it again
     if (auto problem = checkTessellationLevel(level, net.rows(), net.cols(), limits_); !problem.empty())
         throw Error(problem);
     const SurfaceGrid grid{net.rows(), net.cols(), level};

@@ -13,6 +13,7 @@
 #include "passes/gl/program.h"
 #include "passes/surface_buffers.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -49,6 +50,11 @@ public:
     // from the last call; returns whether it dispatched. Throws donut::Error
     // for a level out of range, leaving the previous surface in place.
     bool evaluate(const ControlNet& net, int level);
+    // The same, keyed by the net's revision (engine/net_revision.h): the
+    // revision of the last call at the same level returns at once, without
+    // looking at the net; a new one compares with the uploaded net only to
+    // find which points moved. 0 is no revision: the net is compared.
+    bool evaluate(const ControlNet& net, int level, std::uint64_t revision);
     // Dispatches a full pass again even if nothing changed (benchmarks).
     void dispatch();
     // Patches the last dispatch evaluated: all of them for a full pass, fewer
@@ -97,6 +103,7 @@ private:
     gl::Buffer pointBands_;
     SurfaceBuffers outputs_;
     std::optional<ControlNet> uploadedNet_;
+    std::uint64_t evaluatedRevision_ = 0;  // of the net evaluated last, 0: unknown
     SurfaceGrid grid_{};
     bool evaluated_ = false;
     int lastDispatchedPatches_ = 0;

@@ -37,8 +37,8 @@ OverlayPass::OverlayPass(const OverlayPassDesc& desc)
                 {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}}),
       vertexArray_(makeVertexArray()) {}
 
-void OverlayPass::setNet(const ControlNet& net) {
-    if (uploaded_ && *uploaded_ == net) return;
+bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
+    if (revision != 0 && revision == uploadedRevision_) return false;
     std::vector<glm::vec4> points;
     points.reserve(net.points().size());
     for (const auto& p : net.points()) points.emplace_back(p, 1.0f);
@@ -47,13 +47,16 @@ void OverlayPass::setNet(const ControlNet& net) {
         points_ = gl::Buffer({"overlay control points", bytes, points.data(), GL_DYNAMIC_DRAW});
     else
         points_.update(0, bytes, points.data());
-    if (!uploaded_ || uploaded_->rows() != net.rows() || uploaded_->cols() != net.cols()) {
+    if (!edges_ || rows_ != net.rows() || cols_ != net.cols()) {
         const auto edges = netEdges(net);
         edges_ = gl::Buffer({"overlay net edges", edges.size() * sizeof(std::uint32_t), edges.data(), GL_STATIC_DRAW});
         edgeIndexCount_ = GLsizei(edges.size());
     }
     pointCount_ = GLsizei(points.size());
-    uploaded_ = net;
+    rows_ = net.rows();
+    cols_ = net.cols();
+    uploadedRevision_ = revision;
+    return true;
 }
 
 void OverlayPass::drawAll(bool hiddenPass) const {

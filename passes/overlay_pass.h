@@ -10,7 +10,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-#include <optional>
+#include <cstdint>
 #include <string>
 
 namespace donut {
@@ -36,9 +36,10 @@ class OverlayPass {
 public:
     explicit OverlayPass(const OverlayPassDesc& desc);
 
-    // Uploads the points (and the edges when the net's size changed); a net
-    // equal to the last one costs nothing.
-    void setNet(const ControlNet& net);
+    // Uploads the points (and the edges when the net's size changed); the
+    // revision (engine/net_revision.h) of the last upload costs nothing.
+    // 0 is no revision: always uploads. Returns whether it uploaded.
+    bool setNet(const ControlNet& net, std::uint64_t revision);
     void draw(const OverlayDrawParams& params) const;
 
 private:
@@ -48,7 +49,8 @@ private:
     gl::VertexArrayName vertexArray_;
     gl::Buffer points_, edges_;
     GLsizei pointCount_ = 0, edgeIndexCount_ = 0;
-    std::optional<ControlNet> uploaded_;
+    int rows_ = 0, cols_ = 0;          // of the uploaded net
+    std::uint64_t uploadedRevision_ = 0;
 };
 
 }  // namespace donut

@@ -35,12 +35,12 @@ void EditorRenderer::prepare(Editor& editor) {
         const bool editing = editor.grabbing() || editor.nudging();
         const DrawLevel& drawn = scene_.lastDraw();
         const int preview = editing && !editor.display().exactDraw && drawn.coarsened() ? drawn.drawn : 0;
-        if (scene_.evaluate(net, editor.level(), preview)) ++evaluations_;
+        if (scene_.evaluate(net, editor.level(), editor.netRevision(), preview)) ++evaluations_;
         evaluatedLevel_ = editor.level();
     } catch (const Error& e) {
         editor.levelRefused(evaluatedLevel_ > 0 ? evaluatedLevel_ : Editor::minLevel, e.what());
     }
-    overlay_.setNet(net);
+    overlay_.setNet(net, editor.netRevision());
 }
 
 void EditorRenderer::draw(const Editor& editor) {
@@ -59,7 +59,7 @@ void EditorRenderer::draw(const Editor& editor) {
     style.exact = d.exactDraw;
     adaptiveDrawn_ = d.adaptive;
     if (d.adaptive) drawAdaptive(editor);
-    else scene_.draw(editor.camera(), vp.width, vp.height, style);
+    else scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, style);
     if (!d.controlNet) return;
     OverlayDrawParams overlay;
     overlay.view = editor.camera().view();
@@ -74,7 +74,7 @@ void EditorRenderer::drawAdaptive(const Editor& editor) {
     const DisplaySettings& d = editor.display();
     const Viewport& vp = editor.viewport();
     const OrbitCamera& camera = editor.camera();
-    AdaptiveKey key{editor.net().points(), camera.view(), camera.projection(vp.aspect()), vp.height, d.adaptivePixels};
+    AdaptiveKey key{editor.netRevision(), camera.view(), camera.projection(vp.aspect()), vp.height, d.adaptivePixels};
     if (!adaptive_) adaptive_ = std::make_unique<AdaptivePass>(AdaptivePassDesc{shaderDir_});
     if (!(key == adaptiveKey_)) {
         adaptiveLevels_ =

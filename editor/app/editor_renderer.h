@@ -55,7 +55,7 @@ private:
     void drawAdaptive(const Editor& editor);
 
     struct AdaptiveKey {
-        std::vector<glm::vec3> points;
+        std::uint64_t netRevision = 0;
         glm::mat4 view{0.0f}, projection{0.0f};
         int height = 0;
         float pixels = 0.0f;

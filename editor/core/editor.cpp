@@ -155,7 +155,7 @@ bool Editor::movePoint(int point, const glm::vec3& delta) {
         return false;
     }
     net_ = std::move(moved);
-    ++netRevision_;
+    netRevision_ = nextNetRevision();
     return true;
 }
 
@@ -257,7 +257,7 @@ void Editor::cancelGrab() {
     if (!grab_) return;
     if (grab_->moved) {
         net_ = std::move(grab_->before);
-        ++netRevision_;
+        netRevision_ = nextNetRevision();
     }
     grab_.reset();
     say(LogLevel::info, "move canceled");
@@ -327,7 +327,7 @@ bool Editor::setSymmetric(bool on) {
 }
 
 void Editor::netReplaced() {
-    ++netRevision_;
+    netRevision_ = nextNetRevision();
     ++editRevision_;
     if (selected_ && *selected_ >= net_.pointCount()) selected_.reset();
     hovered_.reset();

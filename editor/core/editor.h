@@ -12,6 +12,7 @@
 
 #include "engine/control_net.h"
 #include "engine/log.h"
+#include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "engine/surface_raycast.h"
@@ -52,7 +53,9 @@ public:
 
     // --- the net
     const ControlNet& net() const { return net_; }
-    // Bumped on every change, drags included: when the GPU re-evaluates.
+    // New on every change, drags included: when the GPU re-evaluates. Unique
+    // in the process (engine/net_revision.h), so a renderer that outlives
+    // one editor never mistakes the next one's net for what it holds.
     std::uint64_t netRevision() const { return netRevision_; }
     // Bumped per finished edit, undo, redo, reset and load: when autosave writes.
     std::uint64_t editRevision() const { return editRevision_; }
@@ -168,7 +171,7 @@ private:
     const Logger& log_;
     EditorSettings settings_;
     ControlNet net_;
-    std::uint64_t netRevision_ = 1, editRevision_ = 1, savedRevision_ = 1;
+    std::uint64_t netRevision_ = nextNetRevision(), editRevision_ = 1, savedRevision_ = 1;
     EditHistory history_;
     std::optional<int> selected_, hovered_;
     struct HoverKey {  // what hovered_ was picked for

@@ -12,14 +12,15 @@ SceneRenderer::SceneRenderer(const SceneRendererDesc& desc)
     surface_.setBumpMap(desc.bump);
 }
 
-bool SceneRenderer::evaluate(const ControlNet& net, int level, int previewLevel) {
+bool SceneRenderer::evaluate(const ControlNet& net, int level, std::uint64_t revision, int previewLevel) {
     // A preview has a pass of its own: the full one keeps its buffers (and
     // what it evaluated) for when the edit ends.
     const bool preview = previewLevel >= 2 && previewLevel < level;
     level_ = level;
     previewing_ = preview;
     const auto start = std::chrono::steady_clock::now();
-    if (!(preview ? preview_.evaluate(net, previewLevel) : evaluate_.evaluate(net, level))) return false;
+    if (!(preview ? preview_.evaluate(net, previewLevel, revision) : evaluate_.evaluate(net, level, revision)))
+        return false;
     // The wall clock to the dispatch's end: the compute pass's time, as
     // donut-bench's evaluate rows take it (GL_TIME_ELAPSED does not time
     // compute work on llvmpipe). The orientation (a CPU evaluation of the
@@ -27,11 +28,11 @@ bool SceneRenderer::evaluate(const ControlNet& net, int level, int previewLevel)
     glFinish();
     evaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     orientation_ = netOrientation(net);
-    net_ = net;
     return true;
 }
 
-DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style) {
+DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, int width, int height,
+                              const SceneStyle& style) {
     const float aspect = float(std::max(width, 1)) / float(std::max(height, 1));
     SurfaceDrawParams params;
     params.view = camera.view();
@@ -39,7 +40,7 @@ DrawLevel SceneRenderer::draw(const OrbitCamera& camera, int width, int height, 
     // The level of detail N's grid asks for; a preview draws all of its own
     // (coarser) grid, which the next evaluate() follows.
     lastDraw_ = style.exact ? DrawLevel{level_, level_, 0.0f}
-                            : chooseDrawLevel(level_, longestPatchEdgePixels(net_, params.projection * params.view, width, height),
+                            : chooseDrawLevel(level_, longestPatchEdgePixels(net, params.projection * params.view, width, height),
                                               style.drawEdgePixels);
     params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
     params.light = style.light;

@@ -5,6 +5,7 @@
 #include "engine/bump_image.h"
 #include "engine/control_net.h"
 #include "engine/draw_level.h"
+#include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/shading.h"
 #include "passes/evaluate_pass.h"
@@ -12,6 +13,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <string>
 
 namespace donut {
@@ -40,21 +42,23 @@ class SceneRenderer {
 public:
     explicit SceneRenderer(const SceneRendererDesc& desc);
 
-    // Re-evaluates only when the net or the level changed; returns whether it
-    // dispatched. Throws donut::Error for a level the GPU refuses, keeping
+    // Re-evaluates only when the net's revision (engine/net_revision.h) or
+    // the level changed; returns whether it dispatched. A caller without an
+    // editor hands nextNetRevision() for a net it has not evaluated. Throws donut::Error for a level the GPU refuses, keeping
     // the previous surface. A `previewLevel` below `level` (the editor passes
     // the drawn level while a drag or nudge runs) evaluates only that many
     // vertices per patch edge, into a pass of its own, and draws all of them:
     // an edit at N = 725 costs what one at N = 17 does, and the full level is
     // evaluated again when the edit ends.
-    bool evaluate(const ControlNet& net, int level, int previewLevel = 0);
+    bool evaluate(const ControlNet& net, int level, std::uint64_t revision, int previewLevel = 0);
     bool previewing() const { return previewing_; }
     int previewLevel() const { return previewing_ ? preview_.grid().level : 0; }
     // Wall clock of the last dispatch to its end (glFinish), ms.
     double evaluationMilliseconds() const { return evaluationMs_; }
     // Into the bound framebuffer of width x height pixels (depth test on);
-    // clears nothing. Returns the level it drew.
-    DrawLevel draw(const OrbitCamera& camera, int width, int height, const SceneStyle& style);
+    // clears nothing. `net` is the one evaluated last, for the level of
+    // detail. Returns the level it drew.
+    DrawLevel draw(const ControlNet& net, const OrbitCamera& camera, int width, int height, const SceneStyle& style);
 
     int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
     std::size_t vertexCount() const { return drawnPass().grid().vertexCount(); }  // evaluated
@@ -73,7 +77,6 @@ private:
     SurfacePass surface_;
     int level_ = 0;  // N
     bool previewing_ = false;
-    ControlNet net_ = ControlNet::defaultDonut();  // the evaluated one, for the level of detail
     float orientation_ = 1.0f;
     double evaluationMs_ = 0.0;
     DrawLevel lastDraw_;

@@ -70,3 +70,29 @@ TEST_CASE("editor renderer: a nudge at N = 257 is evaluated at the drawn level a
     INFO("undone: max " << undone.maxDifference << "/255, " << undone.fractionOver * 100.0 << "% of pixels over 24");
     CHECK(undone.fractionOver > 0.001);  // 0.25% when this was written
 }
+
+TEST_CASE("editor renderer: an unchanged net revision evaluates nothing and a new editor's net is evaluated",
+          "[editor][revision]") {
+    test::GlErrorGuard guard;
+    editor::EditorSettings settings;
+    settings.viewport = {width, height};
+    editor::Editor first(ControlNet::defaultDonut(), settings, test::glLog().logger);
+    Frame frame(first);
+    const Image before = frame.draw();
+    REQUIRE(frame.renderer.evaluationIncludesCompile());  // one evaluation so far
+    frame.draw();
+    CHECK(frame.renderer.evaluationIncludesCompile());  // same revision: no second one
+
+    // A second editor starts with a revision of its own: the renderer that
+    // drew the first one evaluates the second one's net (same size, one point moved).
+    ControlNet moved = ControlNet::defaultDonut();
+    moved.setPoint(5, moved.point(5) + glm::vec3(0.0f, 0.4f, 0.0f));
+    editor::Editor second(moved, settings, test::glLog().logger);
+    CHECK(second.netRevision() != first.netRevision());
+    frame.renderer.prepare(second);
+    CHECK_FALSE(frame.renderer.evaluationIncludesCompile());  // a second evaluation ran
+    frame.target.bind();
+    frame.renderer.draw(second);
+    const test::Comparison c = test::compare(before, frame.target.read(), 24);
+    CHECK(c.fractionOver > 0.001);
+}

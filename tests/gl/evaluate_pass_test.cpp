@@ -1,5 +1,6 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
+#include "engine/net_revision.h"
 #include "engine/sample_nets.h"
 #include "engine/surface_error.h"
 #include "gl_fixture.h"
@@ -37,6 +38,33 @@ TEST_CASE("evaluate pass: re-evaluates only when the net or the level changes", 
     const ControlNet other = randomNet(6, 9, 7);  // a new topology
     CHECK(pass.evaluate(other, 12));
     CHECK(maxErrorAgainstExact(other, pass.readBack()) < 1e-5);
+}
+
+TEST_CASE("evaluate pass: an unchanged revision dispatches nothing without looking at the net", "[evaluate]") {
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    ControlNet net = randomNet(12, 10, 3);  // big enough that one point's patches are not all
+    const std::uint64_t first = nextNetRevision();
+    CHECK(pass.evaluate(net, 9, first));
+    CHECK_FALSE(pass.evaluate(net, 9, first));
+    // The revision is the key: a net changed behind an unchanged revision is
+    // not re-evaluated (the editor bumps it with every change).
+    const ControlNet evaluated = net;
+    net.setPoint(5, glm::vec3(1.0f, 2.0f, 3.0f));
+    CHECK_FALSE(pass.evaluate(net, 9, first));
+    CHECK(maxErrorAgainstExact(evaluated, pass.readBack()) < 1e-5);
+    // A new revision finds the one moved point and re-evaluates its patches only.
+    CHECK(pass.evaluate(net, 9, nextNetRevision()));
+    CHECK(pass.lastDispatchedPatches() < net.patchCount());
+    CHECK(maxErrorAgainstExact(net, pass.readBack()) < 1e-5);
+    // A new level with the same revision still re-evaluates.
+    const std::uint64_t same = nextNetRevision();
+    CHECK_FALSE(pass.evaluate(net, 9, same));  // a new revision of an equal net: compared, nothing moved
+    CHECK(pass.evaluate(net, 12, same));
+    CHECK(pass.grid().level == 12);
+    // No revision (0) compares the nets every time.
+    CHECK_FALSE(pass.evaluate(net, 12, 0));
+    CHECK_FALSE(pass.evaluate(net, 12, 0));
 }
 
 TEST_CASE("evaluate pass: a level out of range is refused and the previous surface stays", "[evaluate]") {
