@@ -87,7 +87,7 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const auto context = openHeadless(o.common, log);
     const DrawTuning device = drawTuning();
     const int samples = o.samples.value_or(device.pictureSamples);
-    SceneRenderer scene({resolveShaderDir(o.common), &bump});
+    SceneRenderer scene({resolveShaderDir(o.common), &bump, device.drawEdgePixels});
     OffscreenTarget target({"render", width, height, samples});
     // The adaptive draw evaluates its own.
     if (!o.adaptivePixels) scene.evaluate(net, o.common.tessellation, nextNetRevision());
@@ -106,7 +106,6 @@ int runRender(const RenderOptions& o, const Logger& log) {
     style.bumpStrength = config.bump.strength;
     style.fill = !o.wireOnly;
     style.wireframe = o.wire || o.wireOnly;
-    style.drawEdgePixels = device.drawEdgePixels;
     style.exact = o.exact;
 
     target.bind();

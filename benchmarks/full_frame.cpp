@@ -21,8 +21,8 @@ void FullFrame::prepare(const ControlNet& net, int level) {
     params_ = SurfaceDrawParams{};
     params_.view = camera.view();
     params_.projection = camera.projection(aspect);
-    params_.bump = true;
-    params_.bumpStrength = RenderConfig{}.bump.strength;
+    params_.style.bump = true;
+    params_.style.bumpStrength = RenderConfig{}.bump.strength;
     params_.orientation = netOrientation(net);
     evaluate_.evaluate(net, level);
     frame();

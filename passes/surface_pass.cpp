@@ -73,16 +73,16 @@ void SurfacePass::ensureGridIndices(int level) {
 }
 
 void SurfacePass::upload(const SurfaceGrid& grid, const SurfaceDrawParams& p, int drawnLevel) const {
-    const float bumpStrength = p.bump && bumpSlopes_ ? p.bumpStrength : 0.0f;
+    const float bumpStrength = p.style.bump && bumpSlopes_ ? p.style.bumpStrength : 0.0f;
     const SurfaceBlock block{p.view,
                              p.projection,
-                             glm::vec4(p.light.direction, 0.0f),
-                             glm::vec4(p.light.ambient, 0.0f),
-                             glm::vec4(p.light.diffuse, 0.0f),
-                             glm::vec4(p.light.specular, 0.0f),
-                             glm::vec4(p.material.ambient, 0.0f),
-                             glm::vec4(p.material.diffuse, 0.0f),
-                             glm::vec4(p.material.specular, p.material.shininess),
+                             glm::vec4(p.style.light.direction, 0.0f),
+                             glm::vec4(p.style.light.ambient, 0.0f),
+                             glm::vec4(p.style.light.diffuse, 0.0f),
+                             glm::vec4(p.style.light.specular, 0.0f),
+                             glm::vec4(p.style.material.ambient, 0.0f),
+                             glm::vec4(p.style.material.diffuse, 0.0f),
+                             glm::vec4(p.style.material.specular, p.style.material.shininess),
                              glm::vec4(p.wireColour, 1.0f),
                              glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
                              glm::ivec4(drawnLevel, 0, 0, 0)};
@@ -106,20 +106,20 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
     glDepthFunc(GL_LEQUAL);
     // Triangles are wound so that t_u x t_v is their front; the orientation
     // says whether that is the outside.
-    if (params.cullBackFaces && params.fill) {
+    if (params.cullBackFaces && params.style.fill) {
         glEnable(GL_CULL_FACE);
         glCullFace(params.orientation >= 0.0f ? GL_BACK : GL_FRONT);
     }
     const GLsizei instances = GLsizei(grid.rows * grid.cols);
-    if (params.fill) {
-        glUniform1i(modeLocation_, int(params.shading));
+    if (params.style.fill) {
+        glUniform1i(modeLocation_, int(params.style.shading));
         // Push the fill back a little so wire lines on it win the depth test.
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
-    if (params.wireframe) {
+    if (params.style.wireframe) {
         glUniform1i(modeLocation_, modeFlatColour);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);

@@ -5,7 +5,7 @@
 // The drawn grid is the evaluated N x N one, or a sub-grid of it
 // (engine/draw_level.h). The pass's state goes to the GPU as one uniform block.
 #include "engine/bump_image.h"
-#include "engine/shading.h"
+#include "engine/scene_style.h"
 #include "engine/surface_grid.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
@@ -16,18 +16,12 @@
 
 namespace donut {
 
-enum class SurfaceShading { shaded = 0, normals = 1, patchId = 2 };
-
+// The style (its level-of-detail choice, `exact`, is the caller's: SceneRenderer)
+// and what the draw needs beyond it.
 struct SurfaceDrawParams {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
-    Light light;
-    Material material;
-    SurfaceShading shading = SurfaceShading::shaded;
-    bool bump = true;
-    float bumpStrength = 0.0f;
-    bool fill = true;        // the shaded surface
-    bool wireframe = false;  // grid lines, over the fill or alone
+    SceneStyle style;
     glm::vec3 wireColour{0.1f, 0.1f, 0.1f};
     float orientation = 1.0f;  // outwardOrientation() of the surface
     int drawnLevel = 0;        // 2 .. N vertices per drawn patch edge; 0 draws every evaluated vertex

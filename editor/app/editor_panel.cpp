@@ -101,23 +101,23 @@ void EditorPanel::drawDisplay(Editor& editor) {
     if (ImGui::SliderInt("N", &level, Editor::minLevel, editor.maxLevel(), "%d", ImGuiSliderFlags_AlwaysClamp))
         editor.setLevel(level);
     DisplaySettings& d = editor.display();
-    int style = int(d.style);
+    int style = int(surfaceStyle(d.surface));
     ImGui::RadioButton("shaded", &style, int(SurfaceStyle::shaded));
     ImGui::SameLine();
     ImGui::RadioButton("both", &style, int(SurfaceStyle::shadedWire));
     ImGui::SameLine();
     ImGui::RadioButton("wire", &style, int(SurfaceStyle::wire));
-    d.style = SurfaceStyle(style);
-    int shading = int(d.shading);
+    setSurfaceStyle(d.surface, SurfaceStyle(style));
+    int shading = int(d.surface.shading);
     ImGui::Combo("shading", &shading, "Phong\0normals\0patch id\0");
-    d.shading = DebugShading(shading);
-    ImGui::Checkbox("bump", &d.bump);
+    d.surface.shading = SurfaceShading(shading);
+    ImGui::Checkbox("bump", &d.surface.bump);
     ImGui::SameLine();
-    ImGui::SliderFloat("strength", &d.bumpStrength, 0.0f, 1.0f);
+    ImGui::SliderFloat("strength", &d.surface.bumpStrength, 0.0f, 1.0f);
     ImGui::Checkbox("control net", &d.controlNet);
     ImGui::SameLine();
     ImGui::Checkbox("x-ray", &d.xray);
-    ImGui::Checkbox("draw every vertex", &d.exactDraw);
+    ImGui::Checkbox("draw every vertex", &d.surface.exact);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Off: triangles finer than the screen shows are merged (the evaluated N is kept for export)");
     ImGui::Checkbox("adaptive", &d.adaptive);
@@ -184,16 +184,16 @@ void EditorPanel::drawFile(Editor& editor) {
 void EditorPanel::drawLighting(Editor& editor) {
     if (!ImGui::CollapsingHeader("Light and material")) return;
     DisplaySettings& d = editor.display();
-    if (ImGui::DragFloat3("light direction (eye)", glm::value_ptr(d.light.direction), 0.01f, -1.0f, 1.0f) &&
-        glm::length(d.light.direction) > 1e-4f)
-        d.light.direction = glm::normalize(d.light.direction);
-    ImGui::ColorEdit3("light ambient", glm::value_ptr(d.light.ambient), ImGuiColorEditFlags_Float);
-    ImGui::ColorEdit3("light diffuse", glm::value_ptr(d.light.diffuse), ImGuiColorEditFlags_Float);
-    ImGui::ColorEdit3("light specular", glm::value_ptr(d.light.specular), ImGuiColorEditFlags_Float);
-    ImGui::ColorEdit3("ambient", glm::value_ptr(d.material.ambient), ImGuiColorEditFlags_Float);
-    ImGui::ColorEdit3("diffuse", glm::value_ptr(d.material.diffuse), ImGuiColorEditFlags_Float);
-    ImGui::ColorEdit3("specular", glm::value_ptr(d.material.specular), ImGuiColorEditFlags_Float);
-    ImGui::SliderFloat("shininess", &d.material.shininess, 1.0f, 256.0f);
+    if (ImGui::DragFloat3("light direction (eye)", glm::value_ptr(d.surface.light.direction), 0.01f, -1.0f, 1.0f) &&
+        glm::length(d.surface.light.direction) > 1e-4f)
+        d.surface.light.direction = glm::normalize(d.surface.light.direction);
+    ImGui::ColorEdit3("light ambient", glm::value_ptr(d.surface.light.ambient), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("light diffuse", glm::value_ptr(d.surface.light.diffuse), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("light specular", glm::value_ptr(d.surface.light.specular), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("ambient", glm::value_ptr(d.surface.material.ambient), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("diffuse", glm::value_ptr(d.surface.material.diffuse), ImGuiColorEditFlags_Float);
+    ImGui::ColorEdit3("specular", glm::value_ptr(d.surface.material.specular), ImGuiColorEditFlags_Float);
+    ImGui::SliderFloat("shininess", &d.surface.material.shininess, 1.0f, 256.0f);
     if (ImGui::Button("Reset light and material")) editor.resetLightAndMaterial();
 }
 

@@ -9,22 +9,9 @@
 
 namespace donut::editor {
 
-namespace {
-
-SurfaceShading toSurfaceShading(DebugShading shading) {
-    switch (shading) {
-        case DebugShading::normals: return SurfaceShading::normals;
-        case DebugShading::patchId: return SurfaceShading::patchId;
-        case DebugShading::phong: break;
-    }
-    return SurfaceShading::shaded;
-}
-
-}  // namespace
-
 EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
-    : shaderDir_(desc.shaderDir), scene_({desc.shaderDir, desc.bump}), overlay_({desc.shaderDir}),
-      background_(desc.background), drawEdgePixels_(desc.drawEdgePixels) {}
+    : shaderDir_(desc.shaderDir), scene_({desc.shaderDir, desc.bump, desc.drawEdgePixels}),
+      overlay_({desc.shaderDir}), background_(desc.background) {}
 
 void EditorRenderer::prepare(Editor& editor) {
     const ControlNet& net = editor.net();
@@ -34,7 +21,7 @@ void EditorRenderer::prepare(Editor& editor) {
         // While a drag or nudge runs, only what the draw uses (SceneRenderer).
         const bool editing = editor.grabbing() || editor.nudging();
         const DrawLevel& drawn = scene_.lastDraw();
-        const int preview = editing && !editor.display().exactDraw && drawn.coarsened() ? drawn.drawn : 0;
+        const int preview = editing && !editor.display().surface.exact && drawn.coarsened() ? drawn.drawn : 0;
         if (scene_.evaluate(net, editor.level(), editor.netRevision(), preview)) ++evaluations_;
         evaluatedLevel_ = editor.level();
     } catch (const Error& e) {
@@ -47,19 +34,9 @@ void EditorRenderer::draw(const Editor& editor) {
     const DisplaySettings& d = editor.display();
     const Viewport& vp = editor.viewport();
     clearFrame(background_);
-    SceneStyle style;
-    style.shading = toSurfaceShading(d.shading);
-    style.bump = d.bump;
-    style.bumpStrength = d.bumpStrength;
-    style.fill = d.style != SurfaceStyle::wire;
-    style.wireframe = d.style != SurfaceStyle::shaded;
-    style.light = d.light;
-    style.material = d.material;
-    style.drawEdgePixels = drawEdgePixels_;
-    style.exact = d.exactDraw;
     adaptiveDrawn_ = d.adaptive;
     if (d.adaptive) drawAdaptive(editor);
-    else scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, style);
+    else scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, d.surface);
     if (!d.controlNet) return;
     OverlayDrawParams overlay;
     overlay.view = editor.camera().view();
@@ -86,7 +63,7 @@ void EditorRenderer::drawAdaptive(const Editor& editor) {
     AdaptiveDrawParams params;
     params.view = adaptiveKey_.view;
     params.projection = adaptiveKey_.projection;
-    params.colour = glm::vec4(d.material.diffuse, 1.0f);
+    params.colour = glm::vec4(d.surface.material.diffuse, 1.0f);
     adaptive_->draw(params);
 }
 

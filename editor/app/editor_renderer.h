@@ -71,7 +71,6 @@ private:
     SceneRenderer scene_;
     OverlayPass overlay_;
     glm::vec3 background_;
-    float drawEdgePixels_;
     int evaluations_ = 0;
     int evaluatedLevel_ = 0;
 };

@@ -4,11 +4,21 @@ namespace donut::editor {
 
 DisplaySettings DisplaySettings::fromConfig(const RenderConfig& config) {
     DisplaySettings d;
-    d.bump = config.bump.enabled;
-    d.bumpStrength = config.bump.strength;
-    d.light = config.light;
-    d.material = config.material;
+    d.surface.bump = config.bump.enabled;
+    d.surface.bumpStrength = config.bump.strength;
+    d.surface.light = config.light;
+    d.surface.material = config.material;
     return d;
+}
+
+SurfaceStyle surfaceStyle(const SceneStyle& style) {
+    if (!style.fill) return SurfaceStyle::wire;
+    return style.wireframe ? SurfaceStyle::shadedWire : SurfaceStyle::shaded;
+}
+
+void setSurfaceStyle(SceneStyle& style, SurfaceStyle surface) {
+    style.fill = surface != SurfaceStyle::wire;
+    style.wireframe = surface != SurfaceStyle::shaded;
 }
 
 const char* toString(SurfaceStyle style) {

@@ -1,34 +1,31 @@
 #pragma once
-// What the user sees and can switch: surface style, debug shading, bump,
-// the control net overlay, light and material. Plain data; the GL side
-// reads it each frame.
+// What the user sees and can switch: the surface's style (shading, bump,
+// fill and wireframe, light, material, draw every vertex: the SceneStyle
+// SceneRenderer draws), the control net overlay and adaptive tessellation.
+// Plain data; the GL side reads it each frame.
 #include "engine/render_config.h"
-#include "engine/shading.h"
+#include "engine/scene_style.h"
 
 namespace donut::editor {
 
+// The panel's and the W key's view of SceneStyle's fill and wireframe.
 enum class SurfaceStyle { shaded, shadedWire, wire };
-enum class DebugShading { phong, normals, patchId };
 
 struct DisplaySettings {
-    SurfaceStyle style = SurfaceStyle::shaded;
-    DebugShading shading = DebugShading::phong;
-    bool bump = true;
-    float bumpStrength = 0.15f;
+    SceneStyle surface;
     bool controlNet = true;
     bool xray = false;  // overlay drawn through the surface, and hidden points pickable
-    bool exactDraw = false;  // draw every evaluated vertex, not the level of detail (engine/draw_level.h)
     // Adaptive tessellation (docs/adaptive.md): per-patch levels for this
     // screen tolerance, instead of N; drawn lit by the headlight only.
     bool adaptive = false;
     float adaptivePixels = 0.5f;
-    Light light;
-    Material material;
 
     // The config's light, material and bump settings (what "reset" returns to).
     static DisplaySettings fromConfig(const RenderConfig& config);
 };
 
+SurfaceStyle surfaceStyle(const SceneStyle& style);
+void setSurfaceStyle(SceneStyle& style, SurfaceStyle surface);
 const char* toString(SurfaceStyle style);
 SurfaceStyle nextStyle(SurfaceStyle style);  // shaded -> shaded + wire -> wire -> shaded
 

@@ -55,7 +55,7 @@ const char* toString(AxisLock lock) {
 Editor::Editor(ControlNet net, EditorSettings settings, const Logger& log)
     : log_(log), settings_(std::move(settings)), net_(std::move(net)), level_(settings_.level),
       display_(DisplaySettings::fromConfig(settings_.config)) {
-    display_.exactDraw = settings_.exactDraw;
+    display_.surface.exact = settings_.exactDraw;
     setMaxLevel(settings_.maxLevel);
     setLevel(settings_.level);
     frameCamera();
@@ -429,10 +429,10 @@ void Editor::levelRefused(int kept, const std::string& reason) {
 
 void Editor::resetLightAndMaterial() {
     const DisplaySettings defaults = DisplaySettings::fromConfig(settings_.config);
-    display_.light = defaults.light;
-    display_.material = defaults.material;
-    display_.bump = defaults.bump;
-    display_.bumpStrength = defaults.bumpStrength;
+    display_.surface.light = defaults.surface.light;
+    display_.surface.material = defaults.surface.material;
+    display_.surface.bump = defaults.surface.bump;
+    display_.surface.bumpStrength = defaults.surface.bumpStrength;
 }
 
 void Editor::frameCamera() {

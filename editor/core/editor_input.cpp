@@ -85,8 +85,9 @@ void EditorInput::applyCommands(const input::InputSystem& input, Editor& editor)
     if (input.triggered(a::kTessUp)) editor.levelUp();
     if (input.triggered(a::kTessDown)) editor.levelDown();
     DisplaySettings& display = editor.display();
-    if (input.triggered(a::kToggleBump)) display.bump = !display.bump;
-    if (input.triggered(a::kToggleWireframe)) display.style = nextStyle(display.style);
+    if (input.triggered(a::kToggleBump)) display.surface.bump = !display.surface.bump;
+    if (input.triggered(a::kToggleWireframe))
+        setSurfaceStyle(display.surface, nextStyle(surfaceStyle(display.surface)));
     if (input.triggered(a::kToggleControlNet)) display.controlNet = !display.controlNet;
     if (input.triggered(a::kToggleAdaptive)) display.adaptive = !display.adaptive;
     if (input.triggered(a::kUndo)) editor.undo();

@@ -8,7 +8,8 @@
 namespace donut {
 
 SceneRenderer::SceneRenderer(const SceneRendererDesc& desc)
-    : evaluate_({desc.shaderDir}), preview_({desc.shaderDir}), surface_({desc.shaderDir}) {
+    : evaluate_({desc.shaderDir}), preview_({desc.shaderDir}), surface_({desc.shaderDir}),
+      drawEdgePixels_(desc.drawEdgePixels) {
     surface_.setBumpMap(desc.bump);
 }
 
@@ -41,15 +42,9 @@ DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, 
     // (coarser) grid, which the next evaluate() follows.
     lastDraw_ = style.exact ? DrawLevel{level_, level_, 0.0f}
                             : chooseDrawLevel(level_, longestPatchEdgePixels(net, params.projection * params.view, width, height),
-                                              style.drawEdgePixels);
+                                              drawEdgePixels_);
     params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
-    params.light = style.light;
-    params.material = style.material;
-    params.shading = style.shading;
-    params.bump = style.bump && surface_.hasBumpMap();
-    params.bumpStrength = style.bumpStrength;
-    params.fill = style.fill;
-    params.wireframe = style.wireframe;
+    params.style = style;
     params.wireColour = wireColour(style.fill);
     params.orientation = orientation_;
     const EvaluatePass& drawn = drawnPass();

@@ -7,7 +7,7 @@
 #include "engine/draw_level.h"
 #include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
-#include "engine/shading.h"
+#include "engine/scene_style.h"
 #include "passes/evaluate_pass.h"
 #include "passes/surface_pass.h"
 
@@ -18,24 +18,13 @@
 
 namespace donut {
 
-struct SceneStyle {
-    SurfaceShading shading = SurfaceShading::shaded;
-    bool bump = true;
-    float bumpStrength = 0.15f;
-    bool fill = true;
-    bool wireframe = false;
-    Light light;
-    Material material;
-    // The draw's level of detail (engine/draw_level.h): drawn edges of at most
-    // about this many pixels (DrawTuning::drawEdgePixels); `exact` draws
-    // every evaluated vertex.
-    float drawEdgePixels = 2.0f;
-    bool exact = false;
-};
-
 struct SceneRendererDesc {
     std::string shaderDir;
     const HeightField* bump = nullptr;  // empty or nullptr: no bump
+    // The draw's level of detail (engine/draw_level.h): drawn edges of at most
+    // about this many pixels (DrawTuning::drawEdgePixels), unless the style
+    // is `exact`.
+    float drawEdgePixels = 2.0f;
 };
 
 class SceneRenderer {
@@ -77,6 +66,7 @@ private:
     SurfacePass surface_;
     int level_ = 0;  // N
     bool previewing_ = false;
+    float drawEdgePixels_;
     float orientation_ = 1.0f;
     double evaluationMs_ = 0.0;
     DrawLevel lastDraw_;

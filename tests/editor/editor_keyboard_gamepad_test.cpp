@@ -121,3 +121,22 @@ TEST_CASE("A toggles adaptive tessellation and leaves the net and N alone") {
     CHECK(d.editor.level() == level);
     CHECK(d.editor.history().undoCount() == 0);
 }
+
+TEST_CASE("W cycles the surface through shaded then shaded with wireframe then wireframe and B toggles bump") {
+    EditorDriver d;
+    const SceneStyle& surface = d.editor.display().surface;
+    REQUIRE(editor::surfaceStyle(surface) == editor::SurfaceStyle::shaded);
+    REQUIRE((surface.fill && !surface.wireframe));
+    d.tap("w");
+    CHECK(editor::surfaceStyle(surface) == editor::SurfaceStyle::shadedWire);
+    CHECK((surface.fill && surface.wireframe));
+    d.tap("w");
+    CHECK(editor::surfaceStyle(surface) == editor::SurfaceStyle::wire);
+    CHECK((!surface.fill && surface.wireframe));
+    d.tap("w");
+    CHECK(editor::surfaceStyle(surface) == editor::SurfaceStyle::shaded);
+    const bool bump = surface.bump;
+    d.tap("b");
+    CHECK(surface.bump != bump);
+    CHECK(d.editor.history().undoCount() == 0);
+}

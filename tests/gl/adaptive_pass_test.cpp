@@ -93,7 +93,7 @@ TEST_CASE("adaptive pass: a flat coloured adaptive render has no crack", "[adapt
     SECTION("the default donut at its levels for 1e-2, back faces culled") {
         scene.level = 129;
         auto exact = scene.params(false);
-        exact.shading = SurfaceShading::normals;  // never black on the surface
+        exact.style.shading = SurfaceShading::normals;  // never black on the surface
         const Image reference = scene.render(exact);
         const AdaptiveLevels levels = chooseAdaptive(scene.net, 1e-2).tessellation.levels;
         const Image adaptive = renderAdaptive(scene, pass, levels, true);
@@ -106,7 +106,7 @@ TEST_CASE("adaptive pass: a flat coloured adaptive render has no crack", "[adapt
         scene.camera = OrbitCamera::framing(surfaceBounds(scene.net), 20.0f, 30.0f, 40.0f, 200.0f / 150.0f);
         scene.level = 65;
         auto exact = scene.params(false);
-        exact.shading = SurfaceShading::normals;
+        exact.style.shading = SurfaceShading::normals;
         exact.cullBackFaces = false;
         const Image reference = scene.render(exact);
         for (unsigned seed : {1u, 2u, 3u}) {

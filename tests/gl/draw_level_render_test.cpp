@@ -38,7 +38,7 @@ TEST_CASE("draw level: coarse drawn grids of random nets have no cracks", "[draw
     scene.camera = OrbitCamera::framing(surfaceBounds(scene.net), 20.0f, 30.0f, 40.0f, 200.0f / 150.0f);
     scene.level = 65;
     auto params = scene.params(false);
-    params.shading = SurfaceShading::normals;  // never black on the surface
+    params.style.shading = SurfaceShading::normals;  // never black on the surface
     params.cullBackFaces = false;              // a random net folds: its back faces show
     const Image exact = scene.render(params);
     // Coarse enough to need the shared seams, fine enough that the surface
@@ -52,7 +52,7 @@ TEST_CASE("draw level: coarse drawn grids of random nets have no cracks", "[draw
     // background where the first one was.
     scene.camera.orbit(40.0f, 0.0f);
     auto turned = scene.params(false);
-    turned.shading = SurfaceShading::normals;
+    turned.style.shading = SurfaceShading::normals;
     turned.cullBackFaces = false;
     CHECK(cracks(exact, scene.render(turned)) > 0);
 }

@@ -60,7 +60,7 @@ TEST_CASE("golden: wireframe over the unbumped surface, from above", "[golden]")
     test::RenderScene scene(45.0f, 70.0f);
     scene.level = 9;
     auto params = scene.params(false);
-    params.wireframe = true;
+    params.style.wireframe = true;
     checkGolden("donut_wire", scene.render(params));
 }
 
@@ -69,7 +69,7 @@ TEST_CASE("golden: patch-id debug shading of an edited net", "[golden]") {
     test::RenderScene scene(-60.0f, 25.0f);
     scene.net.setPoint(6, scene.net.point(6) + glm::vec3(0.0f, 0.0f, 3.0f));
     auto params = scene.params(false);
-    params.shading = SurfaceShading::patchId;
+    params.style.shading = SurfaceShading::patchId;
     checkGolden("donut_patches", scene.render(params));
 }
 
@@ -80,7 +80,7 @@ TEST_CASE("golden: a changed image is caught and written out for a person", "[go
     test::RenderScene scene;
     auto params = scene.params(false);
     const Image a = scene.render(params);
-    params.light.diffuse = glm::vec3(0.7f);
+    params.style.light.diffuse = glm::vec3(0.7f);
     const Image b = scene.render(params);
     const Comparison c = compare(a, b, 24);
     CHECK(c.meanDifference > 0.5);

@@ -32,10 +32,10 @@ struct RenderScene {
         SurfaceDrawParams p;
         p.view = camera.view();
         p.projection = camera.projection(float(width) / float(height));
-        p.light = config.light;
-        p.material = config.material;
-        p.bump = bump;
-        p.bumpStrength = strength;
+        p.style.light = config.light;
+        p.style.material = config.material;
+        p.style.bump = bump;
+        p.style.bumpStrength = strength;
         p.orientation = netOrientation(net);
         return p;
     }

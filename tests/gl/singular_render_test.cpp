@@ -78,7 +78,7 @@ TEST_CASE("render: pinched and collapsed nets at 1e-19 to 1e17 have no black, Na
                             << shaded.firstBad.x << ", " << shaded.firstBad.y << ")");
             CHECK(shaded.surface > 500);
             CHECK(shaded.bad == 0);
-            params.shading = SurfaceShading::normals;
+            params.style.shading = SurfaceShading::normals;
             const PixelCounts normals = count(renderOn(scene, params), [](const std::uint8_t* p) {
                 const glm::vec3 n = glm::vec3(p[0], p[1], p[2]) / 127.5f - 1.0f;
                 return std::abs(glm::length(n) - 1.0f) > 0.03f;

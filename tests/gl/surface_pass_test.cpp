@@ -148,7 +148,7 @@ TEST_CASE("render: the shader's perturbed normal equals formula (4) on the CPU",
     const float strength = 2.0f;  // |N| = |t_u x t_v| is ~20 here: tilts of ~0.3
     scene.surface.setBumpMap(&field);
     auto params = scene.params(true, strength);
-    params.shading = SurfaceShading::normals;  // colour = N' * 0.5 + 0.5
+    params.style.shading = SurfaceShading::normals;  // colour = N' * 0.5 + 0.5
     const Image image = scene.render(params);
     const ReferenceRenderer bumped(scene.net, withBump(scene.config, true, strength), &field);
     const ReferenceRenderer flat(scene.net, withBump(scene.config, false, 0.0f), nullptr);
