@@ -41,7 +41,6 @@ public:
     // nullptr (or an empty field) draws without bump. Takes the slopes once
     // (engine/bump_gradient.h): the shader samples those.
     void setBumpMap(const HeightField* field);
-    bool hasBumpMap() const { return bool(bumpSlopes_); }
 
     // Draws into the bound framebuffer with depth test on.
     void draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, const SurfaceDrawParams& params);

@@ -33,8 +33,9 @@ public:
 
     // Re-evaluates only when the net's revision (engine/net_revision.h) or
     // the level changed; returns whether it dispatched. A caller without an
-    // editor hands nextNetRevision() for a net it has not evaluated. Throws donut::Error for a level the GPU refuses, keeping
-    // the previous surface. A `previewLevel` below `level` (the editor passes
+    // editor hands nextNetRevision() for a net it has not evaluated. Throws
+    // donut::Error for a level the GPU refuses, keeping the previous
+    // surface. A `previewLevel` below `level` (the editor passes
     // the drawn level while a drag or nudge runs) evaluates only that many
     // vertices per patch edge, into a pass of its own, and draws all of them:
     // an edit at N = 725 costs what one at N = 17 does, and the full level is
