@@ -3,6 +3,7 @@
 #include "engine/bump_image.h"
 #include "engine/error.h"
 #include "engine/image.h"
+#include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "editor/scene/scene_renderer.h"
@@ -86,9 +87,10 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const auto context = openHeadless(o.common, log);
     const DrawTuning device = drawTuning();
     const int samples = o.samples.value_or(device.pictureSamples);
-    SceneRenderer scene({resolveShaderDir(o.common), &bump});
+    SceneRenderer scene({resolveShaderDir(o.common), &bump, device.drawEdgePixels});
     OffscreenTarget target({"render", width, height, samples});
-    if (!o.adaptivePixels) scene.evaluate(net, o.common.tessellation);  // the adaptive draw evaluates its own
+    // The adaptive draw evaluates its own.
+    if (!o.adaptivePixels) scene.evaluate(net, o.common.tessellation, nextNetRevision());
 
     const float aspect = float(width) / float(height);
     OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), o.yaw.value_or(config.camera.yawDegrees),
@@ -104,7 +106,6 @@ int runRender(const RenderOptions& o, const Logger& log) {
     style.bumpStrength = config.bump.strength;
     style.fill = !o.wireOnly;
     style.wireframe = o.wire || o.wireOnly;
-    style.drawEdgePixels = device.drawEdgePixels;
     style.exact = o.exact;
 
     target.bind();
@@ -112,7 +113,7 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const std::string drawn = o.adaptivePixels
                                   ? drawAdaptive(net, camera, width, height, *o.adaptivePixels, config,
                                                  resolveShaderDir(o.common))
-                                  : describeDrawLevel(scene.draw(camera, width, height, style));
+                                  : describeDrawLevel(scene.draw(net, camera, width, height, style));
     const Image image = target.read();
     writePng(o.out, image);
     log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height, drawn,

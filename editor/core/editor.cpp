@@ -55,7 +55,7 @@ const char* toString(AxisLock lock) {
 Editor::Editor(ControlNet net, EditorSettings settings, const Logger& log)
     : log_(log), settings_(std::move(settings)), net_(std::move(net)), level_(settings_.level),
       display_(DisplaySettings::fromConfig(settings_.config)) {
-    display_.exactDraw = settings_.exactDraw;
+    display_.surface.exact = settings_.exactDraw;
     setMaxLevel(settings_.maxLevel);
     setLevel(settings_.level);
     frameCamera();
@@ -155,7 +155,7 @@ bool Editor::movePoint(int point, const glm::vec3& delta) {
         return false;
     }
     net_ = std::move(moved);
-    ++netRevision_;
+    netRevision_ = nextNetRevision();
     return true;
 }
 
@@ -257,7 +257,7 @@ void Editor::cancelGrab() {
     if (!grab_) return;
     if (grab_->moved) {
         net_ = std::move(grab_->before);
-        ++netRevision_;
+        netRevision_ = nextNetRevision();
     }
     grab_.reset();
     say(LogLevel::info, "move canceled");
@@ -327,7 +327,7 @@ bool Editor::setSymmetric(bool on) {
 }
 
 void Editor::netReplaced() {
-    ++netRevision_;
+    netRevision_ = nextNetRevision();
     ++editRevision_;
     if (selected_ && *selected_ >= net_.pointCount()) selected_.reset();
     hovered_.reset();
@@ -429,10 +429,10 @@ void Editor::levelRefused(int kept, const std::string& reason) {
 
 void Editor::resetLightAndMaterial() {
     const DisplaySettings defaults = DisplaySettings::fromConfig(settings_.config);
-    display_.light = defaults.light;
-    display_.material = defaults.material;
-    display_.bump = defaults.bump;
-    display_.bumpStrength = defaults.bumpStrength;
+    display_.surface.light = defaults.surface.light;
+    display_.surface.material = defaults.surface.material;
+    display_.surface.bump = defaults.surface.bump;
+    display_.surface.bumpStrength = defaults.surface.bumpStrength;
 }
 
 void Editor::frameCamera() {
