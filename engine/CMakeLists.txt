@@ -1,5 +1,5 @@
 # The engine core: control net, B-spline maths, files, meshes, CPU evaluators.
-# No GL. Installed as donut::engine (cmake/DonutInstall.cmake).
+# No GL. Installed as donut::engine (cmake/DonutPackage.cmake).
 find_package(Git QUIET)
 set(DONUT_GIT_DESCRIBE "")
 if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
