@@ -1,7 +1,7 @@
 #pragma once
 // The normal rule, at any scale the net rule allows (docs/nets.md). No GL in
-// here. shaders/robust_normal.glsl mirrors unitOrZero and the cross
-// directions line for line; its fallback at singular points is the fragment
+// here. shaders/robust_normal.glsl mirrors unitOrZero and unitCrossDirection
+// line for line; its fallback at singular points is the fragment
 // shader's own (said there).
 //
 // The normal is the direction of t_u x t_v. Written out, the cross product

@@ -26,5 +26,3 @@ vec3 unitCrossDirection(vec3 unitA, vec3 unitB) {
     float sine2 = dot(c, c);
     return sine2 > minNormalSine * minNormalSine ? c / sqrt(sine2) : vec3(0.0);
 }
-
-vec3 crossDirection(vec3 a, vec3 b) { return unitCrossDirection(unitOrZero(a), unitOrZero(b)); }

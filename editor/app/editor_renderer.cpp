@@ -2,10 +2,8 @@
 
 #include "engine/adaptive_screen.h"
 #include "engine/error.h"
-#include "engine/surface_mesh.h"
 
 #include <fmt/format.h>
-
 
 namespace donut::editor {
 
@@ -56,7 +54,8 @@ void EditorRenderer::drawAdaptive(const Editor& editor) {
     if (!(key == adaptiveKey_)) {
         adaptiveLevels_ =
             screenLevels(editor.net(), key.view, key.projection, key.height, key.pixels, camera.nearPlane());
-        adaptive_->evaluate(editor.net(), adaptiveLevels_, netOrientation(editor.net()));
+        // prepare() evaluated this net: its orientation is the scene's, not recomputed per camera move.
+        adaptive_->evaluate(editor.net(), adaptiveLevels_, scene_.orientation());
         adaptiveKey_ = std::move(key);
         adaptivePixels_ = d.adaptivePixels;
     }

@@ -42,6 +42,7 @@ public:
     // evaluated again when the edit ends.
     bool evaluate(const ControlNet& net, int level, std::uint64_t revision, int previewLevel = 0);
     bool previewing() const { return previewing_; }
+    float orientation() const { return orientation_; }  // of the last evaluated net (netOrientation)
     int previewLevel() const { return previewing_ ? preview_.grid().level : 0; }
     // Wall clock of the last dispatch to its end (glFinish), ms.
     double evaluationMilliseconds() const { return evaluationMs_; }
