@@ -7,9 +7,7 @@
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "editor/scene/scene_renderer.h"
-#include "engine/adaptive_screen.h"
 #include "engine/surface_mesh.h"
-#include "passes/adaptive_pass.h"
 #include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
 
@@ -40,22 +38,14 @@ struct RenderOptions {
     std::optional<float> adaptivePixels;  // the adaptive mesh, levels from this screen tolerance
 };
 
-// `--adaptive PX`: the adaptive mesh on the GPU (passes/adaptive_pass.h) at
-// the levels the camera needs for PX pixels, lit by the headlight in the
-// material's diffuse colour (the adaptive draw has no bump or Phong yet).
-std::string drawAdaptive(const ControlNet& net, const OrbitCamera& camera, int width, int height, float pixels,
-                         const RenderConfig& config, const std::string& shaderDir) {
-    const glm::mat4 projection = camera.projection(float(width) / float(height));
-    const AdaptiveLevels levels = screenLevels(net, camera.view(), projection, height, pixels, camera.nearPlane());
-    AdaptivePass pass({shaderDir});
-    pass.evaluate(net, levels, netOrientation(net));
-    AdaptiveDrawParams params;
-    params.view = camera.view();
-    params.projection = projection;
-    params.colour = glm::vec4(config.material.diffuse, 1.0f);
-    pass.draw(params);
-    return fmt::format("adaptive at {} px: levels {} .. {}, {} triangles", pixels, levels.minLevel(), levels.maxLevel(),
-                       pass.triangleCount());
+// `--adaptive PX`: the adaptive mesh (docs/adaptive.md) at the levels the
+// GPU chooses for PX pixels from this camera, shaded as the grid is.
+std::string drawAdaptive(SceneRenderer& scene, const ControlNet& net, const OrbitCamera& camera, int width, int height,
+                         const SceneStyle& style, float pixels) {
+    scene.drawAdaptive(net, nextNetRevision(), camera, width, height, style, pixels);
+    const AdaptiveStats stats = scene.adaptiveStats();
+    return fmt::format("adaptive at {} px: levels {} .. {}, {} triangles", pixels, stats.lowestLevel,
+                       stats.highestLevel, stats.triangles);
 }
 
 void parseSize(const std::string& text, int& width, int& height) {
@@ -110,14 +100,12 @@ int runRender(const RenderOptions& o, const Logger& log) {
 
     target.bind();
     clearFrame(config.background);
-    const std::string drawn = o.adaptivePixels
-                                  ? drawAdaptive(net, camera, width, height, *o.adaptivePixels, config,
-                                                 resolveShaderDir(o.common))
-                                  : describeDrawLevel(scene.draw(net, camera, width, height, style));
+    const std::string drawn = o.adaptivePixels ? drawAdaptive(scene, net, camera, width, height, style, *o.adaptivePixels)
+                                               : describeDrawLevel(scene.draw(net, camera, width, height, style));
     const Image image = target.read();
     writePng(o.out, image);
     log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height, drawn,
-                         style.bump && !o.adaptivePixels ? "bump on" : "bump off", samples, context->info().renderer));
+                         style.bump ? "bump on" : "bump off", samples, context->info().renderer));
     return 0;
 }
 

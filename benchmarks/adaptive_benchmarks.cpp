@@ -13,14 +13,6 @@
 
 namespace donut::bench {
 
-namespace {
-
-struct AdaptiveCase {
-    std::string name;
-    ControlNet net;
-    double tolerance;
-};
-
 const std::vector<AdaptiveCase>& adaptiveCases() {
     static const std::vector<AdaptiveCase> cases = {{"default_4x4", ControlNet::defaultDonut(), 1e-3},
                                                     {"wobbly_16x16", wobblyTorus(16, 16), 1e-3},
@@ -28,15 +20,8 @@ const std::vector<AdaptiveCase>& adaptiveCases() {
     return cases;
 }
 
-// The levels and the uniform level of a case, chosen once per run.
-struct Choice {
-    AdaptiveLevels levels;
-    double deviation = 0.0;
-    int uniformLevel = 0;
-};
-
-const Choice& choiceFor(const AdaptiveCase& c) {
-    static std::map<std::string, Choice> chosen;
+const AdaptiveCaseChoice& choiceFor(const AdaptiveCase& c) {
+    static std::map<std::string, AdaptiveCaseChoice> chosen;
     auto [it, inserted] = chosen.try_emplace(c.name);
     if (inserted) {
         const AdaptiveChoice adaptive = chooseAdaptive(c.net, c.tolerance);
@@ -45,6 +30,8 @@ const Choice& choiceFor(const AdaptiveCase& c) {
     }
     return it->second;
 }
+
+namespace {
 
 void count(benchmark::State& state, std::size_t triangles, int minLevel, int maxLevel, double deviation, int uniform) {
     state.counters["triangles"] = double(triangles);
@@ -55,7 +42,7 @@ void count(benchmark::State& state, std::size_t triangles, int minLevel, int max
 }
 
 void benchAdaptive(benchmark::State& state, const AdaptiveCase& c, const std::string& row) {
-    const Choice& choice = choiceFor(c);
+    const AdaptiveCaseChoice& choice = choiceFor(c);
     if (choice.uniformLevel == 0) return state.SkipWithError("skipped: no uniform level meets the tolerance");
     const int n = choice.uniformLevel;
     const std::size_t uniformTriangles = std::size_t(c.net.patchCount()) * 2 * std::size_t(n - 1) * std::size_t(n - 1);
@@ -95,10 +82,13 @@ void registerAdaptiveBenchmarks() {
                                          })
                 ->UseManualTime()
                 ->Unit(benchmark::kMillisecond);
+    registerAdaptiveGpuBenchmarks();
     benchmark::AddCustomContext(
         "adaptive",
         "adaptive/*: adaptive tessellation (docs/adaptive.md) against the coarsest uniform level meeting the "
-        "same deviation D, on one CPU thread; triangles, level range, sampled deviation, uniform_N");
+        "same deviation D, on one CPU thread (adaptive/gpu_*: on the GPU, glFinish timed); triangles, level range, "
+        "sampled deviation, uniform_N; adaptive/screen_orbit: the editor's adaptive frame (GPU-chosen levels) while "
+        "orbiting");
 }
 
 }  // namespace donut::bench

@@ -10,13 +10,25 @@
 
 namespace donut {
 
-std::vector<double> screenTolerances(const ControlNet& net, const glm::mat4& view, const glm::mat4& projection,
-                                     int viewportHeight, float pixels, float nearPlane) {
+double tolerancePerDepth(const glm::mat4& projection, int viewportHeight, float pixels) {
     if (!(std::isfinite(pixels) && pixels > 0.0f))
         throw Error(fmt::format("adaptive pixel tolerance {} is not a positive number", pixels));
-    if (viewportHeight < 1 || !(projection[1][1] > 0.0f) || !(nearPlane > 0.0f))
+    if (viewportHeight < 1 || !(projection[1][1] > 0.0f))
         throw Error("adaptive levels: the viewport or projection has no size");
-    const double pixelPerDepth = 2.0 / (double(projection[1][1]) * viewportHeight);
+    return double(pixels) * 2.0 / (double(projection[1][1]) * viewportHeight);
+}
+
+int screenLevelCap(int patches, std::int64_t budgetBytes, int maxLevel) {
+    int level = 2;
+    const auto bytes = [&](int n) { return std::int64_t(patches) * (n - 1) * (n - 1) * adaptiveBytesPerVertexSlot; };
+    while (level < maxLevel && bytes(level + 1) <= budgetBytes) ++level;
+    return level;
+}
+
+std::vector<double> screenTolerances(const ControlNet& net, const glm::mat4& view, const glm::mat4& projection,
+                                     int viewportHeight, float pixels, float nearPlane) {
+    const double perDepth = tolerancePerDepth(projection, viewportHeight, pixels);
+    if (!(nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
     std::vector<double> tolerances;
     for (int p = 0; p < net.patchCount(); ++p) {
         const PatchId patch = net.patch(p);
@@ -26,7 +38,7 @@ std::vector<double> screenTolerances(const ControlNet& net, const glm::mat4& vie
                 const glm::vec4 eye = view * glm::vec4(net.at(patch.row + i, patch.col + j), 1.0f);
                 depth = std::min(depth, -double(eye.z));
             }
-        tolerances.push_back(double(pixels) * pixelPerDepth * std::max(depth, double(nearPlane)));
+        tolerances.push_back(perDepth * std::max(depth, double(nearPlane)));
     }
     return tolerances;
 }

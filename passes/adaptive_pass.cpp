@@ -1,5 +1,6 @@
 #include "passes/adaptive_pass.h"
 
+#include "engine/adaptive_screen.h"
 #include "engine/adaptive_topology.h"
 #include "engine/error.h"
 #include "shaders/bindings.h"
@@ -9,75 +10,128 @@
 
 namespace donut {
 
+static_assert(localCells == ADAPTIVE_CURVATURE_CELLS && ADAPTIVE_CURVATURE_GROUP_SIZE == localCells * localCells,
+              "adaptive_curvature.comp bounds the engine's sub-squares, one invocation each");
+
 namespace {
 
 gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file) {
     return gl::Program({std::string("adaptive: ") + file, desc.shaderDir, {{GL_COMPUTE_SHADER, file, ""}}});
 }
 
-gl::VertexArrayName makeVertexArray() {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    gl::setLabel(GL_VERTEX_ARRAY, id, "adaptive surface (vertex pulling, computed indices)");
-    return gl::VertexArrayName(id);
-}
-
 gl::Buffer storage(const std::string& label, std::size_t bytes, const void* data = nullptr) {
     return gl::Buffer({label, std::max<std::size_t>(bytes, 16), data, GL_DYNAMIC_DRAW});
 }
 
+GLuint groups(std::size_t invocations) { return GLuint((invocations + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE); }
+
 }  // namespace
 
 AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc)
-    : scan_(computeProgram(desc, "adaptive_scan.comp")),
+    : memoryBudgetBytes_(desc.memoryBudgetBytes),
+      curvature_(computeProgram(desc, "adaptive_curvature.comp")),
+      levelsFromScreen_(computeProgram(desc, "adaptive_levels.comp")),
+      scan_(computeProgram(desc, "adaptive_scan.comp")),
       evaluate_(computeProgram(desc, "adaptive_evaluate.comp")),
       index_(computeProgram(desc, "adaptive_index.comp")),
-      draw_({"adaptive: draw", desc.shaderDir,
-             {{GL_VERTEX_SHADER, "adaptive_surface.vert", ""}, {GL_FRAGMENT_SHADER, "adaptive_surface.frag", ""}}}),
-      vertexArray_(makeVertexArray()),
-      command_(storage("adaptive draw command (DrawElementsIndirectCommand)", 5 * sizeof(std::uint32_t))) {}
+      command_(storage("adaptive draw command (DrawElementsIndirectCommand)", 5 * sizeof(std::uint32_t))),
+      stats_(storage("adaptive totals (vertices, triangles, lowest, highest level)", sizeof(glm::uvec4))) {}
 
-void AdaptivePass::resize(std::size_t patches, std::size_t vertices, std::size_t triangles) {
-    if (vertices != vertexCount_ || !positions_) {
-        const std::size_t bytes = vertices * sizeof(glm::vec4);
-        positions_ = storage("adaptive positions", bytes);
-        tangentsU_ = storage("adaptive t_u", bytes);
-        tangentsV_ = storage("adaptive t_v", bytes);
+int AdaptivePass::levelCap(int patches) const { return screenLevelCap(patches, memoryBudgetBytes_); }
+
+void AdaptivePass::reserve(std::size_t vertices, std::size_t triangles) {
+    if (vertices > vertexCapacity_ || !vertices_) {
+        vertices_.allocate(vertices, "adaptive");
+        vertexCapacity_ = vertices;
     }
-    if (triangles != triangleCount_ || !indices_)
+    if (triangles > triangleCapacity_ || !indices_) {
+        indices_ = {};
+        trianglePatches_ = {};
         indices_ = storage("adaptive indices", triangles * 3 * sizeof(std::uint32_t));
-    if (!offsets_ || offsets_.size() != patches * sizeof(glm::uvec4))
+        trianglePatches_ = storage("adaptive triangle patches", triangles * sizeof(std::uint32_t));
+        triangleCapacity_ = triangles;
+    }
+}
+
+void AdaptivePass::setNet(const ControlNet& net) {
+    std::vector<glm::vec4> points;
+    points.reserve(net.points().size());
+    for (const glm::vec3& p : net.points()) points.emplace_back(p, 1.0f);
+    const std::size_t bytes = points.size() * sizeof(glm::vec4);
+    if (points_.size() == bytes) points_.update(0, bytes, points.data());
+    else points_ = storage("adaptive control points", bytes, points.data());
+    const std::size_t patches = std::size_t(net.patchCount());
+    if (levels_.size() != patches * sizeof(glm::ivec4)) {
+        levels_ = storage("adaptive patch levels", patches * sizeof(glm::ivec4));
         offsets_ = storage("adaptive patch offsets", patches * sizeof(glm::uvec4));
-    vertexCount_ = vertices;
-    triangleCount_ = triangles;
+        curvatureBounds_ = storage("adaptive patch curvature bounds", patches * sizeof(glm::vec4));
+    }
+    rows_ = net.rows();
+    cols_ = net.cols();
+    revision_.reset();
+    screen_.reset();
 }
 
 void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels, float orientation) {
     if (levels.rows != net.rows() || levels.cols != net.cols())
         throw Error(fmt::format("adaptive levels for a {} x {} net used on a {} x {} net", levels.rows, levels.cols,
                                 net.rows(), net.cols()));
-    const auto patches = std::size_t(levels.patchCount());
     // Only the totals, to size the buffers: the offsets themselves are the scan's.
-    resize(patches, adaptiveVertexOffsets(levels).back(), adaptiveTriangleCount(levels));
-    rows_ = net.rows();
-    cols_ = net.cols();
-
-    std::vector<glm::vec4> points;
-    for (const glm::vec3& p : net.points()) points.emplace_back(p, 1.0f);
-    points_ = storage("adaptive control points", points.size() * sizeof(glm::vec4), points.data());
+    reserve(adaptiveVertexOffsets(levels).back(), adaptiveTriangleCount(levels));
+    setNet(net);
     std::vector<glm::ivec4> packed;
-    for (std::size_t p = 0; p < patches; ++p)
-        packed.emplace_back(levels.interior[p], levels.edgeU[p], levels.edgeV[p], 0);
-    levels_ = storage("adaptive patch levels", packed.size() * sizeof(glm::ivec4), packed.data());
+    for (int p = 0; p < levels.patchCount(); ++p)
+        packed.emplace_back(levels.interior[std::size_t(p)], levels.edgeU[std::size_t(p)],
+                            levels.edgeV[std::size_t(p)], 0);
+    levels_.update(0, packed.size() * sizeof(glm::ivec4), packed.data());
+    build(orientation);
+}
 
+bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const AdaptiveScreen& screen,
+                            float orientation) {
+    const double perDepth = tolerancePerDepth(screen.projection, screen.viewportHeight, screen.pixels);
+    if (!(screen.nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
+    const bool netChanged = revision_ != revision || rows_ != net.rows() || cols_ != net.cols();
+    if (!netChanged && screen_ == screen) return false;
+    const int cap = levelCap(net.patchCount());
+    const std::size_t slots = std::size_t(net.patchCount()) * std::size_t(cap - 1) * std::size_t(cap - 1);
+    reserve(slots, 2 * slots);
+    if (netChanged) {
+        setNet(net);
+        points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
+        curvatureBounds_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CURVATURE);
+        curvature_.use();
+        glUniform2i(curvature_.uniform("uGrid"), rows_, cols_);
+        glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        revision_ = revision;
+    }
+    points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
+    curvatureBounds_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CURVATURE);
+    levels_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_LEVELS);
+    levelsFromScreen_.use();
+    glUniform2i(levelsFromScreen_.uniform("uGrid"), rows_, cols_);
+    glUniformMatrix4fv(levelsFromScreen_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(screen.view));
+    glUniform1f(levelsFromScreen_.uniform("uTolerancePerDepth"), float(perDepth));
+    glUniform1f(levelsFromScreen_.uniform("uNearPlane"), screen.nearPlane);
+    glUniform1i(levelsFromScreen_.uniform("uMaxLevel"), cap);
+    glDispatchCompute(groups(std::size_t(net.patchCount())), 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    screen_ = screen;
+    build(orientation);
+    return true;
+}
+
+void AdaptivePass::build(float orientation) {
+    statsCache_.reset();
     points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
     levels_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_LEVELS);
     offsets_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_OFFSETS);
     command_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_COMMAND);
-    positions_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_POSITIONS);
-    tangentsU_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_U);
-    tangentsV_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_V);
+    stats_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_STATS);
+    vertices_.bindStorage();
     indices_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_INDICES);
+    trianglePatches_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_TRIANGLE_PATCHES);
 
     scan_.use();
     glUniform2i(scan_.uniform("uGrid"), rows_, cols_);
@@ -94,27 +148,20 @@ void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels,
                     GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 
-void AdaptivePass::draw(const AdaptiveDrawParams& params) const {
-    if (triangleCount_ == 0) return;
-    draw_.use();
-    glUniformMatrix4fv(draw_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(params.view));
-    glUniformMatrix4fv(draw_.uniform("uProjection"), 1, GL_FALSE, glm::value_ptr(params.projection));
-    glUniform4fv(draw_.uniform("uColour"), 1, glm::value_ptr(params.colour));
-    glUniform1i(draw_.uniform("uMode"), params.flat ? 0 : 1);
-    positions_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_POSITIONS);
-    tangentsU_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_U);
-    tangentsV_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_TANGENTS_V);
-    glBindVertexArray(vertexArray_.id());
+AdaptiveStats AdaptivePass::stats() const {
+    if (empty()) return {};
+    if (!statsCache_) {
+        const glm::uvec4 totals = stats_.read<glm::uvec4>().front();
+        statsCache_ = AdaptiveStats{totals.x, totals.y, int(totals.z), int(totals.w)};
+    }
+    return *statsCache_;
+}
+
+void AdaptivePass::bindForDraw() const {
+    vertices_.bindStorage();
+    trianglePatches_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_TRIANGLE_PATCHES);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_.id());
-    glEnable(GL_DEPTH_TEST);
-    if (params.cullBackFaces) glEnable(GL_CULL_FACE);
-    else glDisable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr);
-    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
-    glBindVertexArray(0);
-    glDisable(GL_CULL_FACE);
 }
 
 }  // namespace donut

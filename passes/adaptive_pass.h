@@ -1,25 +1,35 @@
 #pragma once
-// The adaptive mesh on the GPU (docs/adaptive.md): per-patch levels in, then
-// three compute dispatches and one GPU-driven draw, no per-patch CPU work:
+// The adaptive mesh on the GPU (docs/adaptive.md), compute only; SurfacePass
+// draws it (drawAdaptive) as it draws the uniform grid. Per-patch levels
+// come from the CPU (export's, the tests') or are chosen on the GPU for the
+// screen; then compute dispatches and one GPU-driven draw, no per-patch CPU
+// work:
+//   adaptive_curvature.comp each patch's curvature bound (when the net changes);
+//   adaptive_levels.comp    each patch's level for a pixel tolerance at its
+//                           nearest depth, and its shared edges' (per camera);
 //   adaptive_scan.comp      prefix sums of each patch's vertex and triangle
-//                           counts, and the draw's indirect command;
-//   adaptive_evaluate.comp  every packed vertex (position, t_u, t_v), one
-//                           workgroup per patch (cols x rows of them), each
-//                           shared-edge vertex once;
+//                           counts, the draw's indirect command, the totals;
+//   adaptive_evaluate.comp  every packed vertex (position, t_u, t_v, the bump
+//                           texture's coordinates), one workgroup per patch,
+//                           each shared-edge vertex once;
 //   adaptive_index.comp     the triangles (interior quads, transition strips)
-//                           into an index buffer;
-//   draw()                  glDrawElementsIndirect from the command buffer.
-// The CPU only sizes the buffers when the levels change (adaptive_topology.h).
+//                           and each one's patch.
+// With levels given, the CPU sizes the buffers from them
+// (adaptive_topology.h); with the screen's, they are sized once per net
+// shape for the level cap (engine/adaptive_screen.h), so nothing is read
+// back to draw.
 #include "engine/adaptive_levels.h"
 #include "engine/control_net.h"
-#include "engine/surface_samples.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
+#include "passes/surface_buffers.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,14 +37,25 @@ namespace donut {
 
 struct AdaptivePassDesc {
     std::string shaderDir;
+    // For the screen's levels: the buffers of a whole net at the level cap
+    // fit in this (engine/adaptive_screen.h's screenLevelCap).
+    std::int64_t memoryBudgetBytes = 128ll << 20;
 };
 
-struct AdaptiveDrawParams {
+// Levels for the screen: `pixels` pixels at each patch's nearest depth.
+struct AdaptiveScreen {
     glm::mat4 view{1.0f};
     glm::mat4 projection{1.0f};
-    glm::vec4 colour{1.0f};
-    bool flat = false;  // one colour (silhouettes); else lit by the headlight
-    bool cullBackFaces = true;
+    int viewportHeight = 0;
+    float pixels = 0.5f;
+    float nearPlane = 0.0f;
+    bool operator==(const AdaptiveScreen&) const = default;
+};
+
+// What the last evaluation made.
+struct AdaptiveStats {
+    std::size_t vertices = 0, triangles = 0;
+    int lowestLevel = 0, highestLevel = 0;  // of interiors and edges
 };
 
 class AdaptivePass {
@@ -45,25 +66,48 @@ public:
     // triangles are wound outward). Throws donut::Error for levels of another net.
     void evaluate(const ControlNet& net, const AdaptiveLevels& levels, float orientation);
 
-    // Draws into the bound framebuffer with depth test on.
-    void draw(const AdaptiveDrawParams& params) const;
+    // Evaluates `net` at levels the GPU chooses for `screen` (at most
+    // levelCap()), when the net's revision or the screen changed since the
+    // last call; returns whether it dispatched. Throws donut::Error for a
+    // tolerance that is not positive or a screen with no size.
+    bool evaluate(const ControlNet& net, std::uint64_t revision, const AdaptiveScreen& screen, float orientation);
 
-    std::size_t vertexCount() const { return vertexCount_; }
-    std::size_t triangleCount() const { return triangleCount_; }
+    // The screen's cap on a patch level for a net of this many patches.
+    int levelCap(int patches) const;
 
-    // Read-backs for tests (wait for the GPU).
-    std::vector<glm::vec4> readPositions() const { return positions_.read<glm::vec4>(); }
+    // Read back from the scan's totals (waits for the GPU) the first time
+    // after an evaluation.
+    AdaptiveStats stats() const;
+    int rows() const { return rows_; }
+    int cols() const { return cols_; }
+
+    // The storage buffers (BINDING_POSITIONS, _TANGENTS_U, _TANGENTS_V,
+    // _ADAPTIVE_TRIANGLE_PATCHES), the element and the indirect buffers, for
+    // glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr).
+    void bindForDraw() const;
+    bool empty() const { return rows_ == 0; }
+
+    // Read-backs for tests (wait for the GPU). Positions and indices are
+    // those of the last evaluation only up to stats().vertices / .triangles.
+    std::vector<glm::vec4> readPositions() const { return vertices_.positions().read<glm::vec4>(); }
     std::vector<std::uint32_t> readIndices() const { return indices_.read<std::uint32_t>(); }
     std::vector<std::uint32_t> readCommand() const { return command_.read<std::uint32_t>(); }
+    std::vector<glm::ivec4> readLevels() const { return levels_.read<glm::ivec4>(); }  // (interior, edgeU, edgeV, request)
 
 private:
-    void resize(std::size_t patches, std::size_t vertices, std::size_t triangles);
+    void reserve(std::size_t vertices, std::size_t triangles);
+    void setNet(const ControlNet& net);
+    void build(float orientation);  // scan, evaluate, index
 
-    gl::Program scan_, evaluate_, index_, draw_;
-    gl::VertexArrayName vertexArray_;
-    gl::Buffer points_, levels_, offsets_, positions_, tangentsU_, tangentsV_, indices_, command_;
+    std::int64_t memoryBudgetBytes_;
+    gl::Program curvature_, levelsFromScreen_, scan_, evaluate_, index_;
+    gl::Buffer points_, curvatureBounds_, levels_, offsets_, indices_, trianglePatches_, command_, stats_;
+    SurfaceBuffers vertices_;
     int rows_ = 0, cols_ = 0;
-    std::size_t vertexCount_ = 0, triangleCount_ = 0;
+    std::size_t vertexCapacity_ = 0, triangleCapacity_ = 0;
+    std::optional<std::uint64_t> revision_;  // of the net in points_ and curvatureBounds_
+    std::optional<AdaptiveScreen> screen_;   // of the levels, when the GPU chose them
+    mutable std::optional<AdaptiveStats> statsCache_;
 };
 
 }  // namespace donut

@@ -1,5 +1,6 @@
 #include "passes/surface_pass.h"
 
+#include "passes/adaptive_pass.h"
 #include "engine/bump_gradient.h"
 #include "engine/error.h"
 #include "shaders/bindings.h"
@@ -37,11 +38,17 @@ gl::VertexArrayName makeVertexArray() {
 
 }  // namespace
 
+SurfacePass::ProgramState SurfacePass::makeProgram(const std::string& label, const std::string& shaderDir,
+                                                  const char* vertexShader, const char* defines) {
+    gl::Program program(
+        {label, shaderDir, {{GL_VERTEX_SHADER, vertexShader, ""}, {GL_FRAGMENT_SHADER, "surface.frag", defines}}});
+    const GLint grid = program.uniform("uGrid"), mode = program.uniform("uMode");
+    return {std::move(program), grid, mode};
+}
+
 SurfacePass::SurfacePass(const SurfacePassDesc& desc)
-    : program_({"surface", desc.shaderDir,
-                {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", ""}}}),
-      gridLocation_(program_.uniform("uGrid")),
-      modeLocation_(program_.uniform("uMode")),
+    : shaderDir_(desc.shaderDir),
+      grid_(makeProgram("surface", desc.shaderDir, "surface.vert", "")),
       vertexArray_(makeVertexArray()),
       block_({"surface pass state (SurfaceBlock)", sizeof(SurfaceBlock), nullptr, GL_DYNAMIC_DRAW}) {}
 
@@ -72,7 +79,8 @@ void SurfacePass::ensureGridIndices(int level) {
     indexedLevel_ = level;
 }
 
-void SurfacePass::upload(const SurfaceGrid& grid, const SurfaceDrawParams& p, int drawnLevel) const {
+void SurfacePass::upload(const ProgramState& program, int rows, int cols, int level, const SurfaceDrawParams& p,
+                         int drawnLevel) const {
     const float bumpStrength = p.style.bump && bumpSlopes_ ? p.style.bumpStrength : 0.0f;
     const SurfaceBlock block{p.view,
                              p.projection,
@@ -86,9 +94,38 @@ void SurfacePass::upload(const SurfaceGrid& grid, const SurfaceDrawParams& p, in
                              glm::vec4(p.wireColour, 1.0f),
                              glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
                              glm::ivec4(drawnLevel, 0, 0, 0)};
+    program.program.use();
     block_.update(0, sizeof(block), &block);
     block_.bindBase(GL_UNIFORM_BUFFER, BINDING_SURFACE_BLOCK);
-    glUniform3i(gridLocation_, grid.rows, grid.cols, grid.level);
+    glUniform3i(program.gridLocation, rows, cols, level);
+    if (bumpSlopes_) bumpSlopes_.bind(TEXTURE_UNIT_BUMP);
+}
+
+void SurfacePass::drawFillAndWire(const ProgramState& program, const SurfaceDrawParams& params, GLenum outwardFace,
+                                  const std::function<void()>& drawCall) const {
+    glBindVertexArray(vertexArray_.id());
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    if (params.cullBackFaces && params.style.fill) {
+        glEnable(GL_CULL_FACE);
+        glCullFace(outwardFace == GL_FRONT ? GL_BACK : GL_FRONT);
+    }
+    if (params.style.fill) {
+        glUniform1i(program.modeLocation, int(params.style.shading));
+        // Push the fill back a little so wire lines on it win the depth test.
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.0f, 1.0f);
+        drawCall();
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    if (params.style.wireframe) {
+        glUniform1i(program.modeLocation, modeFlatColour);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        drawCall();
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(0);
 }
 
 void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, const SurfaceDrawParams& params) {
@@ -96,37 +133,28 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
         throw Error(fmt::format("drawn level {} is out of range (2 .. N = {})", params.drawnLevel, grid.level));
     const int drawnLevel = params.drawnLevel != 0 ? params.drawnLevel : grid.level;
     ensureGridIndices(drawnLevel);
-    program_.use();
-    upload(grid, params, drawnLevel);
+    upload(grid_, grid.rows, grid.cols, grid.level, params, drawnLevel);
     surface.bindStorage();
-    if (bumpSlopes_) bumpSlopes_.bind(TEXTURE_UNIT_BUMP);
-    glBindVertexArray(vertexArray_.id());
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
+    const GLsizei instances = GLsizei(grid.rows * grid.cols);
     // Triangles are wound so that t_u x t_v is their front; the orientation
     // says whether that is the outside.
-    if (params.cullBackFaces && params.style.fill) {
-        glEnable(GL_CULL_FACE);
-        glCullFace(params.orientation >= 0.0f ? GL_BACK : GL_FRONT);
-    }
-    const GLsizei instances = GLsizei(grid.rows * grid.cols);
-    if (params.style.fill) {
-        glUniform1i(modeLocation_, int(params.style.shading));
-        // Push the fill back a little so wire lines on it win the depth test.
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.0f, 1.0f);
+    drawFillAndWire(grid_, params, params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
-        glDisable(GL_POLYGON_OFFSET_FILL);
-    }
-    if (params.style.wireframe) {
-        glUniform1i(modeLocation_, modeFlatColour);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    }
-    glDisable(GL_CULL_FACE);
-    glBindVertexArray(0);
+    });
+}
+
+void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params) {
+    if (mesh.empty()) return;
+    if (!adaptive_)
+        adaptive_ = makeProgram("surface: adaptive mesh", shaderDir_, "adaptive_surface.vert", "#define ADAPTIVE_MESH");
+    upload(*adaptive_, mesh.rows(), mesh.cols(), 0, params, 0);
+    // adaptive_index.comp winds every triangle outward.
+    drawFillAndWire(*adaptive_, params, GL_FRONT, [&] {
+        mesh.bindForDraw();
+        glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr);
+        glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);
+    });
 }
 
 }  // namespace donut

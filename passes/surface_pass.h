@@ -3,7 +3,9 @@
 // glDrawElementsInstanced with one instance per patch, vertices pulled from
 // the SurfaceBuffers an evaluator wrote, shaded with the seed's bump-mapped Phong.
 // The drawn grid is the evaluated N x N one, or a sub-grid of it
-// (engine/draw_level.h). The pass's state goes to the GPU as one uniform block.
+// (engine/draw_level.h). Or the adaptive mesh an AdaptivePass computed, by
+// its indirect command, shaded the same (surface.frag serves both). The
+// pass's state goes to the GPU as one uniform block.
 #include "engine/bump_image.h"
 #include "engine/scene_style.h"
 #include "engine/surface_grid.h"
@@ -14,7 +16,13 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <functional>
+#include <optional>
+#include <string>
+
 namespace donut {
+
+class AdaptivePass;
 
 // The style (its level-of-detail choice, `exact`, is the caller's: SceneRenderer)
 // and what the draw needs beyond it.
@@ -44,6 +52,8 @@ public:
 
     // Draws into the bound framebuffer with depth test on.
     void draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, const SurfaceDrawParams& params);
+    // The adaptive mesh (its triangles are wound outward; drawnLevel is not used).
+    void drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params);
 
     // Triangles of the grid drawn at `drawnLevel` (0: N), before culling.
     static std::size_t triangleCount(const SurfaceGrid& grid, int drawnLevel = 0) {
@@ -53,10 +63,23 @@ public:
 
 private:
     void ensureGridIndices(int level);
-    void upload(const SurfaceGrid& grid, const SurfaceDrawParams& params, int drawnLevel) const;
+    struct ProgramState {
+        gl::Program program;
+        GLint gridLocation = -1, modeLocation = -1;
+    };
+    void upload(const ProgramState& program, int rows, int cols, int level, const SurfaceDrawParams& params,
+                int drawnLevel) const;
+    // The fill, then the wire, each by `drawCall`; `outwardFace` (GL_FRONT or
+    // GL_BACK) faces out of the donut, and the other is culled from the fill.
+    void drawFillAndWire(const ProgramState& program, const SurfaceDrawParams& params, GLenum outwardFace,
+                         const std::function<void()>& drawCall) const;
 
-    gl::Program program_;
-    GLint gridLocation_ = -1, modeLocation_ = -1;
+    static ProgramState makeProgram(const std::string& label, const std::string& shaderDir, const char* vertexShader,
+                                    const char* defines);
+
+    std::string shaderDir_;
+    ProgramState grid_;
+    std::optional<ProgramState> adaptive_;  // linked on first use
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
     gl::Buffer block_;

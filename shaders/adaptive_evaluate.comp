@@ -4,6 +4,10 @@
 // striding over the vertices it owns (its corner, the inner vertices of its
 // u = 0 and v = 0 edges, its interior grid). A shared edge's vertices are
 // evaluated here once, by their owner, so both patches draw the same ones.
+// The tangents' w carry the bump texture's coordinates (s around the ring, t
+// around the tube, as surface.vert's), the owner's: in [0, 1), so the
+// triangles that close the torus jump from near 1 to 0 (surface.frag picks
+// the continuous one of two coordinates there).
 #include "bindings.h"
 #include "bspline_basis.glsl"
 
@@ -51,7 +55,8 @@ void main() {
             tv += bu[i] * rowDv;
         }
         positions[first + k] = vec4(position, 1.0);
-        tangentsU[first + k] = vec4(tu, 0.0);
-        tangentsV[first + k] = vec4(tv, 0.0);
+        vec2 st = (vec2(r, c) + uv) / vec2(uGrid);
+        tangentsU[first + k] = vec4(tu, st.x);
+        tangentsV[first + k] = vec4(tv, st.y);
     }
 }

@@ -2,7 +2,8 @@
 // The adaptive mesh's triangles (engine/adaptive_topology.h, line for line):
 // one workgroup per patch; its invocations stride over the interior grid's
 // quads (two triangles each), and invocations 0 .. 3 each merge one side's
-// transition strip, writing from the patch's first triangle on.
+// transition strip, writing from the patch's first triangle on. Each
+// triangle's patch goes with it, for surface.frag's patch view.
 #include "bindings.h"
 
 layout(local_size_x = EVALUATE_GROUP_SIZE) in;
@@ -13,6 +14,7 @@ uniform int uFlip;  // 1: swap each triangle's last two corners (t_u x t_v point
 
 layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) readonly buffer Offsets { uvec4 offsets[]; };
 layout(std430, binding = BINDING_ADAPTIVE_INDICES) writeonly buffer Indices { uint indices[]; };
+layout(std430, binding = BINDING_ADAPTIVE_TRIANGLE_PATCHES) writeonly buffer TrianglePatches { uint trianglePatches[]; };
 
 uint blockEdgeU(int p) { return offsets[p].x + 1u; }
 uint blockEdgeV(int p) { return blockEdgeU(p) + uint(levels[p].y - 2); }
@@ -34,7 +36,7 @@ uint sideVertex(int r, int c, int s, int k) {
     return (alongV ? blockEdgeU(owner) : blockEdgeV(owner)) + uint(k - 1);
 }
 
-void emit(uint triangle, uint a, uint b, uint c) {
+void emit(int p, uint triangle, uint a, uint b, uint c) {
     if (uFlip != 0) {
         uint t = b;
         b = c;
@@ -43,6 +45,7 @@ void emit(uint triangle, uint a, uint b, uint c) {
     indices[3u * triangle] = a;
     indices[3u * triangle + 1u] = b;
     indices[3u * triangle + 2u] = c;
+    trianglePatches[triangle] = uint(p);
 }
 
 uint innerVertex(int p, int s, int j, int n) {
@@ -65,8 +68,8 @@ void strip(int p, int r, int c, int s, uint triangle) {
         uint a = sideVertex(r, c, s, k), b = innerVertex(p, s, j, n);
         uint next = advanceA ? sideVertex(r, c, s, k + 1) : innerVertex(p, s, j + 1, n);
         // A: (A_k, A_k+1, B_j); B: (A_k, B_j+1, B_j); reversed sides swap the last two.
-        if (reverse) emit(triangle, a, b, next);
-        else emit(triangle, a, next, b);
+        if (reverse) emit(p, triangle, a, b, next);
+        else emit(p, triangle, a, next, b);
         ++triangle;
         if (advanceA) ++k;
         else ++j;
@@ -83,8 +86,8 @@ void main() {
         if (lane == 0) {
             uint a = sideVertex(r, c, 0, 0), b = sideVertex(r, c, 1, 0), d = sideVertex(r, c, 1, 1),
                  e = sideVertex(r, c, 0, 1);
-            emit(first, a, b, d);
-            emit(first + 1u, a, d, e);
+            emit(p, first, a, b, d);
+            emit(p, first + 1u, a, d, e);
         }
         return;
     }
@@ -93,8 +96,8 @@ void main() {
         int i = q / cells + 1, j = q % cells + 1;
         uint a = interiorVertex(p, i, j), b = interiorVertex(p, i + 1, j), d = interiorVertex(p, i + 1, j + 1),
              e = interiorVertex(p, i, j + 1);
-        emit(first + 2u * uint(q), a, b, d);
-        emit(first + 2u * uint(q) + 1u, a, d, e);
+        emit(p, first + 2u * uint(q), a, b, d);
+        emit(p, first + 2u * uint(q) + 1u, a, d, e);
     }
     if (lane < 4) {
         uint triangle = first + 2u * uint(cells * cells);

@@ -1,8 +1,9 @@
 #version 430 core
 // The adaptive mesh's prefix sums: each patch's first vertex and first
-// triangle in the packed buffers, and the draw's indirect command (all
-// triangles, one instance). One workgroup; each invocation sums a run of
-// patches, the workgroup scans the runs in shared memory.
+// triangle in the packed buffers, the draw's indirect command (all
+// triangles, one instance) and the totals with the level range, for the
+// HUD. One workgroup; each invocation sums a run of patches, the workgroup
+// scans the runs in shared memory.
 #include "bindings.h"
 
 layout(local_size_x = ADAPTIVE_SCAN_GROUP_SIZE) in;
@@ -12,16 +13,31 @@ uniform ivec2 uGrid;  // patch rows, cols
 
 layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) writeonly buffer Offsets { uvec4 offsets[]; };
 layout(std430, binding = BINDING_ADAPTIVE_COMMAND) writeonly buffer Command { uint command[5]; };
+layout(std430, binding = BINDING_ADAPTIVE_STATS) writeonly buffer Stats { uvec4 stats; };
 
 shared uvec2 runTotals[ADAPTIVE_SCAN_GROUP_SIZE];
+shared uint lowestLevel, highestLevel;
 
 void main() {
     int patches = uGrid.x * uGrid.y, lane = int(gl_LocalInvocationID.x);
     int run = (patches + ADAPTIVE_SCAN_GROUP_SIZE - 1) / ADAPTIVE_SCAN_GROUP_SIZE;
     int first = lane * run, last = min(first + run, patches);
+    if (lane == 0) {
+        lowestLevel = 0xffffffffu;
+        highestLevel = 0u;
+    }
+    barrier();
     uvec2 sum = uvec2(0u);
-    for (int p = first; p < last; ++p) sum += uvec2(patchVertexCount(p), patchTriangleCount(p));
+    uint lowest = 0xffffffffu, highest = 0u;
+    for (int p = first; p < last; ++p) {
+        sum += uvec2(patchVertexCount(p), patchTriangleCount(p));
+        uvec3 patchLevels = uvec3(levels[p].xyz);  // interior, edges u = 0 and v = 0: every side once
+        lowest = min(lowest, min(patchLevels.x, min(patchLevels.y, patchLevels.z)));
+        highest = max(highest, max(patchLevels.x, max(patchLevels.y, patchLevels.z)));
+    }
     runTotals[lane] = sum;
+    atomicMin(lowestLevel, lowest);
+    atomicMax(highestLevel, highest);
     barrier();
     // Inclusive Hillis-Steele scan of the runs.
     for (int step = 1; step < ADAPTIVE_SCAN_GROUP_SIZE; step *= 2) {
@@ -42,5 +58,6 @@ void main() {
         command[2] = 0u;                      // first index
         command[3] = 0u;                      // base vertex
         command[4] = 0u;                      // base instance
+        stats = uvec4(runTotals[lane], lowestLevel, highestLevel);
     }
 }

@@ -1,19 +1,30 @@
 #version 430 core
-// The adaptive mesh's draw: the index buffer written by adaptive_index.comp
-// names packed vertices, pulled here from the storage buffers by gl_VertexID.
+// The adaptive mesh's draw (SurfacePass::drawAdaptive): the index buffer
+// adaptive_index.comp wrote names packed vertices, pulled here from the
+// storage buffers by gl_VertexID, with the same outputs as surface.vert, so
+// surface.frag (with ADAPTIVE_MESH) shades the adaptive mesh as the grid.
 #include "bindings.h"
+#include "shading.glsl"
+#include "surface_block.glsl"
 
 layout(std430, binding = BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) readonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) readonly buffer TangentsV { vec4 tangentsV[]; };
 
-uniform mat4 uView;
-uniform mat4 uProjection;
-
-out vec3 vEyeNormal;
+out vec3 vEyePosition;
+out vec3 vTangentU;
+out vec3 vTangentV;
+out vec2 vTexCoord;         // adaptive_evaluate.comp put it in the tangents' w
+out vec2 vTexCoordShifted;  // the same plus a half, wrapped (surface.frag)
 
 void main() {
-    mat3 linear = mat3(uView);
-    vEyeNormal = cross(linear * tangentsU[gl_VertexID].xyz, linear * tangentsV[gl_VertexID].xyz);
-    gl_Position = uProjection * (uView * positions[gl_VertexID]);
+    vec4 eye = uView * vec4(positions[gl_VertexID].xyz, 1.0);
+    mat3 linear = mat3(uView);  // tangents take the linear part (surface.vert)
+    vec4 tu = tangentsU[gl_VertexID], tv = tangentsV[gl_VertexID];
+    vTangentU = linear * tu.xyz;
+    vTangentV = linear * tv.xyz;
+    vEyePosition = eye.xyz;
+    vTexCoord = vec2(tu.w, tv.w);
+    vTexCoordShifted = fract(vTexCoord + 0.5);
+    gl_Position = uProjection * eye;
 }

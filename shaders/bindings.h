@@ -15,6 +15,9 @@
 #define BINDING_ADAPTIVE_OFFSETS 7  /* per patch (first vertex, first triangle, vertices, triangles) */
 #define BINDING_ADAPTIVE_INDICES 8  /* adaptive_index.comp: the triangles' vertex indices */
 #define BINDING_ADAPTIVE_COMMAND 9  /* adaptive_scan.comp: the draw's DrawElementsIndirectCommand */
+#define BINDING_ADAPTIVE_CURVATURE 10 /* adaptive_curvature.comp: per patch bounds of |p_uu|, |p_uv|, |p_vv| */
+#define BINDING_ADAPTIVE_STATS 11     /* adaptive_scan.comp: (vertices, triangles, lowest level, highest level) */
+#define BINDING_ADAPTIVE_TRIANGLE_PATCHES 12 /* adaptive_index.comp: each triangle's patch (surface.frag's patch view) */
 
 /* Uniform blocks */
 #define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
@@ -34,5 +37,9 @@
 #define EVALUATE_GROUP_SIZE 64
 /* The adaptive prefix sum runs in one workgroup of this size */
 #define ADAPTIVE_SCAN_GROUP_SIZE 1024
+/* adaptive_curvature.comp: one invocation per sub-square of a patch,
+   engine/adaptive_levels.h's localCells^2 */
+#define ADAPTIVE_CURVATURE_CELLS 8
+#define ADAPTIVE_CURVATURE_GROUP_SIZE 64 /* its square: a literal, as layout() needs in GLSL 4.30 */
 
 #endif

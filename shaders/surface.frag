@@ -1,5 +1,7 @@
 #version 430 core
-// Bump-mapped Phong shading of the seed, plus debug views.
+// Bump-mapped Phong shading of the seed, plus debug views. The uniform grid
+// (surface.vert) and the adaptive mesh (adaptive_surface.vert, with
+// ADAPTIVE_MESH defined) are shaded by this one file.
 #include "bindings.h"
 #include "shading.glsl"
 #include "surface_block.glsl"
@@ -13,7 +15,25 @@ in vec3 vEyePosition;
 in vec3 vTangentU;
 in vec3 vTangentV;
 in vec2 vTexCoord;
+#ifdef ADAPTIVE_MESH
+// The adaptive mesh shares each vertex between patches, so a vertex has one
+// texture coordinate, in [0, 1): the triangles closing the torus interpolate
+// from near 1 down to 0. Each coordinate also comes shifted by a half
+// (fract(st + 0.5)), and each triangle uses the one that does not jump: the
+// one that changes less across it (Tarini, "Cylindrical and toroidal
+// parameterizations without vertex seams", 2012).
+in vec2 vTexCoordShifted;
+layout(std430, binding = BINDING_ADAPTIVE_TRIANGLE_PATCHES) readonly buffer TrianglePatches { uint trianglePatches[]; };
+vec2 texCoord() {
+    bvec2 jumps = greaterThan(fwidth(vTexCoord), fwidth(vTexCoordShifted));
+    return mix(vTexCoord, vTexCoordShifted - 0.5, jumps);  // the texture repeats: -0.5 .. 0.5 is fine
+}
+int patchIndex() { return int(trianglePatches[gl_PrimitiveID]); }
+#else
 flat in int vPatch;
+vec2 texCoord() { return vTexCoord; }
+int patchIndex() { return vPatch; }
+#endif
 
 uniform ivec3 uGrid;  // (rows, cols, N) as in surface_grid.glsl
 uniform int uMode;    // set per draw: the fill, then the wireframe
@@ -30,6 +50,7 @@ vec3 patchColour(int patchIndex) {
 }
 
 void main() {
+    vec2 st = texCoord();  // before any branch: it takes derivatives
     if (uMode == MODE_FLAT_COLOUR) {
         fragColour = vec4(uFlatColour.xyz, 1.0);
         return;
@@ -42,14 +63,14 @@ void main() {
     vec3 plane = unitOrZero(cross(dFdx(vEyePosition), dFdy(vEyePosition)));
     vec3 normal = regular != vec3(0.0) ? regular : plane != vec3(0.0) ? plane : vec3(0.0, 0.0, 1.0);
     if (uShape.y != 0.0) {
-        vec2 gradient = bumpGradient(uBumpSlopes, vTexCoord, uGrid.xy, uShape.y);
+        vec2 gradient = bumpGradient(uBumpSlopes, st, uGrid.xy, uShape.y);
         normal = bumpedNormal(orientation * cross(vTangentU, vTangentV), regular, normal, unitU, unitV, gradient.x,
                               gradient.y);
     }
     if (uMode == MODE_NORMALS) {
         fragColour = vec4(normal * 0.5 + 0.5, 1.0);
     } else if (uMode == MODE_PATCH_ID) {
-        fragColour = vec4(patchColour(vPatch) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
+        fragColour = vec4(patchColour(patchIndex()) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
     } else {
         fragColour = vec4(phong(blockLight(), blockMaterial(), normal, normalize(-vEyePosition)), 1.0);
     }

@@ -122,11 +122,12 @@ void EditorPanel::drawDisplay(Editor& editor) {
         ImGui::SetTooltip("Off: triangles finer than the screen shows are merged (the evaluated N is kept for export)");
     ImGui::Checkbox("adaptive", &d.adaptive);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Per-patch levels within the tolerance on screen, crack-free (headlight shading only)");
+        ImGui::SetTooltip("Per-patch levels chosen on the GPU within this many pixels of the surface, crack-free");
     if (d.adaptive) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(120.0f);
-        ImGui::SliderFloat("px", &d.adaptivePixels, 0.1f, 8.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+        ImGui::SliderFloat("px", &d.adaptivePixels, 0.1f, 8.0f, "%.2f",
+                           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);  // typed values too
     }
     if (ImGui::Button("Frame the donut")) editor.frameCamera();
 }

@@ -1,6 +1,5 @@
 #include "editor/app/editor_renderer.h"
 
-#include "engine/adaptive_screen.h"
 #include "engine/error.h"
 
 #include <fmt/format.h>
@@ -15,6 +14,9 @@ void EditorRenderer::prepare(Editor& editor) {
     const ControlNet& net = editor.net();
     // Cheap (arithmetic on the GPU's limits), and an editor may be new.
     if (const int max = scene_.maxLevel(net); max != editor.maxLevel()) editor.setMaxLevel(max);
+    overlay_.setNet(net, editor.netRevision());
+    // The adaptive draw evaluates its own mesh (draw()); the grid waits until it is drawn again.
+    if (editor.display().adaptive) return;
     try {
         // While a drag or nudge runs, only what the draw uses (SceneRenderer).
         const bool editing = editor.grabbing() || editor.nudging();
@@ -25,7 +27,6 @@ void EditorRenderer::prepare(Editor& editor) {
     } catch (const Error& e) {
         editor.levelRefused(evaluatedLevel_ > 0 ? evaluatedLevel_ : Editor::minLevel, e.what());
     }
-    overlay_.setNet(net, editor.netRevision());
 }
 
 void EditorRenderer::draw(const Editor& editor) {
@@ -33,8 +34,15 @@ void EditorRenderer::draw(const Editor& editor) {
     const Viewport& vp = editor.viewport();
     clearFrame(background_);
     adaptiveDrawn_ = d.adaptive;
-    if (d.adaptive) drawAdaptive(editor);
-    else scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, d.surface);
+    if (d.adaptive) {
+        // The panel's slider keeps the tolerance positive; the pass refuses any other.
+        if (scene_.drawAdaptive(editor.net(), editor.netRevision(), editor.camera(), vp.width, vp.height, d.surface,
+                                d.adaptivePixels))
+            ++evaluations_;
+        adaptivePixels_ = d.adaptivePixels;
+    } else {
+        scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, d.surface);
+    }
     if (!d.controlNet) return;
     OverlayDrawParams overlay;
     overlay.view = editor.camera().view();
@@ -45,31 +53,10 @@ void EditorRenderer::draw(const Editor& editor) {
     overlay_.draw(overlay);
 }
 
-void EditorRenderer::drawAdaptive(const Editor& editor) {
-    const DisplaySettings& d = editor.display();
-    const Viewport& vp = editor.viewport();
-    const OrbitCamera& camera = editor.camera();
-    AdaptiveKey key{editor.netRevision(), camera.view(), camera.projection(vp.aspect()), vp.height, d.adaptivePixels};
-    if (!adaptive_) adaptive_ = std::make_unique<AdaptivePass>(AdaptivePassDesc{shaderDir_});
-    if (!(key == adaptiveKey_)) {
-        adaptiveLevels_ =
-            screenLevels(editor.net(), key.view, key.projection, key.height, key.pixels, camera.nearPlane());
-        // prepare() evaluated this net: its orientation is the scene's, not recomputed per camera move.
-        adaptive_->evaluate(editor.net(), adaptiveLevels_, scene_.orientation());
-        adaptiveKey_ = std::move(key);
-        adaptivePixels_ = d.adaptivePixels;
-    }
-    AdaptiveDrawParams params;
-    params.view = adaptiveKey_.view;
-    params.projection = adaptiveKey_.projection;
-    params.colour = glm::vec4(d.surface.material.diffuse, 1.0f);
-    adaptive_->draw(params);
-}
-
 std::string EditorRenderer::adaptiveDescription() const {
-    if (!adaptiveDrawn_ || !adaptive_) return {};
-    return fmt::format("adaptive {:g} px: levels {} .. {}", adaptivePixels_, adaptiveLevels_.minLevel(),
-                       adaptiveLevels_.maxLevel());
+    if (!adaptiveDrawn_) return {};
+    const AdaptiveStats stats = scene_.adaptiveStats();
+    return fmt::format("adaptive {:g} px: levels {} .. {}", adaptivePixels_, stats.lowestLevel, stats.highestLevel);
 }
 
 }  // namespace donut::editor

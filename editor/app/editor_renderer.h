@@ -6,14 +6,8 @@
 #include "editor/core/editor.h"
 #include "editor/scene/scene_renderer.h"
 
-#include "passes/adaptive_pass.h"
 #include "passes/overlay_pass.h"
 
-#include <glm/mat4x4.hpp>
-
-#include <memory>
-
-#include <optional>
 #include <string>
 
 namespace donut::editor {
@@ -40,32 +34,19 @@ public:
     // Only one evaluation so far: its time includes compiling the kernel
     // (llvmpipe compiles at the first dispatch).
     bool evaluationIncludesCompile() const { return evaluations_ == 1; }
-    std::size_t vertexCount() const { return adaptiveDrawn_ ? adaptive_->vertexCount() : scene_.vertexCount(); }
-    std::size_t triangleCount() const { return adaptiveDrawn_ ? adaptive_->triangleCount() : scene_.triangleCount(); }
-    // "adaptive 0.5 px: levels 20 .. 24" after an adaptive frame, else empty.
+    std::size_t vertexCount() const { return adaptiveDrawn_ ? scene_.adaptiveStats().vertices : scene_.vertexCount(); }
+    std::size_t triangleCount() const {
+        return adaptiveDrawn_ ? scene_.adaptiveStats().triangles : scene_.triangleCount();
+    }
+    // "adaptive 0.5 px: levels 20 .. 24" after an adaptive frame, else empty
+    // (the GPU's totals, read back once per adaptive evaluation).
     std::string adaptiveDescription() const;
     int evaluatedLevel() const { return evaluatedLevel_; }
     const DrawLevel& lastDraw() const { return scene_.lastDraw(); }
     int previewLevel() const { return scene_.previewLevel(); }  // 0: N itself is evaluated
 
 private:
-    // The adaptive mesh for this frame's camera: levels recomputed (and the
-    // pass re-run) only when the net, the camera, the viewport or the pixel
-    // tolerance changed.
-    void drawAdaptive(const Editor& editor);
-
-    struct AdaptiveKey {
-        std::uint64_t netRevision = 0;
-        glm::mat4 view{0.0f}, projection{0.0f};
-        int height = 0;
-        float pixels = 0.0f;
-        bool operator==(const AdaptiveKey&) const = default;
-    };
-
     std::string shaderDir_;
-    std::unique_ptr<AdaptivePass> adaptive_;  // created on first use
-    AdaptiveKey adaptiveKey_;
-    AdaptiveLevels adaptiveLevels_;
     float adaptivePixels_ = 0.0f;
     bool adaptiveDrawn_ = false;
     SceneRenderer scene_;

@@ -8,9 +8,30 @@
 namespace donut {
 
 SceneRenderer::SceneRenderer(const SceneRendererDesc& desc)
-    : evaluate_({desc.shaderDir}), preview_({desc.shaderDir}), surface_({desc.shaderDir}),
+    : shaderDir_(desc.shaderDir),
+      evaluate_({desc.shaderDir}), preview_({desc.shaderDir}), surface_({desc.shaderDir}),
       drawEdgePixels_(desc.drawEdgePixels) {
     surface_.setBumpMap(desc.bump);
+}
+
+template <class Dispatch>
+bool SceneRenderer::timed(Dispatch&& dispatch) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!dispatch()) return false;
+    // The wall clock to the dispatch's end: the compute pass's time, as
+    // donut-bench's evaluate rows take it (GL_TIME_ELAPSED does not time
+    // compute work on llvmpipe).
+    glFinish();
+    evaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return true;
+}
+
+float SceneRenderer::orientationFor(const ControlNet& net, std::uint64_t revision) {
+    if (orientationRevision_ != revision) {
+        orientation_ = netOrientation(net);
+        orientationRevision_ = revision;
+    }
+    return orientation_;
 }
 
 bool SceneRenderer::evaluate(const ControlNet& net, int level, std::uint64_t revision, int previewLevel) {
@@ -19,37 +40,49 @@ bool SceneRenderer::evaluate(const ControlNet& net, int level, std::uint64_t rev
     const bool preview = previewLevel >= 2 && previewLevel < level;
     level_ = level;
     previewing_ = preview;
-    const auto start = std::chrono::steady_clock::now();
-    if (!(preview ? preview_.evaluate(net, previewLevel, revision) : evaluate_.evaluate(net, level, revision)))
+    if (!timed([&] { return preview ? preview_.evaluate(net, previewLevel, revision) : evaluate_.evaluate(net, level, revision); }))
         return false;
-    // The wall clock to the dispatch's end: the compute pass's time, as
-    // donut-bench's evaluate rows take it (GL_TIME_ELAPSED does not time
-    // compute work on llvmpipe). The orientation (a CPU evaluation of the
-    // patch corners) only changes with the net, and comes after.
-    glFinish();
-    evaluationMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    orientation_ = netOrientation(net);
+    // The orientation (a CPU evaluation of the patch corners) only changes
+    // with the net, and is not part of the time.
+    orientationFor(net, revision);
     return true;
 }
 
-DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, int width, int height,
-                              const SceneStyle& style) {
+SurfaceDrawParams SceneRenderer::drawParams(const OrbitCamera& camera, int width, int height,
+                                            const SceneStyle& style) const {
     const float aspect = float(std::max(width, 1)) / float(std::max(height, 1));
     SurfaceDrawParams params;
     params.view = camera.view();
     params.projection = camera.projection(aspect);
+    params.style = style;
+    params.wireColour = wireColour(style.fill);
+    params.orientation = orientation_;
+    return params;
+}
+
+DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, int width, int height,
+                              const SceneStyle& style) {
+    SurfaceDrawParams params = drawParams(camera, width, height, style);
     // The level of detail N's grid asks for; a preview draws all of its own
     // (coarser) grid, which the next evaluate() follows.
     lastDraw_ = style.exact ? DrawLevel{level_, level_, 0.0f}
                             : chooseDrawLevel(level_, longestPatchEdgePixels(net, params.projection * params.view, width, height),
                                               drawEdgePixels_);
     params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
-    params.style = style;
-    params.wireColour = wireColour(style.fill);
-    params.orientation = orientation_;
     const EvaluatePass& drawn = drawnPass();
     surface_.draw(drawn.buffers(), drawn.grid(), params);
     return lastDraw_;
+}
+
+bool SceneRenderer::drawAdaptive(const ControlNet& net, std::uint64_t revision, const OrbitCamera& camera, int width,
+                                 int height, const SceneStyle& style, float pixels) {
+    if (!adaptive_) adaptive_ = std::make_unique<AdaptivePass>(AdaptivePassDesc{shaderDir_});
+    const float orientation = orientationFor(net, revision);
+    SurfaceDrawParams params = drawParams(camera, width, height, style);
+    const AdaptiveScreen screen{params.view, params.projection, height, pixels, camera.nearPlane()};
+    const bool evaluated = timed([&] { return adaptive_->evaluate(net, revision, screen, orientation); });
+    surface_.drawAdaptive(*adaptive_, params);
+    return evaluated;
 }
 
 glm::vec3 wireColour(bool overFill) { return overFill ? glm::vec3(0.08f) : glm::vec3(0.85f, 0.7f, 0.3f); }

@@ -1,19 +1,22 @@
 #pragma once
 // The donut's scene set-up, shared by `donut render` and the editor: the
-// compute pass, the surface pass with its bump map, and the mapping from a
-// camera plus a style to the surface pass's draw parameters.
+// compute pass, the surface pass with its bump map, the adaptive mesh, and
+// the mapping from a camera plus a style to the surface pass's draw parameters.
 #include "engine/bump_image.h"
 #include "engine/control_net.h"
 #include "engine/draw_level.h"
 #include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/scene_style.h"
+#include "passes/adaptive_pass.h"
 #include "passes/evaluate_pass.h"
 #include "passes/surface_pass.h"
 
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace donut {
@@ -51,6 +54,18 @@ public:
     // detail. Returns the level it drew.
     DrawLevel draw(const ControlNet& net, const OrbitCamera& camera, int width, int height, const SceneStyle& style);
 
+    // The adaptive mesh (docs/adaptive.md) instead: per-patch levels the GPU
+    // chooses for `pixels` pixels from this camera, evaluated only when the
+    // net's revision, the camera, the viewport height or the tolerance
+    // changed (then timed as evaluate() is), drawn GPU-driven in `style`
+    // (its `exact` has no meaning here). Needs no evaluate() first. Returns
+    // whether it evaluated; throws donut::Error for a tolerance that is not
+    // positive.
+    bool drawAdaptive(const ControlNet& net, std::uint64_t revision, const OrbitCamera& camera, int width, int height,
+                      const SceneStyle& style, float pixels);
+    // Of the last adaptive evaluation (reads the GPU's totals back once per evaluation).
+    AdaptiveStats adaptiveStats() const { return adaptive_ ? adaptive_->stats() : AdaptiveStats{}; }
+
     int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
     std::size_t vertexCount() const { return drawnPass().grid().vertexCount(); }  // evaluated
     // Of the last draw, before back faces are culled.
@@ -62,14 +77,24 @@ public:
 
 private:
     const EvaluatePass& drawnPass() const { return previewing_ ? preview_ : evaluate_; }
+    SurfaceDrawParams drawParams(const OrbitCamera& camera, int width, int height, const SceneStyle& style) const;
+    // netOrientation(net), computed once per revision.
+    float orientationFor(const ControlNet& net, std::uint64_t revision);
+    // Runs `dispatch`; when it returns true, the wall clock to its end (glFinish) becomes evaluationMs_.
+    template <class Dispatch>
+    bool timed(Dispatch&& dispatch);
+
+    std::string shaderDir_;
 
     EvaluatePass evaluate_;
     EvaluatePass preview_;
     SurfacePass surface_;
+    std::unique_ptr<AdaptivePass> adaptive_;  // created on first use
     int level_ = 0;  // N
     bool previewing_ = false;
     float drawEdgePixels_;
     float orientation_ = 1.0f;
+    std::optional<std::uint64_t> orientationRevision_;
     double evaluationMs_ = 0.0;
     DrawLevel lastDraw_;
 };

@@ -254,3 +254,37 @@ TEST_CASE("adaptive: screen-space levels follow the camera and meet their tolera
     const AdaptiveLevels inside = levelsAt(camera.minDistance(), 0.01f);
     CHECK(inside.maxLevel() <= 257);
 }
+
+// Why the GPU's screen levels (adaptive_levels.comp) need no raising loop:
+// when a patch's sides are at least as fine as its interior, every face,
+// transition strips included, spans at most one interior cell in u and in v,
+// so the grid cell's bound covers it. A face a little wider would fail here.
+TEST_CASE("adaptive: with sides no coarser than the interior every face fits in one cell", "[adaptive]") {
+    std::mt19937 rng(27);
+    for (int trial = 0; trial < 400; ++trial) {
+        const int n = std::uniform_int_distribution<int>(3, 80)(rng);
+        std::vector<int> requested(9, n);
+        AdaptiveLevels levels = levelsFromRequests(3, 3, requested);
+        // Patch 4 (row 1, col 1): each side somewhere from n to 6 n.
+        std::uniform_int_distribution<int> side(n, 6 * n);
+        levels.edgeU[4] = side(rng), levels.edgeU[7] = side(rng);
+        levels.edgeV[4] = side(rng), levels.edgeV[5] = side(rng);
+        const auto offsets = adaptiveVertexOffsets(levels);
+        const double cell = 1.0 / (n - 1);
+        double widest = 0.0;
+        forEachPatchFace(levels, offsets, 4, [&](const AdaptiveFace& f) {
+            for (const int axis : {0, 1}) {
+                double low = 1.0, high = 0.0;
+                for (int k = 0; k < f.corners; ++k) {
+                    low = std::min(low, f.uv[std::size_t(k)][axis]);
+                    high = std::max(high, f.uv[std::size_t(k)][axis]);
+                }
+                widest = std::max(widest, (high - low) / cell);
+            }
+        });
+        INFO("interior " << n << ", sides " << levels.sideLevel(4, 0) << " " << levels.sideLevel(4, 1) << " "
+                         << levels.sideLevel(4, 2) << " " << levels.sideLevel(4, 3));
+        CHECK(widest <= 1.0 + 1e-12);
+        CHECK(widest >= 1.0 - 1e-12);
+    }
+}

@@ -1,7 +1,10 @@
 // The adaptive mesh on the GPU (passes/adaptive_pass.h): the compute pass's
-// packed vertices and computed triangles are the engine's, and a flat
-// coloured adaptive render shows no background inside the exact silhouette.
+// packed vertices and computed triangles are the engine's, the levels it
+// chooses for the screen are the engine's, an adaptive render shows no
+// background inside the exact silhouette, and it is shaded as the grid is.
 #include "engine/adaptive_mesh.h"
+#include "engine/adaptive_screen.h"
+#include "engine/net_revision.h"
 #include "engine/sample_nets.h"
 #include "image_compare.h"
 #include "passes/adaptive_pass.h"
@@ -32,18 +35,26 @@ AdaptiveLevels randomLevels(const ControlNet& net, unsigned seed, int low, int h
     return levelsFromRequests(net.rows(), net.cols(), requested);
 }
 
-Image renderAdaptive(test::RenderScene& scene, AdaptivePass& pass, const AdaptiveLevels& levels, bool cull) {
-    pass.evaluate(scene.net, levels, netOrientation(scene.net));
+Image drawAdaptive(test::RenderScene& scene, const AdaptivePass& pass, const SurfaceDrawParams& params) {
     scene.target.bind();
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    AdaptiveDrawParams params;
-    params.view = scene.camera.view();
-    params.projection = scene.camera.projection(float(scene.width) / float(scene.height));
-    params.flat = true;
-    params.cullBackFaces = cull;
-    pass.draw(params);
+    scene.surface.drawAdaptive(pass, params);
     return scene.target.read();
+}
+
+// In the normals view (never black on the surface) against a black background.
+Image renderAdaptive(test::RenderScene& scene, AdaptivePass& pass, const AdaptiveLevels& levels, bool cull) {
+    pass.evaluate(scene.net, levels, netOrientation(scene.net));
+    SurfaceDrawParams params = scene.params(false);
+    params.style.shading = SurfaceShading::normals;
+    params.cullBackFaces = cull;
+    return drawAdaptive(scene, pass, params);
+}
+
+AdaptiveScreen screenOf(const test::RenderScene& scene, float pixels) {
+    return {scene.camera.view(), scene.camera.projection(float(scene.width) / float(scene.height)), scene.height,
+            pixels, scene.camera.nearPlane()};
 }
 
 }  // namespace
@@ -55,8 +66,10 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
         const AdaptiveLevels levels = randomLevels(net, 11, 2, 12);
         const AdaptiveTessellation cpu = tessellateAdaptive(net, levels);
         pass.evaluate(net, levels, cpu.mesh.orientation);
-        REQUIRE(pass.vertexCount() == cpu.mesh.positions.size());
-        REQUIRE(pass.triangleCount() == cpu.triangleCount());
+        REQUIRE(pass.stats().vertices == cpu.mesh.positions.size());
+        REQUIRE(pass.stats().triangles == cpu.triangleCount());
+        CHECK(pass.stats().lowestLevel == levels.minLevel());
+        CHECK(pass.stats().highestLevel == levels.maxLevel());
         const auto command = pass.readCommand();
         CHECK(command[0] == 3 * cpu.triangleCount());
         CHECK(command[1] == 1u);
@@ -72,8 +85,9 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
                 if (f.corners == 4) add(i[0], i[1], i[2]), add(i[0], i[2], i[3]);
                 else add(i[0], i[1], i[2]);
             });
-        const auto indices = pass.readIndices();
-        REQUIRE(indices.size() == expected.size());
+        auto indices = pass.readIndices();
+        REQUIRE(indices.size() >= expected.size());
+        indices.resize(expected.size());
         std::size_t different = 0;
         for (std::size_t k = 0; k < expected.size(); ++k) different += indices[k] != expected[k];
         CHECK(different == 0);
@@ -86,7 +100,7 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
     }
 }
 
-TEST_CASE("adaptive pass: a flat coloured adaptive render has no crack", "[adaptive]") {
+TEST_CASE("adaptive pass: an adaptive render has no crack", "[adaptive]") {
     test::GlErrorGuard guard;
     test::RenderScene scene;
     AdaptivePass pass({test::shaderDir()});
@@ -118,5 +132,108 @@ TEST_CASE("adaptive pass: a flat coloured adaptive render has no crack", "[adapt
         // The check can fail: the surface turned by 40 degrees leaves background where it was.
         scene.camera.orbit(40.0f, 0.0f);
         CHECK(test::cracks(reference, renderAdaptive(scene, pass, randomLevels(scene.net, 1, 12, 40), false)) > 0);
+    }
+}
+
+TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the engine's", "[adaptive]") {
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    AdaptivePass pass({test::shaderDir()});
+    const auto compare = [&](AdaptivePass& under, const ControlNet& net, float pixels, int cap) {
+        const AdaptiveScreen screen = screenOf(scene, pixels);
+        REQUIRE(under.evaluate(net, nextNetRevision(), screen, netOrientation(net)));
+        const AdaptiveLevels cpu = screenLevels(net, screen.view, screen.projection, screen.viewportHeight, pixels,
+                                                screen.nearPlane, cap);
+        const auto gpu = under.readLevels();
+
+        REQUIRE(gpu.size() == std::size_t(net.patchCount()));
+        // The GPU bounds in float, the engine in double: a level may differ by one where the
+        // bound sits on a level's boundary, never by more.
+        AdaptiveLevels chosen{net.rows(), net.cols(), {}, {}, {}};
+        int equal = 0, values = 0;
+        for (std::size_t p = 0; p < gpu.size(); ++p) {
+            for (const auto& [g, c] : {std::pair{gpu[p].x, cpu.interior[p]}, std::pair{gpu[p].y, cpu.edgeU[p]},
+                                       std::pair{gpu[p].z, cpu.edgeV[p]}}) {
+                INFO("patch " << p << ": the GPU's " << g << ", the engine's " << c);
+                CHECK(std::abs(g - c) <= 1);
+                equal += g == c;
+                ++values;
+            }
+            chosen.interior.push_back(gpu[p].x);
+            chosen.edgeU.push_back(gpu[p].y);
+            chosen.edgeV.push_back(gpu[p].z);
+        }
+        CHECK(equal >= values * 9 / 10);
+        // The totals are those of the levels it chose.
+        const AdaptiveStats stats = under.stats();
+        CHECK(stats.vertices == adaptiveVertexOffsets(chosen).back());
+        CHECK(stats.triangles == adaptiveTriangleCount(chosen));
+        CHECK(stats.lowestLevel == chosen.minLevel());
+        CHECK(stats.highestLevel == chosen.maxLevel());
+        CHECK(chosen.maxLevel() <= cap);
+        return chosen;
+    };
+    SECTION("the default donut at 0.5 and 4 px") {
+        const int cap = pass.levelCap(16);
+        CHECK(cap == maxScreenLevel);
+        const AdaptiveLevels fine = compare(pass, scene.net, 0.5f, cap);
+        const AdaptiveLevels coarse = compare(pass, scene.net, 4.0f, cap);
+        CHECK(coarse.maxLevel() < fine.maxLevel());
+        // Unchanged net and camera: nothing to do.
+        const auto revision = nextNetRevision();
+        REQUIRE(pass.evaluate(scene.net, revision, screenOf(scene, 1.0f), 1.0f));
+        CHECK_FALSE(pass.evaluate(scene.net, revision, screenOf(scene, 1.0f), 1.0f));
+    }
+    SECTION("a random 12 x 10 net on a small memory budget: capped") {
+        const ControlNet net = randomNet(12, 10, 5);
+        scene.camera = OrbitCamera::framing(surfaceBounds(net), 10.0f, 20.0f, 40.0f, 200.0f / 150.0f);
+        const std::int64_t budget = 2ll << 20;
+        AdaptivePass small({test::shaderDir(), budget});
+        const int cap = small.levelCap(net.patchCount());
+        CHECK(cap < maxScreenLevel);
+        CHECK(std::int64_t(net.patchCount()) * (cap - 1) * (cap - 1) * adaptiveBytesPerVertexSlot <= budget);
+        CHECK(std::int64_t(net.patchCount()) * cap * cap * adaptiveBytesPerVertexSlot > budget);
+        const AdaptiveLevels levels = compare(small, net, 0.5f, cap);
+        CHECK(levels.maxLevel() == cap);
+    }
+    SECTION("a tolerance that is not positive is refused") {
+        CHECK_THROWS_WITH(pass.evaluate(scene.net, nextNetRevision(), screenOf(scene, 0.0f), 1.0f),
+                          Catch::Contains("not a positive number"));
+    }
+}
+
+TEST_CASE("adaptive pass: the adaptive mesh is shaded as the grid is", "[adaptive]") {
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    scene.width = 400;
+    scene.height = 300;
+    scene.target = OffscreenTarget({"adaptive shading", 400, 300, 1});
+    scene.camera = OrbitCamera::framing(surfaceBounds(scene.net), 30.0f, 35.0f, 40.0f, 400.0f / 300.0f);
+    const HeightField bump = loadBumpImage(test::sourcePath("assets/bump.png").string());
+    scene.surface.setBumpMap(&bump);
+    AdaptivePass pass({test::shaderDir()});
+    // Every level 33: the same vertices as the grid at N = 33, only the strips along each
+    // patch's sides are triangulated otherwise.
+    scene.level = 33;
+    pass.evaluate(scene.net, levelsFromRequests(4, 4, std::vector<int>(16, 33)), netOrientation(scene.net));
+    for (const bool bumped : {false, true}) {
+        INFO((bumped ? "bumped" : "smooth"));
+        SurfaceDrawParams params = scene.params(bumped, 0.15f);
+        const Image grid = scene.render(params);
+        const Image adaptive = drawAdaptive(scene, pass, params);
+        const test::Comparison c = test::compare(grid, adaptive, 24);
+        const auto dir = test::scratchDir(bumped ? "adaptive_shading_bumped" : "adaptive_shading_smooth");
+        writePng((dir / "grid.png").string(), grid);
+        writePng((dir / "adaptive.png").string(), adaptive);
+        writePng((dir / "diff.png").string(), c.diff);
+        INFO("max " << c.maxDifference << "/255, mean " << c.meanDifference << ", " << c.fractionOver * 100.0
+                    << "% of pixels over 24");
+        // The same light, material, normals and bump: the strips along the patch sides
+        // interpolate the shading over other triangles (max 11/255 measured, a few
+        // pixels). The seam triangles sampling the bump across the whole texture (the
+        // texture coordinate that jumps, not the shifted one) measured max 117/255,
+        // and a lost bump changes every bump's pixels.
+        CHECK(c.maxDifference <= 40);
+        CHECK(c.meanDifference < 0.1);
     }
 }

@@ -1,0 +1,84 @@
+#version 430 core
+// Each patch's curvature bound, engine/adaptive_levels.cpp's localCurvature in
+// float: one workgroup per patch, one invocation per sub-square (8 x 8), each
+// bounding |p_uu|, |p_uv|, |p_vv| on its square by the second derivatives at
+// its centre plus half its side times the third differences, never above the
+// patch's second differences; the workgroup keeps the largest of each.
+// Runs when the net changes; adaptive_levels.comp reads the result per camera.
+#include "bindings.h"
+#include "bspline_basis.glsl"
+
+#define CELLS ADAPTIVE_CURVATURE_CELLS
+layout(local_size_x = ADAPTIVE_CURVATURE_GROUP_SIZE) in;
+uniform ivec2 uGrid;  // patch rows, cols
+
+layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
+layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) writeonly buffer Curvature { vec4 curvature[]; };
+
+shared vec3 cellBounds[ADAPTIVE_CURVATURE_GROUP_SIZE];
+vec3 c[4][4];  // the patch's points less its first: differences of nearby points keep their bits
+
+int pointIndex(int r, int c) {
+    return ((r % uGrid.x + uGrid.x) % uGrid.x) * uGrid.y + ((c % uGrid.y + uGrid.y) % uGrid.y);
+}
+
+// (uu, uv, vv): the largest second differences (patchCurvature).
+vec3 patchBound() {
+    vec3 m = vec3(0.0);
+    for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 2; ++b) {
+            m.x = max(m.x, length((c[b][a] + c[b + 2][a]) - 2.0 * c[b + 1][a]));
+            m.z = max(m.z, length((c[a][b] + c[a][b + 2]) - 2.0 * c[a][b + 1]));
+        }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m.y = max(m.y, length((c[i][j] + c[i + 1][j + 1]) - (c[i + 1][j] + c[i][j + 1])));
+    return m;
+}
+
+// (uuu, uuv, uvv, vvv): the third differences (thirdDerivatives).
+vec4 thirdBound() {
+    vec4 t = vec4(0.0);
+    for (int a = 0; a < 4; ++a) {
+        t.x = max(t.x, length((c[3][a] - c[0][a]) - 3.0 * (c[2][a] - c[1][a])));
+        t.w = max(t.w, length((c[a][3] - c[a][0]) - 3.0 * (c[a][2] - c[a][1])));
+    }
+    for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 3; ++j) {
+            vec3 uu0 = (c[i][j] + c[i + 2][j]) - 2.0 * c[i + 1][j];
+            vec3 uu1 = (c[i][j + 1] + c[i + 2][j + 1]) - 2.0 * c[i + 1][j + 1];
+            vec3 vv0 = (c[j][i] + c[j][i + 2]) - 2.0 * c[j][i + 1];
+            vec3 vv1 = (c[j + 1][i] + c[j + 1][i + 2]) - 2.0 * c[j + 1][i + 1];
+            t.y = max(t.y, length(uu1 - uu0));
+            t.z = max(t.z, length(vv1 - vv0));
+        }
+    return t;
+}
+
+void main() {
+    // Workgroups (col, row), as adaptive_evaluate.comp.
+    int r = int(gl_WorkGroupID.y), col = int(gl_WorkGroupID.x), p = r * uGrid.y + col;
+    vec3 origin = points[pointIndex(r, col)].xyz;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) c[i][j] = points[pointIndex(r + i, col + j)].xyz - origin;
+    vec3 m = patchBound();
+    vec4 t = thirdBound();
+    int cell = int(gl_LocalInvocationID.x), a = cell / CELLS, b = cell % CELLS;
+    float u = (float(a) + 0.5) / float(CELLS), v = (float(b) + 0.5) / float(CELLS), half_ = 0.5 / float(CELLS);
+    vec4 bu = bsplineBasis(u), du = bsplineDerivative(u), ddu = bsplineSecondDerivative(u);
+    vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v), ddv = bsplineSecondDerivative(v);
+    vec3 uu = vec3(0.0), uv = vec3(0.0), vv = vec3(0.0);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            uu += ddu[i] * bv[j] * c[i][j];
+            uv += du[i] * dv[j] * c[i][j];
+            vv += bu[i] * ddv[j] * c[i][j];
+        }
+    cellBounds[cell] = min(m, vec3(length(uu) + half_ * (t.x + t.y), length(uv) + half_ * (t.y + t.z),
+                                   length(vv) + half_ * (t.z + t.w)));
+    barrier();
+    for (int step = ADAPTIVE_CURVATURE_GROUP_SIZE / 2; step > 0; step /= 2) {
+        if (cell < step) cellBounds[cell] = max(cellBounds[cell], cellBounds[cell + step]);
+        barrier();
+    }
+    if (cell == 0) curvature[p] = vec4(cellBounds[0], 0.0);
+}
