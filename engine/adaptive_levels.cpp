@@ -192,11 +192,13 @@ std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double
     std::vector<int> requested;
     for (int p = 0; p < net.patchCount(); ++p) {
         curvature.push_back(localCurvature(net, net.patch(p)));
-        PatchCurvature m;
+        // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance
+        // for the bounds of every sub-square it touches: the largest sum over the squares, not the sum of
+        // the largest (on a torus p_uv peaks where p_uu and p_vv do not).
+        double worst = 0.0;
         for (const PatchCurvature& cell : curvature.back().cells)
-            m = {std::max(m.uu, cell.uu), std::max(m.uv, cell.uv), std::max(m.vv, cell.vv)};
-        // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance.
-        const double spans = std::ceil(std::sqrt((m.uu + 2.0 * m.uv + m.vv) / (8.0 * tolerances[std::size_t(p)])));
+            worst = std::max(worst, cell.uu + 2.0 * cell.uv + cell.vv);
+        const double spans = std::ceil(std::sqrt(worst / (8.0 * tolerances[std::size_t(p)])));
         requested.push_back(int(std::clamp(spans + 1.0, 2.0, double(maxLevel) + 1.0)));
     }
     // The strips' triangles are not grid cells: raise a patch until every face of it meets the bound.

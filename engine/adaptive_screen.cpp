@@ -1,10 +1,13 @@
 #include "engine/adaptive_screen.h"
 
+#include "engine/basis.h"
 #include "engine/error.h"
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -25,28 +28,98 @@ int screenLevelCap(int patches, std::int64_t budgetBytes, int maxLevel) {
     return level;
 }
 
-std::vector<double> screenTolerances(const ControlNet& net, const glm::mat4& view, const glm::mat4& projection,
-                                     int viewportHeight, float pixels, float nearPlane) {
-    const double perDepth = tolerancePerDepth(projection, viewportHeight, pixels);
-    if (!(nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
-    std::vector<double> tolerances;
-    for (int p = 0; p < net.patchCount(); ++p) {
-        const PatchId patch = net.patch(p);
-        double depth = std::numeric_limits<double>::infinity();
-        for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j) {
-                const glm::vec4 eye = view * glm::vec4(net.at(patch.row + i, patch.col + j), 1.0f);
-                depth = std::min(depth, -double(eye.z));
-            }
-        tolerances.push_back(perDepth * std::max(depth, double(nearPlane)));
-    }
-    return tolerances;
+double cornerCosine(const glm::mat4& projection) {
+    const double x = 1.0 / double(projection[0][0]), y = 1.0 / double(projection[1][1]);
+    return 1.0 / std::sqrt(1.0 + x * x + y * y);
 }
 
-AdaptiveLevels screenLevels(const ControlNet& net, const glm::mat4& view, const glm::mat4& projection,
-                            int viewportHeight, float pixels, float nearPlane, int maxLevel) {
-    const auto tolerances = screenTolerances(net, view, projection, viewportHeight, pixels, nearPlane);
-    return levelsFromRequests(net.rows(), net.cols(), boundedRequests(net, tolerances, maxLevel, true));
+ScreenCurvature screenCurvature(const ControlNet& net, PatchId patch) {
+    std::array<std::array<glm::dvec3, 4>, 4> c;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) c[std::size_t(i)][std::size_t(j)] = glm::dvec3(net.at(patch.row + i, patch.col + j));
+    double firstU = 0.0, firstV = 0.0;  // bounds of |p_u|, |p_v|: the largest first differences
+    for (std::size_t a = 0; a < 4; ++a)
+        for (std::size_t b = 0; b < 3; ++b) {
+            firstU = std::max(firstU, glm::length(c[b + 1][a] - c[b][a]));
+            firstV = std::max(firstV, glm::length(c[a][b + 1] - c[a][b]));
+        }
+    const LocalCurvature local = localCurvature(net, patch);
+    const auto sum = [&](int a, int b) {
+        const PatchCurvature& m = local.cells[std::size_t(a * localCells + b)];
+        return m.uu + 2.0 * m.uv + m.vv;
+    };
+    ScreenCurvature out;
+    for (int a = 0; a < localCells; ++a) {
+        const auto bu = cubicBSplineBasis((a + 0.5) / localCells);
+        for (int b = 0; b < localCells; ++b) {
+            const auto bv = cubicBSplineBasis((b + 0.5) / localCells);
+            ScreenCurvature::Cell cell;
+            for (std::size_t i = 0; i < 4; ++i)
+                for (std::size_t j = 0; j < 4; ++j) cell.centre += bu[i] * bv[j] * c[i][j];
+            // Half a square's side each way in u and in v.
+            cell.radius = 0.5 / localCells * (firstU + firstV);
+            for (int da = -1; da <= 1; ++da)
+                for (int db = -1; db <= 1; ++db)
+                    if (a + da >= 0 && a + da < localCells && b + db >= 0 && b + db < localCells)
+                        cell.neighbourBound = std::max(cell.neighbourBound, sum(a + da, b + db));
+            out.patchBound = std::max(out.patchBound, sum(a, b));
+            out.cells.push_back(cell);
+        }
+    }
+    return out;
+}
+
+namespace {
+
+int levelFor(double boundOverTolerance, int maxLevel) {
+    return int(std::clamp(std::ceil(std::sqrt(boundOverTolerance / 8.0)) + 1.0, 2.0, double(maxLevel)));
+}
+
+// The tolerance in object space for points of eye depth >= depth and distance <= distance.
+double toleranceAt(double perDepth, double depth, double distance, const ScreenView& screen, double corner) {
+    const double cosine = depth > 0.0 ? depth / distance : 0.0;
+    return perDepth * std::max(depth, double(screen.nearPlane)) * std::max(cosine, corner);
+}
+
+}  // namespace
+
+std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen, int maxLevel) {
+    const double perDepth = tolerancePerDepth(screen.projection, screen.viewportHeight, screen.pixels);
+    if (!(screen.nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
+    const double corner = cornerCosine(screen.projection);
+    const glm::dmat4 view(screen.view);
+    std::vector<int> requests;
+    for (int p = 0; p < net.patchCount(); ++p) {
+        const PatchId patch = net.patch(p);
+        const ScreenCurvature curvature = screenCurvature(net, patch);
+        double fine = 0.0;
+        for (const ScreenCurvature::Cell& cell : curvature.cells) {
+            const glm::dvec3 eye(view * glm::dvec4(cell.centre, 1.0));
+            const double tolerance =
+                toleranceAt(perDepth, -eye.z - cell.radius, glm::length(eye) + cell.radius, screen, corner);
+            fine = std::max(fine, cell.neighbourBound / tolerance);
+        }
+        const int level = levelFor(fine, maxLevel);
+        if (level >= localCells + 1) {
+            requests.push_back(level);
+            continue;
+        }
+        // Coarser than the squares: the patch's bound at its hull's nearest depth and widest angle.
+        double depth = std::numeric_limits<double>::infinity(), cosine = 1.0;
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                const glm::dvec3 eye(view * glm::dvec4(glm::dvec3(net.at(patch.row + i, patch.col + j)), 1.0));
+                depth = std::min(depth, -eye.z);
+                cosine = std::min(cosine, -eye.z > 0.0 ? -eye.z / glm::length(eye) : 0.0);
+            }
+        const double tolerance = perDepth * std::max(depth, double(screen.nearPlane)) * std::max(cosine, corner);
+        requests.push_back(std::min(levelFor(curvature.patchBound / tolerance, maxLevel), localCells + 1));
+    }
+    return requests;
+}
+
+AdaptiveLevels screenLevels(const ControlNet& net, const ScreenView& screen, int maxLevel) {
+    return levelsFromRequests(net.rows(), net.cols(), screenRequests(net, screen, maxLevel));
 }
 
 }  // namespace donut

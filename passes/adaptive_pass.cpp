@@ -31,11 +31,18 @@ AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc)
     : memoryBudgetBytes_(desc.memoryBudgetBytes),
       curvature_(computeProgram(desc, "adaptive_curvature.comp")),
       levelsFromScreen_(computeProgram(desc, "adaptive_levels.comp")),
+      edges_(computeProgram(desc, "adaptive_edges.comp")),
       scan_(computeProgram(desc, "adaptive_scan.comp")),
       evaluate_(computeProgram(desc, "adaptive_evaluate.comp")),
       index_(computeProgram(desc, "adaptive_index.comp")),
       command_(storage("adaptive draw command (DrawElementsIndirectCommand)", 5 * sizeof(std::uint32_t))),
-      stats_(storage("adaptive totals (vertices, triangles, lowest, highest level)", sizeof(glm::uvec4))) {}
+      stats_(storage("adaptive totals (vertices, triangles, lowest, highest level)", sizeof(glm::uvec4))),
+      changed_(storage("adaptive levels or net changed (uint)", sizeof(std::uint32_t))) {}
+
+void AdaptivePass::setChanged(bool changed) const {
+    const std::uint32_t value = changed ? 1u : 0u;
+    changed_.update(0, sizeof(value), &value);
+}
 
 int AdaptivePass::levelCap(int patches) const { return screenLevelCap(patches, memoryBudgetBytes_); }
 
@@ -65,6 +72,9 @@ void AdaptivePass::setNet(const ControlNet& net) {
         levels_ = storage("adaptive patch levels", patches * sizeof(glm::ivec4));
         offsets_ = storage("adaptive patch offsets", patches * sizeof(glm::uvec4));
         curvatureBounds_ = storage("adaptive patch curvature bounds", patches * sizeof(glm::vec4));
+        // adaptive_curvature.comp's Cell: two vec4 per sub-square.
+        cells_ = storage("adaptive sub-square bounds", patches * ADAPTIVE_CURVATURE_GROUP_SIZE * 2 * sizeof(glm::vec4));
+        requests_ = storage("adaptive patch requests", patches * sizeof(std::int32_t));
     }
     rows_ = net.rows();
     cols_ = net.cols();
@@ -84,10 +94,11 @@ void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels,
         packed.emplace_back(levels.interior[std::size_t(p)], levels.edgeU[std::size_t(p)],
                             levels.edgeV[std::size_t(p)], 0);
     levels_.update(0, packed.size() * sizeof(glm::ivec4), packed.data());
+    setChanged(true);
     build(orientation);
 }
 
-bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const AdaptiveScreen& screen,
+bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const ScreenView& screen,
                             float orientation) {
     const double perDepth = tolerancePerDepth(screen.projection, screen.viewportHeight, screen.pixels);
     if (!(screen.nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
@@ -100,21 +111,32 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
         setNet(net);
         points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
         curvatureBounds_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CURVATURE);
+        cells_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CELLS);
         curvature_.use();
         glUniform2i(curvature_.uniform("uGrid"), rows_, cols_);
         glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         revision_ = revision;
     }
+    // A new net is evaluated whatever its levels; else only levels that changed rebuild the mesh.
+    setChanged(netChanged);
     points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
     curvatureBounds_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CURVATURE);
+    cells_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CELLS);
+    requests_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_REQUESTS);
     levels_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_LEVELS);
+    changed_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CHANGED);
     levelsFromScreen_.use();
     glUniform2i(levelsFromScreen_.uniform("uGrid"), rows_, cols_);
     glUniformMatrix4fv(levelsFromScreen_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(screen.view));
     glUniform1f(levelsFromScreen_.uniform("uTolerancePerDepth"), float(perDepth));
     glUniform1f(levelsFromScreen_.uniform("uNearPlane"), screen.nearPlane);
+    glUniform1f(levelsFromScreen_.uniform("uCornerCosine"), float(cornerCosine(screen.projection)));
     glUniform1i(levelsFromScreen_.uniform("uMaxLevel"), cap);
+    glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    edges_.use();
+    glUniform2i(edges_.uniform("uGrid"), rows_, cols_);
     glDispatchCompute(groups(std::size_t(net.patchCount())), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     screen_ = screen;
@@ -129,6 +151,7 @@ void AdaptivePass::build(float orientation) {
     offsets_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_OFFSETS);
     command_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_COMMAND);
     stats_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_STATS);
+    changed_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CHANGED);
     vertices_.bindStorage();
     indices_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_INDICES);
     trianglePatches_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_TRIANGLE_PATCHES);

@@ -4,9 +4,10 @@
 // come from the CPU (export's, the tests') or are chosen on the GPU for the
 // screen; then compute dispatches and one GPU-driven draw, no per-patch CPU
 // work:
-//   adaptive_curvature.comp each patch's curvature bound (when the net changes);
-//   adaptive_levels.comp    each patch's level for a pixel tolerance at its
-//                           nearest depth, and its shared edges' (per camera);
+//   adaptive_curvature.comp each patch's sub-squares' bounds (when the net changes);
+//   adaptive_levels.comp    each patch's level for a pixel tolerance on
+//                           screen (engine/adaptive_screen.h, per camera);
+//   adaptive_edges.comp     the shared edges' levels, and whether any changed;
 //   adaptive_scan.comp      prefix sums of each patch's vertex and triangle
 //                           counts, the draw's indirect command, the totals;
 //   adaptive_evaluate.comp  every packed vertex (position, t_u, t_v, the bump
@@ -19,6 +20,7 @@
 // shape for the level cap (engine/adaptive_screen.h), so nothing is read
 // back to draw.
 #include "engine/adaptive_levels.h"
+#include "engine/adaptive_screen.h"
 #include "engine/control_net.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
@@ -42,16 +44,6 @@ struct AdaptivePassDesc {
     std::int64_t memoryBudgetBytes = 128ll << 20;
 };
 
-// Levels for the screen: `pixels` pixels at each patch's nearest depth.
-struct AdaptiveScreen {
-    glm::mat4 view{1.0f};
-    glm::mat4 projection{1.0f};
-    int viewportHeight = 0;
-    float pixels = 0.5f;
-    float nearPlane = 0.0f;
-    bool operator==(const AdaptiveScreen&) const = default;
-};
-
 // What the last evaluation made.
 struct AdaptiveStats {
     std::size_t vertices = 0, triangles = 0;
@@ -70,7 +62,7 @@ public:
     // levelCap()), when the net's revision or the screen changed since the
     // last call; returns whether it dispatched. Throws donut::Error for a
     // tolerance that is not positive or a screen with no size.
-    bool evaluate(const ControlNet& net, std::uint64_t revision, const AdaptiveScreen& screen, float orientation);
+    bool evaluate(const ControlNet& net, std::uint64_t revision, const ScreenView& screen, float orientation);
 
     // The screen's cap on a patch level for a net of this many patches.
     int levelCap(int patches) const;
@@ -98,15 +90,16 @@ private:
     void reserve(std::size_t vertices, std::size_t triangles);
     void setNet(const ControlNet& net);
     void build(float orientation);  // scan, evaluate, index
+    void setChanged(bool changed) const;
 
     std::int64_t memoryBudgetBytes_;
-    gl::Program curvature_, levelsFromScreen_, scan_, evaluate_, index_;
-    gl::Buffer points_, curvatureBounds_, levels_, offsets_, indices_, trianglePatches_, command_, stats_;
+    gl::Program curvature_, levelsFromScreen_, edges_, scan_, evaluate_, index_;
+    gl::Buffer points_, curvatureBounds_, cells_, requests_, levels_, offsets_, indices_, trianglePatches_, command_, stats_, changed_;
     SurfaceBuffers vertices_;
     int rows_ = 0, cols_ = 0;
     std::size_t vertexCapacity_ = 0, triangleCapacity_ = 0;
     std::optional<std::uint64_t> revision_;  // of the net in points_ and curvatureBounds_
-    std::optional<AdaptiveScreen> screen_;   // of the levels, when the GPU chose them
+    std::optional<ScreenView> screen_;   // of the levels, when the GPU chose them
     mutable std::optional<AdaptiveStats> statsCache_;
 };
 

@@ -3,7 +3,10 @@
 // float: one workgroup per patch, one invocation per sub-square (8 x 8), each
 // bounding |p_uu|, |p_uv|, |p_vv| on its square by the second derivatives at
 // its centre plus half its side times the third differences, never above the
-// patch's second differences; the workgroup keeps the largest of each.
+// patch's second differences. Per square it writes the surface point at its
+// centre, the radius of a ball holding the square, and the largest
+// Muu + 2 Muv + Mvv of the square and its 3 x 3 neighbours; per patch the
+// largest of a square (engine/adaptive_screen.cpp's screenCurvature).
 // Runs when the net changes; adaptive_levels.comp reads the result per camera.
 #include "bindings.h"
 #include "bspline_basis.glsl"
@@ -14,12 +17,28 @@ uniform ivec2 uGrid;  // patch rows, cols
 
 layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
 layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) writeonly buffer Curvature { vec4 curvature[]; };
+struct Cell {
+    vec4 centre;  // xyz: the surface point at the square's centre, w: a ball's radius holding the square
+    vec4 bound;   // x: the largest Muu + 2 Muv + Mvv of the square and its neighbours
+};
+layout(std430, binding = BINDING_ADAPTIVE_CELLS) writeonly buffer Cells { Cell cells[]; };
 
-shared vec3 cellBounds[ADAPTIVE_CURVATURE_GROUP_SIZE];
+shared float cellBounds[ADAPTIVE_CURVATURE_GROUP_SIZE];
+shared float patchBounds[ADAPTIVE_CURVATURE_GROUP_SIZE];
 vec3 c[4][4];  // the patch's points less its first: differences of nearby points keep their bits
 
-int pointIndex(int r, int c) {
-    return ((r % uGrid.x + uGrid.x) % uGrid.x) * uGrid.y + ((c % uGrid.y + uGrid.y) % uGrid.y);
+// r, c >= 0: GLSL leaves % of a negative number undefined.
+int pointIndex(int r, int c) { return (r % uGrid.x) * uGrid.y + (c % uGrid.y); }
+
+// Bounds of |p_u| and |p_v| over the patch: the largest first differences.
+vec2 firstBound() {
+    vec2 d = vec2(0.0);
+    for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 3; ++b) {
+            d.x = max(d.x, length(c[b + 1][a] - c[b][a]));
+            d.y = max(d.y, length(c[a][b + 1] - c[a][b]));
+        }
+    return d;
 }
 
 // (uu, uv, vv): the largest second differences (patchCurvature).
@@ -62,23 +81,35 @@ void main() {
         for (int j = 0; j < 4; ++j) c[i][j] = points[pointIndex(r + i, col + j)].xyz - origin;
     vec3 m = patchBound();
     vec4 t = thirdBound();
+    vec2 first = firstBound();
     int cell = int(gl_LocalInvocationID.x), a = cell / CELLS, b = cell % CELLS;
     float u = (float(a) + 0.5) / float(CELLS), v = (float(b) + 0.5) / float(CELLS), half_ = 0.5 / float(CELLS);
     vec4 bu = bsplineBasis(u), du = bsplineDerivative(u), ddu = bsplineSecondDerivative(u);
     vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v), ddv = bsplineSecondDerivative(v);
-    vec3 uu = vec3(0.0), uv = vec3(0.0), vv = vec3(0.0);
+    vec3 position = vec3(0.0), uu = vec3(0.0), uv = vec3(0.0), vv = vec3(0.0);
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) {
+            position += bu[i] * bv[j] * c[i][j];
             uu += ddu[i] * bv[j] * c[i][j];
             uv += du[i] * dv[j] * c[i][j];
             vv += bu[i] * ddv[j] * c[i][j];
         }
-    cellBounds[cell] = min(m, vec3(length(uu) + half_ * (t.x + t.y), length(uv) + half_ * (t.y + t.z),
-                                   length(vv) + half_ * (t.z + t.w)));
+    vec3 bound = min(m, vec3(length(uu) + half_ * (t.x + t.y), length(uv) + half_ * (t.y + t.z),
+                             length(vv) + half_ * (t.z + t.w)));
+    cellBounds[cell] = bound.x + 2.0 * bound.y + bound.z;
+    patchBounds[cell] = cellBounds[cell];
     barrier();
+    float neighbours = 0.0;
+    for (int da = -1; da <= 1; ++da)
+        for (int db = -1; db <= 1; ++db)
+            if (a + da >= 0 && a + da < CELLS && b + db >= 0 && b + db < CELLS)
+                neighbours = max(neighbours, cellBounds[(a + da) * CELLS + b + db]);
+    // Half a square's side each way in u and in v.
+    cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE + cell] =
+        Cell(vec4(position + origin, half_ * (first.x + first.y)), vec4(neighbours, 0.0, 0.0, 0.0));
     for (int step = ADAPTIVE_CURVATURE_GROUP_SIZE / 2; step > 0; step /= 2) {
-        if (cell < step) cellBounds[cell] = max(cellBounds[cell], cellBounds[cell + step]);
+        if (cell < step) patchBounds[cell] = max(patchBounds[cell], patchBounds[cell + step]);
         barrier();
     }
-    if (cell == 0) curvature[p] = vec4(cellBounds[0], 0.0);
+    if (cell == 0) curvature[p] = vec4(patchBounds[0], 0.0, 0.0, 0.0);
 }

@@ -18,6 +18,7 @@ uniform ivec2 uGrid;
 
 layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
 layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) readonly buffer Offsets { uvec4 offsets[]; };
+layout(std430, binding = BINDING_ADAPTIVE_CHANGED) readonly buffer Changed { uint changed; };
 layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
@@ -35,6 +36,7 @@ vec2 ownedParameter(int p, int k) {
 }
 
 void main() {
+    if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
     // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
     int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
     uint first = offsets[p].x, count = offsets[p].z;

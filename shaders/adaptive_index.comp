@@ -13,6 +13,7 @@ uniform int uFlip;  // 1: swap each triangle's last two corners (t_u x t_v point
 #include "adaptive_layout.glsl"
 
 layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) readonly buffer Offsets { uvec4 offsets[]; };
+layout(std430, binding = BINDING_ADAPTIVE_CHANGED) readonly buffer Changed { uint changed; };
 layout(std430, binding = BINDING_ADAPTIVE_INDICES) writeonly buffer Indices { uint indices[]; };
 layout(std430, binding = BINDING_ADAPTIVE_TRIANGLE_PATCHES) writeonly buffer TrianglePatches { uint trianglePatches[]; };
 
@@ -77,6 +78,7 @@ void strip(int p, int r, int c, int s, uint triangle) {
 }
 
 void main() {
+    if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
     // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
     int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
     int n = interiorLevel(p);

@@ -79,7 +79,7 @@ bool SceneRenderer::drawAdaptive(const ControlNet& net, std::uint64_t revision, 
     if (!adaptive_) adaptive_ = std::make_unique<AdaptivePass>(AdaptivePassDesc{shaderDir_});
     const float orientation = orientationFor(net, revision);
     SurfaceDrawParams params = drawParams(camera, width, height, style);
-    const AdaptiveScreen screen{params.view, params.projection, height, pixels, camera.nearPlane()};
+    const ScreenView screen{params.view, params.projection, height, pixels, camera.nearPlane()};
     const bool evaluated = timed([&] { return adaptive_->evaluate(net, revision, screen, orientation); });
     surface_.drawAdaptive(*adaptive_, params);
     return evaluated;

@@ -11,6 +11,8 @@
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -227,13 +229,85 @@ TEST_CASE("adaptive: a tolerance that is not a positive number, or too fine, is 
     CHECK_THROWS_WITH(levelsFromRequests(4, 4, std::vector<int>(16, 1)), Catch::Contains("minimum 2"));
 }
 
-TEST_CASE("adaptive: screen-space levels follow the camera and meet their tolerances", "[adaptive]") {
+namespace {
+
+// The largest distance on screen, in pixels, between a sampled point of a
+// face and the exact surface point of the same parameter, both projected
+// (sampled as measureDeviation samples: barycentric points at density 4, a
+// quad on both diagonals), over the faces in front of the near plane.
+double screenDeviation(const ControlNet& net, const AdaptiveLevels& levels, const ScreenView& screen, float aspect) {
+    const AdaptiveTessellation t = tessellateAdaptive(net, levels);
+    const ExactSurface exact = engineSurface(net);
+    const glm::dmat4 clip = glm::dmat4(screen.projection) * glm::dmat4(screen.view);
+    const double height = screen.viewportHeight, width = height * aspect;
+    const auto toPixels = [&](const glm::dvec3& p) {
+        const glm::dvec4 c = clip * glm::dvec4(p, 1.0);
+        return glm::dvec3(c.x / c.w * width / 2.0, c.y / c.w * height / 2.0, c.w);
+    };
+    double worst = 0.0;
+    const auto sample = [&](const AdaptiveFace& f, std::array<int, 3> corner) {
+        constexpr int density = 4;
+        for (int i = 0; i <= density; ++i)
+            for (int j = 0; i + j <= density; ++j) {
+                const double w[3] = {double(i) / density, double(j) / density, double(density - i - j) / density};
+                glm::dvec3 mesh(0.0);
+                glm::dvec2 uv(0.0);
+                for (int k = 0; k < 3; ++k) {
+                    mesh += w[k] * glm::dvec3(t.mesh.positions[f.index[std::size_t(corner[std::size_t(k)])]]);
+                    uv += w[k] * f.uv[std::size_t(corner[std::size_t(k)])];
+                }
+                const glm::dvec3 a = toPixels(mesh), b = toPixels(exact(net.patch(f.patch), uv.x, uv.y));
+                if (a.z > screen.nearPlane && b.z > screen.nearPlane)
+                    worst = std::max(worst, glm::length(glm::dvec2(a) - glm::dvec2(b)));
+            }
+    };
+    for (int p = 0; p < levels.patchCount(); ++p)
+        forEachPatchFace(levels, t.offsets, p, [&](const AdaptiveFace& f) {
+            if (f.corners == 3) return sample(f, {0, 1, 2});
+            for (const auto& corners : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
+                sample(f, corners);
+        });
+    return worst;
+}
+
+ScreenView screenOf(const OrbitCamera& camera, float aspect, float pixels) {
+    return {camera.view(), camera.projection(aspect), 720, pixels, camera.nearPlane()};
+}
+
+}  // namespace
+
+TEST_CASE("adaptive: screen levels keep every sampled point within the tolerance on screen", "[adaptive]") {
+    constexpr float aspect = 1.5f;
+    struct Case {
+        const char* name;
+        ControlNet net;
+        float yaw, pitch, zoom, pixels;
+    };
+    for (const Case& c : {Case{"default donut", ControlNet::defaultDonut(), 30.0f, 35.0f, 1.0f, 0.5f},
+                          Case{"default donut from above, near", ControlNet::defaultDonut(), 0.0f, 80.0f, 0.5f, 0.5f},
+                          Case{"wobbly torus", wobblyTorus(8, 8), 30.0f, 35.0f, 1.0f, 0.5f},
+                          Case{"random net", randomNet(6, 5, 8), 10.0f, 20.0f, 0.7f, 2.0f}}) {
+        INFO(c.name);
+        OrbitCamera camera = OrbitCamera::framing(surfaceBounds(c.net), c.yaw, c.pitch, 40.0f, aspect);
+        camera.setDistance(camera.distance() * c.zoom);
+        const ScreenView screen = screenOf(camera, aspect, c.pixels);
+        const AdaptiveLevels levels = screenLevels(c.net, screen);
+        const double worst = screenDeviation(c.net, levels, screen, aspect);
+        INFO("levels " << levels.minLevel() << " .. " << levels.maxLevel() << ", worst " << worst << " px");
+        // First order in the deviation (a pixel's thousandth is the second order's room here).
+        CHECK(worst <= c.pixels * 1.001);
+        // And not far below it: a bound, not a guess many times too fine (0.28 .. 0.53 of it measured).
+        CHECK(worst >= c.pixels * 0.1);
+    }
+}
+
+TEST_CASE("adaptive: screen levels follow the camera and refuse a bad tolerance", "[adaptive]") {
     const ControlNet net = wobblyTorus(8, 8);
     const OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, 1.5f);
     const auto levelsAt = [&](float distance, float pixels) {
         OrbitCamera c = camera;
         c.setDistance(distance);
-        return screenLevels(net, c.view(), c.projection(1.5f), 720, pixels, c.nearPlane());
+        return screenLevels(net, screenOf(c, 1.5f, pixels));
     };
     const AdaptiveLevels far = levelsAt(camera.distance() * 2.0f, 0.5f), near = levelsAt(camera.distance(), 0.5f),
                          coarse = levelsAt(camera.distance(), 2.0f);
@@ -242,17 +316,11 @@ TEST_CASE("adaptive: screen-space levels follow the camera and meet their tolera
         CHECK(near.interior[std::size_t(p)] >= coarse.interior[std::size_t(p)]);
     }
     CHECK(near.maxLevel() > far.maxLevel());
-    // The nearer side of the donut needs more than the far side.
     CHECK(near.minLevel() < near.maxLevel());
-    // Each patch within its own tolerance, sampled.
-    const auto tolerances =
-        screenTolerances(net, camera.view(), camera.projection(1.5f), 720, 0.5f, camera.nearPlane());
-    const Deviation d = measureDeviation(tessellateAdaptive(net, near), engineSurface(net), 5);
-    for (int p = 0; p < net.patchCount(); ++p) CHECK(d.perPatch[std::size_t(p)] <= tolerances[std::size_t(p)]);
     CHECK_THROWS_WITH(levelsAt(camera.distance(), 0.0f), Catch::Contains("is not a positive number"));
     // A camera inside the net: the patches at the eye get the cap, not an error.
     const AdaptiveLevels inside = levelsAt(camera.minDistance(), 0.01f);
-    CHECK(inside.maxLevel() <= 257);
+    CHECK(inside.maxLevel() == maxScreenLevel);
 }
 
 // Why the GPU's screen levels (adaptive_levels.comp) need no raising loop:

@@ -52,7 +52,7 @@ Image renderAdaptive(test::RenderScene& scene, AdaptivePass& pass, const Adaptiv
     return drawAdaptive(scene, pass, params);
 }
 
-AdaptiveScreen screenOf(const test::RenderScene& scene, float pixels) {
+ScreenView screenOf(const test::RenderScene& scene, float pixels) {
     return {scene.camera.view(), scene.camera.projection(float(scene.width) / float(scene.height)), scene.height,
             pixels, scene.camera.nearPlane()};
 }
@@ -140,10 +140,9 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
     test::RenderScene scene;
     AdaptivePass pass({test::shaderDir()});
     const auto compare = [&](AdaptivePass& under, const ControlNet& net, float pixels, int cap) {
-        const AdaptiveScreen screen = screenOf(scene, pixels);
+        const ScreenView screen = screenOf(scene, pixels);
         REQUIRE(under.evaluate(net, nextNetRevision(), screen, netOrientation(net)));
-        const AdaptiveLevels cpu = screenLevels(net, screen.view, screen.projection, screen.viewportHeight, pixels,
-                                                screen.nearPlane, cap);
+        const AdaptiveLevels cpu = screenLevels(net, screen, cap);
         const auto gpu = under.readLevels();
 
         REQUIRE(gpu.size() == std::size_t(net.patchCount()));
@@ -179,6 +178,36 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         const AdaptiveLevels fine = compare(pass, scene.net, 0.5f, cap);
         const AdaptiveLevels coarse = compare(pass, scene.net, 4.0f, cap);
         CHECK(coarse.maxLevel() < fine.maxLevel());
+        // A camera move that keeps every level keeps the mesh (evaluate and index skip their
+        // work on the GPU); one that changes levels rebuilds it.
+        const auto kept = nextNetRevision();
+        REQUIRE(pass.evaluate(scene.net, kept, screenOf(scene, 0.5f), 1.0f));
+        const AdaptiveStats before = pass.stats();
+        const auto positions = pass.readPositions();
+        scene.camera.orbit(0.01f, 0.0f);
+        REQUIRE(pass.evaluate(scene.net, kept, screenOf(scene, 0.5f), 1.0f));
+        CHECK(pass.stats().vertices == before.vertices);
+        CHECK(pass.readPositions() == positions);
+        scene.camera.setDistance(scene.camera.distance() * 0.5f);
+        REQUIRE(pass.evaluate(scene.net, kept, screenOf(scene, 0.5f), 1.0f));
+        CHECK(pass.stats().vertices > before.vertices);
+        CHECK(pass.stats().highestLevel == screenLevels(scene.net, screenOf(scene, 0.5f)).maxLevel());
+        {
+            // Evaluated again at the new levels, not left from before.
+            AdaptiveLevels now{4, 4, {}, {}, {}};
+            for (const glm::ivec4& l : pass.readLevels()) {
+                now.interior.push_back(l.x);
+                now.edgeU.push_back(l.y);
+                now.edgeV.push_back(l.z);
+            }
+            const AdaptiveTessellation cpu = tessellateAdaptive(scene.net, now);
+            const auto gpu = pass.readPositions();
+            REQUIRE(gpu.size() >= cpu.mesh.positions.size());
+            double worst = 0.0;
+            for (std::size_t k = 0; k < cpu.mesh.positions.size(); ++k)
+                worst = std::max(worst, double(glm::length(glm::vec3(gpu[k]) - cpu.mesh.positions[k])));
+            CHECK(worst / scene.net.extent() < 1e-5);
+        }
         // Unchanged net and camera: nothing to do.
         const auto revision = nextNetRevision();
         REQUIRE(pass.evaluate(scene.net, revision, screenOf(scene, 1.0f), 1.0f));
