@@ -16,6 +16,8 @@ SceneRenderer::SceneRenderer(const SceneRendererDesc& desc)
 
 template <class Dispatch>
 bool SceneRenderer::timed(Dispatch&& dispatch) {
+    // What the GPU still has queued (the last frame's raster on llvmpipe) is not this dispatch's time.
+    glFinish();
     const auto start = std::chrono::steady_clock::now();
     if (!dispatch()) return false;
     // The wall clock to the dispatch's end: the compute pass's time, as
