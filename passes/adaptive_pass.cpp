@@ -3,6 +3,7 @@
 #include "engine/adaptive_screen.h"
 #include "engine/adaptive_topology.h"
 #include "engine/error.h"
+#include "passes/device_tuning.h"
 #include "shaders/bindings.h"
 
 #include <fmt/format.h>
@@ -15,29 +16,58 @@ static_assert(localCells == ADAPTIVE_CURVATURE_CELLS && ADAPTIVE_CURVATURE_GROUP
 
 namespace {
 
-gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file) {
-    return gl::Program({std::string("adaptive: ") + file, desc.shaderDir, {{GL_COMPUTE_SHADER, file, ""}}});
+gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file, int groupSize) {
+    return gl::Program({std::string("adaptive: ") + file, desc.shaderDir,
+                        {{GL_COMPUTE_SHADER, file, fmt::format("#define ADAPTIVE_GROUP_SIZE {}", groupSize)}}});
+}
+
+// The production kernel's workgroup width (passes/device_tuning.h), for the
+// same reason: one SIMD step on llvmpipe, where a patch owning a few
+// vertices left 56 of 64 invocations idle in every workgroup (a 64 x 64
+// net's orbit frame 43 -> 29 ms at 8), a warp or wavefront on a GPU.
+int groupSizeFor(const AdaptivePassDesc& desc) {
+    const int size = desc.groupSize > 0 ? desc.groupSize : evaluateTuning().rowGroupSize;
+    if (size > ADAPTIVE_CURVATURE_GROUP_SIZE || (size & (size - 1)) != 0)
+        throw Error(fmt::format("adaptive workgroup size {} is not a power of two up to {}", size,
+                                ADAPTIVE_CURVATURE_GROUP_SIZE));
+    return size;
 }
 
 gl::Buffer storage(const std::string& label, std::size_t bytes, const void* data = nullptr) {
     return gl::Buffer({label, std::max<std::size_t>(bytes, 16), data, GL_DYNAMIC_DRAW});
 }
 
-GLuint groups(std::size_t invocations) { return GLuint((invocations + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE); }
 
 }  // namespace
 
 AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc)
     : memoryBudgetBytes_(desc.memoryBudgetBytes),
-      curvature_(computeProgram(desc, "adaptive_curvature.comp")),
-      levelsFromScreen_(computeProgram(desc, "adaptive_levels.comp")),
-      edges_(computeProgram(desc, "adaptive_edges.comp")),
-      scan_(computeProgram(desc, "adaptive_scan.comp")),
-      evaluate_(computeProgram(desc, "adaptive_evaluate.comp")),
-      index_(computeProgram(desc, "adaptive_index.comp")),
+      groupSize_(groupSizeFor(desc)),
+      curvature_(computeProgram(desc, "adaptive_curvature.comp", groupSize_)),
+      levelsFromScreen_(computeProgram(desc, "adaptive_levels.comp", groupSize_)),
+      edges_(computeProgram(desc, "adaptive_edges.comp", groupSize_)),
+      scan_(computeProgram(desc, "adaptive_scan.comp", groupSize_)),
+      evaluate_(computeProgram(desc, "adaptive_evaluate.comp", groupSize_)),
+      index_(computeProgram(desc, "adaptive_index.comp", groupSize_)),
       command_(storage("adaptive draw command (DrawElementsIndirectCommand)", 5 * sizeof(std::uint32_t))),
       stats_(storage("adaptive totals (vertices, triangles, lowest, highest level)", sizeof(glm::uvec4))),
       changed_(storage("adaptive levels or net changed (uint)", sizeof(std::uint32_t))) {}
+
+void AdaptivePass::bindStorage() const {
+    // Each at its own binding: one call serves every kernel.
+    points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
+    curvatureBounds_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CURVATURE);
+    cells_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CELLS);
+    requests_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_REQUESTS);
+    levels_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_LEVELS);
+    changed_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CHANGED);
+    offsets_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_OFFSETS);
+    command_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_COMMAND);
+    stats_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_STATS);
+    vertices_.bindStorage();
+    indices_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_INDICES);
+    trianglePatches_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_TRIANGLE_PATCHES);
+}
 
 void AdaptivePass::setChanged(bool changed) const {
     const std::uint32_t value = changed ? 1u : 0u;
@@ -109,9 +139,7 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
     reserve(slots, 2 * slots);
     if (netChanged) {
         setNet(net);
-        points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
-        curvatureBounds_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CURVATURE);
-        cells_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CELLS);
+        bindStorage();
         curvature_.use();
         glUniform2i(curvature_.uniform("uGrid"), rows_, cols_);
         glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
@@ -120,12 +148,7 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
     }
     // A new net is evaluated whatever its levels; else only levels that changed rebuild the mesh.
     setChanged(netChanged);
-    points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
-    curvatureBounds_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CURVATURE);
-    cells_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CELLS);
-    requests_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_REQUESTS);
-    levels_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_LEVELS);
-    changed_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CHANGED);
+    bindStorage();
     levelsFromScreen_.use();
     glUniform2i(levelsFromScreen_.uniform("uGrid"), rows_, cols_);
     glUniformMatrix4fv(levelsFromScreen_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(screen.view));
@@ -137,7 +160,7 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     edges_.use();
     glUniform2i(edges_.uniform("uGrid"), rows_, cols_);
-    glDispatchCompute(groups(std::size_t(net.patchCount())), 1, 1);
+    glDispatchCompute(GLuint((net.patchCount() + groupSize_ - 1) / groupSize_), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     screen_ = screen;
     build(orientation);
@@ -146,15 +169,7 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
 
 void AdaptivePass::build(float orientation) {
     statsCache_.reset();
-    points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_CONTROL_POINTS);
-    levels_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_LEVELS);
-    offsets_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_OFFSETS);
-    command_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_COMMAND);
-    stats_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_STATS);
-    changed_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_CHANGED);
-    vertices_.bindStorage();
-    indices_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_INDICES);
-    trianglePatches_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_TRIANGLE_PATCHES);
+    bindStorage();
 
     scan_.use();
     glUniform2i(scan_.uniform("uGrid"), rows_, cols_);

@@ -42,6 +42,9 @@ struct AdaptivePassDesc {
     // For the screen's levels: the buffers of a whole net at the level cap
     // fit in this (engine/adaptive_screen.h's screenLevelCap).
     std::int64_t memoryBudgetBytes = 128ll << 20;
+    // Invocations per workgroup of the kernels (a power of two up to 64);
+    // 0: the device's (passes/device_tuning.h's rowGroupSize).
+    int groupSize = 0;
 };
 
 // What the last evaluation made.
@@ -91,8 +94,10 @@ private:
     void setNet(const ControlNet& net);
     void build(float orientation);  // scan, evaluate, index
     void setChanged(bool changed) const;
+    void bindStorage() const;  // every buffer at its binding (shaders/bindings.h)
 
     std::int64_t memoryBudgetBytes_;
+    int groupSize_;
     gl::Program curvature_, levelsFromScreen_, edges_, scan_, evaluate_, index_;
     gl::Buffer points_, curvatureBounds_, cells_, requests_, levels_, offsets_, indices_, trianglePatches_, command_, stats_, changed_;
     SurfaceBuffers vertices_;

@@ -1,7 +1,7 @@
 #version 430 core
 // Each patch's curvature bound, engine/adaptive_levels.cpp's localCurvature in
-// float: one workgroup per patch, one invocation per sub-square (8 x 8), each
-// bounding |p_uu|, |p_uv|, |p_vv| on its square by the second derivatives at
+// float: one workgroup per patch, its invocations sharing the sub-squares
+// (8 x 8), each square bounding |p_uu|, |p_uv|, |p_vv| on itself by the second derivatives at
 // its centre plus half its side times the third differences, never above the
 // patch's second differences. Per square it writes the surface point at its
 // centre, the radius of a ball holding the square, and the largest
@@ -12,7 +12,7 @@
 #include "bspline_basis.glsl"
 
 #define CELLS ADAPTIVE_CURVATURE_CELLS
-layout(local_size_x = ADAPTIVE_CURVATURE_GROUP_SIZE) in;
+layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 uniform ivec2 uGrid;  // patch rows, cols
 
 layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
@@ -23,8 +23,10 @@ struct Cell {
 };
 layout(std430, binding = BINDING_ADAPTIVE_CELLS) writeonly buffer Cells { Cell cells[]; };
 
-shared float cellBounds[ADAPTIVE_CURVATURE_GROUP_SIZE];
-shared float patchBounds[ADAPTIVE_CURVATURE_GROUP_SIZE];
+#define SQUARES ADAPTIVE_CURVATURE_GROUP_SIZE  // CELLS^2
+shared float cellBounds[SQUARES];
+shared vec3 centres[SQUARES];
+shared float patchBounds[ADAPTIVE_GROUP_SIZE];
 vec3 c[4][4];  // the patch's points less its first: differences of nearby points keep their bits
 
 // r, c >= 0: GLSL leaves % of a negative number undefined.
@@ -82,34 +84,43 @@ void main() {
     vec3 m = patchBound();
     vec4 t = thirdBound();
     vec2 first = firstBound();
-    int cell = int(gl_LocalInvocationID.x), a = cell / CELLS, b = cell % CELLS;
-    float u = (float(a) + 0.5) / float(CELLS), v = (float(b) + 0.5) / float(CELLS), half_ = 0.5 / float(CELLS);
-    vec4 bu = bsplineBasis(u), du = bsplineDerivative(u), ddu = bsplineSecondDerivative(u);
-    vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v), ddv = bsplineSecondDerivative(v);
-    vec3 position = vec3(0.0), uu = vec3(0.0), uv = vec3(0.0), vv = vec3(0.0);
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-            position += bu[i] * bv[j] * c[i][j];
-            uu += ddu[i] * bv[j] * c[i][j];
-            uv += du[i] * dv[j] * c[i][j];
-            vv += bu[i] * ddv[j] * c[i][j];
-        }
-    vec3 bound = min(m, vec3(length(uu) + half_ * (t.x + t.y), length(uv) + half_ * (t.y + t.z),
-                             length(vv) + half_ * (t.z + t.w)));
-    cellBounds[cell] = bound.x + 2.0 * bound.y + bound.z;
-    patchBounds[cell] = cellBounds[cell];
+    int lane = int(gl_LocalInvocationID.x);
+    float half_ = 0.5 / float(CELLS);
+    float largest = 0.0;
+    for (int cell = lane; cell < SQUARES; cell += ADAPTIVE_GROUP_SIZE) {
+        int a = cell / CELLS, b = cell % CELLS;
+        float u = (float(a) + 0.5) / float(CELLS), v = (float(b) + 0.5) / float(CELLS);
+        vec4 bu = bsplineBasis(u), du = bsplineDerivative(u), ddu = bsplineSecondDerivative(u);
+        vec4 bv = bsplineBasis(v), dv = bsplineDerivative(v), ddv = bsplineSecondDerivative(v);
+        vec3 position = vec3(0.0), uu = vec3(0.0), uv = vec3(0.0), vv = vec3(0.0);
+        for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+                position += bu[i] * bv[j] * c[i][j];
+                uu += ddu[i] * bv[j] * c[i][j];
+                uv += du[i] * dv[j] * c[i][j];
+                vv += bu[i] * ddv[j] * c[i][j];
+            }
+        vec3 bound = min(m, vec3(length(uu) + half_ * (t.x + t.y), length(uv) + half_ * (t.y + t.z),
+                                 length(vv) + half_ * (t.z + t.w)));
+        cellBounds[cell] = bound.x + 2.0 * bound.y + bound.z;
+        centres[cell] = position + origin;
+        largest = max(largest, cellBounds[cell]);
+    }
+    patchBounds[lane] = largest;
     barrier();
-    float neighbours = 0.0;
-    for (int da = -1; da <= 1; ++da)
-        for (int db = -1; db <= 1; ++db)
-            if (a + da >= 0 && a + da < CELLS && b + db >= 0 && b + db < CELLS)
-                neighbours = max(neighbours, cellBounds[(a + da) * CELLS + b + db]);
-    // Half a square's side each way in u and in v.
-    cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE + cell] =
-        Cell(vec4(position + origin, half_ * (first.x + first.y)), vec4(neighbours, 0.0, 0.0, 0.0));
-    for (int step = ADAPTIVE_CURVATURE_GROUP_SIZE / 2; step > 0; step /= 2) {
-        if (cell < step) patchBounds[cell] = max(patchBounds[cell], patchBounds[cell + step]);
+    for (int cell = lane; cell < SQUARES; cell += ADAPTIVE_GROUP_SIZE) {
+        int a = cell / CELLS, b = cell % CELLS;
+        float neighbours = 0.0;
+        for (int da = -1; da <= 1; ++da)
+            for (int db = -1; db <= 1; ++db)
+                if (a + da >= 0 && a + da < CELLS && b + db >= 0 && b + db < CELLS)
+                    neighbours = max(neighbours, cellBounds[(a + da) * CELLS + b + db]);
+        // Half a square's side each way in u and in v.
+        cells[p * SQUARES + cell] = Cell(vec4(centres[cell], half_ * (first.x + first.y)), vec4(neighbours, 0.0, 0.0, 0.0));
+    }
+    for (int step = ADAPTIVE_GROUP_SIZE / 2; step > 0; step /= 2) {
+        if (lane < step) patchBounds[lane] = max(patchBounds[lane], patchBounds[lane + step]);
         barrier();
     }
-    if (cell == 0) curvature[p] = vec4(patchBounds[0], 0.0, 0.0, 0.0);
+    if (lane == 0) curvature[p] = vec4(patchBounds[0], 0.0, 0.0, 0.0);
 }

@@ -7,7 +7,7 @@
 // 0 (most camera moves keep every level; the CPU sets it for a new net).
 #include "bindings.h"
 
-layout(local_size_x = EVALUATE_GROUP_SIZE) in;
+layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 uniform ivec2 uGrid;  // patch rows, cols
 
 layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) readonly buffer Requests { int requests[]; };

@@ -11,7 +11,7 @@
 #include "bindings.h"
 #include "bspline_basis.glsl"
 
-layout(local_size_x = EVALUATE_GROUP_SIZE) in;
+layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 uniform ivec2 uGrid;
 
 #include "adaptive_layout.glsl"
@@ -40,7 +40,7 @@ void main() {
     // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
     int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
     uint first = offsets[p].x, count = offsets[p].z;
-    for (uint k = gl_LocalInvocationID.x; k < count; k += EVALUATE_GROUP_SIZE) {
+    for (uint k = gl_LocalInvocationID.x; k < count; k += ADAPTIVE_GROUP_SIZE) {
         vec2 uv = ownedParameter(p, int(k));
         vec4 bu = bsplineBasis(uv.x), du = bsplineDerivative(uv.x);
         vec4 bv = bsplineBasis(uv.y), dv = bsplineDerivative(uv.y);

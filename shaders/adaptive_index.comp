@@ -6,7 +6,7 @@
 // triangle's patch goes with it, for surface.frag's patch view.
 #include "bindings.h"
 
-layout(local_size_x = EVALUATE_GROUP_SIZE) in;
+layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 uniform ivec2 uGrid;
 uniform int uFlip;  // 1: swap each triangle's last two corners (t_u x t_v points inward)
 
@@ -94,7 +94,7 @@ void main() {
         return;
     }
     int cells = n - 3;
-    for (int q = lane; q < cells * cells; q += EVALUATE_GROUP_SIZE) {
+    for (int q = lane; q < cells * cells; q += ADAPTIVE_GROUP_SIZE) {
         int i = q / cells + 1, j = q % cells + 1;
         uint a = interiorVertex(p, i, j), b = interiorVertex(p, i + 1, j), d = interiorVertex(p, i + 1, j + 1),
              e = interiorVertex(p, i, j + 1);

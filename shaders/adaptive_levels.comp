@@ -2,14 +2,14 @@
 // The screen's levels (engine/adaptive_screen.cpp's screenRequests, in float),
 // every camera move: each patch requests the coarsest level whose grid meets
 // the pixel tolerance as the camera sees it (engine/adaptive_screen.h). One
-// workgroup per patch, one invocation per sub-square: the largest bound of
+// workgroup per patch, its invocations sharing the 64 sub-squares: the largest bound of
 // its 3 x 3 neighbours (adaptive_curvature.comp) over the tolerance at the
 // square's nearest depth and widest angle to the view axis; below level 9,
 // the patch's bound at its control points' nearest depth and widest angle.
 // adaptive_edges.comp then makes the shared edges' levels.
 #include "bindings.h"
 
-layout(local_size_x = ADAPTIVE_CURVATURE_GROUP_SIZE) in;
+layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass; each invocation takes every ADAPTIVE_GROUP_SIZE-th square
 uniform ivec2 uGrid;              // patch rows, cols
 uniform mat4 uView;               // rigid
 uniform float uTolerancePerDepth; // pixels * 2 / (P[1][1] * viewport height)
@@ -26,7 +26,7 @@ layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) readonly buffer Curvature {
 layout(std430, binding = BINDING_ADAPTIVE_CELLS) readonly buffer Cells { Cell cells[]; };
 layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) writeonly buffer Requests { int requests[]; };
 
-shared float ratios[ADAPTIVE_CURVATURE_GROUP_SIZE];
+shared float ratios[ADAPTIVE_GROUP_SIZE];
 
 // r, c >= 0: GLSL leaves % of a negative number undefined.
 int pointIndex(int r, int c) { return (r % uGrid.x) * uGrid.y + (c % uGrid.y); }
@@ -44,11 +44,15 @@ int levelFor(float boundOverTolerance) {
 void main() {
     int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
     int lane = int(gl_LocalInvocationID.x);
-    Cell cell = cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE + lane];
-    vec3 eye = (uView * vec4(cell.centre.xyz, 1.0)).xyz;
-    ratios[lane] = cell.bound.x / toleranceAt(-eye.z - cell.centre.w, length(eye) + cell.centre.w);
+    float worst = 0.0;
+    for (int square = lane; square < ADAPTIVE_CURVATURE_GROUP_SIZE; square += ADAPTIVE_GROUP_SIZE) {
+        Cell cell = cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE + square];
+        vec3 eye = (uView * vec4(cell.centre.xyz, 1.0)).xyz;
+        worst = max(worst, cell.bound.x / toleranceAt(-eye.z - cell.centre.w, length(eye) + cell.centre.w));
+    }
+    ratios[lane] = worst;
     barrier();
-    for (int step = ADAPTIVE_CURVATURE_GROUP_SIZE / 2; step > 0; step /= 2) {
+    for (int step = ADAPTIVE_GROUP_SIZE / 2; step > 0; step /= 2) {
         if (lane < step) ratios[lane] = max(ratios[lane], ratios[lane + step]);
         barrier();
     }

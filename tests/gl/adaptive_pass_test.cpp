@@ -61,7 +61,10 @@ ScreenView screenOf(const test::RenderScene& scene, float pixels) {
 
 TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[adaptive]") {
     test::GlErrorGuard guard;
-    AdaptivePass pass({test::shaderDir()});
+    // The device's workgroup width (8 on llvmpipe), a GPU's (64), and one in between.
+    const int groupSize = GENERATE(0, 16, 64);
+    INFO("workgroup size " << groupSize);
+    AdaptivePass pass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, groupSize});
     for (const ControlNet& net : {ControlNet::defaultDonut(), randomNet(6, 5, 4)}) {
         const AdaptiveLevels levels = randomLevels(net, 11, 2, 12);
         const AdaptiveTessellation cpu = tessellateAdaptive(net, levels);
@@ -224,6 +227,16 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         CHECK(std::int64_t(net.patchCount()) * cap * cap * adaptiveBytesPerVertexSlot > budget);
         const AdaptiveLevels levels = compare(small, net, 0.5f, cap);
         CHECK(levels.maxLevel() == cap);
+    }
+    SECTION("at a GPU's workgroup width: the same levels") {
+        AdaptivePass wide({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 64});
+        compare(wide, randomNet(9, 7, 2), 0.5f, wide.levelCap(63));
+    }
+    SECTION("a workgroup size that is not a power of two up to 64 is refused") {
+        CHECK_THROWS_WITH(AdaptivePass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 12}),
+                          Catch::Contains("not a power of two"));
+        CHECK_THROWS_WITH(AdaptivePass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 128}),
+                          Catch::Contains("not a power of two"));
     }
     SECTION("a tolerance that is not positive is refused") {
         CHECK_THROWS_WITH(pass.evaluate(scene.net, nextNetRevision(), screenOf(scene, 0.0f), 1.0f),
