@@ -16,7 +16,7 @@ struct DisplaySettings {
     bool controlNet = true;
     bool xray = false;  // overlay drawn through the surface, and hidden points pickable
     // Adaptive tessellation (docs/adaptive.md): per-patch levels for this
-    // screen tolerance, instead of N; drawn lit by the headlight only.
+    // screen tolerance in pixels, instead of N; drawn in `surface`'s style.
     bool adaptive = false;
     float adaptivePixels = 0.5f;
 
