@@ -34,7 +34,8 @@ int pointIndex(int r, int c) { return (r % uGrid.x) * uGrid.y + (c % uGrid.y); }
 // The tolerance in object space for points of eye depth >= depth, distance <= distance.
 float toleranceAt(float depth, float distance) {
     float cosine = depth > 0.0 ? depth / distance : 0.0;
-    return uTolerancePerDepth * max(depth, uNearPlane) * max(cosine, uCornerCosine);
+    // Never 0 (a tolerance of 1e-45 px underflows in float): a flat square's 0 / 0 would be NaN.
+    return max(uTolerancePerDepth * max(depth, uNearPlane) * max(cosine, uCornerCosine), 1e-37);
 }
 
 int levelFor(float boundOverTolerance) {
@@ -67,7 +68,7 @@ void main() {
                 depth = min(depth, -point.z);
                 cosine = min(cosine, -point.z > 0.0 ? -point.z / length(point) : 0.0);
             }
-        float tolerance = uTolerancePerDepth * max(depth, uNearPlane) * max(cosine, uCornerCosine);
+        float tolerance = max(uTolerancePerDepth * max(depth, uNearPlane) * max(cosine, uCornerCosine), 1e-37);
         level = min(levelFor(curvature[p].x / tolerance), ADAPTIVE_CURVATURE_CELLS + 1);
     }
     requests[p] = level;
