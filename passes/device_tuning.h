@@ -12,7 +12,7 @@
 namespace donut {
 
 struct EvaluateTuning {
-    int rowGroupSize = 32;        // invocations per workgroup (EVALUATE_ROW_GROUP_SIZE)
+    int rowGroupSize = 32;        // invocations per workgroup (EVALUATE_ROW_GROUP_SIZE; the adaptive kernels' too)
     int targetWorkgroups = 4096;  // workgroups per dispatch to aim for: sets the ring rows per workgroup
     std::string device;           // the rule that chose these
     std::string reason;           // why, in one line
