@@ -32,7 +32,7 @@ constexpr int width = 1280, height = 720;
 struct AdaptiveGpu {
     explicit AdaptiveGpu(const std::string& shaderDir)
         : device(drawTuning()),
-          bump(loadBumpImage((findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string())),
+          bump(benchBumpImage()),
           adaptive({shaderDir}), evaluate(EvaluatePassDesc{.shaderDir = shaderDir}), surface({shaderDir}),
           scene({shaderDir, &bump, device.drawEdgePixels}),
           target({"bench adaptive frame", width, height, device.interactiveSamples}) {

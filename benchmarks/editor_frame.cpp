@@ -24,7 +24,7 @@ constexpr int width = 1280, height = 720;
 struct EditorFrame {
     explicit EditorFrame(const std::string& shaderDir)
         : device(drawTuning()),
-          bump(loadBumpImage((findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string())),
+          bump(benchBumpImage()),
           renderer({shaderDir, &bump, {0.12f, 0.12f, 0.14f}, device.drawEdgePixels}),
           target({"bench editor frame", width, height, device.interactiveSamples}) {}
 

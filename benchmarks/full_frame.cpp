@@ -7,11 +7,15 @@
 
 namespace donut::bench {
 
+HeightField benchBumpImage() {
+    return loadBumpImage((findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string());
+}
+
 FullFrame::FullFrame(const std::string& shaderDir)
     : evaluate_(EvaluatePassDesc{.shaderDir = shaderDir}),
       surface_(SurfacePassDesc{shaderDir}),
       target_(OffscreenTargetDesc{"bench frame", frameWidth, frameHeight, 1}),
-      bump_(loadBumpImage((findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string())) {
+      bump_(benchBumpImage()) {
     surface_.setBumpMap(&bump_);
 }
 

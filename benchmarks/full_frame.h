@@ -11,6 +11,9 @@ namespace donut::bench {
 
 inline constexpr int frameWidth = 1280, frameHeight = 720;
 
+// The project's bump texture (assets/bump.png, found as the programs find it).
+HeightField benchBumpImage();
+
 class FullFrame {
 public:
     explicit FullFrame(const std::string& shaderDir);
