@@ -1,6 +1,5 @@
 #include "engine/adaptive_levels.h"
 
-#include "engine/adaptive_topology.h"
 #include "engine/basis.h"
 #include "engine/error.h"
 
@@ -22,22 +21,6 @@ glm::dvec3 point(const ControlNet& net, PatchId patch, int i, int j) {
 // (a + c) - 2 b: the same bits when a and c swap.
 double secondDifference(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
     return glm::length((a + c) - 2.0 * b);
-}
-
-// The largest bound of any face of the patch at these levels.
-double patchBound(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch,
-                  const LocalCurvature& curvature) {
-    double worst = 0.0;
-    forEachPatchFace(levels, offsets, patch, [&](const AdaptiveFace& face) {
-        double uMin = 1.0, uMax = 0.0, vMin = 1.0, vMax = 0.0;
-        for (int k = 0; k < face.corners; ++k) {
-            const glm::dvec2 uv = face.uv[std::size_t(k)];
-            uMin = std::min(uMin, uv.x), uMax = std::max(uMax, uv.x);
-            vMin = std::min(vMin, uv.y), vMax = std::max(vMax, uv.y);
-        }
-        worst = std::max(worst, curvature.bound(uMin, uMax, vMin, vMax));
-    });
-    return worst;
 }
 
 }  // namespace
@@ -118,12 +101,15 @@ LocalCurvature localCurvature(const ControlNet& net, PatchId patch) {
     return out;
 }
 
-double LocalCurvature::bound(double u0, double u1, double v0, double v1) const {
-    const auto cell = [](double t) { return std::clamp(int(std::floor(t * localCells)), 0, localCells - 1); };
+double LocalCurvature::squareBound(int a, int b) const {
+    const PatchCurvature& m = cells[std::size_t(a * localCells + b)];
+    return m.uu + 2.0 * m.uv + m.vv;
+}
+
+double LocalCurvature::largestSquareBound() const {
     double worst = 0.0;
-    for (int a = cell(u0); a <= cell(u1); ++a)
-        for (int b = cell(v0); b <= cell(v1); ++b)
-            worst = std::max(worst, deviationBound(cells[std::size_t(a * localCells + b)], u1 - u0, v1 - v0));
+    for (int a = 0; a < localCells; ++a)
+        for (int b = 0; b < localCells; ++b) worst = std::max(worst, squareBound(a, b));
     return worst;
 }
 
@@ -178,58 +164,19 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& re
 }
 
 std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
-    return boundedRequests(net, std::vector<double>(std::size_t(net.patchCount()), tolerance), maxLevel);
-}
-
-std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double>& tolerances, int maxLevel,
-                                 bool clampAtMax) {
-    if (tolerances.size() != std::size_t(net.patchCount()))
-        throw Error(fmt::format("{} tolerances for {} patches", tolerances.size(), net.patchCount()));
-    for (const double tolerance : tolerances)
-        if (!std::isfinite(tolerance) || tolerance <= 0.0)
-            throw Error(fmt::format("deflection {} is not a positive number", tolerance));
-    std::vector<LocalCurvature> curvature;
+    if (!std::isfinite(tolerance) || tolerance <= 0.0)
+        throw Error(fmt::format("deflection {} is not a positive number", tolerance));
     std::vector<int> requested;
     for (int p = 0; p < net.patchCount(); ++p) {
-        curvature.push_back(localCurvature(net, net.patch(p)));
         // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance
-        // for the bounds of every sub-square it touches: the largest sum over the squares, not the sum of
-        // the largest (on a torus p_uv peaks where p_uu and p_vv do not).
-        double worst = 0.0;
-        for (const PatchCurvature& cell : curvature.back().cells)
-            worst = std::max(worst, cell.uu + 2.0 * cell.uv + cell.vv);
-        const double spans = std::ceil(std::sqrt(worst / (8.0 * tolerances[std::size_t(p)])));
-        requested.push_back(int(std::clamp(spans + 1.0, 2.0, double(maxLevel) + 1.0)));
-    }
-    // The strips' triangles are not grid cells: raise a patch until every face of it meets the bound.
-    // Each round re-checks only the patches whose own or neighbours' requests changed.
-    std::vector<bool> capped(requested.size(), false), dirty(requested.size(), true);
-    for (bool raised = true; raised;) {
-        raised = false;
-        for (std::size_t p = 0; p < requested.size(); ++p)
-            if (requested[p] > maxLevel) {
-                if (!clampAtMax)
-                    throw Error(fmt::format("deflection {}: patch {} (row {}, col {}) needs a level above {}",
-                                            tolerances[p], p, net.patch(int(p)).row, net.patch(int(p)).col, maxLevel));
-                requested[p] = maxLevel;
-                capped[p] = true;
-            }
-        const AdaptiveLevels levels = levelsFromRequests(net.rows(), net.cols(), requested);
-        const std::vector<std::uint32_t> offsets = adaptiveVertexOffsets(levels);
-        std::vector<int> raisedPatches;
-        for (int p = 0; p < net.patchCount(); ++p)
-            if (dirty[std::size_t(p)] && !capped[std::size_t(p)] &&
-                patchBound(levels, offsets, p, curvature[std::size_t(p)]) > tolerances[std::size_t(p)])
-                raisedPatches.push_back(p);
-        std::fill(dirty.begin(), dirty.end(), false);
-        for (const int p : raisedPatches) {
-            ++requested[std::size_t(p)];
-            raised = true;
-            const int r = p / net.cols(), c = p % net.cols();
-            for (const int q : {p, levels.patchIndex(r - 1, c), levels.patchIndex(r + 1, c),
-                                levels.patchIndex(r, c - 1), levels.patchIndex(r, c + 1)})
-                dirty[std::size_t(q)] = true;
-        }
+        // for the bounds of every square it touches: the largest sum over the squares, not the sum of the
+        // largest (on a torus p_uv peaks where p_uu and p_vv do not).
+        const double worst = localCurvature(net, net.patch(p)).largestSquareBound();
+        const double spans = std::ceil(std::sqrt(worst / (8.0 * tolerance)));
+        if (spans + 1.0 > double(maxLevel))
+            throw Error(fmt::format("deflection {}: patch {} (row {}, col {}) needs a level above {}", tolerance, p,
+                                    net.patch(p).row, net.patch(p).col, maxLevel));
+        requested.push_back(int(std::max(spans + 1.0, 2.0)));
     }
     return requested;
 }

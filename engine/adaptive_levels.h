@@ -27,13 +27,15 @@ PatchCurvature patchCurvature(const ControlNet& net, PatchId patch);
 // Tighter, local bounds: the patch cut into localCells x localCells squares,
 // each bounded by the second derivatives at its centre plus half its side
 // times the third derivatives' bounds (third differences of the control
-// points), and never above the patch's own bound. A face uses the squares
-// its (u, v) box touches.
+// points), and never above the patch's own bound.
 inline constexpr int localCells = 8;
 struct LocalCurvature {
     PatchCurvature patch;
     std::vector<PatchCurvature> cells;  // localCells^2, u-major
-    double bound(double u0, double u1, double v0, double v1) const;  // over a face's box
+    // Muu + 2 Muv + Mvv of square (a, b): h^2 / 8 of it bounds a grid cell of
+    // side h over that square.
+    double squareBound(int a, int b) const;
+    double largestSquareBound() const;  // over the patch
 };
 LocalCurvature localCurvature(const ControlNet& net, PatchId patch);
 
@@ -64,16 +66,14 @@ struct AdaptiveLevels {
 // Edges and interiors from requested per-patch levels (each >= 2).
 AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested);
 
-// The per-patch requests that meet `tolerance` by the bound (on every triangle
-// of the triangulation adaptive_mesh.h builds, transition strips included),
-// at most maxLevel; throws donut::Error naming the patch when the tolerance
-// needs more, or when the tolerance is not a positive finite number.
+// The per-patch requests whose grid cells meet `tolerance` by the bound on
+// every square, at most maxLevel. That covers every face of the
+// triangulation adaptive_mesh.h builds: with sides no coarser than the
+// interior (each side is the finer of two requests) a transition strip's
+// triangle spans no more than one cell (tests/engine/adaptive_test.cpp).
+// Throws donut::Error naming the patch when the tolerance needs more, or
+// when the tolerance is not a positive finite number.
 std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel);
-// The same with a tolerance per patch; with clampAtMax a patch needing more
-// than maxLevel gets maxLevel instead of an error (screen-space tolerances
-// of patches at the eye).
-std::vector<int> boundedRequests(const ControlNet& net, const std::vector<double>& tolerances, int maxLevel,
-                                 bool clampAtMax = false);
 
 // The level-selection defaults: the engine's cap on a patch level.
 inline constexpr int maxAdaptiveLevel = 1025;

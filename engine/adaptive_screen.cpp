@@ -13,12 +13,13 @@
 
 namespace donut {
 
-double tolerancePerDepth(const glm::mat4& projection, int viewportHeight, float pixels) {
-    if (!(std::isfinite(pixels) && pixels > 0.0f))
-        throw Error(fmt::format("adaptive pixel tolerance {} is not a positive number", pixels));
-    if (viewportHeight < 1 || !(projection[1][1] > 0.0f))
+double tolerancePerDepth(const ScreenView& screen) {
+    if (!(std::isfinite(screen.pixels) && screen.pixels > 0.0f))
+        throw Error(fmt::format("adaptive pixel tolerance {} is not a positive number", screen.pixels));
+    if (screen.viewportHeight < 1 || !(screen.projection[1][1] > 0.0f))
         throw Error("adaptive levels: the viewport or projection has no size");
-    return double(pixels) * 2.0 / (double(projection[1][1]) * viewportHeight);
+    if (!(screen.nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
+    return double(screen.pixels) * 2.0 / (double(screen.projection[1][1]) * screen.viewportHeight);
 }
 
 int screenLevelCap(int patches, std::int64_t budgetBytes, int maxLevel) {
@@ -44,11 +45,8 @@ ScreenCurvature screenCurvature(const ControlNet& net, PatchId patch) {
             firstV = std::max(firstV, glm::length(c[a][b + 1] - c[a][b]));
         }
     const LocalCurvature local = localCurvature(net, patch);
-    const auto sum = [&](int a, int b) {
-        const PatchCurvature& m = local.cells[std::size_t(a * localCells + b)];
-        return m.uu + 2.0 * m.uv + m.vv;
-    };
     ScreenCurvature out;
+    out.patchBound = local.largestSquareBound();
     for (int a = 0; a < localCells; ++a) {
         const auto bu = cubicBSplineBasis((a + 0.5) / localCells);
         for (int b = 0; b < localCells; ++b) {
@@ -61,8 +59,7 @@ ScreenCurvature screenCurvature(const ControlNet& net, PatchId patch) {
             for (int da = -1; da <= 1; ++da)
                 for (int db = -1; db <= 1; ++db)
                     if (a + da >= 0 && a + da < localCells && b + db >= 0 && b + db < localCells)
-                        cell.neighbourBound = std::max(cell.neighbourBound, sum(a + da, b + db));
-            out.patchBound = std::max(out.patchBound, sum(a, b));
+                        cell.neighbourBound = std::max(cell.neighbourBound, local.squareBound(a + da, b + db));
             out.cells.push_back(cell);
         }
     }
@@ -75,17 +72,16 @@ int levelFor(double boundOverTolerance, int maxLevel) {
     return int(std::clamp(std::ceil(std::sqrt(boundOverTolerance / 8.0)) + 1.0, 2.0, double(maxLevel)));
 }
 
-// The tolerance in object space for points of eye depth >= depth and distance <= distance.
-double toleranceAt(double perDepth, double depth, double distance, const ScreenView& screen, double corner) {
-    const double cosine = depth > 0.0 ? depth / distance : 0.0;
+// The tolerance in object space for points of eye depth >= depth whose rays
+// are at most this far off the view axis (cosine; never below the corners').
+double toleranceAt(double perDepth, double depth, double cosine, const ScreenView& screen, double corner) {
     return perDepth * std::max(depth, double(screen.nearPlane)) * std::max(cosine, corner);
 }
 
 }  // namespace
 
 std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen, int maxLevel) {
-    const double perDepth = tolerancePerDepth(screen.projection, screen.viewportHeight, screen.pixels);
-    if (!(screen.nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
+    const double perDepth = tolerancePerDepth(screen);
     const double corner = cornerCosine(screen.projection);
     const glm::dmat4 view(screen.view);
     std::vector<int> requests;
@@ -94,9 +90,10 @@ std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen,
         const ScreenCurvature curvature = screenCurvature(net, patch);
         double fine = 0.0;
         for (const ScreenCurvature::Cell& cell : curvature.cells) {
+            // Over the ball: depth at least z - radius, distance at most |eye| + radius.
             const glm::dvec3 eye(view * glm::dvec4(cell.centre, 1.0));
-            const double tolerance =
-                toleranceAt(perDepth, -eye.z - cell.radius, glm::length(eye) + cell.radius, screen, corner);
+            const double depth = -eye.z - cell.radius, distance = glm::length(eye) + cell.radius;
+            const double tolerance = toleranceAt(perDepth, depth, depth > 0.0 ? depth / distance : 0.0, screen, corner);
             fine = std::max(fine, cell.neighbourBound / tolerance);
         }
         const int level = levelFor(fine, maxLevel);
@@ -112,7 +109,7 @@ std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen,
                 depth = std::min(depth, -eye.z);
                 cosine = std::min(cosine, -eye.z > 0.0 ? -eye.z / glm::length(eye) : 0.0);
             }
-        const double tolerance = perDepth * std::max(depth, double(screen.nearPlane)) * std::max(cosine, corner);
+        const double tolerance = toleranceAt(perDepth, depth, cosine, screen, corner);
         requests.push_back(std::min(levelFor(curvature.patchBound / tolerance, maxLevel), localCells + 1));
     }
     return requests;

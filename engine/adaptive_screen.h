@@ -1,7 +1,9 @@
 #pragma once
-// Adaptive levels for the screen: a tolerance in pixels becomes, for each
-// patch, an object-space tolerance at the patch's nearest depth, and so
-// levels by the bound of adaptive_levels.h (docs/adaptive.md). No GL here.
+// Adaptive levels for the screen: a tolerance in pixels becomes, square by
+// square of each patch, an object-space tolerance at that square's nearest
+// depth and widest angle off the view axis, and so levels by the bound of
+// adaptive_levels.h (docs/adaptive.md). shaders/adaptive_curvature.comp and
+// adaptive_levels.comp compute the same in float. No GL here.
 #include "engine/adaptive_levels.h"
 
 #include <glm/mat4x4.hpp>
@@ -15,10 +17,6 @@ inline constexpr float defaultAdaptivePixels = 0.5f;
 // The screen's cap on a patch level (a patch at the eye asks for more).
 inline constexpr int maxScreenLevel = 257;
 
-// Object-space size of `pixels` pixels per unit of eye depth:
-// 2 pixels / (P[1][1] height). Throws donut::Error for a pixel tolerance that
-// is not positive, or a viewport or projection with no size.
-double tolerancePerDepth(const glm::mat4& projection, int viewportHeight, float pixels);
 
 // A patch of level n whose sides are no coarser owns at most (n - 1)^2
 // packed vertices and 2 (n - 1)^2 triangles (adaptive_topology.h). The
@@ -38,6 +36,12 @@ struct ScreenView {
     float nearPlane = 0.0f;
     bool operator==(const ScreenView&) const = default;
 };
+
+// Object-space size of the screen's `pixels` pixels per unit of eye depth:
+// 2 pixels / (P[1][1] height). Throws donut::Error for a pixel tolerance that
+// is not positive, a viewport or projection with no size, or a near plane
+// not in front of the eye.
+double tolerancePerDepth(const ScreenView& screen);
 
 // The cosine of the largest angle between a ray through the viewport and
 // the view axis (at its corners): 1 / sqrt(1 + 1 / P[0][0]^2 + 1 / P[1][1]^2).

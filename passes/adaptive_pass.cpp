@@ -12,7 +12,7 @@
 namespace donut {
 
 static_assert(localCells == ADAPTIVE_CURVATURE_CELLS && ADAPTIVE_CURVATURE_GROUP_SIZE == localCells * localCells,
-              "adaptive_curvature.comp bounds the engine's sub-squares, one invocation each");
+              "adaptive_curvature.comp bounds the engine's sub-squares");
 
 namespace {
 
@@ -24,7 +24,7 @@ gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file, int g
 // The production kernel's workgroup width (passes/device_tuning.h), for the
 // same reason: one SIMD step on llvmpipe, where a patch owning a few
 // vertices left 56 of 64 invocations idle in every workgroup (a 64 x 64
-// net's orbit frame 43 -> 29 ms at 8), a warp or wavefront on a GPU.
+// net's adaptive orbit frame 61 -> 25 .. 36 ms at 8), a warp or wavefront on a GPU.
 int groupSizeFor(const AdaptivePassDesc& desc) {
     const int size = desc.groupSize > 0 ? desc.groupSize : evaluateTuning().rowGroupSize;
     if (size > ADAPTIVE_CURVATURE_GROUP_SIZE || (size & (size - 1)) != 0)
@@ -36,7 +36,6 @@ int groupSizeFor(const AdaptivePassDesc& desc) {
 gl::Buffer storage(const std::string& label, std::size_t bytes, const void* data = nullptr) {
     return gl::Buffer({label, std::max<std::size_t>(bytes, 16), data, GL_DYNAMIC_DRAW});
 }
-
 
 }  // namespace
 
@@ -125,30 +124,29 @@ void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels,
                             levels.edgeV[std::size_t(p)], 0);
     levels_.update(0, packed.size() * sizeof(glm::ivec4), packed.data());
     setChanged(true);
+    bindStorage();
     build(orientation);
 }
 
 bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const ScreenView& screen,
                             float orientation) {
-    const double perDepth = tolerancePerDepth(screen.projection, screen.viewportHeight, screen.pixels);
-    if (!(screen.nearPlane > 0.0f)) throw Error("adaptive levels: the near plane is not in front of the eye");
-    const bool netChanged = revision_ != revision || rows_ != net.rows() || cols_ != net.cols();
+    const double perDepth = tolerancePerDepth(screen);
+    const bool netChanged = !sameNet(net, revision);
     if (!netChanged && screen_ == screen) return false;
     const int cap = levelCap(net.patchCount());
     const std::size_t slots = std::size_t(net.patchCount()) * std::size_t(cap - 1) * std::size_t(cap - 1);
     reserve(slots, 2 * slots);
+    if (netChanged) setNet(net);
+    // A new net is evaluated whatever its levels; else only levels that changed rebuild the mesh.
+    setChanged(netChanged);
+    bindStorage();
     if (netChanged) {
-        setNet(net);
-        bindStorage();
         curvature_.use();
         glUniform2i(curvature_.uniform("uGrid"), rows_, cols_);
         glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         revision_ = revision;
     }
-    // A new net is evaluated whatever its levels; else only levels that changed rebuild the mesh.
-    setChanged(netChanged);
-    bindStorage();
     levelsFromScreen_.use();
     glUniform2i(levelsFromScreen_.uniform("uGrid"), rows_, cols_);
     glUniformMatrix4fv(levelsFromScreen_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(screen.view));
@@ -169,8 +167,6 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
 
 void AdaptivePass::build(float orientation) {
     statsCache_.reset();
-    bindStorage();
-
     scan_.use();
     glUniform2i(scan_.uniform("uGrid"), rows_, cols_);
     glDispatchCompute(1, 1, 1);

@@ -66,6 +66,10 @@ public:
     // last call; returns whether it dispatched. Throws donut::Error for a
     // tolerance that is not positive or a screen with no size.
     bool evaluate(const ControlNet& net, std::uint64_t revision, const ScreenView& screen, float orientation);
+    // True when that call would return at once.
+    bool upToDate(const ControlNet& net, std::uint64_t revision, const ScreenView& screen) const {
+        return sameNet(net, revision) && screen_ == screen;
+    }
 
     // The screen's cap on a patch level for a net of this many patches.
     int levelCap(int patches) const;
@@ -92,9 +96,12 @@ public:
 private:
     void reserve(std::size_t vertices, std::size_t triangles);
     void setNet(const ControlNet& net);
-    void build(float orientation);  // scan, evaluate, index
+    void build(float orientation);  // scan, evaluate, index (buffers bound)
     void setChanged(bool changed) const;
     void bindStorage() const;  // every buffer at its binding (shaders/bindings.h)
+    bool sameNet(const ControlNet& net, std::uint64_t revision) const {
+        return revision_ == revision && rows_ == net.rows() && cols_ == net.cols();
+    }
 
     std::int64_t memoryBudgetBytes_;
     int groupSize_;

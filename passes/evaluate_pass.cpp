@@ -114,9 +114,13 @@ void EvaluatePass::allocate(const SurfaceGrid& grid) {
     grid_ = grid;
 }
 
-bool EvaluatePass::evaluate(const ControlNet& net, int level, std::uint64_t revision) {
+bool EvaluatePass::upToDate(const ControlNet& net, int level, std::uint64_t revision) const {
     const bool sameGrid = grid_.rows == net.rows() && grid_.cols == net.cols() && grid_.level == level;
-    if (revision != 0 && revision == evaluatedRevision_ && evaluated_ && sameGrid) return false;
+    return revision != 0 && revision == evaluatedRevision_ && evaluated_ && sameGrid;
+}
+
+bool EvaluatePass::evaluate(const ControlNet& net, int level, std::uint64_t revision) {
+    if (upToDate(net, level, revision)) return false;
     const bool dispatched = evaluate(net, level);
     evaluatedRevision_ = revision;
     return dispatched;

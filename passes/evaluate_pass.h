@@ -55,6 +55,8 @@ public:
     // looking at the net; a new one compares with the uploaded net only to
     // find which points moved. 0 is no revision: the net is compared.
     bool evaluate(const ControlNet& net, int level, std::uint64_t revision);
+    // True when that call would return at once (revision 0 never is).
+    bool upToDate(const ControlNet& net, int level, std::uint64_t revision) const;
     // Dispatches a full pass again even if nothing changed (benchmarks).
     void dispatch();
     // Patches the last dispatch evaluated: all of them for a full pass, fewer

@@ -31,9 +31,9 @@ shared float ratios[ADAPTIVE_GROUP_SIZE];
 // r, c >= 0: GLSL leaves % of a negative number undefined.
 int pointIndex(int r, int c) { return (r % uGrid.x) * uGrid.y + (c % uGrid.y); }
 
-// The tolerance in object space for points of eye depth >= depth, distance <= distance.
-float toleranceAt(float depth, float distance) {
-    float cosine = depth > 0.0 ? depth / distance : 0.0;
+// The tolerance in object space for points of eye depth >= depth whose rays
+// are at most this far off the view axis (cosine; never below the corners').
+float toleranceAt(float depth, float cosine) {
     // Never 0 (a tolerance of 1e-45 px underflows in float): a flat square's 0 / 0 would be NaN.
     return max(uTolerancePerDepth * max(depth, uNearPlane) * max(cosine, uCornerCosine), 1e-37);
 }
@@ -48,8 +48,10 @@ void main() {
     float worst = 0.0;
     for (int square = lane; square < ADAPTIVE_CURVATURE_GROUP_SIZE; square += ADAPTIVE_GROUP_SIZE) {
         Cell cell = cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE + square];
+        // Over the ball: depth at least z - radius, distance at most |eye| + radius.
         vec3 eye = (uView * vec4(cell.centre.xyz, 1.0)).xyz;
-        worst = max(worst, cell.bound.x / toleranceAt(-eye.z - cell.centre.w, length(eye) + cell.centre.w));
+        float depth = -eye.z - cell.centre.w, distance = length(eye) + cell.centre.w;
+        worst = max(worst, cell.bound.x / toleranceAt(depth, depth > 0.0 ? depth / distance : 0.0));
     }
     ratios[lane] = worst;
     barrier();
@@ -68,8 +70,7 @@ void main() {
                 depth = min(depth, -point.z);
                 cosine = min(cosine, -point.z > 0.0 ? -point.z / length(point) : 0.0);
             }
-        float tolerance = max(uTolerancePerDepth * max(depth, uNearPlane) * max(cosine, uCornerCosine), 1e-37);
-        level = min(levelFor(curvature[p].x / tolerance), ADAPTIVE_CURVATURE_CELLS + 1);
+        level = min(levelFor(curvature[p].x / toleranceAt(depth, cosine)), ADAPTIVE_CURVATURE_CELLS + 1);
     }
     requests[p] = level;
 }

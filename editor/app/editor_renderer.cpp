@@ -7,7 +7,7 @@
 namespace donut::editor {
 
 EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
-    : shaderDir_(desc.shaderDir), scene_({desc.shaderDir, desc.bump, desc.drawEdgePixels}),
+    : scene_({desc.shaderDir, desc.bump, desc.drawEdgePixels}),
       overlay_({desc.shaderDir}), background_(desc.background) {}
 
 void EditorRenderer::prepare(Editor& editor) {

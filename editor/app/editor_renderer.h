@@ -46,7 +46,6 @@ public:
     int previewLevel() const { return scene_.previewLevel(); }  // 0: N itself is evaluated
 
 private:
-    std::string shaderDir_;
     float adaptivePixels_ = 0.0f;
     bool adaptiveDrawn_ = false;
     SceneRenderer scene_;

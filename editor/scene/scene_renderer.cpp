@@ -42,8 +42,11 @@ bool SceneRenderer::evaluate(const ControlNet& net, int level, std::uint64_t rev
     const bool preview = previewLevel >= 2 && previewLevel < level;
     level_ = level;
     previewing_ = preview;
-    if (!timed([&] { return preview ? preview_.evaluate(net, previewLevel, revision) : evaluate_.evaluate(net, level, revision); }))
-        return false;
+    EvaluatePass& pass = preview ? preview_ : evaluate_;
+    const int passLevel = preview ? previewLevel : level;
+    // Most frames change nothing: no GPU wait for them.
+    if (pass.upToDate(net, passLevel, revision)) return false;
+    if (!timed([&] { return pass.evaluate(net, passLevel, revision); })) return false;
     // The orientation (a CPU evaluation of the patch corners) only changes
     // with the net, and is not part of the time.
     orientationFor(net, revision);
@@ -82,7 +85,8 @@ bool SceneRenderer::drawAdaptive(const ControlNet& net, std::uint64_t revision, 
     const float orientation = orientationFor(net, revision);
     SurfaceDrawParams params = drawParams(camera, width, height, style);
     const ScreenView screen{params.view, params.projection, height, pixels, camera.nearPlane()};
-    const bool evaluated = timed([&] { return adaptive_->evaluate(net, revision, screen, orientation); });
+    const bool evaluated = !adaptive_->upToDate(net, revision, screen) &&
+                           timed([&] { return adaptive_->evaluate(net, revision, screen, orientation); });
     surface_.drawAdaptive(*adaptive_, params);
     return evaluated;
 }

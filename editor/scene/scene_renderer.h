@@ -80,7 +80,8 @@ private:
     SurfaceDrawParams drawParams(const OrbitCamera& camera, int width, int height, const SceneStyle& style) const;
     // netOrientation(net), computed once per revision.
     float orientationFor(const ControlNet& net, std::uint64_t revision);
-    // Runs `dispatch`; when it returns true, the wall clock to its end (glFinish) becomes evaluationMs_.
+    // Runs `dispatch` (callers first make sure there is work: it waits for the GPU);
+    // when it returns true, the wall clock to its end (glFinish) becomes evaluationMs_.
     template <class Dispatch>
     bool timed(Dispatch&& dispatch);
 
