@@ -6,9 +6,13 @@
 #include "shaders/bindings.h"
 
 #include <fmt/format.h>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
+#include <cstddef>
+#include <cstring>
 
 namespace donut {
 
@@ -147,24 +151,50 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level) {
     return true;
 }
 
-void EvaluatePass::dispatchBands(const PatchRect& patches) {
-    const GLint firstRow = program_.uniform("uBandFirstRow");
-    glUniform1i(program_.uniform("uBandRowStride"), bands_.rowStride);
-    glUniform2i(program_.uniform("uPatchColumns"), patches.col, patches.col + patches.cols);
+namespace {
+
+// One dispatch's EvaluateDispatch block (evaluate.comp), std140.
+struct DispatchBlock {
+    glm::ivec3 grid;
+    GLint bandFirstRow;
+    glm::ivec2 patchColumns;
+    GLint bandRowStride;
+    GLint rowsPerGroup;
+};
+static_assert(sizeof(DispatchBlock) == 32, "std140 layout of evaluate.comp's EvaluateDispatch");
+
+}  // namespace
+
+std::vector<EvaluatePass::BandDispatch> EvaluatePass::bandDispatches(const PatchRect& patches) const {
     // Enough rows per workgroup that one band makes about targetWorkgroups_.
     const std::int64_t rowsInBand = std::int64_t(grid_.span()) * std::min(bands_.rowsPerBand, patches.rows);
     const int rowsPerGroup = rowsPerWorkgroup(rowsInBand, targetWorkgroups_, grid_.span());
-    glUniform1i(program_.uniform("uRowsPerGroup"), rowsPerGroup);
-    const GLuint rowBlocks = groupsFor(grid_.span(), rowsPerGroup);
-    const auto blockBytes = GLsizeiptr(std::size_t(bands_.capacity) * sizeof(glm::vec4));
+    std::vector<BandDispatch> dispatches;
     const int endRow = patches.row + patches.rows;
-    for (int first = patches.row; first < endRow; first += bands_.rowsPerBand) {
-        const int bandRows = std::min(bands_.rowsPerBand, endRow - first);
-        const auto offset = GLintptr(std::size_t(first) * std::size_t(bands_.rowStride) * sizeof(glm::vec4));
-        glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND, pointBands_.id(), offset, blockBytes);
-        glUniform1i(firstRow, first);
-        glDispatchCompute(rowBlocks, GLuint(bandRows), 1);
+    for (int first = patches.row; first < endRow; first += bands_.rowsPerBand)
+        dispatches.push_back({first, std::min(bands_.rowsPerBand, endRow - first), patches.col,
+                              patches.col + patches.cols, rowsPerGroup});
+    return dispatches;
+}
+
+void EvaluatePass::uploadDispatchBlocks(const std::vector<BandDispatch>& dispatches) {
+    const std::size_t stride = dispatchBlockStride();
+    std::vector<std::byte> blocks(dispatches.size() * stride);
+    for (std::size_t i = 0; i < dispatches.size(); ++i) {
+        const BandDispatch& d = dispatches[i];
+        const DispatchBlock block{{grid_.rows, grid_.cols, grid_.level}, d.firstRow, {d.firstCol, d.endCol},
+                                  bands_.rowStride, d.rowsPerGroup};
+        std::memcpy(blocks.data() + i * stride, &block, sizeof(block));
     }
+    if (!dispatchBlocks_ || dispatchBlocks_.size() < blocks.size())
+        dispatchBlocks_ = gl::Buffer({"evaluate dispatch blocks", std::max(blocks.size(), 64 * stride), nullptr,
+                                      GL_DYNAMIC_DRAW});
+    dispatchBlocks_.update(0, blocks.size(), blocks.data());
+}
+
+std::size_t EvaluatePass::dispatchBlockStride() const {
+    const std::size_t alignment = std::size_t(uniformAlignment_) * sizeof(glm::vec4);
+    return (sizeof(DispatchBlock) + alignment - 1) / alignment * alignment;
 }
 
 void EvaluatePass::dispatch() {
@@ -173,10 +203,25 @@ void EvaluatePass::dispatch() {
 }
 
 void EvaluatePass::dispatchPatches(const std::vector<PatchRect>& patches) {
+    std::vector<BandDispatch> dispatches;
+    for (const PatchRect& rect : patches) {
+        const auto bands = bandDispatches(rect);
+        dispatches.insert(dispatches.end(), bands.begin(), bands.end());
+    }
+    uploadDispatchBlocks(dispatches);
+    // Everything the kernel reads and writes is bound here, every time:
+    // nothing is assumed about what other passes left bound (docs/hardening.md).
     program_.use();
-    glUniform3i(program_.uniform("uGrid"), grid_.rows, grid_.cols, grid_.level);
     outputs_.bindStorage();
-    for (const PatchRect& rect : patches) dispatchBands(rect);
+    const auto blockBytes = GLsizeiptr(std::size_t(bands_.capacity) * sizeof(glm::vec4));
+    for (std::size_t i = 0; i < dispatches.size(); ++i) {
+        const BandDispatch& d = dispatches[i];
+        const auto bandOffset = GLintptr(std::size_t(d.firstRow) * std::size_t(bands_.rowStride) * sizeof(glm::vec4));
+        glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND, pointBands_.id(), bandOffset, blockBytes);
+        glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_EVALUATE_DISPATCH, dispatchBlocks_.id(),
+                          GLintptr(i * dispatchBlockStride()), GLsizeiptr(sizeof(DispatchBlock)));
+        glDispatchCompute(groupsFor(grid_.span(), d.rowsPerGroup), GLuint(d.bandRows), 1);
+    }
     // Later passes read the arrays as storage buffers (vertex fetch) or copy them back.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     evaluated_ = true;

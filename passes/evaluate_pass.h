@@ -91,8 +91,16 @@ private:
     std::optional<PartialEdit> partialEdit(const ControlNet& net) const;
     void uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved);
     void allocate(const SurfaceGrid& grid);
+    // One glDispatchCompute: the patch rows [firstRow, firstRow + bandRows)
+    // of one band, patch columns [firstCol, endCol).
+    struct BandDispatch {
+        int firstRow = 0, bandRows = 0, firstCol = 0, endCol = 0, rowsPerGroup = 1;
+    };
     void dispatchPatches(const std::vector<PatchRect>& patches);
-    void dispatchBands(const PatchRect& patches);
+    std::vector<BandDispatch> bandDispatches(const PatchRect& patches) const;
+    // Writes every dispatch's EvaluateDispatch block into dispatchBlocks_.
+    void uploadDispatchBlocks(const std::vector<BandDispatch>& dispatches);
+    std::size_t dispatchBlockStride() const;
 
     int rowGroupSize_;
     bool partialUpdates_;
@@ -103,6 +111,7 @@ private:
     int uniformAlignment_ = 1;   // GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT in vec4 slots
     BandLayout bands_;
     gl::Buffer pointBands_;
+    gl::Buffer dispatchBlocks_;  // one EvaluateDispatch block per dispatch, at aligned offsets
     SurfaceBuffers outputs_;
     std::optional<ControlNet> uploadedNet_;
     std::uint64_t evaluatedRevision_ = 0;  // of the net evaluated last, 0: unknown

@@ -19,6 +19,19 @@
 // per-lane storage-buffer loads run one lane at a time, uniform-block loads
 // of the same address do not. On a GPU the same layout is a coalesced store.
 #include "bindings.h"
+
+// Each dispatch's parameters, one block per dispatch (EvaluatePass writes
+// them all at once and binds each one's range). A block, not plain uniforms:
+// zink inlines plain uniforms that feed loop bounds into the compiled shader,
+// and Mesa 22.3 then ran a variant built for other values (docs/hardening.md).
+layout(std140, binding = BINDING_EVALUATE_DISPATCH) uniform EvaluateDispatch {
+    ivec3 uGrid;            // (rows, cols, level N), as surface_grid.glsl reads it
+    int uBandFirstRow;      // patch row of gl_WorkGroupID.y == 0
+    ivec2 uPatchColumns;    // patch columns [x, y) written; the full pass: [0, cols)
+    int uBandRowStride;     // points per padded row
+    int uRowsPerGroup;      // ring rows each workgroup evaluates
+};
+#define SURFACE_GRID_IN_BLOCK
 #include "surface_grid.glsl"
 #include "bspline_basis.glsl"
 
@@ -35,10 +48,6 @@ layout(local_size_x = EVALUATE_ROW_GROUP_SIZE) in;
 // points again, so patch (r, c) reads rows r-uBandFirstRow+i, columns c+j
 // with no modulo (see EvaluatePass::uploadBands).
 layout(std140, binding = BINDING_CONTROL_POINT_BAND) uniform ControlPointBand { vec4 bandPoints[CONTROL_POINT_CAPACITY]; };
-uniform int uBandFirstRow;   // patch row of gl_WorkGroupID.y == 0
-uniform int uBandRowStride;  // points per padded row
-uniform int uRowsPerGroup;   // ring rows each workgroup evaluates
-uniform ivec2 uPatchColumns; // patch columns [x, y) written; the full pass: [0, cols)
 
 layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };

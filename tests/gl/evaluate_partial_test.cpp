@@ -194,3 +194,30 @@ TEST_CASE("evaluate pass: a pass asked for full passes always evaluates every pa
     REQUIRE(pass.evaluate(net, 5));
     CHECK(pass.lastDispatchedPatches() == net.patchCount());
 }
+
+TEST_CASE("evaluate pass: a dispatch's result does not depend on the parameters of earlier dispatches",
+          "[evaluate][partial][drivers]") {
+    // Regression (zink, Mesa 22.3): with the kernel's grid, band and columns
+    // in plain uniforms, zink inlined their values into the compiled kernel
+    // and, after this sequence (a 4 x 4 net's partial passes, then a 7 x 5
+    // net), ran a variant built for other values: the last patch column was
+    // never written. Checked against the exact surface, not another pass,
+    // because the full pass went wrong too.
+    test::GlErrorGuard guard;
+    EvaluatePass pass{EvaluatePassDesc{test::shaderDir()}};
+    EvaluatePass full = fullOnlyPass();
+    for (const ControlNet& start : {ControlNet::defaultDonut(), randomNet(7, 5, 42)})
+        for (int level : {2, 3}) {
+            ControlNet net = start;
+            std::mt19937 rng(unsigned(level * 100 + net.rows()));
+            pass.evaluate(net, level);
+            for (int move = 0; move < 5; ++move) {
+                INFO(net.rows() << " x " << net.cols() << " net, N = " << level << ", move " << move);
+                moveRandomPoints(net, rng, 1, 0.5f);
+                REQUIRE(pass.evaluate(net, level));
+                REQUIRE(full.evaluate(net, level));
+                CHECK(maxErrorAgainstExact(net, pass.readBack()) < 1e-6);
+                CHECK(maxErrorAgainstExact(net, full.readBack()) < 1e-6);
+            }
+        }
+}
