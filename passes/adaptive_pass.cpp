@@ -37,6 +37,19 @@ gl::Buffer storage(const std::string& label, std::size_t bytes, const void* data
     return gl::Buffer({label, std::max<std::size_t>(bytes, 16), data, GL_DYNAMIC_DRAW});
 }
 
+// shaders/adaptive_params.glsl's AdaptiveParams, std140.
+struct ParamsBlock {
+    glm::ivec2 grid{0};
+    GLint maxLevel = 0;
+    GLint flip = 0;
+    glm::mat4 view{1.0f};
+    float tolerancePerDepth = 0.0f;
+    float nearPlane = 0.0f;
+    float cornerCosine = 0.0f;
+    float unused = 0.0f;
+};
+static_assert(sizeof(ParamsBlock) == 96, "std140 layout of adaptive_params.glsl");
+
 }  // namespace
 
 AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc)
@@ -50,7 +63,23 @@ AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc)
       index_(computeProgram(desc, "adaptive_index.comp", groupSize_)),
       command_(storage("adaptive draw command (DrawElementsIndirectCommand)", 5 * sizeof(std::uint32_t))),
       stats_(storage("adaptive totals (vertices, triangles, lowest, highest level)", sizeof(glm::uvec4))),
-      changed_(storage("adaptive levels or net changed (uint)", sizeof(std::uint32_t))) {}
+      changed_(storage("adaptive levels or net changed (uint)", sizeof(std::uint32_t))),
+      params_(gl::Buffer({"adaptive kernel parameters (AdaptiveParams)", sizeof(ParamsBlock), nullptr, GL_DYNAMIC_DRAW})) {}
+
+void AdaptivePass::bindParams(const ScreenView* screen, float orientation) const {
+    ParamsBlock block;
+    block.grid = {rows_, cols_};
+    block.flip = orientation < 0.0f ? 1 : 0;
+    if (screen != nullptr) {
+        block.maxLevel = levelCap(rows_ * cols_);
+        block.view = screen->view;
+        block.tolerancePerDepth = float(tolerancePerDepth(*screen));
+        block.nearPlane = screen->nearPlane;
+        block.cornerCosine = float(cornerCosine(screen->projection));
+    }
+    params_.update(0, sizeof(block), &block);
+    params_.bindBase(GL_UNIFORM_BUFFER, BINDING_ADAPTIVE_PARAMS);
+}
 
 void AdaptivePass::bindStorage() const {
     // Each at its own binding: one call serves every kernel.
@@ -125,12 +154,13 @@ void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels,
     levels_.update(0, packed.size() * sizeof(glm::ivec4), packed.data());
     setChanged(true);
     bindStorage();
-    build(orientation);
+    bindParams(nullptr, orientation);
+    build();
 }
 
 bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const ScreenView& screen,
                             float orientation) {
-    const double perDepth = tolerancePerDepth(screen);
+    tolerancePerDepth(screen);  // throws for a bad tolerance, viewport or near plane before anything changes
     const bool netChanged = !sameNet(net, revision);
     if (!netChanged && screen_ == screen) return false;
     const int cap = levelCap(net.patchCount());
@@ -140,43 +170,32 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
     // A new net is evaluated whatever its levels; else only levels that changed rebuild the mesh.
     setChanged(netChanged);
     bindStorage();
+    bindParams(&screen, orientation);
     if (netChanged) {
         curvature_.use();
-        glUniform2i(curvature_.uniform("uGrid"), rows_, cols_);
         glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         revision_ = revision;
     }
     levelsFromScreen_.use();
-    glUniform2i(levelsFromScreen_.uniform("uGrid"), rows_, cols_);
-    glUniformMatrix4fv(levelsFromScreen_.uniform("uView"), 1, GL_FALSE, glm::value_ptr(screen.view));
-    glUniform1f(levelsFromScreen_.uniform("uTolerancePerDepth"), float(perDepth));
-    glUniform1f(levelsFromScreen_.uniform("uNearPlane"), screen.nearPlane);
-    glUniform1f(levelsFromScreen_.uniform("uCornerCosine"), float(cornerCosine(screen.projection)));
-    glUniform1i(levelsFromScreen_.uniform("uMaxLevel"), cap);
     glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     edges_.use();
-    glUniform2i(edges_.uniform("uGrid"), rows_, cols_);
     glDispatchCompute(GLuint((net.patchCount() + groupSize_ - 1) / groupSize_), 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     screen_ = screen;
-    build(orientation);
+    build();
     return true;
 }
 
-void AdaptivePass::build(float orientation) {
+void AdaptivePass::build() {
     statsCache_.reset();
     scan_.use();
-    glUniform2i(scan_.uniform("uGrid"), rows_, cols_);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     evaluate_.use();
-    glUniform2i(evaluate_.uniform("uGrid"), rows_, cols_);
     glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
     index_.use();
-    glUniform2i(index_.uniform("uGrid"), rows_, cols_);
-    glUniform1i(index_.uniform("uFlip"), orientation < 0.0f ? 1 : 0);
     glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
                     GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -96,7 +96,10 @@ public:
 private:
     void reserve(std::size_t vertices, std::size_t triangles);
     void setNet(const ControlNet& net);
-    void build(float orientation);  // scan, evaluate, index (buffers bound)
+    void build();  // scan, evaluate, index (buffers and parameters bound)
+    // Writes and binds the kernels' AdaptiveParams block (screen: the levels
+    // kernel's view and tolerance; none when the levels come from the CPU).
+    void bindParams(const ScreenView* screen, float orientation) const;
     void setChanged(bool changed) const;
     void bindStorage() const;  // every buffer at its binding (shaders/bindings.h)
     bool sameNet(const ControlNet& net, std::uint64_t revision) const {
@@ -106,7 +109,7 @@ private:
     std::int64_t memoryBudgetBytes_;
     int groupSize_;
     gl::Program curvature_, levelsFromScreen_, edges_, scan_, evaluate_, index_;
-    gl::Buffer points_, curvatureBounds_, cells_, requests_, levels_, offsets_, indices_, trianglePatches_, command_, stats_, changed_;
+    gl::Buffer points_, curvatureBounds_, cells_, requests_, levels_, offsets_, indices_, trianglePatches_, command_, stats_, changed_, params_;
     SurfaceBuffers vertices_;
     int rows_ = 0, cols_ = 0;
     std::size_t vertexCapacity_ = 0, triangleCapacity_ = 0;

@@ -9,11 +9,11 @@
 // largest of a square (engine/adaptive_screen.cpp's screenCurvature).
 // Runs when the net changes; adaptive_levels.comp reads the result per camera.
 #include "bindings.h"
+#include "adaptive_params.glsl"
 #include "bspline_basis.glsl"
 
 #define CELLS ADAPTIVE_CURVATURE_CELLS
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
-uniform ivec2 uGrid;  // patch rows, cols
 
 layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
 layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) writeonly buffer Curvature { vec4 curvature[]; };

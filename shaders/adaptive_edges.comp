@@ -6,9 +6,9 @@
 // changed sets `changed`; the kernels after the scan do nothing while it is
 // 0 (most camera moves keep every level; the CPU sets it for a new net).
 #include "bindings.h"
+#include "adaptive_params.glsl"
 
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
-uniform ivec2 uGrid;  // patch rows, cols
 
 layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) readonly buffer Requests { int requests[]; };
 layout(std430, binding = BINDING_ADAPTIVE_LEVELS) buffer Levels { ivec4 levels[]; };

@@ -9,10 +9,10 @@
 // triangles that close the torus jump from near 1 to 0 (surface.frag picks
 // the continuous one of two coordinates there).
 #include "bindings.h"
+#include "adaptive_params.glsl"
 #include "bspline_basis.glsl"
 
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
-uniform ivec2 uGrid;
 
 #include "adaptive_layout.glsl"
 

@@ -5,10 +5,9 @@
 // transition strip, writing from the patch's first triangle on. Each
 // triangle's patch goes with it, for surface.frag's patch view.
 #include "bindings.h"
+#include "adaptive_params.glsl"
 
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
-uniform ivec2 uGrid;
-uniform int uFlip;  // 1: swap each triangle's last two corners (t_u x t_v points inward)
 
 #include "adaptive_layout.glsl"
 

@@ -1,5 +1,5 @@
 // Mirror of engine/adaptive_topology.h: the packed layout of the adaptive
-// mesh and each patch's faces. Needs uGrid (rows, cols) and the Levels buffer.
+// mesh and each patch's faces. Needs uGrid (rows, cols; adaptive_params.glsl) and the Levels buffer.
 layout(std430, binding = BINDING_ADAPTIVE_LEVELS) readonly buffer Levels { ivec4 levels[]; };
 
 int patchIndex(int r, int c) {

@@ -8,14 +8,9 @@
 // the patch's bound at its control points' nearest depth and widest angle.
 // adaptive_edges.comp then makes the shared edges' levels.
 #include "bindings.h"
+#include "adaptive_params.glsl"
 
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass; each invocation takes every ADAPTIVE_GROUP_SIZE-th square
-uniform ivec2 uGrid;              // patch rows, cols
-uniform mat4 uView;               // rigid
-uniform float uTolerancePerDepth; // pixels * 2 / (P[1][1] * viewport height)
-uniform float uNearPlane;
-uniform float uCornerCosine;      // engine/adaptive_screen.h's cornerCosine
-uniform int uMaxLevel;
 
 struct Cell {
     vec4 centre;

@@ -5,9 +5,9 @@
 // HUD. One workgroup; each invocation sums a run of patches, the workgroup
 // scans the runs in shared memory.
 #include "bindings.h"
+#include "adaptive_params.glsl"
 
 layout(local_size_x = ADAPTIVE_SCAN_GROUP_SIZE) in;
-uniform ivec2 uGrid;  // patch rows, cols
 
 #include "adaptive_layout.glsl"
 
