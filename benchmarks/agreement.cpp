@@ -2,6 +2,7 @@
 
 #include "bench_nets.h"
 #include "engine/error.h"
+#include "engine/surface_error.h"
 #include "surface_evaluator.h"
 
 #include <fmt/format.h>
@@ -11,13 +12,15 @@
 
 namespace donut::bench {
 
-AgreementReport checkAgreement(const std::string& shaderDir) {
+AgreementReport checkAgreement(const std::string& shaderDir) { return checkAgreement(evaluatorRegistry(), shaderDir); }
+
+AgreementReport checkAgreement(const std::vector<EvaluatorEntry>& entries, const std::string& shaderDir) {
     AgreementReport report;
     const std::vector<ControlNet> nets = {benchmarkNet(4, 4), randomNet(7, 5, 42), benchmarkNet(16, 16)};
     const int levels[] = {2, 3, 9, 17};
     std::vector<const EvaluatorEntry*> registry;  // the runnable ones; production first
     std::string unavailable;
-    for (const auto& entry : evaluatorRegistry()) {
+    for (const auto& entry : entries) {
         if (entry.unavailable.empty()) registry.push_back(&entry);
         else unavailable += (unavailable.empty() ? "; not run: " : ", ") + entry.name;
     }
@@ -33,8 +36,8 @@ AgreementReport checkAgreement(const std::string& shaderDir) {
                 const double exact = maxErrorAgainstExact(net, samples);
                 const double toProduction = production ? maxSampleDifference(net, samples, *production) : 0.0;
                 if (!production) production = samples;
-                report.worstAgainstExact = std::max(report.worstAgainstExact, exact);
-                report.worstAgainstProduction = std::max(report.worstAgainstProduction, toProduction);
+                report.worstAgainstExact = worseError(report.worstAgainstExact, exact);
+                report.worstAgainstProduction = worseError(report.worstAgainstProduction, toProduction);
                 if (!(exact < agreementTolerance) || !(toProduction < 2 * agreementTolerance)) {
                     report.ok = false;
                     report.failures += fmt::format("{} on the {} x {} net at N = {}: {:.2e} from exact, {:.2e} from {}\n",

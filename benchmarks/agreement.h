@@ -1,7 +1,10 @@
 #pragma once
 // Every evaluator against the exact formula and against the production
 // compute pass, on small grids: run before any timing (and by ctest).
+#include "surface_evaluator.h"
+
 #include <string>
+#include <vector>
 
 namespace donut::bench {
 
@@ -14,7 +17,11 @@ struct AgreementReport {
     std::string failures;  // one line per failing (evaluator, net, N)
 };
 
-// Needs a current GL context.
+// Needs a current GL context. Every runnable evaluator of the registry, the
+// first (gpu_production) as the one the others are compared with.
 AgreementReport checkAgreement(const std::string& shaderDir);
+// The same over the given entries (tests pass one that goes wrong); the
+// first runnable one is the reference. A NaN anywhere is a disagreement.
+AgreementReport checkAgreement(const std::vector<EvaluatorEntry>& entries, const std::string& shaderDir);
 
 }  // namespace donut::bench

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -20,6 +21,11 @@ bool sameGrid(const SurfaceGrid& a, const SurfaceGrid& b) {
 
 }  // namespace
 
+double worseError(double a, double b) {
+    if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<double>::quiet_NaN();
+    return std::max(a, b);
+}
+
 double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples, std::size_t stride) {
     const SurfaceGrid& grid = samples.grid;
     if (!sameGrid(grid, SurfaceGrid{net.rows(), net.cols(), grid.level}) || samples.positions.size() != grid.vertexCount() ||
@@ -29,8 +35,9 @@ double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples
     auto check = [&](std::size_t i) {
         const int ring = int(i / std::size_t(grid.tubeCount())), tube = int(i % std::size_t(grid.tubeCount()));
         const SurfacePoint exact = evaluateGridVertex(net, grid, ring, tube);
-        worst = std::max({worst, distance(samples.positions[i], exact.position),
-                          distance(samples.tangentsU[i], exact.tangentU), distance(samples.tangentsV[i], exact.tangentV)});
+        worst = worseError(worst, distance(samples.positions[i], exact.position));
+        worst = worseError(worst, distance(samples.tangentsU[i], exact.tangentU));
+        worst = worseError(worst, distance(samples.tangentsV[i], exact.tangentV));
     };
     const std::size_t count = grid.vertexCount();
     for (std::size_t i = 0; i < count; i += std::max<std::size_t>(stride, 1)) check(i);
@@ -41,10 +48,11 @@ double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples
 double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const SurfaceSamples& b) {
     if (!sameGrid(a.grid, b.grid) || a.positions.size() != b.positions.size()) return std::numeric_limits<double>::infinity();
     double worst = 0.0;
-    for (std::size_t i = 0; i < a.positions.size(); ++i)
-        worst = std::max({worst, double(glm::length(a.positions[i] - b.positions[i])),
-                          double(glm::length(a.tangentsU[i] - b.tangentsU[i])),
-                          double(glm::length(a.tangentsV[i] - b.tangentsV[i]))});
+    for (std::size_t i = 0; i < a.positions.size(); ++i) {
+        worst = worseError(worst, double(glm::length(a.positions[i] - b.positions[i])));
+        worst = worseError(worst, double(glm::length(a.tangentsU[i] - b.tangentsU[i])));
+        worst = worseError(worst, double(glm::length(a.tangentsV[i] - b.tangentsV[i])));
+    }
     return worst / net.extent();
 }
 

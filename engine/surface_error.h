@@ -8,13 +8,18 @@
 
 namespace donut {
 
+// The larger of two errors, where a NaN is the worst of all (std::max drops
+// it, and an all-NaN read-back would score 0).
+double worseError(double a, double b);
+
 // Largest distance of position, t_u or t_v from the exact (double) formula,
 // over every `stride`-th vertex and the last; infinity when the samples'
-// grid does not belong to the net or is incomplete.
+// grid does not belong to the net or is incomplete; NaN when any distance is
+// NaN (so `error < tolerance` fails: a NaN is the worst error, never 0).
 double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples, std::size_t stride = 1);
 
 // Largest distance between two evaluations of the same grid; infinity when
-// the grids differ.
+// the grids differ; NaN when any distance is.
 double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const SurfaceSamples& b);
 
 // Vertices whose position, t_u or t_v differ from the other evaluation's in

@@ -15,9 +15,8 @@ donut_add_tests(bench_pure_tests KIND pure SOURCES ${bench_pure_sources} LIBS do
 donut_add_tests(bench_gl_tests KIND gl SOURCES evaluators_agree_test.cpp LIBS donut_bench_evaluators)
 
 # Every benchmark kind once at the smallest size, plus a size over the memory
-# budget (skipped with its message).
+# budget (skipped with its message): judged by exit status and output
+# (quick_pass.cmake says what each check is for).
 add_test(NAME gl.donut_bench_quick_pass
-         COMMAND donut-bench --benchmark_min_time=0.001 --benchmark_repetitions=1
-                 "--benchmark_filter=patches:16/N:17/|patches:4096/N:65/")
-set_tests_properties(gl.donut_bench_quick_pass PROPERTIES LABELS gl TIMEOUT 120
-                     PASS_REGULAR_EXPRESSION "evaluate/gpu_production/patches:16/N:17")
+         COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:donut-bench> -P ${CMAKE_CURRENT_SOURCE_DIR}/quick_pass.cmake)
+set_tests_properties(gl.donut_bench_quick_pass PROPERTIES LABELS gl TIMEOUT 120)

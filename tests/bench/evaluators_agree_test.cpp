@@ -5,6 +5,7 @@
 #include "gl/gl_fixture.h"
 
 #include <algorithm>
+#include <limits>
 
 using namespace donut;
 
@@ -16,6 +17,52 @@ TEST_CASE("benchmark evaluators: all agree with the exact formula and with the p
     CHECK(report.ok);
     CHECK(report.evaluators >= 7);
     CHECK(report.worstAgainstExact < bench::agreementTolerance);
+}
+
+namespace {
+
+// The engine's CPU evaluator with one vertex's t_v made NaN: what a driver
+// bug or a bad kernel could hand back.
+class NanInjectingEvaluator : public bench::SurfaceEvaluator {
+public:
+    void prepare(const ControlNet& net, int level) override {
+        inner_->prepare(net, level);
+    }
+    void run() override { inner_->run(); }
+    SurfaceSamples result() override {
+        SurfaceSamples samples = inner_->result();
+        samples.tangentsV[samples.tangentsV.size() / 2].z = std::numeric_limits<float>::quiet_NaN();
+        return samples;
+    }
+    std::size_t bytesWritten() const override { return inner_->bytesWritten(); }
+
+private:
+    std::unique_ptr<bench::SurfaceEvaluator> inner_ = cpuEngineEntry().create("");
+    static const bench::EvaluatorEntry& cpuEngineEntry() {
+        const auto& registry = bench::evaluatorRegistry();
+        return *std::find_if(registry.begin(), registry.end(), [](const auto& e) { return e.name == "cpu_engine"; });
+    }
+};
+
+}  // namespace
+
+TEST_CASE("benchmark evaluators: an evaluator whose result holds a NaN is reported as disagreeing", "[bench]") {
+    test::GlErrorGuard guard;
+    test::headlessContext();
+    std::vector<bench::EvaluatorEntry> entries;
+    entries.push_back(bench::evaluatorRegistry().front());  // gpu_production, the reference
+    REQUIRE(entries.front().name == "gpu_production");
+    entries.push_back({"nan_injector", "cpu_engine with one NaN", bench::EvaluatorKind::cpu, 0,
+                       [](const std::string&) -> std::unique_ptr<bench::SurfaceEvaluator> {
+                           return std::make_unique<NanInjectingEvaluator>();
+                       }});
+    const bench::AgreementReport report = bench::checkAgreement(entries, test::shaderDir());
+    INFO(report.summary << "\n" << report.failures);
+    CHECK_FALSE(report.ok);
+    CHECK(report.evaluators == 2);
+    CHECK_THAT(report.failures, Catch::Contains("nan_injector"));
+    CHECK_THAT(report.failures, !Catch::Contains("gpu_production on"));  // the reference itself agrees
+    CHECK_FALSE(report.worstAgainstExact < bench::agreementTolerance);
 }
 
 TEST_CASE("benchmark evaluators: a 64 x 64 net (4096 patches, several uniform bands) at N = 5", "[bench]") {
