@@ -62,8 +62,11 @@ TEST_CASE("editor renderer: a nudge at N = 257 is evaluated at the drawn level a
     // The preview drew the moved net: the same picture as N drawn at the
     // same level (the golden images' threshold: what rounding may move).
     const test::Comparison c = test::compare(after, during, 24);
-    INFO("max " << c.maxDifference << "/255, mean " << c.meanDifference << "/255");
-    CHECK(c.meanDifference <= 0.5);
+    INFO("max " << c.maxDifference << "/255, mean " << c.meanDifference << "/255, " << c.fractionOver * 100.0
+                << "% of pixels over 24");
+    // A stale picture (the net before the nudge) has 0.25% of its pixels
+    // over 24 (the undo below); the preview had none, on llvmpipe and zink.
+    CHECK(c.fractionOver <= 0.0001);
     editor.undo();
     // ... and sees a moved point: undone, it differs.
     const test::Comparison undone = test::compare(after, frame.draw(), 24);

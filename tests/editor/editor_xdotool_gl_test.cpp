@@ -106,15 +106,23 @@ TEST_CASE("xdotool: three fast right-bracket taps raise N by three - Tabs never 
     CHECK(s.count("keyboard: panel") == 0);
     // The held Up sends one key event; the window must still draw while it
     // moves the point (it once drew only the 3 frames that follow an event,
-    // then nothing until the release: 5 nets shown in all). Held for 1 s, at
-    // even 150 ms a frame it shows more.
+    // then slept until the release: the moving point was on screen for about
+    // 50 ms of the 1 s hold). What was shown, however slow the frames: the
+    // frames showing the point on its way (neither the first net nor the
+    // last) were on screen for most of the hold.
     std::ifstream framesFile(s.dir / "frames.json");
     REQUIRE(framesFile);
-    const auto stats = nlohmann::json::parse(framesFile);
-    std::set<std::uint64_t> shown;
-    for (const auto& frame : stats.at("frames"))
-        shown.insert(frame.at("net_revision").get<std::uint64_t>());
-    CHECK(shown.size() >= 8);
+    const auto frames = nlohmann::json::parse(framesFile).at("frames");
+    REQUIRE(frames.size() >= 2);
+    const auto first = frames.front().at("net_revision").get<std::uint64_t>();
+    const auto last = frames.back().at("net_revision").get<std::uint64_t>();
+    double movingOnScreenMs = 0.0;
+    for (const auto& frame : frames) {
+        const auto revision = frame.at("net_revision").get<std::uint64_t>();
+        if (revision != first && revision != last && !frame.value("after_idle", false))
+            movingOnScreenMs += frame.at("ms").get<double>();
+    }
+    CHECK(movingOnScreenMs >= 500.0);
 }
 TEST_CASE("xdotool: a ctrl+click on the N slider gives the panel the keyboard until Enter gives it back") {
     const Session s = runScenario("panel");

@@ -4,7 +4,9 @@
 #include "passes/gl/shader_source.h"
 #include "support/scratch_dir.h"
 
+#include <filesystem>
 #include <fstream>
+#include <set>
 
 using namespace donut;
 
@@ -47,7 +49,46 @@ TEST_CASE("shaders: a compile error names the file, the line and the driver's me
     glGetError();
 }
 
-TEST_CASE("shaders: every project shader compiles", "[shaders]") {
+TEST_CASE("shaders: every shader in shaders/ compiles and links, in each way a pass builds it", "[shaders]") {
     test::GlErrorGuard guard;
-    CHECK_NOTHROW(gl::Program({"evaluate", test::shaderDir(), {{GL_COMPUTE_SHADER, "evaluate.comp", ""}}}));
+    test::headlessContext();
+    const std::string group = "#define ADAPTIVE_GROUP_SIZE 8";
+    // Each program as its pass or benchmark builds it (the defines they pass).
+    const std::vector<gl::ProgramDesc> programs = {
+        {"evaluate", "", {{GL_COMPUTE_SHADER, "evaluate.comp", "#define EVALUATE_ROW_GROUP_SIZE 8\n#define CONTROL_POINT_CAPACITY 4096"}}},
+        {"adaptive curvature", "", {{GL_COMPUTE_SHADER, "adaptive_curvature.comp", group}}},
+        {"adaptive levels", "", {{GL_COMPUTE_SHADER, "adaptive_levels.comp", group}}},
+        {"adaptive edges", "", {{GL_COMPUTE_SHADER, "adaptive_edges.comp", group}}},
+        {"adaptive scan", "", {{GL_COMPUTE_SHADER, "adaptive_scan.comp", group}}},
+        {"adaptive evaluate", "", {{GL_COMPUTE_SHADER, "adaptive_evaluate.comp", group}}},
+        {"adaptive index", "", {{GL_COMPUTE_SHADER, "adaptive_index.comp", group}}},
+        {"surface", "", {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", ""}}},
+        {"adaptive surface", "",
+         {{GL_VERTEX_SHADER, "adaptive_surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define ADAPTIVE_MESH 1"}}},
+        {"overlay", "", {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}},
+        {"layer", "", {{GL_VERTEX_SHADER, "layer_composite.vert", ""}, {GL_FRAGMENT_SHADER, "layer_composite.frag", ""}}},
+        {"naive kernel", "", {{GL_COMPUTE_SHADER, "evaluate_naive.comp", ""}}},
+        {"rows ssbo kernel", "", {{GL_COMPUTE_SHADER, "evaluate_rows_ssbo.comp", ""}}},
+        {"store roof", "", {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp", ""}}},
+        {"store roof, rows", "",
+         {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp", "#define ROOF_ROWS_PER_WORKGROUP 1\n#define ROOF_GROUP_SIZE 8"}}},
+        {"seed vertex shader", "", {{GL_VERTEX_SHADER, "evaluate_seed.vert", "#define CONTROL_POINT_CAPACITY 1024"}}},
+    };
+    std::set<std::string> covered;
+    for (gl::ProgramDesc desc : programs) {
+        INFO(desc.label);
+        desc.shaderDir = test::shaderDir();
+        CHECK_NOTHROW(gl::Program(desc));
+        for (const auto& stage : desc.stages) covered.insert(stage.file);
+    }
+    // A new shader file must be added above, so that no build ships one that does not compile.
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(test::shaderDir())) {
+        const std::string ext = entry.path().extension().string();
+        if (ext != ".comp" && ext != ".vert" && ext != ".frag") continue;
+        ++files;
+        INFO(entry.path().filename().string() << " is compiled by no program of this test");
+        CHECK(covered.count(entry.path().filename().string()) == 1);
+    }
+    CHECK(files == int(covered.size()));
 }

@@ -154,7 +154,12 @@ TEST_CASE("donut check --deflection: random nets within 1e-3 of the reference", 
         REQUIRE(run.exitCode == 0);
         const auto doc = nlohmann::json::parse(run.output);
         CHECK(doc["max_deviation"].get<double>() <= 1e-3);
-        for (const auto& c : doc["checks"]) CHECK(c["passed"] == true);
+        std::vector<std::string> names;
+        for (const auto& c : doc["checks"]) {
+            names.push_back(c["name"].get<std::string>());
+            CHECK(c["passed"] == true);
+        }
+        CHECK(names == std::vector<std::string>{"adaptive.deviation", "mesh.closed", "mesh.orientation"});
     }
 }
 

@@ -36,7 +36,9 @@ TEST_CASE("GPU read-back matches the reference pointwise for several nets and le
         for (int level : {2, 3, 17, 64, 129}) {
             CAPTURE(net.rows(), net.cols(), level);
             pass.evaluate(net, level);
-            for (const auto& check : checkPointwise(net, pass.readBack())) {
+            const auto checks = checkPointwise(net, pass.readBack());
+            REQUIRE(checks.size() == 3);  // position, tangent, normal: none may be missing
+            for (const auto& check : checks) {
                 INFO(check.name << ": " << check.summary);
                 CHECK(check.passed);
             }

@@ -34,6 +34,15 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+// The checks' names in order: a loop over them must not pass on none.
+std::vector<std::string> names(const std::vector<CheckResult>& checks) {
+    std::vector<std::string> out;
+    for (const auto& c : checks) out.push_back(c.name);
+    return out;
+}
+
+std::vector<std::string> pointwiseNames() { return {"pointwise.position", "pointwise.tangent", "pointwise.normal"}; }
+
 }  // namespace
 
 TEST_CASE("pointwise checks pass for the CPU evaluator on several nets and levels", "[checks]") {
@@ -41,7 +50,9 @@ TEST_CASE("pointwise checks pass for the CPU evaluator on several nets and level
                             test::randomNet(12, 6, 33)})
         for (int level : {2, 3, 17, 100}) {
             CAPTURE(net.rows(), net.cols(), level);
-            for (const auto& check : checkPointwise(net, test::cpuSamples(net, level))) {
+            const auto checks = checkPointwise(net, test::cpuSamples(net, level));
+            REQUIRE(names(checks) == pointwiseNames());
+            for (const auto& check : checks) {
                 INFO(check.name << ": " << check.summary);
                 CHECK(check.passed);
             }
@@ -103,13 +114,17 @@ TEST_CASE("a NaN sample fails the checks instead of vanishing in a maximum", "[c
     SurfaceSamples samples = test::cpuSamples(net, 5);
     samples.positions[3].y = std::numeric_limits<float>::quiet_NaN();
     samples.tangentsU[3].x = std::numeric_limits<float>::quiet_NaN();
-    for (const auto& check : checkPointwise(net, samples)) CHECK_FALSE(check.passed);
+    const auto checks = checkPointwise(net, samples);
+    REQUIRE(names(checks) == pointwiseNames());
+    for (const auto& check : checks) CHECK_FALSE(check.passed);
 }
 
 TEST_CASE("samples of another grid fail the pointwise checks with a reason", "[checks][broken]") {
     const ControlNet net = ControlNet::defaultDonut();
     const SurfaceSamples other = test::cpuSamples(test::randomNet(5, 4, 1), 5);
-    for (const auto& check : checkPointwise(net, other)) {
+    const auto checks = checkPointwise(net, other);
+    REQUIRE(names(checks) == pointwiseNames());
+    for (const auto& check : checks) {
         CHECK_FALSE(check.passed);
         CHECK(check.summary.find("do not match") != std::string::npos);
     }

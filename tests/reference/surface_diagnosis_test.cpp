@@ -90,8 +90,10 @@ TEST_CASE("diagnosis: a pinched tube lists its singular circle", "[diagnosis]") 
     for (const auto& s : d.singular) CHECK((s.patch.row == 0 && s.u == 0.0));
     CHECK(d.closedAsBuilt());
     // No normal the mesh writes is NaN, so none disagrees with VTK for that reason.
-    for (const auto& c : report.checks)
-        if (c.name == "mesh.orientation") CHECK(std::isfinite(c.figure("max_angle_to_vtk_normals_degrees")));
+    const auto orientation = std::find_if(report.checks.begin(), report.checks.end(),
+                                          [](const CheckResult& c) { return c.name == "mesh.orientation"; });
+    REQUIRE(orientation != report.checks.end());
+    CHECK(std::isfinite(orientation->figure("max_angle_to_vtk_normals_degrees")));
 }
 
 TEST_CASE("diagnosis: a mesh that is not closed as built says so", "[diagnosis]") {
