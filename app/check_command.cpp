@@ -36,8 +36,10 @@ int runCheckCommand(const CheckOptions& options, const Logger& log) {
         return pass.readBack();
     };
     Progress progress("check", !options.quiet);
-    return reference::runCheck(net, options.common.tessellation, gpu, options.json, std::cout, {},
-                               [&progress](double fraction, std::string_view step) { progress.update(fraction, step); });
+    const int code = reference::runCheck(net, options.common.tessellation, gpu, options.json, std::cout, {},
+                                         [&progress](double fraction, std::string_view step) { progress.update(fraction, step); });
+    failOnGlProblems(*context);
+    return code;
 }
 
 }  // namespace

@@ -74,4 +74,8 @@ std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logg
     return createHeadlessContext(desc, log);
 }
 
+void failOnGlProblems(const GlContext& context) {
+    if (const std::string problems = describeDebugProblems(context); !problems.empty()) throw Error(problems);
+}
+
 }  // namespace donut::app

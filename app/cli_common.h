@@ -37,5 +37,9 @@ std::string resolveConfigPath(const std::string& explicitPath, const std::string
 // reported as a warning and gives an empty field: the donut is drawn without bump.
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log);
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log);
+// With --gl-debug: throws donut::Error when the driver reported any GL error
+// or KHR_debug error or warning (called before a command writes its output,
+// so such a run fails and writes nothing).
+void failOnGlProblems(const GlContext& context);
 
 }  // namespace donut::app

@@ -45,7 +45,9 @@ GpuSurface evaluateOnGpu(const ControlNet& net, const ExportOptions& options, co
     const auto context = openHeadless(options.common, log);
     EvaluatePass pass({resolveShaderDir(options.common)});
     pass.evaluate(net, options.common.tessellation);
-    return {pass.readBack(), context->info().renderer};
+    GpuSurface surface{pass.readBack(), context->info().renderer};
+    failOnGlProblems(*context);
+    return surface;
 }
 
 int runExport(const ExportOptions& options, const Logger& log) {

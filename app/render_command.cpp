@@ -103,6 +103,7 @@ int runRender(const RenderOptions& o, const Logger& log) {
     const std::string drawn = o.adaptivePixels ? drawAdaptive(scene, net, camera, width, height, style, *o.adaptivePixels)
                                                : describeDrawLevel(scene.draw(net, camera, width, height, style));
     const Image image = target.read();
+    failOnGlProblems(*context);
     writePng(o.out, image);
     log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height, drawn,
                          style.bump ? "bump on" : "bump off", samples, context->info().renderer));

@@ -163,6 +163,13 @@ public:
         // EvalPatches restores the program current before it; donut's RAII
         // programs may have deleted that one (an invalid name to restore).
         glUseProgram(0);
+        // OpenSubdiv updates a GL_STATIC_DRAW buffer of its own each call, and
+        // Mesa says so (a performance warning): not ours to change, so that
+        // one kind of message is off inside this group (KHR_debug restores the
+        // control state when the group ends). Errors still count.
+        static constexpr char group[] = "OpenSubdiv GLComputeEvaluator::EvalPatches";
+        glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 1, GLsizei(sizeof(group) - 1), group);
+        glDebugMessageControl(GL_DEBUG_SOURCE_API, GL_DEBUG_TYPE_PERFORMANCE, GL_DONT_CARE, 0, nullptr, GL_FALSE);
         for (const Dispatch& d : dispatches_) {
             const Osd::BufferDescriptor out(int(floatsPerSample * d.first), floatsPerSample, floatsPerSample);
             if (!evaluator_->EvalPatches(points_.id(), packedXyz, positions_.id(), out, du_.id(), out, dv_.id(), out,
@@ -170,6 +177,7 @@ public:
                                          table_->GetPatchIndexBuffer(), table_->GetPatchParamBuffer()))
                 throw Error("OpenSubdiv's GLComputeEvaluator::EvalPatches failed");
         }
+        glPopDebugGroup();
         glFinish();
     }
 

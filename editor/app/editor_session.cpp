@@ -320,8 +320,8 @@ private:
         logStop();
         renderer.prepare(editor_);
         const int code = finish(frame, timer.stats());
-        if (context->debugErrorCount() > 0) {
-            log_.error(fmt::format("{} GL errors reported", context->debugErrorCount()));
+        if (const std::string problems = describeDebugProblems(*context); !problems.empty()) {
+            log_.error(problems);
             return 1;
         }
         return code;
@@ -458,8 +458,8 @@ private:
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
-        if (window.debugErrorCount() > 0) {
-            log_.error(fmt::format("{} GL errors reported", window.debugErrorCount()));
+        if (const std::string problems = describeDebugProblems(window); !problems.empty()) {
+            log_.error(problems);
             return 1;
         }
         return code;

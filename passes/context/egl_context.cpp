@@ -77,10 +77,10 @@ public:
         EGLConfig config = nullptr;
         EGLint configCount = 0;
         eglChooseConfig(display_, configAttribs, &config, 1, &configCount);
-        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 3,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                         EGL_CONTEXT_OPENGL_DEBUG, desc.debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
-        context_ = eglCreateContext(display_, configCount > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, contextAttribs);
+        const bool robust =
+            desc.robust && hasExtension(eglQueryString(display_, EGL_EXTENSIONS), "EGL_EXT_create_context_robustness");
+        context_ = createContext(configCount > 0 ? config : EGL_NO_CONFIG_KHR, desc.debug, robust);
+        if (context_ == EGL_NO_CONTEXT && robust) context_ = createContext(configCount > 0 ? config : EGL_NO_CONFIG_KHR, desc.debug, false);
         if (context_ == EGL_NO_CONTEXT)
             throw Error(fmt::format("EGL ({}): cannot create an OpenGL 4.3 core context: {}", info_.platform,
                                     eglErrorName(eglGetError())));
@@ -102,6 +102,15 @@ public:
     }
 
 private:
+    EGLContext createContext(EGLConfig config, bool debug, bool robust) const {
+        std::vector<EGLint> attribs = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 3,
+                                       EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                       EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE};
+        if (robust) attribs.insert(attribs.end(), {EGL_CONTEXT_OPENGL_ROBUST_ACCESS_EXT, EGL_TRUE});
+        attribs.push_back(EGL_NONE);
+        return eglCreateContext(display_, config, EGL_NO_CONTEXT, attribs.data());
+    }
+
     bool initialize() {
         if (display_ == EGL_NO_DISPLAY) return false;
         EGLint major = 0, minor = 0;

@@ -12,6 +12,7 @@ namespace donut {
 struct GlContext::DebugState {
     const Logger* log = nullptr;
     std::atomic<int> errors{0};
+    std::atomic<int> warnings{0};
 };
 
 namespace {
@@ -43,7 +44,12 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum sev
                                const GLchar* message, const void* user) {
     auto* state = static_cast<GlContext::DebugState*>(const_cast<void*>(user));
     const bool isError = type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH;
+    // A warning: anything but a notification or our own group and marker
+    // messages (undefined behaviour, portability, deprecated, performance).
+    const bool isWarning = !isError && severity != GL_DEBUG_SEVERITY_NOTIFICATION && type != GL_DEBUG_TYPE_MARKER &&
+                           type != GL_DEBUG_TYPE_PUSH_GROUP && type != GL_DEBUG_TYPE_POP_GROUP;
     if (isError) ++state->errors;
+    if (isWarning) ++state->warnings;
     const std::string text = fmt::format("GL {} ({}, id {}): {}", typeName(type), sourceName(source), id,
                                          std::string_view(message, length < 0 ? std::strlen(message) : std::size_t(length)));
     // --gl-debug asks for every message, so notifications are shown (info).
@@ -62,6 +68,14 @@ std::string checkGlRequirements(int major, int minor, const std::string& version
 }
 
 int GlContext::debugErrorCount() const { return debug_ ? debug_->errors.load() : 0; }
+int GlContext::debugWarningCount() const { return debug_ ? debug_->warnings.load() : 0; }
+
+std::string describeDebugProblems(const GlContext& context) {
+    const int errors = context.debugErrorCount(), warnings = context.debugWarningCount();
+    if (errors == 0 && warnings == 0) return {};
+    return fmt::format("--gl-debug: the driver reported {} GL error{} and {} warning{} (logged above)", errors,
+                       errors == 1 ? "" : "s", warnings, warnings == 1 ? "" : "s");
+}
 
 void GlContext::finishSetUp(void* (*getProc)(const char*), const ContextDesc& desc, const Logger& log) {
     // glad wants a function returning a function pointer; the platforms return void*.
@@ -81,6 +95,10 @@ void GlContext::finishSetUp(void* (*getProc)(const char*), const ContextDesc& de
     info_.version = str(GL_VERSION);
     info_.renderer = str(GL_RENDERER);
     info_.vendor = str(GL_VENDOR);
+    GLint flags = 0;
+    glGetIntegerv(GL_CONTEXT_FLAGS, &flags);
+    constexpr GLint robustAccessBit = 0x4;  // GL_CONTEXT_FLAG_ROBUST_ACCESS_BIT (GL 4.5; glad is 4.3)
+    info_.robustAccess = (flags & robustAccessBit) != 0;
     if (auto problem = checkGlRequirements(major, minor, info_.version, info_.renderer); !problem.empty())
         throw Error(problem);
     if (GLAD_GL_VERSION_4_3 == 0)

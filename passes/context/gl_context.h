@@ -17,10 +17,16 @@ struct GlInfo {
     std::string renderer;
     std::string vendor;
     std::string platform;  // "EGL surfaceless", "EGL device", "GLFW"
+    bool robustAccess = false;  // GL_CONTEXT_FLAG_ROBUST_ACCESS_BIT: out-of-range reads give defined values
 };
 
 struct ContextDesc {
     bool debug = false;  // KHR_debug messages and GL errors go to the logger
+    // Headless contexts only: ask for robust buffer access
+    // (EGL_EXT_create_context_robustness) where the driver offers it, so a read
+    // past a bound range gives defined values (zeros or in-range data), never
+    // another buffer's. The tests' contexts do; GlInfo says what was granted.
+    bool robust = false;
     // Window contexts only:
     int width = 1280;
     int height = 720;
@@ -40,6 +46,10 @@ public:
     // Counts GL errors and high-severity debug messages seen since creation
     // (only when created with debug = true).
     int debugErrorCount() const;
+    // Counts the other debug messages that are not notifications (undefined
+    // behaviour, portability, deprecated, performance; any severity but
+    // notification), markers and groups excepted.
+    int debugWarningCount() const;
 
     struct DebugState;  // shared with the KHR_debug callback
 
@@ -51,6 +61,11 @@ protected:
 private:
     std::shared_ptr<DebugState> debug_;
 };
+
+// With debug = true: empty when no GL error and no KHR_debug error or warning
+// arrived, else one line counting them (they are in the log). `--gl-debug`
+// turns a non-empty one into a failing exit (docs/hardening.md).
+std::string describeDebugProblems(const GlContext& context);
 
 // Headless: EGL surfaceless (Mesa), else the EGL device platform (NVIDIA).
 std::unique_ptr<GlContext> createHeadlessContext(const ContextDesc& desc, const Logger& log);

@@ -2,7 +2,10 @@
 #include "gl_fixture.h"
 #include "passes/gl/buffer.h"
 
+#include <EGL/egl.h>
+
 #include <cstdlib>
+#include <string>
 
 using namespace donut;
 
@@ -31,6 +34,35 @@ TEST_CASE("context: GL errors reach the log through KHR_debug", "[context]") {
     REQUIRE(test::glLog().lines.size() == lines + 1);
     CHECK_THAT(test::glLog().lines.back(), Catch::StartsWith("error: GL error (api"));
     glGetError();
+    // What --gl-debug turns into a failing exit, and what GlErrorGuard counts.
+    CHECK_THAT(describeDebugProblems(test::headlessContext()),
+               Catch::Contains("--gl-debug: the driver reported") && Catch::Contains("GL error"));
+}
+
+TEST_CASE("context: a KHR_debug warning is counted apart from errors, notifications are not", "[context]") {
+    test::headlessContext();
+    const int errors = test::headlessContext().debugErrorCount();
+    const int warnings = test::headlessContext().debugWarningCount();
+    const auto insert = [](GLenum type, GLenum severity) {
+        const char text[] = "donut test message";
+        glDebugMessageInsert(GL_DEBUG_SOURCE_APPLICATION, type, 2, severity, GLsizei(sizeof(text) - 1), text);
+    };
+    insert(GL_DEBUG_TYPE_UNDEFINED_BEHAVIOR, GL_DEBUG_SEVERITY_MEDIUM);
+    insert(GL_DEBUG_TYPE_PERFORMANCE, GL_DEBUG_SEVERITY_LOW);
+    insert(GL_DEBUG_TYPE_OTHER, GL_DEBUG_SEVERITY_NOTIFICATION);
+    insert(GL_DEBUG_TYPE_MARKER, GL_DEBUG_SEVERITY_LOW);
+    CHECK(test::headlessContext().debugWarningCount() == warnings + 2);
+    CHECK(test::headlessContext().debugErrorCount() == errors);
+}
+
+TEST_CASE("context: the tests' context has robust buffer access where the driver offers it", "[context]") {
+    const GlInfo& info = test::headlessContext().info();
+    INFO(info.renderer);
+    const char* extensions = eglQueryString(eglGetCurrentDisplay(), EGL_EXTENSIONS);
+    const bool offered = extensions && std::string(extensions).find("EGL_EXT_create_context_robustness") != std::string::npos;
+    CHECK(info.robustAccess == offered);
+    // Both drivers that scripts/test runs on offer it (Mesa llvmpipe and zink).
+    if (info.renderer.find("llvmpipe") != std::string::npos) CHECK(info.robustAccess);
 }
 
 TEST_CASE("buffers: move-only ownership, contents round trip", "[context]") {

@@ -1,6 +1,7 @@
 #pragma once
 // One headless EGL context per test process, created with the KHR_debug
-// callback on; GlErrorGuard fails a test that caused any GL error.
+// callback on and robust buffer access where the driver offers it;
+// GlErrorGuard fails a test that caused any GL error or debug warning.
 #include "engine/log.h"
 #include "passes/context/gl_context.h"
 
@@ -26,22 +27,24 @@ inline CapturedLog& glLog() {
 }
 
 inline GlContext& headlessContext() {
-    static std::unique_ptr<GlContext> context = createHeadlessContext(ContextDesc{.debug = true}, glLog().logger);
+    static std::unique_ptr<GlContext> context = createHeadlessContext(ContextDesc{.debug = true, .robust = true}, glLog().logger);
     return *context;
 }
 
 inline std::string shaderDir() { return DONUT_SOURCE_DIR "/shaders"; }
 
-// Checks, at scope exit, that no GL error or high-severity message arrived.
+// Checks, at scope exit, that no GL error and no KHR_debug error or warning
+// arrived (docs/hardening.md: the state rule).
 class GlErrorGuard {
 public:
-    GlErrorGuard() : before_(headlessContext().debugErrorCount()), logBefore_(glLog().lines.size()) {}
+    GlErrorGuard() : before_(problems()), logBefore_(glLog().lines.size()) {}
     ~GlErrorGuard() {
         std::string messages;
         for (std::size_t i = logBefore_; i < glLog().lines.size(); ++i) messages += glLog().lines[i] + "\n";
         INFO(messages);
-        CHECK(headlessContext().debugErrorCount() == before_);
+        CHECK(problems() == before_);
     }
+    static int problems() { return headlessContext().debugErrorCount() + headlessContext().debugWarningCount(); }
     GlErrorGuard(const GlErrorGuard&) = delete;
     GlErrorGuard& operator=(const GlErrorGuard&) = delete;
 
