@@ -3,6 +3,8 @@
 #include "engine/bump_image.h"
 #include "engine/control_net.h"
 #include "engine/log.h"
+#include "engine/orbit_camera.h"
+#include "engine/render_config.h"
 #include "passes/context/gl_context.h"
 
 #include <CLI/CLI.hpp>
@@ -36,6 +38,9 @@ std::string resolveConfigPath(const std::string& explicitPath, const std::string
 // The bump texture (default: the installed assets/bump.png, $DONUT_ASSET_DIR overrides); a file that cannot be used is
 // reported as a warning and gives an empty field: the donut is drawn without bump.
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log);
+// The camera of config/render.json framing the net's surface for a picture of
+// `aspect` (width / height): what `donut render` shows and `export` puts in a glTF.
+OrbitCamera configuredCamera(const ControlNet& net, const CameraSettings& settings, float aspect);
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log);
 
 }  // namespace donut::app

@@ -2,13 +2,22 @@
 #include "app/commands.h"
 #include "app/mesh_writers.h"
 #include "engine/adaptive_mesh.h"
+#include "engine/bump_gradient.h"
+#include "engine/error.h"
+#include "engine/image.h"
+#include "engine/normal_map.h"
 #include "engine/progress.h"
+#include "engine/render_config.h"
 #include "engine/surface_mesh.h"
+#include "engine/texture_seam.h"
 #include "passes/evaluate_pass.h"
 
 #include <fmt/format.h>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <memory>
+#include <optional>
 
 namespace donut::app {
 
@@ -19,16 +28,81 @@ struct ExportOptions {
     std::string out;
     double deflection = 0.0;  // > 0: the adaptive mesh
     bool quiet = false;
+    bool noMaterial = false;
+    bool noBump = false;
+    std::string bumpPath;  // empty: assets/bump.png
+    std::string configPath;
+    std::optional<double> scale;  // STL: millimetres per net unit
 };
+
+// Refuses options that the output format does not use, before any work.
+void checkExportOptions(const ExportOptions& o) {
+    checkMeshFormat(o.out);
+    if (o.scale && !isStlPath(o.out))
+        throw Error(fmt::format("--scale is for .stl (millimetres per unit); '{}' is not an STL file", o.out));
+}
+
+// The height field as an 8-bit grey picture (an .mtl's map_Bump).
+Image heightImage(const HeightField& field) {
+    Image image{field.width, field.height, std::vector<std::uint8_t>(field.values.size() * 4, 255)};
+    for (std::size_t i = 0; i < field.values.size(); ++i)
+        for (int c = 0; c < 3; ++c) image.rgba[i * 4 + std::size_t(c)] = std::uint8_t(std::lround(field.values[i] * 255.0f));
+    return image;
+}
+
+// The camera `donut render` frames the donut with at its default size.
+constexpr float cameraAspect = 1280.0f / 720.0f;
+GltfCamera gltfCamera(const ControlNet& net, const CameraSettings& settings) {
+    const OrbitCamera camera = configuredCamera(net, settings, cameraAspect);
+    return {glm::inverse(camera.view()), glm::radians(camera.fovDegrees()), cameraAspect, camera.nearPlane(),
+            camera.farPlane()};
+}
+
+// The material and maps for the formats that carry them: the seed's gold of
+// config/render.json and, with the bump on, the normal map baked at its
+// strength (normal_map.h).
+MeshLook prepareLook(const ExportOptions& o, const ControlNet& net, float orientation, std::vector<glm::vec2> texCoords,
+                     const Logger& log) {
+    MeshLook look;
+    look.objMaterial = !o.noMaterial;
+    look.stlMillimetresPerUnit = o.scale.value_or(1.0);
+    if (!meshFormatHasLook(o.out, look.objMaterial)) return look;
+    look.texCoords = std::move(texCoords);
+    const RenderConfig config = loadRenderConfig(resolveConfigPath(o.configPath, "render.json"), log);
+    look.material = config.material;
+    look.camera = gltfCamera(net, config.camera);
+    look.bumpStrength = config.bump.strength;
+    if (o.noBump || !config.bump.enabled || config.bump.strength == 0.0f) return look;
+    const HeightField bump = loadBumpOrWarn(o.bumpPath, log);
+    if (bump.empty()) return look;
+    const Image normalMap = bakeNormalMap(net, bumpSlopes(bump), config.bump.strength, orientation);
+    look.normalMapPng = encodePng(normalMap, "the normal map");
+    look.bumpPng = encodePng(heightImage(bump), "the bump map");
+    return look;
+}
+
+std::string describeWritten(const WrittenMesh& written) {
+    std::string text = written.files.front();
+    for (std::size_t i = 1; i < written.files.size(); ++i) text += (i + 1 == written.files.size() ? " and " : ", ") + written.files[i];
+    return text;
+}
+
+std::string describeSeam(const WrittenMesh& written) {
+    if (written.seamRepeats == 0) return {};
+    return fmt::format(", {} {}repeated along the texture seam", written.seamRepeats,
+                       written.repeatsTexCoordsOnly ? "texture coordinates " : "");
+}
 
 // The adaptive mesh is evaluated on the CPU, in double (docs/adaptive.md).
 int runAdaptiveExport(const ExportOptions& options, const ControlNet& net, const Logger& log) {
     const AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
     const AdaptiveTessellation& t = choice.tessellation;
-    writeMeshFile(options.out, t.mesh);
-    log.info(fmt::format("wrote {} ({} vertices, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
-                         options.out, t.mesh.positions.size(), t.triangleCount(), t.levels.minLevel(),
-                         t.levels.maxLevel(), choice.deviation.worst, options.deflection));
+    const MeshLook look =
+        prepareLook(options, net, t.mesh.orientation, adaptiveTexCoords(t.vertices, net.rows(), net.cols()), log);
+    const WrittenMesh written = writeMeshFile(options.out, t.mesh, look);
+    log.info(fmt::format("wrote {} ({} vertices{}, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
+                         describeWritten(written), written.vertices, describeSeam(written), t.triangleCount(),
+                         t.levels.minLevel(), t.levels.maxLevel(), choice.deviation.worst, options.deflection));
     return 0;
 }
 
@@ -49,25 +123,32 @@ GpuSurface evaluateOnGpu(const ControlNet& net, const ExportOptions& options, co
 }
 
 int runExport(const ExportOptions& options, const Logger& log) {
-    checkMeshFormat(options.out);
+    checkExportOptions(options);
     const ControlNet net = loadNetOrDefault(options.common);
     if (options.deflection > 0.0) return runAdaptiveExport(options, net, log);
     Progress progress("export", !options.quiet);
     progress.update(0.0, "evaluating");
     SurfaceMesh mesh;
+    SurfaceGrid grid;
     std::string renderer;
     {
         GpuSurface surface = evaluateOnGpu(net, options, log);
         progress.update(0.1, "building the mesh");
         mesh = buildSurfaceMesh(surface.samples,
                                 meshFormatStoresTangents(options.out) ? MeshTangents::kept : MeshTangents::dropped);
+        grid = surface.samples.grid;
         renderer = std::move(surface.renderer);
     }
+    const bool look = meshFormatHasLook(options.out, !options.noMaterial);
+    if (look) progress.update(0.15, "baking the normal map");
+    const MeshLook meshLook = prepareLook(options, net, mesh.orientation, look ? gridTexCoords(grid) : std::vector<glm::vec2>{}, log);
     // Writing takes most of the time: 20% .. 100%.
     progress.update(0.2, "writing");
-    writeMeshFile(options.out, mesh, [&progress](double written) { progress.update(0.2 + 0.8 * written, "writing"); });
-    log.info(fmt::format("wrote {} ({} vertices, {} quads, N = {}, evaluated on {})", options.out,
-                         mesh.positions.size(), mesh.quads.size(), options.common.tessellation, renderer));
+    const WrittenMesh written = writeMeshFile(options.out, mesh, meshLook,
+                                              [&progress](double done) { progress.update(0.2 + 0.8 * done, "writing"); });
+    log.info(fmt::format("wrote {} ({} vertices{}, {} quads, N = {}, evaluated on {})", describeWritten(written),
+                         written.vertices, describeSeam(written), mesh.quads.size(), options.common.tessellation,
+                         renderer));
     return 0;
 }
 
@@ -76,9 +157,20 @@ int runExport(const ExportOptions& options, const Logger& log) {
 void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     auto options = std::make_shared<ExportOptions>();
     CLI::App* command = cli.add_subcommand("export", "Evaluate the surface on the GPU and write it as a mesh");
-    command->add_option("--out", options->out, "Output file: .obj or .ply (binary; plus .vtp with VTK)")->required();
+    command
+        ->add_option("--out", options->out,
+                     "Output file: .obj (+ .mtl and PNGs), .ply (binary), .stl (binary), .glb, .gltf (+ .bin and PNG)"
+                     " (plus .vtp with VTK)")
+        ->required();
     addNetOption(*command, options->common);
     addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);
+    command->add_flag("--no-material", options->noMaterial, "OBJ: positions, normals and faces only (no .mtl, no vt)");
+    command->add_option("--bump", options->bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
+    command->add_flag("--no-bump", options->noBump, "glTF / OBJ: no normal map or bump map");
+    command->add_option("--config", options->configPath, "Render settings JSON: the material and bump strength "
+                                                         "(default: config/render.json)");
+    command->add_option("--scale", options->scale, "STL: millimetres per net unit (default 1)")
+        ->check(positiveNumber("number of millimetres per unit"));
     addGlOptions(*command, options->common);
     command->add_flag("--quiet", options->quiet, "No progress line (shown only when stderr is a terminal)");
     command->callback([options, &chosen] { chosen = [options](const Logger& log) { return runExport(*options, log); }; });

@@ -83,10 +83,11 @@ int runRender(const RenderOptions& o, const Logger& log) {
     if (!o.adaptivePixels) scene.evaluate(net, o.common.tessellation, nextNetRevision());
 
     const float aspect = float(width) / float(height);
-    OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), o.yaw.value_or(config.camera.yawDegrees),
-                                              o.pitch.value_or(config.camera.pitchDegrees), config.camera.fovDegrees, aspect);
+    CameraSettings view = config.camera;
+    view.yawDegrees = o.yaw.value_or(view.yawDegrees);
+    view.pitchDegrees = o.pitch.value_or(view.pitchDegrees);
+    OrbitCamera camera = configuredCamera(net, view, aspect);
     if (o.distance) camera.setDistance(*o.distance);
-    else if (config.camera.distance > 0.0f) camera.setDistance(config.camera.distance);
 
     SceneStyle style;
     style.light = config.light;

@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <unistd.h>
 
@@ -47,21 +48,17 @@ private:
     bool committed_ = false;
 };
 
-}  // namespace
-
-void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteHooks& hooks) {
-    streamFileAtomically(path, [bytes](const ByteSink& write) { write(bytes); }, hooks);
-}
-
-void streamFileAtomically(const std::string& path, const std::function<void(const ByteSink&)>& produce,
-                          const AtomicWriteHooks& hooks) {
-    TemporaryFile temp(path);
-    if (hooks.afterCreate) hooks.afterCreate(temp.fd(), temp.path());
+// The bytes of `produce` in a new temporary file beside `path`, on disk and
+// closed, with the usual permissions.
+std::unique_ptr<TemporaryFile> writeTemporary(const std::string& path, const std::function<void(const ByteSink&)>& produce,
+                                              const AtomicWriteHooks& hooks) {
+    auto temp = std::make_unique<TemporaryFile>(path);
+    if (hooks.afterCreate) hooks.afterCreate(temp->fd(), temp->path());
     produce([&](std::string_view bytes) {
         const char* data = bytes.data();
         std::size_t left = bytes.size();
         while (left > 0) {
-            const ssize_t written = ::write(temp.fd(), data, left);
+            const ssize_t written = ::write(temp->fd(), data, left);
             if (written < 0) {
                 if (errno == EINTR) continue;
                 throw Error(fmt::format("cannot write '{}': {}", path, systemReason()));
@@ -70,16 +67,71 @@ void streamFileAtomically(const std::string& path, const std::function<void(cons
             left -= std::size_t(written);
         }
     });
-    if (::fsync(temp.fd()) != 0) throw Error(fmt::format("cannot write '{}': {}", path, systemReason()));
+    if (::fsync(temp->fd()) != 0) throw Error(fmt::format("cannot write '{}': {}", path, systemReason()));
     // mkstemp creates 0600; a saved file should have the usual permissions.
     const mode_t mask = ::umask(0);
     ::umask(mask);
-    ::fchmod(temp.fd(), 0666 & ~mask);
-    temp.closeFile();
-    if (hooks.beforeRename) hooks.beforeRename(temp.path());
-    if (::rename(temp.path().c_str(), path.c_str()) != 0)
-        throw Error(fmt::format("cannot write '{}': {}", path, systemReason()));
-    temp.markCommitted();
+    ::fchmod(temp->fd(), 0666 & ~mask);
+    temp->closeFile();
+    return temp;
+}
+
+// A hard link to a target's present content, made before it is replaced, so
+// a later failure can put it back; "" when there is nothing to keep.
+std::string keepPrevious(const std::string& target) {
+    struct stat info {};
+    if (::stat(target.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return {};
+    std::string keep = target + ".old-XXXXXX";
+    const int fd = ::mkstemp(keep.data());
+    if (fd < 0) throw Error(fmt::format("cannot write '{}': {}", target, systemReason()));
+    ::close(fd);
+    ::unlink(keep.c_str());
+    if (::link(target.c_str(), keep.c_str()) != 0) throw Error(fmt::format("cannot write '{}': {}", target, systemReason()));
+    return keep;
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, std::string_view bytes, const AtomicWriteHooks& hooks) {
+    streamFileAtomically(path, [bytes](const ByteSink& write) { write(bytes); }, hooks);
+}
+
+void streamFileAtomically(const std::string& path, const std::function<void(const ByteSink&)>& produce,
+                          const AtomicWriteHooks& hooks) {
+    streamFilesAtomically({{path, produce}}, hooks);
+}
+
+void streamFilesAtomically(const std::vector<FileToStream>& files, const AtomicWriteHooks& hooks) {
+    std::vector<std::unique_ptr<TemporaryFile>> temps;
+    for (const auto& file : files) temps.push_back(writeTemporary(file.path, file.produce, hooks));
+    if (hooks.beforeRename)
+        for (const auto& temp : temps) hooks.beforeRename(temp->path());
+    // The last rename needs nothing kept: after it there is nothing to undo.
+    std::vector<std::string> kept(files.size());
+    const auto dropKept = [&kept] {
+        for (const std::string& keep : kept)
+            if (!keep.empty()) ::unlink(keep.c_str());
+    };
+    try {
+        for (std::size_t i = 0; i + 1 < files.size(); ++i) kept[i] = keepPrevious(files[i].path);
+    } catch (...) {
+        dropKept();
+        throw;
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        if (::rename(temps[i]->path().c_str(), files[i].path.c_str()) == 0) {
+            temps[i]->markCommitted();
+            continue;
+        }
+        const std::string reason = systemReason();
+        for (std::size_t j = 0; j < i; ++j) {  // undo: the earlier targets as they were
+            if (kept[j].empty()) ::unlink(files[j].path.c_str());
+            else if (::rename(kept[j].c_str(), files[j].path.c_str()) == 0) kept[j].clear();
+        }
+        dropKept();
+        throw Error(fmt::format("cannot write '{}': {}", files[i].path, reason));
+    }
+    dropKept();
 }
 
 std::string readFile(const std::string& path) {

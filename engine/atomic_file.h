@@ -4,6 +4,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace donut {
 
@@ -27,6 +28,18 @@ void writeFileAtomically(const std::string& path, std::string_view bytes, const 
 using ByteSink = std::function<void(std::string_view)>;
 void streamFileAtomically(const std::string& path, const std::function<void(const ByteSink&)>& produce,
                           const AtomicWriteHooks& hooks = {});
+
+// Several files that belong together (a .gltf with its .bin and PNG, an .obj
+// with its .mtl): each is made into its own temporary file, in order, and only
+// when all are complete are they renamed over their targets. A failure before
+// the renames leaves every target untouched; a rename that fails puts back
+// the targets already replaced (kept as hard links until then), so the files
+// appear together or not at all.
+struct FileToStream {
+    std::string path;
+    std::function<void(const ByteSink&)> produce;
+};
+void streamFilesAtomically(const std::vector<FileToStream>& files, const AtomicWriteHooks& hooks = {});
 
 // Reads a whole file; throws donut::Error naming the path and the reason.
 std::string readFile(const std::string& path);

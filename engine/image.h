@@ -15,6 +15,9 @@ struct Image {
     std::uint8_t* pixel(int x, int y) { return &rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4]; }
 };
 
+// The PNG file's bytes (stb). Throws donut::Error naming `what` for an empty
+// or malformed image.
+std::string encodePng(const Image& image, const std::string& what);
 // Atomic: a failed write leaves no partial file. Throws donut::Error.
 void writePng(const std::string& path, const Image& image);
 // Any PNG, converted to RGBA (libspng, png_reader.h's limits). Throws

@@ -2,7 +2,9 @@
 
 #include "cpu_evaluator.h"
 #include "error.h"
+#include "piece_stream.h"
 #include "robust_normal.h"
+#include "texture_seam.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -173,66 +175,52 @@ void requireFinite(const SurfaceMesh& mesh) {
 
 namespace {
 
-// What a writer makes, handed to `write` in pieces of about a megabyte, with
-// the share of its items done reported after each piece.
-class PieceStream {
-public:
-    PieceStream(const std::function<void(std::string_view)>& write, const std::function<void(double)>& onProgress,
-                std::size_t items)
-        : write_(write), onProgress_(onProgress), items_(std::max<std::size_t>(items, 1)) {}
-    fmt::memory_buffer& buffer() { return out_; }
-    template <class T>
-    void appendBytes(const T& value) {
-        const auto* bytes = reinterpret_cast<const char*>(&value);
-        out_.append(bytes, bytes + sizeof(value));
+template <std::size_t K>
+void formatFace(fmt::memory_buffer& buffer, const std::array<std::uint32_t, K>& corners,
+                const std::array<std::uint32_t, K>* texCorners) {
+    const auto text = std::back_inserter(buffer);
+    fmt::format_to(text, "f");
+    for (std::size_t k = 0; k < K; ++k) {
+        const std::uint32_t v = corners[k] + 1;
+        if (texCorners) fmt::format_to(text, " {0}/{1}/{0}", v, (*texCorners)[k] + 1);
+        else fmt::format_to(text, " {0}//{0}", v);
     }
-    void itemDone() {
-        ++done_;
-        if (out_.size() < pieceBytes) return;
-        flush();
-        if (onProgress_) onProgress_(double(done_) / double(items_));
-    }
-    void finish() {
-        flush();
-        if (onProgress_) onProgress_(1.0);
-    }
-
-private:
-    static constexpr std::size_t pieceBytes = std::size_t(1) << 20;
-    void flush() {
-        write_(std::string_view(out_.data(), out_.size()));
-        out_.clear();
-    }
-    const std::function<void(std::string_view)>& write_;
-    const std::function<void(double)>& onProgress_;
-    std::size_t items_, done_ = 0;
-    fmt::memory_buffer out_;
-};
+    fmt::format_to(text, "\n");
+}
 
 }  // namespace
 
 void writeObj(const SurfaceMesh& mesh, const std::function<void(std::string_view)>& write,
-              const std::function<void(double)>& onProgress) {
+              const std::function<void(double)>& onProgress, const ObjTextures& textures) {
     requireFinite(mesh);
+    const TextureSeam* seam = textures.seam;
+    const std::size_t texCoords = seam ? seam->vertexCount() : 0;
     PieceStream out(write, onProgress,
-                    mesh.positions.size() + mesh.normals.size() + mesh.quads.size() + mesh.triangles.size());
+                    mesh.positions.size() + mesh.normals.size() + texCoords + mesh.quads.size() + mesh.triangles.size());
     const auto text = std::back_inserter(out.buffer());
     fmt::format_to(text, "# donut: bi-cubic B-spline surface, {} vertices, {} quads, {} triangles\n",
                    mesh.positions.size(), mesh.quads.size(), mesh.triangles.size());
+    if (seam) fmt::format_to(text, "mtllib {}\n", textures.library);
     for (const auto& p : mesh.positions) {
         fmt::format_to(text, "v {} {} {}\n", p.x, p.y, p.z);
+        out.itemDone();
+    }
+    for (std::size_t w = 0; w < texCoords; ++w) {
+        const glm::vec2 st = seam->texCoords[w];
+        fmt::format_to(text, "vt {} {}\n", st.x, 1.0f - st.y);
         out.itemDone();
     }
     for (const auto& n : mesh.normals) {
         fmt::format_to(text, "vn {} {} {}\n", n.x, n.y, n.z);
         out.itemDone();
     }
-    for (const auto& q : mesh.quads) {
-        fmt::format_to(text, "f {0}//{0} {1}//{1} {2}//{2} {3}//{3}\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+    if (seam) fmt::format_to(text, "usemtl {}\n", textures.material);
+    for (std::size_t f = 0; f < mesh.quads.size(); ++f) {
+        formatFace(out.buffer(), mesh.quads[f], seam ? &seam->quads[f] : nullptr);
         out.itemDone();
     }
-    for (const auto& t : mesh.triangles) {
-        fmt::format_to(text, "f {0}//{0} {1}//{1} {2}//{2}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+        formatFace(out.buffer(), mesh.triangles[f], seam ? &seam->triangles[f] : nullptr);
         out.itemDone();
     }
     out.finish();

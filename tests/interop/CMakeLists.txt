@@ -1,0 +1,12 @@
+# Checks of the exports with the real tools (issue 22): the Khronos
+# glTF-Validator and three.js (node, tools/interop/ installed by scripts/setup
+# from its lock file), Blender and Chromium. Labelled `interop`, not `gl`:
+# the sanitizer stage does not run them again. About a minute in all.
+# Blender's volume is compared with `donut check`'s, which needs VTK.
+if(NOT TARGET donut_reference)
+  return()
+endif()
+donut_add_tests(interop_tests KIND interop SOURCES interop_test.cpp LIBS donut_engine)
+target_include_directories(interop_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/app)
+target_compile_definitions(interop_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
+add_dependencies(interop_tests donut)

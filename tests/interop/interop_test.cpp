@@ -1,0 +1,177 @@
+// The exports opened by the tools people use (issue 22): the Khronos
+// glTF-Validator, Blender 3.4 and three.js in headless Chromium. Each runs
+// the real `donut` binary, then the tool, and checks what the tool reports
+// against figures computed here from the grid's size and the engine.
+#include "run_donut.h"
+#include "support/scratch_dir.h"
+
+#include "engine/cpu_evaluator.h"
+#include "engine/image.h"
+#include "engine/surface_mesh.h"
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace donut;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string interopDir = test::sourcePath("tools/interop").string();
+
+void requireTools() {
+    INFO("tools/interop/node_modules is missing: run scripts/setup (npm ci from tools/interop/package-lock.json)");
+    REQUIRE(fs::exists(interopDir + "/node_modules/gltf-validator"));
+    REQUIRE(fs::exists(interopDir + "/node_modules/three"));
+}
+
+void exportTo(const fs::path& file, const std::string& options) {
+    const auto run = test::runDonut(fmt::format("export --quiet --out '{}' {}", file.string(), options));
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+}
+
+std::string quoted(const std::vector<fs::path>& files) {
+    std::string list;
+    for (const auto& f : files) list += " '" + f.string() + "'";
+    return list;
+}
+
+// The volume of the level-N mesh of the default donut as `donut check`
+// reports it (its convergence table, vtkMassProperties), checked against the
+// engine's own enclosedVolume() on the way.
+double checkVolume(int level) {
+    const auto run = test::runDonut(fmt::format("check --json --tess {}", level));
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    double volume = 0.0;
+    const auto report = nlohmann::json::parse(run.output);
+    for (const auto& row : report["convergence"]["rows"])
+        if (row["level"] == level) volume = row["volume"].get<double>();
+    CpuEvaluator cpu;
+    cpu.evaluate(ControlNet::defaultDonut(), level);
+    REQUIRE(volume == Approx(enclosedVolume(buildSurfaceMesh(cpu.samples()))).epsilon(1e-6));
+    return volume;
+}
+
+// White where a pixel differs from `background` by more than a few steps.
+std::vector<bool> coverage(const Image& image, const std::uint8_t* background) {
+    std::vector<bool> mask(std::size_t(image.width) * std::size_t(image.height));
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            int difference = 0;
+            for (int c = 0; c < 3; ++c) difference = std::max(difference, std::abs(int(p[c]) - int(background[c])));
+            mask[std::size_t(y) * std::size_t(image.width) + std::size_t(x)] = difference > 8;
+        }
+    return mask;
+}
+
+}  // namespace
+
+TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with no error and no warning", "[interop]") {
+    requireTools();
+    const auto dir = test::scratchDir("interop_validator");
+    const std::vector<std::pair<std::string, std::string>> exports = {
+        {"uniform.glb", "--tess 9"},
+        {"uniform.gltf", "--tess 9"},
+        {"adaptive.glb", "--deflection 0.05"},
+        {"adaptive.gltf", "--deflection 0.05"},
+        {"plain.gltf", "--tess 5 --no-bump"},
+        {"with space.gltf", "--tess 3"},
+    };
+    std::vector<fs::path> files;
+    for (const auto& [name, options] : exports) {
+        files.push_back(dir / name);
+        exportTo(files.back(), options);
+    }
+    const auto run = test::runCommand(fmt::format("node '{}/validate.mjs'{}", interopDir, quoted(files)));
+    INFO(run.output);
+    CHECK(run.exitCode == 0);
+    CHECK(std::count(run.output.begin(), run.output.end(), '\n') >= long(files.size()));
+    CHECK_THAT(run.output, Catch::Contains(": 0 errors, 0 warnings"));
+}
+
+TEST_CASE("blender: each format imports closed and manifold, with the volume, UVs and material written", "[interop]") {
+    const auto dir = test::scratchDir("interop_blender");
+    const int level = 9;
+    // The default donut is a 4 x 4 net: 32 x 32 unique vertices at N = 9;
+    // glTF repeats one ring, one tube circle and their crossing for the seam.
+    const int around = 4 * (level - 1);
+    const int unique = around * around, withSeam = (around + 1) * (around + 1);
+    const double volume = checkVolume(level), mm = 10.0;
+    struct Case {
+        std::string file, options;
+        int vertices;
+        double volume;
+        bool uv, material, normalMap, mergeSeam;
+    };
+    const std::vector<Case> cases = {
+        {"donut.glb", "", withSeam, volume, true, true, true, true},
+        {"donut.gltf", "", withSeam, volume, true, true, true, true},
+        {"donut.obj", "", unique, volume, true, true, false, false},
+        {"plain.obj", "--no-material", unique, volume, false, false, false, false},
+        {"donut.ply", "", unique, volume, false, false, false, false},
+        {"donut.stl", fmt::format("--scale {}", mm), unique, volume * mm * mm * mm, false, false, false, false},
+    };
+    nlohmann::json specs = nlohmann::json::array();
+    for (const Case& c : cases) {
+        exportTo(dir / c.file, fmt::format("--tess {} {}", level, c.options));
+        specs.push_back({{"path", (dir / c.file).string()}, {"vertices", c.vertices}, {"volume", c.volume},
+                         {"uv", c.uv}, {"material", c.material}, {"normal_map", c.normalMap},
+                         {"merge_seam", c.mergeSeam}});
+    }
+    const fs::path specFile = dir / "spec.json";
+    std::ofstream(specFile) << specs.dump(1);
+    const auto run = test::runCommand(fmt::format("blender -b --factory-startup --python-exit-code 1 --python '{}/blender_import.py' -- '{}'",
+                                                  interopDir, specFile.string()));
+    INFO(run.output);
+    CHECK(run.exitCode == 0);
+    for (const Case& c : cases) {
+        const auto at = run.output.find((dir / c.file).string() + ": {");
+        REQUIRE(at != std::string::npos);
+        const std::string report = run.output.substr(at, run.output.find('\n', at) - at);
+        INFO(report);
+        CHECK(report.size() >= 4);
+        CHECK(report.substr(report.size() - 4) == ": ok");
+    }
+}
+
+TEST_CASE("three.js: Chromium draws the .glb from its camera with the silhouette of donut render", "[interop]") {
+    requireTools();
+    const auto dir = test::scratchDir("interop_threejs");
+    const std::string size = "640x360";  // the camera's 16:9
+    exportTo(dir / "donut.glb", "--tess 17");
+    // One sample per pixel, as the browser's canvas without antialiasing:
+    // both silhouettes are the pixel centres the mesh covers.
+    const auto render = test::runDonut(
+        fmt::format("render --tess 17 --exact --samples 1 --size {} --out '{}'", size, (dir / "donut_render.png").string()));
+    INFO(render.output);
+    REQUIRE(render.exitCode == 0);
+    const auto three = test::runCommand(fmt::format("node '{}/threejs_render.mjs' '{}' '{}' {}", interopDir,
+                                                    (dir / "donut.glb").string(), (dir / "three").string(), size));
+    INFO(three.output);
+    REQUIRE(three.exitCode == 0);
+    const Image ours = readPng((dir / "donut_render.png").string());
+    const Image theirs = readPng((dir / "three_silhouette.png").string());
+    REQUIRE(ours.width == theirs.width);
+    REQUIRE(ours.height == theirs.height);
+    const std::uint8_t background[3] = {31, 31, 36};  // config/render.json's (0.12, 0.12, 0.14)
+    const std::uint8_t black[3] = {0, 0, 0};
+    const auto a = coverage(ours, background), b = coverage(theirs, black);
+    std::size_t both = 0, either = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        both += a[i] && b[i];
+        either += a[i] || b[i];
+    }
+    const double iou = double(both) / double(std::max<std::size_t>(either, 1));
+    INFO("silhouette IoU " << iou << " over " << either << " pixels");
+    CHECK(either > a.size() / 10);  // the donut fills a good part of the picture
+    CHECK(iou >= 0.99);
+}
