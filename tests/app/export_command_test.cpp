@@ -123,3 +123,50 @@ TEST_CASE("export: --gl-debug routes KHR_debug messages to the log", "[export]")
     const auto without = test::runDonut("export --tess 4 --out " + out);
     CHECK_THAT(without.output, !Catch::Contains("GL marker"));
 }
+
+TEST_CASE("export: glTF and OBJ write their files beside each other and say what the seam repeats", "[export]") {
+    const auto dir = test::scratchDir("export_side_files");
+    // At N = 9 the default 4 x 4 donut has 32 x 32 vertices; the seam repeats 32 + 32 + 1.
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+        {"d.gltf", {"d.gltf", "d.bin", "d_normal.png"}},
+        {"d.glb", {"d.glb"}},
+        {"d.obj", {"d.obj", "d.mtl", "d_bump.png", "d_normal.png"}},
+        {"d.stl", {"d.stl"}},
+    };
+    for (const auto& [name, files] : cases) {
+        const auto run = test::runDonut("export --tess 9 --out " + (dir / name).string());
+        INFO(run.output);
+        REQUIRE(run.exitCode == 0);
+        for (const auto& f : files) CHECK(std::filesystem::exists(dir / f));
+        if (name != "d.stl") CHECK_THAT(run.output, Catch::Contains(" 65 ") && Catch::Contains("repeated along the texture seam"));
+    }
+    CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 8);
+    std::ifstream mtl(dir / "d.mtl");
+    const std::string text((std::istreambuf_iterator<char>(mtl)), {});
+    CHECK_THAT(text, Catch::Contains("map_Bump -bm 0.15 d_bump.png") && Catch::Contains("norm d_normal.png"));
+    const auto plain = test::runDonut("export --tess 9 --no-bump --out " + (dir / "plain.obj").string());
+    REQUIRE(plain.exitCode == 0);
+    CHECK(!std::filesystem::exists(dir / "plain_bump.png"));
+    CHECK(!std::filesystem::exists(dir / "plain_normal.png"));
+    CHECK(std::filesystem::exists(dir / "plain.mtl"));
+}
+
+TEST_CASE("export: when one file of a .gltf or .obj cannot be written, none of them changes", "[export]") {
+    const auto dir = test::scratchDir("export_side_file_fails");
+    std::ofstream(dir / "d.gltf") << "old";
+    std::ofstream(dir / "d.obj") << "old";
+    // A directory where the .bin and the .mtl go: their renames fail, last but one.
+    std::filesystem::create_directories(dir / "d.bin" / "in the way");
+    std::filesystem::create_directories(dir / "d.mtl" / "in the way");
+    for (const std::string name : {"d.gltf", "d.obj"}) {
+        const auto run = test::runDonut("export --tess 5 --out " + (dir / name).string());
+        INFO(run.output);
+        CHECK(run.exitCode != 0);
+        CHECK_THAT(run.output, Catch::Contains("cannot write"));
+        std::ifstream in(dir / name);
+        CHECK(std::string((std::istreambuf_iterator<char>(in)), {}) == "old");
+    }
+    CHECK(!std::filesystem::exists(dir / "d_normal.png"));
+    CHECK(!std::filesystem::exists(dir / "d_bump.png"));
+    CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 4);  // no temporary file left
+}

@@ -43,6 +43,15 @@ std::string quoted(const std::vector<fs::path>& files) {
     return list;
 }
 
+// Every glTF the tests write goes through the Khronos validator: 0 errors, 0 warnings.
+void requireValidGltf(const std::vector<fs::path>& files) {
+    requireTools();
+    const auto run = test::runCommand(fmt::format("node '{}/validate.mjs'{}", interopDir, quoted(files)));
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    for (const auto& file : files) CHECK_THAT(run.output, Catch::Contains(file.string() + ": 0 errors, 0 warnings"));
+}
+
 // The volume of the level-N mesh of the default donut as `donut check`
 // reports it (its convergence table, vtkMassProperties), checked against the
 // engine's own enclosedVolume() on the way.
@@ -76,7 +85,6 @@ std::vector<bool> coverage(const Image& image, const std::uint8_t* background) {
 }  // namespace
 
 TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with no error and no warning", "[interop]") {
-    requireTools();
     const auto dir = test::scratchDir("interop_validator");
     const std::vector<std::pair<std::string, std::string>> exports = {
         {"uniform.glb", "--tess 9"},
@@ -91,11 +99,7 @@ TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with n
         files.push_back(dir / name);
         exportTo(files.back(), options);
     }
-    const auto run = test::runCommand(fmt::format("node '{}/validate.mjs'{}", interopDir, quoted(files)));
-    INFO(run.output);
-    CHECK(run.exitCode == 0);
-    CHECK(std::count(run.output.begin(), run.output.end(), '\n') >= long(files.size()));
-    CHECK_THAT(run.output, Catch::Contains(": 0 errors, 0 warnings"));
+    requireValidGltf(files);
 }
 
 TEST_CASE("blender: each format imports closed and manifold, with the volume, UVs and material written", "[interop]") {
@@ -127,6 +131,7 @@ TEST_CASE("blender: each format imports closed and manifold, with the volume, UV
                          {"uv", c.uv}, {"material", c.material}, {"normal_map", c.normalMap},
                          {"merge_seam", c.mergeSeam}});
     }
+    requireValidGltf({dir / "donut.glb", dir / "donut.gltf"});
     const fs::path specFile = dir / "spec.json";
     std::ofstream(specFile) << specs.dump(1);
     const auto run = test::runCommand(fmt::format("blender -b --factory-startup --python-exit-code 1 --python '{}/blender_import.py' -- '{}'",
@@ -148,6 +153,7 @@ TEST_CASE("three.js: Chromium draws the .glb from its camera with the silhouette
     const auto dir = test::scratchDir("interop_threejs");
     const std::string size = "640x360";  // the camera's 16:9
     exportTo(dir / "donut.glb", "--tess 17");
+    requireValidGltf({dir / "donut.glb"});
     // One sample per pixel, as the browser's canvas without antialiasing:
     // both silhouettes are the pixel centres the mesh covers.
     const auto render = test::runDonut(
