@@ -58,10 +58,13 @@ std::string resolveConfigPath(const std::string& explicitPath, const std::string
     return (findDataDir("config", "DONUT_CONFIG_DIR") / name).string();
 }
 
+std::string resolveBumpPath(const std::string& explicitPath) {
+    return explicitPath.empty() ? (findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string() : explicitPath;
+}
+
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log) {
     try {
-        return loadBumpImage(explicitPath.empty() ? (findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string()
-                                                  : explicitPath);
+        return loadBumpImage(resolveBumpPath(explicitPath));
     } catch (const Error& e) {
         log.warning(fmt::format("{}; drawing without bump mapping", e.what()));
         return {};

@@ -38,6 +38,8 @@ std::string resolveConfigPath(const std::string& explicitPath, const std::string
 // The bump texture (default: the installed assets/bump.png, $DONUT_ASSET_DIR overrides); a file that cannot be used is
 // reported as a warning and gives an empty field: the donut is drawn without bump.
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log);
+// The file loadBumpOrWarn reads.
+std::string resolveBumpPath(const std::string& explicitPath);
 // The camera of config/render.json framing the net's surface for a picture of
 // `aspect` (width / height): what `donut render` shows and `export` puts in a glTF.
 OrbitCamera configuredCamera(const ControlNet& net, const CameraSettings& settings, float aspect);

@@ -2,6 +2,7 @@
 #include "app/commands.h"
 #include "app/mesh_writers.h"
 #include "engine/adaptive_mesh.h"
+#include "engine/atomic_file.h"
 #include "engine/bump_gradient.h"
 #include "engine/error.h"
 #include "engine/image.h"
@@ -42,14 +43,6 @@ void checkExportOptions(const ExportOptions& o) {
         throw Error(fmt::format("--scale is for .stl (millimetres per unit); '{}' is not an STL file", o.out));
 }
 
-// The height field as an 8-bit grey picture (an .mtl's map_Bump).
-Image heightImage(const HeightField& field) {
-    Image image{field.width, field.height, std::vector<std::uint8_t>(field.values.size() * 4, 255)};
-    for (std::size_t i = 0; i < field.values.size(); ++i)
-        for (int c = 0; c < 3; ++c) image.rgba[i * 4 + std::size_t(c)] = std::uint8_t(std::lround(field.values[i] * 255.0f));
-    return image;
-}
-
 // The camera `donut render` frames the donut with at its default size.
 constexpr float cameraAspect = 1280.0f / 720.0f;
 GltfCamera gltfCamera(const ControlNet& net, const CameraSettings& settings) {
@@ -77,7 +70,8 @@ MeshLook prepareLook(const ExportOptions& o, const ControlNet& net, float orient
     if (bump.empty()) return look;
     const Image normalMap = bakeNormalMap(net, bumpSlopes(bump), config.bump.strength, orientation);
     look.normalMapPng = encodePng(normalMap, "the normal map");
-    look.bumpPng = encodePng(heightImage(bump), "the bump map");
+    // The .mtl's map_Bump is the bump texture's own file, as it was read.
+    if (isObjPath(o.out)) look.bumpPng = readFile(resolveBumpPath(o.bumpPath));
     return look;
 }
 

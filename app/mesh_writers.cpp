@@ -85,6 +85,7 @@ std::string supportedMeshExtensions() {
 }
 
 bool isStlPath(const std::string& path) { return lowerExtension(path) == ".stl"; }
+bool isObjPath(const std::string& path) { return lowerExtension(path) == ".obj"; }
 
 bool meshFormatStoresTangents(const std::string& path) {
     const std::string ext = lowerExtension(path);

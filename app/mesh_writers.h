@@ -20,7 +20,7 @@ struct MeshLook {
     std::vector<glm::vec2> texCoords;  // each mesh vertex's (s, t) in [0, 1) (texture_seam.h)
     Material material;                 // the seed's Phong gold
     std::string normalMapPng;          // the baked normal map's PNG; empty: bump off
-    std::string bumpPng;               // the height field's PNG (OBJ's map_Bump); empty: bump off
+    std::string bumpPng;               // the bump texture's PNG file (OBJ's map_Bump); empty: bump off
     float bumpStrength = 0.0f;
     std::optional<GltfCamera> camera;  // glTF: the view `donut render` shows
     bool objMaterial = true;           // --no-material: today's plain OBJ
@@ -51,6 +51,7 @@ bool meshFormatStoresTangents(const std::string& path);
 // Whether it writes texture coordinates and a material from a MeshLook.
 bool meshFormatHasLook(const std::string& path, bool objMaterial);
 bool isStlPath(const std::string& path);
+bool isObjPath(const std::string& path);
 
 // The extensions writeMeshFile understands in this build, e.g. ".obj, .vtp".
 std::string supportedMeshExtensions();
