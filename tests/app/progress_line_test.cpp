@@ -35,6 +35,16 @@ TEST_CASE("progress line: export on a terminal shows its stages, --quiet and a p
     CHECK_THAT(piped.output, !Catch::Contains("\rexport: "));
 }
 
+TEST_CASE("progress line: a glTF export on a terminal names the normal map's baking", "[progress]") {
+    const auto out = (test::scratchDir("progress_export_gltf") / "donut.gltf").string();
+    const auto shown = onTerminal("export --tess 9 --out " + out);
+    INFO(shown.output);
+    REQUIRE(shown.exitCode == 0);
+    CHECK_THAT(shown.output, Catch::Contains("\rexport: baking the normal map"));
+    CHECK_THAT(shown.output, Catch::Contains("\rexport: writing "));
+    CHECK_THAT(shown.output, Catch::Contains("wrote " + out));
+}
+
 #if DONUT_TEST_WITH_CHECK
 TEST_CASE("progress line: check on a terminal names its steps, --quiet does not", "[progress]") {
     const auto shown = onTerminal("check --tess 9");
