@@ -2,6 +2,9 @@
 # Pure tests (no GL, no display) are prefixed "pure." and labelled `pure`; tests
 # that need an OpenGL context are prefixed "gl." and labelled `gl`, so
 # `ctest -L pure` or `ctest -R '^gl\.'` pick one kind.
+# Tests that open the exports with outside tools (the glTF-Validator, Blender,
+# three.js in Chromium; tests/interop/) are prefixed "interop." and labelled
+# `interop`: `ctest -L interop`.
 add_library(donut_test_main STATIC support/test_main.cpp)
 target_link_libraries(donut_test_main PUBLIC Catch2::Catch2 donut_engine)
 target_include_directories(donut_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
