@@ -7,6 +7,8 @@
 
 #include "engine/cpu_evaluator.h"
 #include "engine/image.h"
+#include "engine/net_file.h"
+#include "engine/sample_nets.h"
 #include "engine/surface_mesh.h"
 
 #include <catch2/catch.hpp>
@@ -86,7 +88,7 @@ std::vector<bool> coverage(const Image& image, const std::uint8_t* background) {
 
 TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with no error and no warning", "[interop]") {
     const auto dir = test::scratchDir("interop_validator");
-    const std::vector<std::pair<std::string, std::string>> exports = {
+    std::vector<std::pair<std::string, std::string>> exports = {
         {"uniform.glb", "--tess 9"},
         {"uniform.gltf", "--tess 9"},
         {"adaptive.glb", "--deflection 0.05"},
@@ -94,6 +96,11 @@ TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with n
         {"plain.gltf", "--tess 5 --no-bump"},
         {"with space.gltf", "--tess 3"},
     };
+    // Issue 12's hard nets: a ring row collapsed to a point, a pinched tube at 1e17.
+    saveNet((dir / "collapsed.json").string(), collapseRingRow(ControlNet::defaultDonut(), 0));
+    saveNet((dir / "pinched.json").string(), scaledNet(pinchedTorus(8, 6), 1e17));
+    exports.push_back({"collapsed.glb", "--tess 9 --net '" + (dir / "collapsed.json").string() + "'"});
+    exports.push_back({"pinched.gltf", "--tess 5 --net '" + (dir / "pinched.json").string() + "'"});
     std::vector<fs::path> files;
     for (const auto& [name, options] : exports) {
         files.push_back(dir / name);
