@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 namespace donut {
 
@@ -47,10 +49,12 @@ BumpedFrame bumpedFrame(glm::vec3 tangentU, glm::vec3 tangentV, glm::vec2 gradie
     return {normal, bumped};
 }
 
-Image bakeNormalMap(const ControlNet& net, const BumpSlopes& slopes, float strength, float orientation) {
-    Image image{slopes.width, slopes.height, std::vector<std::uint8_t>(std::size_t(slopes.width) * slopes.height * 4)};
+namespace {
+
+void bakeRows(const ControlNet& net, const BumpSlopes& slopes, float strength, float orientation, int firstRow,
+              int endRow, Image& image) {
     const int rows = net.rows(), cols = net.cols();
-    for (int y = 0; y < slopes.height; ++y)
+    for (int y = firstRow; y < endRow; ++y)
         for (int x = 0; x < slopes.width; ++x) {
             const double s = (x + 0.5) / slopes.width, t = (y + 0.5) / slopes.height;
             const int r = std::min(int(s * rows), rows - 1), c = std::min(int(t * cols), cols - 1);
@@ -68,6 +72,22 @@ Image bakeNormalMap(const ControlNet& net, const BumpSlopes& slopes, float stren
             texel[2] = encodeUnit(local.z);
             texel[3] = 255;
         }
+}
+
+}  // namespace
+
+Image bakeNormalMap(const ControlNet& net, const BumpSlopes& slopes, float strength, float orientation) {
+    Image image{slopes.width, slopes.height, std::vector<std::uint8_t>(std::size_t(slopes.width) * slopes.height * 4)};
+    // Half a million surface evaluations: bands of rows on every core (each
+    // texel is written by one band, so the result does not depend on them).
+    const int bands = std::clamp(int(std::thread::hardware_concurrency()), 1, 16);
+    std::vector<std::jthread> pool;
+    for (int b = 0; b < bands; ++b)
+        pool.emplace_back([&, b] {
+            bakeRows(net, slopes, strength, orientation, slopes.height * b / bands, slopes.height * (b + 1) / bands,
+                     image);
+        });
+    pool.clear();  // joins
     return image;
 }
 
