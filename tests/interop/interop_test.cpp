@@ -136,7 +136,7 @@ TEST_CASE("blender: each format imports closed and manifold, with the volume, UV
         exportTo(dir / c.file, fmt::format("--tess {} {}", level, c.options));
         specs.push_back({{"path", (dir / c.file).string()}, {"vertices", c.vertices}, {"volume", c.volume},
                          {"uv", c.uv}, {"material", c.material}, {"normal_map", c.normalMap},
-                         {"merge_seam", c.mergeSeam}});
+                         {"merge_seam", c.mergeSeam}, {"uv_group", c.uv ? "donut" : ""}});
     }
     requireValidGltf({dir / "donut.glb", dir / "donut.gltf"});
     const fs::path specFile = dir / "spec.json";
@@ -153,6 +153,9 @@ TEST_CASE("blender: each format imports closed and manifold, with the volume, UV
         CHECK(report.size() >= 4);
         CHECK(report.substr(report.size() - 4) == ": ok");
     }
+    // The glTF's (s, t) and the OBJ's (s, 1 - t) are the same UVs in Blender.
+    CHECK_THAT(run.output, Catch::Contains("donut.obj and " + (dir / "donut.glb").string()) &&
+                               !Catch::Contains(": differ"));
 }
 
 TEST_CASE("three.js: Chromium draws the .glb from its camera with the silhouette of donut render", "[interop]") {

@@ -1,13 +1,15 @@
 # Imports donut's exports into Blender and checks what a user would get:
 #   blender -b --factory-startup --python tools/interop/blender_import.py -- SPEC.json
 # SPEC.json lists the files: [{"path": ..., "vertices": N, "volume": V,
-# "uv": true, "material": true, "normal_map": true, "merge_seam": true}, ...].
+# "uv": true, "material": true, "normal_map": true, "merge_seam": true,
+# "uv_group": "name"}, ...].
 # For each: the vertex count as written, 0 boundary and 0 non-manifold edges
 # (glTF: after merging the seam's repeated vertices by distance, as
 # "Merge by Distance" does), a UV layer and a material where written (and a
 # Normal Map node fed by an image where the glTF has a normalTexture), and
-# the signed volume within 1e-4 relative of the expected one. Prints one line
-# per file and exits 1 on any failure.
+# the signed volume within 1e-4 relative of the expected one; files of one
+# uv_group must give their common vertices the same UVs. Prints one line per
+# file (and per pair compared) and exits 1 on any failure.
 import json
 import sys
 
@@ -59,6 +61,38 @@ def has_normal_map(material):
     return False
 
 
+# The UVs each vertex has in its faces, by vertex index: a vertex off the
+# seam has one, a seam vertex (OBJ) more.
+def vertex_uvs(mesh):
+    uvs = {}
+    layer = mesh.uv_layers.active.data
+    for loop in mesh.loops:
+        u, v = layer[loop.index].uv
+        uvs.setdefault(loop.vertex_index, set()).add((round(u, 5), round(v, 5)))
+    return uvs
+
+
+# Files of one uv_group must give their common vertices (the first ones:
+# glTF writes its seam repeats last) the same UVs in Blender, whatever the
+# format's own convention (OBJ's t up, glTF's down).
+def check_uv_groups():
+    ok = True
+    for group, files in uv_groups.items():
+        (first, reference), others = files[0], files[1:]
+        for path, uvs in others:
+            shared = [i for i in reference if i in uvs and len(reference[i]) == 1 and len(uvs[i]) == 1]
+            worst = max((max(abs(a - b) for a, b in zip(next(iter(reference[i])), next(iter(uvs[i])))) for i in shared),
+                        default=float("inf"))
+            good = len(shared) > len(reference) // 2 and worst <= 1e-4
+            ok = ok and good
+            print(f"blender: UVs of {path} and {first}: {len(shared)} vertices compared, worst difference {worst:.3g}"
+                  + (": ok" if good else ": differ"), flush=True)
+    return ok
+
+
+uv_groups = {}
+
+
 def check(spec):
     clear_scene()
     obj = import_file(spec["path"])
@@ -73,6 +107,8 @@ def check(spec):
         problems.append("no material")
     if spec.get("normal_map") and not has_normal_map(mesh.materials[0] if mesh.materials else None):
         problems.append("no normal map image in the material")
+    if spec.get("uv_group") and mesh.uv_layers:
+        uv_groups.setdefault(spec["uv_group"], []).append((spec["path"], vertex_uvs(mesh)))
     bm = bmesh.new()
     bm.from_mesh(mesh)
     if spec.get("merge_seam"):
@@ -99,7 +135,7 @@ def check(spec):
 def main():
     specs = json.load(open(sys.argv[sys.argv.index("--") + 1]))
     results = [check(s) for s in specs]
-    sys.exit(0 if all(results) else 1)
+    sys.exit(0 if all(results) and check_uv_groups() else 1)
 
 
 main()
