@@ -51,27 +51,42 @@ GltfCamera gltfCamera(const ControlNet& net, const CameraSettings& settings) {
             camera.farPlane()};
 }
 
+// What the material and maps are made from, read before any work, so that a
+// bad config or bump file stops the export at once.
+struct LookSources {
+    RenderConfig config;
+    HeightField bump;       // empty: bump off
+    std::string bumpBytes;  // the bump texture's file, as read (an OBJ's map_Bump)
+};
+
+LookSources loadLookSources(const ExportOptions& o, const Logger& log) {
+    LookSources sources;
+    if (!meshFormatHasLook(o.out, !o.noMaterial)) return sources;
+    sources.config = loadRenderConfig(resolveConfigPath(o.configPath, "render.json"), log);
+    const BumpSettings& bump = sources.config.bump;
+    if (o.noBump || !bump.enabled || bump.strength == 0.0f) return sources;
+    sources.bump = loadBumpOrWarn(o.bumpPath, log);
+    if (!sources.bump.empty() && isObjPath(o.out)) sources.bumpBytes = readFile(resolveBumpPath(o.bumpPath));
+    return sources;
+}
+
 // The material and maps for the formats that carry them: the seed's gold of
 // config/render.json and, with the bump on, the normal map baked at its
 // strength (normal_map.h).
-MeshLook prepareLook(const ExportOptions& o, const ControlNet& net, float orientation, std::vector<glm::vec2> texCoords,
-                     const Logger& log) {
+MeshLook prepareLook(const ExportOptions& o, const LookSources& sources, const ControlNet& net, float orientation,
+                     std::vector<glm::vec2> texCoords) {
     MeshLook look;
     look.objMaterial = !o.noMaterial;
     look.stlMillimetresPerUnit = o.scale.value_or(1.0);
     if (!meshFormatHasLook(o.out, look.objMaterial)) return look;
     look.texCoords = std::move(texCoords);
-    const RenderConfig config = loadRenderConfig(resolveConfigPath(o.configPath, "render.json"), log);
-    look.material = config.material;
-    look.camera = gltfCamera(net, config.camera);
-    look.bumpStrength = config.bump.strength;
-    if (o.noBump || !config.bump.enabled || config.bump.strength == 0.0f) return look;
-    const HeightField bump = loadBumpOrWarn(o.bumpPath, log);
-    if (bump.empty()) return look;
-    const Image normalMap = bakeNormalMap(net, bumpSlopes(bump), config.bump.strength, orientation);
+    look.material = sources.config.material;
+    look.camera = gltfCamera(net, sources.config.camera);
+    look.bumpStrength = sources.config.bump.strength;
+    if (sources.bump.empty()) return look;
+    const Image normalMap = bakeNormalMap(net, bumpSlopes(sources.bump), look.bumpStrength, orientation);
     look.normalMapPng = encodePng(normalMap, "the normal map");
-    // The .mtl's map_Bump is the bump texture's own file, as it was read.
-    if (isObjPath(o.out)) look.bumpPng = readFile(resolveBumpPath(o.bumpPath));
+    look.bumpPng = sources.bumpBytes;
     return look;
 }
 
@@ -88,11 +103,12 @@ std::string describeSeam(const WrittenMesh& written) {
 }
 
 // The adaptive mesh is evaluated on the CPU, in double (docs/adaptive.md).
-int runAdaptiveExport(const ExportOptions& options, const ControlNet& net, const Logger& log) {
+int runAdaptiveExport(const ExportOptions& options, const LookSources& sources, const ControlNet& net,
+                      const Logger& log) {
     const AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
     const AdaptiveTessellation& t = choice.tessellation;
     const MeshLook look =
-        prepareLook(options, net, t.mesh.orientation, adaptiveTexCoords(t.vertices, net.rows(), net.cols()), log);
+        prepareLook(options, sources, net, t.mesh.orientation, adaptiveTexCoords(t.vertices, net.rows(), net.cols()));
     const WrittenMesh written = writeMeshFile(options.out, t.mesh, look);
     log.info(fmt::format("wrote {} ({} vertices{}, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
                          describeWritten(written), written.vertices, describeSeam(written), t.triangleCount(),
@@ -119,7 +135,8 @@ GpuSurface evaluateOnGpu(const ControlNet& net, const ExportOptions& options, co
 int runExport(const ExportOptions& options, const Logger& log) {
     checkExportOptions(options);
     const ControlNet net = loadNetOrDefault(options.common);
-    if (options.deflection > 0.0) return runAdaptiveExport(options, net, log);
+    const LookSources sources = loadLookSources(options, log);
+    if (options.deflection > 0.0) return runAdaptiveExport(options, sources, net, log);
     Progress progress("export", !options.quiet);
     progress.update(0.0, "evaluating");
     SurfaceMesh mesh;
@@ -135,7 +152,8 @@ int runExport(const ExportOptions& options, const Logger& log) {
     }
     const bool look = meshFormatHasLook(options.out, !options.noMaterial);
     if (look) progress.update(0.15, "baking the normal map");
-    const MeshLook meshLook = prepareLook(options, net, mesh.orientation, look ? gridTexCoords(grid) : std::vector<glm::vec2>{}, log);
+    const MeshLook meshLook =
+        prepareLook(options, sources, net, mesh.orientation, look ? gridTexCoords(grid) : std::vector<glm::vec2>{});
     // Writing takes most of the time: 20% .. 100%.
     progress.update(0.2, "writing");
     const WrittenMesh written = writeMeshFile(options.out, mesh, meshLook,
