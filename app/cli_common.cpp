@@ -58,6 +58,11 @@ std::string resolveConfigPath(const std::string& explicitPath, const std::string
     return (findDataDir("config", "DONUT_CONFIG_DIR") / name).string();
 }
 
+void addBumpOptions(CLI::App& command, std::string& bumpPath, bool& noBump, const std::string& what) {
+    command.add_option("--bump", bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
+    command.add_flag("--no-bump", noBump, what);
+}
+
 std::string resolveBumpPath(const std::string& explicitPath) {
     return explicitPath.empty() ? (findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string() : explicitPath;
 }

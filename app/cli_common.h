@@ -38,6 +38,9 @@ std::string resolveConfigPath(const std::string& explicitPath, const std::string
 // The bump texture (default: the installed assets/bump.png, $DONUT_ASSET_DIR overrides); a file that cannot be used is
 // reported as a warning and gives an empty field: the donut is drawn without bump.
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log);
+// --bump PATH (the texture loadBumpOrWarn reads) and --no-bump (`what` says
+// what it leaves out).
+void addBumpOptions(CLI::App& command, std::string& bumpPath, bool& noBump, const std::string& what);
 // The file loadBumpOrWarn reads.
 std::string resolveBumpPath(const std::string& explicitPath);
 // The camera of config/render.json framing the net's surface for a picture of

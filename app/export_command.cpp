@@ -177,8 +177,7 @@ void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     addNetOption(*command, options->common);
     addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);
     command->add_flag("--no-material", options->noMaterial, "OBJ: positions, normals and faces only (no .mtl, no vt)");
-    command->add_option("--bump", options->bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
-    command->add_flag("--no-bump", options->noBump, "glTF / OBJ: no normal map or bump map");
+    addBumpOptions(*command, options->bumpPath, options->noBump, "glTF / OBJ: no normal map or bump map");
     command->add_option("--config", options->configPath, "Render settings JSON: the material and bump strength "
                                                          "(default: config/render.json)");
     command->add_option("--scale", options->scale, "STL: millimetres per net unit (default 1)")

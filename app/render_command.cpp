@@ -119,8 +119,7 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
     command->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     addNetOption(*command, o->common);
     CLI::Option* tessellation = addTessellationOption(*command, o->common);
-    command->add_option("--bump", o->bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
-    command->add_flag("--no-bump", o->noBump, "Render without bump mapping");
+    addBumpOptions(*command, o->bumpPath, o->noBump, "Render without bump mapping");
     command->add_option("--yaw", o->yaw, "Camera yaw in degrees about +z (default from config/render.json)");
     command->add_option("--pitch", o->pitch, "Camera pitch in degrees above the ring's plane");
     command->add_option("--distance", o->distance, "Camera distance to the donut's centre (default: frame it)");
