@@ -58,14 +58,29 @@ std::string resolveConfigPath(const std::string& explicitPath, const std::string
     return (findDataDir("config", "DONUT_CONFIG_DIR") / name).string();
 }
 
+void addBumpOptions(CLI::App& command, std::string& bumpPath, bool& noBump, const std::string& what) {
+    command.add_option("--bump", bumpPath, "Bump texture PNG, 1024 x 512 (default: assets/bump.png)");
+    command.add_flag("--no-bump", noBump, what);
+}
+
+std::string resolveBumpPath(const std::string& explicitPath) {
+    return explicitPath.empty() ? (findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string() : explicitPath;
+}
+
 HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log) {
     try {
-        return loadBumpImage(explicitPath.empty() ? (findDataDir("assets", "DONUT_ASSET_DIR") / "bump.png").string()
-                                                  : explicitPath);
+        return loadBumpImage(resolveBumpPath(explicitPath));
     } catch (const Error& e) {
         log.warning(fmt::format("{}; drawing without bump mapping", e.what()));
         return {};
     }
+}
+
+OrbitCamera configuredCamera(const ControlNet& net, const CameraSettings& settings, float aspect) {
+    OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), settings.yawDegrees, settings.pitchDegrees,
+                                              settings.fovDegrees, aspect);
+    if (settings.distance > 0.0f) camera.setDistance(settings.distance);
+    return camera;
 }
 
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log) {
