@@ -98,7 +98,14 @@ void SurfacePass::upload(const ProgramState& program, int rows, int cols, int le
     block_.update(0, sizeof(block), &block);
     block_.bindBase(GL_UNIFORM_BUFFER, BINDING_SURFACE_BLOCK);
     glUniform3i(program.gridLocation, rows, cols, level);
-    if (bumpSlopes_) bumpSlopes_.bind(TEXTURE_UNIT_BUMP);
+    // Without a bump map the shader samples nothing (uShape.y == 0), but the
+    // unit is still set: no texture another pass left there (the state rule).
+    if (bumpSlopes_) {
+        bumpSlopes_.bind(TEXTURE_UNIT_BUMP);
+    } else {
+        glActiveTexture(GL_TEXTURE0 + TEXTURE_UNIT_BUMP);
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
 }
 
 void SurfacePass::drawFillAndWire(const ProgramState& program, const SurfaceDrawParams& params, GLenum outwardFace,
