@@ -1,59 +1,23 @@
 #include "editor/core/editor.h"
 
+#include "editor/core/view_geometry.h"
+
 #include "engine/error.h"
 #include "engine/net_file.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 namespace donut::editor {
 
-namespace {
-
-struct CameraAxes {
-    glm::vec3 right, up, forward;  // world space; forward points away from the eye
-};
-
-CameraAxes cameraAxes(const OrbitCamera& camera) {
-    const glm::mat4 v = camera.view();
-    return {{v[0][0], v[1][0], v[2][0]}, {v[0][1], v[1][1], v[2][1]}, {-v[0][2], -v[1][2], -v[2][2]}};
-}
-
-std::optional<glm::vec3> hitPlane(const Ray& ray, const glm::vec3& point, const glm::vec3& normal) {
-    const double along = glm::dot(ray.direction, glm::dvec3(normal));
-    if (std::abs(along) < 1e-9) return std::nullopt;  // the ray runs in the plane
-    const double t = glm::dot(glm::dvec3(point) - ray.origin, glm::dvec3(normal)) / along;
-    if (t <= 0.0) return std::nullopt;
-    return glm::vec3(ray.origin + t * ray.direction);
-}
-
-// The parameter s of the point origin + s * axis closest to the ray.
-std::optional<double> closestOnLine(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis) {
-    const glm::dvec3 a(axis), w = ray.origin - glm::dvec3(origin);
-    const double b = glm::dot(a, ray.direction), d = glm::dot(a, w), e = glm::dot(ray.direction, w);
-    const double denominator = 1.0 - b * b;  // both directions are unit
-    if (denominator < 1e-6) return std::nullopt;  // the axis points along the ray
-    return (d - b * e) / denominator;
-}
-
-}  // namespace
-
-const char* toString(AxisLock lock) {
-    switch (lock) {
-        case AxisLock::none: return "free";
-        case AxisLock::x: return "X";
-        case AxisLock::y: return "Y";
-        case AxisLock::z: return "Z";
-    }
-    return "?";
-}
-
 Editor::Editor(ControlNet net, EditorSettings settings, const Logger& log)
-    : log_(log), settings_(std::move(settings)), net_(std::move(net)), level_(settings_.level),
+    : log_(log), settings_(std::move(settings)), net_(std::move(net)), selection_(net_.rows(), net_.cols()),
+      level_(settings_.level),
       display_(DisplaySettings::fromConfig(settings_.config)) {
     display_.surface.exact = settings_.exactDraw;
     setMaxLevel(settings_.maxLevel);
@@ -66,27 +30,67 @@ void Editor::say(LogLevel level, const std::string& message) {
     log_.log(level, message);
 }
 
-void Editor::sayMoved(int point) {
-    const glm::vec3 p = net_.point(point);
-    // A refusal during the move stays in view: it is why the point stopped.
+void Editor::sayMoved(const Gesture& gesture) {
+    // A refusal during the move stays in view: it is why the points stopped.
     const std::string stopped = moveRefusal_.empty() ? "" : "; stopped, " + moveRefusal_;
     moveRefusal_.clear();
-    say(LogLevel::info, fmt::format("moved point {} to ({:.3f}, {:.3f}, {:.3f}){}", point, p.x, p.y, p.z, stopped));
+    if (gesture.points().size() == 1) {
+        const int point = gesture.points().front().point;
+        const glm::vec3 p = net_.point(point);
+        return say(LogLevel::info, fmt::format("{}d point {} to ({:.3f}, {:.3f}, {:.3f}){}",
+                                               toString(gesture.kind()), point, p.x, p.y, p.z, stopped));
+    }
+    say(LogLevel::info, fmt::format("{}d {} points{}", toString(gesture.kind()), gesture.points().size(), stopped));
+}
+
+std::string Editor::pointsLabel() const {
+    return selection_.count() == 1 ? fmt::format("point {}", *selection_.points().begin())
+                                   : fmt::format("{} points", selection_.count());
 }
 
 // --- selection
 
 void Editor::select(std::optional<int> point) {
     if (point && (*point < 0 || *point >= net_.pointCount())) point.reset();
-    if (point != selected_) endNudge();
-    selected_ = point;
+    if (point != selection_.active() || selection_.count() != (point ? 1 : 0)) finishEdits();
+    selection_.only(point);
 }
 
-void Editor::selectNext() { select(selected_ ? (*selected_ + 1) % net_.pointCount() : 0); }
 
-void Editor::selectPrevious() {
-    const int n = net_.pointCount();
-    select(selected_ ? (*selected_ + n - 1) % n : n - 1);
+void Editor::toggleAt(glm::vec2 screen) {
+    finishEdits();
+    if (const auto point = pointUnder(screen)) selection_.toggle(*point);
+    say(LogLevel::info, fmt::format("{} selected", selection_.count()));
+}
+
+void Editor::changeSelection(SelectionCommand command) {
+    finishEdits();
+    if (!apply(selection_, command))
+        return say(LogLevel::info, fmt::format("{}: pick a point first (it names the row or column)", toString(command)));
+    say(LogLevel::info, fmt::format("{}: {} selected", toString(command), selection_.count()));
+}
+
+void Editor::beginBox(glm::vec2 screen) {
+    finishEdits();
+    const glm::vec3 anchor = hitPlane(pointerRay(screen), camera_.target(), cameraAxes(camera_).forward)
+                                 .value_or(camera_.target());
+    box_ = Box{glm::dvec3(anchor), screen};
+}
+
+std::optional<ScreenRect> Editor::boxRect() const {
+    if (!box_) return std::nullopt;
+    const auto anchor = projectToScreen(camera_, settings_.viewport, glm::vec3(box_->anchor));
+    if (!anchor) return std::nullopt;
+    return ScreenRect{anchor->pixel, toPixel(box_->now, settings_.viewport)};
+}
+
+void Editor::finishBox(bool remove) {
+    const auto rect = boxRect();
+    box_.reset();
+    if (!rect) return;
+    selection_.set(pointsInRect(net_, camera_, settings_.viewport, *rect, display_.xray, [this] { return occluder(); }),
+                   !remove);
+    say(LogLevel::info, fmt::format("box {}: {} selected", remove ? "deselect" : "select", selection_.count()));
 }
 
 std::optional<int> Editor::pointUnder(glm::vec2 screen) const {
@@ -112,7 +116,7 @@ void Editor::hoverAt(std::optional<glm::vec2> screen) {
 bool Editor::pickAt(glm::vec2 screen) {
     finishEdits();
     select(pointUnder(screen));
-    return selected_.has_value();
+    return selection_.active().has_value();
 }
 
 const SurfaceRaycaster* Editor::occluder() const {
@@ -125,39 +129,10 @@ const SurfaceRaycaster* Editor::occluder() const {
 
 Ray Editor::pointerRay(glm::vec2 screen) const {
     const Viewport& vp = settings_.viewport;
-    const glm::vec2 pixel((screen.x + 1.0f) * 0.5f * float(vp.width), (1.0f - screen.y) * 0.5f * float(vp.height));
-    return camera_.pixelRay(pixel, std::max(vp.width, 1), std::max(vp.height, 1));
-}
-
-glm::vec3 Editor::lockedAxis() const {
-    switch (axisLock_) {
-        case AxisLock::x: return {1, 0, 0};
-        case AxisLock::y: return {0, 1, 0};
-        case AxisLock::z: return {0, 0, 1};
-        case AxisLock::none: break;
-    }
-    return glm::vec3(0.0f);
+    return camera_.pixelRay(toPixel(screen, vp), std::max(vp.width, 1), std::max(vp.height, 1));
 }
 
 // --- editing
-
-bool Editor::movePoint(int point, const glm::vec3& delta) {
-    // On a copy: a move the net rule refuses (docs/nets.md: a coordinate
-    // beyond 1e18, or every point on one spot) leaves the whole net as it was,
-    // symmetric images included.
-    ControlNet moved = net_;
-    try {
-        if (symmetry_) symmetry_->movePoint(moved, point, delta);
-        else moved.setPoint(point, moved.point(point) + delta);
-    } catch (const Error& e) {
-        moveRefusal_ = fmt::format("move refused: {}", e.what());
-        say(LogLevel::warning, moveRefusal_);
-        return false;
-    }
-    net_ = std::move(moved);
-    netRevision_ = nextNetRevision();
-    return true;
-}
 
 void Editor::commit(ControlNet before, const std::string& label) {
     history_.record(std::move(before), label);
@@ -167,124 +142,182 @@ void Editor::commit(ControlNet before, const std::string& label) {
 void Editor::finishEdits() {
     finishGrab();
     endNudge();
+    box_.reset();
+}
+
+bool Editor::beginGesture(TransformKind kind, const char* verb) {
+    if (gesture_ && gesture_->kind() == kind) return true;
+    finishGesture();
+    if (selection_.empty()) return false;
+    const glm::vec3 forward = cameraAxes(camera_).forward;
+    Transform shape{kind, glm::dvec3(0.0), pivotPoint(net_, selection_, pivot_), 0.0};
+    if (kind == TransformKind::rotate) shape.vector = axisLock_ != AxisLock::none ? glm::dvec3(axisVector(axisLock_)) : -glm::dvec3(forward);
+    if (kind == TransformKind::scale) shape.vector = glm::dvec3(axisVector(axisLock_));
+    gesture_.emplace(net_, selection_, proportional_, shape, fmt::format("{} {}", verb, pointsLabel()));
+    return true;
+}
+
+bool Editor::advanceGesture(const Transform& transform) {
+    try {
+        net_ = gesture_->apply(transform, symmetry());
+    } catch (const Error& e) {
+        moveRefusal_ = fmt::format("move refused: {}", e.what());
+        say(LogLevel::warning, moveRefusal_);
+        return false;
+    }
+    gesture_->accept(transform);
+    netRevision_ = nextNetRevision();
+    return true;
+}
+
+void Editor::finishGesture() {
+    if (!gesture_) return;
+    Gesture g = std::move(*gesture_);
+    gesture_.reset();
+    if (!g.moved()) return;
+    ControlNet before = g.before();
+    commit(std::move(before), g.label());
+    sayMoved(g);
 }
 
 bool Editor::beginGrab(glm::vec2 screen) {
     finishEdits();
-    select(pointUnder(screen));
-    if (!selected_) return false;
-    const glm::vec3 normal = cameraAxes(camera_).forward, point = net_.point(*selected_);
-    grab_ = Grab{.point = *selected_,
-                 .before = net_,
-                 .planeNormal = normal,
-                 .planePoint = point,
-                 .lastScreen = screen,
-                 .lastHit = hitPlane(pointerRay(screen), point, normal),
-                 .lock = AxisLock::none,
-                 .lineOrigin = point,
-                 .lastParam = std::nullopt,
-                 .moved = false};
+    const auto point = pointUnder(screen);
+    // Pressing on a selected point drags the whole selection; on another, that point alone.
+    if (!point || !selection_.contains(*point)) select(point);
+    if (!point || !beginGesture(TransformKind::move, "move")) return false;
+    grab_.emplace(*point, net_.point(*point), cameraAxes(camera_).forward, screen, pointerRay(screen));
     return true;
 }
 
 void Editor::dragTo(glm::vec2 screen, bool fine) {
     if (!grab_) return;
-    Grab& g = *grab_;
     const float factor = fine ? settings_.fineFactor : 1.0f;
-    const Ray ray = pointerRay(screen);
-    g.lastScreen = screen;
-    glm::vec3 delta(0.0f);
-    if (axisLock_ != AxisLock::none) {
-        // Along the locked world axis through the point: the spot on that
-        // line nearest the pointer's ray.
-        const glm::vec3 axis = lockedAxis();
-        if (g.lock != axisLock_ || !g.lastParam) {
-            g.lock = axisLock_;
-            g.lineOrigin = net_.point(g.point);
-            g.lastParam = closestOnLine(ray, g.lineOrigin, axis);
-            return;
-        }
-        const auto param = closestOnLine(ray, g.lineOrigin, axis);
-        if (!param) return;
-        delta = axis * float((*param - *g.lastParam) * double(factor));
-        g.lastParam = param;
-    } else {
-        if (g.lock != AxisLock::none) {  // a lock was just released: start again from here
-            g.lock = AxisLock::none;
-            g.planePoint = net_.point(g.point);
-            g.lastHit = hitPlane(ray, g.planePoint, g.planeNormal);
-            return;
-        }
-        const auto hit = hitPlane(ray, g.planePoint, g.planeNormal);
-        if (!hit) return;
-        if (!g.lastHit) {
-            g.lastHit = hit;
-            return;
-        }
-        delta = (*hit - *g.lastHit) * factor;
-        g.lastHit = hit;
-    }
-    if (delta == glm::vec3(0.0f)) return;
-    if (movePoint(g.point, delta)) g.moved = true;
+    const glm::vec3 delta = grab_->moveTo(pointerRay(screen), screen, axisLock_, net_.point(grab_->point()), factor);
+    if (delta != glm::vec3(0.0f)) advanceGesture(gesture_->plus(glm::dvec3(delta)));
 }
 
 void Editor::dragDepth(float units, bool fine) {
     if (!grab_ || units == 0.0f) return;
-    Grab& g = *grab_;
-    const float distance = units * (fine ? settings_.fineFactor : 1.0f);
-    glm::vec3 delta = g.planeNormal * distance;
-    if (axisLock_ != AxisLock::none) delta = lockedAxis() * glm::dot(delta, lockedAxis());
-    // The plane moves with the point; the pointer's spot on it is found
-    // again so the next drag does not jump.
-    g.planePoint += g.planeNormal * distance;
-    g.lastHit = hitPlane(pointerRay(g.lastScreen), g.planePoint, g.planeNormal);
-    g.lastParam.reset();
-    if (delta == glm::vec3(0.0f)) return;
-    if (movePoint(g.point, delta)) g.moved = true;
+    const glm::vec3 delta =
+        grab_->depth(units * (fine ? settings_.fineFactor : 1.0f), axisLock_, pointerRay(grab_->lastScreen()));
+    if (delta != glm::vec3(0.0f)) advanceGesture(gesture_->plus(glm::dvec3(delta)));
 }
 
 void Editor::finishGrab() {
     if (!grab_) return;
-    Grab g = std::move(*grab_);
     grab_.reset();
-    if (g.moved) {
-        commit(std::move(g.before), fmt::format("move point {}", g.point));
-        sayMoved(g.point);
-    }
+    finishGesture();
 }
 
 void Editor::cancelGrab() {
     if (!grab_) return;
-    if (grab_->moved) {
-        net_ = std::move(grab_->before);
+    if (gesture_->moved()) {
+        net_ = gesture_->before();
         netRevision_ = nextNetRevision();
     }
     grab_.reset();
+    gesture_.reset();
     say(LogLevel::info, "move canceled");
 }
 
 void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
-    if (grab_ || !selected_ || cameraRelative == glm::vec3(0.0f)) return;
+    if (grab_ || selection_.empty() || cameraRelative == glm::vec3(0.0f)) return;
     const CameraAxes axes = cameraAxes(camera_);
     glm::vec3 delta = (axes.right * cameraRelative.x + axes.up * cameraRelative.y + axes.forward * cameraRelative.z) *
                       (fine ? settings_.fineFactor : 1.0f);
-    if (axisLock_ != AxisLock::none) delta = lockedAxis() * glm::dot(delta, lockedAxis());
+    if (axisLock_ != AxisLock::none) delta = axisVector(axisLock_) * glm::dot(delta, axisVector(axisLock_));
     if (delta == glm::vec3(0.0f)) return;
-    // The net before the nudge: copied once when it starts, not every frame.
-    std::optional<ControlNet> before;
-    if (!nudge_) before = net_;
-    if (movePoint(*selected_, delta) && before) {
-        nudge_ = Nudge{*selected_, std::move(*before)};
-        say(LogLevel::info, fmt::format("moving point {} (release the keys to finish)", *selected_));
-    }
+    const bool starting = !gesture_ || gesture_->kind() != TransformKind::move;
+    if (!beginGesture(TransformKind::move, "nudge")) return;
+    if (advanceGesture(gesture_->plus(glm::dvec3(delta))) && starting)
+        say(LogLevel::info, fmt::format("moving {} (release the keys to finish)", pointsLabel()));
+}
+
+void Editor::turn(float degrees) {
+    if (grab_ || degrees == 0.0f || !beginGesture(TransformKind::rotate, "rotate")) return;
+    advanceGesture(gesture_->plus(glm::radians(double(degrees))));
+}
+
+void Editor::grow(float logFactor) {
+    if (grab_ || logFactor == 0.0f || !beginGesture(TransformKind::scale, "scale")) return;
+    advanceGesture(gesture_->plus(double(logFactor)));
+}
+
+void Editor::push(float distance) {
+    if (grab_ || distance == 0.0f || !beginGesture(TransformKind::push, "push")) return;
+    advanceGesture(gesture_->plus(double(distance)));
 }
 
 void Editor::endNudge() {
-    if (!nudge_) return;
-    Nudge n = std::move(*nudge_);
-    nudge_.reset();
-    commit(std::move(n.before), fmt::format("nudge point {}", n.point));
-    sayMoved(n.point);
+    if (!grab_) finishGesture();
+}
+
+bool Editor::runGesture(Gesture gesture, const Transform& transform) {
+    finishEdits();
+    gesture_.emplace(std::move(gesture));
+    const bool done = advanceGesture(transform);
+    finishGesture();
+    return done;
+}
+
+bool Editor::transformSelection(TransformKind kind, const glm::vec3& vector, double amount) {
+    finishEdits();
+    if (!beginGesture(kind, "typed")) return false;
+    const Transform typed = typedTransform(gesture_->transform(), glm::dvec3(vector), amount);
+    if (!std::isfinite(typed.amount)) return say(LogLevel::warning, "a typed value must give a finite transform"), false;
+    return runGesture(std::move(*gesture_), typed);
+}
+
+void Editor::cyclePivot() {
+    pivot_ = nextPivot(pivot_);
+    say(LogLevel::info, fmt::format("pivot: {}", toString(pivot_)));
+}
+
+void Editor::setProportional(const ProportionalSettings& settings) {
+    proportional_ = settings;
+    proportional_.radius = std::clamp(settings.radius, ProportionalSettings::minRadius, ProportionalSettings::maxRadius);
+    if (!gesture_) return;
+    gesture_->reweigh(selection_, proportional_);
+    advanceGesture(gesture_->transform());
+}
+
+void Editor::toggleProportional() {
+    ProportionalSettings s = proportional_;
+    s.on = !s.on;
+    setProportional(s);
+    say(LogLevel::info, fmt::format("proportional editing {}", s.on ? "on" : "off"));
+}
+
+void Editor::changeProportionalRadius(float steps) {
+    if (steps == 0.0f) return;
+    ProportionalSettings s = proportional_;
+    s.radius *= std::pow(1.1, double(steps));
+    setProportional(s);
+    say(LogLevel::info, fmt::format("proportional radius {:.3g}", proportional_.radius));
+}
+
+std::vector<WeightedPoint> Editor::softWeights() const {
+    if (gesture_) return gesture_->points();
+    return proportionalWeights(net_, selection_, proportional_);
+}
+
+bool Editor::refine(RefineDirection direction) {
+    finishEdits();
+    if (auto why = refinementRefusal(net_, direction); !why.empty()) {
+        say(LogLevel::warning, "refine refused: " + why);
+        return false;
+    }
+    ControlNet fine = refineNet(net_, direction);
+    const double difference = refinementDifference(net_, fine, direction) / std::max(net_.extent(), 1e-30);
+    const int before = direction == RefineDirection::rows ? net_.rows() : net_.cols();
+    Selection kept = refinedSelection(selection_, direction);
+    replaceNet(std::move(fine), fmt::format("refine {}", toString(direction)));
+    selection_ = std::move(kept);
+    refineDifference_ = difference;
+    say(LogLevel::info, fmt::format("refined {}: {} -> {}; the surface moved at most {:.2g} of its extent (sampled)",
+                                    toString(direction), before, 2 * before, difference));
+    return true;
 }
 
 bool Editor::setPointPosition(int point, const glm::vec3& position) {
@@ -294,11 +327,10 @@ bool Editor::setPointPosition(int point, const glm::vec3& position) {
             say(LogLevel::warning, "a coordinate must be a finite number");
             return false;
         }
-    finishEdits();
-    ControlNet before = net_;
-    movePoint(point, position - net_.point(point));
-    if (net_ == before) return false;
-    commit(std::move(before), fmt::format("set point {}", point));
+    Selection one(net_.rows(), net_.cols());
+    one.only(point);
+    Transform move{TransformKind::move, glm::dvec3(position - net_.point(point)), glm::dvec3(0.0), 1.0};
+    if (!runGesture(Gesture(net_, one, {}, move, fmt::format("set point {}", point)), move)) return false;
     if (glm::length(net_.point(point) - position) > 1e-5f * float(std::max(net_.extent(), 1e-6)))
         say(LogLevel::info, fmt::format("point {} kept on its mirror plane(s) by symmetric editing", point));
     return true;
@@ -315,13 +347,15 @@ bool Editor::setSymmetric(bool on) {
         symmetry_.reset();
         return true;
     }
+    return findSymmetry("symmetric editing refused: ");
+}
+
+bool Editor::findSymmetry(const char* refusal) {
     NetSymmetry found(net_);
-    if (found.trivial()) {
-        symmetry_.reset();
-        say(LogLevel::warning, "symmetric editing refused: " + found.describe());
-        return false;
-    }
-    say(LogLevel::info, "symmetric editing on: " + found.describe());
+    const bool wasOn = symmetry_.has_value();
+    symmetry_.reset();
+    if (found.trivial()) return say(LogLevel::warning, refusal + found.describe()), false;
+    if (!wasOn) say(LogLevel::info, "symmetric editing on: " + found.describe());
     symmetry_ = std::move(found);
     return true;
 }
@@ -329,17 +363,9 @@ bool Editor::setSymmetric(bool on) {
 void Editor::netReplaced() {
     netRevision_ = nextNetRevision();
     ++editRevision_;
-    if (selected_ && *selected_ >= net_.pointCount()) selected_.reset();
+    if (selection_.rows() != net_.rows() || selection_.cols() != net_.cols()) selection_.resize(net_.rows(), net_.cols());
     hovered_.reset();
-    if (symmetry_) {
-        NetSymmetry found(net_);
-        if (found.trivial()) {
-            symmetry_.reset();
-            say(LogLevel::warning, "symmetric editing turned off: " + found.describe());
-        } else {
-            symmetry_ = std::move(found);
-        }
-    }
+    if (symmetry_) findSymmetry("symmetric editing turned off: ");
 }
 
 void Editor::undo() {

@@ -7,11 +7,17 @@
 // from the input layer's actions; the panel calls it directly; tests do both.
 #include "editor/core/display_settings.h"
 #include "editor/core/edit_history.h"
+#include "editor/core/gesture.h"
 #include "editor/core/picking.h"
+#include "editor/core/proportional.h"
+#include "editor/core/selection.h"
 #include "editor/core/symmetry.h"
+#include "editor/core/transform.h"
+#include "editor/core/view_geometry.h"
 
 #include "engine/control_net.h"
 #include "engine/log.h"
+#include "engine/net_refine.h"
 #include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
@@ -28,9 +34,6 @@
 #include <utility>
 
 namespace donut::editor {
-
-enum class AxisLock { none, x, y, z };
-const char* toString(AxisLock lock);
 
 struct EditorSettings {
     int level = 33;
@@ -61,17 +64,29 @@ public:
     std::uint64_t editRevision() const { return editRevision_; }
     const EditHistory& history() const { return history_; }
 
-    // --- selection
-    std::optional<int> selected() const { return selected_; }
+    // --- selection: one active point plus a set (selection.h)
+    std::optional<int> selected() const { return selection_.active(); }  // the active point
+    const Selection& selection() const { return selection_; }
     std::optional<int> hovered() const { return hovered_; }
-    void select(std::optional<int> point);
-    void selectNext();
-    void selectPrevious();
+    void select(std::optional<int> point);  // the point alone (active), or nothing
+    void selectNext() { select(selection_.stepped(+1)); }
+    void selectPrevious() { select(selection_.stepped(-1)); }
     // The point under a screen position (normalised device coordinates).
     std::optional<int> pointUnder(glm::vec2 screen) const;
     void hoverAt(std::optional<glm::vec2> screen);  // empty: no pointer
     // Selects the point under the pointer, or clears the selection.
     bool pickAt(glm::vec2 screen);
+    // The point under the pointer joins or leaves the set.
+    void toggleAt(glm::vec2 screen);
+    void changeSelection(SelectionCommand command);
+    // Box selection: from where it began (anchored in the scene, so a gamepad
+    // crosshair spans a box as the view turns) to the pointer; the points
+    // inside that picking could see join, or leave with `remove`.
+    void beginBox(glm::vec2 screen);
+    void boxTo(glm::vec2 screen) { if (box_) box_->now = screen; }
+    void finishBox(bool remove);
+    void cancelBox() { box_.reset(); }
+    std::optional<ScreenRect> boxRect() const;  // pixels, while a box is drawn
 
     // --- grab: press, drag, release (one undo step)
     bool beginGrab(glm::vec2 screen);  // picks; true when a point is now held
@@ -81,11 +96,36 @@ public:
     void cancelGrab();  // puts the points back; no undo step
     bool grabbing() const { return grab_.has_value(); }
 
-    // --- nudges: camera-relative (right, up, away) world units; calls until
-    // endNudge() are one undo step (a held key or stick)
+    // --- held edits of the selection: calls until endNudge() are one undo
+    // step (a held key or stick); another kind ends the one before.
+    // Moves are camera-relative (right, up, away) world units.
     void nudge(const glm::vec3& cameraRelative, bool fine);
+    // Degrees about the locked axis, else the view axis (counter-clockwise on screen), about the pivot.
+    void turn(float degrees);
+    // The natural logarithm of the factor (+a then -a is no change): along
+    // the locked axis, else in all three, about the pivot.
+    void grow(float logFactor);
+    // World units along each point's surface normal (+: out).
+    void push(float distance);
     void endNudge();
-    bool nudging() const { return nudge_.has_value(); }
+    bool nudging() const { return gesture_.has_value() && !grab_; }
+
+    // Typed values (the panel): each one undo step.
+    bool transformSelection(TransformKind kind, const glm::vec3& vector, double amount);
+
+    Pivot pivot() const { return pivot_; }
+    void cyclePivot();
+    const ProportionalSettings& proportional() const { return proportional_; }
+    void setProportional(const ProportionalSettings& settings);
+    void toggleProportional();
+    void changeProportionalRadius(float steps);  // a factor 1.1 per step
+    // The points a transform would move now, with their weights.
+    std::vector<WeightedPoint> softWeights() const;
+
+    // --- exact refinement (engine/net_refine.h): one undo step
+    bool refine(RefineDirection direction);
+    // The largest sampled surface difference of the last refinement, relative to the extent.
+    std::optional<double> lastRefinementDifference() const { return refineDifference_; }
 
     // Typed coordinates: one undo step; symmetric when that is on.
     bool setPointPosition(int point, const glm::vec3& position);
@@ -139,33 +179,29 @@ public:
     const EditorSettings& settings() const { return settings_; }
 
 private:
-    struct Grab {
-        int point = 0;
-        ControlNet before;
-        glm::vec3 planeNormal{0.0f};  // the view direction when the grab began
-        glm::vec3 planePoint{0.0f};   // the drag plane; moved only by depth moves
-        glm::vec2 lastScreen{0.0f};
-        std::optional<glm::vec3> lastHit;    // the pointer on the drag plane
-        AxisLock lock = AxisLock::none;      // the lock lastHit / lastParam belong to
-        glm::vec3 lineOrigin{0.0f};          // of the locked axis line
-        std::optional<double> lastParam;     // along it
-        bool moved = false;
-    };
-    struct Nudge {
-        int point = 0;
-        ControlNet before;
+    struct Box {
+        glm::dvec3 anchor{0.0};  // where it began, in the plane through the camera's target
+        glm::vec2 now{0.0f};
     };
 
     void say(LogLevel level, const std::string& message);
-    void sayMoved(int point);  // "moved point P to (x, y, z)": the end of a grab or a nudge
+    void sayMoved(const Gesture& gesture);  // "moved point P to (x, y, z)": the end of a gesture
     std::string moveRefusal_;  // of the move in progress, for sayMoved
-    // Symmetric when on; false (a message, the net unchanged) when refused.
-    bool movePoint(int point, const glm::vec3& delta);
+    // Finds the net's symmetries; off with the message `refusal` + why when it has none.
+    bool findSymmetry(const char* refusal);
+    // A gesture of `kind` over the selection (ending one of another kind);
+    // false with nothing selected.
+    bool beginGesture(TransformKind kind, const char* verb);
+    // The net for `transform`; false (a message, the net as it was) when refused.
+    bool advanceGesture(const Transform& transform);
+    void finishGesture();
+    // A whole gesture in one step (typed values): one undo step.
+    bool runGesture(Gesture gesture, const Transform& transform);
+    std::string pointsLabel() const;  // "point 3" or "5 points"
     void commit(ControlNet before, const std::string& label);
     void netReplaced();  // after undo / redo / reset / load: checks selection and symmetry
     void finishEdits();  // ends a grab or nudge in progress, keeping it
     Ray pointerRay(glm::vec2 screen) const;
-    glm::vec3 lockedAxis() const;
     const SurfaceRaycaster* occluder() const;
 
     const Logger& log_;
@@ -173,7 +209,8 @@ private:
     ControlNet net_;
     std::uint64_t netRevision_ = nextNetRevision(), editRevision_ = 1, savedRevision_ = 1;
     EditHistory history_;
-    std::optional<int> selected_, hovered_;
+    Selection selection_;
+    std::optional<int> hovered_;
     struct HoverKey {  // what hovered_ was picked for
         glm::vec2 screen;
         std::uint64_t netRevision;
@@ -184,8 +221,12 @@ private:
         bool operator==(const HoverKey&) const = default;
     };
     std::optional<HoverKey> hoverKey_;
-    std::optional<Grab> grab_;
-    std::optional<Nudge> nudge_;
+    std::optional<PointerDrag> grab_;  // the mouse's part of a grab; the points' part is gesture_
+    std::optional<Gesture> gesture_;
+    std::optional<Box> box_;
+    Pivot pivot_ = Pivot::median;
+    ProportionalSettings proportional_;
+    std::optional<double> refineDifference_;
     AxisLock axisLock_ = AxisLock::none;
     std::optional<NetSymmetry> symmetry_;
     int level_;

@@ -5,6 +5,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <cmath>
+#include <utility>
 
 namespace donut::editor {
 
@@ -20,17 +21,18 @@ bool active(const input::ActionState& s) { return s.phase == Phase::started || s
 void EditorInput::attach(input::InputSystem& input, const Editor& editor) const {
     input.setPointerProjection([&editor](glm::vec2 screen) {
         const Viewport& vp = editor.viewport();
-        const glm::vec2 pixel((screen.x + 1.0f) * 0.5f * float(vp.width), (1.0f - screen.y) * 0.5f * float(vp.height));
-        const Ray ray = editor.camera().pixelRay(pixel, std::max(vp.width, 1), std::max(vp.height, 1));
+        const Ray ray = editor.camera().pixelRay(toPixel(screen, vp), std::max(vp.width, 1), std::max(vp.height, 1));
         return input::Ray{glm::vec3(ray.origin), glm::vec3(ray.direction)};
     });
 }
 
 void EditorInput::apply(input::InputSystem& input, Editor& editor) {
+    applySelection(input, editor);
     applyEditing(input, editor);
     applyCamera(input, editor);
     applyCommands(input, editor);
     input.setContextEnabled(dragContext, editor.grabbing());
+    input.setContextEnabled(selectContext, !editor.grabbing());
 }
 
 void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) {
@@ -53,18 +55,46 @@ void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) 
     const input::ActionState& depth = input.state(a::kDepth);
     if (editor.grabbing()) editor.dragDepth(depth.axis, fine);
 
-    if (input.triggered(a::kPick) && pointer.posePresent) editor.pickAt(pointer.pose.screen);
-    if (input.triggered(a::kSelectNext)) editor.selectNext();
-    if (input.triggered(a::kSelectPrevious)) editor.selectPrevious();
-
-    // Held keys or a held stick: one undo step until both let go.
+    // Held keys, a stick or a trigger: one undo step until they let go.
     const input::ActionState& move = input.state(a::kMove);
+    const input::ActionState &rotate = input.state(a::kRotate), &scale = input.state(a::kScale), &push = input.state(a::kPush);
     if (!editor.grabbing()) {
         if (active(move) || active(depth)) editor.nudge({move.vector.x, move.vector.y, depth.axis}, fine);
-        else editor.endNudge();
+        editor.turn(rotate.axis);
+        editor.grow(scale.axis);
+        editor.push(push.axis);
+        if (!active(move) && !active(depth) && !active(rotate) && !active(scale) && !active(push)) editor.endNudge();
     }
+    editor.changeProportionalRadius(input.state(a::kProportionalRadius).axis);
+    if (input.triggered(a::kCyclePivot)) editor.cyclePivot();
+    if (input.triggered(a::kToggleProportional)) editor.toggleProportional();
+    if (input.triggered(a::kRefineRows)) editor.refine(RefineDirection::rows);
+    if (input.triggered(a::kRefineColumns)) editor.refine(RefineDirection::cols);
 
     editor.hoverAt(pointer.posePresent && !editor.grabbing() ? std::optional(pointer.pose.screen) : std::nullopt);
+}
+
+void EditorInput::applySelection(const input::InputSystem& input, Editor& editor) const {
+    const input::ActionState& pointer = input.state(a::kPointer);
+    if (input.triggered(a::kPick) && pointer.posePresent) editor.pickAt(pointer.pose.screen);
+    if (input.triggered(a::kSelectToggle) && pointer.posePresent) editor.toggleAt(pointer.pose.screen);
+    if (input.triggered(a::kSelectNext)) editor.selectNext();
+    if (input.triggered(a::kSelectPrevious)) editor.selectPrevious();
+    static const std::pair<const char*, SelectionCommand> commands[] = {
+        {a::kSelectRow, SelectionCommand::row},       {a::kSelectColumn, SelectionCommand::column},
+        {a::kSelectAll, SelectionCommand::all},       {a::kSelectNone, SelectionCommand::none},
+        {a::kSelectInvert, SelectionCommand::invert}, {a::kSelectMore, SelectionCommand::more},
+        {a::kSelectLess, SelectionCommand::less}};
+    for (const auto& [action, command] : commands)
+        if (input.triggered(action)) editor.changeSelection(command);
+
+    // The box: from the press to the pointer, applied at the release; a
+    // device that went away (canceled) selects nothing.
+    const input::ActionState& box = input.state(a::kSelectBox);
+    if (box.phase == Phase::started && pointer.posePresent) editor.beginBox(pointer.pose.screen);
+    if (box.phase != Phase::idle && pointer.posePresent) editor.boxTo(pointer.pose.screen);
+    if (box.phase == Phase::completed) editor.finishBox(input.down(a::kBoxRemove));
+    if (box.phase == Phase::canceled) editor.cancelBox();
 }
 
 void EditorInput::applyCamera(const input::InputSystem& input, Editor& editor) const {

@@ -2,7 +2,9 @@
 // Drives the Editor from the input layer's actions (input/editor_actions.h),
 // once per update: the only place that knows which action does what. It also
 // switches the "drag" context on while a mouse grab is held (the wheel then
-// moves the point in depth and Escape / the right button cancel).
+// moves the point in depth and Escape / the right button cancel), and the
+// "select" context off then (Shift and Ctrl pressed during a drag are not
+// shift-click or a box).
 #include "editor/core/editor.h"
 
 #include "input/input_system.h"
@@ -17,6 +19,7 @@ struct EditorInputTuning {
 class EditorInput {
 public:
     static constexpr const char* dragContext = "drag";
+    static constexpr const char* selectContext = "select";  // off while a grab is held
 
     explicit EditorInput(EditorInputTuning tuning = {}) : tuning_(tuning) {}
 
@@ -26,6 +29,7 @@ public:
     void apply(input::InputSystem& input, Editor& editor);
 
 private:
+    void applySelection(const input::InputSystem& input, Editor& editor) const;
     void applyEditing(const input::InputSystem& input, Editor& editor);
     void applyCamera(const input::InputSystem& input, Editor& editor) const;
     void applyCommands(const input::InputSystem& input, Editor& editor) const;

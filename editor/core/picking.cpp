@@ -2,11 +2,26 @@
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vector_relational.hpp>
+#include <glm/common.hpp>
 
 #include <algorithm>
 #include <cmath>
 
 namespace donut::editor {
+
+bool hiddenBySurface(const ControlNet& net, const OrbitCamera& camera, int point, const SurfaceRaycaster& surface) {
+    // A point lying on the surface must still count as visible.
+    const double depthSlack = 1e-3 * std::max(net.extent(), 1e-6);
+    const glm::dvec3 eye(camera.eye());
+    const glm::dvec3 toPoint = glm::dvec3(net.point(point)) - eye;
+    const auto hit = surface.cast({eye, glm::normalize(toPoint)});
+    return hit && hit->distance < glm::length(toPoint) - depthSlack;
+}
+
+glm::vec2 toPixel(glm::vec2 screen, const Viewport& viewport) {
+    return {(screen.x + 1.0f) * 0.5f * float(viewport.width), (1.0f - screen.y) * 0.5f * float(viewport.height)};
+}
 
 std::optional<ScreenPoint> projectToScreen(const OrbitCamera& camera, const Viewport& viewport, const glm::vec3& world) {
     if (viewport.empty()) return std::nullopt;
@@ -20,10 +35,7 @@ std::optional<ScreenPoint> projectToScreen(const OrbitCamera& camera, const View
 std::optional<int> pickControlPoint(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
                                     const PickQuery& query, const OccluderSource& occluder) {
     if (viewport.empty()) return std::nullopt;
-    const glm::vec2 pointer((query.screen.x + 1.0f) * 0.5f * float(viewport.width),
-                            (1.0f - query.screen.y) * 0.5f * float(viewport.height));
-    // A point lying on the surface must still count as visible.
-    const double depthSlack = 1e-3 * std::max(net.extent(), 1e-6);
+    const glm::vec2 pointer = toPixel(query.screen, viewport);
     std::optional<int> best;
     float bestPixels = query.radiusPixels, bestDepth = 0.0f;
     for (int i = 0; i < net.pointCount(); ++i) {
@@ -34,17 +46,27 @@ std::optional<int> pickControlPoint(const ControlNet& net, const OrbitCamera& ca
         // Closest to the pointer; between equals, the nearer one.
         if (best && (pixels > bestPixels || (pixels == bestPixels && onScreen->eyeDistance >= bestDepth))) continue;
         const SurfaceRaycaster* surface = query.xray || !occluder ? nullptr : occluder();
-        if (surface != nullptr) {
-            const glm::dvec3 eye(camera.eye());
-            const glm::dvec3 toPoint = glm::dvec3(net.point(i)) - eye;
-            const auto hit = surface->cast({eye, glm::normalize(toPoint)});
-            if (hit && hit->distance < glm::length(toPoint) - depthSlack) continue;
-        }
+        if (surface != nullptr && hiddenBySurface(net, camera, i, *surface)) continue;
         best = i;
         bestPixels = pixels;
         bestDepth = onScreen->eyeDistance;
     }
     return best;
+}
+
+std::vector<int> pointsInRect(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
+                              const ScreenRect& rect, bool xray, const OccluderSource& occluder) {
+    std::vector<int> inside;
+    const glm::vec2 lo = glm::min(rect.a, rect.b), hi = glm::max(rect.a, rect.b);
+    for (int i = 0; i < net.pointCount(); ++i) {
+        const auto onScreen = projectToScreen(camera, viewport, net.point(i));
+        if (!onScreen || glm::any(glm::lessThan(onScreen->pixel, lo)) || glm::any(glm::greaterThan(onScreen->pixel, hi)))
+            continue;
+        const SurfaceRaycaster* surface = xray || !occluder ? nullptr : occluder();
+        if (surface != nullptr && hiddenBySurface(net, camera, i, *surface)) continue;
+        inside.push_back(i);
+    }
+    return inside;
 }
 
 int occluderLevel(const ControlNet& net) {

@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace donut::editor {
 
@@ -20,6 +21,9 @@ struct Viewport {
     float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
     bool empty() const { return width <= 0 || height <= 0; }
 };
+
+// Normalised device coordinates (-1..1, y up) to pixels (y down).
+glm::vec2 toPixel(glm::vec2 screen, const Viewport& viewport);
 
 struct PickQuery {
     glm::vec2 screen{0.0f};  // the pointer, normalised device coordinates (-1..1, y up)
@@ -40,6 +44,19 @@ std::optional<ScreenPoint> projectToScreen(const OrbitCamera& camera, const View
 using OccluderSource = std::function<const SurfaceRaycaster*()>;
 std::optional<int> pickControlPoint(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
                                     const PickQuery& query, const OccluderSource& occluder);
+
+// Whether the surface hides `point` from the camera (a point lying on the
+// surface counts as visible).
+bool hiddenBySurface(const ControlNet& net, const OrbitCamera& camera, int point, const SurfaceRaycaster& surface);
+
+// A rectangle on the screen in pixels (y down), between two corners in any order.
+struct ScreenRect {
+    glm::vec2 a{0.0f}, b{0.0f};
+};
+// The points whose projection lies inside `rect` (edges included) and that
+// picking could see: hidden ones only with x-ray.
+std::vector<int> pointsInRect(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
+                              const ScreenRect& rect, bool xray, const OccluderSource& occluder);
 
 // A ray cast level that keeps the occluder cheap for big nets.
 int occluderLevel(const ControlNet& net);

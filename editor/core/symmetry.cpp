@@ -92,4 +92,13 @@ void NetSymmetry::movePoint(ControlNet& net, int point, const glm::vec3& delta) 
     for (const auto& map : maps_) net.setPoint(map.imageOf[std::size_t(point)], map.linear * moved);
 }
 
+std::vector<int> NetSymmetry::imagesOf(int point) const {
+    std::vector<int> images{point};
+    for (const auto& map : maps_) {
+        const int image = map.imageOf[std::size_t(point)];
+        if (std::find(images.begin(), images.end(), image) == images.end()) images.push_back(image);
+    }
+    return images;
+}
+
 }  // namespace donut::editor

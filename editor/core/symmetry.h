@@ -42,6 +42,9 @@ public:
     // the mapped delta, so the net keeps every symmetry.
     void movePoint(ControlNet& net, int point, const glm::vec3& delta) const;
 
+    // `point` and every point a map sends it to (each once).
+    std::vector<int> imagesOf(int point) const;
+
 private:
     std::vector<SymmetryMap> maps_;
 };

@@ -1,0 +1,107 @@
+#include "editor/core/proportional.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace donut::editor {
+
+const char* toString(Falloff falloff) {
+    switch (falloff) {
+        case Falloff::smooth: return "smooth";
+        case Falloff::sphere: return "sphere";
+        case Falloff::root: return "root";
+        case Falloff::sharp: return "sharp";
+        case Falloff::linear: return "linear";
+        case Falloff::constant: return "constant";
+    }
+    return "?";
+}
+
+const char* toString(ProportionalDistance distance) {
+    return distance == ProportionalDistance::space ? "in space" : "along the net";
+}
+
+double falloffWeight(Falloff falloff, double distance, double radius) {
+    if (!(distance < radius)) return 0.0;
+    // Blender's transform code: x = 1 - distance / radius, then the curve.
+    const double x = 1.0 - std::max(distance, 0.0) / radius;
+    switch (falloff) {
+        case Falloff::smooth: return 3.0 * x * x - 2.0 * x * x * x;
+        case Falloff::sphere: return std::sqrt(std::max(2.0 * x - x * x, 0.0));
+        case Falloff::root: return std::sqrt(x);
+        case Falloff::sharp: return x * x;
+        case Falloff::linear: return x;
+        case Falloff::constant: return 1.0;
+    }
+    return 0.0;
+}
+
+namespace {
+
+double distance(const ControlNet& net, int a, int b) {
+    return glm::length(glm::dvec3(net.point(a)) - glm::dvec3(net.point(b)));
+}
+
+// The distance of every point to the nearest selected one, straight.
+std::vector<double> spaceDistances(const ControlNet& net, const std::vector<int>& selected) {
+    std::vector<double> result(std::size_t(net.pointCount()), std::numeric_limits<double>::infinity());
+    for (int i = 0; i < net.pointCount(); ++i)
+        for (int s : selected) {
+            result[std::size_t(i)] = std::min(result[std::size_t(i)], distance(net, i, s));
+            if (result[std::size_t(i)] == 0.0) break;
+        }
+    return result;
+}
+
+// Dijkstra from every selected point through the net's edges, stopping at the radius.
+std::vector<double> netDistances(const ControlNet& net, const std::vector<int>& selected, double radius) {
+    std::vector<double> result(std::size_t(net.pointCount()), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    for (int s : selected) {
+        result[std::size_t(s)] = 0.0;
+        queue.push({0.0, s});
+    }
+    while (!queue.empty()) {
+        const auto [d, p] = queue.top();
+        queue.pop();
+        if (d > result[std::size_t(p)] || d >= radius) continue;
+        const int r = p / net.cols(), c = p % net.cols();
+        for (int q : {net.index(r - 1, c), net.index(r + 1, c), net.index(r, c - 1), net.index(r, c + 1)}) {
+            const double through = d + distance(net, p, q);
+            if (through < result[std::size_t(q)]) {
+                result[std::size_t(q)] = through;
+                queue.push({through, q});
+            }
+        }
+    }
+    return result;
+}
+
+}  // namespace
+
+std::vector<WeightedPoint> proportionalWeights(const ControlNet& net, const Selection& selection,
+                                               const ProportionalSettings& settings) {
+    const std::vector<int> selected = selection.points();
+    std::vector<WeightedPoint> result;
+    for (int p : selected) result.push_back({p, 1.0});
+    if (!settings.on || selected.empty()) return result;
+    const std::vector<double> distances = settings.distance == ProportionalDistance::space
+                                              ? spaceDistances(net, selected)
+                                              : netDistances(net, selected, settings.radius);
+    std::vector<WeightedPoint> soft;
+    for (int i = 0; i < net.pointCount(); ++i) {
+        if (selection.contains(i)) continue;
+        const double w = falloffWeight(settings.falloff, distances[std::size_t(i)], settings.radius);
+        if (w > 0.0) soft.push_back({i, w});
+    }
+    std::stable_sort(soft.begin(), soft.end(), [](const WeightedPoint& a, const WeightedPoint& b) { return a.weight > b.weight; });
+    result.insert(result.end(), soft.begin(), soft.end());
+    return result;
+}
+
+}  // namespace donut::editor

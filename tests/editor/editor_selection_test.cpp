@@ -1,0 +1,191 @@
+// The selection (editor/core/selection.h) on periodic nets, and the
+// selection actions through the real input layer and default bindings.
+#include "editor_test_support.h"
+
+#include "editor/core/picking.h"
+#include "editor/core/selection.h"
+
+#include "engine/sample_nets.h"
+#include "engine/surface_raycast.h"
+
+#include <glm/ext/matrix_projection.hpp>
+#include <glm/geometric.hpp>
+
+#include <set>
+
+using namespace donut;
+using namespace donut::editor;
+using namespace donut::editor::test;
+
+namespace {
+
+std::set<int> asSet(const Selection& s) {
+    const std::vector<int> points = s.points();
+    return {points.begin(), points.end()};
+}
+
+// Point (r, c) of a rows x cols net, wrapping.
+int at(int r, int c, int rows, int cols) { return ((r + rows) % rows) * cols + (c + cols) % cols; }
+
+}  // namespace
+
+TEST_CASE("select row and column take the active point's loop around the tube and around the ring") {
+    Selection s(5, 7);
+    REQUIRE_FALSE(s.addRow());  // no active point: nothing to name the row
+    REQUIRE(s.empty());
+    s.only(at(2, 3, 5, 7));
+    REQUIRE(s.addRow());
+    std::set<int> row;
+    for (int c = 0; c < 7; ++c) row.insert(2 * 7 + c);
+    REQUIRE(asSet(s) == row);
+    REQUIRE(s.active() == at(2, 3, 5, 7));
+    REQUIRE(s.addColumn());
+    for (int r = 0; r < 5; ++r) row.insert(r * 7 + 3);
+    REQUIRE(asSet(s) == row);
+    REQUIRE(s.count() == 7 + 5 - 1);
+}
+
+TEST_CASE("select more and less grow and shrink by net neighbours across both seams") {
+    Selection s(5, 7);
+    s.only(at(0, 0, 5, 7));
+    s.more();
+    REQUIRE(asSet(s) == std::set<int>{at(0, 0, 5, 7), at(-1, 0, 5, 7), at(1, 0, 5, 7), at(0, -1, 5, 7), at(0, 1, 5, 7)});
+    s.more();
+    REQUIRE(s.count() == 13);  // the diamond of radius 2: 1 + 4 + 8
+    s.less();
+    REQUIRE(s.count() == 5);
+    s.less();
+    REQUIRE(asSet(s) == std::set<int>{0});
+    s.less();
+    REQUIRE(s.empty());
+    REQUIRE_FALSE(s.active());
+    s.all();
+    s.less();  // nothing borders an unselected point
+    REQUIRE(s.count() == 35);
+}
+
+TEST_CASE("toggle, invert, all and none keep the active point in the set") {
+    Selection s(4, 4);
+    s.toggle(5);
+    s.toggle(9);
+    REQUIRE(asSet(s) == std::set<int>{5, 9});
+    REQUIRE(s.active() == 9);
+    s.toggle(9);
+    REQUIRE(asSet(s) == std::set<int>{5});
+    REQUIRE_FALSE(s.active());
+    s.toggle(9);
+    s.invert();
+    REQUIRE(s.count() == 14);
+    REQUIRE_FALSE(s.contains(5));
+    REQUIRE_FALSE(s.active());  // it left the set
+    s.all();
+    REQUIRE(s.count() == 16);
+    s.none();
+    REQUIRE(s.empty());
+    REQUIRE(s.stepped(+1) == 0);
+    REQUIRE(s.stepped(-1) == 15);
+}
+
+TEST_CASE("a refined selection keeps the same points and the active one") {
+    Selection s(4, 5);
+    s.only(at(0, 2, 4, 5));
+    s.toggle(at(3, 4, 4, 5));
+    const Selection rows = refinedSelection(s, RefineDirection::rows);
+    // Old row k is new row 2k - 1 (mod 8).
+    REQUIRE(asSet(rows) == std::set<int>{at(-1, 2, 8, 5), at(5, 4, 8, 5)});
+    REQUIRE(rows.active() == at(5, 4, 8, 5));
+    const Selection cols = refinedSelection(s, RefineDirection::cols);
+    REQUIRE(asSet(cols) == std::set<int>{at(0, 3, 4, 10), at(3, 7, 4, 10)});
+}
+
+TEST_CASE("selection actions through the default bindings") {
+    EditorDriver d;
+    d.tap("tab");
+    REQUIRE(d.editor.selected() == 0);
+    d.chordTap("left_alt", "r");  // select_row: points 0..3
+    REQUIRE(asSet(d.editor.selection()) == std::set<int>{0, 1, 2, 3});
+    d.chordTap("left_alt", "c");  // select_column: 0, 4, 8, 12
+    REQUIRE(d.editor.selection().count() == 7);
+    d.chordTap("left_control", "i");
+    REQUIRE(d.editor.selection().count() == 9);
+    d.chordTap("left_alt", "a");
+    REQUIRE(d.editor.selection().empty());
+    d.chordTap("left_control", "a");
+    REQUIRE(d.editor.selection().count() == 16);
+    REQUIRE(d.editor.display().adaptive == false);  // Ctrl+A is not A
+    d.chordTap("left_control", "kp_subtract");
+    REQUIRE(d.editor.selection().count() == 16);
+    d.tap("tab");  // the active point moves on, alone
+    REQUIRE(d.editor.selection().count() == 1);
+    d.chordTap("left_control", "kp_add");
+    REQUIRE(d.editor.selection().count() == 5);
+    REQUIRE(d.editor.level() == 33);  // Ctrl+Keypad + is not N up
+}
+
+TEST_CASE("shift-click toggles points; a drag with Shift pressed late stays a fine drag") {
+    EditorDriver d;
+    for (int point : {2, 6, 10}) {
+        d.snap.keyboard.press(key("left_shift"));
+        d.mouseTo(d.pixelOf(point));
+        d.mouseButton(true);
+        d.mouseButton(false);
+        d.snap.keyboard.press(key("left_shift"), false);
+        d.step();
+    }
+    REQUIRE(asSet(d.editor.selection()) == std::set<int>{2, 6, 10});
+    REQUIRE(d.editor.selected() == 10);
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());  // no grab
+    // Pressing on a selected point drags all three.
+    const double scale = d.unitsPerPixel(d.editor.net().point(6));
+    d.mouseTo(d.pixelOf(6));
+    d.mouseButton(true);
+    d.snap.keyboard.press(key("left_shift"));  // fine, pressed during the drag
+    d.mouseTo(d.pixelOf(6) + glm::vec2(100.0f, 0.0f));
+    d.mouseButton(false);
+    d.snap.keyboard.press(key("left_shift"), false);
+    d.step();
+    REQUIRE(d.editor.selection().count() == 3);
+    for (int point : {2, 6, 10})
+        requireNear(d.editor.net().point(point), ControlNet::defaultDonut().point(point) + glm::vec3(0.0f, float(10 * scale), 0.0f), 2e-3f);
+    REQUIRE(d.editor.history().undoCount() == 1);
+}
+
+TEST_CASE("a Ctrl box drag selects what picking can see; with x-ray the hidden points too; Alt removes") {
+    EditorDriver d;
+    d.editor.camera().setPitch(30.0f);
+    const OrbitCamera& camera = d.editor.camera();
+    const SurfaceRaycaster surface(d.editor.net());
+    // The left half of the view, projected here with glm::project.
+    const glm::mat4 view = camera.view(), projection = camera.projection(800.0f / 600.0f);
+    std::set<int> inside, visible;
+    for (int i = 0; i < 16; ++i) {
+        const glm::vec3 p = d.editor.net().point(i);
+        const glm::vec3 window = glm::project(p, view, projection, glm::vec4(0, 0, 800, 600));
+        if (window.x > 400.0f) continue;
+        inside.insert(i);
+        const glm::dvec3 eye(camera.eye()), toPoint = glm::dvec3(p) - eye;
+        const auto hit = surface.cast({eye, glm::normalize(toPoint)});
+        if (!(hit && hit->distance < glm::length(toPoint) - 0.1)) visible.insert(i);
+    }
+    REQUIRE(visible.size() < inside.size());
+    REQUIRE(!visible.empty());
+    const auto box = [&d](const char* modifier) {
+        d.snap.keyboard.press(key("left_control"));
+        if (modifier) d.snap.keyboard.press(key(modifier));
+        d.mouseTo({1.0f, 1.0f});
+        d.mouseButton(true);
+        d.mouseTo({400.0f, 599.0f});
+        d.mouseButton(false);
+        d.snap.keyboard.press(key("left_control"), false);
+        if (modifier) d.snap.keyboard.press(key(modifier), false);
+        d.step();
+    };
+    box(nullptr);
+    REQUIRE(asSet(d.editor.selection()) == visible);
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+    d.editor.display().xray = true;
+    box(nullptr);
+    REQUIRE(asSet(d.editor.selection()) == inside);
+    box("left_alt");
+    REQUIRE(d.editor.selection().empty());
+}
