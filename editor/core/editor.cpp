@@ -72,16 +72,7 @@ void Editor::changeSelection(SelectionCommand command) {
 
 void Editor::beginBox(glm::vec2 screen) {
     finishEdits();
-    const glm::vec3 anchor = hitPlane(pointerRay(screen), camera_.target(), cameraAxes(camera_).forward)
-                                 .value_or(camera_.target());
-    box_ = Box{glm::dvec3(anchor), screen};
-}
-
-std::optional<ScreenRect> Editor::boxRect() const {
-    if (!box_) return std::nullopt;
-    const auto anchor = projectToScreen(camera_, settings_.viewport, glm::vec3(box_->anchor));
-    if (!anchor) return std::nullopt;
-    return ScreenRect{anchor->pixel, toPixel(box_->now, settings_.viewport)};
+    box_ = SelectionBox::begin(camera_, settings_.viewport, screen);
 }
 
 void Editor::finishBox(bool remove) {
@@ -149,10 +140,8 @@ bool Editor::beginGesture(TransformKind kind, const char* verb) {
     if (gesture_ && gesture_->kind() == kind) return true;
     finishGesture();
     if (selection_.empty()) return false;
-    const glm::vec3 forward = cameraAxes(camera_).forward;
-    Transform shape{kind, glm::dvec3(0.0), pivotPoint(net_, selection_, pivot_), 0.0};
-    if (kind == TransformKind::rotate) shape.vector = axisLock_ != AxisLock::none ? glm::dvec3(axisVector(axisLock_)) : -glm::dvec3(forward);
-    if (kind == TransformKind::scale) shape.vector = glm::dvec3(axisVector(axisLock_));
+    const Transform shape = transformShape(kind, pivotPoint(net_, selection_, pivot_), glm::dvec3(axisVector(axisLock_)),
+                                           -glm::dvec3(cameraAxes(camera_).forward));
     gesture_.emplace(net_, selection_, proportional_, shape, fmt::format("{} {}", verb, pointsLabel()));
     return true;
 }
@@ -234,19 +223,9 @@ void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
         say(LogLevel::info, fmt::format("moving {} (release the keys to finish)", pointsLabel()));
 }
 
-void Editor::turn(float degrees) {
-    if (grab_ || degrees == 0.0f || !beginGesture(TransformKind::rotate, "rotate")) return;
-    advanceGesture(gesture_->plus(glm::radians(double(degrees))));
-}
-
-void Editor::grow(float logFactor) {
-    if (grab_ || logFactor == 0.0f || !beginGesture(TransformKind::scale, "scale")) return;
-    advanceGesture(gesture_->plus(double(logFactor)));
-}
-
-void Editor::push(float distance) {
-    if (grab_ || distance == 0.0f || !beginGesture(TransformKind::push, "push")) return;
-    advanceGesture(gesture_->plus(double(distance)));
+void Editor::holdTransform(TransformKind kind, float amount) {
+    if (grab_ || amount == 0.0f || !beginGesture(kind, toString(kind))) return;
+    advanceGesture(gesture_->plus(kind == TransformKind::rotate ? glm::radians(double(amount)) : double(amount)));
 }
 
 void Editor::endNudge() {
@@ -275,26 +254,14 @@ void Editor::cyclePivot() {
 }
 
 void Editor::setProportional(const ProportionalSettings& settings) {
+    const bool toggled = settings.on != proportional_.on;
     proportional_ = settings;
     proportional_.radius = std::clamp(settings.radius, ProportionalSettings::minRadius, ProportionalSettings::maxRadius);
+    say(LogLevel::info, toggled ? fmt::format("proportional editing {}", settings.on ? "on" : "off")
+                                : fmt::format("proportional radius {:.3g}", proportional_.radius));
     if (!gesture_) return;
     gesture_->reweigh(selection_, proportional_);
     advanceGesture(gesture_->transform());
-}
-
-void Editor::toggleProportional() {
-    ProportionalSettings s = proportional_;
-    s.on = !s.on;
-    setProportional(s);
-    say(LogLevel::info, fmt::format("proportional editing {}", s.on ? "on" : "off"));
-}
-
-void Editor::changeProportionalRadius(float steps) {
-    if (steps == 0.0f) return;
-    ProportionalSettings s = proportional_;
-    s.radius *= std::pow(1.1, double(steps));
-    setProportional(s);
-    say(LogLevel::info, fmt::format("proportional radius {:.3g}", proportional_.radius));
 }
 
 std::vector<WeightedPoint> Editor::softWeights() const {

@@ -86,7 +86,8 @@ public:
     void boxTo(glm::vec2 screen) { if (box_) box_->now = screen; }
     void finishBox(bool remove);
     void cancelBox() { box_.reset(); }
-    std::optional<ScreenRect> boxRect() const;  // pixels, while a box is drawn
+    // Pixels, while a box is drawn.
+    std::optional<ScreenRect> boxRect() const { return box_ ? box_->rect(camera_, settings_.viewport) : std::nullopt; }
 
     // --- grab: press, drag, release (one undo step)
     bool beginGrab(glm::vec2 screen);  // picks; true when a point is now held
@@ -100,13 +101,12 @@ public:
     // step (a held key or stick); another kind ends the one before.
     // Moves are camera-relative (right, up, away) world units.
     void nudge(const glm::vec3& cameraRelative, bool fine);
-    // Degrees about the locked axis, else the view axis (counter-clockwise on screen), about the pivot.
-    void turn(float degrees);
-    // The natural logarithm of the factor (+a then -a is no change): along
-    // the locked axis, else in all three, about the pivot.
-    void grow(float logFactor);
-    // World units along each point's surface normal (+: out).
-    void push(float distance);
+    // rotate: degrees about the locked axis, else the view axis
+    // (counter-clockwise on screen), about the pivot; scale: the natural
+    // logarithm of the factor (+a then -a is no change) along the locked
+    // axis, else in all three, about the pivot; push: world units along each
+    // point's surface normal (+: out).
+    void holdTransform(TransformKind kind, float amount);
     void endNudge();
     bool nudging() const { return gesture_.has_value() && !grab_; }
 
@@ -117,8 +117,8 @@ public:
     void cyclePivot();
     const ProportionalSettings& proportional() const { return proportional_; }
     void setProportional(const ProportionalSettings& settings);
-    void toggleProportional();
-    void changeProportionalRadius(float steps);  // a factor 1.1 per step
+    void toggleProportional() { setProportional(proportional_.toggled()); }
+    void changeProportionalRadius(float steps) { if (steps != 0.0f) setProportional(proportional_.widened(steps)); }
     // The points a transform would move now, with their weights.
     std::vector<WeightedPoint> softWeights() const;
 
@@ -179,11 +179,6 @@ public:
     const EditorSettings& settings() const { return settings_; }
 
 private:
-    struct Box {
-        glm::dvec3 anchor{0.0};  // where it began, in the plane through the camera's target
-        glm::vec2 now{0.0f};
-    };
-
     void say(LogLevel level, const std::string& message);
     void sayMoved(const Gesture& gesture);  // "moved point P to (x, y, z)": the end of a gesture
     std::string moveRefusal_;  // of the move in progress, for sayMoved
@@ -223,7 +218,7 @@ private:
     std::optional<HoverKey> hoverKey_;
     std::optional<PointerDrag> grab_;  // the mouse's part of a grab; the points' part is gesture_
     std::optional<Gesture> gesture_;
-    std::optional<Box> box_;
+    std::optional<SelectionBox> box_;
     Pivot pivot_ = Pivot::median;
     ProportionalSettings proportional_;
     std::optional<double> refineDifference_;

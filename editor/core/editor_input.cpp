@@ -60,9 +60,9 @@ void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) 
     const input::ActionState &rotate = input.state(a::kRotate), &scale = input.state(a::kScale), &push = input.state(a::kPush);
     if (!editor.grabbing()) {
         if (active(move) || active(depth)) editor.nudge({move.vector.x, move.vector.y, depth.axis}, fine);
-        editor.turn(rotate.axis);
-        editor.grow(scale.axis);
-        editor.push(push.axis);
+        editor.holdTransform(TransformKind::rotate, rotate.axis);
+        editor.holdTransform(TransformKind::scale, scale.axis);
+        editor.holdTransform(TransformKind::push, push.axis);
         if (!active(move) && !active(depth) && !active(rotate) && !active(scale) && !active(push)) editor.endNudge();
     }
     editor.changeProportionalRadius(input.state(a::kProportionalRadius).axis);

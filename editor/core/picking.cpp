@@ -1,5 +1,7 @@
 #include "editor/core/picking.h"
 
+#include "editor/core/view_geometry.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vector_relational.hpp>
@@ -67,6 +69,18 @@ std::vector<int> pointsInRect(const ControlNet& net, const OrbitCamera& camera, 
         inside.push_back(i);
     }
     return inside;
+}
+
+SelectionBox SelectionBox::begin(const OrbitCamera& camera, const Viewport& viewport, glm::vec2 screen) {
+    const Ray ray = camera.pixelRay(toPixel(screen, viewport), std::max(viewport.width, 1), std::max(viewport.height, 1));
+    const glm::vec3 target = camera.target();
+    return {glm::dvec3(hitPlane(ray, target, cameraAxes(camera).forward).value_or(target)), screen};
+}
+
+std::optional<ScreenRect> SelectionBox::rect(const OrbitCamera& camera, const Viewport& viewport) const {
+    const auto start = projectToScreen(camera, viewport, glm::vec3(anchor));
+    if (!start) return std::nullopt;
+    return ScreenRect{start->pixel, toPixel(now, viewport)};
 }
 
 int occluderLevel(const ControlNet& net) {

@@ -58,6 +58,16 @@ struct ScreenRect {
 std::vector<int> pointsInRect(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
                               const ScreenRect& rect, bool xray, const OccluderSource& occluder);
 
+// A box being drawn for selection: anchored in the scene where it began
+// (the plane through the camera's target facing it), so a gamepad's fixed
+// crosshair spans a box as the view turns, to the pointer now.
+struct SelectionBox {
+    glm::dvec3 anchor{0.0};
+    glm::vec2 now{0.0f};  // normalised device coordinates
+    static SelectionBox begin(const OrbitCamera& camera, const Viewport& viewport, glm::vec2 screen);
+    std::optional<ScreenRect> rect(const OrbitCamera& camera, const Viewport& viewport) const;  // empty: anchor behind the eye
+};
+
 // A ray cast level that keeps the occluder cheap for big nets.
 int occluderLevel(const ControlNet& net);
 

@@ -25,6 +25,18 @@ const char* toString(ProportionalDistance distance) {
     return distance == ProportionalDistance::space ? "in space" : "along the net";
 }
 
+ProportionalSettings ProportionalSettings::toggled() const {
+    ProportionalSettings s = *this;
+    s.on = !on;
+    return s;
+}
+
+ProportionalSettings ProportionalSettings::widened(double steps) const {
+    ProportionalSettings s = *this;
+    s.radius = radius * std::pow(1.1, steps);
+    return s;
+}
+
 double falloffWeight(Falloff falloff, double distance, double radius) {
     if (!(distance < radius)) return 0.0;
     // Blender's transform code: x = 1 - distance / radius, then the curve.

@@ -28,6 +28,9 @@ struct ProportionalSettings {
     Falloff falloff = Falloff::smooth;
     ProportionalDistance distance = ProportionalDistance::space;
     static constexpr double minRadius = 1e-3, maxRadius = 1e6;
+
+    ProportionalSettings toggled() const;
+    ProportionalSettings widened(double steps) const;  // the radius times 1.1 per step
 };
 
 // The weight at `distance` from the selection: 1 at 0, 0 at or beyond `radius`.

@@ -57,6 +57,14 @@ glm::dvec3 rotated(const glm::dvec3& v, const glm::dvec3& axis, double angle) {
 
 }  // namespace
 
+Transform transformShape(TransformKind kind, const glm::dvec3& pivot, const glm::dvec3& lockedAxis,
+                         const glm::dvec3& viewAxis) {
+    Transform t{kind, glm::dvec3(0.0), pivot, 0.0};
+    if (kind == TransformKind::rotate) t.vector = lockedAxis != glm::dvec3(0.0) ? lockedAxis : viewAxis;
+    if (kind == TransformKind::scale) t.vector = lockedAxis;
+    return t;
+}
+
 Transform typedTransform(const Transform& shape, const glm::dvec3& vector, double amount) {
     Transform t = shape;
     const bool given = vector != glm::dvec3(0.0);

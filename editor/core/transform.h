@@ -39,6 +39,12 @@ struct Transform {
     double amount = 0.0;
 };
 
+// The shape of a gesture of `kind` about `pivot`: rotate about `lockedAxis`
+// (unit, or zero for none), else `viewAxis` (towards the viewer); scale
+// along `lockedAxis`, else in all three.
+Transform transformShape(TransformKind kind, const glm::dvec3& pivot, const glm::dvec3& lockedAxis,
+                         const glm::dvec3& viewAxis);
+
 // A typed value (the panel) in the shape of `shape` (kind, pivot, view or
 // locked axis): move by `vector`; rotate by `amount` degrees about `vector`
 // (zero: shape's axis); scale by the factor `amount` along `vector` (zero:
