@@ -21,5 +21,5 @@ target_link_libraries(donut_imgui INTERFACE PkgConfig::IMGUI glfw ${CMAKE_DL_LIB
 # SYSTEM: warnings in ImGui's headers are not ours.
 target_include_directories(donut_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIRS})
 
-add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_renderer.cpp app/editor_session.cpp app/ui_layer.cpp)
+add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_panel_editing.cpp app/editor_renderer.cpp app/editor_session.cpp app/ui_layer.cpp)
 target_link_libraries(donut_editor_app PUBLIC donut_editor donut_scene donut_input_glfw PRIVATE donut_imgui fmt::fmt donut_warnings)

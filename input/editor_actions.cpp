@@ -29,6 +29,7 @@ const ActionCatalog& editorActions() {
         {kCyclePivot, T::button, "pivot: median / active point / world origin"},
         {kToggleProportional, T::button, "toggle proportional (soft) editing"},
         {kProportionalRadius, T::axis, "proportional editing radius"},
+        {kCycleFalloff, T::button, "proportional falloff: next curve"},
         {kRefineRows, T::button, "refine: double the rows (surface unchanged)"},
         {kRefineColumns, T::button, "refine: double the columns (surface unchanged)"},
         {kAxisLockX, T::button, "lock moves to the X axis"},

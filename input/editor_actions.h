@@ -27,6 +27,7 @@ inline constexpr const char* kScale = "scale";                     // axis: log 
 inline constexpr const char* kPush = "push";                       // axis: units this update along the surface normal (+: out)
 inline constexpr const char* kCyclePivot = "cycle_pivot";          // button: median -> active point -> world origin
 inline constexpr const char* kToggleProportional = "toggle_proportional";
+inline constexpr const char* kCycleFalloff = "cycle_falloff";      // button: smooth -> sphere -> root -> sharp -> linear -> constant
 inline constexpr const char* kProportionalRadius = "proportional_radius";  // axis: steps this update (+: larger, x1.1 each)
 inline constexpr const char* kRefineRows = "refine_rows";          // button: double the rows, surface unchanged
 inline constexpr const char* kRefineColumns = "refine_columns";    // button: double the columns

@@ -52,11 +52,23 @@ bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
         edges_ = gl::Buffer({"overlay net edges", edges.size() * sizeof(std::uint32_t), edges.data(), GL_STATIC_DRAW});
         edgeIndexCount_ = GLsizei(edges.size());
     }
+    if (pointCount_ != GLsizei(points.size())) {
+        uploadedMarks_.assign(points.size(), 0.0f);
+        marks_ = gl::Buffer({"overlay point marks", points.size() * sizeof(float), uploadedMarks_.data(), GL_DYNAMIC_DRAW});
+    }
     pointCount_ = GLsizei(points.size());
     rows_ = net.rows();
     cols_ = net.cols();
     uploadedRevision_ = revision;
     return true;
+}
+
+void OverlayPass::setMarks(const std::vector<float>& marks) {
+    std::vector<float> wanted = marks;
+    wanted.resize(std::size_t(pointCount_), 0.0f);
+    if (wanted == uploadedMarks_ || !marks_) return;
+    uploadedMarks_ = std::move(wanted);
+    marks_.update(0, uploadedMarks_.size() * sizeof(float), uploadedMarks_.data());
 }
 
 void OverlayPass::drawAll(bool hiddenPass) const {
@@ -80,7 +92,10 @@ void OverlayPass::draw(const OverlayDrawParams& p) const {
     glUniform3fv(program_.uniform("uHoverColour"), 1, glm::value_ptr(p.hoverColour));
     glUniform3fv(program_.uniform("uSelectedColour"), 1, glm::value_ptr(p.selectedColour));
     glUniform3fv(program_.uniform("uLineColour"), 1, glm::value_ptr(p.lineColour));
+    glUniform3fv(program_.uniform("uSetColour"), 1, glm::value_ptr(p.setColour));
+    glUniform3fv(program_.uniform("uSoftColour"), 1, glm::value_ptr(p.softColour));
     points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_OVERLAY_POINTS);
+    marks_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_OVERLAY_MARKS);
     glBindVertexArray(vertexArray_.id());
     glEnable(GL_PROGRAM_POINT_SIZE);
     glEnable(GL_DEPTH_TEST);

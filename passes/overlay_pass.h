@@ -1,7 +1,8 @@
 #pragma once
 // The control net overlay: every control point as a round sprite and every
 // net edge (r, c)-(r+1, c), (r, c)-(r, c+1) as a line, with the selected and
-// hovered points highlighted. Drawn after the surface: the depth test hides
+// hovered points highlighted, the rest of the selection in its own colour
+// and the points a soft edit moves shaded by weight. Drawn after the surface: the depth test hides
 // what the surface covers; x-ray draws the hidden part too, dimmed.
 #include "engine/control_net.h"
 #include "passes/gl/buffer.h"
@@ -12,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace donut {
 
@@ -24,7 +26,9 @@ struct OverlayDrawParams {
     float pointSize = 9.0f;  // pixels
     glm::vec3 pointColour{0.35f, 0.75f, 1.0f};
     glm::vec3 hoverColour{1.0f, 1.0f, 1.0f};
-    glm::vec3 selectedColour{1.0f, 0.15f, 0.55f};
+    glm::vec3 selectedColour{1.0f, 0.15f, 0.55f};  // the active point
+    glm::vec3 setColour{1.0f, 0.6f, 0.1f};         // the other selected points
+    glm::vec3 softColour{1.0f, 0.95f, 0.3f};       // a soft weight of 1 (near 0: 0.45 of it)
     glm::vec3 lineColour{0.3f, 0.6f, 0.9f};
 };
 
@@ -40,6 +44,9 @@ public:
     // revision (engine/net_revision.h) of the last upload costs nothing.
     // 0 is no revision: always uploads. Returns whether it uploaded.
     bool setNet(const ControlNet& net, std::uint64_t revision);
+    // Per point: 2 in the selection, a soft weight in (0, 1], 0 plain
+    // (overlay_marks in bindings.h); uploaded only when they changed. Empty: all plain.
+    void setMarks(const std::vector<float>& marks);
     void draw(const OverlayDrawParams& params) const;
 
 private:
@@ -47,7 +54,8 @@ private:
 
     gl::Program program_;
     gl::VertexArrayName vertexArray_;
-    gl::Buffer points_, edges_;
+    gl::Buffer points_, edges_, marks_;
+    std::vector<float> uploadedMarks_;
     GLsizei pointCount_ = 0, edgeIndexCount_ = 0;
     int rows_ = 0, cols_ = 0;          // of the uploaded net
     std::uint64_t uploadedRevision_ = 0;

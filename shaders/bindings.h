@@ -11,6 +11,7 @@
 #define BINDING_TANGENTS_U 3
 #define BINDING_TANGENTS_V 4
 #define BINDING_OVERLAY_POINTS 5 /* overlay.vert: the control points */
+#define BINDING_OVERLAY_MARKS 16 /* overlay.vert: per point, 2 in the selection, 0 < w <= 1 a soft weight, 0 plain */
 #define BINDING_ADAPTIVE_LEVELS 6   /* adaptive_*.comp: per patch (interior, edgeU, edgeV, 0) */
 #define BINDING_ADAPTIVE_OFFSETS 7  /* per patch (first vertex, first triangle, vertices, triangles) */
 #define BINDING_ADAPTIVE_INDICES 8  /* adaptive_index.comp: the triangles' vertex indices */

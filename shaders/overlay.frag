@@ -4,6 +4,7 @@
 #include "bindings.h"
 
 flat in int vRole;
+flat in float vWeight;
 
 uniform int uDrawingPoints;
 uniform int uHiddenPass;
@@ -11,6 +12,8 @@ uniform vec3 uPointColour;
 uniform vec3 uHoverColour;
 uniform vec3 uSelectedColour;
 uniform vec3 uLineColour;
+uniform vec3 uSetColour;
+uniform vec3 uSoftColour;
 
 out vec4 fragColour;
 
@@ -20,7 +23,11 @@ void main() {
         vec2 offset = gl_PointCoord * 2.0 - 1.0;
         float r = dot(offset, offset);
         if (r > 1.0) discard;
-        colour = vRole == 2 ? uSelectedColour : (vRole == 1 ? uHoverColour : uPointColour);
+        colour = vRole == 2 ? uSelectedColour
+               : vRole == 3 ? uSetColour
+               : vRole == 1 ? uHoverColour
+               : vWeight > 0.0 ? mix(uSoftColour * 0.45, uSoftColour, vWeight)  // any soft weight reads as such
+                            : uPointColour;
         if (r > 0.55) colour *= 0.25;  // rim: points read against the gold
     }
     fragColour = vec4(uHiddenPass != 0 ? colour * 0.45 : colour, 1.0);

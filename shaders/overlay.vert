@@ -5,6 +5,7 @@
 #include "bindings.h"
 
 layout(std430, binding = BINDING_OVERLAY_POINTS) readonly buffer OverlayPoints { vec4 overlayPoints[]; };
+layout(std430, binding = BINDING_OVERLAY_MARKS) readonly buffer OverlayMarks { float overlayMarks[]; };
 
 uniform mat4 uViewProjection;
 uniform int uSelected;  // -1: none
@@ -12,12 +13,15 @@ uniform int uHovered;   // -1: none
 uniform float uPointSize;
 uniform int uDrawingPoints;
 
-flat out int vRole;  // 0 plain, 1 hovered, 2 selected
+flat out int vRole;  // 0 plain (or soft), 1 hovered, 2 active, 3 in the selection
+flat out float vWeight;  // a soft edit's weight, 0 plain
 
 void main() {
     gl_Position = uViewProjection * vec4(overlayPoints[gl_VertexID].xyz, 1.0);
-    vRole = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : 0);
+    float mark = overlayMarks[gl_VertexID];
+    vRole = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : (mark > 1.5 ? 3 : 0));
+    vWeight = mark > 1.5 ? 0.0 : mark;
     // Lines stay plain; points grow when hovered or selected.
-    if (uDrawingPoints == 0) vRole = 0;
-    gl_PointSize = uPointSize * (vRole == 2 ? 1.6 : (vRole == 1 ? 1.35 : 1.0));
+    if (uDrawingPoints == 0) vRole = 0, vWeight = 0.0;
+    gl_PointSize = uPointSize * (vRole == 2 ? 1.6 : (vRole == 1 || vRole == 3 ? 1.35 : 1.0 + 0.25 * vWeight));
 }

@@ -35,6 +35,7 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Hu
         drawRestoreOffer(editor, autosave, log);
         drawDisplay(editor);
         drawSelection(editor);
+        drawEditing(editor);
         drawFile(editor);
         drawLighting(editor);
         drawLegend(input);
@@ -44,6 +45,13 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Hu
 
 void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    if (const auto box = editor.boxRect()) {
+        // Framebuffer pixels to ImGui's window coordinates.
+        const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
+        const ImVec2 a(box->a.x / scale.x, box->a.y / scale.y), b(box->b.x / scale.x, box->b.y / scale.y);
+        ImGui::GetForegroundDrawList()->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
+                                                ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(255, 200, 60, 255));
+    }
     ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 10, viewport->WorkPos.y + 10),
                             ImGuiCond_Always, ImVec2(1.0f, 0.0f));
     ImGui::SetNextWindowBgAlpha(0.45f);
@@ -66,6 +74,13 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
         } else {
             ImGui::TextUnformatted("no point selected");
         }
+        const ProportionalSettings& soft = editor.proportional();
+        ImGui::Text("%d selected, pivot %s%s", editor.selection().count(), toString(editor.pivot()),
+                    soft.on ? fmt::format(", proportional {} r {:.3g} {}", toString(soft.falloff), soft.radius,
+                                          toString(soft.distance)).c_str()
+                            : "");
+        if (const auto difference = editor.lastRefinementDifference())
+            ImGui::Text("last refinement: surface moved %.2g of its extent (sampled)", *difference);
         ImGui::Text("axis %s%s%s", toString(editor.axisLock()), editor.symmetric() ? "   symmetric" : "",
                     editor.unsavedChanges() ? "   unsaved" : "");
         // The same rule the input backend routes keys by (KeyboardRouter).

@@ -44,6 +44,9 @@ private:
     void drawRestoreOffer(Editor& editor, const Autosave& autosave, const Logger& log);
     void drawDisplay(Editor& editor);
     void drawSelection(Editor& editor);
+    // The selection, transforms with typed values, soft edits and
+    // refinement (editor_panel_editing.cpp).
+    void drawEditing(Editor& editor);
     void drawFile(Editor& editor);
     void drawLighting(Editor& editor);
     void drawLegend(const input::InputSystem& input) const;
@@ -52,6 +55,13 @@ private:
     std::array<char, 1024> savePath_{}, loadPath_{};
     glm::vec3 typed_{0.0f};
     std::optional<int> typedFor_;
+    struct Typed {  // the typed transform values
+        glm::vec3 move{0.0f};
+        float degrees = 30.0f;
+        int axis = 0;  // 0: view, 1..3: X, Y, Z
+        float factor = 1.5f;
+        float push = 0.1f;
+    } typedTransform_;
 };
 
 }  // namespace donut::editor

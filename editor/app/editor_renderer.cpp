@@ -50,7 +50,19 @@ void EditorRenderer::draw(const Editor& editor) {
     overlay.selected = editor.selected().value_or(-1);
     overlay.hovered = editor.hovered().value_or(-1);
     overlay.xray = d.xray;
+    overlay_.setMarks(marks(editor));
     overlay_.draw(overlay);
+}
+
+const std::vector<float>& EditorRenderer::marks(const Editor& editor) {
+    MarksKey key{editor.netRevision(), editor.selection(), editor.proportional()};
+    if (marksKey_ && *marksKey_ == key) return marks_;
+    marks_.assign(std::size_t(editor.net().pointCount()), 0.0f);
+    if (editor.proportional().on)
+        for (const WeightedPoint& p : editor.softWeights()) marks_[std::size_t(p.point)] = float(p.weight);
+    for (int p : editor.selection().points()) marks_[std::size_t(p)] = 2.0f;
+    marksKey_ = std::move(key);
+    return marks_;
 }
 
 std::string EditorRenderer::adaptiveDescription() const {

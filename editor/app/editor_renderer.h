@@ -8,7 +8,10 @@
 
 #include "passes/overlay_pass.h"
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace donut::editor {
 
@@ -46,6 +49,10 @@ public:
     int previewLevel() const { return scene_.previewLevel(); }  // 0: N itself is evaluated
 
 private:
+    // The overlay's per-point marks: the selection, and the soft weights
+    // while proportional editing is on (recomputed only when they can change).
+    const std::vector<float>& marks(const Editor& editor);
+
     float adaptivePixels_ = 0.0f;
     bool adaptiveDrawn_ = false;
     SceneRenderer scene_;
@@ -53,6 +60,14 @@ private:
     glm::vec3 background_;
     int evaluations_ = 0;
     int evaluatedLevel_ = 0;
+    struct MarksKey {
+        std::uint64_t netRevision = 0;
+        Selection selection;
+        ProportionalSettings proportional;
+        bool operator==(const MarksKey&) const = default;
+    };
+    std::optional<MarksKey> marksKey_;
+    std::vector<float> marks_;
 };
 
 }  // namespace donut::editor

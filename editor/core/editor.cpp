@@ -34,13 +34,17 @@ void Editor::sayMoved(const Gesture& gesture) {
     // A refusal during the move stays in view: it is why the points stopped.
     const std::string stopped = moveRefusal_.empty() ? "" : "; stopped, " + moveRefusal_;
     moveRefusal_.clear();
-    if (gesture.points().size() == 1) {
+    if (gesture.points().size() == 1) {  // "moved point P to": scripts wait for it
         const int point = gesture.points().front().point;
         const glm::vec3 p = net_.point(point);
-        return say(LogLevel::info, fmt::format("{}d point {} to ({:.3f}, {:.3f}, {:.3f}){}",
-                                               toString(gesture.kind()), point, p.x, p.y, p.z, stopped));
+        return say(LogLevel::info, fmt::format("{} point {} to ({:.3f}, {:.3f}, {:.3f}){}", pastTense(gesture.kind()),
+                                               point, p.x, p.y, p.z, stopped));
     }
-    say(LogLevel::info, fmt::format("{}d {} points{}", toString(gesture.kind()), gesture.points().size(), stopped));
+    const auto soft = std::count_if(gesture.points().begin(), gesture.points().end(),
+                                    [](const WeightedPoint& p) { return p.weight < 1.0; });
+    const std::size_t firm = gesture.points().size() - std::size_t(soft);
+    say(LogLevel::info, fmt::format("{} {} point{}{}{}", pastTense(gesture.kind()), firm, firm == 1 ? "" : "s",
+                                    soft ? fmt::format(" and {} softly", soft) : "", stopped));
 }
 
 std::string Editor::pointsLabel() const {
@@ -254,11 +258,18 @@ void Editor::cyclePivot() {
 }
 
 void Editor::setProportional(const ProportionalSettings& settings) {
-    const bool toggled = settings.on != proportional_.on;
+    if (settings == proportional_) return;
+    ProportionalSettings radiusAlone = proportional_;
+    radiusAlone.radius = settings.radius;
+    const bool onlyRadius = radiusAlone == settings;
     proportional_ = settings;
     proportional_.radius = std::clamp(settings.radius, ProportionalSettings::minRadius, ProportionalSettings::maxRadius);
-    say(LogLevel::info, toggled ? fmt::format("proportional editing {}", settings.on ? "on" : "off")
-                                : fmt::format("proportional radius {:.3g}", proportional_.radius));
+    const std::string message = fmt::format("proportional editing {}: {}, radius {:.3g}, {}", settings.on ? "on" : "off",
+                                            toString(proportional_.falloff), proportional_.radius,
+                                            toString(proportional_.distance));
+    // A radius held on a key changes every frame: the log keeps the rest.
+    if (onlyRadius) status_ = message;
+    else say(LogLevel::info, message);
     if (!gesture_) return;
     gesture_->reweigh(selection_, proportional_);
     advanceGesture(gesture_->transform());

@@ -119,6 +119,7 @@ public:
     void setProportional(const ProportionalSettings& settings);
     void toggleProportional() { setProportional(proportional_.toggled()); }
     void changeProportionalRadius(float steps) { if (steps != 0.0f) setProportional(proportional_.widened(steps)); }
+    void cycleFalloff() { setProportional(proportional_.withNextFalloff()); }
     // The points a transform would move now, with their weights.
     std::vector<WeightedPoint> softWeights() const;
 

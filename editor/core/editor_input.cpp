@@ -68,6 +68,7 @@ void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) 
     editor.changeProportionalRadius(input.state(a::kProportionalRadius).axis);
     if (input.triggered(a::kCyclePivot)) editor.cyclePivot();
     if (input.triggered(a::kToggleProportional)) editor.toggleProportional();
+    if (input.triggered(a::kCycleFalloff)) editor.cycleFalloff();
     if (input.triggered(a::kRefineRows)) editor.refine(RefineDirection::rows);
     if (input.triggered(a::kRefineColumns)) editor.refine(RefineDirection::cols);
 

@@ -21,6 +21,8 @@ const char* toString(Falloff falloff) {
     return "?";
 }
 
+Falloff nextFalloff(Falloff falloff) { return falloff == Falloff::constant ? Falloff::smooth : Falloff(int(falloff) + 1); }
+
 const char* toString(ProportionalDistance distance) {
     return distance == ProportionalDistance::space ? "in space" : "along the net";
 }
@@ -34,6 +36,12 @@ ProportionalSettings ProportionalSettings::toggled() const {
 ProportionalSettings ProportionalSettings::widened(double steps) const {
     ProportionalSettings s = *this;
     s.radius = radius * std::pow(1.1, steps);
+    return s;
+}
+
+ProportionalSettings ProportionalSettings::withNextFalloff() const {
+    ProportionalSettings s = *this;
+    s.falloff = nextFalloff(falloff);
     return s;
 }
 

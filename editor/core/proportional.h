@@ -15,6 +15,7 @@ enum class Falloff { smooth, sphere, root, sharp, linear, constant };
 inline constexpr Falloff allFalloffs[] = {Falloff::smooth, Falloff::sphere, Falloff::root,
                                           Falloff::sharp,  Falloff::linear, Falloff::constant};
 const char* toString(Falloff falloff);
+Falloff nextFalloff(Falloff falloff);  // in the order above, constant -> smooth
 
 // How the distance to the selection is measured: in space (straight lines),
 // or along the net's edges (the shortest path through net neighbours, each
@@ -29,8 +30,10 @@ struct ProportionalSettings {
     ProportionalDistance distance = ProportionalDistance::space;
     static constexpr double minRadius = 1e-3, maxRadius = 1e6;
 
+    bool operator==(const ProportionalSettings&) const = default;
     ProportionalSettings toggled() const;
     ProportionalSettings widened(double steps) const;  // the radius times 1.1 per step
+    ProportionalSettings withNextFalloff() const;
 };
 
 // The weight at `distance` from the selection: 1 at 0, 0 at or beyond `radius`.

@@ -47,6 +47,16 @@ const char* toString(TransformKind kind) {
     return "?";
 }
 
+const char* pastTense(TransformKind kind) {
+    switch (kind) {
+        case TransformKind::move: return "moved";
+        case TransformKind::rotate: return "rotated";
+        case TransformKind::scale: return "scaled";
+        case TransformKind::push: return "pushed";
+    }
+    return "?";
+}
+
 namespace {
 
 // Rodrigues' formula: v turned by `angle` about the unit `axis`.

@@ -26,6 +26,7 @@ glm::dvec3 pivotPoint(const ControlNet& net, const Selection& selection, Pivot p
 
 enum class TransformKind { move, rotate, scale, push };
 const char* toString(TransformKind kind);
+const char* pastTense(TransformKind kind);  // "moved", "rotated", "scaled", "pushed"
 
 struct Transform {
     TransformKind kind = TransformKind::move;

@@ -238,6 +238,21 @@ TEST_CASE("proportional editing through the bindings: O toggles, the radius foll
     d.snap.keyboard.press(key("left_alt"), false);
     d.step();
     CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 5.0)).epsilon(1e-3));
+    // Ctrl+Shift+wheel: a step each; the camera does not zoom meanwhile.
+    const float distance = d.editor.camera().distance();
+    d.snap.keyboard.press(key("left_control"));
+    d.snap.keyboard.press(key("left_shift"));
+    d.step();
+    d.snap.mouse.scroll = {0.0f, -3.0f};
+    d.step();
+    d.snap.mouse.scroll = glm::vec2(0.0f);
+    d.snap.keyboard.press(key("left_control"), false);
+    d.snap.keyboard.press(key("left_shift"), false);
+    d.step();
+    CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 2.0)).epsilon(1e-3));
+    CHECK(d.editor.camera().distance() == distance);
+    d.chordTap("left_shift", "o");  // cycle_falloff
+    CHECK(d.editor.proportional().falloff == Falloff::sphere);
     d.tap("o");
     REQUIRE_FALSE(d.editor.proportional().on);
 }
