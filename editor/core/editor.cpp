@@ -228,8 +228,11 @@ void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
 }
 
 void Editor::holdTransform(TransformKind kind, float amount) {
-    if (grab_ || amount == 0.0f || !beginGesture(kind, toString(kind))) return;
-    advanceGesture(gesture_->plus(kind == TransformKind::rotate ? glm::radians(double(amount)) : double(amount)));
+    if (grab_ || amount == 0.0f) return;
+    const bool starting = !gesture_ || gesture_->kind() != kind;
+    if (!beginGesture(kind, toString(kind))) return;
+    if (advanceGesture(gesture_->plus(kind == TransformKind::rotate ? glm::radians(double(amount)) : double(amount))) && starting)
+        say(LogLevel::info, fmt::format("{} {} (release the keys to finish)", toString(kind), pointsLabel()));
 }
 
 void Editor::endNudge() {
@@ -267,9 +270,13 @@ void Editor::setProportional(const ProportionalSettings& settings) {
     const std::string message = fmt::format("proportional editing {}: {}, radius {:.3g}, {}", settings.on ? "on" : "off",
                                             toString(proportional_.falloff), proportional_.radius,
                                             toString(proportional_.distance));
-    // A radius held on a key changes every frame: the log keeps the rest.
-    if (onlyRadius) status_ = message;
-    else say(LogLevel::info, message);
+    // A radius held on a key changes every frame: the log takes about one
+    // line per wheel step's worth (x1.1) of change.
+    status_ = message;
+    if (!onlyRadius || std::abs(std::log(proportional_.radius / loggedRadius_)) >= 0.99 * std::log(1.1)) {
+        say(LogLevel::info, message);
+        loggedRadius_ = proportional_.radius;
+    }
     if (!gesture_) return;
     gesture_->reweigh(selection_, proportional_);
     advanceGesture(gesture_->transform());

@@ -222,6 +222,7 @@ private:
     std::optional<SelectionBox> box_;
     Pivot pivot_ = Pivot::median;
     ProportionalSettings proportional_;
+    double loggedRadius_ = proportional_.radius;  // the radius the log last gave
     std::optional<double> refineDifference_;
     AxisLock axisLock_ = AxisLock::none;
     std::optional<NetSymmetry> symmetry_;

@@ -8,8 +8,13 @@
 
 #include "engine/control_net.h"
 #include "engine/net_file.h"
+#include "engine/render_config.h"
+
+#include "editor/core/editor.h"
+#include "editor/core/picking.h"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -48,13 +53,13 @@ std::string lastWith(const std::vector<std::string>& log, const std::string& tex
     return "";
 }
 
-Session runScenario(const std::string& scenario) {
+Session runScenario(const std::string& scenario, const std::string& arguments = "") {
     Session s;
     s.dir = donut::test::scratchDir("editor_xdotool_" + scenario);
     saveNet((s.dir / "start.json").string(), ControlNet::defaultDonut());
     const std::string command = "'" DONUT_XVFB_RUN "' -a -s '-screen 0 1280x1024x24' bash '" +
                                 donut::test::sourcePath("tests/editor/xdotool_keys.sh").string() + "' '" DONUT_BINARY
-                                "' '" + s.dir.string() + "' " + scenario + " > '" + (s.dir / "script.txt").string() +
+                                "' '" + s.dir.string() + "' " + scenario + " " + arguments + " > '" + (s.dir / "script.txt").string() +
                                 "' 2>&1";
     INFO(command);
     const int status = std::system(command.c_str());
@@ -129,5 +134,37 @@ TEST_CASE("xdotool: a ctrl+click on the N slider gives the panel the keyboard un
     CHECK(s.count("keyboard: editor") == 1);
     // Back with the editor: Tab selects, Up moves.
     CHECK(s.count("moving point 0") == 1);
+}
+
+TEST_CASE("xdotool: shift-click three points, box-select one more, rotate them held, proportional radius on the wheel, undo") {
+    // Where the points are in the 1024 x 768 window at the start (the
+    // editor's own framing and picking, as test set-up): visible ones clear
+    // of the panel (top left) and the HUD (top right).
+    Logger quiet([](LogLevel, std::string_view) {}, LogLevel::error);
+    editor::EditorSettings settings;
+    settings.viewport = {1024, 768};
+    settings.config = loadRenderConfig(donut::test::sourcePath("config/render.json").string(), quiet);
+    const editor::Editor layout(ControlNet::defaultDonut(), settings, quiet);
+    std::vector<glm::vec2> clear;
+    for (int i = 0; i < 16; ++i) {
+        const glm::vec2 p = editor::projectToScreen(layout.camera(), layout.viewport(), layout.net().point(i))->pixel;
+        const glm::vec2 ndc(2.0f * p.x / 1024.0f - 1.0f, 1.0f - 2.0f * p.y / 768.0f);
+        if (p.x > 380.0f && (p.x < 620.0f || p.y > 260.0f) && p.y < 750.0f && layout.pointUnder(ndc) == i) clear.push_back(p);
+    }
+    REQUIRE(clear.size() >= 4);
+    std::string arguments;
+    for (int k = 0; k < 3; ++k) arguments += fmt::format("{} {} ", int(clear[k].x), int(clear[k].y));
+    arguments += fmt::format("{} {} {} {}", int(clear[3].x) - 8, int(clear[3].y) - 8, int(clear[3].x) + 8, int(clear[3].y) + 8);
+
+    const Session s = runScenario("select", arguments);
+    INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
+    REQUIRE(s.exitCode == 0);
+    CHECK(s.count("3 selected") == 1);
+    CHECK(s.count("box select: 4 selected") == 1);
+    CHECK(s.count("rotated 4 points") == 1);
+    CHECK(s.count("radius 2.66") == 1);
+    CHECK(s.count("undid rotate 4 points") == 1);
+    // Undone: the net saved is the one it opened.
+    CHECK(loadNet((s.dir / "saved.json").string()) == ControlNet::defaultDonut());
 }
 #endif

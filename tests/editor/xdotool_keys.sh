@@ -11,9 +11,14 @@
 #     edit:  Tab, held Up, ctrl+s (-> DIR/first.json), ctrl+z, ctrl+s (-> DIR/second.json)
 #     keys:  three fast ] taps, five fast Tabs, Up held for 1 s
 #     panel: ctrl+click on the panel's N slider (a text field then), ] 4 0 Enter, Tab, held Up
+#     select X1 Y1 X2 Y2 X3 Y3 BX0 BY0 BX1 BY1: shift-click three points (window pixels), a Ctrl
+#            box drag from (BX0, BY0) to (BX1, BY1), R held (rotate), O (proportional on), three
+#            Ctrl+Shift wheel steps (its radius), ctrl+z, ctrl+s
 set -euo pipefail
 
 binary=$1 dir=$2 scenario=$3
+shift 3
+points=("$@")
 log="$dir/log.txt"
 limit_s=60   # per step: far above what a loaded 2-core machine needs
 
@@ -88,6 +93,31 @@ case $scenario in
     xdotool mousemove --sync 1000 740
     xdotool key Tab
     hold_up 1
+    ;;
+  select)
+    for k in 0 2 4; do
+      xdotool mousemove --window "$window" --sync "${points[$k]}" "${points[$((k + 1))]}"
+      xdotool keydown shift click 1 keyup shift
+      wait_for "$((k / 2 + 1)) selected"
+    done
+    xdotool mousemove --window "$window" --sync "${points[6]}" "${points[7]}"
+    xdotool keydown ctrl mousedown 1
+    xdotool mousemove --window "$window" --sync "${points[8]}" "${points[9]}"
+    xdotool mouseup 1 keyup ctrl
+    wait_for "box select"
+    xdotool keydown r
+    wait_for "rotate "
+    sleep 0.3  # the hold duration (an input: 27 degrees at 90 a second)
+    xdotool keyup r
+    wait_for "rotated"
+    xdotool key o
+    wait_for "proportional editing on"
+    xdotool keydown ctrl keydown shift click 4 click 4 click 4 keyup shift keyup ctrl
+    wait_for "radius 2.66"
+    xdotool key ctrl+z
+    wait_for "undid rotate"
+    xdotool key ctrl+s
+    wait_for "saved $dir/saved.json"
     ;;
   *) echo "xdotool_keys: unknown scenario '$scenario'" >&2; exit 2 ;;
 esac
