@@ -74,11 +74,9 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
         } else {
             ImGui::TextUnformatted("no point selected");
         }
-        const ProportionalSettings& soft = editor.proportional();
-        ImGui::Text("%d selected, pivot %s%s", editor.selection().count(), toString(editor.pivot()),
-                    soft.on ? fmt::format(", proportional {} r {:.3g} {}", toString(soft.falloff), soft.radius,
-                                          toString(soft.distance)).c_str()
-                            : "");
+        ImGui::Text("%d selected, pivot %s", editor.selection().count(), toString(editor.pivot()));
+        if (const ProportionalSettings& soft = editor.proportional(); soft.on)
+            ImGui::Text("proportional: %s, radius %.3g, %s", toString(soft.falloff), soft.radius, toString(soft.distance));
         if (const auto difference = editor.lastRefinementDifference())
             ImGui::Text("last refinement: surface moved %.2g of its extent (sampled)", *difference);
         ImGui::Text("axis %s%s%s", toString(editor.axisLock()), editor.symmetric() ? "   symmetric" : "",

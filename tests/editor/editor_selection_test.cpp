@@ -189,3 +189,38 @@ TEST_CASE("a Ctrl box drag selects what picking can see; with x-ray the hidden p
     box("left_alt");
     REQUIRE(d.editor.selection().empty());
 }
+
+TEST_CASE("gamepad: X toggles under the crosshair, RB+X takes the row, B soft editing, RB + right stick rotates") {
+    EditorDriver d;
+    input::GamepadState& pad = d.snap.connectGamepad(0, "Test Pad");
+    const auto press = [&](std::initializer_list<input::GamepadButton> buttons) {
+        for (auto b : buttons) pad.buttons[std::size_t(b)] = true;
+        d.step();
+        for (auto b : buttons) pad.buttons[std::size_t(b)] = false;
+        d.step();
+    };
+    using B = input::GamepadButton;
+    d.run(0.25);
+    press({B::dpad_right});  // point 0, the active one
+    press({B::right_bumper, B::x});  // select_row: 0..3
+    REQUIRE(asSet(d.editor.selection()) == std::set<int>{0, 1, 2, 3});
+    press({B::right_bumper, B::b});  // select_none
+    REQUIRE(d.editor.selection().empty());
+    press({B::right_bumper, B::a});  // select_all
+    REQUIRE(d.editor.selection().count() == 16);
+    press({B::b});  // toggle_proportional
+    REQUIRE(d.editor.proportional().on);
+    const float yaw = d.editor.camera().yawDegrees();
+    // RB held and the right stick pushed: a rotation, not an orbit.
+    pad.buttons[std::size_t(B::right_bumper)] = true;
+    pad.sticks[std::size_t(input::GamepadStick::right)] = {1.0f, 0.0f};
+    d.run(0.5);
+    pad.sticks[std::size_t(input::GamepadStick::right)] = {0.0f, 0.0f};
+    pad.buttons[std::size_t(B::right_bumper)] = false;
+    d.run(0.125);
+    REQUIRE(d.editor.camera().yawDegrees() == yaw);
+    REQUIRE(d.editor.history().undoCount() == 1);
+    REQUIRE(d.editor.net() != ControlNet::defaultDonut());
+    press({B::back});  // undo
+    REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+}
