@@ -7,6 +7,7 @@
 
 #include "engine/control_net.h"
 #include "engine/cpu_evaluator.h"
+#include "engine/image.h"
 #include "engine/net_file.h"
 
 #include <catch2/catch.hpp>
@@ -51,16 +52,34 @@ private:
     std::string text_;
 };
 
-ControlNet replay(const std::string& name, KeyTrace& trace) {
+struct Replayed {
+    ControlNet net;
+    Image screenshot;
+};
+
+Replayed replay(const std::string& name, KeyTrace& trace) {
     const auto dir = donut::test::scratchDir("editor_editing_replay_" + name);
     const std::string net = (dir / "net.json").string(), log = (dir / "log.txt").string();
+    const std::string png = (dir / "screenshot.png").string();
     const std::string command = "'" DONUT_BINARY "' --headless --size 320x240 --replay '" + trace.write(dir / "trace.jsonl") +
                                 "' --replay-step 0.015625 --exit-after-replay --bindings-file '" +
                                 donut::test::sourcePath("tests/editor/editing_bindings.json").string() +
-                                "' --save '" + net + "' > '" + log + "' 2>&1";
+                                "' --save '" + net + "' --screenshot '" + png + "' > '" + log + "' 2>&1";
     INFO(command);
     REQUIRE(std::system(command.c_str()) == 0);
-    return loadNet(net);
+    return {loadNet(net), readPng(png)};
+}
+
+// Pixels near an overlay colour (OverlayDrawParams: the selection's orange
+// 1, 0.6, 0.1; a full soft weight's 1, 0.95, 0.3).
+int pixelsNear(const Image& image, int r, int g, int b) {
+    int count = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.pixel(x, y);
+            count += std::abs(p[0] - r) <= 12 && std::abs(p[1] - g) <= 12 && std::abs(p[2] - b) <= 12;
+        }
+    return count;
 }
 
 void requireNetNear(const ControlNet& actual, const ControlNet& expected) {
@@ -87,7 +106,8 @@ TEST_CASE("replay: select a column and scale it 1.5 about the median, then rotat
     // j: point 2 alone; l: row 0 (0..3); v: lock Z; h held 0.5 s: 30 degrees.
     KeyTrace trace;
     trace.tap("j").tap("j").tap("k").hold("g", 0.5).tap("j").tap("l").tap("v").hold("h", 0.5);
-    const ControlNet net = replay("scale_rotate", trace);
+    const auto [net, picture] = replay("scale_rotate", trace);
+    CHECK(pixelsNear(picture, 255, 153, 26) > 10);  // row 0 stays selected, drawn orange
 
     ControlNet expected = ControlNet::defaultDonut();
     const std::vector<int> column{1, 5, 9, 13}, row{0, 1, 2, 3};
@@ -125,7 +145,8 @@ TEST_CASE("replay: a soft move with each falloff moves the neighbours by the doc
         trace.tap("j").tap("j").tap("j").tap("9").hold("u", 1.0);
         for (int k = 0; k < falloff; ++k) trace.tap("0");
         trace.hold("6", 0.5);
-        const ControlNet net = replay(fmt::format("soft_{}", falloff), trace);
+        const auto [net, picture] = replay(fmt::format("soft_{}", falloff), trace);
+        if (falloff == 5) CHECK(pixelsNear(picture, 255, 242, 77) > 10);  // constant: the soft points at full weight
         const ControlNet start = ControlNet::defaultDonut();
         ControlNet expected = start;
         const double radius = 6.0;
@@ -144,7 +165,10 @@ TEST_CASE("replay: a soft move with each falloff moves the neighbours by the doc
 TEST_CASE("replay: refine rows then columns: 8 x 8 points, the same surface to 1e-5 of the extent") {
     KeyTrace trace;
     trace.tap("f7").tap("f8");
-    const ControlNet net = replay("refine", trace);
+    const auto [net, picture] = replay("refine", trace);
+    // Nothing selected, no soft edit: neither colour anywhere (the gold never takes them).
+    CHECK(pixelsNear(picture, 255, 153, 26) == 0);
+    CHECK(pixelsNear(picture, 255, 242, 77) == 0);
     REQUIRE(net.rows() == 8);
     REQUIRE(net.cols() == 8);
     // Donut-wide parameters (s, t) of the coarse net are (2s, 2t) of the fine one.
