@@ -1,10 +1,13 @@
 #include "editor/core/proportional.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <array>
+#include <map>
 #include <queue>
 
 namespace donut::editor {
@@ -66,14 +69,30 @@ double distance(const ControlNet& net, int a, int b) {
     return glm::length(glm::dvec3(net.point(a)) - glm::dvec3(net.point(b)));
 }
 
-// The distance of every point to the nearest selected one, straight.
-std::vector<double> spaceDistances(const ControlNet& net, const std::vector<int>& selected) {
+// The distance of every point to the nearest selected one, straight, where
+// it is below the radius (else infinity): the selected points are bucketed
+// in cubes of the radius, so each point looks at the 27 cubes around it.
+std::vector<double> spaceDistances(const ControlNet& net, const std::vector<int>& selected, double radius) {
     std::vector<double> result(std::size_t(net.pointCount()), std::numeric_limits<double>::infinity());
-    for (int i = 0; i < net.pointCount(); ++i)
-        for (int s : selected) {
-            result[std::size_t(i)] = std::min(result[std::size_t(i)], distance(net, i, s));
-            if (result[std::size_t(i)] == 0.0) break;
-        }
+    // Cube indices in double: a coordinate of 1e18 over a radius of 1e-3
+    // would overflow any integer (and far out, c + 1 == c just merges cubes).
+    const auto cell = [radius](const glm::vec3& p) { return glm::floor(glm::dvec3(p) / radius); };
+    std::map<std::array<double, 3>, std::vector<int>> cubes;
+    for (int s : selected) {
+        const glm::dvec3 c = cell(net.point(s));
+        cubes[{c.x, c.y, c.z}].push_back(s);
+    }
+    for (int i = 0; i < net.pointCount(); ++i) {
+        const glm::dvec3 c = cell(net.point(i));
+        double& best = result[std::size_t(i)];
+        for (double dx = -1; dx <= 1; ++dx)
+            for (double dy = -1; dy <= 1; ++dy)
+                for (double dz = -1; dz <= 1; ++dz) {
+                    const auto it = cubes.find({c.x + dx, c.y + dy, c.z + dz});
+                    if (it == cubes.end()) continue;
+                    for (int s : it->second) best = std::min(best, distance(net, i, s));
+                }
+    }
     return result;
 }
 
@@ -111,7 +130,7 @@ std::vector<WeightedPoint> proportionalWeights(const ControlNet& net, const Sele
     for (int p : selected) result.push_back({p, 1.0});
     if (!settings.on || selected.empty()) return result;
     const std::vector<double> distances = settings.distance == ProportionalDistance::space
-                                              ? spaceDistances(net, selected)
+                                              ? spaceDistances(net, selected, settings.radius)
                                               : netDistances(net, selected, settings.radius);
     std::vector<WeightedPoint> soft;
     for (int i = 0; i < net.pointCount(); ++i) {

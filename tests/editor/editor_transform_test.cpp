@@ -280,3 +280,21 @@ TEST_CASE("refining in the editor keeps the surface and the selection; undo give
     REQUIRE_THAT(big.editor.status(), Catch::Contains("refine refused"));
     REQUIRE_FALSE(big.editor.history().canUndo());
 }
+
+TEST_CASE("soft weights in space match a brute-force nearest distance on a random net") {
+    const ControlNet net = randomNet(12, 9, 8, 5.0f);
+    Selection s(12, 9);
+    for (int p : {3, 17, 40, 41, 77, 100}) s.toggle(p);
+    for (double radius : {0.5, 2.0, 7.5, 40.0}) {
+        INFO("radius " << radius);
+        const ProportionalSettings settings{true, radius, Falloff::linear, ProportionalDistance::space};
+        std::vector<double> weight(std::size_t(net.pointCount()), 0.0);
+        for (const WeightedPoint& w : proportionalWeights(net, s, settings)) weight[std::size_t(w.point)] = w.weight;
+        for (int i = 0; i < net.pointCount(); ++i) {
+            double nearest = 1e300;
+            for (int p : s.points()) nearest = std::min(nearest, glm::length(glm::dvec3(net.point(i)) - glm::dvec3(net.point(p))));
+            INFO("point " << i);
+            CHECK(weight[std::size_t(i)] == Approx(nearest < radius ? 1.0 - nearest / radius : 0.0).margin(1e-12));
+        }
+    }
+}
