@@ -34,17 +34,7 @@ void Editor::sayMoved(const Gesture& gesture) {
     // A refusal during the move stays in view: it is why the points stopped.
     const std::string stopped = moveRefusal_.empty() ? "" : "; stopped, " + moveRefusal_;
     moveRefusal_.clear();
-    if (gesture.points().size() == 1) {  // "moved point P to": scripts wait for it
-        const int point = gesture.points().front().point;
-        const glm::vec3 p = net_.point(point);
-        return say(LogLevel::info, fmt::format("{} point {} to ({:.3f}, {:.3f}, {:.3f}){}", pastTense(gesture.kind()),
-                                               point, p.x, p.y, p.z, stopped));
-    }
-    const auto soft = std::count_if(gesture.points().begin(), gesture.points().end(),
-                                    [](const WeightedPoint& p) { return p.weight < 1.0; });
-    const std::size_t firm = gesture.points().size() - std::size_t(soft);
-    say(LogLevel::info, fmt::format("{} {} point{}{}{}", pastTense(gesture.kind()), firm, firm == 1 ? "" : "s",
-                                    soft ? fmt::format(" and {} softly", soft) : "", stopped));
+    say(LogLevel::info, gesture.describeResult(net_) + stopped);
 }
 
 std::string Editor::pointsLabel() const {
@@ -215,24 +205,25 @@ void Editor::cancelGrab() {
 }
 
 void Editor::nudge(const glm::vec3& cameraRelative, bool fine) {
-    if (grab_ || selection_.empty() || cameraRelative == glm::vec3(0.0f)) return;
+    if (grab_ || cameraRelative == glm::vec3(0.0f)) return;
     const CameraAxes axes = cameraAxes(camera_);
     glm::vec3 delta = (axes.right * cameraRelative.x + axes.up * cameraRelative.y + axes.forward * cameraRelative.z) *
                       (fine ? settings_.fineFactor : 1.0f);
     if (axisLock_ != AxisLock::none) delta = axisVector(axisLock_) * glm::dot(delta, axisVector(axisLock_));
-    if (delta == glm::vec3(0.0f)) return;
-    const bool starting = !gesture_ || gesture_->kind() != TransformKind::move;
-    if (!beginGesture(TransformKind::move, "nudge")) return;
-    if (advanceGesture(gesture_->plus(glm::dvec3(delta))) && starting)
-        say(LogLevel::info, fmt::format("moving {} (release the keys to finish)", pointsLabel()));
+    if (delta != glm::vec3(0.0f)) holdStep(TransformKind::move, glm::dvec3(delta), 0.0);
 }
 
 void Editor::holdTransform(TransformKind kind, float amount) {
     if (grab_ || amount == 0.0f) return;
+    holdStep(kind, glm::dvec3(0.0), kind == TransformKind::rotate ? glm::radians(double(amount)) : double(amount));
+}
+
+void Editor::holdStep(TransformKind kind, const glm::dvec3& delta, double amount) {
     const bool starting = !gesture_ || gesture_->kind() != kind;
-    if (!beginGesture(kind, toString(kind))) return;
-    if (advanceGesture(gesture_->plus(kind == TransformKind::rotate ? glm::radians(double(amount)) : double(amount))) && starting)
-        say(LogLevel::info, fmt::format("{} {} (release the keys to finish)", toString(kind), pointsLabel()));
+    const bool move = kind == TransformKind::move;
+    if (!beginGesture(kind, move ? "nudge" : toString(kind))) return;
+    if (advanceGesture(move ? gesture_->plus(delta) : gesture_->plus(amount)) && starting)
+        say(LogLevel::info, fmt::format("{} {} (release the keys to finish)", move ? "moving" : toString(kind), pointsLabel()));
 }
 
 void Editor::endNudge() {
@@ -262,14 +253,11 @@ void Editor::cyclePivot() {
 
 void Editor::setProportional(const ProportionalSettings& settings) {
     if (settings == proportional_) return;
-    ProportionalSettings radiusAlone = proportional_;
-    radiusAlone.radius = settings.radius;
-    const bool onlyRadius = radiusAlone == settings;
+    const bool onlyRadius = settings.on == proportional_.on && settings.falloff == proportional_.falloff &&
+                            settings.distance == proportional_.distance;
     proportional_ = settings;
     proportional_.radius = std::clamp(settings.radius, ProportionalSettings::minRadius, ProportionalSettings::maxRadius);
-    const std::string message = fmt::format("proportional editing {}: {}, radius {:.3g}, {}", settings.on ? "on" : "off",
-                                            toString(proportional_.falloff), proportional_.radius,
-                                            toString(proportional_.distance));
+    const std::string message = describe(proportional_);
     // A radius held on a key changes every frame: the log takes about one
     // line per wheel step's worth (x1.1) of change.
     status_ = message;

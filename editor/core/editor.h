@@ -191,6 +191,8 @@ private:
     // The net for `transform`; false (a message, the net as it was) when refused.
     bool advanceGesture(const Transform& transform);
     void finishGesture();
+    // One step of a held gesture (a move's delta, or the others' amount).
+    void holdStep(TransformKind kind, const glm::dvec3& delta, double amount);
     // A whole gesture in one step (typed values): one undo step.
     bool runGesture(Gesture gesture, const Transform& transform);
     std::string pointsLabel() const;  // "point 3" or "5 points"

@@ -1,5 +1,9 @@
 #include "editor/core/gesture.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+
 namespace donut::editor {
 
 Gesture::Gesture(ControlNet before, const Selection& selection, const ProportionalSettings& proportional,
@@ -32,6 +36,18 @@ Transform Gesture::plus(double amount) const {
 
 ControlNet Gesture::apply(const Transform& transform, const NetSymmetry* symmetry) const {
     return applyTransform(before_, points_, transform, normals_, symmetry);
+}
+
+std::string Gesture::describeResult(const ControlNet& now) const {
+    if (points_.size() == 1) {
+        const glm::vec3 p = now.point(points_.front().point);
+        return fmt::format("{} point {} to ({:.3f}, {:.3f}, {:.3f})", pastTense(kind()), points_.front().point, p.x, p.y, p.z);
+    }
+    const auto soft = std::size_t(
+        std::count_if(points_.begin(), points_.end(), [](const WeightedPoint& p) { return p.weight < 1.0; }));
+    const std::size_t firm = points_.size() - soft;
+    return fmt::format("{} {} point{}{}", pastTense(kind()), firm, firm == 1 ? "" : "s",
+                       soft ? fmt::format(" and {} softly", soft) : "");
 }
 
 void Gesture::accept(const Transform& transform) {

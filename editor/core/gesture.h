@@ -36,6 +36,9 @@ public:
     ControlNet apply(const Transform& transform, const NetSymmetry* symmetry) const;
     // `transform` is now the gesture's (its net was taken).
     void accept(const Transform& transform);
+    // What it did, for the log: "moved point 2 to (x, y, z)" (scripts wait
+    // for that line), or "rotated 4 points and 3 softly"; `now`: the net after it.
+    std::string describeResult(const ControlNet& now) const;
     // New weights for a changed proportional radius or falloff.
     void reweigh(const Selection& selection, const ProportionalSettings& proportional);
 

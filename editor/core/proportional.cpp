@@ -1,5 +1,6 @@
 #include "editor/core/proportional.h"
 
+#include <fmt/format.h>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -46,6 +47,11 @@ ProportionalSettings ProportionalSettings::withNextFalloff() const {
     ProportionalSettings s = *this;
     s.falloff = nextFalloff(falloff);
     return s;
+}
+
+std::string describe(const ProportionalSettings& s) {
+    return fmt::format("proportional editing {}: {}, radius {:.3g}, {}", s.on ? "on" : "off", toString(s.falloff), s.radius,
+                       toString(s.distance));
 }
 
 double falloffWeight(Falloff falloff, double distance, double radius) {

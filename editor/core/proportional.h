@@ -7,6 +7,7 @@
 
 #include "engine/control_net.h"
 
+#include <string>
 #include <vector>
 
 namespace donut::editor {
@@ -35,6 +36,9 @@ struct ProportionalSettings {
     ProportionalSettings widened(double steps) const;  // the radius times 1.1 per step
     ProportionalSettings withNextFalloff() const;
 };
+
+// "proportional editing on: smooth, radius 2, in space".
+std::string describe(const ProportionalSettings& settings);
 
 // The weight at `distance` from the selection: 1 at 0, 0 at or beyond `radius`.
 double falloffWeight(Falloff falloff, double distance, double radius);
