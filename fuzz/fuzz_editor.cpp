@@ -49,8 +49,29 @@ glm::vec2 screen(fuzz::ByteReader& in) {
     return far >= 240 ? glm::vec2(x, y) * float(far - 239) * 1e6f : glm::vec2(x, y) * 1.2f;
 }
 
+// The selection, transforms, soft edits and refinement (issue 21).
+void actOnSelection(Editor& e, fuzz::ByteReader& in) {
+    switch (in.byte() % 10) {
+        case 0: e.toggleAt(screen(in)); break;
+        case 1: e.changeSelection(SelectionCommand(in.range(0, 6))); break;
+        case 2: e.beginBox(screen(in)); e.boxTo(screen(in)); e.finishBox(in.byte() % 2 == 0); break;
+        case 3: e.holdTransform(TransformKind(in.range(0, 3)), in.coordinate(false)); break;
+        case 4: e.transformSelection(TransformKind(in.range(0, 3)), in.point(false), in.coordinate(false)); break;
+        case 5: e.cyclePivot(); break;
+        case 6: e.toggleProportional(); break;
+        case 7: e.changeProportionalRadius(in.coordinate(false)); break;
+        case 8: e.cycleFalloff(); break;
+        default:
+            // Refinement multiplies the net; keep the fuzzed nets small.
+            if (e.net().pointCount() <= 1024) e.refine(in.byte() % 2 ? RefineDirection::rows : RefineDirection::cols);
+            break;
+    }
+}
+
 void act(Editor& e, fuzz::ByteReader& in) {
-    switch (in.byte() % 22) {
+    switch (in.byte() % 24) {
+        case 22:
+        case 23: actOnSelection(e, in); break;
         case 0: e.pickAt(screen(in)); break;
         case 1: e.beginGrab(screen(in)); break;
         case 2:
@@ -84,6 +105,10 @@ void checkState(const Editor& e) {
     fuzz::require(h.bytes() <= h.maxBytes(), "history bytes bounded");
     fuzz::require(e.level() >= Editor::minLevel && e.level() <= e.maxLevel(), "level in range");
     fuzz::require(std::isfinite(e.camera().distance()) && std::isfinite(e.camera().eye().x), "camera finite");
+    const Selection& s = e.selection();
+    fuzz::require(s.rows() == net.rows() && s.cols() == net.cols(), "the selection fits the net");
+    fuzz::require(!s.active() || s.contains(*s.active()), "the active point is selected");
+    fuzz::require(std::isfinite(e.proportional().radius) && e.proportional().radius > 0.0, "radius finite");
 }
 
 }  // namespace

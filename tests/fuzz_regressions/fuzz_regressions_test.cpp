@@ -16,6 +16,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
+#include <vector>
+
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -108,6 +111,18 @@ TEST_CASE("fuzz regressions: editing sequences keep fuzz_editor's invariants", "
     replayAll("editor", [](std::string_view bytes, const std::string&) {
         fuzzEditorInput(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     });
+}
+
+TEST_CASE("fuzz regressions: pseudo-random editing sequences with selections, transforms and refinement", "[fuzz]") {
+    // Random bytes, a quarter of them 22 or 23: where act() reads one as its
+    // command it takes the issue-21 ones (selections, transforms, soft
+    // edits, refinement). The invariants abort on failure.
+    std::mt19937 random(21);
+    for (int run = 0; run < 40; ++run) {
+        std::vector<std::uint8_t> bytes(600);
+        for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = std::uint8_t(k % 4 == 1 ? 22 + random() % 2 : random());
+        fuzzEditorInput(bytes.data(), bytes.size());
+    }
 }
 #endif
 
