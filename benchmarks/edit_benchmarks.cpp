@@ -4,10 +4,14 @@
 #include "bench_session.h"
 #include "passes/evaluate_pass.h"
 
+#include "editor/core/transform.h"
+
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <vector>
 #include <map>
 #include <memory>
 #include <random>
@@ -100,6 +104,40 @@ void benchEditOnePoint(benchmark::State& state, int side, int level) {
     if (timed > 0) state.counters["speedup_vs_full_pass"] = full * iterations / timed;
 }
 
+// A held move of a k x k block of the net (the editor's gesture: the net
+// recomputed from the gesture's start, editor/core/transform.h), then
+// EvaluatePass::evaluate + glFinish. More than the partial path's 64 moved
+// points is a full pass.
+void benchEditSelection(benchmark::State& state, int side, int points, int level) {
+    EvaluatePass& pass = editPass();
+    const ControlNet before = benchmarkNet(side, side);
+    const int k = int(std::lround(std::sqrt(double(points))));
+    std::vector<editor::WeightedPoint> block;
+    for (int r = 0; r < k; ++r)
+        for (int c = 0; c < k; ++c) block.push_back({r * side + c, 1.0});
+    editor::Transform move{editor::TransformKind::move, glm::dvec3(0.01, -0.01, 0.01), glm::dvec3(0.0), 0.0};
+    editAndFinish(pass, before, level);
+    const double full = fullPassSeconds(pass, pass.grid());
+    double timed = 0.0, cpu = 0.0;
+    std::int64_t patches = 0;
+    for (auto _ : state) {
+        move.amount += 1.0;
+        const auto start = std::chrono::steady_clock::now();
+        const ControlNet net = editor::applyTransform(before, block, move, {}, nullptr);
+        cpu += secondsSince(start);
+        editAndFinish(pass, net, level);
+        const double s = secondsSince(start);
+        state.SetIterationTime(s);
+        timed += s;
+        patches += pass.lastDispatchedPatches();
+    }
+    const double iterations = double(state.iterations());
+    state.counters["patches_evaluated"] = double(patches) / iterations;
+    state.counters["transform_ms"] = 1e3 * cpu / iterations;
+    state.counters["full_pass_ms"] = 1e3 * full;
+    if (timed > 0) state.counters["speedup_vs_full_pass"] = full * iterations / timed;
+}
+
 }  // namespace
 
 void registerEditBenchmarks(std::span<const int> levels, std::span<const int> netSides) {
@@ -111,6 +149,17 @@ void registerEditBenchmarks(std::span<const int> levels, std::span<const int> ne
                                              [=](benchmark::State& state) { benchEditOnePoint(state, side, level); })
                     ->UseManualTime()
                     ->Unit(benchmark::kMillisecond);
+    // The issue's scale: a 64 x 64 net at N = 33, selections of 16, 256 and 4096 points.
+    if (checkTessellationLevel(33, 64, 64, session().limits).empty())
+        for (int points : {16, 256, 4096})
+            benchmark::RegisterBenchmark(fmt::format("edit/selection/patches:4096/points:{}/N:33", points).c_str(),
+                                         [=](benchmark::State& state) { benchEditSelection(state, 64, points, 33); })
+                ->UseManualTime()
+                ->Unit(benchmark::kMillisecond);
+    benchmark::AddCustomContext(
+        "edit_selection", "edit/selection/*: a held move of a square block of P points, each step the net recomputed "
+                          "from the gesture's start (editor::applyTransform; transform_ms) then EvaluatePass::evaluate "
+                          "+ glFinish: the partial path takes at most 64 moved points, more is a full pass");
     benchmark::AddCustomContext(
         "edit", "edit/one_point/*: one control point of a pseudo-random walk over the net moved, then "
                 "EvaluatePass::evaluate (find the moved point, upload it, re-evaluate the patches using it) + "
