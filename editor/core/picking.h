@@ -60,7 +60,7 @@ std::vector<int> pointsInRect(const ControlNet& net, const OrbitCamera& camera, 
 
 // A box being drawn for selection: anchored in the scene where it began
 // (the plane through the camera's target facing it), so a gamepad's fixed
-// crosshair spans a box as the view turns, to the pointer now.
+// crosshair spans a box as the view moves, to the pointer now.
 struct SelectionBox {
     glm::dvec3 anchor{0.0};
     glm::vec2 now{0.0f};  // normalised device coordinates

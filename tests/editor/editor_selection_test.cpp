@@ -224,3 +224,37 @@ TEST_CASE("gamepad: X toggles under the crosshair, RB+X takes the row, B soft ed
     press({B::back});  // undo
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
 }
+
+TEST_CASE("gamepad: LB+A held spans a box from where the crosshair was in the scene to where it is after a pan") {
+    EditorDriver d;
+    d.editor.display().xray = true;  // every point inside counts
+    input::GamepadState& pad = d.snap.connectGamepad(0, "Test Pad");
+    d.run(0.25);
+    // The crosshair is the view's centre: its ray meets the plane through
+    // the camera's target right at the target, the box's anchor.
+    const glm::vec3 anchor = d.editor.camera().target();
+    pad.buttons[std::size_t(input::GamepadButton::left_bumper)] = true;
+    pad.buttons[std::size_t(input::GamepadButton::a)] = true;
+    pad.sticks[std::size_t(input::GamepadStick::right)] = {0.8f, 0.6f};  // LB + right stick: pan
+    d.run(0.5);
+    pad.sticks[std::size_t(input::GamepadStick::right)] = {0.0f, 0.0f};
+    d.step();
+    REQUIRE(d.editor.boxRect().has_value());
+    const OrbitCamera& camera = d.editor.camera();
+    REQUIRE(glm::length(camera.target() - anchor) > 1.0f);  // the view moved
+    const glm::mat4 view = camera.view(), projection = camera.projection(800.0f / 600.0f);
+    const glm::vec3 a = glm::project(anchor, view, projection, glm::vec4(0, 0, 800, 600));
+    const glm::vec2 lo(std::min(a.x, 400.0f), std::min(a.y, 300.0f)), hi(std::max(a.x, 400.0f), std::max(a.y, 300.0f));
+    std::set<int> inside;
+    for (int i = 0; i < 16; ++i) {
+        const glm::vec3 w = glm::project(d.editor.net().point(i), view, projection, glm::vec4(0, 0, 800, 600));
+        if (w.x >= lo.x && w.x <= hi.x && w.y >= lo.y && w.y <= hi.y) inside.insert(i);
+    }
+    pad.buttons[std::size_t(input::GamepadButton::a)] = false;
+    d.step();
+    pad.buttons[std::size_t(input::GamepadButton::left_bumper)] = false;
+    d.step();
+    REQUIRE_FALSE(d.editor.boxRect().has_value());
+    REQUIRE(!inside.empty());
+    REQUIRE(asSet(d.editor.selection()) == inside);
+}
