@@ -75,6 +75,29 @@ double fullPassSeconds(EvaluatePass& pass, const SurfaceGrid& grid) {
            });
 }
 
+// Each iteration: `next()` (untimed) gives the edited net, then its
+// evaluation is timed. Sets patches_evaluated, full_pass_ms and
+// speedup_vs_full_pass; returns the patches evaluated per edit.
+template <class NextNet>
+double timeEdits(benchmark::State& state, EvaluatePass& pass, int level, double fullSeconds, NextNet&& next) {
+    double timed = 0.0;
+    std::int64_t patches = 0;
+    for (auto _ : state) {
+        const ControlNet& net = next();
+        const auto start = std::chrono::steady_clock::now();
+        editAndFinish(pass, net, level);
+        const double s = secondsSince(start);
+        state.SetIterationTime(s);
+        timed += s;
+        patches += pass.lastDispatchedPatches();
+    }
+    const double iterations = double(state.iterations());
+    state.counters["patches_evaluated"] = double(patches) / iterations;
+    state.counters["full_pass_ms"] = 1e3 * fullSeconds;
+    if (timed > 0) state.counters["speedup_vs_full_pass"] = fullSeconds * iterations / timed;
+    return double(patches) / iterations;
+}
+
 void benchEditOnePoint(benchmark::State& state, int side, int level) {
     EvaluatePass& pass = editPass();
     PointWalk walk(benchmarkNet(side, side));
@@ -85,29 +108,15 @@ void benchEditOnePoint(benchmark::State& state, int side, int level) {
     }
     const double full = fullPassSeconds(pass, pass.grid());
     editAndFinish(pass, walk.next(), level);  // untimed: the full passes above leave the partial path cold
-    double timed = 0.0;
-    std::int64_t patches = 0;
-    for (auto _ : state) {
-        const ControlNet& net = walk.next();
-        const auto start = std::chrono::steady_clock::now();
-        editAndFinish(pass, net, level);
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-        patches += pass.lastDispatchedPatches();
-    }
-    const double iterations = double(state.iterations());
+    const double patches = timeEdits(state, pass, level, full, [&walk]() -> const ControlNet& { return walk.next(); });
     const auto span = double(pass.grid().span());
-    state.counters["patches_evaluated"] = double(patches) / iterations;
-    state.counters["vertices"] = double(patches) / iterations * span * span;
-    state.counters["full_pass_ms"] = 1e3 * full;
-    if (timed > 0) state.counters["speedup_vs_full_pass"] = full * iterations / timed;
+    state.counters["vertices"] = patches * span * span;
 }
 
 // A held move of a k x k block of the net (the editor's gesture: the net
-// recomputed from the gesture's start, editor/core/transform.h), then
-// EvaluatePass::evaluate + glFinish. More than the partial path's 64 moved
-// points is a full pass.
+// recomputed from the gesture's start, editor/core/transform.h; its own time
+// is transform_ms), then EvaluatePass::evaluate + glFinish, timed. More than
+// the partial path's 64 moved points is a full pass.
 void benchEditSelection(benchmark::State& state, int side, int points, int level) {
     EvaluatePass& pass = editPass();
     const ControlNet before = benchmarkNet(side, side);
@@ -118,24 +127,16 @@ void benchEditSelection(benchmark::State& state, int side, int points, int level
     editor::Transform move{editor::TransformKind::move, glm::dvec3(0.01, -0.01, 0.01), glm::dvec3(0.0), 0.0};
     editAndFinish(pass, before, level);
     const double full = fullPassSeconds(pass, pass.grid());
-    double timed = 0.0, cpu = 0.0;
-    std::int64_t patches = 0;
-    for (auto _ : state) {
+    double cpu = 0.0;
+    ControlNet net = before;
+    timeEdits(state, pass, level, full, [&]() -> const ControlNet& {
         move.amount += 1.0;
         const auto start = std::chrono::steady_clock::now();
-        const ControlNet net = editor::applyTransform(before, block, move, {}, nullptr);
+        net = editor::applyTransform(before, block, move, {}, nullptr);
         cpu += secondsSince(start);
-        editAndFinish(pass, net, level);
-        const double s = secondsSince(start);
-        state.SetIterationTime(s);
-        timed += s;
-        patches += pass.lastDispatchedPatches();
-    }
-    const double iterations = double(state.iterations());
-    state.counters["patches_evaluated"] = double(patches) / iterations;
-    state.counters["transform_ms"] = 1e3 * cpu / iterations;
-    state.counters["full_pass_ms"] = 1e3 * full;
-    if (timed > 0) state.counters["speedup_vs_full_pass"] = full * iterations / timed;
+        return net;
+    });
+    state.counters["transform_ms"] = 1e3 * cpu / double(state.iterations());
 }
 
 }  // namespace
