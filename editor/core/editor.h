@@ -80,7 +80,7 @@ public:
     void toggleAt(glm::vec2 screen);
     void changeSelection(SelectionCommand command);
     // Box selection: from where it began (anchored in the scene, so a gamepad
-    // crosshair spans a box as the view turns) to the pointer; the points
+    // crosshair spans a box as the view moves) to the pointer; the points
     // inside that picking could see join, or leave with `remove`.
     void beginBox(glm::vec2 screen);
     void boxTo(glm::vec2 screen) { if (box_) box_->now = screen; }
