@@ -4,7 +4,8 @@
 # donut_editor_app is the window / headless loop with the overlay and ImGui.
 add_library(donut_editor STATIC
   core/autosave.cpp core/display_settings.cpp core/edit_history.cpp core/editor.cpp core/editor_input.cpp
-  core/frame_stats.cpp core/picking.cpp core/symmetry.cpp)
+  core/frame_stats.cpp core/picking.cpp core/symmetry.cpp core/selection.cpp core/proportional.cpp core/transform.cpp
+  core/gesture.cpp core/view_geometry.cpp)
 target_include_directories(donut_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_editor PUBLIC donut_engine donut_input PRIVATE fmt::fmt donut_warnings)
 
@@ -20,5 +21,5 @@ target_link_libraries(donut_imgui INTERFACE PkgConfig::IMGUI glfw ${CMAKE_DL_LIB
 # SYSTEM: warnings in ImGui's headers are not ours.
 target_include_directories(donut_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIRS})
 
-add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_renderer.cpp app/editor_session.cpp app/ui_layer.cpp)
+add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_panel_editing.cpp app/editor_renderer.cpp app/editor_session.cpp app/ui_layer.cpp)
 target_link_libraries(donut_editor_app PUBLIC donut_editor donut_scene donut_input_glfw PRIVATE donut_imgui fmt::fmt donut_warnings)
