@@ -19,6 +19,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <random>
+#include <map>
 #include <set>
 #include <string>
 #include <sys/wait.h>
@@ -31,7 +32,11 @@ using namespace donut;
 namespace {
 
 // No key or button that raises N (its frames would get slow) or writes a
-// screenshot; everything else, saves included, is fair game.
+// screenshot, and never both bumpers down at once on the pads together
+// (LB+RB+X / Y refine the net: each doubles its points, and a soak of
+// refined nets measures picking on big nets, not robustness; fuzz_editor and
+// the refinement tests cover refining). Everything else, saves included, is
+// fair game.
 const std::vector<std::string> keys = {"left", "right", "up", "down", "page_up", "page_down", "tab", "left_shift",
                                        "left_control", "space", "x", "y", "z", "m", "b", "w", "n", "home", "f",
                                        "minus", "equal", "escape", "r", "s", "left_bracket", "kp_subtract", "q"};
@@ -60,6 +65,23 @@ private:
         return out;
     }
     const std::string& extreme() { return extremes[below(extremes.size())]; }
+    // Up to 2 buttons of pad `id`; a bumper only while no pad holds the other one.
+    std::string padButtons(int id) {
+        std::set<std::string> chosen;
+        for (std::size_t k = below(3); k > 0; --k) chosen.insert(buttons[below(buttons.size())]);
+        const auto heldElsewhere = [&](const std::string& b) {
+            for (const auto& [pad, held] : held_)
+                if (pad != id && held.count(b)) return true;
+            return false;
+        };
+        if (chosen.count("left_bumper") && (chosen.count("right_bumper") || heldElsewhere("right_bumper")))
+            chosen.erase("left_bumper");
+        if (chosen.count("right_bumper") && heldElsewhere("left_bumper")) chosen.erase("right_bumper");
+        held_[id] = chosen;
+        std::string out;
+        for (const auto& name : chosen) out += fmt::format("{}\"{}\"", out.empty() ? "" : ", ", name);
+        return out;
+    }
     // A coordinate on the 16 x 16 window, or far off it.
     std::string pixel() { return below(4) == 0 ? extreme() : std::to_string(int(below(40)) - 12); }
 
@@ -75,15 +97,17 @@ private:
             const bool connect = !connected_.count(id);
             if (connect) connected_.insert(id);
             else connected_.erase(id);
+            held_.erase(id);
             return connect ? fmt::format(R"({{"t": {}, "device": "gamepad", "id": {}, "event": "connect", "name": "Soak Pad"}})", t, id)
                            : fmt::format(R"({{"t": {}, "device": "gamepad", "id": {}, "event": "disconnect"}})", t, id);
         }
         return fmt::format(R"({{"t": {}, "device": "gamepad", "id": {}, "buttons": [{}], "left_stick": [{}, {}], "right_stick": [{}, {}], "triggers": [{}, {}]}})",
-                           t, id, someOf(buttons, 2), extreme(), extreme(), extreme(), extreme(), extreme(), extreme());
+                           t, id, padButtons(id), extreme(), extreme(), extreme(), extreme(), extreme(), extreme());
     }
 
     std::mt19937 rng_;
     std::set<int> connected_;
+    std::map<int, std::set<std::string>> held_;  // each pad's buttons in its last state
 };
 
 struct SoakRun {
