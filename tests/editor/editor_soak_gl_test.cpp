@@ -149,8 +149,8 @@ TEST_CASE("soak: a long random replay of keys, mouse and gamepads ends cleanly, 
     CHECK(checkNet(net.rows(), net.cols(), net.points()).empty());
     // Flat: after the first quarter (the trace is read whole at the start,
     // the first frames compile the shaders), the peak does not grow. Not
-    // judged under ASan, where resident memory rises through the run
-    // (docs/hardening.md, Soak: open).
+    // judged under ASan, whose allocator grows around its quarantine while
+    // the live heap stays flat (docs/hardening.md, Soak).
 #if defined(__SANITIZE_ADDRESS__)
     constexpr bool judgeMemory = false;
 #else
