@@ -115,8 +115,8 @@ void benchEditOnePoint(benchmark::State& state, int side, int level) {
 
 // A held move of a k x k block of the net (the editor's gesture: the net
 // recomputed from the gesture's start, editor/core/transform.h; its own time
-// is transform_ms), then EvaluatePass::evaluate + glFinish, timed. More than
-// the partial path's 64 moved points is a full pass.
+// is transform_ms), then EvaluatePass::evaluate + glFinish, timed: the
+// patches using the block, 19 x 19 for 256 points, the whole net for 4096.
 void benchEditSelection(benchmark::State& state, int side, int points, int level) {
     EvaluatePass& pass = editPass();
     const ControlNet before = benchmarkNet(side, side);
@@ -160,7 +160,8 @@ void registerEditBenchmarks(std::span<const int> levels, std::span<const int> ne
     benchmark::AddCustomContext(
         "edit_selection", "edit/selection/*: a held move of a square block of P points, each step the net recomputed "
                           "from the gesture's start (editor::applyTransform; transform_ms) then EvaluatePass::evaluate "
-                          "+ glFinish: the partial path takes at most 64 moved points, more is a full pass");
+                          "+ glFinish: the runs of patches that use the moved points, the whole net when they cover "
+                          "three quarters of it");
     benchmark::AddCustomContext(
         "edit", "edit/one_point/*: one control point of a pseudo-random walk over the net moved, then "
                 "EvaluatePass::evaluate (find the moved point, upload it, re-evaluate the patches using it) + "

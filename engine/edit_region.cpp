@@ -1,7 +1,5 @@
 #include "edit_region.h"
 
-#include <algorithm>
-
 namespace donut {
 
 std::vector<int> movedPoints(const ControlNet& before, const ControlNet& after, std::size_t limit) {
@@ -29,57 +27,43 @@ std::vector<char> patchMask(int rows, int cols, const std::vector<int>& points) 
     return used;
 }
 
-// The runs [first, end) of used patches along row r.
-std::vector<std::pair<int, int>> rowRuns(const std::vector<char>& used, int r, int cols) {
-    std::vector<std::pair<int, int>> runs;
-    const char* row = used.data() + std::size_t(r) * std::size_t(cols);
-    for (int c = 0; c < cols;) {
-        if (!row[c]) {
-            ++c;
-            continue;
+}  // namespace
+
+std::vector<PatchRun> patchRunsUsing(int rows, int cols, const std::vector<int>& points) {
+    const std::vector<char> used = patchMask(rows, cols, points);
+    std::vector<PatchRun> runs;
+    for (int r = 0; r < rows; ++r) {
+        const char* row = used.data() + std::size_t(r) * std::size_t(cols);
+        for (int c = 0; c < cols;) {
+            if (!row[c]) {
+                ++c;
+                continue;
+            }
+            const int first = c;
+            while (c < cols && row[c]) ++c;
+            runs.push_back({r, first, c});
         }
-        const int first = c;
-        while (c < cols && row[c]) ++c;
-        runs.emplace_back(first, c);
     }
     return runs;
 }
 
-}  // namespace
-
-std::vector<PatchRect> patchesUsing(int rows, int cols, const std::vector<int>& points) {
-    const std::vector<char> used = patchMask(rows, cols, points);
-    // Each run of a row extends the rectangle of the same run in the row
-    // above, or starts a new one: the 4 x 4 blocks of one point give one
-    // rectangle, or up to 4 where they wrap over the seams.
-    std::vector<PatchRect> done, open;
-    for (int r = 0; r < rows; ++r) {
-        std::vector<PatchRect> next;
-        for (const auto& run : rowRuns(used, r, cols)) {
-            // Named copies: clang 14 (the fuzz build) cannot capture structured bindings.
-            const int first = run.first, end = run.second;
-            auto above = std::find_if(open.begin(), open.end(),
-                                      [&](const PatchRect& o) { return o.col == first && o.cols == end - first; });
-            if (above != open.end()) {
-                ++above->rows;
-                next.push_back(*above);
-                open.erase(above);
-            } else {
-                next.push_back({r, first, 1, end - first});
-            }
-        }
-        done.insert(done.end(), open.begin(), open.end());
-        open = std::move(next);
-    }
-    done.insert(done.end(), open.begin(), open.end());
-    std::sort(done.begin(), done.end(),
-              [](const PatchRect& a, const PatchRect& b) { return a.row != b.row ? a.row < b.row : a.col < b.col; });
-    return done;
+std::vector<PatchRun> allPatchRuns(int rows, int cols) {
+    std::vector<PatchRun> runs;
+    for (int r = 0; r < rows; ++r) runs.push_back({r, 0, cols});
+    return runs;
 }
 
-int patchCount(const std::vector<PatchRect>& rects) {
+std::vector<PatchRun> patchRunsToEvaluate(int rows, int cols, const std::vector<int>& points) {
+    std::vector<PatchRun> runs = patchRunsUsing(rows, cols, points);
+    // "Most": three quarters. Past that the runs' gaps save less than their
+    // extra window columns and workgroups cost (evaluate.comp).
+    if (4 * patchCount(runs) > 3 * rows * cols) return allPatchRuns(rows, cols);
+    return runs;
+}
+
+int patchCount(const std::vector<PatchRun>& runs) {
     int count = 0;
-    for (const PatchRect& rect : rects) count += rect.patchCount();
+    for (const PatchRun& run : runs) count += run.patchCount();
     return count;
 }
 

@@ -10,15 +10,14 @@
 
 namespace donut {
 
-// Patches [row, row + rows) x [col, col + cols); never wraps past the net's last row or column.
-struct PatchRect {
+// Patches [firstCol, endCol) of patch row `row`; never wraps past the net's last column.
+struct PatchRun {
     int row = 0;
-    int col = 0;
-    int rows = 0;
-    int cols = 0;
+    int firstCol = 0;
+    int endCol = 0;
 
-    int patchCount() const { return rows * cols; }
-    bool operator==(const PatchRect&) const = default;
+    int patchCount() const { return endCol - firstCol; }
+    bool operator==(const PatchRun&) const = default;
 };
 
 // The indices of the points where `before` and `after` (the same size)
@@ -26,11 +25,19 @@ struct PatchRect {
 // at most `limit` learns cheaply that there were more.
 std::vector<int> movedPoints(const ControlNet& before, const ControlNet& after, std::size_t limit);
 
-// Rectangles that together cover every patch of a rows x cols net using any
-// of `points` (point indices r * cols + c) exactly once: no two overlap,
-// none wraps. Ordered by first row, then first column.
-std::vector<PatchRect> patchesUsing(int rows, int cols, const std::vector<int>& points);
+// The maximal runs of patches of a rows x cols net that use any of `points`
+// (point indices r * cols + c), any number of them: every such patch in
+// exactly one run, no other. Ordered by row, then column.
+std::vector<PatchRun> patchRunsUsing(int rows, int cols, const std::vector<int>& points);
 
-int patchCount(const std::vector<PatchRect>& rects);
+// One run per patch row, the whole net.
+std::vector<PatchRun> allPatchRuns(int rows, int cols);
+
+// What to re-evaluate after moving `points`: their runs, or the whole net
+// when they cover most of it (whole rows then cost about the same, with
+// fewer and longer runs).
+std::vector<PatchRun> patchRunsToEvaluate(int rows, int cols, const std::vector<int>& points);
+
+int patchCount(const std::vector<PatchRun>& runs);
 
 }  // namespace donut

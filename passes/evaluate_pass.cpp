@@ -35,9 +35,10 @@ GLuint groupsFor(std::int64_t invocations, std::int64_t groupSize) {
 
 namespace {
 
-gl::Program buildProgram(const EvaluatePassDesc& desc, int rowGroupSize, int capacity) {
+gl::Program buildProgram(const EvaluatePassDesc& desc, int rowGroupSize, int capacity, int runCapacity) {
     const std::string defines =
-        fmt::format("#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}", rowGroupSize, capacity);
+        fmt::format("#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}\n#define EVALUATE_RUN_CAPACITY {}",
+                    rowGroupSize, capacity, runCapacity);
     return gl::Program(
         gl::ProgramDesc{"evaluate: evaluate.comp", desc.shaderDir, {{GL_COMPUTE_SHADER, "evaluate.comp", defines}}});
 }
@@ -49,8 +50,11 @@ EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
       partialUpdates_(desc.partialUpdates),
       targetWorkgroups_(desc.targetWorkgroups > 0 ? desc.targetWorkgroups : evaluateTuning().targetWorkgroups),
       uniformCapacity_(std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)))),
-      uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))) {
-    program_ = buildProgram(desc, rowGroupSize_, uniformCapacity_);
+      uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))),
+      // A band of R patch rows of C columns has at most R (C + 1) / 2 runs,
+      // and R (C + 3) < the point capacity (bandLayout): half of it always holds them.
+      runCapacity_(uniformCapacity_ / 2) {
+    program_ = buildProgram(desc, rowGroupSize_, uniformCapacity_, runCapacity_);
     limits_ = queryGpuLimits(desc.memoryBudgetBytes);
 }
 
@@ -87,15 +91,17 @@ std::optional<EvaluatePass::PartialEdit> EvaluatePass::partialEdit(const Control
         uploadedNet_->cols() != net.cols())
         return std::nullopt;
     PartialEdit edit;
-    edit.moved = movedPoints(*uploadedNet_, net, maxPartialPoints);
-    if (edit.moved.empty() || edit.moved.size() > maxPartialPoints) return std::nullopt;
-    edit.patches = patchesUsing(net.rows(), net.cols(), edit.moved);
-    if (edit.patches.size() > maxPartialRects || 2 * patchCount(edit.patches) > net.patchCount())
-        edit.patches = {PatchRect{0, 0, net.rows(), net.cols()}};  // still only the moved points uploaded
+    edit.moved = movedPoints(*uploadedNet_, net, std::size_t(net.pointCount()));
+    if (edit.moved.empty()) return std::nullopt;
+    edit.runs = patchRunsToEvaluate(net.rows(), net.cols(), edit.moved);
     return edit;
 }
 
 void EvaluatePass::uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved) {
+    if (moved.size() > maxPointUploads) {
+        uploadNet(net);  // one buffer update instead of up to 4 per point
+        return;
+    }
     // A point of the first 3 rows or columns is also in the padding after
     // the last (uploadBands): up to 4 copies.
     for (int i : moved) {
@@ -141,7 +147,7 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level) {
     if (!gridChanged) {
         if (const auto edit = partialEdit(net)) {
             uploadMovedPoints(net, edit->moved);
-            dispatchPatches(edit->patches);
+            dispatchRuns(edit->runs);
             return true;
         }
     }
@@ -157,39 +163,54 @@ namespace {
 struct DispatchBlock {
     glm::ivec3 grid;
     GLint bandFirstRow;
-    glm::ivec2 patchColumns;
     GLint bandRowStride;
     GLint rowsPerGroup;
+    glm::ivec2 unused;  // the block is 32 bytes either way (std140 rounds it up)
 };
 static_assert(sizeof(DispatchBlock) == 32, "std140 layout of evaluate.comp's EvaluateDispatch");
 
 }  // namespace
 
-std::vector<EvaluatePass::BandDispatch> EvaluatePass::bandDispatches(const PatchRect& patches) const {
-    // Enough rows per workgroup that one band makes about targetWorkgroups_.
-    const std::int64_t rowsInBand = std::int64_t(grid_.span()) * std::min(bands_.rowsPerBand, patches.rows);
-    const int rowsPerGroup = rowsPerWorkgroup(rowsInBand, targetWorkgroups_, grid_.span());
+std::vector<EvaluatePass::BandDispatch> EvaluatePass::bandDispatches(const std::vector<PatchRun>& runs) const {
     std::vector<BandDispatch> dispatches;
-    const int endRow = patches.row + patches.rows;
-    for (int first = patches.row; first < endRow; first += bands_.rowsPerBand)
-        dispatches.push_back({first, std::min(bands_.rowsPerBand, endRow - first), patches.col,
-                              patches.col + patches.cols, rowsPerGroup});
+    for (const PatchRun& run : runs) {  // ordered by row
+        const int firstRow = run.row / bands_.rowsPerBand * bands_.rowsPerBand;
+        if (dispatches.empty() || dispatches.back().firstRow != firstRow) dispatches.push_back({firstRow, 1, {}});
+        dispatches.back().runs.push_back({run.row - firstRow, run.firstCol, run.endCol});
+    }
+    const std::size_t alignment = std::size_t(uniformAlignment_);  // in ivec4s
+    std::size_t runsOffset = 0;
+    for (BandDispatch& d : dispatches) {
+        // Enough ring rows per workgroup that one band makes about targetWorkgroups_.
+        const std::int64_t ringRows = std::int64_t(grid_.span()) * std::int64_t(d.runs.size());
+        d.rowsPerGroup = rowsPerWorkgroup(ringRows, targetWorkgroups_, grid_.span());
+        d.runsOffset = runsOffset;
+        runsOffset += (d.runs.size() + alignment - 1) / alignment * alignment;
+    }
     return dispatches;
 }
 
 void EvaluatePass::uploadDispatchBlocks(const std::vector<BandDispatch>& dispatches) {
     const std::size_t stride = dispatchBlockStride();
     std::vector<std::byte> blocks(dispatches.size() * stride);
+    std::vector<glm::ivec4> runs(dispatches.back().runsOffset + dispatches.back().runs.size(), glm::ivec4(0));
     for (std::size_t i = 0; i < dispatches.size(); ++i) {
         const BandDispatch& d = dispatches[i];
-        const DispatchBlock block{{grid_.rows, grid_.cols, grid_.level}, d.firstRow, {d.firstCol, d.endCol},
-                                  bands_.rowStride, d.rowsPerGroup};
+        const DispatchBlock block{{grid_.rows, grid_.cols, grid_.level}, d.firstRow, bands_.rowStride, d.rowsPerGroup,
+                                  {0, 0}};
         std::memcpy(blocks.data() + i * stride, &block, sizeof(block));
+        for (std::size_t k = 0; k < d.runs.size(); ++k)
+            runs[d.runsOffset + k] = glm::ivec4(d.runs[k].row, d.runs[k].firstCol, d.runs[k].endCol, 0);
     }
+    // Each dispatch binds a whole EvaluateRuns block at its offset: room for the last one's.
+    const std::size_t runBufferBytes = (dispatches.back().runsOffset + std::size_t(runCapacity_)) * sizeof(glm::ivec4);
     if (!dispatchBlocks_ || dispatchBlocks_.size() < blocks.size())
         dispatchBlocks_ = gl::Buffer({"evaluate dispatch blocks", std::max(blocks.size(), 64 * stride), nullptr,
                                       GL_DYNAMIC_DRAW});
+    if (!dispatchRuns_ || dispatchRuns_.size() < runBufferBytes)
+        dispatchRuns_ = gl::Buffer({"evaluate dispatch runs", runBufferBytes, nullptr, GL_DYNAMIC_DRAW});
     dispatchBlocks_.update(0, blocks.size(), blocks.data());
+    dispatchRuns_.update(0, runs.size() * sizeof(glm::ivec4), runs.data());
 }
 
 std::size_t EvaluatePass::dispatchBlockStride() const {
@@ -199,15 +220,11 @@ std::size_t EvaluatePass::dispatchBlockStride() const {
 
 void EvaluatePass::dispatch() {
     if (!uploadedNet_) throw Error("EvaluatePass::dispatch before any net was evaluated");
-    dispatchPatches({PatchRect{0, 0, grid_.rows, grid_.cols}});
+    dispatchRuns(allPatchRuns(grid_.rows, grid_.cols));
 }
 
-void EvaluatePass::dispatchPatches(const std::vector<PatchRect>& patches) {
-    std::vector<BandDispatch> dispatches;
-    for (const PatchRect& rect : patches) {
-        const auto bands = bandDispatches(rect);
-        dispatches.insert(dispatches.end(), bands.begin(), bands.end());
-    }
+void EvaluatePass::dispatchRuns(const std::vector<PatchRun>& runs) {
+    const std::vector<BandDispatch> dispatches = bandDispatches(runs);
     uploadDispatchBlocks(dispatches);
     // Everything the kernel reads and writes is bound here, every time:
     // nothing is assumed about what other passes left bound (docs/hardening.md).
@@ -220,12 +237,15 @@ void EvaluatePass::dispatchPatches(const std::vector<PatchRect>& patches) {
         glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_CONTROL_POINT_BAND, pointBands_.id(), bandOffset, blockBytes);
         glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_EVALUATE_DISPATCH, dispatchBlocks_.id(),
                           GLintptr(i * dispatchBlockStride()), GLsizeiptr(sizeof(DispatchBlock)));
-        glDispatchCompute(groupsFor(grid_.span(), d.rowsPerGroup), GLuint(d.bandRows), 1);
+        glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_EVALUATE_RUNS, dispatchRuns_.id(),
+                          GLintptr(d.runsOffset * sizeof(glm::ivec4)),
+                          GLsizeiptr(std::size_t(runCapacity_) * sizeof(glm::ivec4)));
+        glDispatchCompute(groupsFor(grid_.span(), d.rowsPerGroup), GLuint(d.runs.size()), 1);
     }
     // Later passes read the arrays as storage buffers (vertex fetch) or copy them back.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     evaluated_ = true;
-    lastDispatchedPatches_ = patchCount(patches);
+    lastDispatchedPatches_ = patchCount(runs);
 }
 
 SurfaceSamples EvaluatePass::readBack() const {

@@ -2,9 +2,10 @@
 // The compute pass: evaluates every patch of the net on an N x N grid into
 // storage buffers (position, t_u, t_v per unique vertex, laid out as
 // engine/surface_grid.h says). Same call shape as donut::CpuEvaluator.
-// When only a few control points moved since the last call (a drag, a nudge),
-// the production kernel re-evaluates only the patches that use them
-// (engine/edit_region.h), bit for bit what a full pass writes there.
+// When some control points moved since the last call (a drag, a nudge, a
+// transform of a selection of any size), the production kernel re-evaluates
+// only the patches that use them (engine/edit_region.h), bit for bit what a
+// full pass writes there.
 #include "engine/control_net.h"
 #include "engine/edit_region.h"
 #include "engine/surface_samples.h"
@@ -35,13 +36,12 @@ struct EvaluatePassDesc {
 
 class EvaluatePass {
 public:
-    // Up to maxPartialPoints moved points (symmetric editing moves up to 16)
-    // are uploaded one by one, and only their patches dispatched when they
-    // make at most maxPartialRects rectangles (one dispatch per band each)
-    // covering at most half the net; past that a full pass costs about the
-    // same. More moved points: the whole net is uploaded.
-    static constexpr std::size_t maxPartialPoints = 64;
-    static constexpr std::size_t maxPartialRects = 64;
+    // Up to maxPointUploads moved points (symmetric editing moves up to 16)
+    // are uploaded one by one; more, and the whole net is uploaded at once.
+    // Either way only the runs of patches that use them are dispatched, one
+    // dispatch per band, unless they cover most of the net
+    // (patchRunsToEvaluate).
+    static constexpr std::size_t maxPointUploads = 64;
 
     // Throws donut::Error when the kernel does not compile.
     explicit EvaluatePass(const EvaluatePassDesc& desc);
@@ -60,7 +60,7 @@ public:
     // Dispatches a full pass again even if nothing changed (benchmarks).
     void dispatch();
     // Patches the last dispatch evaluated: all of them for a full pass, fewer
-    // when only the patches around moved points were re-evaluated.
+    // when only the patches using moved points were re-evaluated.
     int lastDispatchedPatches() const { return lastDispatchedPatches_; }
 
     SurfaceSamples readBack() const;
@@ -78,27 +78,30 @@ private:
         int rowStride = 0;    // points per padded row (cols + 3, aligned)
         int rowsPerBand = 0;  // patch rows per dispatch
     };
-    // The moved points of an edit and the patches to dispatch: those that
-    // use them, or all when that is about as cheap.
+    // The moved points of an edit and the patch runs to dispatch.
     struct PartialEdit {
         std::vector<int> moved;
-        std::vector<PatchRect> patches;
+        std::vector<PatchRun> runs;
     };
     BandLayout bandLayout(int cols) const;
     void uploadNet(const ControlNet& net);
     void uploadBands(const ControlNet& net);
-    // Empty when the whole net is to be uploaded: no net yet, another size, too many points moved.
+    // Empty when there is nothing to re-evaluate in part: no net yet, another size, or partial updates off.
     std::optional<PartialEdit> partialEdit(const ControlNet& net) const;
     void uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved);
     void allocate(const SurfaceGrid& grid);
-    // One glDispatchCompute: the patch rows [firstRow, firstRow + bandRows)
-    // of one band, patch columns [firstCol, endCol).
+    // One glDispatchCompute: the runs of one band (rows relative to the
+    // band's first), one workgroup row per run; they start at runsOffset
+    // (ivec4s, aligned) in dispatchRuns_.
     struct BandDispatch {
-        int firstRow = 0, bandRows = 0, firstCol = 0, endCol = 0, rowsPerGroup = 1;
+        int firstRow = 0, rowsPerGroup = 1;
+        std::vector<PatchRun> runs;
+        std::size_t runsOffset = 0;
     };
-    void dispatchPatches(const std::vector<PatchRect>& patches);
-    std::vector<BandDispatch> bandDispatches(const PatchRect& patches) const;
-    // Writes every dispatch's EvaluateDispatch block into dispatchBlocks_.
+    void dispatchRuns(const std::vector<PatchRun>& runs);
+    std::vector<BandDispatch> bandDispatches(const std::vector<PatchRun>& runs) const;
+    // Writes every dispatch's EvaluateDispatch block into dispatchBlocks_ and
+    // its runs into dispatchRuns_.
     void uploadDispatchBlocks(const std::vector<BandDispatch>& dispatches);
     std::size_t dispatchBlockStride() const;
 
@@ -112,6 +115,8 @@ private:
     BandLayout bands_;
     gl::Buffer pointBands_;
     gl::Buffer dispatchBlocks_;  // one EvaluateDispatch block per dispatch, at aligned offsets
+    gl::Buffer dispatchRuns_;    // one EvaluateRuns block per dispatch, at aligned offsets
+    int runCapacity_ = 0;        // runs the kernel's EvaluateRuns block declares
     SurfaceBuffers outputs_;
     std::optional<ControlNet> uploadedNet_;
     std::uint64_t evaluatedRevision_ = 0;  // of the net evaluated last, 0: unknown

@@ -26,7 +26,8 @@
 /* Uniform blocks */
 #define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
 #define BINDING_SURFACE_BLOCK 1      /* surface.vert / .frag: the surface pass's state (surface_block.glsl) */
-#define BINDING_EVALUATE_DISPATCH 2  /* evaluate.comp: one dispatch's grid, band and columns */
+#define BINDING_EVALUATE_DISPATCH 2  /* evaluate.comp: one dispatch's grid and band */
+#define BINDING_EVALUATE_RUNS 4      /* evaluate.comp: one dispatch's runs of patches */
 #define BINDING_ADAPTIVE_PARAMS 3    /* adaptive_*.comp: adaptive_params.glsl */
 
 /* Transform feedback buffers (the benchmarks' vertex-shader evaluator) */

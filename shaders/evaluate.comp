@@ -1,18 +1,20 @@
 #version 430 core
 // Production evaluation kernel (EvaluateKernelShape::rowPerWorkgroup).
-// One workgroup per uRowsPerGroup whole ring rows u of one patch row:
-// gl_WorkGroupID = (block of rows inside the patch row, patch row inside the
-// band). For each of its rows the workgroup contracts the control columns
+// One workgroup per uRowsPerGroup whole ring rows u of one run of patches
+// along a patch row: gl_WorkGroupID = (block of rows inside the patch row,
+// run of the dispatch). A full pass has one run per patch row, the whole row.
+// For each of its rows the workgroup contracts the control columns
 // with B(u) and B'(u) (the same values in every invocation, read from a
-// uniform block), then walks the patches along the row; in each patch its
+// uniform block), then walks the run's patches along the row; in each patch its
 // invocations stride along the row: invocation l writes v = l, l + G, ...
 // (G = EVALUATE_ROW_GROUP_SIZE), three 4-term sums and three vec4 stores. The pass picks uRowsPerGroup so
 // there are enough workgroups for the device but not so many that their
 // start-up cost shows (llvmpipe: small N).
-// A partial pass (one moved point) writes only patch columns uPatchColumns
-// of the band's rows: it still contracts every control column where the full
-// pass does, at the same place in the code (column m at loop step m - 3), so
-// each vertex it writes is the full pass's arithmetic, bit for bit.
+// A partial pass (moved points) dispatches only the runs of patches that use
+// them: a run starting at column c0 > 0 first contracts columns c0 .. c0+2
+// to fill its window, at the same place in the code as the full pass does
+// (column m at loop step m - 3), so each vertex it writes is the full pass's
+// arithmetic, bit for bit.
 // Why (llvmpipe, measured): neighbouring invocations storing to neighbouring
 // vec4s, moving forward through whole rows, streams 2x faster than lanes
 // that each write their own run or that step a whole row at a time (TLB);
@@ -26,10 +28,10 @@
 // and Mesa 22.3 then ran a variant built for other values (docs/hardening.md).
 layout(std140, binding = BINDING_EVALUATE_DISPATCH) uniform EvaluateDispatch {
     ivec3 uGrid;            // (rows, cols, level N), as surface_grid.glsl reads it
-    int uBandFirstRow;      // patch row of gl_WorkGroupID.y == 0
-    ivec2 uPatchColumns;    // patch columns [x, y) written; the full pass: [0, cols)
+    int uBandFirstRow;      // patch row of the band's first row of points
     int uBandRowStride;     // points per padded row
     int uRowsPerGroup;      // ring rows each workgroup evaluates
+    ivec2 uUnused;
 };
 #define SURFACE_GRID_IN_BLOCK
 #include "surface_grid.glsl"
@@ -41,8 +43,15 @@ layout(std140, binding = BINDING_EVALUATE_DISPATCH) uniform EvaluateDispatch {
 #ifndef CONTROL_POINT_CAPACITY
 #define CONTROL_POINT_CAPACITY 4096
 #endif
+#ifndef EVALUATE_RUN_CAPACITY
+#define EVALUATE_RUN_CAPACITY 2048
+#endif
 
 layout(local_size_x = EVALUATE_ROW_GROUP_SIZE) in;
+
+// The dispatch's runs: (patch row inside the band, first patch column, end
+// patch column, 0), one per gl_WorkGroupID.y; a block for the same reason.
+layout(std140, binding = BINDING_EVALUATE_RUNS) uniform EvaluateRuns { ivec4 uRuns[EVALUATE_RUN_CAPACITY]; };
 
 // A band of the net, rows pre-wrapped and each row padded with its first 3
 // points again, so patch (r, c) reads rows r-uBandFirstRow+i, columns c+j
@@ -63,7 +72,8 @@ vec3 contractColumn(int firstPoint, int m, vec4 w) {
 
 void main() {
     int span = gridSpan();
-    int bandRow = int(gl_WorkGroupID.y);
+    ivec4 run = uRuns[gl_WorkGroupID.y];
+    int bandRow = run.x;
     int patchRow = uBandFirstRow + bandRow;
     int firstPoint = bandRow * uBandRowStride;
     int firstRow = int(gl_WorkGroupID.x) * uRowsPerGroup;
@@ -80,12 +90,12 @@ void main() {
         vec3 d0 = contractColumn(firstPoint, 0, du), d1 = contractColumn(firstPoint, 1, du);
         vec3 d2 = contractColumn(firstPoint, 2, du);
         int rowStart = (patchRow * span + rowInPatch) * gridTubeCount();
-        // Steps before uPatchColumns.x only fill the window: q0..q2 above
-        // are shifted out before the first write.
-        for (int patchCol = max(uPatchColumns.x - 3, 0); patchCol < uPatchColumns.y; ++patchCol) {
+        // Steps before run.y only fill the window: q0..q2 above are shifted
+        // out before the first write.
+        for (int patchCol = max(run.y - 3, 0); patchCol < run.z; ++patchCol) {
             vec3 q3 = contractColumn(firstPoint, patchCol + 3, bu);
             vec3 d3 = contractColumn(firstPoint, patchCol + 3, du);
-            if (patchCol >= uPatchColumns.x) {
+            if (patchCol >= run.y) {
                 // The patch's vertices of this ring row are contiguous, and so
                 // are consecutive patches': the workgroup writes whole rows.
                 int segment = rowStart + patchCol * span;

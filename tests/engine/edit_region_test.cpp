@@ -14,18 +14,20 @@ using namespace donut;
 
 namespace {
 
-// How many times the rectangles cover each patch, checking none leaves the net.
-std::vector<int> coverCount(int rows, int cols, const std::vector<PatchRect>& rects) {
+// How many times the runs cover each patch, checking none leaves the net
+// and each is maximal (two runs of a row never touch).
+std::vector<int> coverCount(int rows, int cols, const std::vector<PatchRun>& runs) {
     std::vector<int> count(std::size_t(rows * cols), 0);
-    for (const PatchRect& rect : rects) {
-        REQUIRE(rect.rows >= 1);
-        REQUIRE(rect.cols >= 1);
-        REQUIRE(rect.row >= 0);
-        REQUIRE(rect.col >= 0);
-        REQUIRE(rect.row + rect.rows <= rows);
-        REQUIRE(rect.col + rect.cols <= cols);
-        for (int r = rect.row; r < rect.row + rect.rows; ++r)
-            for (int c = rect.col; c < rect.col + rect.cols; ++c) ++count[std::size_t(r * cols + c)];
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const PatchRun& run = runs[k];
+        REQUIRE(run.row >= 0);
+        REQUIRE(run.row < rows);
+        REQUIRE(run.firstCol >= 0);
+        REQUIRE(run.firstCol < run.endCol);
+        REQUIRE(run.endCol <= cols);
+        if (k > 0 && runs[k - 1].row == run.row) REQUIRE(runs[k - 1].endCol < run.firstCol);
+        if (k > 0) REQUIRE(runs[k - 1].row <= run.row);
+        for (int c = run.firstCol; c < run.endCol; ++c) ++count[std::size_t(run.row * cols + c)];
     }
     return count;
 }
@@ -42,52 +44,104 @@ std::vector<int> patchesNaming(const ControlNet& net, const std::vector<int>& po
     return used;
 }
 
+int sum(const std::vector<int>& values) {
+    int total = 0;
+    for (int v : values) total += v;
+    return total;
+}
+
 void checkExactCover(const ControlNet& net, const std::vector<int>& points) {
-    const auto rects = patchesUsing(net.rows(), net.cols(), points);
-    const auto count = coverCount(net.rows(), net.cols(), rects);
+    const auto runs = patchRunsUsing(net.rows(), net.cols(), points);
+    const auto count = coverCount(net.rows(), net.cols(), runs);
     const auto expected = patchesNaming(net, points);
     REQUIRE(count == expected);
-    int total = 0;
-    for (int used : expected) total += used;
-    CHECK(patchCount(rects) == total);
+    CHECK(patchCount(runs) == sum(expected));
+}
+
+std::vector<int> randomPoints(std::mt19937& rng, int count, int pointCount) {
+    std::vector<int> points(static_cast<std::size_t>(count));
+    for (int& p : points) p = int(rng() % unsigned(pointCount));
+    return points;
 }
 
 }  // namespace
 
 TEST_CASE("edit region: an interior point is used by the 4 x 4 patches before it", "[edit]") {
     // Patch (r, c) uses points (r..r+3, c..c+3): point (10, 20) is in patches 7..10 x 17..20.
-    const auto rects = patchesUsing(64, 64, {10 * 64 + 20});
-    REQUIRE(rects.size() == 1);
-    CHECK(rects[0] == PatchRect{7, 17, 4, 4});
-    CHECK(patchCount(rects) == 16);
+    CHECK(patchRunsUsing(64, 64, {10 * 64 + 20}) ==
+          std::vector<PatchRun>{{7, 17, 21}, {8, 17, 21}, {9, 17, 21}, {10, 17, 21}});
 }
 
-TEST_CASE("edit region: a corner point's patches wrap over both seams in four rectangles", "[edit]") {
-    // Point (0, 0): patch rows 61, 62, 63, 0 and the same columns.
-    CHECK(patchesUsing(64, 64, {0}) ==
-          std::vector<PatchRect>{{0, 0, 1, 1}, {0, 61, 1, 3}, {61, 0, 3, 1}, {61, 61, 3, 3}});
+TEST_CASE("edit region: a corner point's patches wrap over both seams", "[edit]") {
+    // Point (0, 0): patch rows 0, 61, 62, 63 and the same columns.
+    const std::vector<PatchRun> wrapped = {{0, 0, 1}, {0, 61, 64}};
+    std::vector<PatchRun> expected = wrapped;
+    for (int r : {61, 62, 63})
+        for (const PatchRun& run : wrapped) expected.push_back({r, run.firstCol, run.endCol});
+    CHECK(patchRunsUsing(64, 64, {0}) == expected);
     // Point (6, 1) of a 7 x 5 net: rows 3..6, columns 3, 4, 0, 1.
-    CHECK(patchesUsing(7, 5, {6 * 5 + 1}) == std::vector<PatchRect>{{3, 0, 4, 2}, {3, 3, 4, 2}});
-    // Point (2, 63): rows 63, 0, 1, 2 and columns 60..63.
-    CHECK(patchesUsing(64, 64, {2 * 64 + 63}) == std::vector<PatchRect>{{0, 60, 3, 4}, {63, 60, 1, 4}});
+    CHECK(patchRunsUsing(7, 5, {6 * 5 + 1}) ==
+          std::vector<PatchRun>{{3, 0, 2}, {3, 3, 5}, {4, 0, 2}, {4, 3, 5}, {5, 0, 2}, {5, 3, 5}, {6, 0, 2}, {6, 3, 5}});
 }
 
 TEST_CASE("edit region: on a 4 x 4 net every point is used by every patch", "[edit]") {
-    for (int point = 0; point < 16; ++point) CHECK(patchesUsing(4, 4, {point}) == std::vector<PatchRect>{{0, 0, 4, 4}});
+    for (int point = 0; point < 16; ++point) CHECK(patchRunsUsing(4, 4, {point}) == allPatchRuns(4, 4));
 }
 
-TEST_CASE("edit region: the rectangles cover each patch using a moved point exactly once", "[edit]") {
+TEST_CASE("edit region: the runs cover each patch using a moved point exactly once", "[edit]") {
     for (const auto& [rows, cols] : std::vector<std::pair<int, int>>{{4, 4}, {5, 7}, {7, 5}, {9, 64}, {64, 64}}) {
         INFO(rows << " x " << cols);
         const ControlNet net = randomNet(rows, cols, 1);
         for (int point = 0; point < net.pointCount(); ++point) checkExactCover(net, {point});
         std::mt19937 rng(unsigned(rows * 1000 + cols));
-        for (int trial = 0; trial < 200; ++trial) {
-            std::vector<int> points(std::size_t(1 + trial % 20));
-            for (int& p : points) p = int(rng() % unsigned(net.pointCount()));
-            checkExactCover(net, points);
-        }
+        for (int trial = 0; trial < 200; ++trial) checkExactCover(net, randomPoints(rng, 1 + trial % 20, net.pointCount()));
     }
+}
+
+TEST_CASE("edit region: selections of any size, blocks and random ones, give exactly their patches", "[edit]") {
+    const ControlNet net = randomNet(64, 64, 4);
+    std::mt19937 rng(21);
+    for (int count : {65, 256, 1000, 4096}) {
+        INFO(count << " random points");
+        checkExactCover(net, randomPoints(rng, count, net.pointCount()));
+    }
+    // A 16 x 16 block across both seams: rows 56..71, columns 60..75 (mod 64)
+    // are used by the 19 x 19 patches from (53, 57).
+    std::vector<int> block;
+    for (int r = 56; r < 72; ++r)
+        for (int c = 60; c < 76; ++c) block.push_back((r % 64) * 64 + c % 64);
+    checkExactCover(net, block);
+    CHECK(patchCount(patchRunsUsing(64, 64, block)) == 19 * 19);
+    // Every point: the whole net, one run per row.
+    std::vector<int> all(4096);
+    for (int i = 0; i < 4096; ++i) all[std::size_t(i)] = i;
+    CHECK(patchRunsUsing(64, 64, all) == allPatchRuns(64, 64));
+}
+
+TEST_CASE("edit region: the runs to evaluate are the whole net only when the edit covers most of it", "[edit]") {
+    std::vector<int> block;  // a 16 x 16 block: 19 x 19 of 64 x 64 patches
+    for (int r = 0; r < 16; ++r)
+        for (int c = 0; c < 16; ++c) block.push_back(r * 64 + c);
+    CHECK(patchRunsToEvaluate(64, 64, block) == patchRunsUsing(64, 64, block));
+    // Every other point of every other row of an 8 x 8 net: each patch uses one.
+    std::vector<int> sparse;
+    for (int r = 0; r < 8; r += 2)
+        for (int c = 0; c < 8; c += 2) sparse.push_back(r * 8 + c);
+    REQUIRE(patchCount(patchRunsUsing(8, 8, sparse)) == 64);
+    CHECK(patchRunsToEvaluate(8, 8, sparse) == allPatchRuns(8, 8));
+    // Points of rows 3..47, every column: patch rows 0..47, exactly three quarters, stay runs.
+    std::vector<int> quarters;
+    for (int r = 3; r < 48; ++r)
+        for (int c = 0; c < 64; ++c) quarters.push_back(r * 64 + c);
+    CHECK(patchRunsToEvaluate(64, 64, quarters) == patchRunsUsing(64, 64, quarters));
+    CHECK(patchCount(patchRunsToEvaluate(64, 64, quarters)) == 48 * 64);
+    std::vector<int> wide;  // rows 0..15, every column: patch rows 61..63 and 0..15 whole
+    for (int r = 0; r < 16; ++r)
+        for (int c = 0; c < 64; ++c) wide.push_back(r * 64 + c);
+    CHECK(patchCount(patchRunsToEvaluate(64, 64, wide)) == 19 * 64);
+    for (int r = 16; r < 48; ++r)
+        for (int c = 0; c < 64; ++c) wide.push_back(r * 64 + c);  // patch rows 61..63, 0..47: 51 of 64 rows
+    CHECK(patchRunsToEvaluate(64, 64, wide) == allPatchRuns(64, 64));
 }
 
 TEST_CASE("edit region: moved points are the ones that differ, counted up to one past the limit", "[edit]") {

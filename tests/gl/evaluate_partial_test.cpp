@@ -1,11 +1,13 @@
-// A moved control point re-evaluates only the patches that use it: the
-// result must be bit for bit what a full pass over the new net writes.
+// Moved control points, one or a selection of thousands, re-evaluate only
+// the patches that use them: the result must be bit for bit what a full pass
+// over the new net writes.
 #include "engine/edit_region.h"
 #include "engine/sample_nets.h"
 #include "engine/surface_error.h"
 #include "gl_fixture.h"
 #include "passes/evaluate_pass.h"
 
+#include <cmath>
 #include <random>
 
 using namespace donut;
@@ -120,7 +122,7 @@ TEST_CASE_METHOD(PartialAndFull, "evaluate pass: 200 random edits on the 64 x 64
     checkSameAsFullPass(net, 9);
 }
 
-TEST_CASE_METHOD(PartialAndFull, "evaluate pass: symmetric edits of 16 points are partial and larger ones dispatch all",
+TEST_CASE_METHOD(PartialAndFull, "evaluate pass: edits of many scattered points are partial until they cover most of the net",
                  "[evaluate][partial]") {
     ControlNet net = wobblyTorus(64, 64);
     const int level = 9;
@@ -132,25 +134,19 @@ TEST_CASE_METHOD(PartialAndFull, "evaluate pass: symmetric edits of 16 points ar
     for (int i : moved) net.setPoint(i, net.point(i) * 1.1f);
     REQUIRE(pass.evaluate(net, level));
     CHECK(pass.lastDispatchedPatches() == 16 * 16);
-    CHECK(pass.lastDispatchedPatches() == patchCount(patchesUsing(64, 64, moved)));
     checkSameAsFullPass(net, level);
 
-    // More moved points than a partial pass takes.
-    for (int i = 0; i <= int(EvaluatePass::maxPartialPoints); ++i) net.setPoint(i * 61, net.point(i * 61) * 0.9f);
-    REQUIRE(pass.evaluate(net, level));
-    CHECK(pass.lastDispatchedPatches() == net.patchCount());
-    checkSameAsFullPass(net, level);
-
-    // Few enough points, but their patches make too many rectangles.
+    // More moved points than are uploaded one by one (80), on a slanted line.
     moved.clear();
-    for (int k = 0; k < 60; ++k) moved.push_back(net.index(k, 5 * k));
-    REQUIRE(patchesUsing(64, 64, moved).size() > EvaluatePass::maxPartialRects);
-    for (int i : moved) net.setPoint(i, net.point(i) * 1.05f);
+    for (int k = 0; k < 80; ++k) moved.push_back(net.index(k % 64, (5 * k + k / 64) % 64));
+    REQUIRE(moved.size() > EvaluatePass::maxPointUploads);
+    for (int i : moved) net.setPoint(i, net.point(i) * 0.9f);
     REQUIRE(pass.evaluate(net, level));
-    CHECK(pass.lastDispatchedPatches() == net.patchCount());
+    CHECK(pass.lastDispatchedPatches() == patchCount(patchRunsUsing(64, 64, moved)));
+    CHECK(pass.lastDispatchedPatches() < net.patchCount() / 2);
     checkSameAsFullPass(net, level);
 
-    // 16 points whose patches tile a 16 x 16 net: more than half of it.
+    // 16 points whose patches tile a 16 x 16 net: the whole net.
     ControlNet small = randomNet(16, 16, 2);
     pass.evaluate(small, level);
     for (int k = 0; k < 16; ++k) small.setPoint(small.index(4 * (k / 4), 4 * (k % 4)), glm::vec3(float(k)));
@@ -159,21 +155,93 @@ TEST_CASE_METHOD(PartialAndFull, "evaluate pass: symmetric edits of 16 points ar
     checkSameAsFullPass(small, level);
 }
 
+namespace {
+
+// The points of a `side` x `side` block from (row, col), wrapping over both seams.
+std::vector<int> block(const ControlNet& net, int row, int col, int side) {
+    std::vector<int> points;
+    for (int r = row; r < row + side; ++r)
+        for (int c = col; c < col + side; ++c) points.push_back(net.index(r % net.rows(), c % net.cols()));
+    return points;
+}
+
+std::vector<int> randomSelection(std::mt19937& rng, const ControlNet& net, int count) {
+    std::vector<int> points(static_cast<std::size_t>(count));
+    for (int& p : points) p = int(rng() % unsigned(net.pointCount()));
+    return points;
+}
+
+// Turns the points about the z axis and scales them, as a selection's rotate and scale do.
+void turnAndScale(ControlNet& net, const std::vector<int>& points, float angle, float scale) {
+    const float c = std::cos(angle), s = std::sin(angle);
+    for (int i : points) {
+        const glm::vec3 p = net.point(i);
+        net.setPoint(i, scale * glm::vec3(c * p.x - s * p.y, s * p.x + c * p.y, p.z));
+    }
+}
+
+}  // namespace
+
+TEST_CASE_METHOD(PartialAndFull,
+                 "evaluate pass: big selections, blocks across the seams and random ones, are bit for bit a full pass",
+                 "[evaluate][partial]") {
+    ControlNet net = randomNet(64, 64, 12);
+    std::mt19937 rng(2026);
+    for (int level : {2, 17}) {
+        INFO("N = " << level);
+        pass.evaluate(net, level);
+        // A 16 x 16 block over both seams: 19 x 19 patches, moved several times as a held gesture does.
+        const std::vector<int> seamBlock = block(net, 56, 58, 16);
+        for (int step = 1; step <= 3; ++step) {
+            turnAndScale(net, seamBlock, 0.05f * float(step), 1.0f + 0.01f * float(step));
+            REQUIRE(pass.evaluate(net, level));
+            CHECK(pass.lastDispatchedPatches() == 19 * 19);
+        }
+        checkSameAsFullPass(net, level);
+        // Random selections of 100 and 256 points: scattered runs; 1000: most of the net, a full pass.
+        for (int count : {100, 256, 1000}) {
+            INFO(count << " random points");
+            const std::vector<int> selection = randomSelection(rng, net, count);
+            turnAndScale(net, selection, -0.1f, 0.97f);
+            REQUIRE(pass.evaluate(net, level));
+            CHECK(pass.lastDispatchedPatches() == patchCount(patchRunsToEvaluate(64, 64, selection)));
+            if (count < 1000) CHECK(pass.lastDispatchedPatches() < net.patchCount());
+            checkSameAsFullPass(net, level);
+        }
+    }
+}
+
+TEST_CASE_METHOD(PartialAndFull, "evaluate pass: a held move of a 256-point block at N = 33 is bit for bit a full pass",
+                 "[evaluate][partial]") {
+    // The issue's scale: a 64 x 64 net at N = 33, a 16 x 16 block (the editor's
+    // gesture: each step from the gesture's start).
+    const ControlNet start = randomNet(64, 64, 13);
+    ControlNet net = start;
+    pass.evaluate(net, 33);
+    const std::vector<int> points = block(net, 20, 30, 16);
+    for (int step = 1; step <= 4; ++step) {
+        net = start;
+        for (int i : points) net.setPoint(i, start.point(i) + glm::vec3(0.01f, -0.02f, 0.03f) * float(step));
+        REQUIRE(pass.evaluate(net, 33));
+        CHECK(pass.lastDispatchedPatches() == 19 * 19);
+    }
+    checkSameAsFullPass(net, 33);
+}
+
 TEST_CASE_METHOD(PartialAndFull,
                  "evaluate pass: edits on nets of several uniform-block bands are bit for bit a full pass",
                  "[evaluate][partial]") {
     // 256 columns: 12 patch rows per band, so a column of moved points gives
-    // a rectangle dispatched in several bands; 256 rows: 2 bands of 19 columns.
+    // runs dispatched in several bands; 256 rows: 2 bands of 19 columns.
     for (ControlNet net : {randomNet(64, 256, 6), randomNet(256, 19, 7)}) {
         INFO(net.rows() << " x " << net.cols() << " net");
         const int level = 5;
         pass.evaluate(net, level);
         std::vector<int> column;
         for (int k = 0; k < net.rows() / 4; ++k) column.push_back(net.index(4 * k + 1, net.cols() - 2));
-        if (column.size() > EvaluatePass::maxPartialPoints) column.resize(EvaluatePass::maxPartialPoints);
         for (int i : column) net.setPoint(i, net.point(i) + glm::vec3(0.25f));
         REQUIRE(pass.evaluate(net, level));
-        CHECK(pass.lastDispatchedPatches() == patchCount(patchesUsing(net.rows(), net.cols(), column)));
+        CHECK(pass.lastDispatchedPatches() == patchCount(patchRunsUsing(net.rows(), net.cols(), column)));
         CHECK(pass.lastDispatchedPatches() < net.patchCount());
         checkSameAsFullPass(net, level);
         std::mt19937 rng(unsigned(net.cols()));

@@ -55,7 +55,7 @@ TEST_CASE("shaders: every shader in shaders/ compiles and links, in each way a p
     const std::string group = "#define ADAPTIVE_GROUP_SIZE 8";
     // Each program as its pass or benchmark builds it (the defines they pass).
     const std::vector<gl::ProgramDesc> programs = {
-        {"evaluate", "", {{GL_COMPUTE_SHADER, "evaluate.comp", "#define EVALUATE_ROW_GROUP_SIZE 8\n#define CONTROL_POINT_CAPACITY 4096"}}},
+        {"evaluate", "", {{GL_COMPUTE_SHADER, "evaluate.comp", "#define EVALUATE_ROW_GROUP_SIZE 8\n#define CONTROL_POINT_CAPACITY 4096\n#define EVALUATE_RUN_CAPACITY 2048"}}},
         {"adaptive curvature", "", {{GL_COMPUTE_SHADER, "adaptive_curvature.comp", group}}},
         {"adaptive levels", "", {{GL_COMPUTE_SHADER, "adaptive_levels.comp", group}}},
         {"adaptive edges", "", {{GL_COMPUTE_SHADER, "adaptive_edges.comp", group}}},
