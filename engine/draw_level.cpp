@@ -68,8 +68,19 @@ DrawLevel chooseDrawLevel(int evaluatedLevel, float patchPixels, float edgePixel
     return choice;
 }
 
+DrawLevel withinTriangleBudget(DrawLevel level, int patchCount, std::int64_t triangleBudget) {
+    if (triangleBudget <= 0 || patchCount <= 0) return level;
+    const auto triangles = [&](std::int64_t drawn) { return std::int64_t(patchCount) * 2 * (drawn - 1) * (drawn - 1); };
+    int drawn = level.drawn;
+    while (drawn > 2 && triangles(drawn) > triangleBudget) --drawn;
+    level.budgeted = drawn < level.drawn;
+    level.drawn = drawn;
+    return level;
+}
+
 std::string describeDrawLevel(const DrawLevel& level) {
     if (!level.coarsened()) return fmt::format("N = {}", level.evaluated);
+    if (level.budgeted) return fmt::format("N = {}, drawn at {}: within the triangle budget", level.evaluated, level.drawn);
     return fmt::format("N = {}, drawn at {}: finer than pixels", level.evaluated, level.drawn);
 }
 

@@ -11,6 +11,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <cstdint>
 #include <string>
 
 namespace donut {
@@ -19,6 +20,7 @@ struct DrawLevel {
     int evaluated = 0;         // N
     int drawn = 0;             // vertices per drawn patch edge, 2 .. N
     float patchPixels = 0.0f;  // the longest patch edge on screen, pixels (infinite: behind the eye)
+    bool budgeted = false;     // drawn coarser than the pixels ask, to stay within a triangle budget
     bool coarsened() const { return drawn < evaluated; }
     // Evaluated vertex index (0 .. N - 1) of drawn vertex k (0 .. drawn - 1);
     // shaders/surface.vert computes the same in integers.
@@ -41,6 +43,11 @@ inline constexpr float chordToArc = 1.2f;
 // else to the next of 1, 2, 3, 4, 6, 8, 12, 16, 24, ... so that zooming does
 // not change the drawn grid on every frame.
 DrawLevel chooseDrawLevel(int evaluatedLevel, float patchPixels, float edgePixels);
+
+// The finest drawn level at most `level.drawn` whose patchCount * 2 (drawn - 1)^2
+// triangles stay within `triangleBudget` (0: no budget), never below 2 (one
+// quad per patch, the coarsest watertight draw); `budgeted` when it lowered it.
+DrawLevel withinTriangleBudget(DrawLevel level, int patchCount, std::int64_t triangleBudget);
 
 // "N = 33", or "N = 257, drawn at 65: finer than pixels" for the HUD and logs.
 std::string describeDrawLevel(const DrawLevel& level);

@@ -72,7 +72,14 @@ DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
     p.interactiveSamples = 1;
     p.pictureSamples = 4;
     p.drawEdgePixels = 24.0f;
-    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 24 px";
+    // One level for every patch: a held move of a 256-point selection of a
+    // 64 x 64 net stretches a few patches until the level asked is 9 (524 288
+    // triangles, about 150 ms a frame here); while editing, the grid stays
+    // within 32 768 triangles (level 3 on 4 096 patches; the seed's 4 x 4 net
+    // is never limited below N = 33). Measured: docs/editor.md.
+    p.editTriangleBudget = 32768;
+    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 24 px, at most 32768 "
+               "triangles while editing";
     return p;
 }
 

@@ -34,6 +34,9 @@ struct DrawTuning {
     // The draw's level of detail: drawn patch-edge segments of at most about
     // this many pixels (engine/draw_level.h).
     float drawEdgePixels = 2.0f;
+    // While a drag or nudge runs, the drawn level is also lowered until the
+    // grid has at most this many triangles (engine/draw_level.h); 0: no limit.
+    std::int64_t editTriangleBudget = 0;
     std::string reason;  // one line for the log
 };
 

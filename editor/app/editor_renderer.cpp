@@ -7,7 +7,7 @@
 namespace donut::editor {
 
 EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
-    : scene_({desc.shaderDir, desc.bump, desc.drawEdgePixels}),
+    : scene_({desc.shaderDir, desc.bump, desc.drawEdgePixels, desc.editTriangleBudget}),
       overlay_({desc.shaderDir}), background_(desc.background) {}
 
 void EditorRenderer::prepare(Editor& editor) {
@@ -41,7 +41,7 @@ void EditorRenderer::draw(const Editor& editor) {
             ++evaluations_;
         adaptivePixels_ = d.adaptivePixels;
     } else {
-        scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, d.surface);
+        scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, d.surface, editor.grabbing() || editor.nudging());
     }
     if (!d.controlNet) return;
     OverlayDrawParams overlay;

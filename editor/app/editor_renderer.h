@@ -20,6 +20,7 @@ struct EditorRendererDesc {
     const HeightField* bump = nullptr;
     glm::vec3 background{0.12f, 0.12f, 0.14f};
     float drawEdgePixels = 2.0f;  // DrawTuning::drawEdgePixels
+    std::int64_t editTriangleBudget = 0;  // DrawTuning::editTriangleBudget
 };
 
 class EditorRenderer {

@@ -292,7 +292,8 @@ private:
         const DrawTuning device = drawTuning();
         const Viewport vp = editor_.viewport();
         OffscreenTarget target({"editor", vp.width, vp.height, desc_.samples > 0 ? desc_.samples : device.interactiveSamples});
-        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels});
+        EditorRenderer renderer(
+            {desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels, device.editTriangleBudget});
         FrameTimer timer;
         const auto draw = [&] {
             target.bind();
@@ -338,7 +339,8 @@ private:
         const int samples = desc_.samples > 0 ? desc_.samples : device.interactiveSamples;
         input::GlfwInputBackend devices(window.window(), log_);
         if (!desc_.gamepadMappingsPath.empty()) devices.loadGamepadMappings(desc_.gamepadMappingsPath);
-        EditorRenderer renderer({desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels});
+        EditorRenderer renderer(
+            {desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels, device.editTriangleBudget});
 
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();

@@ -10,7 +10,7 @@ namespace donut {
 SceneRenderer::SceneRenderer(const SceneRendererDesc& desc)
     : shaderDir_(desc.shaderDir),
       evaluate_({desc.shaderDir}), preview_({desc.shaderDir}), surface_({desc.shaderDir}),
-      drawEdgePixels_(desc.drawEdgePixels) {
+      drawEdgePixels_(desc.drawEdgePixels), editTriangleBudget_(desc.editTriangleBudget) {
     surface_.setBumpMap(desc.bump);
 }
 
@@ -66,13 +66,14 @@ SurfaceDrawParams SceneRenderer::drawParams(const OrbitCamera& camera, int width
 }
 
 DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, int width, int height,
-                              const SceneStyle& style) {
+                              const SceneStyle& style, bool editing) {
     SurfaceDrawParams params = drawParams(camera, width, height, style);
     // The level of detail N's grid asks for; a preview draws all of its own
     // (coarser) grid, which the next evaluate() follows.
     lastDraw_ = style.exact ? DrawLevel{level_, level_, 0.0f}
                             : chooseDrawLevel(level_, longestPatchEdgePixels(net, params.projection * params.view, width, height),
                                               drawEdgePixels_);
+    if (editing && !style.exact) lastDraw_ = withinTriangleBudget(lastDraw_, net.patchCount(), editTriangleBudget_);
     params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
     const EvaluatePass& drawn = drawnPass();
     surface_.draw(drawn.buffers(), drawn.grid(), params);

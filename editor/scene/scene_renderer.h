@@ -28,6 +28,8 @@ struct SceneRendererDesc {
     // about this many pixels (DrawTuning::drawEdgePixels), unless the style
     // is `exact`.
     float drawEdgePixels = 2.0f;
+    // While `editing` (draw()), at most this many triangles (DrawTuning::editTriangleBudget); 0: no limit.
+    std::int64_t editTriangleBudget = 0;
 };
 
 class SceneRenderer {
@@ -51,8 +53,10 @@ public:
     double evaluationMilliseconds() const { return evaluationMs_; }
     // Into the bound framebuffer of width x height pixels (depth test on);
     // clears nothing. `net` is the one evaluated last, for the level of
-    // detail. Returns the level it drew.
-    DrawLevel draw(const ControlNet& net, const OrbitCamera& camera, int width, int height, const SceneStyle& style);
+    // detail; `editing` (a drag or nudge runs) keeps the grid within the
+    // triangle budget. Returns the level it drew.
+    DrawLevel draw(const ControlNet& net, const OrbitCamera& camera, int width, int height, const SceneStyle& style,
+                   bool editing = false);
 
     // The adaptive mesh (docs/adaptive.md) instead: per-patch levels the GPU
     // chooses for `pixels` pixels from this camera, evaluated only when the
@@ -94,6 +98,7 @@ private:
     int level_ = 0;  // N
     bool previewing_ = false;
     float drawEdgePixels_;
+    std::int64_t editTriangleBudget_;
     float orientation_ = 1.0f;
     std::optional<std::uint64_t> orientationRevision_;
     double evaluationMs_ = 0.0;

@@ -96,3 +96,31 @@ TEST_CASE("draw level: the description says when the draw is coarser than the ev
     CHECK(describeDrawLevel(chooseDrawLevel(33, 300.0f, 8.0f)) == "N = 33");
     CHECK(describeDrawLevel(chooseDrawLevel(257, 240.0f, 8.0f)) == "N = 257, drawn at 33: finer than pixels");
 }
+
+TEST_CASE("draw level: a triangle budget lowers the drawn level to the finest grid within it", "[draw_level]") {
+    // 4096 patches at drawn level 9 are 4096 * 2 * 8 * 8 = 524 288 triangles;
+    // level 3 is 32 768, level 4 73 728.
+    const DrawLevel asked = chooseDrawLevel(33, 180.0f, 24.0f);
+    REQUIRE(asked.drawn == 9);
+    const DrawLevel limited = withinTriangleBudget(asked, 4096, 32768);
+    CHECK(limited.drawn == 3);
+    CHECK(limited.budgeted);
+    CHECK(limited.evaluated == 33);
+    CHECK(describeDrawLevel(limited) == "N = 33, drawn at 3: within the triangle budget");
+    // The seed's 16 patches at every vertex of N = 33: 32 768 triangles, within it.
+    const DrawLevel seed = withinTriangleBudget(DrawLevel{33, 33, 900.0f}, 16, 32768);
+    CHECK(seed.drawn == 33);
+    CHECK_FALSE(seed.budgeted);
+    // No budget, or one too small for even one quad per patch.
+    CHECK(withinTriangleBudget(asked, 4096, 0).drawn == 9);
+    CHECK(withinTriangleBudget(asked, 65536, 1000).drawn == 2);
+    // Any budget: the result fits (or is 2) and one level finer would not.
+    for (int patches : {1, 16, 256, 4096, 65536})
+        for (std::int64_t budget : {100, 5000, 32768, 1000000}) {
+            const DrawLevel d = withinTriangleBudget(DrawLevel{65, 65, 1e4f}, patches, budget);
+            INFO(patches << " patches, budget " << budget);
+            const auto triangles = [&](int level) { return std::int64_t(patches) * 2 * (level - 1) * (level - 1); };
+            CHECK((d.drawn == 2 || triangles(d.drawn) <= budget));
+            if (d.drawn < 65) CHECK(triangles(d.drawn + 1) > budget);
+        }
+}

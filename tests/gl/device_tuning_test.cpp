@@ -31,3 +31,8 @@ TEST_CASE("device tuning: rows per workgroup aim at the workgroup target within 
     CHECK(rowsPerWorkgroup(100, 4096, 16) == 1);   // fewer rows than the target: one each
     CHECK(rowsPerWorkgroup(100, 0, 16) == 16);     // a zero target does not divide by zero
 }
+
+TEST_CASE("device tuning: a software rasteriser keeps edits within a triangle budget; a GPU has none", "[tuning]") {
+    CHECK(drawTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)").editTriangleBudget == 32768);
+    CHECK(drawTuningFor("NVIDIA Corporation", "NVIDIA GeForce RTX 3070/PCIe/SSE2").editTriangleBudget == 0);
+}
