@@ -32,19 +32,40 @@ public:
     explicit SurfaceRaycaster(const ControlNet& net, int level = defaultLevel);
 
     std::optional<SurfaceHit> cast(const Ray& ray) const;
+    // The same answer from every tile in order, no hierarchy: the reference
+    // the hierarchy is tested against.
+    std::optional<SurfaceHit> castExhaustive(const Ray& ray) const;
 
 private:
     struct Tile {
         glm::dvec3 lo, hi;
         int ring0, tube0;  // first cell
     };
-    std::optional<SurfaceHit> meshHit(const Ray& ray) const;
+    // A box over tiles_[first, first + count) of tileOrder_ (a leaf), or over its two children.
+    struct Node {
+        glm::dvec3 lo, hi;
+        int first = 0, count = 0;  // a leaf when count > 0
+        int left = -1, right = -1;
+    };
+    // The nearest mesh hit so far; equal distances keep the tile, then the
+    // cell and triangle, that comes first, whatever order tiles are visited in.
+    struct Nearest {
+        double distance;
+        int tile = -1, cell = 0;
+        double s = 0.0, t = 0.0;  // donut-wide parameters in cells
+    };
+    int buildTree(std::vector<int>& order, int first, int count);
+    void hitTile(const Ray& ray, int tile, Nearest& nearest) const;
+    std::optional<SurfaceHit> meshHit(const Ray& ray, bool useTree) const;
+    std::optional<SurfaceHit> refined(const Ray& ray, std::optional<SurfaceHit> hit) const;
     bool refine(const Ray& ray, SurfaceHit& hit) const;
 
     ControlNet net_;
     SurfaceGrid grid_;
     std::vector<glm::dvec3> positions_;
     std::vector<Tile> tiles_;
+    std::vector<int> tileOrder_;  // tile indices, leaf by leaf
+    std::vector<Node> nodes_;     // nodes_[0] is the root
 };
 
 }  // namespace donut

@@ -72,7 +72,10 @@ void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) 
     if (input.triggered(a::kRefineRows)) editor.refine(RefineDirection::rows);
     if (input.triggered(a::kRefineColumns)) editor.refine(RefineDirection::cols);
 
-    editor.hoverAt(pointer.posePresent && !editor.grabbing() ? std::optional(pointer.pose.screen) : std::nullopt);
+    // No hover while a drag or held gesture moves the net every frame: each
+    // frame's pick would rebuild the occluder (a tessellation of the net).
+    const bool moving = editor.grabbing() || editor.nudging();
+    editor.hoverAt(pointer.posePresent && !moving ? std::optional(pointer.pose.screen) : std::nullopt);
 }
 
 void EditorInput::applySelection(const input::InputSystem& input, Editor& editor) const {

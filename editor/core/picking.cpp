@@ -25,43 +25,60 @@ glm::vec2 toPixel(glm::vec2 screen, const Viewport& viewport) {
     return {(screen.x + 1.0f) * 0.5f * float(viewport.width), (1.0f - screen.y) * 0.5f * float(viewport.height)};
 }
 
-std::optional<ScreenPoint> projectToScreen(const OrbitCamera& camera, const Viewport& viewport, const glm::vec3& world) {
-    if (viewport.empty()) return std::nullopt;
-    const glm::vec4 clip = camera.projection(viewport.aspect()) * camera.view() * glm::vec4(world, 1.0f);
+ScreenProjector::ScreenProjector(const OrbitCamera& camera, const Viewport& viewport)
+    : viewport_(viewport), eye_(camera.eye()) {
+    if (!viewport.empty()) viewProjection_ = camera.projection(viewport.aspect()) * camera.view();
+}
+
+std::optional<ScreenPoint> ScreenProjector::operator()(const glm::vec3& world) const {
+    if (viewport_.empty()) return std::nullopt;
+    const glm::vec4 clip = viewProjection_ * glm::vec4(world, 1.0f);
     if (clip.w <= 1e-6f) return std::nullopt;
     const glm::vec2 ndc(clip.x / clip.w, clip.y / clip.w);
-    return ScreenPoint{{(ndc.x + 1.0f) * 0.5f * float(viewport.width), (1.0f - ndc.y) * 0.5f * float(viewport.height)},
-                       glm::length(world - camera.eye())};
+    return ScreenPoint{{(ndc.x + 1.0f) * 0.5f * float(viewport_.width), (1.0f - ndc.y) * 0.5f * float(viewport_.height)},
+                       glm::length(world - eye_)};
+}
+
+std::optional<ScreenPoint> projectToScreen(const OrbitCamera& camera, const Viewport& viewport, const glm::vec3& world) {
+    return ScreenProjector(camera, viewport)(world);
 }
 
 std::optional<int> pickControlPoint(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
                                     const PickQuery& query, const OccluderSource& occluder) {
     if (viewport.empty()) return std::nullopt;
     const glm::vec2 pointer = toPixel(query.screen, viewport);
-    std::optional<int> best;
-    float bestPixels = query.radiusPixels, bestDepth = 0.0f;
+    // The points within the radius, closest to the pointer first; between
+    // equals, the nearer one, then the lower index. The first the surface
+    // does not hide wins: one ray cast per hidden point in front of it.
+    struct Candidate {
+        float pixels, depth;
+        int point;
+        bool operator<(const Candidate& o) const {
+            return pixels != o.pixels ? pixels < o.pixels : (depth != o.depth ? depth < o.depth : point < o.point);
+        }
+    };
+    std::vector<Candidate> candidates;
+    const ScreenProjector project(camera, viewport);
     for (int i = 0; i < net.pointCount(); ++i) {
-        const auto onScreen = projectToScreen(camera, viewport, net.point(i));
+        const auto onScreen = project(net.point(i));
         if (!onScreen) continue;
         const float pixels = glm::length(onScreen->pixel - pointer);
-        if (pixels > query.radiusPixels) continue;
-        // Closest to the pointer; between equals, the nearer one.
-        if (best && (pixels > bestPixels || (pixels == bestPixels && onScreen->eyeDistance >= bestDepth))) continue;
-        const SurfaceRaycaster* surface = query.xray || !occluder ? nullptr : occluder();
-        if (surface != nullptr && hiddenBySurface(net, camera, i, *surface)) continue;
-        best = i;
-        bestPixels = pixels;
-        bestDepth = onScreen->eyeDistance;
+        if (pixels <= query.radiusPixels) candidates.push_back({pixels, onScreen->eyeDistance, i});
     }
-    return best;
+    std::sort(candidates.begin(), candidates.end());
+    const SurfaceRaycaster* surface = query.xray || !occluder || candidates.empty() ? nullptr : occluder();
+    for (const Candidate& c : candidates)
+        if (surface == nullptr || !hiddenBySurface(net, camera, c.point, *surface)) return c.point;
+    return std::nullopt;
 }
 
 std::vector<int> pointsInRect(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport,
                               const ScreenRect& rect, bool xray, const OccluderSource& occluder) {
     std::vector<int> inside;
     const glm::vec2 lo = glm::min(rect.a, rect.b), hi = glm::max(rect.a, rect.b);
+    const ScreenProjector project(camera, viewport);
     for (int i = 0; i < net.pointCount(); ++i) {
-        const auto onScreen = projectToScreen(camera, viewport, net.point(i));
+        const auto onScreen = project(net.point(i));
         if (!onScreen || glm::any(glm::lessThan(onScreen->pixel, lo)) || glm::any(glm::greaterThan(onScreen->pixel, hi)))
             continue;
         const SurfaceRaycaster* surface = xray || !occluder ? nullptr : occluder();

@@ -7,6 +7,7 @@
 #include "engine/orbit_camera.h"
 #include "engine/surface_raycast.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 
 #include <functional>
@@ -38,6 +39,18 @@ struct ScreenPoint {
     float eyeDistance = 0.0f;
 };
 std::optional<ScreenPoint> projectToScreen(const OrbitCamera& camera, const Viewport& viewport, const glm::vec3& world);
+
+// The same for many points: the camera's matrices formed once, not per point.
+class ScreenProjector {
+public:
+    ScreenProjector(const OrbitCamera& camera, const Viewport& viewport);
+    std::optional<ScreenPoint> operator()(const glm::vec3& world) const;
+
+private:
+    Viewport viewport_;
+    glm::mat4 viewProjection_{1.0f};
+    glm::vec3 eye_{0.0f};
+};
 
 // `occluder` gives the net's surface, asked only when a point is near the
 // pointer (building it costs a tessellation); nullptr: no occlusion test.

@@ -4,6 +4,11 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
 #include <limits>
 #include <optional>
 
@@ -26,12 +31,52 @@ std::string mapName(int turns, bool flipX, bool flipZ) {
     return name.empty() ? "identity" : name;
 }
 
-std::optional<int> pointAt(const ControlNet& net, const glm::vec3& position, float tolerance) {
-    const auto& points = net.points();
-    for (std::size_t j = 0; j < points.size(); ++j)
-        if (glm::length(points[j] - position) <= tolerance) return int(j);
-    return std::nullopt;
-}
+// The net's points by cell of a grid twice the tolerance wide, so a point
+// within the tolerance of a position lies in the position's cell or one of
+// its 26 neighbours: finding a map's images costs O(points), not O(points^2).
+class PointLookup {
+public:
+    PointLookup(const ControlNet& net, float tolerance)
+        : points_(net.points()), tolerance_(tolerance), cell_(2.0 * double(tolerance)) {
+        for (std::size_t j = 0; j < points_.size(); ++j) cells_[cellOf(points_[j])].push_back(int(j));
+    }
+
+    // The lowest index within the tolerance of `position` (what a scan in
+    // index order finds first), if any.
+    std::optional<int> find(const glm::vec3& position) const {
+        const Cell centre = cellOf(position);
+        std::optional<int> found;
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+            for (std::int64_t dy = -1; dy <= 1; ++dy)
+                for (std::int64_t dz = -1; dz <= 1; ++dz) {
+                    const auto it = cells_.find({centre[0] + dx, centre[1] + dy, centre[2] + dz});
+                    if (it == cells_.end()) continue;
+                    for (int j : it->second)  // increasing within a cell
+                        if ((!found || j < *found) && glm::length(points_[std::size_t(j)] - position) <= tolerance_) {
+                            found = j;
+                            break;
+                        }
+                }
+        return found;
+    }
+
+private:
+    using Cell = std::array<std::int64_t, 3>;
+    struct CellHash {
+        std::size_t operator()(const Cell& c) const {
+            return std::hash<std::int64_t>()(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+        }
+    };
+    Cell cellOf(const glm::vec3& p) const {
+        return {std::int64_t(std::floor(double(p.x) / cell_)), std::int64_t(std::floor(double(p.y) / cell_)),
+                std::int64_t(std::floor(double(p.z) / cell_))};
+    }
+
+    const std::vector<glm::vec3>& points_;
+    float tolerance_;
+    double cell_;
+    std::unordered_map<Cell, std::vector<int>, CellHash> cells_;
+};
 
 }  // namespace
 
@@ -50,11 +95,12 @@ std::vector<SymmetryMap> donutSymmetryGroup() {
 
 NetSymmetry::NetSymmetry(const ControlNet& net) {
     const float tolerance = float(1e-5 * std::max(net.extent(), 1e-6));
+    const PointLookup lookup(net, tolerance);
     for (SymmetryMap map : donutSymmetryGroup()) {
         map.imageOf.resize(std::size_t(net.pointCount()));
         bool matches = true;
         for (int i = 0; i < net.pointCount() && matches; ++i) {
-            const auto image = pointAt(net, map.linear * net.point(i), tolerance);
+            const auto image = lookup.find(map.linear * net.point(i));
             matches = image.has_value();
             if (matches) map.imageOf[std::size_t(i)] = *image;
         }

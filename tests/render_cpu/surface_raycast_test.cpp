@@ -1,8 +1,11 @@
 #include "engine/cpu_evaluator.h"
+#include "engine/sample_nets.h"
 #include "engine/surface_raycast.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
+
+#include <random>
 
 using namespace donut;
 
@@ -93,4 +96,41 @@ TEST_CASE("raycast: hits through camera pixels lie on the ray and on the exact s
     // The framed donut covers a good part of the image but not all of it.
     CHECK(hits > 40);
     CHECK(hits < 256);
+}
+
+namespace {
+
+bool sameHit(const std::optional<SurfaceHit>& a, const std::optional<SurfaceHit>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    if (!a) return true;
+    return a->distance == b->distance && a->position == b->position && a->patch.row == b->patch.row &&
+           a->patch.col == b->patch.col && a->u == b->u && a->v == b->v && a->tangentU == b->tangentU &&
+           a->tangentV == b->tangentV && a->refined == b->refined;
+}
+
+}  // namespace
+
+TEST_CASE("raycast: the hierarchy finds exactly the hit of testing every tile, on random nets", "[raycast]") {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (const ControlNet& net : {ControlNet::defaultDonut(), randomNet(7, 5, 3), randomNet(16, 24, 9),
+                                  wobblyTorus(64, 64), randomNet(40, 40, 21)})
+        for (int level : {4, 9}) {
+            const SurfaceRaycaster caster(net, level);
+            const double far = 3.0 * std::max(net.extent(), 1.0);
+            int hits = 0;
+            for (int k = 0; k < 300; ++k) {
+                // From a random place outside, at a random control point (most hit) or anywhere (many miss).
+                const glm::dvec3 origin = far * glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)));
+                const glm::dvec3 target = k % 3 == 0 ? far * glm::dvec3(unit(rng), unit(rng), unit(rng))
+                                                     : glm::dvec3(net.point(int(rng() % unsigned(net.pointCount()))));
+                const Ray ray{origin, glm::normalize(target - origin)};
+                const auto fast = caster.cast(ray), every = caster.castExhaustive(ray);
+                INFO(net.rows() << " x " << net.cols() << " net, level " << level << ", ray " << k);
+                REQUIRE(sameHit(fast, every));
+                hits += fast.has_value();
+            }
+            CHECK(hits > 30);  // both hits and misses were compared
+            CHECK(hits < 300);
+        }
 }
