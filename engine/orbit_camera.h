@@ -71,6 +71,8 @@ public:
     // The world-space ray from the eye through a pixel (see the top).
     Ray pixelRay(glm::vec2 pixel, int width, int height) const;
 
+    bool operator==(const OrbitCamera&) const = default;
+
 private:
     float yaw_ = 30.0f;
     float pitch_ = 35.0f;

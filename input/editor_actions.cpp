@@ -46,6 +46,7 @@ const ActionCatalog& editorActions() {
         {kToggleWireframe, T::button, "toggle wireframe"},
         {kToggleControlNet, T::button, "toggle the control net"},
         {kToggleAdaptive, T::button, "toggle adaptive tessellation"},
+        {kTogglePanel, T::button, "show / hide the panel (the view takes the window)"},
         {kToggleSymmetry, T::button, "toggle symmetric editing"},
         {kUndo, T::button, "undo"},
         {kRedo, T::button, "redo"},

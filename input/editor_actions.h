@@ -46,6 +46,7 @@ inline constexpr const char* kToggleWireframe = "toggle_wireframe";
 inline constexpr const char* kToggleControlNet = "toggle_control_net";
 inline constexpr const char* kToggleSymmetry = "toggle_symmetry";
 inline constexpr const char* kToggleAdaptive = "toggle_adaptive";  // button: adaptive tessellation on / off
+inline constexpr const char* kTogglePanel = "toggle_panel";  // button: the docked panel shown / hidden (the view takes the window)
 inline constexpr const char* kUndo = "undo";
 inline constexpr const char* kRedo = "redo";
 inline constexpr const char* kReset = "reset";                     // button: back to the default net

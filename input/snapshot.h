@@ -23,10 +23,10 @@ struct KeyboardState {
 
 struct MouseState {
     bool present = true;           // a window with a cursor exists
-    glm::vec2 position{0.0f};      // cursor, window pixels, y down
+    glm::vec2 position{0.0f};      // cursor, pixels from the view's top left (the window less a docked panel), y down
     glm::vec2 delta{0.0f};         // cursor motion since the previous snapshot, pixels
     glm::vec2 scroll{0.0f};        // wheel steps since the previous snapshot (y: away from the user > 0)
-    glm::vec2 windowSize{1.0f};    // for the pointer's normalised coordinates
+    glm::vec2 windowSize{1.0f};    // the view's size, for the pointer's normalised coordinates
     std::array<bool, kMouseButtonCount> buttons{};
     bool operator==(const MouseState&) const = default;
 };

@@ -56,10 +56,10 @@ OffscreenTarget::OffscreenTarget(const OffscreenTargetDesc& desc)
     }
 }
 
-void OffscreenTarget::blitTo(GLuint target) const {
+void OffscreenTarget::blitTo(GLuint target, int x, int y) const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width_, height_, x, y, x + width_, y + height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_FRAMEBUFFER, target);
 }
 

@@ -26,8 +26,9 @@ public:
     // Resolves (if multisampled) and reads back, top row first.
     Image read() const;
     // Copies (resolving samples) the colour into the framebuffer `target`
-    // (0: the window's) of the same size, and leaves that one bound.
-    void blitTo(GLuint target) const;
+    // (0: the window's) with its lower left corner at (x, y) (GL's window
+    // coordinates, y up), and leaves that one bound.
+    void blitTo(GLuint target, int x = 0, int y = 0) const;
 
 private:
     int width_, height_, samples_;

@@ -27,11 +27,19 @@ EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restora
 }
 
 void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const HudNumbers& stats, const Autosave& autosave,
-                       const Logger& log) {
-    drawHud(editor, stats);
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
-    if (ImGui::Begin("donut editor")) {
+                       const Logger& log, const WindowLayout& layout, float pixelsPerUnit) {
+    const float unit = pixelsPerUnit > 0.0f ? 1.0f / pixelsPerUnit : 1.0f;  // ImGui works in window units
+    drawHud(editor, stats, layout.view, unit);
+    const PixelBox& dock = layout.panel;
+    if (dock.empty()) return;
+    ImGui::SetNextWindowPos(ImVec2(float(dock.x) * unit, float(dock.y) * unit), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(float(dock.width) * unit, float(dock.height) * unit), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(1.0f);  // nothing of the view lies under it
+    const ImGuiWindowFlags docked = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                    ImGuiWindowFlags_NoBringToFrontOnFocus;
+    if (ImGui::Begin("donut editor", nullptr, docked)) {
+        // Widgets fill the docked width and leave their labels room ("strength").
+        ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
         drawRestoreOffer(editor, autosave, log);
         drawDisplay(editor);
         drawSelection(editor);
@@ -39,16 +47,18 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Hu
         drawFile(editor);
         drawLighting(editor);
         drawLegend(input);
+        ImGui::PopItemWidth();
     }
     ImGui::End();
 }
 
-void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
+void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit) const {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     if (const auto box = editor.boxRect()) {
-        // Framebuffer pixels to ImGui's window coordinates.
-        const ImVec2 scale = ImGui::GetIO().DisplayFramebufferScale;
-        const ImVec2 a(box->a.x / scale.x, box->a.y / scale.y), b(box->b.x / scale.x, box->b.y / scale.y);
+        // The view's pixels to ImGui's window coordinates.
+        const glm::vec2 origin(float(view.x), float(view.y));
+        const glm::vec2 a0 = (box->a + origin) * unit, b0 = (box->b + origin) * unit;
+        const ImVec2 a(a0.x, a0.y), b(b0.x, b0.y);
         ImGui::GetForegroundDrawList()->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
                                                 ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(255, 200, 60, 255));
     }
@@ -64,7 +74,12 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats) const {
         if (stats.previewLevel > 0) level = fmt::format("N = {}, evaluated at {} while editing", editor.level(), stats.previewLevel);
         ImGui::TextUnformatted(stats.adaptive.empty() ? level.c_str() : stats.adaptive.c_str());
         ImGui::Text("%zu vertices, %zu triangles drawn", stats.vertices, stats.triangles);
-        ImGui::Text("frame %.1f ms (%.0f fps, median)", stats.frameMilliseconds, stats.framesPerSecond);
+        if (!stats.idle)
+            ImGui::Text("frame %.1f ms (%.0f fps, median)", stats.frameMilliseconds, stats.framesPerSecond);
+        else if (stats.frameMilliseconds > 0.0)
+            ImGui::Text("view idle (drawing: %.1f ms a frame, median)", stats.frameMilliseconds);
+        else
+            ImGui::TextUnformatted("view idle: redrawn on change");
         ImGui::Text("evaluation %.2f ms%s", stats.evaluationMilliseconds,
                     stats.evaluationIncludesCompile ? " (first: includes the compile)" : "");
         const auto selected = editor.selected();

@@ -5,6 +5,7 @@
 // only calls Editor commands, like the input actions do.
 #include "editor/core/autosave.h"
 #include "editor/core/editor.h"
+#include "editor/core/window_layout.h"
 #include "engine/draw_level.h"
 
 #include "input/input_system.h"
@@ -26,6 +27,7 @@ struct HudNumbers {
     DrawLevel drawLevel;
     std::string adaptive;  // EditorRenderer::adaptiveDescription(): empty unless adaptive
     int previewLevel = 0;  // evaluated at this level while an edit runs; 0: at N
+    bool idle = false;     // the last frame before the window sleeps until something changes
 };
 
 class EditorPanel {
@@ -35,12 +37,14 @@ public:
 
     bool offerPending() const { return restorable_.has_value(); }
 
-    // Between ImGui::NewFrame() and ImGui::Render().
+    // Between ImGui::NewFrame() and ImGui::Render(). The panel fills the
+    // layout's panel box (framebuffer pixels; window_layout.h), none when it
+    // is empty; the HUD sits at the view's top right.
     void draw(Editor& editor, const input::InputSystem& input, const HudNumbers& stats, const Autosave& autosave,
-              const Logger& log);
+              const Logger& log, const WindowLayout& layout, float pixelsPerUnit);
 
 private:
-    void drawHud(const Editor& editor, const HudNumbers& stats) const;
+    void drawHud(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit) const;
     void drawRestoreOffer(Editor& editor, const Autosave& autosave, const Logger& log);
     void drawDisplay(Editor& editor);
     void drawSelection(Editor& editor);

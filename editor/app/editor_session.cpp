@@ -6,6 +6,7 @@
 #include "editor/core/autosave.h"
 #include "editor/core/editor_input.h"
 #include "editor/core/frame_stats.h"
+#include "editor/core/window_layout.h"
 
 #include "engine/error.h"
 #include "engine/image.h"
@@ -80,6 +81,21 @@ void maskForUi(input::InputSnapshot& snapshot) {
     }
 }
 
+// This frame's layout (the panel docked at the left when shown) and the
+// pointer measured in its view, in the window's coordinates (GLFW's, not the
+// framebuffer's pixels on a HiDPI screen).
+WindowLayout dockPanel(GLFWwindow* window, int width, int height, bool panelShown, input::GlfwInputBackend& devices,
+                       float& pixelsPerUnit) {
+    int windowWidth = 0, windowHeight = 0;
+    glfwGetWindowSize(window, &windowWidth, &windowHeight);
+    pixelsPerUnit = windowWidth > 0 ? float(width) / float(windowWidth) : 1.0f;
+    const WindowLayout layout = layoutWindow(width, height, pixelsPerUnit, panelShown);
+    const PixelBox& view = layout.view;
+    devices.setPointerArea(glm::vec2(float(view.x), float(view.y)) / pixelsPerUnit,
+                           glm::vec2(float(view.width), float(view.height)) / pixelsPerUnit);
+    return layout;
+}
+
 // ImGui is initialised without its callbacks: the input backend forwards
 // them, by its keyboard-ownership rules.
 input::PanelCallbacks imguiCallbacks() {
@@ -137,6 +153,9 @@ public:
 
     void noteActivity() { quietFrames_ = 0; }
     bool shouldDraw() const { return quietFrames_ < settleFrames; }
+    // The frame about to be drawn is the last before the window sleeps,
+    // unless something (input, a replay, time) keeps it drawing.
+    bool lastBeforeIdle() const { return quietFrames_ == settleFrames - 1; }
     void drew() { ++quietFrames_; }
     // Waits for events (at most until `deadline`, a glfwGetTime moment)
     // unless busy; true when it slept.
@@ -362,27 +381,37 @@ private:
         HudNumbers hud;
         double hudUpdated = -1.0;
         int width = 0, height = 0;
+        WindowLayout layout;
+        float pixelsPerUnit = 1.0f;  // framebuffer pixels per ImGui unit
+        const auto relayout = [&] {
+            window.framebufferSize(width, height);
+            layout = dockPanel(window.window(), width, height, editor_.display().panel, devices, pixelsPerUnit);
+            if (!layout.view.empty()) editor_.setViewport({layout.view.width, layout.view.height});
+        };
         std::optional<OffscreenTarget> multisampled;  // when the draw tuning multisamples (passes/device_tuning.h)
         const auto readBack = [&] { return readFramebuffer(width, height); };
-        // The scene (multisampled offscreen and resolved, or straight into the
-        // window), then the panel and HUD over it, into the window.
+        // The scene into the view (multisampled offscreen and resolved, or
+        // straight into the window), then the panel beside it and the HUD
+        // over it, into the window.
         const auto drawWithPanel = [&] {
+            const PixelBox& view = layout.view;
+            const int viewBottom = height - view.y - view.height;  // GL's rows go up
             if (samples > 1) {
-                if (!multisampled || multisampled->width() != width || multisampled->height() != height)
-                    multisampled.emplace(OffscreenTargetDesc{"editor frame", width, height, samples});
+                if (!multisampled || multisampled->width() != view.width || multisampled->height() != view.height)
+                    multisampled.emplace(OffscreenTargetDesc{"editor frame", view.width, view.height, samples});
                 multisampled->bind();
                 renderer.draw(editor_);
-                multisampled->blitTo(0);
+                multisampled->blitTo(0, view.x, viewBottom);
             } else {
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
-                glViewport(0, 0, width, height);
+                glViewport(view.x, viewBottom, view.width, view.height);
                 renderer.draw(editor_);
             }
             glViewport(0, 0, width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
-            panel.draw(editor_, input_, hud, autosave_, log_);
+            panel.draw(editor_, input_, hud, autosave_, log_, layout, pixelsPerUnit);
             ImGui::Render();
             devices.panelFrameDone();
             ui.draw(ImGui::GetDrawData(), width, height);
@@ -400,13 +429,17 @@ private:
             std::optional<double> deadline = input_.nextDeadline();
             if (deadline) *deadline += liveStart_;
             slept = pacer.waitOrPoll(busy, !input_.snapshot().gamepads.empty(), deadline) || slept;
-            window.framebufferSize(width, height);
+            relayout();
             if (width != lastWidth || height != lastHeight) pacer.noteActivity();
             lastWidth = width;
             lastHeight = height;
-            if (width > 0 && height > 0) editor_.setViewport({width, height});
+            const bool panelShown = editor_.display().panel;
             if (!step(liveAfterReplay || !replay_ ? &devices : nullptr, glfwGetTime()))
                 break;
+            if (editor_.display().panel != panelShown) {  // shown or hidden by this step: the view's new shape now
+                relayout();
+                pacer.noteActivity();
+            }
             // A held nudge or camera key changes the picture with no event
             // (X sends no repeats for it under Xvfb): draw while time moves it.
             if (replaying() || input_.continuous() || std::exchange(inputArrived_, false)) pacer.noteActivity();
@@ -417,7 +450,9 @@ private:
             // panel is redrawn only then (UiLayer) and stays readable. An
             // evaluation's time is shown as soon as it ran: the last one before
             // the window goes idle would otherwise never be.
-            if (glfwGetTime() - hudUpdated >= 0.25) {
+            // The last frame before sleeping says so: its numbers stay on screen.
+            hud.idle = !replaying() && !input_.continuous() && pacer.lastBeforeIdle();
+            if (glfwGetTime() - hudUpdated >= 0.25 || hud.idle) {
                 hud.frameMilliseconds = timer.stats().medianMilliseconds();
                 hud.framesPerSecond = timer.stats().framesPerSecond();
                 hudUpdated = glfwGetTime();
@@ -440,7 +475,7 @@ private:
         logStop();
         // The final picture is drawn once more, panel included.
         const auto lastFrame = [&] {
-            window.framebufferSize(width, height);
+            relayout();
             if (width == 0 || height == 0) throw Error("the window is minimised: no screenshot");
             renderer.prepare(editor_);
             // Twice: auto-sized ImGui windows settle one frame late.

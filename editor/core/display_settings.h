@@ -19,6 +19,9 @@ struct DisplaySettings {
     // screen tolerance in pixels, instead of N; drawn in `surface`'s style.
     bool adaptive = false;
     float adaptivePixels = 0.5f;
+    // The panel docked at the window's left (window_layout.h); hidden, the
+    // view takes the whole window. Headless sessions have no panel.
+    bool panel = true;
 
     // The config's light, material and bump settings (what "reset" returns to).
     static DisplaySettings fromConfig(const RenderConfig& config);

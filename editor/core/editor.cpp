@@ -441,6 +441,13 @@ void Editor::frameCamera() {
     for (const auto& p : net_.points()) bounds.radius = std::max(bounds.radius, glm::length(p - bounds.centre));
     camera_ = OrbitCamera::framing(bounds, c.yawDegrees, c.pitchDegrees, c.fovDegrees, settings_.viewport.aspect());
     if (c.distance > 0.0f) camera_.setDistance(c.distance);
+    framedCamera_ = camera_;
+}
+
+void Editor::setViewport(const Viewport& viewport) {
+    const bool reshaped = viewport.aspect() != settings_.viewport.aspect();
+    settings_.viewport = viewport;
+    if (reshaped && !viewport.empty() && camera_ == framedCamera_) frameCamera();
 }
 
 }  // namespace donut::editor

@@ -170,7 +170,9 @@ public:
     const OrbitCamera& camera() const { return camera_; }
     void frameCamera();  // the config's yaw / pitch, whole donut in view
     const Viewport& viewport() const { return settings_.viewport; }
-    void setViewport(const Viewport& viewport) { settings_.viewport = viewport; }
+    // A camera not moved since it was framed is framed again for a new shape
+    // (a resized window, the panel shown or hidden); one the person moved stays.
+    void setViewport(const Viewport& viewport);
 
     void requestScreenshot() { screenshotRequested_ = true; }
     bool takeScreenshotRequest() { return std::exchange(screenshotRequested_, false); }
@@ -231,6 +233,7 @@ private:
     int level_;
     DisplaySettings display_;
     OrbitCamera camera_;
+    OrbitCamera framedCamera_;  // camera_ as frameCamera() left it
     bool screenshotRequested_ = false;
     std::string status_;
     // The surface for occlusion tests, rebuilt lazily when the net changed.

@@ -121,6 +121,7 @@ void EditorInput::applyCommands(const input::InputSystem& input, Editor& editor)
         setSurfaceStyle(display.surface, nextStyle(surfaceStyle(display.surface)));
     if (input.triggered(a::kToggleControlNet)) display.controlNet = !display.controlNet;
     if (input.triggered(a::kToggleAdaptive)) display.adaptive = !display.adaptive;
+    if (input.triggered(a::kTogglePanel)) display.panel = !display.panel;
     if (input.triggered(a::kUndo)) editor.undo();
     if (input.triggered(a::kRedo)) editor.redo();
     if (input.triggered(a::kReset)) editor.resetNet();

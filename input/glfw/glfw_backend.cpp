@@ -8,6 +8,7 @@
 
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
+#include <glm/common.hpp>
 
 #include <filesystem>
 #include <map>
@@ -148,7 +149,9 @@ void GlfwInputBackend::onScroll(double x, double y) {
     queue_.push(InputEvent::scroll(glfwGetTime(), {float(x), float(y)}));
 }
 
-void GlfwInputBackend::onCursor(double x, double y) { queue_.push(InputEvent::cursor(glfwGetTime(), {float(x), float(y)})); }
+void GlfwInputBackend::onCursor(double x, double y) {
+    queue_.push(InputEvent::cursor(glfwGetTime(), glm::vec2(float(x), float(y)) - pointerOrigin_));
+}
 
 void GlfwInputBackend::onCursorEnter(int entered) {
     toPanel(panel_.cursorEnter, entered);
@@ -185,12 +188,13 @@ bool GlfwInputBackend::pollDevices(InputTimeline& timeline, double time) {
     // The cursor where it is now (also before it has ever moved).
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(window_, &x, &y);
-    s.mouse.position = {float(x), float(y)};
+    s.mouse.position = glm::vec2(float(x), float(y)) - pointerOrigin_;
     int width = 0, height = 0;
     glfwGetWindowSize(window_, &width, &height);
     // Minimised: no pointer (and no stale clicks).
     s.mouse.present = width > 0 && height > 0 && glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_FALSE;
-    s.mouse.windowSize = {float(std::max(width, 1)), float(std::max(height, 1))};
+    const glm::vec2 area = pointerSize_.x > 0.0f && pointerSize_.y > 0.0f ? pointerSize_ : glm::vec2(float(width), float(height));
+    s.mouse.windowSize = glm::max(area, glm::vec2(1.0f));
 
     // Polling every id finds pads present at start-up and those that come and
     // go, without a global joystick callback.

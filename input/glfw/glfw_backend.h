@@ -69,6 +69,14 @@ public:
         queue_.clear();
         panelInput_ = false;
     }
+    // The part of the window the pointer is measured in (window coordinates,
+    // GLFW's: not framebuffer pixels on a HiDPI screen): the view beside a
+    // docked panel. An empty size: the whole window.
+    void setPointerArea(glm::vec2 origin, glm::vec2 size) {
+        pointerOrigin_ = origin;
+        pointerSize_ = size;
+    }
+
     // Call after ImGui::Render(): releases held back for the panel (a key
     // pressed and released before its frame) reach it now.
     void panelFrameDone();
@@ -100,6 +108,7 @@ private:
     KeyboardRouter router_;
     InputEventQueue queue_;
     bool panelInput_ = false;  // something went to the panel since the last deliver()
+    glm::vec2 pointerOrigin_{0.0f}, pointerSize_{0.0f};
     GamepadNormalizer normalizer_;
     std::array<bool, 16> warnedNoMapping_{};
 };

@@ -50,3 +50,41 @@ TEST_CASE("the right stick orbits the camera") {
     // The eye goes down as the donut tips towards the viewer.
     REQUIRE(d.editor.camera().pitchDegrees() == Approx(-glm::degrees(0.625f)).margin(1e-3));
 }
+
+namespace {
+
+// Every control point projects inside the viewport, with `margin` pixels to spare.
+bool allPointsInside(const Editor& editor, float margin) {
+    const Viewport& vp = editor.viewport();
+    for (int i = 0; i < editor.net().pointCount(); ++i) {
+        const auto p = projectToScreen(editor.camera(), vp, editor.net().point(i));
+        if (!p || p->pixel.x < margin || p->pixel.y < margin || p->pixel.x > float(vp.width) - margin ||
+            p->pixel.y > float(vp.height) - margin)
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("a view not moved since it was framed is framed again for a new shape; a moved one is kept") {
+    EditorDriver d;
+    // Tall and narrow (a 900 x 600 window less its docked panel, then narrower):
+    // the framing for the old shape would cut the donut's sides off.
+    for (const Viewport shape : {Viewport{560, 600}, Viewport{300, 900}, Viewport{1600, 400}}) {
+        d.editor.setViewport(shape);
+        INFO(shape.width << " x " << shape.height);
+        CHECK(allPointsInside(d.editor, 1.0f));
+        CHECK(d.editor.camera().yawDegrees() == Approx(30.0f));
+    }
+    d.snap.mouse.scroll = {0.0f, 1.0f};  // zoomed in: the person's view now
+    d.step();
+    d.snap.mouse.scroll = glm::vec2(0.0f);
+    d.step();
+    const OrbitCamera chosen = d.editor.camera();
+    d.editor.setViewport({800, 600});
+    CHECK(d.editor.camera() == chosen);
+    d.tap("f");
+    d.editor.setViewport({400, 600});
+    CHECK(allPointsInside(d.editor, 1.0f));
+}

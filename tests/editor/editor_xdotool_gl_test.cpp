@@ -11,6 +11,7 @@
 #include "engine/render_config.h"
 
 #include "editor/core/editor.h"
+#include "editor/core/window_layout.h"
 #include "editor/core/picking.h"
 
 #include <catch2/catch.hpp>
@@ -146,18 +147,21 @@ TEST_CASE("xdotool: a ctrl+click on the N slider gives the panel the keyboard un
 
 TEST_CASE("xdotool: shift-click three points, box-select one more, rotate them held, proportional radius on the wheel, undo") {
     // Where the points are in the 1024 x 768 window at the start (the
-    // editor's own framing and picking, as test set-up): visible ones clear
-    // of the panel (top left) and the HUD (top right).
+    // editor's own layout, framing and picking, as test set-up): visible ones
+    // in the view beside the docked panel, clear of the HUD (top right).
     Logger quiet([](LogLevel, std::string_view) {}, LogLevel::error);
+    const editor::PixelBox view = editor::layoutWindow(1024, 768, 1.0f, true).view;
     editor::EditorSettings settings;
-    settings.viewport = {1024, 768};
+    settings.viewport = {view.width, view.height};
     settings.config = loadRenderConfig(donut::test::sourcePath("config/render.json").string(), quiet);
     const editor::Editor layout(ControlNet::defaultDonut(), settings, quiet);
     std::vector<glm::vec2> clear;
     for (int i = 0; i < 16; ++i) {
-        const glm::vec2 p = editor::projectToScreen(layout.camera(), layout.viewport(), layout.net().point(i))->pixel;
-        const glm::vec2 ndc(2.0f * p.x / 1024.0f - 1.0f, 1.0f - 2.0f * p.y / 768.0f);
-        if (p.x > 380.0f && (p.x < 620.0f || p.y > 260.0f) && p.y < 750.0f && layout.pointUnder(ndc) == i) clear.push_back(p);
+        const glm::vec2 inView = editor::projectToScreen(layout.camera(), layout.viewport(), layout.net().point(i))->pixel;
+        const glm::vec2 ndc(2.0f * inView.x / float(view.width) - 1.0f, 1.0f - 2.0f * inView.y / float(view.height));
+        const glm::vec2 p = inView + glm::vec2(float(view.x), float(view.y));  // in the window
+        if (inView.x > 20.0f && (p.x < 620.0f || p.y > 260.0f) && p.y < 750.0f && layout.pointUnder(ndc) == i)
+            clear.push_back(p);
     }
     REQUIRE(clear.size() >= 4);
     std::string arguments;

@@ -82,9 +82,9 @@ case $scenario in
     hold_up 1 1.0  # long enough for a slow (sanitised) build to draw it
     ;;
   panel)
-    # The N slider is the panel's first widget (the panel opens at 10, 10;
+    # The N slider is the panel's first widget (the panel is docked at 0, 0;
     # no autosave offer above it with a fresh autosave path).
-    xdotool mousemove --window "$window" --sync 120 66
+    xdotool mousemove --window "$window" --sync 110 56
     xdotool keydown ctrl click 1 keyup ctrl
     wait_for "keyboard: panel"
     xdotool key bracketright 4 0 Return  # ] is no digit: the field drops it, and the editor never sees it
