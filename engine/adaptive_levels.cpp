@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace donut {
 
@@ -123,60 +124,109 @@ int AdaptiveLevels::sideLevel(int patch, int side) const {
     }
 }
 
+int AdaptiveLevels::alongSide(int patch, int side) const {
+    return (side <= 1 ? interiorV : interiorU)[std::size_t(patch)];
+}
+
+int AdaptiveLevels::acrossSide(int patch, int side) const {
+    return (side <= 1 ? interiorU : interiorV)[std::size_t(patch)];
+}
+
 int AdaptiveLevels::minLevel() const {
-    int level = interior.empty() ? 0 : interior.front();
-    for (const auto* values : {&interior, &edgeU, &edgeV})
+    int level = interiorU.empty() ? 0 : interiorU.front();
+    for (const auto* values : {&interiorU, &interiorV, &edgeU, &edgeV})
         for (const int n : *values) level = std::min(level, n);
     return level;
 }
 
 int AdaptiveLevels::maxLevel() const {
     int level = 0;
-    for (const auto* values : {&interior, &edgeU, &edgeV})
+    for (const auto* values : {&interiorU, &interiorV, &edgeU, &edgeV})
         for (const int n : *values) level = std::max(level, n);
     return level;
 }
 
-AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested) {
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelRequest>& requested) {
     if (rows < 1 || cols < 1 || requested.size() != std::size_t(rows) * std::size_t(cols))
         throw Error(fmt::format("adaptive levels: {} requests for a {} x {} net", requested.size(), rows, cols));
     for (std::size_t p = 0; p < requested.size(); ++p)
-        if (requested[p] < 2)
-            throw Error(fmt::format("adaptive levels: patch {} requests level {} (minimum 2)", p, requested[p]));
-    AdaptiveLevels levels{rows, cols, {}, {}, {}};
+        if (requested[p].u < 2 || requested[p].v < 2)
+            throw Error(fmt::format("adaptive levels: patch {} requests levels {} x {} (minimum 2)", p,
+                                    requested[p].u, requested[p].v));
+    AdaptiveLevels levels{rows, cols, {}, {}, {}, {}};
     const std::size_t count = requested.size();
-    levels.interior.resize(count);
+    levels.interiorU.resize(count);
+    levels.interiorV.resize(count);
     levels.edgeU.resize(count);
     levels.edgeV.resize(count);
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const std::size_t p = std::size_t(levels.patchIndex(r, c));
-            levels.edgeU[p] = std::max(requested[p], requested[std::size_t(levels.patchIndex(r - 1, c))]);
-            levels.edgeV[p] = std::max(requested[p], requested[std::size_t(levels.patchIndex(r, c - 1))]);
+            // The edge u = 0 runs along v: the finer of the two patches' v levels; v = 0 likewise in u.
+            levels.edgeU[p] = std::max(requested[p].v, requested[std::size_t(levels.patchIndex(r - 1, c))].v);
+            levels.edgeV[p] = std::max(requested[p].u, requested[std::size_t(levels.patchIndex(r, c - 1))].u);
         }
     for (int p = 0; p < levels.patchCount(); ++p) {
         bool allTwo = true;
         for (int side = 0; side < 4; ++side) allTwo = allTwo && levels.sideLevel(p, side) == 2;
-        const int n = requested[std::size_t(p)];
-        levels.interior[std::size_t(p)] = n >= 3 || allTwo ? n : 3;
+        const LevelRequest n = requested[std::size_t(p)];
+        levels.interiorU[std::size_t(p)] = allTwo ? 2 : std::max(n.u, 3);
+        levels.interiorV[std::size_t(p)] = allTwo ? 2 : std::max(n.v, 3);
     }
     return levels;
 }
 
-std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested) {
+    std::vector<LevelRequest> both;
+    for (const int n : requested) both.push_back({n, n});
+    return levelsFromRequests(rows, cols, both);
+}
+
+namespace {
+
+// The widest h_v with h_u^2 Muu + 2 h_u h_v Muv + h_v^2 Mvv <= budget (infinite when unbounded, 0 when none).
+double widestCellV(const PatchCurvature& m, double hu, double budget) {
+    const double rest = budget - m.uu * hu * hu;
+    if (rest < 0.0) return 0.0;
+    if (m.vv > 0.0) return (std::sqrt(m.uv * m.uv * hu * hu + m.vv * rest) - m.uv * hu) / m.vv;
+    if (m.uv > 0.0) return rest / (2.0 * m.uv * hu);
+    return std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel) {
+    const double budget = 8.0 * tolerance;
+    LevelRequest best{0, 0};
+    double bestCells = std::numeric_limits<double>::infinity();
+    // Spans in u from 1 up; for each the fewest spans in v that every square allows. The v spans only
+    // fall as the u spans grow, so the search stops once more u spans cannot pay.
+    for (int spansU = 1; spansU < maxLevel; ++spansU) {
+        const double hu = 1.0 / spansU;
+        double hv = std::numeric_limits<double>::infinity();
+        for (const PatchCurvature& cell : curvature.cells) hv = std::min(hv, widestCellV(cell, hu, budget));
+        if (hv <= 0.0) continue;
+        const double spansV = std::max(1.0, std::ceil(1.0 / hv));
+        if (spansV + 1.0 > double(maxLevel)) continue;
+        const double cells = double(spansU) * spansV;
+        if (cells < bestCells) bestCells = cells, best = {spansU + 1, int(spansV) + 1};
+        if (spansV == 1.0 || double(spansU) >= bestCells) break;
+    }
+    return best;
+}
+
+std::vector<LevelRequest> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
     if (!std::isfinite(tolerance) || tolerance <= 0.0)
         throw Error(fmt::format("deflection {} is not a positive number", tolerance));
-    std::vector<int> requested;
+    std::vector<LevelRequest> requested;
     for (int p = 0; p < net.patchCount(); ++p) {
-        // A grid cell of side h = 1 / (n - 1) meets the bound when h^2 (Muu + 2 Muv + Mvv) / 8 <= tolerance
-        // for the bounds of every square it touches: the largest sum over the squares, not the sum of the
-        // largest (on a torus p_uv peaks where p_uu and p_vv do not).
-        const double worst = localCurvature(net, net.patch(p)).largestSquareBound();
-        const double spans = std::ceil(std::sqrt(worst / (8.0 * tolerance)));
-        if (spans + 1.0 > double(maxLevel))
+        // Every square's bound at once: the largest sum over the squares, not the sum of the largest
+        // (on a torus p_uv peaks where p_uu and p_vv do not).
+        const LevelRequest n = tightestBoundedRequest(localCurvature(net, net.patch(p)), tolerance, maxLevel);
+        if (n.u == 0)
             throw Error(fmt::format("deflection {}: patch {} (row {}, col {}) needs a level above {}", tolerance, p,
                                     net.patch(p).row, net.patch(p).col, maxLevel));
-        requested.push_back(int(std::max(spans + 1.0, 2.0)));
+        requested.push_back(n);
     }
     return requested;
 }

@@ -44,36 +44,55 @@ inline double deviationBound(const PatchCurvature& m, double ru, double rv) {
     return (m.uu * ru * ru + 2.0 * m.uv * ru * rv + m.vv * rv * rv) / 8.0;
 }
 
-// Per-patch levels (vertices per patch edge, as SurfaceGrid's N) and the
-// shared edges' levels. Patch p = r * cols + c. edgeU[p] is the level of the
-// edge u = 0 of patch (r, c), shared with patch (r - 1, c) (its u = 1 edge);
-// edgeV[p] that of v = 0, shared with (r, c - 1). Each shared edge is the
-// finer of its two patches' requested levels; `interior` is the patch's own
-// level, at least 3 unless all four of its edges are 2 (then the patch is one
-// quad).
+// A patch's requested levels (vertices per patch edge, as SurfaceGrid's N)
+// in each direction: u around the ring (the rows), v around the tube.
+struct LevelRequest {
+    int u = 2, v = 2;
+    bool operator==(const LevelRequest& other) const { return u == other.u && v == other.v; }
+};
+
+// Per-patch levels and the shared edges' levels. Patch p = r * cols + c.
+// interiorU[p] x interiorV[p] is the patch's own grid. edgeU[p] is the level
+// of the edge u = 0 of patch (r, c) (it runs along v), shared with patch
+// (r - 1, c) (its u = 1 edge); edgeV[p] that of v = 0 (along u), shared with
+// (r, c - 1). Each shared edge is the finer of its two patches' requests in
+// its own direction; the interior is the patch's request, each direction at
+// least 3 unless all four of its edges are 2 (then the patch is one quad).
 struct AdaptiveLevels {
     int rows = 0, cols = 0;
-    std::vector<int> interior, edgeU, edgeV;
+    std::vector<int> interiorU, interiorV, edgeU, edgeV;
 
     int patchCount() const { return rows * cols; }
     int patchIndex(int r, int c) const { return ((r % rows + rows) % rows) * cols + ((c % cols + cols) % cols); }
     // The four sides of patch (r, c): u = 0, u = 1, v = 0, v = 1.
     int sideLevel(int patch, int side) const;
+    // The interior level along side s (v for sides 0, 1; u for sides 2, 3), and across it.
+    int alongSide(int patch, int side) const;
+    int acrossSide(int patch, int side) const;
     int minLevel() const;
     int maxLevel() const;
 };
 
 // Edges and interiors from requested per-patch levels (each >= 2).
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelRequest>& requested);
+// The same level in both directions.
 AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested);
+
+// The coarsest (n_u, n_v), fewest cells (n_u - 1)(n_v - 1), whose grid cells
+// meet the bound h_u^2 Muu + 2 h_u h_v Muv + h_v^2 Mvv <= 8 tolerance on
+// every square (the directional terms apart, the mixed one shared), at most
+// maxLevel each; {0, 0} when none does.
+LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel);
 
 // The per-patch requests whose grid cells meet `tolerance` by the bound on
 // every square, at most maxLevel. That covers every face of the
 // triangulation adaptive_mesh.h builds: with sides no coarser than the
-// interior (each side is the finer of two requests) a transition strip's
-// triangle spans no more than one cell (tests/engine/adaptive_test.cpp).
-// Throws donut::Error naming the patch when the tolerance needs more, or
-// when the tolerance is not a positive finite number.
-std::vector<int> boundedRequests(const ControlNet& net, double tolerance, int maxLevel);
+// interior along them (each side is the finer of two requests) a transition
+// strip's triangle spans no more than one cell in each direction
+// (tests/engine/adaptive_test.cpp). Throws donut::Error naming the patch
+// when the tolerance needs more, or when the tolerance is not a positive
+// finite number.
+std::vector<LevelRequest> boundedRequests(const ControlNet& net, double tolerance, int maxLevel);
 
 // The level-selection defaults: the engine's cap on a patch level.
 inline constexpr int maxAdaptiveLevel = 1025;

@@ -163,7 +163,7 @@ Deviation measureUniformDeviation(const ControlNet& net, int level, const ExactS
 
 AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel, const ExactSurface& exact) {
     const ExactSurface truth = exact ? exact : engineSurface(net);
-    std::vector<int> requested = boundedRequests(net, tolerance, maxLevel);
+    std::vector<LevelRequest> requested = boundedRequests(net, tolerance, maxLevel);
     AdaptiveChoice choice;
     for (;;) {
         choice.tessellation = tessellateAdaptive(net, levelsFromRequests(net.rows(), net.cols(), requested));
@@ -171,7 +171,7 @@ AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLe
         bool raised = false;
         for (std::size_t p = 0; p < requested.size(); ++p)
             if (choice.deviation.perPatch[p] > tolerance) {
-                if (++requested[p] > maxLevel)
+                if (++requested[p].u > maxLevel || ++requested[p].v > maxLevel)
                     throw Error(fmt::format("deflection {}: patch {} still deviates {:.3g} at level {}", tolerance, p,
                                             choice.deviation.perPatch[p], maxLevel));
                 ++choice.raisedBySampling;

@@ -6,7 +6,9 @@ namespace donut {
 
 namespace {
 
-std::uint32_t interiorCount(int n) { return n > 2 ? std::uint32_t(n - 2) * std::uint32_t(n - 2) : 0u; }
+std::uint32_t interiorCount(int nu, int nv) {
+    return nu > 2 && nv > 2 ? std::uint32_t(nu - 2) * std::uint32_t(nv - 2) : 0u;
+}
 
 // Where patch p's own blocks start in the packed layout.
 struct PatchBlocks {
@@ -27,9 +29,10 @@ class PatchView {
 public:
     PatchView(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch)
         : levels_(levels), offsets_(offsets), patch_(patch), row_(patch / levels.cols), col_(patch % levels.cols),
-          n_(levels.interior[std::size_t(patch)]) {}
+          nu_(levels.interiorU[std::size_t(patch)]), nv_(levels.interiorV[std::size_t(patch)]) {}
 
-    int interior() const { return n_; }
+    int interiorU() const { return nu_; }
+    int interiorV() const { return nv_; }
     int side(int s) const { return levels_.sideLevel(patch_, s); }
 
     // Vertex k (0 .. m - 1) of side s, running with increasing u or v.
@@ -47,14 +50,14 @@ public:
         return (alongV ? b.edgeU : b.edgeV) + std::uint32_t(k - 1);
     }
     std::uint32_t interiorVertex(int i, int j) const {
-        return blocksOf(levels_, offsets_, patch_).interior + std::uint32_t(i - 1) * std::uint32_t(n_ - 2) +
+        return blocksOf(levels_, offsets_, patch_).interior + std::uint32_t(i - 1) * std::uint32_t(nv_ - 2) +
                std::uint32_t(j - 1);
     }
 
 private:
     const AdaptiveLevels& levels_;
     const std::vector<std::uint32_t>& offsets_;
-    int patch_, row_, col_, n_;
+    int patch_, row_, col_, nu_, nv_;
 };
 
 double fraction(int k, int span) { return double(k) / double(span); }
@@ -70,17 +73,20 @@ glm::dvec2 onSide(int s, double t, double depth) {
 }
 
 // The strip between side s's edge vertices A_0 .. A_{m-1} and the first
-// interior row B_1 .. B_{n-2}, merging their segments in the order of their
-// midpoints (k + 1/2) / (m - 1) and (j + 1/2) / (n - 1).
+// interior row B_1 .. B_{n-2} (n the interior level along the side), merging
+// their segments in the order of their midpoints (k + 1/2) / (m - 1) and
+// (j + 1/2) / (n - 1). The row lies one interior cell (of the level across
+// the side) in from it.
 void stripFaces(const PatchView& view, int patch, int s, const std::function<void(const AdaptiveFace&)>& emit) {
-    const int m = view.side(s), n = view.interior();
-    const double h = fraction(1, n - 1);
+    const int nu = view.interiorU(), nv = view.interiorV();
+    const int m = view.side(s), n = s <= 1 ? nv : nu;
+    const double h = fraction(1, (s <= 1 ? nu : nv) - 1);
     const auto bIndex = [&](int j) {
         switch (s) {
             case 0: return view.interiorVertex(1, j);
-            case 1: return view.interiorVertex(n - 2, j);
+            case 1: return view.interiorVertex(nu - 2, j);
             case 2: return view.interiorVertex(j, 1);
-            default: return view.interiorVertex(j, n - 2);
+            default: return view.interiorVertex(j, nv - 2);
         }
     };
     // Sides u = 0 and v = 1 run clockwise in (u, v) when read this way.
@@ -123,7 +129,7 @@ std::vector<std::uint32_t> adaptiveVertexOffsets(const AdaptiveLevels& levels) {
     for (int p = 0; p < levels.patchCount(); ++p) {
         const std::size_t i = std::size_t(p);
         offsets[i + 1] = offsets[i] + 1u + std::uint32_t(levels.edgeU[i] - 2) + std::uint32_t(levels.edgeV[i] - 2) +
-                         interiorCount(levels.interior[i]);
+                         interiorCount(levels.interiorU[i], levels.interiorV[i]);
     }
     return offsets;
 }
@@ -134,13 +140,13 @@ std::vector<AdaptiveVertex> adaptiveVertices(const AdaptiveLevels& levels, const
         const PatchBlocks b = blocksOf(levels, offsets, p);
         vertices[b.corner] = {p, 0.0, 0.0};
         const int mu = levels.edgeU[std::size_t(p)], mv = levels.edgeV[std::size_t(p)];
-        const int n = levels.interior[std::size_t(p)];
+        const int nu = levels.interiorU[std::size_t(p)], nv = levels.interiorV[std::size_t(p)];
         for (int k = 1; k < mu - 1; ++k) vertices[b.edgeU + std::uint32_t(k - 1)] = {p, 0.0, fraction(k, mu - 1)};
         for (int k = 1; k < mv - 1; ++k) vertices[b.edgeV + std::uint32_t(k - 1)] = {p, fraction(k, mv - 1), 0.0};
-        for (int i = 1; i < n - 1; ++i)
-            for (int j = 1; j < n - 1; ++j)
-                vertices[b.interior + std::uint32_t(i - 1) * std::uint32_t(n - 2) + std::uint32_t(j - 1)] = {
-                    p, fraction(i, n - 1), fraction(j, n - 1)};
+        for (int i = 1; i < nu - 1; ++i)
+            for (int j = 1; j < nv - 1; ++j)
+                vertices[b.interior + std::uint32_t(i - 1) * std::uint32_t(nv - 2) + std::uint32_t(j - 1)] = {
+                    p, fraction(i, nu - 1), fraction(j, nv - 1)};
     }
     return vertices;
 }
@@ -148,16 +154,16 @@ std::vector<AdaptiveVertex> adaptiveVertices(const AdaptiveLevels& levels, const
 void forEachPatchFace(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int patch,
                       const std::function<void(const AdaptiveFace&)>& face) {
     const PatchView view(levels, offsets, patch);
-    const int n = view.interior();
-    if (n == 2) {  // all sides 2: one quad of the four corners
+    const int nu = view.interiorU(), nv = view.interiorV();
+    if (nu == 2) {  // all sides 2: one quad of the four corners
         face({patch, 4, {view.sideVertex(0, 0), view.sideVertex(1, 0), view.sideVertex(1, 1), view.sideVertex(0, 1)},
               {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)}});
         return;
     }
-    for (int i = 1; i + 1 < n - 1; ++i)
-        for (int j = 1; j + 1 < n - 1; ++j) {
-            const double u0 = fraction(i, n - 1), u1 = fraction(i + 1, n - 1);
-            const double v0 = fraction(j, n - 1), v1 = fraction(j + 1, n - 1);
+    for (int i = 1; i + 1 < nu - 1; ++i)
+        for (int j = 1; j + 1 < nv - 1; ++j) {
+            const double u0 = fraction(i, nu - 1), u1 = fraction(i + 1, nu - 1);
+            const double v0 = fraction(j, nv - 1), v1 = fraction(j + 1, nv - 1);
             face({patch,
                   4,
                   {view.interiorVertex(i, j), view.interiorVertex(i + 1, j), view.interiorVertex(i + 1, j + 1),
@@ -170,13 +176,14 @@ void forEachPatchFace(const AdaptiveLevels& levels, const std::vector<std::uint3
 std::size_t adaptiveTriangleCount(const AdaptiveLevels& levels) {
     std::size_t count = 0;
     for (int p = 0; p < levels.patchCount(); ++p) {
-        const int n = levels.interior[std::size_t(p)];
-        if (n == 2) {
+        const int nu = levels.interiorU[std::size_t(p)], nv = levels.interiorV[std::size_t(p)];
+        if (nu == 2) {
             count += 2;
             continue;
         }
-        count += 2 * std::size_t(n - 3) * std::size_t(n - 3);
-        for (int s = 0; s < 4; ++s) count += std::size_t(levels.sideLevel(p, s) - 1) + std::size_t(n - 3);
+        count += 2 * std::size_t(nu - 3) * std::size_t(nv - 3);
+        for (int s = 0; s < 4; ++s)
+            count += std::size_t(levels.sideLevel(p, s) - 1) + std::size_t(levels.alongSide(p, s) - 3);
     }
     return count;
 }

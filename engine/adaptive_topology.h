@@ -7,17 +7,18 @@
 //   1 corner            (u, v) = (0, 0)
 //   edgeU[p] - 2        (0, k / (edgeU[p] - 1)),  k = 1 .. edgeU[p] - 2
 //   edgeV[p] - 2        (k / (edgeV[p] - 1), 0)
-//   (interior - 2)^2    (i / (interior - 1), j / (interior - 1)), i, j = 1 .. interior - 2, j fastest
+//   (nu - 2)(nv - 2)    (i / (nu - 1), j / (nv - 1)), i = 1 .. nu - 2, j = 1 .. nv - 2, j fastest
+// with nu, nv = interiorU[p], interiorV[p] (none when the patch is one quad)
 // in that patch's parameters. Its u = 1 and v = 1 sides are the u = 0 and
 // v = 0 sides of patches (r + 1, c) and (r, c + 1): every vertex of a shared
 // edge exists once, evaluated by one patch from one parameter, so both sides
 // use it bit for bit.
 //
-// Triangulation of a patch: the interior grid's (interior - 3)^2 quads, and
+// Triangulation of a patch: the interior grid's (nu - 3)(nv - 3) quads, and
 // on each side a transition strip from the side's edge vertices to the first
-// interior row, merged in order of the segments' midpoints (ties broken
+// interior row along it, merged in order of the segments' midpoints (ties broken
 // towards the middle, so a mirrored patch gets the mirrored strip). A patch
-// whose edges are all 2 and interior 2 is one quad.
+// whose edges are all 2 and interior 2 x 2 is one quad.
 #include "engine/adaptive_levels.h"
 
 #include <glm/vec2.hpp>

@@ -149,8 +149,8 @@ void AdaptivePass::evaluate(const ControlNet& net, const AdaptiveLevels& levels,
     setNet(net);
     std::vector<glm::ivec4> packed;
     for (int p = 0; p < levels.patchCount(); ++p)
-        packed.emplace_back(levels.interior[std::size_t(p)], levels.edgeU[std::size_t(p)],
-                            levels.edgeV[std::size_t(p)], 0);
+        packed.emplace_back(levels.interiorU[std::size_t(p)], levels.edgeU[std::size_t(p)],
+                            levels.edgeV[std::size_t(p)], levels.interiorV[std::size_t(p)]);
     levels_.update(0, packed.size() * sizeof(glm::ivec4), packed.data());
     setChanged(true);
     bindStorage();

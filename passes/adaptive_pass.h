@@ -91,7 +91,7 @@ public:
     std::vector<glm::vec4> readPositions() const { return vertices_.positions().read<glm::vec4>(); }
     std::vector<std::uint32_t> readIndices() const { return indices_.read<std::uint32_t>(); }
     std::vector<std::uint32_t> readCommand() const { return command_.read<std::uint32_t>(); }
-    std::vector<glm::ivec4> readLevels() const { return levels_.read<glm::ivec4>(); }  // (interior, edgeU, edgeV, request)
+    std::vector<glm::ivec4> readLevels() const { return levels_.read<glm::ivec4>(); }  // (interiorU, edgeU, edgeV, interiorV)
 
 private:
     void reserve(std::size_t vertices, std::size_t triangles);

@@ -24,7 +24,9 @@ void main() {
     int n = request(r, c), up = request(r - 1, c), down = request(r + 1, c);
     int left = request(r, c - 1), right = request(r, c + 1);
     bool allTwo = n == 2 && up == 2 && down == 2 && left == 2 && right == 2;
-    ivec4 chosen = ivec4(n >= 3 || allTwo ? n : 3, max(n, up), max(n, left), n);
+    // The screen asks one level for both directions: interiorU = interiorV.
+    int interior = n >= 3 || allTwo ? n : 3;
+    ivec4 chosen = ivec4(interior, max(n, up), max(n, left), interior);
     if (levels[p] != chosen) {
         levels[p] = chosen;
         atomicOr(changed, 1u);

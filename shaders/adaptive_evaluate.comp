@@ -2,7 +2,7 @@
 // Every vertex of the adaptive mesh, packed patch by patch
 // (engine/adaptive_topology.h): one workgroup per patch, its invocations
 // striding over the vertices it owns (its corner, the inner vertices of its
-// u = 0 and v = 0 edges, its interior grid). A shared edge's vertices are
+// u = 0 and v = 0 edges, its interior grid of nu x nv). A shared edge's vertices are
 // evaluated here once, by their owner, so both patches draw the same ones.
 // The tangents' w carry the bump texture's coordinates (s around the ring, t
 // around the tube, as surface.vert's), the owner's: in [0, 1), so the
@@ -25,14 +25,14 @@ layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 t
 
 // (u, v) of the patch's k-th owned vertex.
 vec2 ownedParameter(int p, int k) {
-    int mu = levels[p].y, mv = levels[p].z, n = levels[p].x;
+    int mu = levels[p].y, mv = levels[p].z, nu = interiorLevelU(p), nv = interiorLevelV(p);
     if (k == 0) return vec2(0.0);
     k -= 1;
     if (k < mu - 2) return vec2(0.0, float(k + 1) / float(mu - 1));
     k -= mu - 2;
     if (k < mv - 2) return vec2(float(k + 1) / float(mv - 1), 0.0);
     k -= mv - 2;
-    return vec2(float(k / (n - 2) + 1), float(k % (n - 2) + 1)) / float(n - 1);
+    return vec2(float(k / (nv - 2) + 1) / float(nu - 1), float(k % (nv - 2) + 1) / float(nv - 1));
 }
 
 void main() {

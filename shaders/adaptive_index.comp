@@ -21,7 +21,7 @@ uint blockEdgeV(int p) { return blockEdgeU(p) + uint(levels[p].y - 2); }
 uint blockInterior(int p) { return blockEdgeV(p) + uint(levels[p].z - 2); }
 
 uint interiorVertex(int p, int i, int j) {
-    return blockInterior(p) + uint(i - 1) * uint(levels[p].x - 2) + uint(j - 1);
+    return blockInterior(p) + uint(i - 1) * uint(interiorLevelV(p) - 2) + uint(j - 1);
 }
 
 // Vertex k of side s of patch (r, c), running with increasing u or v.
@@ -48,15 +48,16 @@ void emit(int p, uint triangle, uint a, uint b, uint c) {
     trianglePatches[triangle] = uint(p);
 }
 
-uint innerVertex(int p, int s, int j, int n) {
+// Vertex j of the first interior row along side s.
+uint innerVertex(int p, int s, int j) {
     if (s == 0) return interiorVertex(p, 1, j);
-    if (s == 1) return interiorVertex(p, n - 2, j);
+    if (s == 1) return interiorVertex(p, interiorLevelU(p) - 2, j);
     if (s == 2) return interiorVertex(p, j, 1);
-    return interiorVertex(p, j, n - 2);
+    return interiorVertex(p, j, interiorLevelV(p) - 2);
 }
 
 void strip(int p, int r, int c, int s, uint triangle) {
-    int m = sideLevel(p, s), n = interiorLevel(p);
+    int m = sideLevel(p, s), n = alongSide(p, s);
     bool reverse = s == 0 || s == 3;  // these sides run clockwise in (u, v)
     int k = 0, j = 1;
     while (k < m - 1 || j < n - 2) {
@@ -65,8 +66,8 @@ void strip(int p, int r, int c, int s, uint triangle) {
             int midA = (2 * k + 1) * (n - 1), midB = (2 * j + 1) * (m - 1);
             advanceA = midA < midB || (midA == midB && 2 * k + 1 <= m - 1);
         }
-        uint a = sideVertex(r, c, s, k), b = innerVertex(p, s, j, n);
-        uint next = advanceA ? sideVertex(r, c, s, k + 1) : innerVertex(p, s, j + 1, n);
+        uint a = sideVertex(r, c, s, k), b = innerVertex(p, s, j);
+        uint next = advanceA ? sideVertex(r, c, s, k + 1) : innerVertex(p, s, j + 1);
         // A: (A_k, A_k+1, B_j); B: (A_k, B_j+1, B_j); reversed sides swap the last two.
         if (reverse) emit(p, triangle, a, b, next);
         else emit(p, triangle, a, next, b);
@@ -80,10 +81,10 @@ void main() {
     if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
     // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
     int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
-    int n = interiorLevel(p);
+    int nu = interiorLevelU(p), nv = interiorLevelV(p);
     uint first = offsets[p].y;
     int lane = int(gl_LocalInvocationID.x);
-    if (n == 2) {  // one quad of the four corners
+    if (nu == 2) {  // one quad of the four corners
         if (lane == 0) {
             uint a = sideVertex(r, c, 0, 0), b = sideVertex(r, c, 1, 0), d = sideVertex(r, c, 1, 1),
                  e = sideVertex(r, c, 0, 1);
@@ -92,17 +93,17 @@ void main() {
         }
         return;
     }
-    int cells = n - 3;
-    for (int q = lane; q < cells * cells; q += ADAPTIVE_GROUP_SIZE) {
-        int i = q / cells + 1, j = q % cells + 1;
+    int cellsU = nu - 3, cellsV = nv - 3;
+    for (int q = lane; q < cellsU * cellsV; q += ADAPTIVE_GROUP_SIZE) {
+        int i = q / cellsV + 1, j = q % cellsV + 1;
         uint a = interiorVertex(p, i, j), b = interiorVertex(p, i + 1, j), d = interiorVertex(p, i + 1, j + 1),
              e = interiorVertex(p, i, j + 1);
         emit(p, first + 2u * uint(q), a, b, d);
         emit(p, first + 2u * uint(q) + 1u, a, d, e);
     }
     if (lane < 4) {
-        uint triangle = first + 2u * uint(cells * cells);
-        for (int s = 0; s < lane; ++s) triangle += uint(sideLevel(p, s) - 1 + n - 3);
+        uint triangle = first + 2u * uint(cellsU * cellsV);
+        for (int s = 0; s < lane; ++s) triangle += stripTriangleCount(p, s);
         strip(p, r, c, lane, triangle);
     }
 }

@@ -31,9 +31,9 @@ void main() {
     uint lowest = 0xffffffffu, highest = 0u;
     for (int p = first; p < last; ++p) {
         sum += uvec2(patchVertexCount(p), patchTriangleCount(p));
-        uvec3 patchLevels = uvec3(levels[p].xyz);  // interior, edges u = 0 and v = 0: every side once
-        lowest = min(lowest, min(patchLevels.x, min(patchLevels.y, patchLevels.z)));
-        highest = max(highest, max(patchLevels.x, max(patchLevels.y, patchLevels.z)));
+        uvec4 patchLevels = uvec4(levels[p]);  // interiors and edges u = 0 and v = 0: every side once
+        lowest = min(lowest, min(min(patchLevels.x, patchLevels.w), min(patchLevels.y, patchLevels.z)));
+        highest = max(highest, max(max(patchLevels.x, patchLevels.w), max(patchLevels.y, patchLevels.z)));
     }
     runTotals[lane] = sum;
     atomicMin(lowestLevel, lowest);

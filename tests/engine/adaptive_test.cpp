@@ -26,8 +26,11 @@ namespace {
 
 AdaptiveLevels randomLevels(int rows, int cols, std::mt19937& rng) {
     std::uniform_int_distribution<int> level(2, 9);
-    std::vector<int> requested;
-    for (int p = 0; p < rows * cols; ++p) requested.push_back(level(rng));
+    std::vector<LevelRequest> requested;  // each direction its own
+    for (int p = 0; p < rows * cols; ++p) {
+        const int u = level(rng);
+        requested.push_back({u, level(rng)});
+    }
     return levelsFromRequests(rows, cols, requested);
 }
 
@@ -149,7 +152,10 @@ TEST_CASE("adaptive: the levels a tolerance needs grow as it shrinks", "[adaptiv
     const ControlNet net = wobblyTorus(8, 8);
     const auto coarse = boundedRequests(net, 1e-2, maxAdaptiveLevel),
                fine = boundedRequests(net, 1e-4, maxAdaptiveLevel);
-    for (std::size_t p = 0; p < coarse.size(); ++p) CHECK(fine[p] >= 2 * coarse[p] - 3);
+    for (std::size_t p = 0; p < coarse.size(); ++p) {
+        CHECK(fine[p].u >= 2 * coarse[p].u - 3);
+        CHECK(fine[p].v >= 2 * coarse[p].v - 3);
+    }
 }
 
 TEST_CASE("adaptive: symmetric nets get symmetric levels", "[adaptive]") {
@@ -157,7 +163,8 @@ TEST_CASE("adaptive: symmetric nets get symmetric levels", "[adaptive]") {
     // the tube is mirrored top to bottom (z -> -z reverses the cols).
     const AdaptiveLevels donut = chooseAdaptive(ControlNet::defaultDonut(), 1e-3).tessellation.levels;
     for (int p = 0; p < donut.patchCount(); ++p) {
-        CHECK(donut.interior[std::size_t(p)] == donut.interior[std::size_t(p % 4)]);
+        CHECK(donut.interiorU[std::size_t(p)] == donut.interiorU[std::size_t(p % 4)]);
+        CHECK(donut.interiorV[std::size_t(p)] == donut.interiorV[std::size_t(p % 4)]);
         for (int s = 0; s < 4; ++s) CHECK(donut.sideLevel(p, s) == donut.sideLevel(p % 4, s));
     }
     // A random net mirrored in x across its rows: point (rows - 1 - r, c) is
@@ -178,7 +185,8 @@ TEST_CASE("adaptive: symmetric nets get symmetric levels", "[adaptive]") {
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const int p = levels.patchIndex(r, c), q = levels.patchIndex(rows - 4 - r, c);
-            CHECK(levels.interior[std::size_t(p)] == levels.interior[std::size_t(q)]);
+            CHECK(levels.interiorU[std::size_t(p)] == levels.interiorU[std::size_t(q)]);
+            CHECK(levels.interiorV[std::size_t(p)] == levels.interiorV[std::size_t(q)]);
             CHECK(levels.sideLevel(p, 0) == levels.sideLevel(q, 1));
             CHECK(levels.sideLevel(p, 2) == levels.sideLevel(q, 2));
             CHECK(levels.sideLevel(p, 3) == levels.sideLevel(q, 3));
@@ -312,8 +320,8 @@ TEST_CASE("adaptive: screen levels follow the camera and refuse a bad tolerance"
     const AdaptiveLevels far = levelsAt(camera.distance() * 2.0f, 0.5f), near = levelsAt(camera.distance(), 0.5f),
                          coarse = levelsAt(camera.distance(), 2.0f);
     for (int p = 0; p < net.patchCount(); ++p) {
-        CHECK(near.interior[std::size_t(p)] >= far.interior[std::size_t(p)]);
-        CHECK(near.interior[std::size_t(p)] >= coarse.interior[std::size_t(p)]);
+        CHECK(near.interiorU[std::size_t(p)] >= far.interiorU[std::size_t(p)]);
+        CHECK(near.interiorU[std::size_t(p)] >= coarse.interiorU[std::size_t(p)]);
     }
     CHECK(near.maxLevel() > far.maxLevel());
     CHECK(near.minLevel() < near.maxLevel());
@@ -324,21 +332,22 @@ TEST_CASE("adaptive: screen levels follow the camera and refuse a bad tolerance"
 }
 
 // Why the GPU's screen levels (adaptive_levels.comp) need no raising loop:
-// when a patch's sides are at least as fine as its interior, every face,
-// transition strips included, spans at most one interior cell in u and in v,
-// so the grid cell's bound covers it. A face a little wider would fail here.
+// when a patch's sides are at least as fine as its interior along them,
+// every face, transition strips included, spans at most one interior cell in
+// u (of the u level) and in v (of the v level), so the grid cell's bound
+// covers it. A face a little wider would fail here.
 TEST_CASE("adaptive: with sides no coarser than the interior every face fits in one cell", "[adaptive]") {
     std::mt19937 rng(27);
     for (int trial = 0; trial < 400; ++trial) {
-        const int n = std::uniform_int_distribution<int>(3, 80)(rng);
-        std::vector<int> requested(9, n);
-        AdaptiveLevels levels = levelsFromRequests(3, 3, requested);
-        // Patch 4 (row 1, col 1): each side somewhere from n to 6 n.
-        std::uniform_int_distribution<int> side(n, 6 * n);
-        levels.edgeU[4] = side(rng), levels.edgeU[7] = side(rng);
-        levels.edgeV[4] = side(rng), levels.edgeV[5] = side(rng);
+        std::uniform_int_distribution<int> interior(3, 80);
+        const int nu = interior(rng), nv = interior(rng);
+        AdaptiveLevels levels = levelsFromRequests(3, 3, std::vector<LevelRequest>(9, {nu, nv}));
+        // Patch 4 (row 1, col 1): each side somewhere from the interior along it to 6 times that.
+        std::uniform_int_distribution<int> alongV(nv, 6 * nv), alongU(nu, 6 * nu);
+        levels.edgeU[4] = alongV(rng), levels.edgeU[7] = alongV(rng);
+        levels.edgeV[4] = alongU(rng), levels.edgeV[5] = alongU(rng);
         const auto offsets = adaptiveVertexOffsets(levels);
-        const double cell = 1.0 / (n - 1);
+        const double cell[2] = {1.0 / (nu - 1), 1.0 / (nv - 1)};
         double widest = 0.0;
         forEachPatchFace(levels, offsets, 4, [&](const AdaptiveFace& f) {
             for (const int axis : {0, 1}) {
@@ -347,10 +356,10 @@ TEST_CASE("adaptive: with sides no coarser than the interior every face fits in 
                     low = std::min(low, f.uv[std::size_t(k)][axis]);
                     high = std::max(high, f.uv[std::size_t(k)][axis]);
                 }
-                widest = std::max(widest, (high - low) / cell);
+                widest = std::max(widest, (high - low) / cell[axis]);
             }
         });
-        INFO("interior " << n << ", sides " << levels.sideLevel(4, 0) << " " << levels.sideLevel(4, 1) << " "
+        INFO("interior " << nu << " x " << nv << ", sides " << levels.sideLevel(4, 0) << " " << levels.sideLevel(4, 1) << " "
                          << levels.sideLevel(4, 2) << " " << levels.sideLevel(4, 3));
         CHECK(widest <= 1.0 + 1e-12);
         CHECK(widest >= 1.0 - 1e-12);

@@ -30,8 +30,11 @@ int surfacePixels(const Image& image) {
 AdaptiveLevels randomLevels(const ControlNet& net, unsigned seed, int low, int high) {
     std::mt19937 rng(seed);
     std::uniform_int_distribution<int> level(low, high);
-    std::vector<int> requested;
-    for (int p = 0; p < net.patchCount(); ++p) requested.push_back(level(rng));
+    std::vector<LevelRequest> requested;  // each direction its own
+    for (int p = 0; p < net.patchCount(); ++p) {
+        const int u = level(rng);
+        requested.push_back({u, level(rng)});
+    }
     return levelsFromRequests(net.rows(), net.cols(), requested);
 }
 
@@ -151,17 +154,18 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         REQUIRE(gpu.size() == std::size_t(net.patchCount()));
         // The GPU bounds in float, the engine in double: a level may differ by one where the
         // bound sits on a level's boundary, never by more.
-        AdaptiveLevels chosen{net.rows(), net.cols(), {}, {}, {}};
+        AdaptiveLevels chosen{net.rows(), net.cols(), {}, {}, {}, {}};
         int equal = 0, values = 0;
         for (std::size_t p = 0; p < gpu.size(); ++p) {
-            for (const auto& [g, c] : {std::pair{gpu[p].x, cpu.interior[p]}, std::pair{gpu[p].y, cpu.edgeU[p]},
-                                       std::pair{gpu[p].z, cpu.edgeV[p]}}) {
+            for (const auto& [g, c] : {std::pair{gpu[p].x, cpu.interiorU[p]}, std::pair{gpu[p].y, cpu.edgeU[p]},
+                                       std::pair{gpu[p].z, cpu.edgeV[p]}, std::pair{gpu[p].w, cpu.interiorV[p]}}) {
                 INFO("patch " << p << ": the GPU's " << g << ", the engine's " << c);
                 CHECK(std::abs(g - c) <= 1);
                 equal += g == c;
                 ++values;
             }
-            chosen.interior.push_back(gpu[p].x);
+            chosen.interiorU.push_back(gpu[p].x);
+            chosen.interiorV.push_back(gpu[p].w);
             chosen.edgeU.push_back(gpu[p].y);
             chosen.edgeV.push_back(gpu[p].z);
         }
@@ -197,9 +201,10 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         CHECK(pass.stats().highestLevel == screenLevels(scene.net, screenOf(scene, 0.5f)).maxLevel());
         {
             // Evaluated again at the new levels, not left from before.
-            AdaptiveLevels now{4, 4, {}, {}, {}};
+            AdaptiveLevels now{4, 4, {}, {}, {}, {}};
             for (const glm::ivec4& l : pass.readLevels()) {
-                now.interior.push_back(l.x);
+                now.interiorU.push_back(l.x);
+                now.interiorV.push_back(l.w);
                 now.edgeU.push_back(l.y);
                 now.edgeV.push_back(l.z);
             }
