@@ -113,6 +113,7 @@ int runAdaptiveExport(const ExportOptions& options, const LookSources& sources, 
     log.info(fmt::format("wrote {} ({} vertices{}, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
                          describeWritten(written), written.vertices, describeSeam(written), t.triangleCount(),
                          t.levels.minLevel(), t.levels.maxLevel(), choice.deviation.worst, options.deflection));
+    log.info(fmt::format("deflection {}", sampledGuarantee(options.deflection)));
     return 0;
 }
 

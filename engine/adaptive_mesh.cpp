@@ -68,14 +68,25 @@ std::vector<glm::vec3> adaptiveNormals(const SurfaceMesh& mesh) {
 }  // namespace
 
 ExactSurface engineSurface(const ControlNet& net) {
-    // Formula (1) alone: the samples need no tangents.
-    return [&net](PatchId patch, double u, double v) {
+    // Formula (1) alone: the samples need no tangents. The samplers go patch by patch, so the last
+    // patch's control points are kept (each copy of the function its own).
+    struct Patch {
+        PatchId id{-1, -1};
+        std::array<std::array<glm::dvec3, 4>, 4> c{};
+    };
+    return [&net, last = Patch{}](PatchId patch, double u, double v) mutable {
+        if (patch.row != last.id.row || patch.col != last.id.col) {
+            last.id = patch;
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j)
+                    last.c[std::size_t(i)][std::size_t(j)] = glm::dvec3(net.at(patch.row + i, patch.col + j));
+        }
         const auto bu = cubicBSplineBasis(u), bv = cubicBSplineBasis(v);
         glm::dvec3 sum(0.0);
-        for (int i = 0; i < 4; ++i) {
+        for (std::size_t i = 0; i < 4; ++i) {
             glm::dvec3 row(0.0);
-            for (int j = 0; j < 4; ++j) row += bv[std::size_t(j)] * glm::dvec3(net.at(patch.row + i, patch.col + j));
-            sum += bu[std::size_t(i)] * row;
+            for (std::size_t j = 0; j < 4; ++j) row += bv[j] * last.c[i][j];
+            sum += bu[i] * row;
         }
         return sum;
     };
@@ -128,22 +139,22 @@ Deviation measureDeviation(const AdaptiveTessellation& t, const ExactSurface& ex
 
 namespace {
 
-// The worst sample of patch p's uniform level-N cells.
-double uniformPatchDeviation(const ControlNet& net, int p, int level, const ExactSurface& exact, int density,
-                             Deviation& out) {
+// The worst sample of patch p's uniform grid cells at levels nu x nv.
+double uniformPatchDeviation(const ControlNet& net, int p, LevelRequest levels, const ExactSurface& exact,
+                             int density, Deviation& out) {
     const PatchId patch = net.patch(p);
-    const int span = level - 1;
+    const int spanU = levels.u - 1, spanV = levels.v - 1;
     std::vector<glm::dvec3> grid;
-    grid.reserve(std::size_t(level) * std::size_t(level));
-    for (int i = 0; i <= span; ++i)
-        for (int j = 0; j <= span; ++j)
-            grid.emplace_back(glm::vec3(evaluateSurface(net, patch, double(i) / span, double(j) / span).position));
+    grid.reserve(std::size_t(levels.u) * std::size_t(levels.v));
+    for (int i = 0; i <= spanU; ++i)
+        for (int j = 0; j <= spanV; ++j)
+            grid.emplace_back(glm::vec3(evaluateSurface(net, patch, double(i) / spanU, double(j) / spanV).position));
     double worst = 0.0;
-    const auto at = [&](int i, int j) { return grid[std::size_t(i) * std::size_t(level) + std::size_t(j)]; };
-    for (int i = 0; i < span; ++i)
-        for (int j = 0; j < span; ++j) {
-            const double u0 = double(i) / span, u1 = double(i + 1) / span, v0 = double(j) / span,
-                         v1 = double(j + 1) / span;
+    const auto at = [&](int i, int j) { return grid[std::size_t(i) * std::size_t(levels.v) + std::size_t(j)]; };
+    for (int i = 0; i < spanU; ++i)
+        for (int j = 0; j < spanV; ++j) {
+            const double u0 = double(i) / spanU, u1 = double(i + 1) / spanU, v0 = double(j) / spanV,
+                         v1 = double(j + 1) / spanV;
             sampleFace({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)},
                        {glm::dvec2(u0, v0), glm::dvec2(u1, v0), glm::dvec2(u1, v1), glm::dvec2(u0, v1)}, 4, patch,
                        exact, density, out, worst);
@@ -157,23 +168,37 @@ Deviation measureUniformDeviation(const ControlNet& net, int level, const ExactS
     if (level < 2) throw Error(fmt::format("tessellation level {} is below the minimum 2", level));
     Deviation out;
     for (int p = 0; p < net.patchCount(); ++p)
-        out.perPatch.push_back(uniformPatchDeviation(net, p, level, exact, density, out));
+        out.perPatch.push_back(uniformPatchDeviation(net, p, {level, level}, exact, density, out));
     return out;
+}
+
+std::string sampledGuarantee(double tolerance) {
+    return fmt::format("sampled: every triangle within {:.4g} at its barycentric points (i, j, k) / {} (quads on both "
+                       "diagonals), against the exact surface",
+                       tolerance, sampledDensity);
 }
 
 AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel, const ExactSurface& exact) {
     const ExactSurface truth = exact ? exact : engineSurface(net);
-    std::vector<LevelRequest> requested = boundedRequests(net, tolerance, maxLevel);
+    const std::vector<LevelRequest> bounded = boundedRequests(net, tolerance, maxLevel);
     AdaptiveChoice choice;
+    choice.boundedTriangles = adaptiveTriangleCount(levelsFromRequests(net.rows(), net.cols(), bounded));
+    std::vector<LevelRequest> requested;
+    for (int p = 0; p < net.patchCount(); ++p) {
+        const LevelRequest n = loweredRequest(net, p, bounded[std::size_t(p)], tolerance);
+        requested.push_back({std::min(n.u, maxLevel), std::min(n.v, maxLevel)});
+    }
     for (;;) {
         choice.tessellation = tessellateAdaptive(net, levelsFromRequests(net.rows(), net.cols(), requested));
-        choice.deviation = measureDeviation(choice.tessellation, truth);
+        choice.deviation = measureDeviation(choice.tessellation, truth, sampledDensity);
         bool raised = false;
         for (std::size_t p = 0; p < requested.size(); ++p)
             if (choice.deviation.perPatch[p] > tolerance) {
-                if (++requested[p].u > maxLevel || ++requested[p].v > maxLevel)
+                LevelRequest& n = requested[p];
+                if (n.u >= maxLevel && n.v >= maxLevel)
                     throw Error(fmt::format("deflection {}: patch {} still deviates {:.3g} at level {}", tolerance, p,
                                             choice.deviation.perPatch[p], maxLevel));
+                n = {std::min(n.u + 1, maxLevel), std::min(n.v + 1, maxLevel)};
                 ++choice.raisedBySampling;
                 raised = true;
             }
@@ -186,7 +211,7 @@ int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSur
     for (int p = 0; p < net.patchCount(); ++p) {
         Deviation scratch;
         const auto meets = [&](int n) {
-            return uniformPatchDeviation(net, p, n, exact, defaultSampleDensity, scratch) <= tolerance;
+            return uniformPatchDeviation(net, p, {n, n}, exact, defaultSampleDensity, scratch) <= tolerance;
         };
         if (meets(level)) continue;
         // The patch needs more than `level`: double until it meets, then bisect.
@@ -203,6 +228,37 @@ int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSur
         level = high;
     }
     return level;
+}
+
+}  // namespace donut
+
+namespace donut {
+
+LevelRequest coarsestUniformGrid(const ControlNet& net, double tolerance, const ExactSurface& exact, int square,
+                                 int maxLevel) {
+    if (square < 2) return {0, 0};
+    // Searched on the engine's lattice sampler (fast), then confirmed against `exact`.
+    std::vector<UniformGridTest> tests;
+    for (int p = 0; p < net.patchCount(); ++p) tests.emplace_back(net, p, defaultSampleDensity);
+    std::size_t failed = 0;  // the patch that failed last goes first
+    const auto meets = [&](int nu, int nv) {
+        for (std::size_t k = 0; k < tests.size(); ++k) {
+            const std::size_t p = (failed + k) % tests.size();
+            if (!tests[p].meets({nu, nv}, tolerance)) return failed = p, false;
+        }
+        return true;
+    };
+    LevelRequest grid = fewestCells(meets, {square, square}, {maxLevel, maxLevel});
+    for (;;) {
+        bool all = true;
+        for (int p = 0; p < net.patchCount() && all; ++p) {
+            Deviation scratch;
+            all = uniformPatchDeviation(net, p, grid, exact, defaultSampleDensity, scratch) <= tolerance;
+        }
+        if (all) return grid;
+        if (grid.u >= maxLevel || grid.v >= maxLevel) return {square, square};
+        grid = {grid.u + 1, grid.v + 1};  // float rounding between the two samplers
+    }
 }
 
 }  // namespace donut

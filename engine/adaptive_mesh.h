@@ -5,12 +5,14 @@
 // levels (adaptive_levels.h), confirmed by sampling against the exact surface.
 // No GL in here; docs/adaptive.md.
 #include "engine/adaptive_topology.h"
+#include "engine/adaptive_sampling.h"
 #include "engine/surface_mesh.h"
 
 #include <glm/vec3.hpp>
 
 #include <cstddef>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace donut {
@@ -56,14 +58,21 @@ Deviation measureUniformDeviation(const ControlNet& net, int level, const ExactS
 
 struct AdaptiveChoice {
     AdaptiveTessellation tessellation;
-    Deviation deviation;     // measured on the result
-    int raisedBySampling = 0;  // patch raises the sampling needed after the bound
+    Deviation deviation;            // measured on the result, at sampledDensity
+    std::size_t boundedTriangles = 0;  // at the bound's levels, before lowering
+    int raisedBySampling = 0;       // patch raises the whole mesh's samples needed after the lowering
 };
 
-// Levels whose faces meet `tolerance` by the bound, then sampled: a patch
-// whose samples still exceed it (float rounding at tolerances near the
-// coordinates' precision) is raised until none does. Throws donut::Error for
-// a tolerance that is not positive, or one that needs a level above maxLevel.
+// What an export's levels guarantee, in one line (export and check print it).
+std::string sampledGuarantee(double tolerance);
+
+// Levels whose faces meet `tolerance` by the bound (each direction its own),
+// each patch then lowered while its uniform grid's dense samples stay within
+// it (adaptive_sampling.h), and the whole mesh sampled at sampledDensity: a
+// patch whose samples exceed it (a transition strip, a shared edge a
+// neighbour's lowering made coarser, float rounding) is raised in both
+// directions until none does. Throws donut::Error for a tolerance that is
+// not positive, or one that needs a level above maxLevel.
 AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel = maxAdaptiveLevel,
                               const ExactSurface& exact = {});
 
@@ -72,5 +81,11 @@ AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLe
 // most maxLevel; 0 when none does.
 int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSurface& exact,
                          int maxLevel = maxAdaptiveLevel);
+
+// The coarsest uniform grid N_u x N_v (fewest cells) for every patch whose
+// samples (the same sampler) are within `tolerance`, searched from the square
+// level `square` (coarsestUniformLevel's); {0, 0} when square is 0.
+LevelRequest coarsestUniformGrid(const ControlNet& net, double tolerance, const ExactSurface& exact, int square,
+                                 int maxLevel = maxAdaptiveLevel);
 
 }  // namespace donut

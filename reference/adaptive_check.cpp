@@ -45,10 +45,16 @@ AdaptiveReport buildAdaptiveReport(const ControlNet& net, double tolerance) {
     report.triangles = t.triangleCount();
     report.vertices = t.mesh.positions.size();
     report.raisedBySampling = choice.raisedBySampling;
+    report.boundedTriangles = choice.boundedTriangles;
+    report.guarantee = sampledGuarantee(tolerance);
     report.deviation = measureDeviation(t, exact, checkSampleDensity);
     report.uniformLevel = coarsestUniformLevel(net, tolerance, exact);
-    const std::size_t span = std::size_t(std::max(report.uniformLevel - 1, 0));
-    report.uniformTriangles = std::size_t(net.patchCount()) * 2 * span * span;
+    const auto triangles = [&](LevelRequest n) {
+        return std::size_t(net.patchCount()) * 2 * std::size_t(std::max(n.u - 1, 0)) * std::size_t(std::max(n.v - 1, 0));
+    };
+    report.uniformTriangles = triangles({report.uniformLevel, report.uniformLevel});
+    report.uniformGrid = coarsestUniformGrid(net, tolerance, exact, report.uniformLevel);
+    report.uniformGridTriangles = triangles(report.uniformGrid);
     report.checks.push_back(deviationCheck(report));
     const auto polyData = toPolyData(t.mesh);
     report.checks.push_back(checkClosedManifold(polyData));
@@ -60,12 +66,18 @@ std::string formatAdaptiveTable(const AdaptiveReport& r) {
     fmt::memory_buffer out;
     const auto line = [&out](const std::string& s) { fmt::format_to(std::back_inserter(out), "{}\n", s); };
     line(fmt::format("donut check: {} x {} net, adaptive for deflection {:.4g}", r.rows, r.cols, r.tolerance));
-    line(fmt::format("levels {} .. {}, {} vertices, {} triangles ({} patch raises after the bound)", r.minLevel,
-                     r.maxLevel, r.vertices, r.triangles, r.raisedBySampling));
-    if (r.uniformLevel > 0)
+    line(fmt::format("levels {} .. {}, {} vertices, {} triangles ({} at the bound's levels; {} patch raises after "
+                     "the lowering)",
+                     r.minLevel, r.maxLevel, r.vertices, r.triangles, r.boundedTriangles, r.raisedBySampling));
+    line(fmt::format("levels {}", r.guarantee));
+    if (r.uniformLevel > 0) {
         line(fmt::format("coarsest uniform level meeting it: N = {}, {} triangles (adaptive / uniform = {:.3f})",
                          r.uniformLevel, r.uniformTriangles, double(r.triangles) / double(r.uniformTriangles)));
-    else
+        line(fmt::format("coarsest uniform grid meeting it: N_u x N_v = {} x {}, {} triangles (adaptive / uniform = "
+                         "{:.3f})",
+                         r.uniformGrid.u, r.uniformGrid.v, r.uniformGridTriangles,
+                         double(r.triangles) / double(r.uniformGridTriangles)));
+    } else
         line(fmt::format("no uniform level up to {} meets it", maxAdaptiveLevel));
     line(fmt::format("{:<20} {:<6} {}", "check", "result", "details"));
     for (const auto& c : r.checks) line(fmt::format("{:<20} {:<6} {}", c.name, c.passed ? "pass" : "FAIL", c.summary));
@@ -82,9 +94,14 @@ std::string formatAdaptiveJson(const AdaptiveReport& r) {
     doc["triangles"] = r.triangles;
     doc["vertices"] = r.vertices;
     doc["raised_by_sampling"] = r.raisedBySampling;
+    doc["bounded_triangles"] = r.boundedTriangles;
+    doc["guarantee"] = r.guarantee;
     doc["max_deviation"] = r.deviation.worst;
     doc["samples"] = r.deviation.samples;
     doc["uniform"] = {{"level", r.uniformLevel}, {"triangles", r.uniformTriangles}};
+    doc["uniform_grid"] = {{"level_u", r.uniformGrid.u},
+                           {"level_v", r.uniformGrid.v},
+                           {"triangles", r.uniformGridTriangles}};
     nlohmann::json checks = nlohmann::json::array();
     for (const auto& c : r.checks) checks.push_back({{"name", c.name}, {"passed", c.passed}, {"summary", c.summary}});
     doc["checks"] = checks;

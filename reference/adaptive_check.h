@@ -9,6 +9,7 @@
 #include "engine/adaptive_mesh.h"
 
 #include <ostream>
+#include <string>
 
 namespace donut::reference {
 
@@ -21,16 +22,20 @@ struct AdaptiveReport {
     int minLevel = 0, maxLevel = 0;
     std::size_t triangles = 0, vertices = 0;
     int raisedBySampling = 0;
-    Deviation deviation;         // against the reference, denser than the choice was sampled
+    std::size_t boundedTriangles = 0;  // at the bound's levels, before the sampled lowering
+    std::string guarantee;             // what the levels guarantee (sampledGuarantee)
+    Deviation deviation;         // against the reference, at the check's own density
     int uniformLevel = 0;        // coarsest uniform N meeting the tolerance (0: none up to the cap)
     std::size_t uniformTriangles = 0;
+    LevelRequest uniformGrid;    // coarsest uniform N_u x N_v meeting it ({0, 0}: none)
+    std::size_t uniformGridTriangles = 0;
     std::vector<CheckResult> checks;  // deviation, mesh.closed, mesh.orientation
 
     bool passed() const;
 };
 
 // Density of the check's samples per triangle edge (the choice samples at
-// engine's defaultSampleDensity).
+// engine's sampledDensity, a multiple of it: these points are among those).
 inline constexpr int checkSampleDensity = 6;
 
 AdaptiveReport buildAdaptiveReport(const ControlNet& net, double tolerance);

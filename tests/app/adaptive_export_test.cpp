@@ -52,6 +52,9 @@ TEST_CASE("export --deflection: a closed outward mesh with transition triangles"
         INFO(run.output);
         REQUIRE(run.exitCode == 0);
         CHECK_THAT(run.output, Catch::Contains("triangles, levels"));
+        // Which guarantee the levels give: sampled, and how densely.
+        CHECK_THAT(run.output, Catch::Contains("deflection sampled: every triangle within 0.004 at its barycentric "
+                                               "points (i, j, k) / 12"));
         const test::ObjFaces mesh = test::readObjFaces(out);
         REQUIRE(mesh.normals.size() == mesh.positions.size());
         checkClosedAndOutward(mesh);

@@ -2,6 +2,7 @@
 // per-patch levels, shared edges are one set of vertices, the tolerance
 // holds at sampled points, and symmetric nets get symmetric levels.
 #include "engine/adaptive_mesh.h"
+#include "engine/adaptive_sampling.h"
 #include "engine/adaptive_screen.h"
 #include "engine/orbit_camera.h"
 #include "engine/cpu_evaluator.h"
@@ -139,12 +140,15 @@ TEST_CASE("adaptive: every sampled point is within the tolerance", "[adaptive]")
                           {wobblyTorus(8, 8), 2e-3}, {bumpedTorus(12, 12), 5e-3}};
     for (const Case& k : cases) {
         const AdaptiveChoice choice = chooseAdaptive(k.net, k.tolerance);
-        // Denser than the choice sampled, so not the points it was confirmed on.
-        const Deviation dense = measureDeviation(choice.tessellation, engineSurface(k.net), 7);
-        CHECK(dense.worst <= k.tolerance);
+        // At 7 (prime to the choice's 12: mostly points it was not confirmed on) and at check's 6.
+        for (const int density : {7, 6}) {
+            const Deviation dense = measureDeviation(choice.tessellation, engineSurface(k.net), density);
+            CHECK(dense.worst <= k.tolerance);
+            // Lowered while the samples allowed: close to the tolerance, not a bound's 0.27 .. 0.53 of it.
+            CHECK(dense.worst > 0.9 * k.tolerance);
+        }
         CHECK(choice.deviation.worst <= k.tolerance);
-        // Not refined for nothing: within a factor of the tolerance.
-        CHECK(dense.worst > k.tolerance / 8);
+        CHECK(choice.tessellation.triangleCount() < choice.boundedTriangles);
     }
 }
 
@@ -218,15 +222,68 @@ TEST_CASE("adaptive: the mesh is wound and normalled outward", "[adaptive]") {
     }
 }
 
-TEST_CASE("adaptive: the sharp bump needs at most 60 percent of the uniform triangles", "[adaptive]") {
-    const ControlNet net = bumpedTorus(24, 24);
-    const AdaptiveChoice choice = chooseAdaptive(net, 2e-3);
-    const int uniform = coarsestUniformLevel(net, 2e-3, engineSurface(net));
-    REQUIRE(uniform > 0);
-    CHECK(measureUniformDeviation(net, uniform, engineSurface(net)).worst <= 2e-3);
-    CHECK(measureUniformDeviation(net, uniform - 1, engineSurface(net)).worst > 2e-3);
-    const double uniformTriangles = double(net.patchCount()) * 2.0 * (uniform - 1) * (uniform - 1);
-    CHECK(double(choice.tessellation.triangleCount()) <= 0.6 * uniformTriangles);
+// Issue 23's targets at D = 1e-3: 0.8 of the coarsest uniform square grid's
+// triangles on the default donut, 0.7 on the wobbly 16 x 16 torus, 0.25 on
+// the 24 x 24 bump.
+TEST_CASE("adaptive: lowered levels beat the coarsest uniform grid", "[adaptive]") {
+    struct Case {
+        const char* name;
+        ControlNet net;
+        double share;
+    };
+    for (const Case& c : {Case{"default donut", ControlNet::defaultDonut(), 0.8},
+                          Case{"wobbly 16 x 16", wobblyTorus(16, 16), 0.7},
+                          Case{"bump 24 x 24", bumpedTorus(24, 24), 0.25}}) {
+        INFO(c.name);
+        constexpr double tolerance = 1e-3;
+        const AdaptiveChoice choice = chooseAdaptive(c.net, tolerance);
+        const int uniform = coarsestUniformLevel(c.net, tolerance, engineSurface(c.net));
+        REQUIRE(uniform > 0);
+        CHECK(measureUniformDeviation(c.net, uniform, engineSurface(c.net)).worst <= tolerance);
+        CHECK(measureUniformDeviation(c.net, uniform - 1, engineSurface(c.net)).worst > tolerance);
+        const double uniformTriangles = double(c.net.patchCount()) * 2.0 * (uniform - 1) * (uniform - 1);
+        INFO("adaptive " << choice.tessellation.triangleCount() << ", uniform N = " << uniform << ": "
+                         << uniformTriangles);
+        CHECK(double(choice.tessellation.triangleCount()) <= c.share * uniformTriangles);
+    }
+}
+
+// The fast sampler of the lowering (a lattice per cell) finds the worst
+// sample of the general one (measureUniformDeviation) at the same density,
+// up to its vertices' float rounding (evaluated in another order).
+TEST_CASE("adaptive: the uniform grid test samples what measureUniformDeviation samples", "[adaptive]") {
+    for (const ControlNet& net : {wobblyTorus(8, 8), randomNet(4, 5, 6)})
+        for (const int level : {4, 9}) {
+            const Deviation d = measureUniformDeviation(net, level, engineSurface(net), defaultSampleDensity);
+            const double rounding = 1e-6 * net.extent();
+            for (int p = 0; p < net.patchCount(); ++p) {
+                const double worst = d.perPatch[std::size_t(p)];
+                REQUIRE(worst > 100 * rounding);
+                CHECK(UniformGridTest(net, p, defaultSampleDensity).meets({level, level}, worst + rounding));
+                CHECK_FALSE(UniformGridTest(net, p, defaultSampleDensity).meets({level, level}, worst - rounding));
+            }
+        }
+}
+
+// The coarsest uniform grid per direction: it meets the tolerance, with no
+// more cells than the square one, and one level fewer either way does not.
+TEST_CASE("adaptive: the coarsest uniform grid per direction", "[adaptive]") {
+    const ControlNet net = ControlNet::defaultDonut();
+    constexpr double tolerance = 2e-3;
+    const ExactSurface exact = engineSurface(net);
+    const int square = coarsestUniformLevel(net, tolerance, exact);
+    const LevelRequest grid = coarsestUniformGrid(net, tolerance, exact, square);
+    INFO("square " << square << ", grid " << grid.u << " x " << grid.v);
+    CHECK((grid.u - 1) * (grid.v - 1) <= (square - 1) * (square - 1));
+    CHECK(grid.u != grid.v);  // the ring and the tube differ
+    const auto meets = [&](LevelRequest n) {
+        for (int p = 0; p < net.patchCount(); ++p)
+            if (!UniformGridTest(net, p, defaultSampleDensity).meets(n, tolerance)) return false;
+        return true;
+    };
+    CHECK(meets(grid));
+    CHECK_FALSE(meets({grid.u - 1, grid.v}));
+    CHECK_FALSE(meets({grid.u, grid.v - 1}));
 }
 
 TEST_CASE("adaptive: a tolerance that is not a positive number, or too fine, is refused", "[adaptive]") {

@@ -139,6 +139,13 @@ TEST_CASE("donut check --deflection: the default donut within 1e-3, with the uni
     CHECK(doc["levels"]["min"].get<int>() <= doc["levels"]["max"].get<int>());
     // Today's export at N = 33 misses 1e-3 (issue 15: 2.4e-3), so the uniform level is finer.
     CHECK(doc["uniform"]["level"].get<int>() > 33);
+    // Issue 23: levels lowered by sampling beat the coarsest uniform square grid, and say so.
+    CHECK(doc["triangles"].get<double>() <= 0.8 * doc["uniform"]["triangles"].get<double>());
+    CHECK(doc["triangles"].get<double>() < doc["bounded_triangles"].get<double>());
+    CHECK(doc["guarantee"].get<std::string>().find("sampled: every triangle within 0.001") == 0);
+    // The best uniform grid per direction is no worse than the square one.
+    CHECK(doc["uniform_grid"]["triangles"].get<double>() <= doc["uniform"]["triangles"].get<double>());
+    CHECK(doc["uniform_grid"]["level_u"].get<int>() != doc["uniform_grid"]["level_v"].get<int>());
     std::vector<std::string> names;
     for (const auto& c : doc["checks"]) names.push_back(c["name"]);
     CHECK(names == std::vector<std::string>{"adaptive.deviation", "mesh.closed", "mesh.orientation"});
@@ -163,7 +170,7 @@ TEST_CASE("donut check --deflection: random nets within 1e-3 of the reference", 
     }
 }
 
-TEST_CASE("donut check --deflection: the bumped 24 x 24 net needs at most 60 percent of uniform", "[cli][check][adaptive]") {
+TEST_CASE("donut check --deflection: the bumped 24 x 24 net needs at most 25 percent of uniform", "[cli][check][adaptive]") {
     const auto dir = test::scratchDir("check_adaptive_bump");
     const auto path = dir / "bumped.json";
     saveNet(path.string(), bumpedTorus(24, 24));
@@ -171,7 +178,10 @@ TEST_CASE("donut check --deflection: the bumped 24 x 24 net needs at most 60 per
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
     CHECK(run.output.find("adaptive / uniform = 0.") != std::string::npos);
+    CHECK(run.output.find("levels sampled: every triangle within 0.002 at its barycentric points (i, j, k) / 12") !=
+          std::string::npos);
+    CHECK(run.output.find("coarsest uniform grid meeting it: N_u x N_v = ") != std::string::npos);
     const Run json = runDonut("check --deflection 2e-3 --json --net " + path.string());
     const auto doc = nlohmann::json::parse(json.output);
-    CHECK(doc["triangles"].get<double>() <= 0.6 * doc["uniform"]["triangles"].get<double>());
+    CHECK(doc["triangles"].get<double>() <= 0.25 * doc["uniform"]["triangles"].get<double>());
 }
