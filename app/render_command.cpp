@@ -44,7 +44,8 @@ std::string drawAdaptive(SceneRenderer& scene, const ControlNet& net, const Orbi
                          const SceneStyle& style, float pixels) {
     scene.drawAdaptive(net, nextNetRevision(), camera, width, height, style, pixels);
     const AdaptiveStats stats = scene.adaptiveStats();
-    return fmt::format("adaptive at {} px: levels {} .. {}, {} triangles", pixels, stats.lowestLevel,
+    // Bounded, not sampled: the screen's levels come from the curvature bound alone (docs/adaptive.md).
+    return fmt::format("adaptive at {} px, bounded: levels {} .. {}, {} triangles", pixels, stats.lowestLevel,
                        stats.highestLevel, stats.triangles);
 }
 

@@ -68,7 +68,7 @@ const std::vector<float>& EditorRenderer::marks(const Editor& editor) {
 std::string EditorRenderer::adaptiveDescription() const {
     if (!adaptiveDrawn_) return {};
     const AdaptiveStats stats = scene_.adaptiveStats();
-    return fmt::format("adaptive {:g} px: levels {} .. {}", adaptivePixels_, stats.lowestLevel, stats.highestLevel);
+    return fmt::format("adaptive {:g} px, bounded: levels {} .. {}", adaptivePixels_, stats.lowestLevel, stats.highestLevel);
 }
 
 }  // namespace donut::editor

@@ -96,7 +96,7 @@ TEST_CASE("render command: --adaptive draws the adaptive mesh with as much cover
     const auto run = test::runDonut("render --out " + adaptive + " --size 320x200 --adaptive 0.5");
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
-    CHECK_THAT(run.output, Catch::Contains("adaptive at 0.5 px: levels"));
+    CHECK_THAT(run.output, Catch::Contains("adaptive at 0.5 px, bounded: levels"));
     REQUIRE(test::runDonut("render --out " + uniform + " --size 320x200 --tess 33").exitCode == 0);
     // The same silhouette, within a few edge pixels.
     CHECK(coverage(readPng(adaptive)) == Approx(coverage(readPng(uniform))).margin(0.01));
