@@ -2,6 +2,7 @@
 // per-patch levels, shared edges are one set of vertices, the tolerance
 // holds at sampled points, and symmetric nets get symmetric levels.
 #include "engine/adaptive_mesh.h"
+#include "engine/adaptive_sampling.h"
 #include "engine/adaptive_screen.h"
 #include "engine/orbit_camera.h"
 #include "engine/cpu_evaluator.h"
@@ -26,8 +27,11 @@ namespace {
 
 AdaptiveLevels randomLevels(int rows, int cols, std::mt19937& rng) {
     std::uniform_int_distribution<int> level(2, 9);
-    std::vector<int> requested;
-    for (int p = 0; p < rows * cols; ++p) requested.push_back(level(rng));
+    std::vector<LevelRequest> requested;  // each direction its own
+    for (int p = 0; p < rows * cols; ++p) {
+        const int u = level(rng);
+        requested.push_back({u, level(rng)});
+    }
     return levelsFromRequests(rows, cols, requested);
 }
 
@@ -136,12 +140,15 @@ TEST_CASE("adaptive: every sampled point is within the tolerance", "[adaptive]")
                           {wobblyTorus(8, 8), 2e-3}, {bumpedTorus(12, 12), 5e-3}};
     for (const Case& k : cases) {
         const AdaptiveChoice choice = chooseAdaptive(k.net, k.tolerance);
-        // Denser than the choice sampled, so not the points it was confirmed on.
-        const Deviation dense = measureDeviation(choice.tessellation, engineSurface(k.net), 7);
-        CHECK(dense.worst <= k.tolerance);
+        // At 7 (prime to the choice's 12: mostly points it was not confirmed on) and at check's 6.
+        for (const int density : {7, 6}) {
+            const Deviation dense = measureDeviation(choice.tessellation, engineSurface(k.net), density);
+            CHECK(dense.worst <= k.tolerance);
+            // Lowered while the samples allowed: close to the tolerance, not a bound's 0.27 .. 0.53 of it.
+            CHECK(dense.worst > 0.9 * k.tolerance);
+        }
         CHECK(choice.deviation.worst <= k.tolerance);
-        // Not refined for nothing: within a factor of the tolerance.
-        CHECK(dense.worst > k.tolerance / 8);
+        CHECK(choice.tessellation.triangleCount() < choice.boundedTriangles);
     }
 }
 
@@ -149,7 +156,10 @@ TEST_CASE("adaptive: the levels a tolerance needs grow as it shrinks", "[adaptiv
     const ControlNet net = wobblyTorus(8, 8);
     const auto coarse = boundedRequests(net, 1e-2, maxAdaptiveLevel),
                fine = boundedRequests(net, 1e-4, maxAdaptiveLevel);
-    for (std::size_t p = 0; p < coarse.size(); ++p) CHECK(fine[p] >= 2 * coarse[p] - 3);
+    for (std::size_t p = 0; p < coarse.size(); ++p) {
+        CHECK(fine[p].u >= 2 * coarse[p].u - 3);
+        CHECK(fine[p].v >= 2 * coarse[p].v - 3);
+    }
 }
 
 TEST_CASE("adaptive: symmetric nets get symmetric levels", "[adaptive]") {
@@ -157,7 +167,8 @@ TEST_CASE("adaptive: symmetric nets get symmetric levels", "[adaptive]") {
     // the tube is mirrored top to bottom (z -> -z reverses the cols).
     const AdaptiveLevels donut = chooseAdaptive(ControlNet::defaultDonut(), 1e-3).tessellation.levels;
     for (int p = 0; p < donut.patchCount(); ++p) {
-        CHECK(donut.interior[std::size_t(p)] == donut.interior[std::size_t(p % 4)]);
+        CHECK(donut.interiorU[std::size_t(p)] == donut.interiorU[std::size_t(p % 4)]);
+        CHECK(donut.interiorV[std::size_t(p)] == donut.interiorV[std::size_t(p % 4)]);
         for (int s = 0; s < 4; ++s) CHECK(donut.sideLevel(p, s) == donut.sideLevel(p % 4, s));
     }
     // A random net mirrored in x across its rows: point (rows - 1 - r, c) is
@@ -178,7 +189,8 @@ TEST_CASE("adaptive: symmetric nets get symmetric levels", "[adaptive]") {
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const int p = levels.patchIndex(r, c), q = levels.patchIndex(rows - 4 - r, c);
-            CHECK(levels.interior[std::size_t(p)] == levels.interior[std::size_t(q)]);
+            CHECK(levels.interiorU[std::size_t(p)] == levels.interiorU[std::size_t(q)]);
+            CHECK(levels.interiorV[std::size_t(p)] == levels.interiorV[std::size_t(q)]);
             CHECK(levels.sideLevel(p, 0) == levels.sideLevel(q, 1));
             CHECK(levels.sideLevel(p, 2) == levels.sideLevel(q, 2));
             CHECK(levels.sideLevel(p, 3) == levels.sideLevel(q, 3));
@@ -210,15 +222,68 @@ TEST_CASE("adaptive: the mesh is wound and normalled outward", "[adaptive]") {
     }
 }
 
-TEST_CASE("adaptive: the sharp bump needs at most 60 percent of the uniform triangles", "[adaptive]") {
-    const ControlNet net = bumpedTorus(24, 24);
-    const AdaptiveChoice choice = chooseAdaptive(net, 2e-3);
-    const int uniform = coarsestUniformLevel(net, 2e-3, engineSurface(net));
-    REQUIRE(uniform > 0);
-    CHECK(measureUniformDeviation(net, uniform, engineSurface(net)).worst <= 2e-3);
-    CHECK(measureUniformDeviation(net, uniform - 1, engineSurface(net)).worst > 2e-3);
-    const double uniformTriangles = double(net.patchCount()) * 2.0 * (uniform - 1) * (uniform - 1);
-    CHECK(double(choice.tessellation.triangleCount()) <= 0.6 * uniformTriangles);
+// Issue 23's targets at D = 1e-3: 0.8 of the coarsest uniform square grid's
+// triangles on the default donut, 0.7 on the wobbly 16 x 16 torus, 0.25 on
+// the 24 x 24 bump.
+TEST_CASE("adaptive: lowered levels beat the coarsest uniform grid", "[adaptive]") {
+    struct Case {
+        const char* name;
+        ControlNet net;
+        double share;
+    };
+    for (const Case& c : {Case{"default donut", ControlNet::defaultDonut(), 0.8},
+                          Case{"wobbly 16 x 16", wobblyTorus(16, 16), 0.7},
+                          Case{"bump 24 x 24", bumpedTorus(24, 24), 0.25}}) {
+        INFO(c.name);
+        constexpr double tolerance = 1e-3;
+        const AdaptiveChoice choice = chooseAdaptive(c.net, tolerance);
+        const int uniform = coarsestUniformLevel(c.net, tolerance, engineSurface(c.net));
+        REQUIRE(uniform > 0);
+        CHECK(measureUniformDeviation(c.net, uniform, engineSurface(c.net)).worst <= tolerance);
+        CHECK(measureUniformDeviation(c.net, uniform - 1, engineSurface(c.net)).worst > tolerance);
+        const double uniformTriangles = double(c.net.patchCount()) * 2.0 * (uniform - 1) * (uniform - 1);
+        INFO("adaptive " << choice.tessellation.triangleCount() << ", uniform N = " << uniform << ": "
+                         << uniformTriangles);
+        CHECK(double(choice.tessellation.triangleCount()) <= c.share * uniformTriangles);
+    }
+}
+
+// The fast sampler of the lowering (a lattice per cell) finds the worst
+// sample of the general one (measureUniformDeviation) at the same density,
+// up to its vertices' float rounding (evaluated in another order).
+TEST_CASE("adaptive: the uniform grid test samples what measureUniformDeviation samples", "[adaptive]") {
+    for (const ControlNet& net : {wobblyTorus(8, 8), randomNet(4, 5, 6)})
+        for (const int level : {4, 9}) {
+            const Deviation d = measureUniformDeviation(net, level, engineSurface(net), defaultSampleDensity);
+            const double rounding = 1e-6 * net.extent();
+            for (int p = 0; p < net.patchCount(); ++p) {
+                const double worst = d.perPatch[std::size_t(p)];
+                REQUIRE(worst > 100 * rounding);
+                CHECK(UniformGridTest(net, p, defaultSampleDensity).meets({level, level}, worst + rounding));
+                CHECK_FALSE(UniformGridTest(net, p, defaultSampleDensity).meets({level, level}, worst - rounding));
+            }
+        }
+}
+
+// The coarsest uniform grid per direction: it meets the tolerance, with no
+// more cells than the square one, and one level fewer either way does not.
+TEST_CASE("adaptive: the coarsest uniform grid per direction", "[adaptive]") {
+    const ControlNet net = ControlNet::defaultDonut();
+    constexpr double tolerance = 2e-3;
+    const ExactSurface exact = engineSurface(net);
+    const int square = coarsestUniformLevel(net, tolerance, exact);
+    const LevelRequest grid = coarsestUniformGrid(net, tolerance, exact, square);
+    INFO("square " << square << ", grid " << grid.u << " x " << grid.v);
+    CHECK((grid.u - 1) * (grid.v - 1) <= (square - 1) * (square - 1));
+    CHECK(grid.u != grid.v);  // the ring and the tube differ
+    const auto meets = [&](LevelRequest n) {
+        for (int p = 0; p < net.patchCount(); ++p)
+            if (!UniformGridTest(net, p, defaultSampleDensity).meets(n, tolerance)) return false;
+        return true;
+    };
+    CHECK(meets(grid));
+    CHECK_FALSE(meets({grid.u - 1, grid.v}));
+    CHECK_FALSE(meets({grid.u, grid.v - 1}));
 }
 
 TEST_CASE("adaptive: a tolerance that is not a positive number, or too fine, is refused", "[adaptive]") {
@@ -312,8 +377,8 @@ TEST_CASE("adaptive: screen levels follow the camera and refuse a bad tolerance"
     const AdaptiveLevels far = levelsAt(camera.distance() * 2.0f, 0.5f), near = levelsAt(camera.distance(), 0.5f),
                          coarse = levelsAt(camera.distance(), 2.0f);
     for (int p = 0; p < net.patchCount(); ++p) {
-        CHECK(near.interior[std::size_t(p)] >= far.interior[std::size_t(p)]);
-        CHECK(near.interior[std::size_t(p)] >= coarse.interior[std::size_t(p)]);
+        CHECK(near.interiorU[std::size_t(p)] >= far.interiorU[std::size_t(p)]);
+        CHECK(near.interiorU[std::size_t(p)] >= coarse.interiorU[std::size_t(p)]);
     }
     CHECK(near.maxLevel() > far.maxLevel());
     CHECK(near.minLevel() < near.maxLevel());
@@ -324,21 +389,22 @@ TEST_CASE("adaptive: screen levels follow the camera and refuse a bad tolerance"
 }
 
 // Why the GPU's screen levels (adaptive_levels.comp) need no raising loop:
-// when a patch's sides are at least as fine as its interior, every face,
-// transition strips included, spans at most one interior cell in u and in v,
-// so the grid cell's bound covers it. A face a little wider would fail here.
+// when a patch's sides are at least as fine as its interior along them,
+// every face, transition strips included, spans at most one interior cell in
+// u (of the u level) and in v (of the v level), so the grid cell's bound
+// covers it. A face a little wider would fail here.
 TEST_CASE("adaptive: with sides no coarser than the interior every face fits in one cell", "[adaptive]") {
     std::mt19937 rng(27);
     for (int trial = 0; trial < 400; ++trial) {
-        const int n = std::uniform_int_distribution<int>(3, 80)(rng);
-        std::vector<int> requested(9, n);
-        AdaptiveLevels levels = levelsFromRequests(3, 3, requested);
-        // Patch 4 (row 1, col 1): each side somewhere from n to 6 n.
-        std::uniform_int_distribution<int> side(n, 6 * n);
-        levels.edgeU[4] = side(rng), levels.edgeU[7] = side(rng);
-        levels.edgeV[4] = side(rng), levels.edgeV[5] = side(rng);
+        std::uniform_int_distribution<int> interior(3, 80);
+        const int nu = interior(rng), nv = interior(rng);
+        AdaptiveLevels levels = levelsFromRequests(3, 3, std::vector<LevelRequest>(9, {nu, nv}));
+        // Patch 4 (row 1, col 1): each side somewhere from the interior along it to 6 times that.
+        std::uniform_int_distribution<int> alongV(nv, 6 * nv), alongU(nu, 6 * nu);
+        levels.edgeU[4] = alongV(rng), levels.edgeU[7] = alongV(rng);
+        levels.edgeV[4] = alongU(rng), levels.edgeV[5] = alongU(rng);
         const auto offsets = adaptiveVertexOffsets(levels);
-        const double cell = 1.0 / (n - 1);
+        const double cell[2] = {1.0 / (nu - 1), 1.0 / (nv - 1)};
         double widest = 0.0;
         forEachPatchFace(levels, offsets, 4, [&](const AdaptiveFace& f) {
             for (const int axis : {0, 1}) {
@@ -347,10 +413,10 @@ TEST_CASE("adaptive: with sides no coarser than the interior every face fits in 
                     low = std::min(low, f.uv[std::size_t(k)][axis]);
                     high = std::max(high, f.uv[std::size_t(k)][axis]);
                 }
-                widest = std::max(widest, (high - low) / cell);
+                widest = std::max(widest, (high - low) / cell[axis]);
             }
         });
-        INFO("interior " << n << ", sides " << levels.sideLevel(4, 0) << " " << levels.sideLevel(4, 1) << " "
+        INFO("interior " << nu << " x " << nv << ", sides " << levels.sideLevel(4, 0) << " " << levels.sideLevel(4, 1) << " "
                          << levels.sideLevel(4, 2) << " " << levels.sideLevel(4, 3));
         CHECK(widest <= 1.0 + 1e-12);
         CHECK(widest >= 1.0 - 1e-12);
