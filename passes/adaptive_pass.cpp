@@ -21,15 +21,17 @@ gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file, int g
                         {{GL_COMPUTE_SHADER, file, fmt::format("#define ADAPTIVE_GROUP_SIZE {}", groupSize)}}});
 }
 
-// The production kernel's workgroup width (passes/device_tuning.h), for the
-// same reason: one SIMD step on llvmpipe, where a patch owning a few
-// vertices left 56 of 64 invocations idle in every workgroup (a 64 x 64
-// net's adaptive orbit frame 61 -> 25 .. 36 ms at 8), a warp or wavefront on a GPU.
-int groupSizeFor(const AdaptivePassDesc& desc) {
-    const int size = desc.groupSize > 0 ? desc.groupSize : evaluateTuning().rowGroupSize;
-    if (size > ADAPTIVE_CURVATURE_GROUP_SIZE || (size & (size - 1)) != 0)
+bool powerOfTwoUpTo(int value, int most) { return value >= 1 && value <= most && (value & (value - 1)) == 0; }
+
+// The device's (passes/device_tuning.h's adaptiveTuning, with the reason).
+int groupSizeFor(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning) {
+    const int size = desc.groupSize > 0 ? desc.groupSize : tuning.groupSize;
+    if (!powerOfTwoUpTo(size, ADAPTIVE_CURVATURE_GROUP_SIZE))
         throw Error(fmt::format("adaptive workgroup size {} is not a power of two up to {}", size,
                                 ADAPTIVE_CURVATURE_GROUP_SIZE));
+    if (desc.patchLanes != 0 && !powerOfTwoUpTo(desc.patchLanes, size))
+        throw Error(fmt::format("adaptive invocations per patch {} are not a power of two up to the workgroup size {}",
+                                desc.patchLanes, size));
     return size;
 }
 
@@ -46,15 +48,19 @@ struct ParamsBlock {
     float tolerancePerDepth = 0.0f;
     float nearPlane = 0.0f;
     float cornerCosine = 0.0f;
-    float unused = 0.0f;
+    GLint patchLanes = 1;
 };
 static_assert(sizeof(ParamsBlock) == 96, "std140 layout of adaptive_params.glsl");
 
 }  // namespace
 
-AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc)
+AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc) : AdaptivePass(desc, adaptiveTuning()) {}
+
+AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning)
     : memoryBudgetBytes_(desc.memoryBudgetBytes),
-      groupSize_(groupSizeFor(desc)),
+      groupSize_(groupSizeFor(desc, tuning)),
+      targetWorkgroups_(tuning.targetWorkgroups),
+      patchLanes_(desc.patchLanes),
       curvature_(computeProgram(desc, "adaptive_curvature.comp", groupSize_)),
       levelsFromScreen_(computeProgram(desc, "adaptive_levels.comp", groupSize_)),
       edges_(computeProgram(desc, "adaptive_edges.comp", groupSize_)),
@@ -70,6 +76,7 @@ void AdaptivePass::bindParams(const ScreenView* screen, float orientation) const
     ParamsBlock block;
     block.grid = {rows_, cols_};
     block.flip = orientation < 0.0f ? 1 : 0;
+    block.patchLanes = patchLanes(rows_ * cols_);
     if (screen != nullptr) {
         block.maxLevel = levelCap(rows_ * cols_);
         block.view = screen->view;
@@ -103,6 +110,19 @@ void AdaptivePass::setChanged(bool changed) const {
 }
 
 int AdaptivePass::levelCap(int patches) const { return screenLevelCap(patches, memoryBudgetBytes_); }
+
+int AdaptivePass::patchLanes(int patches) const {
+    return patchLanes_ > 0 ? patchLanes_ : adaptivePatchLanes(patches, groupSize_, targetWorkgroups_);
+}
+
+void AdaptivePass::dispatchPatches(const gl::Program& program) const {
+    program.use();
+    const std::int64_t perGroup = groupSize_ / patchLanes(rows_ * cols_);
+    const std::int64_t groups = (std::int64_t(rows_) * cols_ + perGroup - 1) / perGroup;
+    // Counted over x, then y (adaptive_packing.glsl); a dimension holds at most 65 535.
+    const std::int64_t across = std::min<std::int64_t>(groups, 65535);
+    glDispatchCompute(GLuint(across), GLuint((groups + across - 1) / across), 1);
+}
 
 void AdaptivePass::reserve(std::size_t vertices, std::size_t triangles) {
     if (vertices > vertexCapacity_ || !vertices_) {
@@ -177,8 +197,7 @@ bool AdaptivePass::evaluate(const ControlNet& net, std::uint64_t revision, const
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         revision_ = revision;
     }
-    levelsFromScreen_.use();
-    glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
+    dispatchPatches(levelsFromScreen_);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     edges_.use();
     glDispatchCompute(GLuint((net.patchCount() + groupSize_ - 1) / groupSize_), 1, 1);
@@ -193,10 +212,8 @@ void AdaptivePass::build() {
     scan_.use();
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    evaluate_.use();
-    glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
-    index_.use();
-    glDispatchCompute(GLuint(cols_), GLuint(rows_), 1);
+    dispatchPatches(evaluate_);
+    dispatchPatches(index_);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ELEMENT_ARRAY_BARRIER_BIT | GL_COMMAND_BARRIER_BIT |
                     GL_BUFFER_UPDATE_BARRIER_BIT);
 }

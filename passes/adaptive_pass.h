@@ -22,6 +22,7 @@
 #include "engine/adaptive_levels.h"
 #include "engine/adaptive_screen.h"
 #include "engine/control_net.h"
+#include "passes/device_tuning.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
 #include "passes/surface_buffers.h"
@@ -43,8 +44,12 @@ struct AdaptivePassDesc {
     // fit in this (engine/adaptive_screen.h's screenLevelCap).
     std::int64_t memoryBudgetBytes = 128ll << 20;
     // Invocations per workgroup of the kernels (a power of two up to 64);
-    // 0: the device's (passes/device_tuning.h's rowGroupSize).
+    // 0: the device's (passes/device_tuning.h's adaptiveTuning).
     int groupSize = 0;
+    // Invocations per patch in the levels, evaluate and index kernels (a
+    // power of two up to groupSize); 0: the device's rule for the net's size
+    // (adaptivePatchLanes). Any gives the same mesh, bit for bit.
+    int patchLanes = 0;
 };
 
 // What the last evaluation made.
@@ -55,7 +60,8 @@ struct AdaptiveStats {
 
 class AdaptivePass {
 public:
-    explicit AdaptivePass(const AdaptivePassDesc& desc);
+    explicit AdaptivePass(const AdaptivePassDesc& desc);  // with the current context's adaptiveTuning()
+    AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning);
 
     // Evaluates `net` at `levels`; `orientation` is netOrientation(net) (the
     // triangles are wound outward). Throws donut::Error for levels of another net.
@@ -73,6 +79,8 @@ public:
 
     // The screen's cap on a patch level for a net of this many patches.
     int levelCap(int patches) const;
+    // Invocations per patch of the per-patch kernels on a net of this many patches.
+    int patchLanes(int patches) const;
 
     // Read back from the scan's totals (waits for the GPU) the first time
     // after an evaluation.
@@ -101,6 +109,8 @@ private:
     // kernel's view and tolerance; none when the levels come from the CPU).
     void bindParams(const ScreenView* screen, float orientation) const;
     void setChanged(bool changed) const;
+    // The bound program over every patch, patchLanes() invocations each (adaptive_packing.glsl).
+    void dispatchPatches(const gl::Program& program) const;
     void bindStorage() const;  // every buffer at its binding (shaders/bindings.h)
     bool sameNet(const ControlNet& net, std::uint64_t revision) const {
         return revision_ == revision && rows_ == net.rows() && cols_ == net.cols();
@@ -108,6 +118,8 @@ private:
 
     std::int64_t memoryBudgetBytes_;
     int groupSize_;
+    int targetWorkgroups_;
+    int patchLanes_;  // the desc's, or 0: the device's rule
     gl::Program curvature_, levelsFromScreen_, edges_, scan_, evaluate_, index_;
     gl::Buffer points_, curvatureBounds_, cells_, requests_, levels_, offsets_, indices_, trianglePatches_, command_, stats_, changed_, params_;
     SurfaceBuffers vertices_;

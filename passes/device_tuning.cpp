@@ -30,6 +30,27 @@ EvaluateTuning evaluateTuningFor(std::string_view vendor, std::string_view rende
     return {32, 4096, "other GPU", "32 invocations, the most common subgroup width; 4096 workgroups; not measured"};
 }
 
+int adaptivePatchLanes(std::int64_t patches, int groupSize, int targetWorkgroups) {
+    int lanes = groupSize;
+    // Halving the lanes halves the workgroups: stop before there are too few to fill the device.
+    while (lanes > 1 && patches * (lanes / 2) / groupSize >= targetWorkgroups) lanes /= 2;
+    return lanes;
+}
+
+AdaptiveTuning adaptiveTuningFor(std::string_view vendor, std::string_view renderer) {
+    const EvaluateTuning evaluate = evaluateTuningFor(vendor, renderer);
+    if (evaluate.device == "llvmpipe")
+        return {8, 64, "llvmpipe",
+                "8 invocations are one AVX2 step; every workgroup costs a start-up on the CPU and llvmpipe runs each "
+                "lane's buffer loads one by one, so spreading a small patch over lanes gains nothing: patches share "
+                "workgroups down to one invocation each while a dispatch keeps 64 workgroups for its threads "
+                "(a 64 x 64 net: 512 workgroups, not 4096; measured, docs/adaptive.md)"};
+    // A GPU: the evaluation's width (one warp or wavefront), one workgroup per patch until the net has
+    // more patches than the device has room for workgroups; not measured.
+    return {evaluate.rowGroupSize, evaluate.targetWorkgroups, evaluate.device,
+            "the evaluation kernel's width and workgroup target (" + evaluate.device + "); not measured"};
+}
+
 namespace {
 
 std::string_view glText(GLenum name) {
@@ -46,6 +67,7 @@ bool contains(std::string_view haystack, std::string_view needle) {
 }  // namespace
 
 EvaluateTuning evaluateTuning() { return evaluateTuningFor(glText(GL_VENDOR), glText(GL_RENDERER)); }
+AdaptiveTuning adaptiveTuning() { return adaptiveTuningFor(glText(GL_VENDOR), glText(GL_RENDERER)); }
 
 DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
     DrawTuning p;

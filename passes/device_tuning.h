@@ -27,6 +27,26 @@ EvaluateTuning evaluateTuningFor(std::string_view vendor, std::string_view rende
 // The choice for the current context.
 EvaluateTuning evaluateTuning();
 
+// How the adaptive kernels (passes/adaptive_pass.h) map patches to
+// invocations: workgroups of `groupSize`, each patch given `lanes`
+// consecutive invocations of one (adaptivePatchLanes), so small patches
+// share a workgroup instead of each paying a workgroup's start-up.
+struct AdaptiveTuning {
+    int groupSize = 32;           // invocations per workgroup (ADAPTIVE_GROUP_SIZE)
+    int targetWorkgroups = 4096;  // fewer lanes per patch while a dispatch keeps at least this many workgroups
+    std::string device;           // the rule that chose these
+    std::string reason;           // why, in one line
+};
+
+AdaptiveTuning adaptiveTuningFor(std::string_view vendor, std::string_view renderer);
+AdaptiveTuning adaptiveTuning();  // for the current context
+
+// Invocations per patch for a net of `patches`: the fewest (a power of two,
+// 1 .. groupSize) whose dispatch of one invocation per lane still has at
+// least targetWorkgroups workgroups; groupSize (one workgroup per patch)
+// when even that has fewer.
+int adaptivePatchLanes(std::int64_t patches, int groupSize, int targetWorkgroups);
+
 struct DrawTuning {
     bool softwareRasteriser = false;  // Mesa llvmpipe / softpipe / swrast
     int interactiveSamples = 4;       // multisampling of the editor's frames

@@ -1,7 +1,7 @@
 #version 430 core
 // Every vertex of the adaptive mesh, packed patch by patch
-// (engine/adaptive_topology.h): one workgroup per patch, its invocations
-// striding over the vertices it owns (its corner, the inner vertices of its
+// (engine/adaptive_topology.h): each patch's uPatchLanes invocations
+// (adaptive_packing.glsl) striding over the vertices it owns (its corner, the inner vertices of its
 // u = 0 and v = 0 edges, its interior grid of nu x nv). A shared edge's vertices are
 // evaluated here once, by their owner, so both patches draw the same ones.
 // The tangents' w carry the bump texture's coordinates (s around the ring, t
@@ -15,6 +15,7 @@
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 
 #include "adaptive_layout.glsl"
+#include "adaptive_packing.glsl"
 
 layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
 layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) readonly buffer Offsets { uvec4 offsets[]; };
@@ -35,12 +36,10 @@ vec2 ownedParameter(int p, int k) {
     return vec2(float(k / (nv - 2) + 1) / float(nu - 1), float(k % (nv - 2) + 1) / float(nv - 1));
 }
 
-void main() {
-    if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
-    // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
-    int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
+// Vertices lane, lane + lanes, ... of those patch (r, c) owns.
+void evaluatePatch(int p, int r, int c, int lane, int lanes) {
     uint first = offsets[p].x, count = offsets[p].z;
-    for (uint k = gl_LocalInvocationID.x; k < count; k += ADAPTIVE_GROUP_SIZE) {
+    for (uint k = uint(lane); k < count; k += uint(lanes)) {
         vec2 uv = ownedParameter(p, int(k));
         vec4 bu = bsplineBasis(uv.x), du = bsplineDerivative(uv.x);
         vec4 bv = bsplineBasis(uv.y), dv = bsplineDerivative(uv.y);
@@ -61,4 +60,10 @@ void main() {
         tangentsU[first + k] = vec4(tu, st.x);
         tangentsV[first + k] = vec4(tv, st.y);
     }
+}
+
+void main() {
+    if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
+    PatchSlot slot = patchSlot();
+    if (slot.valid) evaluatePatch(slot.p, slot.r, slot.c, slot.lane, uPatchLanes);
 }

@@ -1,8 +1,9 @@
 #version 430 core
 // The adaptive mesh's triangles (engine/adaptive_topology.h, line for line):
-// one workgroup per patch; its invocations stride over the interior grid's
-// quads (two triangles each), and invocations 0 .. 3 each merge one side's
-// transition strip, writing from the patch's first triangle on. Each
+// each patch's uPatchLanes invocations (adaptive_packing.glsl) stride over
+// the interior grid's quads (two triangles each), then over the four sides,
+// each merging one side's transition strip, writing from the patch's first
+// triangle on. Each
 // triangle's patch goes with it, for surface.frag's patch view.
 #include "bindings.h"
 #include "adaptive_params.glsl"
@@ -10,6 +11,7 @@
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 
 #include "adaptive_layout.glsl"
+#include "adaptive_packing.glsl"
 
 layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) readonly buffer Offsets { uvec4 offsets[]; };
 layout(std430, binding = BINDING_ADAPTIVE_CHANGED) readonly buffer Changed { uint changed; };
@@ -77,13 +79,10 @@ void strip(int p, int r, int c, int s, uint triangle) {
     }
 }
 
-void main() {
-    if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
-    // Workgroups (col, row): a 256 x 256 net has more patches than one dispatch dimension must allow.
-    int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
+// Lanes lane, lane + lanes, ... of patch (r, c)'s triangles: the interior quads, then the four strips.
+void indexPatch(int p, int r, int c, int lane, int lanes) {
     int nu = interiorLevelU(p), nv = interiorLevelV(p);
     uint first = offsets[p].y;
-    int lane = int(gl_LocalInvocationID.x);
     if (nu == 2) {  // one quad of the four corners
         if (lane == 0) {
             uint a = sideVertex(r, c, 0, 0), b = sideVertex(r, c, 1, 0), d = sideVertex(r, c, 1, 1),
@@ -94,16 +93,22 @@ void main() {
         return;
     }
     int cellsU = nu - 3, cellsV = nv - 3;
-    for (int q = lane; q < cellsU * cellsV; q += ADAPTIVE_GROUP_SIZE) {
+    for (int q = lane; q < cellsU * cellsV; q += lanes) {
         int i = q / cellsV + 1, j = q % cellsV + 1;
         uint a = interiorVertex(p, i, j), b = interiorVertex(p, i + 1, j), d = interiorVertex(p, i + 1, j + 1),
              e = interiorVertex(p, i, j + 1);
         emit(p, first + 2u * uint(q), a, b, d);
         emit(p, first + 2u * uint(q) + 1u, a, d, e);
     }
-    if (lane < 4) {
+    for (int side = lane; side < 4; side += lanes) {
         uint triangle = first + 2u * uint(cellsU * cellsV);
-        for (int s = 0; s < lane; ++s) triangle += stripTriangleCount(p, s);
-        strip(p, r, c, lane, triangle);
+        for (int s = 0; s < side; ++s) triangle += stripTriangleCount(p, s);
+        strip(p, r, c, side, triangle);
     }
+}
+
+void main() {
+    if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
+    PatchSlot slot = patchSlot();
+    if (slot.valid) indexPatch(slot.p, slot.r, slot.c, slot.lane, uPatchLanes);
 }

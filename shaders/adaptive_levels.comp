@@ -1,8 +1,9 @@
 #version 430 core
 // The screen's levels (engine/adaptive_screen.cpp's screenRequests, in float),
 // every camera move: each patch requests the coarsest level whose grid meets
-// the pixel tolerance as the camera sees it (engine/adaptive_screen.h). One
-// workgroup per patch, its invocations sharing the 64 sub-squares: the largest bound of
+// the pixel tolerance as the camera sees it (engine/adaptive_screen.h). Each
+// patch's uPatchLanes invocations (adaptive_packing.glsl) share its 64
+// sub-squares: the largest bound of
 // its 3 x 3 neighbours (adaptive_curvature.comp) over the tolerance at the
 // square's nearest depth and widest angle to the view axis; below level 9,
 // the patch's bound at its control points' nearest depth and widest angle.
@@ -10,7 +11,7 @@
 #include "bindings.h"
 #include "adaptive_params.glsl"
 
-layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass; each invocation takes every ADAPTIVE_GROUP_SIZE-th square
+layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 
 struct Cell {
     vec4 centre;
@@ -20,6 +21,8 @@ layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 p
 layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) readonly buffer Curvature { vec4 curvature[]; };
 layout(std430, binding = BINDING_ADAPTIVE_CELLS) readonly buffer Cells { Cell cells[]; };
 layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) writeonly buffer Requests { int requests[]; };
+
+#include "adaptive_packing.glsl"
 
 shared float ratios[ADAPTIVE_GROUP_SIZE];
 
@@ -37,25 +40,22 @@ int levelFor(float boundOverTolerance) {
     return int(clamp(ceil(sqrt(boundOverTolerance / 8.0)) + 1.0, 2.0, float(uMaxLevel)));
 }
 
-void main() {
-    int r = int(gl_WorkGroupID.y), c = int(gl_WorkGroupID.x), p = r * uGrid.y + c;
-    int lane = int(gl_LocalInvocationID.x);
+// The largest bound over tolerance of squares lane, lane + lanes, ... of patch p.
+float worstSquares(int p, int lane, int lanes) {
     float worst = 0.0;
-    for (int square = lane; square < ADAPTIVE_CURVATURE_GROUP_SIZE; square += ADAPTIVE_GROUP_SIZE) {
+    for (int square = lane; square < ADAPTIVE_CURVATURE_GROUP_SIZE; square += lanes) {
         Cell cell = cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE + square];
         // Over the ball: depth at least z - radius, distance at most |eye| + radius.
         vec3 eye = (uView * vec4(cell.centre.xyz, 1.0)).xyz;
         float depth = -eye.z - cell.centre.w, distance = length(eye) + cell.centre.w;
         worst = max(worst, cell.bound.x / toleranceAt(depth, depth > 0.0 ? depth / distance : 0.0));
     }
-    ratios[lane] = worst;
-    barrier();
-    for (int step = ADAPTIVE_GROUP_SIZE / 2; step > 0; step /= 2) {
-        if (lane < step) ratios[lane] = max(ratios[lane], ratios[lane + step]);
-        barrier();
-    }
-    if (lane != 0) return;
-    int level = levelFor(ratios[0]);
+    return worst;
+}
+
+// Patch (r, c)'s level from its squares' largest bound over tolerance.
+int patchRequest(int p, int r, int c, float worst) {
+    int level = levelFor(worst);
     if (level < ADAPTIVE_CURVATURE_CELLS + 1) {
         // Coarser than the squares: the patch's bound at its hull's nearest depth and widest angle.
         float depth = 3.4e38, cosine = 1.0;
@@ -67,5 +67,19 @@ void main() {
             }
         level = min(levelFor(curvature[p].x / toleranceAt(depth, cosine)), ADAPTIVE_CURVATURE_CELLS + 1);
     }
-    requests[p] = level;
+    return level;
+}
+
+void main() {
+    PatchSlot slot = patchSlot();
+    int local = int(gl_LocalInvocationID.x);
+    // Every invocation reaches each barrier: a spare slot past the last patch takes part with 0.
+    ratios[local] = slot.valid ? worstSquares(slot.p, slot.lane, uPatchLanes) : 0.0;
+    barrier();
+    // The largest over the patch's lanes (max is exact: any lanes per patch give the same level).
+    for (int step = uPatchLanes / 2; step > 0; step /= 2) {
+        if (slot.lane < step) ratios[local] = max(ratios[local], ratios[local + step]);
+        barrier();
+    }
+    if (slot.valid && slot.lane == 0) requests[slot.p] = patchRequest(slot.p, slot.r, slot.c, ratios[local]);
 }

@@ -10,4 +10,5 @@ layout(std140, binding = BINDING_ADAPTIVE_PARAMS) uniform AdaptiveParams {
     float uTolerancePerDepth; // pixels * 2 / (P[1][1] * viewport height)
     float uNearPlane;
     float uCornerCosine;      // engine/adaptive_screen.h's cornerCosine
+    int uPatchLanes;          // adaptive_packing.glsl: invocations per patch
 };
