@@ -97,7 +97,10 @@ public:
     // Read-backs for tests (wait for the GPU). Positions and indices are
     // those of the last evaluation only up to stats().vertices / .triangles.
     std::vector<glm::vec4> readPositions() const { return vertices_.positions().read<glm::vec4>(); }
+    std::vector<glm::vec4> readTangentsU() const { return vertices_.tangentsU().read<glm::vec4>(); }
+    std::vector<glm::vec4> readTangentsV() const { return vertices_.tangentsV().read<glm::vec4>(); }
     std::vector<std::uint32_t> readIndices() const { return indices_.read<std::uint32_t>(); }
+    std::vector<std::uint32_t> readTrianglePatches() const { return trianglePatches_.read<std::uint32_t>(); }
     std::vector<std::uint32_t> readCommand() const { return command_.read<std::uint32_t>(); }
     std::vector<glm::ivec4> readLevels() const { return levels_.read<glm::ivec4>(); }  // (interiorU, edgeU, edgeV, interiorV)
 

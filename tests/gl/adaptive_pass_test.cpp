@@ -14,7 +14,9 @@
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <cstring>
 #include <random>
+#include <tuple>
 
 using namespace donut;
 
@@ -64,11 +66,14 @@ ScreenView screenOf(const test::RenderScene& scene, float pixels) {
 
 TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[adaptive]") {
     test::GlErrorGuard guard;
-    // The device's workgroup width (8 on llvmpipe), a GPU's (64), and one in between.
-    const int groupSize = GENERATE(0, 16, 64);
-    INFO("workgroup size " << groupSize);
-    AdaptivePass pass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, groupSize});
-    for (const ControlNet& net : {ControlNet::defaultDonut(), randomNet(6, 5, 4)}) {
+    // The device's workgroup width (8 on llvmpipe), a GPU's (64), and one in between; the
+    // device's invocations per patch (on these small nets one workgroup per patch), one
+    // (a workgroup of patches) and two.
+    const auto [groupSize, lanes] = GENERATE(std::pair{0, 0}, std::pair{16, 0}, std::pair{64, 0}, std::pair{0, 1},
+                                             std::pair{64, 1}, std::pair{8, 2});
+    INFO("workgroup size " << groupSize << ", invocations per patch " << lanes);
+    AdaptivePass pass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, groupSize, lanes});
+    for (const ControlNet& net : {ControlNet::defaultDonut(), randomNet(6, 5, 4), randomNet(5, 9, 9)}) {
         const AdaptiveLevels levels = randomLevels(net, 11, 2, 12);
         const AdaptiveTessellation cpu = tessellateAdaptive(net, levels);
         pass.evaluate(net, levels, cpu.mesh.orientation);
@@ -138,6 +143,48 @@ TEST_CASE("adaptive pass: an adaptive render has no crack", "[adaptive]") {
         // The check can fail: the surface turned by 40 degrees leaves background where it was.
         scene.camera.orbit(40.0f, 0.0f);
         CHECK(test::cracks(reference, renderAdaptive(scene, pass, randomLevels(scene.net, 1, 12, 40), false)) > 0);
+    }
+}
+
+TEST_CASE("adaptive pass: patches packed into workgroups give the same mesh, bit for bit", "[adaptive]") {
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    // A 64 x 64 net: the device's rule packs it (one invocation per patch on llvmpipe).
+    const ControlNet net = wobblyTorus(64, 64);
+    scene.camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, float(scene.width) / float(scene.height));
+    const auto meshOf = [&](int groupSize, int lanes, bool screen) {
+        AdaptivePass pass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, groupSize, lanes});
+        if (lanes > 0) REQUIRE(pass.patchLanes(net.patchCount()) == lanes);
+        if (screen) REQUIRE(pass.evaluate(net, nextNetRevision(), screenOf(scene, 0.5f), netOrientation(net)));
+        else pass.evaluate(net, randomLevels(net, 5, 2, 9), netOrientation(net));  // mixed levels, n_u != n_v
+        const AdaptiveStats stats = pass.stats();
+        const auto firsts = [](std::vector<glm::vec4> v, std::size_t n) { return v.resize(n), v; };
+        const auto firstIndices = [](std::vector<std::uint32_t> v, std::size_t n) { return v.resize(n), v; };
+        return std::tuple{pass.readLevels(), firsts(pass.readPositions(), stats.vertices),
+                          firsts(pass.readTangentsU(), stats.vertices), firsts(pass.readTangentsV(), stats.vertices),
+                          firstIndices(pass.readIndices(), 3 * stats.triangles),
+                          firstIndices(pass.readTrianglePatches(), stats.triangles)};
+    };
+    const auto bits = [](const std::vector<glm::vec4>& v) {
+        std::vector<std::uint32_t> out(v.size() * 4);
+        std::memcpy(out.data(), v.data(), out.size() * sizeof(std::uint32_t));
+        return out;
+    };
+    for (const bool screen : {false, true}) {
+        INFO((screen ? "levels for the screen" : "levels given"));
+        // One workgroup per patch (as before packing) against one, two and four invocations per patch.
+        const auto [levels, positions, tangentsU, tangentsV, indices, patches] = meshOf(8, 8, screen);
+        REQUIRE(!positions.empty());
+        for (const auto& [groupSize, lanes] : {std::pair{8, 1}, std::pair{8, 2}, std::pair{16, 4}, std::pair{0, 0}}) {
+            INFO("workgroup size " << groupSize << ", invocations per patch " << lanes);
+            const auto [l, p, tu, tv, i, t] = meshOf(groupSize, lanes, screen);
+            CHECK(l == levels);
+            CHECK(bits(p) == bits(positions));
+            CHECK(bits(tu) == bits(tangentsU));
+            CHECK(bits(tv) == bits(tangentsV));
+            CHECK(i == indices);
+            CHECK(t == patches);
+        }
     }
 }
 
@@ -241,6 +288,11 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         CHECK_THROWS_WITH(AdaptivePass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 12}),
                           Catch::Contains("not a power of two"));
         CHECK_THROWS_WITH(AdaptivePass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 128}),
+                          Catch::Contains("not a power of two"));
+        // Invocations per patch: a power of two no wider than a workgroup.
+        CHECK_THROWS_WITH(AdaptivePass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 8, 16}),
+                          Catch::Contains("invocations per patch 16"));
+        CHECK_THROWS_WITH(AdaptivePass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 8, 3}),
                           Catch::Contains("not a power of two"));
     }
     SECTION("a tolerance that is not positive is refused") {

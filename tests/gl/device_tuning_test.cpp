@@ -36,3 +36,21 @@ TEST_CASE("device tuning: a software rasteriser keeps edits within a triangle bu
     CHECK(drawTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)").editTriangleBudget == 32768);
     CHECK(drawTuningFor("NVIDIA Corporation", "NVIDIA GeForce RTX 3070/PCIe/SSE2").editTriangleBudget == 0);
 }
+
+TEST_CASE("device tuning: adaptive patches share workgroups only while a dispatch keeps the target", "[tuning]") {
+    const AdaptiveTuning llvmpipe = adaptiveTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)");
+    CHECK(llvmpipe.groupSize == 8);
+    CHECK(llvmpipe.targetWorkgroups == 64);
+    CHECK(!llvmpipe.reason.empty());
+    const AdaptiveTuning nvidia = adaptiveTuningFor("NVIDIA Corporation", "NVIDIA H100 80GB HBM3/PCIe/SSE2");
+    CHECK(nvidia.groupSize == 32);
+    // 16 patches: too few to share (16 workgroups < 64), one workgroup per patch as before.
+    CHECK(adaptivePatchLanes(16, 8, 64) == 8);
+    // 256 patches at 2 lanes: 64 workgroups of 4 patches; 1 lane would leave 32.
+    CHECK(adaptivePatchLanes(256, 8, 64) == 2);
+    // 64 x 64: one invocation per patch, 512 workgroups.
+    CHECK(adaptivePatchLanes(4096, 8, 64) == 1);
+    // A GPU's target: 4096 patches at 32 lanes make exactly 4096 workgroups; halving would leave 2048.
+    CHECK(adaptivePatchLanes(4096, 32, 4096) == 32);
+    CHECK(adaptivePatchLanes(65536, 32, 4096) == 2);
+}
