@@ -87,8 +87,8 @@ void registerAdaptiveBenchmarks() {
         "adaptive",
         "adaptive/*: adaptive tessellation (docs/adaptive.md) against the coarsest uniform level meeting the "
         "same deviation D, on one CPU thread (adaptive/gpu_*: on the GPU, glFinish timed); triangles, level range, "
-        "sampled deviation, uniform_N; adaptive/screen_orbit: the editor's adaptive frame (GPU-chosen levels) while "
-        "orbiting");
+        "sampled deviation, uniform_N; adaptive/screen_pass: the GPU pass for the screen alone, "
+        "adaptive/screen_orbit: the editor's adaptive frame (GPU-chosen levels), while orbiting");
 }
 
 }  // namespace donut::bench

@@ -10,6 +10,8 @@
 //   gpu_uniform_evaluate   the production compute pass at the uniform N
 //   gpu_frame              the adaptive mesh drawn bump-mapped, 1280 x 720, no evaluation
 //   gpu_uniform_frame      the uniform grid at N drawn the same (every vertex)
+//   screen_pass/px:0.5     AdaptivePass for the screen alone while the camera orbits
+//                          (levels every frame, the mesh when one changed; patch_lanes)
 //   screen_orbit/px:0.5    the editor's adaptive frame while the camera orbits:
 //                          levels chosen on the GPU, evaluated and drawn
 // Counters: triangles, level range, sampled deviation, the uniform N.

@@ -1,6 +1,7 @@
-// adaptive/gpu_*/<net>/D:<tolerance> and adaptive/screen_orbit/<net>/px:0.5
-// (adaptive_benchmarks.h): the adaptive mesh on the GPU against the uniform
-// level meeting the same deviation, evaluated and drawn.
+// adaptive/gpu_*/<net>/D:<tolerance>, adaptive/screen_pass/<net>/px:0.5 and
+// adaptive/screen_orbit/<net>/px:0.5 (adaptive_benchmarks.h): the adaptive
+// mesh on the GPU against the uniform level meeting the same deviation,
+// evaluated and drawn; the screen's pass alone and the editor's frame.
 #include "adaptive_benchmarks.h"
 #include "bench_session.h"
 
@@ -141,6 +142,34 @@ void benchScreenOrbit(benchmark::State& state, const ControlNet& net, float pixe
     state.counters["samples"] = g.device.interactiveSamples;
 }
 
+// The adaptive GPU pass alone as the camera orbits 3 degrees a frame
+// (AdaptivePass::evaluate for the screen: levels every frame, the mesh when
+// a level changed), glFinish, no draw: the compute part of screen_orbit.
+void benchScreenPass(benchmark::State& state, const ControlNet& net, float pixels) {
+    AdaptiveGpu& g = gpu();
+    OrbitCamera camera = cameraFor(net);
+    const std::uint64_t revision = nextNetRevision();
+    const float orientation = netOrientation(net);
+    const auto screen = [&] {
+        const float aspect = float(width) / float(height);
+        return ScreenView{camera.view(), camera.projection(aspect), height, pixels, camera.nearPlane()};
+    };
+    // The first evaluation compiles and bounds the net's curvature (once per net).
+    g.adaptive.evaluate(net, revision, screen(), orientation);
+    glFinish();
+    timeIterations(state, [&] {
+        camera.orbit(3.0f, 0.0f);
+        g.adaptive.evaluate(net, revision, screen(), orientation);
+        glFinish();
+    });
+    const AdaptiveStats stats = g.adaptive.stats();
+    state.counters["triangles"] = double(stats.triangles);
+    state.counters["min_level"] = stats.lowestLevel;
+    state.counters["max_level"] = stats.highestLevel;
+    state.counters["patches"] = net.patchCount();
+    state.counters["patch_lanes"] = g.adaptive.patchLanes(net.patchCount());
+}
+
 }  // namespace
 
 void registerAdaptiveGpuBenchmarks() {
@@ -155,11 +184,16 @@ void registerAdaptiveGpuBenchmarks() {
     static const std::vector<std::pair<std::string, ControlNet>> orbitNets = {
         {"default_4x4", ControlNet::defaultDonut()}, {"wobbly_16x16", wobblyTorus(16, 16)},
         {"wobbly_64x64", wobblyTorus(64, 64)}};
-    for (const auto& [name, net] : orbitNets)
+    for (const auto& [name, net] : orbitNets) {
+        benchmark::RegisterBenchmark(fmt::format("adaptive/screen_pass/{}/px:0.5", name).c_str(),
+                                     [&net = net](benchmark::State& state) { benchScreenPass(state, net, 0.5f); })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
         benchmark::RegisterBenchmark(fmt::format("adaptive/screen_orbit/{}/px:0.5", name).c_str(),
                                      [&net = net](benchmark::State& state) { benchScreenOrbit(state, net, 0.5f); })
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
+    }
 }
 
 }  // namespace donut::bench

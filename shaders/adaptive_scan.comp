@@ -14,11 +14,15 @@ layout(local_size_x = ADAPTIVE_SCAN_GROUP_SIZE) in;
 layout(std430, binding = BINDING_ADAPTIVE_OFFSETS) writeonly buffer Offsets { uvec4 offsets[]; };
 layout(std430, binding = BINDING_ADAPTIVE_COMMAND) writeonly buffer Command { uint command[5]; };
 layout(std430, binding = BINDING_ADAPTIVE_STATS) writeonly buffer Stats { uvec4 stats; };
+layout(std430, binding = BINDING_ADAPTIVE_CHANGED) readonly buffer Changed { uint changed; };
 
 shared uvec2 runTotals[ADAPTIVE_SCAN_GROUP_SIZE];
 shared uint lowestLevel, highestLevel;
 
 void main() {
+    // The levels and the net are as last time (adaptive_edges.comp): so are the offsets, the command and
+    // the totals. One value for the whole workgroup, so no invocation waits at a barrier alone.
+    if (changed == 0u) return;
     int patches = uGrid.x * uGrid.y, lane = int(gl_LocalInvocationID.x);
     int run = (patches + ADAPTIVE_SCAN_GROUP_SIZE - 1) / ADAPTIVE_SCAN_GROUP_SIZE;
     int first = lane * run, last = min(first + run, patches);
