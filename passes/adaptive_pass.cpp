@@ -16,9 +16,9 @@ static_assert(localCells == ADAPTIVE_CURVATURE_CELLS && ADAPTIVE_CURVATURE_GROUP
 
 namespace {
 
-gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file, int groupSize) {
-    return gl::Program({std::string("adaptive: ") + file, desc.shaderDir,
-                        {{GL_COMPUTE_SHADER, file, fmt::format("#define ADAPTIVE_GROUP_SIZE {}", groupSize)}}});
+gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file, int groupSize, std::string defines = {}) {
+    defines += fmt::format("#define ADAPTIVE_GROUP_SIZE {}", groupSize);
+    return gl::Program({std::string("adaptive: ") + file, desc.shaderDir, {{GL_COMPUTE_SHADER, file, defines}}});
 }
 
 bool powerOfTwoUpTo(int value, int most) { return value >= 1 && value <= most && (value & (value - 1)) == 0; }
@@ -64,7 +64,8 @@ AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& t
       curvature_(computeProgram(desc, "adaptive_curvature.comp", groupSize_)),
       levelsFromScreen_(computeProgram(desc, "adaptive_levels.comp", groupSize_)),
       edges_(computeProgram(desc, "adaptive_edges.comp", groupSize_)),
-      scan_(computeProgram(desc, "adaptive_scan.comp", groupSize_)),
+      scan_(computeProgram(desc, "adaptive_scan.comp", groupSize_,
+                           fmt::format("#define ADAPTIVE_SCAN_GROUP_SIZE {}\n", tuning.scanGroupSize))),
       evaluate_(computeProgram(desc, "adaptive_evaluate.comp", groupSize_)),
       index_(computeProgram(desc, "adaptive_index.comp", groupSize_)),
       command_(storage("adaptive draw command (DrawElementsIndirectCommand)", 5 * sizeof(std::uint32_t))),

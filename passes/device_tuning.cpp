@@ -40,14 +40,16 @@ int adaptivePatchLanes(std::int64_t patches, int groupSize, int targetWorkgroups
 AdaptiveTuning adaptiveTuningFor(std::string_view vendor, std::string_view renderer) {
     const EvaluateTuning evaluate = evaluateTuningFor(vendor, renderer);
     if (evaluate.device == "llvmpipe")
-        return {8, 64, "llvmpipe",
+        return {8, 64, 128, "llvmpipe",
                 "8 invocations are one AVX2 step; every workgroup costs a start-up on the CPU and llvmpipe runs each "
                 "lane's buffer loads one by one, so spreading a small patch over lanes gains nothing: patches share "
                 "workgroups down to one invocation each while a dispatch keeps 64 workgroups for its threads "
-                "(a 64 x 64 net: 512 workgroups, not 4096; measured, docs/adaptive.md)"};
+                "(a 64 x 64 net: 512 workgroups, not 4096; its pass 46.5 -> 15.7 ms under load 4). The scan's one "
+                "workgroup runs on one thread, where each barrier switches between its SIMD steps: 128 invocations "
+                "(16 steps) scanned 4096 patches in 0.25 .. 0.5 ms, 1024 in 0.4 .. 3.8 (measured, docs/adaptive.md)"};
     // A GPU: the evaluation's width (one warp or wavefront), one workgroup per patch until the net has
     // more patches than the device has room for workgroups; not measured.
-    return {evaluate.rowGroupSize, evaluate.targetWorkgroups, evaluate.device,
+    return {evaluate.rowGroupSize, evaluate.targetWorkgroups, 1024, evaluate.device,
             "the evaluation kernel's width and workgroup target (" + evaluate.device + "); not measured"};
 }
 

@@ -34,6 +34,7 @@ EvaluateTuning evaluateTuning();
 struct AdaptiveTuning {
     int groupSize = 32;           // invocations per workgroup (ADAPTIVE_GROUP_SIZE)
     int targetWorkgroups = 4096;  // fewer lanes per patch while a dispatch keeps at least this many workgroups
+    int scanGroupSize = 1024;     // the one workgroup of adaptive_scan.comp (ADAPTIVE_SCAN_GROUP_SIZE)
     std::string device;           // the rule that chose these
     std::string reason;           // why, in one line
 };

@@ -42,8 +42,11 @@
 /* Workgroup size of the one-invocation-per-vertex kernels (evaluate.comp
    sets its own, EVALUATE_ROW_GROUP_SIZE, from the pass) */
 #define EVALUATE_GROUP_SIZE 64
-/* The adaptive prefix sum runs in one workgroup of this size */
+/* The adaptive prefix sum runs in one workgroup of this size (the pass sets
+   the device's, passes/device_tuning.h's AdaptiveTuning::scanGroupSize) */
+#ifndef ADAPTIVE_SCAN_GROUP_SIZE
 #define ADAPTIVE_SCAN_GROUP_SIZE 1024
+#endif
 /* adaptive_curvature.comp: one invocation per sub-square of a patch,
    engine/adaptive_levels.h's localCells^2 */
 #define ADAPTIVE_CURVATURE_CELLS 8

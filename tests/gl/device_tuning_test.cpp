@@ -41,9 +41,11 @@ TEST_CASE("device tuning: adaptive patches share workgroups only while a dispatc
     const AdaptiveTuning llvmpipe = adaptiveTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)");
     CHECK(llvmpipe.groupSize == 8);
     CHECK(llvmpipe.targetWorkgroups == 64);
+    CHECK(llvmpipe.scanGroupSize == 128);
     CHECK(!llvmpipe.reason.empty());
     const AdaptiveTuning nvidia = adaptiveTuningFor("NVIDIA Corporation", "NVIDIA H100 80GB HBM3/PCIe/SSE2");
     CHECK(nvidia.groupSize == 32);
+    CHECK(nvidia.scanGroupSize == 1024);
     // 16 patches: too few to share (16 workgroups < 64), one workgroup per patch as before.
     CHECK(adaptivePatchLanes(16, 8, 64) == 8);
     // 256 patches at 2 lanes: 64 workgroups of 4 patches; 1 lane would leave 32.

@@ -60,6 +60,7 @@ TEST_CASE("shaders: every shader in shaders/ compiles and links, in each way a p
         {"adaptive levels", "", {{GL_COMPUTE_SHADER, "adaptive_levels.comp", group}}},
         {"adaptive edges", "", {{GL_COMPUTE_SHADER, "adaptive_edges.comp", group}}},
         {"adaptive scan", "", {{GL_COMPUTE_SHADER, "adaptive_scan.comp", group}}},
+        {"adaptive scan, llvmpipe's", "", {{GL_COMPUTE_SHADER, "adaptive_scan.comp", "#define ADAPTIVE_SCAN_GROUP_SIZE 128\n" + group}}},
         {"adaptive evaluate", "", {{GL_COMPUTE_SHADER, "adaptive_evaluate.comp", group}}},
         {"adaptive index", "", {{GL_COMPUTE_SHADER, "adaptive_index.comp", group}}},
         {"surface", "", {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", ""}}},
