@@ -40,6 +40,39 @@ int levelFor(float boundOverTolerance) {
     return int(clamp(ceil(sqrt(boundOverTolerance / 8.0)) + 1.0, 2.0, float(uMaxLevel)));
 }
 
+// The control points' hull as the camera sees it: its nearest depth, the
+// widest angle of its points to the view axis (cosine) and its farthest point.
+struct HullView {
+    float depth, cosine, distance;
+};
+
+HullView hullView(int r, int c) {
+    HullView hull = HullView(3.4e38, 1.0, 0.0);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            vec3 point = (uView * vec4(points[pointIndex(r + i, c + j)].xyz, 1.0)).xyz;
+            hull.depth = min(hull.depth, -point.z);
+            hull.cosine = min(hull.cosine, -point.z > 0.0 ? -point.z / length(point) : 0.0);
+            hull.distance = max(hull.distance, length(point));
+        }
+    return hull;
+}
+
+// True when no square of patch p can ask for the squares' levels (9 and
+// up), so patchRequest uses the hull whatever they give: then reading them
+// is skipped, which changes no level. Every square's ball has its centre on
+// the surface, in the hull, and the same radius, so its depth is at least
+// the hull's less the radius and its distance at most the hull's plus it;
+// its bound is at most the patch's largest square bound (curvature[p]).
+// The margins (1e-4 of the distance, 1 %) cover float rounding many times.
+bool squaresCoarse(int p, HullView hull) {
+    float radius = cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE].centre.w;
+    float slack = 1e-4 * (hull.distance + radius);
+    float depth = hull.depth - radius - slack, distance = hull.distance + radius + slack;
+    float most = 1.01 * curvature[p].x / toleranceAt(depth, depth > 0.0 ? depth / distance : 0.0);
+    return levelFor(most) < ADAPTIVE_CURVATURE_CELLS + 1;
+}
+
 // The largest bound over tolerance of squares lane, lane + lanes, ... of patch p.
 float worstSquares(int p, int lane, int lanes) {
     float worst = 0.0;
@@ -53,33 +86,27 @@ float worstSquares(int p, int lane, int lanes) {
     return worst;
 }
 
-// Patch (r, c)'s level from its squares' largest bound over tolerance.
-int patchRequest(int p, int r, int c, float worst) {
+// Patch p's level from its squares' largest bound over tolerance.
+int patchRequest(int p, HullView hull, float worst) {
     int level = levelFor(worst);
-    if (level < ADAPTIVE_CURVATURE_CELLS + 1) {
-        // Coarser than the squares: the patch's bound at its hull's nearest depth and widest angle.
-        float depth = 3.4e38, cosine = 1.0;
-        for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j) {
-                vec3 point = (uView * vec4(points[pointIndex(r + i, c + j)].xyz, 1.0)).xyz;
-                depth = min(depth, -point.z);
-                cosine = min(cosine, -point.z > 0.0 ? -point.z / length(point) : 0.0);
-            }
-        level = min(levelFor(curvature[p].x / toleranceAt(depth, cosine)), ADAPTIVE_CURVATURE_CELLS + 1);
-    }
+    // Coarser than the squares: the patch's bound at its hull's nearest depth and widest angle.
+    if (level < ADAPTIVE_CURVATURE_CELLS + 1)
+        level = min(levelFor(curvature[p].x / toleranceAt(hull.depth, hull.cosine)), ADAPTIVE_CURVATURE_CELLS + 1);
     return level;
 }
 
 void main() {
     PatchSlot slot = patchSlot();
     int local = int(gl_LocalInvocationID.x);
-    // Every invocation reaches each barrier: a spare slot past the last patch takes part with 0.
-    ratios[local] = slot.valid ? worstSquares(slot.p, slot.lane, uPatchLanes) : 0.0;
+    HullView hull = slot.valid ? hullView(slot.r, slot.c) : HullView(0.0, 0.0, 0.0);
+    // Every invocation reaches each barrier: a spare slot past the last patch takes part with 0, as does a
+    // patch whose squares cannot decide its level (0 keeps it below level 9: the hull decides).
+    ratios[local] = slot.valid && !squaresCoarse(slot.p, hull) ? worstSquares(slot.p, slot.lane, uPatchLanes) : 0.0;
     barrier();
     // The largest over the patch's lanes (max is exact: any lanes per patch give the same level).
     for (int step = uPatchLanes / 2; step > 0; step /= 2) {
         if (slot.lane < step) ratios[local] = max(ratios[local], ratios[local + step]);
         barrier();
     }
-    if (slot.valid && slot.lane == 0) requests[slot.p] = patchRequest(slot.p, slot.r, slot.c, ratios[local]);
+    if (slot.valid && slot.lane == 0) requests[slot.p] = patchRequest(slot.p, hull, ratios[local]);
 }
