@@ -11,10 +11,12 @@
 //   adaptive_scan.comp      prefix sums of each patch's vertex and triangle
 //                           counts, the draw's indirect command, the totals;
 //   adaptive_evaluate.comp  every packed vertex (position, t_u, t_v, the bump
-//                           texture's coordinates), one workgroup per patch,
-//                           each shared-edge vertex once;
+//                           texture's coordinates), each shared-edge vertex once;
 //   adaptive_index.comp     the triangles (interior quads, transition strips)
 //                           and each one's patch.
+// The levels, evaluate and index kernels give each patch patchLanes()
+// invocations, several small patches to a workgroup on a big net
+// (shaders/adaptive_packing.glsl; the rule is passes/device_tuning.h's).
 // With levels given, the CPU sizes the buffers from them
 // (adaptive_topology.h); with the screen's, they are sized once per net
 // shape for the level cap (engine/adaptive_screen.h), so nothing is read

@@ -2,7 +2,8 @@
 // The device-dependent choices, made here and nowhere else, each with its
 // reason: the production evaluation kernel's workgroups (shaders/evaluate.comp
 // through EvaluatePass; donut-bench's tuning/ rows time the alternatives,
-// scripts/bench-gpu runs them on an NVIDIA machine), and the draw's
+// scripts/bench-gpu runs them on an NVIDIA machine), the adaptive kernels'
+// packing of patches into workgroups (AdaptivePass), and the draw's
 // multisampling and level of detail (what is cheap on a GPU can dominate a
 // frame on a software rasteriser, and the other way round).
 #include <cstdint>
