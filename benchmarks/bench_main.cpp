@@ -176,6 +176,11 @@ void addContext(const GlInfo& info, const AgreementReport& agreement) {
     benchmark::AddCustomContext("evaluate_tuning", fmt::format("{}: workgroups of {} invocations, about {} per dispatch: "
                                                                "{}", tuning.device, tuning.rowGroupSize,
                                                                tuning.targetWorkgroups, tuning.reason));
+    const AdaptiveTuning adaptive = adaptiveTuning();
+    benchmark::AddCustomContext("adaptive_tuning",
+                                fmt::format("{}: workgroups of {}, patches share them while a dispatch keeps {}; the scan "
+                                            "{} invocations: {}", adaptive.device, adaptive.groupSize,
+                                            adaptive.targetWorkgroups, adaptive.scanGroupSize, adaptive.reason));
     benchmark::AddCustomContext("memory_budget_mib", std::to_string(session().limits.memoryBudgetBytes >> 20));
     benchmark::AddCustomContext("agreement", agreement.summary);
     benchmark::AddCustomContext("full_frame", fmt::format("frame/*: production evaluation + clear + bump-mapped Phong "
