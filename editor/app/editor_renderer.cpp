@@ -1,5 +1,6 @@
 #include "editor/app/editor_renderer.h"
 
+#include "editor/core/point_size.h"
 #include "engine/error.h"
 
 #include <fmt/format.h>
@@ -50,6 +51,7 @@ void EditorRenderer::draw(const Editor& editor) {
     overlay.selected = editor.selected().value_or(-1);
     overlay.hovered = editor.hovered().value_or(-1);
     overlay.xray = d.xray;
+    overlay.pointSize = pointSize(editor, overlay.pointSize);
     overlay_.setMarks(marks(editor));
     overlay_.draw(overlay);
 }
@@ -63,6 +65,14 @@ const std::vector<float>& EditorRenderer::marks(const Editor& editor) {
     for (int p : editor.selection().points()) marks_[std::size_t(p)] = 2.0f;
     marksKey_ = std::move(key);
     return marks_;
+}
+
+float EditorRenderer::pointSize(const Editor& editor, float size) {
+    PointSizeKey key{editor.netRevision(), editor.camera(), editor.viewport(), size};
+    if (pointSizeKey_ && *pointSizeKey_ == key) return pointSize_;
+    pointSize_ = crowdedPointSize(editor.net(), editor.camera(), editor.viewport(), size);
+    pointSizeKey_ = std::move(key);
+    return pointSize_;
 }
 
 std::string EditorRenderer::adaptiveDescription() const {

@@ -53,6 +53,9 @@ private:
     // The overlay's per-point marks: the selection, and the soft weights
     // while proportional editing is on (recomputed only when they can change).
     const std::vector<float>& marks(const Editor& editor);
+    // The overlay's point size for this view (point_size.h), recomputed only
+    // when the net, the camera or the viewport changed.
+    float pointSize(const Editor& editor, float size);
 
     float adaptivePixels_ = 0.0f;
     bool adaptiveDrawn_ = false;
@@ -69,6 +72,15 @@ private:
     };
     std::optional<MarksKey> marksKey_;
     std::vector<float> marks_;
+    struct PointSizeKey {
+        std::uint64_t netRevision = 0;
+        OrbitCamera camera;
+        Viewport viewport;
+        float size = 0.0f;
+        bool operator==(const PointSizeKey&) const = default;
+    };
+    std::optional<PointSizeKey> pointSizeKey_;
+    float pointSize_ = 0.0f;
 };
 
 }  // namespace donut::editor

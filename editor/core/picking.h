@@ -21,6 +21,7 @@ struct Viewport {
     int height = 720;
     float aspect() const { return height > 0 ? float(width) / float(height) : 1.0f; }
     bool empty() const { return width <= 0 || height <= 0; }
+    bool operator==(const Viewport&) const = default;
 };
 
 // Normalised device coordinates (-1..1, y up) to pixels (y down).

@@ -2,6 +2,11 @@
 // zoom with the wheel, frame the donut again.
 #include "editor_test_support.h"
 
+#include "editor/core/point_size.h"
+#include "engine/net_refine.h"
+
+#include <glm/geometric.hpp>
+
 using namespace donut;
 using namespace donut::editor;
 using namespace donut::editor::test;
@@ -87,4 +92,33 @@ TEST_CASE("a view not moved since it was framed is framed again for a new shape;
     d.tap("f");
     d.editor.setViewport({400, 600});
     CHECK(allPointsInside(d.editor, 1.0f));
+}
+
+TEST_CASE("the control net's points are drawn at their size until they crowd, then smaller") {
+    const OrbitCamera camera = OrbitCamera::framing(surfaceBounds(ControlNet::defaultDonut()), 30.0f, 35.0f, 40.0f, 16.0f / 9.0f);
+    const Viewport view{1280, 720};
+    // The seed's 16 points are far apart at this size: unchanged.
+    CHECK(crowdedPointSize(ControlNet::defaultDonut(), camera, view, 9.0f) == 9.0f);
+    // Refined to 64 x 64 (the same surface, 256 times the points): the median
+    // neighbour spacing, measured here independently, sets the size.
+    ControlNet fine = ControlNet::defaultDonut();
+    for (int k = 0; k < 4; ++k) fine = refineNet(refineNet(fine, RefineDirection::rows), RefineDirection::cols);
+    std::vector<float> spacing;
+    for (int r = 0; r < fine.rows(); ++r)
+        for (int c = 0; c < fine.cols(); ++c) {
+            const glm::vec2 a = projectToScreen(camera, view, fine.point(fine.index(r, c)))->pixel;
+            spacing.push_back(glm::distance(a, projectToScreen(camera, view, fine.point(fine.index(r + 1, c)))->pixel));
+            spacing.push_back(glm::distance(a, projectToScreen(camera, view, fine.point(fine.index(r, c + 1)))->pixel));
+        }
+    std::sort(spacing.begin(), spacing.end());
+    const float median = spacing[spacing.size() / 2];
+    REQUIRE(median < 1.5f * 9.0f);
+    const float size = crowdedPointSize(fine, camera, view, 9.0f);
+    CHECK(size == Approx(std::max(median / 1.5f, 3.0f)));
+    CHECK(size < 9.0f);
+    CHECK(size >= 3.0f);
+    // Far away, never below the floor.
+    OrbitCamera far = camera;
+    far.setDistance(far.maxDistance());
+    CHECK(crowdedPointSize(fine, far, view, 9.0f) == 3.0f);
 }
