@@ -88,7 +88,7 @@ WindowLayout dockPanel(GLFWwindow* window, int width, int height, bool panelShow
                        float& pixelsPerUnit) {
     int windowWidth = 0, windowHeight = 0;
     glfwGetWindowSize(window, &windowWidth, &windowHeight);
-    pixelsPerUnit = windowWidth > 0 ? float(width) / float(windowWidth) : 1.0f;
+    pixelsPerUnit = windowWidth > 0 && width > 0 ? float(width) / float(windowWidth) : 1.0f;
     const WindowLayout layout = layoutWindow(width, height, pixelsPerUnit, panelShown);
     const PixelBox& view = layout.view;
     devices.setPointerArea(glm::vec2(float(view.x), float(view.y)) / pixelsPerUnit,

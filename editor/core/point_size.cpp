@@ -8,9 +8,10 @@
 namespace donut::editor {
 
 float crowdedPointSize(const ControlNet& net, const OrbitCamera& camera, const Viewport& viewport, float size) {
+    const ScreenProjector project(camera, viewport);
     std::vector<std::optional<glm::vec2>> pixels(std::size_t(net.pointCount()));
     for (int i = 0; i < net.pointCount(); ++i)
-        if (const auto p = projectToScreen(camera, viewport, net.point(i))) pixels[std::size_t(i)] = p->pixel;
+        if (const auto p = project(net.point(i))) pixels[std::size_t(i)] = p->pixel;
     std::vector<float> spacing;
     spacing.reserve(pixels.size() * 2);
     for (int r = 0; r < net.rows(); ++r)
