@@ -45,6 +45,28 @@ void CachedLayer::beginRedraw(int width, int height) {
     glClear(GL_COLOR_BUFFER_BIT);
 }
 
+void CachedLayer::beginPartialRedraw(const std::vector<PixelRect>& regions) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, texture_.width(), texture_.height());
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    for (const PixelRect& r : regions) {
+        if (r.empty()) continue;
+        glScissor(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void CachedLayer::copy(GLuint target, const PixelRect& rect) const {
+    if (!texture_ || rect.empty()) return;
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
+    glBlitFramebuffer(rect.x0, rect.y0, rect.x1, rect.y1, rect.x0, rect.y0, rect.x1, rect.y1, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, target);
+}
+
 void CachedLayer::composite(GLuint target, const PixelRect& rect) const {
     if (!texture_ || rect.empty()) return;
     glBindFramebuffer(GL_FRAMEBUFFER, target);

@@ -1,7 +1,8 @@
 #pragma once
 // A layer that changes rarely but is shown every frame (the editor's ImGui
-// panel and HUD): drawn into a texture of its own only when its content
-// changed, and blended over each frame inside the rectangle it covers. On a
+// panel and HUD): drawn into a texture of its own only where its content
+// changed, and blended over each frame inside the rectangles it covers
+// (copied where it is opaque: a copy costs less than a blend there). On a
 // software rasteriser the panel's thousands of small glyph triangles cost
 // more than the donut; a textured rectangle costs a fraction of that.
 // The layer holds premultiplied colour (what ImGui's blending leaves on a
@@ -11,6 +12,7 @@
 #include "passes/gl/texture.h"
 
 #include <string>
+#include <vector>
 
 namespace donut {
 
@@ -31,8 +33,14 @@ public:
     // Binds the layer's framebuffer at width x height (reallocating on a new
     // size) and clears it to transparent: draw the content next.
     void beginRedraw(int width, int height);
+    // Binds the layer's framebuffer and clears only `regions` to transparent:
+    // draw what covers them next (the rest of the layer is kept).
+    void beginPartialRedraw(const std::vector<PixelRect>& regions);
     // Blends the layer's `rect` over the framebuffer `target` (same size).
     void composite(GLuint target, const PixelRect& rect) const;
+    // Copies the layer's `rect` into `target`: for where the layer is opaque,
+    // the same pixels as composite() gives.
+    void copy(GLuint target, const PixelRect& rect) const;
     bool sized(int width, int height) const { return texture_ && texture_.width() == width && texture_.height() == height; }
 
 private:

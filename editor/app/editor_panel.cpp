@@ -167,8 +167,17 @@ void EditorPanel::drawSelection(Editor& editor) {
     if (ImGui::Button("next >")) editor.selectNext();
     const auto selected = editor.selected();
     if (selected) {
-        // Follows the point unless the user is typing in the field.
-        if (typedFor_ != selected || !ImGui::IsAnyItemActive()) typed_ = editor.net().point(*selected);
+        // Follows the point unless the user is typing in the field; while a
+        // gesture moves it, 4 times a second, as the HUD's frame time (the
+        // HUD shows it every frame): a change redraws the whole panel, about
+        // 4 ms a frame on a software rasteriser (UiLayer).
+        const bool typing = typedFor_ == selected && ImGui::IsAnyItemActive();
+        const bool moving = editor.grabbing() || editor.nudging();
+        const double now = ImGui::GetTime();
+        if (!typing && (typedFor_ != selected || !moving || now - typedAt_ >= 0.25)) {
+            typed_ = editor.net().point(*selected);
+            typedAt_ = now;
+        }
         typedFor_ = selected;
         ImGui::Text("point %d (row %d, col %d)", *selected, *selected / editor.net().cols(), *selected % editor.net().cols());
         if (ImGui::InputFloat3("position", glm::value_ptr(typed_), "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))

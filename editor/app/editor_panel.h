@@ -59,6 +59,7 @@ private:
     std::array<char, 1024> savePath_{}, loadPath_{};
     glm::vec3 typed_{0.0f};
     std::optional<int> typedFor_;
+    double typedAt_ = -1.0;  // ImGui's clock when typed_ last followed the point
     struct Typed {  // the typed transform values
         glm::vec3 move{0.0f};
         float degrees = 30.0f;

@@ -416,7 +416,7 @@ private:
             panel.draw(editor_, input_, hud, autosave_, log_, layout, pixelsPerUnit);
             ImGui::Render();
             devices.panelFrameDone();
-            ui.draw(ImGui::GetDrawData(), width, height);
+            ui.draw(ImGui::GetDrawData(), width, height, layout.panel);
         };
         if (!replay_) liveStart_ = glfwGetTime();
         bool slept = false;

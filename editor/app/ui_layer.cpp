@@ -23,58 +23,78 @@ struct Hash {
     }
 };
 
-struct Content {
-    std::uint64_t hash = 0;
-    std::vector<PixelRect> rects;
-};
-
-Content describe(const ImDrawData& data, int width, int height) {
+// One draw list: what it draws, and the box of its vertices (ImGui's y goes
+// down, as PixelBox's), within the framebuffer.
+LayerWindow describe(const ImDrawList& list, int width, int height) {
     Hash h;
-    h.add(width);
-    h.add(height);
-    Content content;
-    // ImGui's y goes down; GL's window y goes up.
-    const auto clampX = [&](float x) { return std::clamp(int(x), 0, width); };
-    const auto clampY = [&](float y) { return std::clamp(int(y), 0, height); };
-    for (int n = 0; n < data.CmdListsCount; ++n) {
-        const ImDrawList& list = *data.CmdLists[n];
-        h.add(list.VtxBuffer.Data, std::size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
-        h.add(list.IdxBuffer.Data, std::size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
-        for (const ImDrawCmd& cmd : list.CmdBuffer) {
-            h.add(cmd.ClipRect);
-            h.add(cmd.TextureId);
-            h.add(cmd.ElemCount);
-            h.add(cmd.IdxOffset);
-            h.add(cmd.VtxOffset);
-        }
-        float minX = float(width), minY = float(height), maxX = 0.0f, maxY = 0.0f;
-        for (const ImDrawVert& v : list.VtxBuffer) {
-            minX = std::min(minX, v.pos.x);
-            minY = std::min(minY, v.pos.y);
-            maxX = std::max(maxX, v.pos.x);
-            maxY = std::max(maxY, v.pos.y);
-        }
-        const PixelRect rect{clampX(std::floor(minX)), clampY(float(height) - std::ceil(maxY)), clampX(std::ceil(maxX)),
-                             clampY(float(height) - std::floor(minY))};
-        if (!rect.empty()) content.rects.push_back(rect);
+    h.add(list.VtxBuffer.Data, std::size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+    h.add(list.IdxBuffer.Data, std::size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+    for (const ImDrawCmd& cmd : list.CmdBuffer) {
+        h.add(cmd.ClipRect);
+        h.add(cmd.TextureId);
+        h.add(cmd.ElemCount);
+        h.add(cmd.IdxOffset);
+        h.add(cmd.VtxOffset);
     }
-    content.hash = h.value;
-    return content;
+    float minX = float(width), minY = float(height), maxX = 0.0f, maxY = 0.0f;
+    for (const ImDrawVert& v : list.VtxBuffer) {
+        minX = std::min(minX, v.pos.x);
+        minY = std::min(minY, v.pos.y);
+        maxX = std::max(maxX, v.pos.x);
+        maxY = std::max(maxY, v.pos.y);
+    }
+    const int x0 = std::clamp(int(std::floor(minX)), 0, width), y0 = std::clamp(int(std::floor(minY)), 0, height);
+    const int x1 = std::clamp(int(std::ceil(maxX)), 0, width), y1 = std::clamp(int(std::ceil(maxY)), 0, height);
+    return {h.value, PixelBox{x0, y0, x1 - x0, y1 - y0}};
+}
+
+// GL's window rows go up.
+PixelRect glRect(const PixelBox& box, int height) {
+    return {box.x, height - box.y - box.height, box.x + box.width, height - box.y};
 }
 
 }  // namespace
 
-void UiLayer::draw(ImDrawData* data, int width, int height) {
-    if (data == nullptr || width <= 0 || height <= 0) return;
-    const Content content = describe(*data, width, height);
-    if (content.hash != drawn_ || !layer_.sized(width, height)) {
+void UiLayer::render(ImDrawData& data, const LayerPlan& plan, int width, int height) {
+    if (plan.everything) {
         layer_.beginRedraw(width, height);
-        ImGui_ImplOpenGL3_RenderDrawData(data);
-        drawn_ = content.hash;
-        rects_ = content.rects;
+        ImGui_ImplOpenGL3_RenderDrawData(&data);
+        return;
+    }
+    std::vector<PixelRect> regions;
+    for (const PixelBox& box : plan.clear) regions.push_back(glRect(box, height));
+    layer_.beginPartialRedraw(regions);
+    // The same frame with only the windows that changed, in their order.
+    std::vector<ImDrawList*> lists;
+    ImDrawData some = data;
+    some.TotalVtxCount = some.TotalIdxCount = 0;
+    for (int i : plan.windows) {
+        ImDrawList* list = data.CmdLists[i];
+        lists.push_back(list);
+        some.TotalVtxCount += list->VtxBuffer.Size;
+        some.TotalIdxCount += list->IdxBuffer.Size;
+    }
+    some.CmdLists = lists.data();
+    some.CmdListsCount = int(lists.size());
+    ImGui_ImplOpenGL3_RenderDrawData(&some);
+}
+
+void UiLayer::draw(ImDrawData* data, int width, int height, const PixelBox& opaque) {
+    if (data == nullptr || width <= 0 || height <= 0) return;
+    std::vector<LayerWindow> now;
+    for (int n = 0; n < data->CmdListsCount; ++n) now.push_back(describe(*data->CmdLists[n], width, height));
+    LayerPlan plan = planLayerRedraw(layer_.sized(width, height) ? cached_ : std::vector<LayerWindow>{}, now);
+    if (!plan.nothing()) {
+        render(*data, plan, width, height);
+        cached_ = std::move(now);
         ++redraws_;
     }
-    for (const PixelRect& rect : rects_) layer_.composite(0, rect);
+    // A pixel in from its sides: a fractional UI scale may leave its edge pixels partly covered.
+    const PixelBox inset{opaque.x + 1, opaque.y + 1, opaque.width - 2, opaque.height - 2};
+    const PixelBox shown = intersection(inset, PixelBox{0, 0, width, height});
+    if (!shown.empty()) layer_.copy(0, glRect(shown, height));
+    for (const LayerWindow& window : cached_)
+        for (const PixelBox& part : subtract(window.box, shown)) layer_.composite(0, glRect(part, height));
 }
 
 }  // namespace donut::editor

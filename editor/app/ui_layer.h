@@ -1,10 +1,12 @@
 #pragma once
-// ImGui's panel and HUD through a CachedLayer: rendered again only when its
-// draw data changed (a hash of the vertices, indices and commands), blended
-// over every frame inside the rectangles of its windows.
+// ImGui's panel and HUD through a CachedLayer: each ImGui window is rendered
+// again only when its draw data changed (a hash of its vertices, indices and
+// commands; editor/core/layer_plan.h decides what else must be redrawn with
+// it), and the layer is shown over every frame inside the boxes its windows
+// cover: copied where it is opaque (the docked panel), blended elsewhere.
+#include "editor/core/layer_plan.h"
 #include "passes/cached_layer.h"
 
-#include <cstdint>
 #include <vector>
 
 struct ImDrawData;
@@ -15,14 +17,17 @@ class UiLayer {
 public:
     explicit UiLayer(const std::string& shaderDir) : layer_({"editor panel", shaderDir}) {}
 
-    // Over the window's framebuffer (0) of width x height.
-    void draw(ImDrawData* data, int width, int height);
-    int redraws() const { return redraws_; }  // how often ImGui was rendered (logs, tests)
+    // Over the window's framebuffer (0) of width x height. `opaque`: where
+    // the layer's windows leave no pixel translucent (the docked panel, its
+    // background at alpha 1), in framebuffer pixels, y down; may be empty.
+    void draw(ImDrawData* data, int width, int height, const PixelBox& opaque);
+    int redraws() const { return redraws_; }  // how often any of ImGui was rendered (logs, tests)
 
 private:
+    void render(ImDrawData& data, const LayerPlan& plan, int width, int height);
+
     CachedLayer layer_;
-    std::uint64_t drawn_ = 0;
-    std::vector<PixelRect> rects_;  // one per ImGui window: the panel and the HUD are far apart
+    std::vector<LayerWindow> cached_;  // what the layer holds, one per ImGui window (draw list)
     int redraws_ = 0;
 };
 
