@@ -78,6 +78,15 @@ DrawLevel withinTriangleBudget(DrawLevel level, int patchCount, std::int64_t tri
     return level;
 }
 
+int patchesPerInstance(int patchCount, int drawn, int maxPerInstance, int groupAbove, std::int64_t maxIndices) {
+    if (patchCount <= groupAbove || drawn < 2) return 1;
+    const std::int64_t indicesPerPatch = 6 * std::int64_t(drawn - 1) * (drawn - 1);
+    const std::int64_t most = std::min<std::int64_t>(maxPerInstance, maxIndices / indicesPerPatch);
+    for (std::int64_t n = std::min<std::int64_t>(most, patchCount); n > 1; --n)
+        if (patchCount % n == 0) return int(n);
+    return 1;
+}
+
 std::string describeDrawLevel(const DrawLevel& level) {
     if (!level.coarsened()) return fmt::format("N = {}", level.evaluated);
     if (level.budgeted) return fmt::format("N = {}, drawn at {}: within the triangle budget", level.evaluated, level.drawn);

@@ -49,6 +49,13 @@ DrawLevel chooseDrawLevel(int evaluatedLevel, float patchPixels, float edgePixel
 // quad per patch, the coarsest watertight draw); `budgeted` when it lowered it.
 DrawLevel withinTriangleBudget(DrawLevel level, int patchCount, std::int64_t triangleBudget);
 
+// How many patches one instance of the grid draws (surface.vert): 1 for
+// nets of at most `groupAbove` patches (the seed asks for one instance of the
+// grid per patch); else the largest divisor of patchCount that is at most
+// `maxPerInstance` and keeps the instance's indices (6 (drawn - 1)^2 a
+// patch) within `maxIndices`; at least 1.
+int patchesPerInstance(int patchCount, int drawn, int maxPerInstance, int groupAbove, std::int64_t maxIndices);
+
 // "N = 33", or "N = 257, drawn at 65: finer than pixels" for the HUD and logs.
 std::string describeDrawLevel(const DrawLevel& level);
 

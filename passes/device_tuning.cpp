@@ -102,8 +102,14 @@ DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
     // within 32 768 triangles (level 3 on 4 096 patches; the seed's 4 x 4 net
     // is never limited below N = 33). Measured: docs/editor.md.
     p.editTriangleBudget = 32768;
+    // llvmpipe's draw module runs its vertex pipeline once per instance, on
+    // the thread that also bins every triangle before the raster threads
+    // start: about 1.5 us an instance, 6 ms a frame for a 64 x 64 net's 4 096
+    // patches drawn one an instance. 64 patches an instance (a 64 x 64 net:
+    // one patch row) take that to 0.1 ms; the triangles are the same.
+    p.maxPatchesPerInstance = 64;
     p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 24 px, at most 32768 "
-               "triangles while editing";
+               "triangles while editing, up to 64 patches an instance on nets of over 256";
     return p;
 }
 

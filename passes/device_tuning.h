@@ -59,6 +59,11 @@ struct DrawTuning {
     // While a drag or nudge runs, the drawn level is also lowered until the
     // grid has at most this many triangles (engine/draw_level.h); 0: no limit.
     std::int64_t editTriangleBudget = 0;
+    // Patches one instance of the grid draws on nets of more than
+    // groupPatchesAbove patches (engine/draw_level.h's patchesPerInstance);
+    // the seed's 16 are always one an instance, as the seed asks.
+    int maxPatchesPerInstance = 1;
+    int groupPatchesAbove = 256;
     std::string reason;  // one line for the log
 };
 

@@ -2,6 +2,8 @@
 
 #include "passes/adaptive_pass.h"
 #include "engine/bump_gradient.h"
+#include "engine/draw_level.h"
+#include "passes/device_tuning.h"
 #include "engine/error.h"
 #include "shaders/bindings.h"
 
@@ -16,6 +18,9 @@ namespace donut {
 namespace {
 
 constexpr int modeFlatColour = 3;  // surface.frag's MODE_FLAT_COLOUR
+// A grouped instance's indices stay within 4 MiB (a patch drawn fine has
+// enough triangles that its instance costs nothing extra).
+constexpr std::int64_t maxGridIndices = std::int64_t(1) << 20;
 
 // shaders/surface_block.glsl, std140: vec4s and mat4s only, no padding rules.
 struct SurfaceBlock {
@@ -25,7 +30,7 @@ struct SurfaceBlock {
     glm::vec4 materialAmbient, materialDiffuse, materialSpecular;  // w: shininess
     glm::vec4 flatColour;
     glm::vec4 shape;  // orientation, bump strength
-    glm::ivec4 draw;  // drawn level
+    glm::ivec4 draw;  // drawn level, patches an instance
 };
 static_assert(sizeof(SurfaceBlock) == 2 * 64 + 10 * 16, "SurfaceBlock must match surface_block.glsl");
 
@@ -50,7 +55,11 @@ SurfacePass::SurfacePass(const SurfacePassDesc& desc)
     : shaderDir_(desc.shaderDir),
       grid_(makeProgram("surface", desc.shaderDir, "surface.vert", "")),
       vertexArray_(makeVertexArray()),
-      block_({"surface pass state (SurfaceBlock)", sizeof(SurfaceBlock), nullptr, GL_DYNAMIC_DRAW}) {}
+      block_({"surface pass state (SurfaceBlock)", sizeof(SurfaceBlock), nullptr, GL_DYNAMIC_DRAW}) {
+    const DrawTuning device = drawTuning();
+    maxPatchesPerInstance_ = desc.maxPatchesPerInstance > 0 ? desc.maxPatchesPerInstance : device.maxPatchesPerInstance;
+    groupPatchesAbove_ = device.groupPatchesAbove;
+}
 
 void SurfacePass::setBumpMap(const HeightField* field) {
     if (field == nullptr || field->empty()) {
@@ -62,25 +71,29 @@ void SurfacePass::setBumpMap(const HeightField* field) {
                                  slopes.values.data(), GL_LINEAR, GL_REPEAT});
 }
 
-void SurfacePass::ensureGridIndices(int level) {
-    if (level == indexedLevel_) return;
-    // One level x level grid, vertex id i * level + j (i along u, j along v); triangles
-    // wound (u, then v) so that t_u x t_v is their front.
+void SurfacePass::ensureGridIndices(int level, int patches) {
+    if (level == indexedLevel_ && patches == indexedPatches_) return;
+    // One level x level grid per patch of the instance, vertex id
+    // (patch * level + i) * level + j (i along u, j along v); triangles wound
+    // (u, then v) so that t_u x t_v is their front.
     std::vector<std::uint32_t> indices;
-    const auto id = [level](int i, int j) { return std::uint32_t(i * level + j); };
-    indices.reserve(std::size_t(level - 1) * std::size_t(level - 1) * 6);
-    for (int i = 0; i + 1 < level; ++i)
-        for (int j = 0; j + 1 < level; ++j) {
-            indices.insert(indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
-            indices.insert(indices.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
-        }
+    indices.reserve(std::size_t(patches) * std::size_t(level - 1) * std::size_t(level - 1) * 6);
+    for (int patch = 0; patch < patches; ++patch) {
+        const auto id = [level, patch](int i, int j) { return std::uint32_t((patch * level + i) * level + j); };
+        for (int i = 0; i + 1 < level; ++i)
+            for (int j = 0; j + 1 < level; ++j) {
+                indices.insert(indices.end(), {id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+                indices.insert(indices.end(), {id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+            }
+    }
     gridIndices_ = gl::Buffer({"surface grid indices", indices.size() * sizeof(std::uint32_t), indices.data(), GL_STATIC_DRAW});
     indexCount_ = GLsizei(indices.size());
     indexedLevel_ = level;
+    indexedPatches_ = patches;
 }
 
 void SurfacePass::upload(const ProgramState& program, int rows, int cols, int level, const SurfaceDrawParams& p,
-                         int drawnLevel) const {
+                         int drawnLevel, int patchesPerInstance) const {
     const float bumpStrength = p.style.bump && bumpSlopes_ ? p.style.bumpStrength : 0.0f;
     const SurfaceBlock block{p.view,
                              p.projection,
@@ -93,7 +106,7 @@ void SurfacePass::upload(const ProgramState& program, int rows, int cols, int le
                              glm::vec4(p.style.material.specular, p.style.material.shininess),
                              glm::vec4(p.wireColour, 1.0f),
                              glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
-                             glm::ivec4(drawnLevel, 0, 0, 0)};
+                             glm::ivec4(drawnLevel, patchesPerInstance, 0, 0)};
     program.program.use();
     block_.update(0, sizeof(block), &block);
     block_.bindBase(GL_UNIFORM_BUFFER, BINDING_SURFACE_BLOCK);
@@ -139,10 +152,12 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
     if (params.drawnLevel != 0 && (params.drawnLevel < 2 || params.drawnLevel > grid.level))
         throw Error(fmt::format("drawn level {} is out of range (2 .. N = {})", params.drawnLevel, grid.level));
     const int drawnLevel = params.drawnLevel != 0 ? params.drawnLevel : grid.level;
-    ensureGridIndices(drawnLevel);
-    upload(grid_, grid.rows, grid.cols, grid.level, params, drawnLevel);
+    const int patches = grid.rows * grid.cols;
+    const int perInstance = patchesPerInstance(patches, drawnLevel, maxPatchesPerInstance_, groupPatchesAbove_, maxGridIndices);
+    ensureGridIndices(drawnLevel, perInstance);
+    upload(grid_, grid.rows, grid.cols, grid.level, params, drawnLevel, perInstance);
     surface.bindStorage();
-    const GLsizei instances = GLsizei(grid.rows * grid.cols);
+    const GLsizei instances = GLsizei(patches / perInstance);
     // Triangles are wound so that t_u x t_v is their front; the orientation
     // says whether that is the outside.
     drawFillAndWire(grid_, params, params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
@@ -155,7 +170,7 @@ void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams
     if (mesh.empty()) return;
     if (!adaptive_)
         adaptive_ = makeProgram("surface: adaptive mesh", shaderDir_, "adaptive_surface.vert", "#define ADAPTIVE_MESH");
-    upload(*adaptive_, mesh.rows(), mesh.cols(), 0, params, 0);
+    upload(*adaptive_, mesh.rows(), mesh.cols(), 0, params, 0, 1);
     // adaptive_index.comp winds every triangle outward.
     drawFillAndWire(*adaptive_, params, GL_FRONT, [&] {
         mesh.bindForDraw();

@@ -40,6 +40,10 @@ struct SurfaceDrawParams {
 
 struct SurfacePassDesc {
     std::string shaderDir;
+    // Patches one instance of the grid may draw on big nets
+    // (engine/draw_level.h's patchesPerInstance); 0: the device's
+    // (DrawTuning::maxPatchesPerInstance).
+    int maxPatchesPerInstance = 0;
 };
 
 class SurfacePass {
@@ -62,13 +66,14 @@ public:
     }
 
 private:
-    void ensureGridIndices(int level);
+    // The grid's indices at `level` for `patches` patches an instance.
+    void ensureGridIndices(int level, int patches);
     struct ProgramState {
         gl::Program program;
         GLint gridLocation = -1, modeLocation = -1;
     };
     void upload(const ProgramState& program, int rows, int cols, int level, const SurfaceDrawParams& params,
-                int drawnLevel) const;
+                int drawnLevel, int patchesPerInstance) const;
     // The fill, then the wire, each by `drawCall`; `outwardFace` (GL_FRONT or
     // GL_BACK) faces out of the donut, and the other is culled from the fill.
     void drawFillAndWire(const ProgramState& program, const SurfaceDrawParams& params, GLenum outwardFace,
@@ -83,7 +88,9 @@ private:
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
     gl::Buffer block_;
-    int indexedLevel_ = 0;
+    int maxPatchesPerInstance_ = 1;
+    int groupPatchesAbove_ = 0;
+    int indexedLevel_ = 0, indexedPatches_ = 0;
     GLsizei indexCount_ = 0;
     gl::Texture2D bumpSlopes_;
 };

@@ -1,7 +1,10 @@
 #version 430 core
 // The seed's draw: one grid, one instance per patch. Each vertex is fetched
 // from the compute pass's storage buffers (shared seam vertices, so no
-// cracks) by gl_InstanceID (the patch) and gl_VertexID (k * drawn + l). The
+// cracks) by gl_InstanceID (the patch) and gl_VertexID (k * drawn + l). On a
+// big net an instance may draw several consecutive patches' grids
+// (engine/draw_level.h's patchesPerInstance): gl_VertexID
+// (p * drawn + k) * drawn + l, patch gl_InstanceID * uDraw.y + p. The
 // drawn grid may be a sub-grid of the evaluated one (engine/draw_level.h):
 // drawn vertex k is evaluated vertex round(k (N - 1) / (drawn - 1)), the same
 // for every patch, corners included, so seam vertices are still shared.
@@ -22,9 +25,11 @@ flat out int vPatch;
 
 void main() {
     int drawn = uDraw.x, span = gridSpan();
-    int i = ((gl_VertexID / drawn) * span + (drawn - 1) / 2) / (drawn - 1);
-    int j = ((gl_VertexID % drawn) * span + (drawn - 1) / 2) / (drawn - 1);
-    int patchRow = gl_InstanceID / uGrid.y, patchCol = gl_InstanceID % uGrid.y;
+    int patchId = gl_InstanceID * uDraw.y + gl_VertexID / (drawn * drawn);  // uDraw.y patches an instance
+    int vertex = gl_VertexID % (drawn * drawn);
+    int i = ((vertex / drawn) * span + (drawn - 1) / 2) / (drawn - 1);
+    int j = ((vertex % drawn) * span + (drawn - 1) / 2) / (drawn - 1);
+    int patchRow = patchId / uGrid.y, patchCol = patchId % uGrid.y;
     int index = gridGlobalIndex(patchRow * span + i, patchCol * span + j);
 
     vec4 eye = uView * positions[index];
@@ -39,6 +44,6 @@ void main() {
     // around the tube.
     vTexCoord = vec2((float(patchRow) + float(i) / float(span)) / float(uGrid.x),
                      (float(patchCol) + float(j) / float(span)) / float(uGrid.y));
-    vPatch = gl_InstanceID;
+    vPatch = patchId;
     gl_Position = uProjection * eye;
 }

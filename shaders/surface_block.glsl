@@ -13,7 +13,7 @@ layout(std140, binding = BINDING_SURFACE_BLOCK) uniform SurfaceBlock {
     vec4 uMaterialSpecular; // w: shininess
     vec4 uFlatColour;       // the wireframe
     vec4 uShape;            // x: +1 when t_u x t_v points out of the donut, else -1; y: bump strength (0: none)
-    ivec4 uDraw;            // x: drawn level (vertices per drawn patch edge, engine/draw_level.h)
+    ivec4 uDraw;            // x: drawn level (vertices per drawn patch edge, engine/draw_level.h); y: patches an instance
 };
 
 Light blockLight() { return Light(uLightDirection.xyz, uLightAmbient.xyz, uLightDiffuse.xyz, uLightSpecular.xyz); }

@@ -124,3 +124,26 @@ TEST_CASE("draw level: a triangle budget lowers the drawn level to the finest gr
             if (d.drawn < 65) CHECK(triangles(d.drawn + 1) > budget);
         }
 }
+
+TEST_CASE("draw level: patches an instance, a divisor of the net's patches, one for small nets", "[draw_level]") {
+    using donut::patchesPerInstance;
+    constexpr std::int64_t plenty = std::int64_t(1) << 20;
+    CHECK(patchesPerInstance(16, 33, 64, 256, plenty) == 1);     // the seed: one instance per patch
+    CHECK(patchesPerInstance(256, 9, 64, 256, plenty) == 1);     // up to the threshold
+    CHECK(patchesPerInstance(4096, 3, 64, 256, plenty) == 64);   // 64 x 64: a patch row
+    CHECK(patchesPerInstance(4096, 3, 1, 256, plenty) == 1);     // a GPU's choice
+    CHECK(patchesPerInstance(257 * 3, 3, 64, 256, plenty) == 3); // 771 = 3 x 257: its largest divisor within 64
+    CHECK(patchesPerInstance(263, 3, 64, 256, plenty) == 1);     // a prime count: one a patch
+    // The indices bound the group: 6 (drawn - 1)^2 a patch.
+    CHECK(patchesPerInstance(4096, 129, 64, 256, plenty) == 8);  // 98 304 indices a patch: 10 fit, 8 divides 4096
+    CHECK(patchesPerInstance(4096, 513, 64, 256, plenty) == 1);
+    for (int patches : {300, 1024, 4096, 65536})
+        for (int drawn : {2, 3, 5, 17, 65}) {
+            const int n = patchesPerInstance(patches, drawn, 64, 256, plenty);
+            INFO(patches << " patches at " << drawn);
+            CHECK(n >= 1);
+            CHECK(n <= 64);
+            CHECK(patches % n == 0);
+            CHECK((n == 1 || 6 * std::int64_t(drawn - 1) * (drawn - 1) * n <= plenty));
+        }
+}

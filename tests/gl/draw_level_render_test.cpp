@@ -1,5 +1,6 @@
 // The draw's level of detail (engine/draw_level.h) on the GPU: a coarser
 // drawn grid looks like the exact one, and never opens a crack.
+#include "engine/net_refine.h"
 #include "engine/sample_nets.h"
 #include "image_compare.h"
 #include "render_scene.h"
@@ -55,4 +56,42 @@ TEST_CASE("draw level: coarse drawn grids of random nets have no cracks", "[draw
     turned.style.shading = SurfaceShading::normals;
     turned.cullBackFaces = false;
     CHECK(cracks(exact, scene.render(turned)) > 0);
+}
+
+TEST_CASE("draw level: a big net drawn several patches an instance is the same picture as one an instance",
+          "[draw_level]") {
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    scene.net = refineNet(refineNet(refineNet(refineNet(ControlNet::defaultDonut(), RefineDirection::rows),
+                                              RefineDirection::cols),
+                                    RefineDirection::rows),
+                          RefineDirection::cols);  // 16 x 16: 256 patches
+    scene.net = refineNet(scene.net, RefineDirection::rows);  // 32 x 16: 512, over the grouping threshold
+    scene.level = 9;
+    const HeightField bump = loadBumpImage(test::sourcePath("assets/bump.png").string());
+    SurfacePass grouped({test::shaderDir(), 64});
+    SurfacePass single({test::shaderDir(), 1});
+    grouped.setBumpMap(&bump);
+    single.setBumpMap(&bump);
+    for (const SurfaceShading shading : {SurfaceShading::shaded, SurfaceShading::patchId}) {
+        auto params = scene.params(true, scene.config.bump.strength);
+        params.style.shading = shading;
+        params.style.wireframe = true;  // the wire takes the same draw call
+        for (int drawn : {2, 3, 9}) {
+            params.drawnLevel = drawn;
+            INFO("drawn at " << drawn << ", shading " << int(shading));
+            scene.evaluate.evaluate(scene.net, scene.level);
+            const auto picture = [&](SurfacePass& pass) {
+                scene.target.bind();
+                glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                pass.draw(scene.evaluate.buffers(), scene.evaluate.grid(), params);
+                return scene.target.read();
+            };
+            const Image a = picture(grouped), b = picture(single);
+            // The same triangles, vertices and patch ids: the same pixels.
+            CHECK(a.rgba == b.rgba);
+            CHECK(test::compare(a, Image{a.width, a.height, std::vector<std::uint8_t>(a.rgba.size(), 0)}, 24).fractionOver > 0.1);
+        }
+    }
 }
