@@ -114,6 +114,13 @@ double LocalCurvature::largestSquareBound() const {
     return worst;
 }
 
+PatchCurvature LocalCurvature::largestTerms() const {
+    PatchCurvature largest;
+    for (const PatchCurvature& m : cells)
+        largest = {std::max(largest.uu, m.uu), std::max(largest.uv, m.uv), std::max(largest.vv, m.vv)};
+    return largest;
+}
+
 int AdaptiveLevels::sideLevel(int patch, int side) const {
     const int r = patch / cols, c = patch % cols;
     switch (side) {
@@ -196,6 +203,10 @@ double widestCellV(const PatchCurvature& m, double hu, double budget) {
 }  // namespace
 
 LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel) {
+    return tightestBoundedRequest(curvature.cells, tolerance, maxLevel);
+}
+
+LevelRequest tightestBoundedRequest(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel) {
     const double budget = 8.0 * tolerance;
     LevelRequest best{0, 0};
     double bestCells = std::numeric_limits<double>::infinity();
@@ -204,7 +215,7 @@ LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tole
     for (int spansU = 1; spansU < maxLevel; ++spansU) {
         const double hu = 1.0 / spansU;
         double hv = std::numeric_limits<double>::infinity();
-        for (const PatchCurvature& cell : curvature.cells) hv = std::min(hv, widestCellV(cell, hu, budget));
+        for (const PatchCurvature& bound : bounds) hv = std::min(hv, widestCellV(bound, hu, budget));
         if (hv <= 0.0) continue;
         const double spansV = std::max(1.0, std::ceil(1.0 / hv));
         if (spansV + 1.0 > double(maxLevel)) continue;

@@ -36,6 +36,9 @@ struct LocalCurvature {
     // side h over that square.
     double squareBound(int a, int b) const;
     double largestSquareBound() const;  // over the patch
+    // Each of Muu, Muv, Mvv at its largest over the squares: one bound for
+    // a face that touches any of them (the terms apart, each its own square).
+    PatchCurvature largestTerms() const;
 };
 LocalCurvature localCurvature(const ControlNet& net, PatchId patch);
 
@@ -83,6 +86,8 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& re
 // every square (the directional terms apart, the mixed one shared), at most
 // maxLevel each; {0, 0} when none does.
 LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel);
+// The same for these bounds, each to be met on its own.
+LevelRequest tightestBoundedRequest(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel);
 
 // The per-patch requests whose grid cells meet `tolerance` by the bound on
 // every square, at most maxLevel. That covers every face of the

@@ -46,7 +46,7 @@ ScreenCurvature screenCurvature(const ControlNet& net, PatchId patch) {
         }
     const LocalCurvature local = localCurvature(net, patch);
     ScreenCurvature out;
-    out.patchBound = local.largestSquareBound();
+    out.terms = local.largestTerms();
     for (int a = 0; a < localCells; ++a) {
         const auto bu = cubicBSplineBasis((a + 0.5) / localCells);
         for (int b = 0; b < localCells; ++b) {
@@ -80,11 +80,11 @@ double toleranceAt(double perDepth, double depth, double cosine, const ScreenVie
 
 }  // namespace
 
-std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen, int maxLevel) {
+std::vector<LevelRequest> screenRequests(const ControlNet& net, const ScreenView& screen, int maxLevel) {
     const double perDepth = tolerancePerDepth(screen);
     const double corner = cornerCosine(screen.projection);
     const glm::dmat4 view(screen.view);
-    std::vector<int> requests;
+    std::vector<LevelRequest> requests;
     for (int p = 0; p < net.patchCount(); ++p) {
         const PatchId patch = net.patch(p);
         const ScreenCurvature curvature = screenCurvature(net, patch);
@@ -98,10 +98,10 @@ std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen,
         }
         const int level = levelFor(fine, maxLevel);
         if (level >= localCells + 1) {
-            requests.push_back(level);
+            requests.push_back({level, level});
             continue;
         }
-        // Coarser than the squares: the patch's bound at its hull's nearest depth and widest angle.
+        // Coarser than the squares: the hull's nearest depth and widest angle, each direction its own level.
         double depth = std::numeric_limits<double>::infinity(), cosine = 1.0;
         for (int i = 0; i < 4; ++i)
             for (int j = 0; j < 4; ++j) {
@@ -110,7 +110,9 @@ std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen,
                 cosine = std::min(cosine, -eye.z > 0.0 ? -eye.z / glm::length(eye) : 0.0);
             }
         const double tolerance = toleranceAt(perDepth, depth, cosine, screen, corner);
-        requests.push_back(std::min(levelFor(curvature.patchBound / tolerance, maxLevel), localCells + 1));
+        const int most = std::min(localCells + 1, maxLevel);
+        const LevelRequest pair = tightestBoundedRequest(std::vector<PatchCurvature>{curvature.terms}, tolerance, most);
+        requests.push_back(pair.u == 0 ? LevelRequest{most, most} : pair);
     }
     return requests;
 }

@@ -52,19 +52,35 @@ double cornerCosine(const glm::mat4& projection);
 // pixel sizes per unit depth (tolerancePerDepth). The cosine is never below
 // the viewport corners' (nothing further off the axis is drawn).
 //
-// Each patch's level is the coarsest n whose grid cells (side h = 1 / (n - 1))
-// meet that everywhere by the bound of adaptive_levels.h, sub-square by
-// sub-square: a point x of a triangle deviates by at most
-// h^2 (Muu + 2 Muv + Mvv) / 8 over the sub-squares the triangle touches, and
-// is seen at x's depth. For n >= 9 (h <= 1/8) a triangle touching x's square
-// lies within its 3 x 3 neighbours, so each square takes its neighbours'
-// largest bound over the tolerance at its own nearest depth (a ball around
-// its centre point holds it); below that, the patch's largest bound over
-// the tolerance at its control points' nearest depth (the patch lies in
-// their hull). The transition strips' triangles span no more than a cell
-// (their sides are at least as fine), so no raising follows.
+// Each patch's levels meet that everywhere by the bound of
+// adaptive_levels.h: a point x of a face whose vertices x_i span Ru by Rv
+// deviates by |sum_i l_i (p(x_i) - p(x))| (l_i its barycentric weights;
+// the first-order terms cancel), each term within half of
+// Muu du_i^2 + 2 Muv |du_i dv_i| + Mvv dv_i^2 with M the largest on the
+// segment x..x_i, inside the face. One M for every i gives
+// (Muu Ru^2 + 2 Muv Ru Rv + Mvv Rv^2) / 8 (sum_i l_i du_i^2 <= Ru^2 / 4);
+// so M here is each term's largest over the sub-squares the face touches,
+// and the point is seen at x's depth.
+// First one level for both directions, the coarsest n with
+// h^2 B <= 8 tolerance, h = 1 / (n - 1): for n >= 9 (h <= 1/8) a face
+// touching x's square lies within its 3 x 3 neighbours, so each square takes
+// B, its neighbours' largest Muu + 2 Muv + Mvv, over the tolerance at its own
+// nearest depth (a ball around its centre point holds it), and that n is the
+// patch's in both directions. (B is the largest sum of one square, not the
+// sum of each term's largest: a face over squares whose terms peak apart is
+// bounded by it only up to that difference; docs/adaptive.md.) Below 9 the
+// squares' depths are not used: the patch lies in its control points' hull,
+// every face in the patch, and with the tolerance at the hull's nearest
+// depth and widest angle each direction gets its own level: the pair with
+// the fewest cells (n_u - 1)(n_v - 1) whose h_u = 1 / (n_u - 1),
+// h_v = 1 / (n_v - 1) meet h_u^2 Muu + 2 h_u h_v Muv + h_v^2 Mvv <= 8
+// tolerance with each term's largest over the patch's squares (export's
+// search, tightestBoundedRequest), each at most 9 (and maxLevel); (9, 9)
+// when none does, as 9 meets the squares' rule. A face spans no more than a
+// requested cell in each direction (the sides are at least as fine as the
+// request, tests/engine/adaptive_test.cpp), so no raising follows.
 struct ScreenCurvature {
-    double patchBound = 0.0;  // the largest Muu + 2 Muv + Mvv of a sub-square
+    PatchCurvature terms;  // each of Muu, Muv, Mvv at its largest over the sub-squares
     struct Cell {
         glm::dvec3 centre{0.0};      // the surface point at the square's centre
         double radius = 0.0;         // of a ball around it holding the square
@@ -75,10 +91,10 @@ struct ScreenCurvature {
 // What shaders/adaptive_curvature.comp computes per net in float.
 ScreenCurvature screenCurvature(const ControlNet& net, PatchId patch);
 
-// Each patch's level (2 .. maxLevel): what shaders/adaptive_levels.comp
-// computes per camera in float. Throws donut::Error for a tolerance that is
-// not positive or a screen with no size.
-std::vector<int> screenRequests(const ControlNet& net, const ScreenView& screen, int maxLevel = maxScreenLevel);
+// Each patch's levels (n_u, n_v), each 2 .. maxLevel: what
+// shaders/adaptive_levels.comp computes per camera in float. Throws
+// donut::Error for a tolerance that is not positive or a screen with no size.
+std::vector<LevelRequest> screenRequests(const ControlNet& net, const ScreenView& screen, int maxLevel = maxScreenLevel);
 AdaptiveLevels screenLevels(const ControlNet& net, const ScreenView& screen, int maxLevel = maxScreenLevel);
 
 }  // namespace donut

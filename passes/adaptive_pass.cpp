@@ -153,7 +153,7 @@ void AdaptivePass::setNet(const ControlNet& net) {
         curvatureBounds_ = storage("adaptive patch curvature bounds", patches * sizeof(glm::vec4));
         // adaptive_curvature.comp's Cell: two vec4 per sub-square.
         cells_ = storage("adaptive sub-square bounds", patches * ADAPTIVE_CURVATURE_GROUP_SIZE * 2 * sizeof(glm::vec4));
-        requests_ = storage("adaptive patch requests", patches * sizeof(std::int32_t));
+        requests_ = storage("adaptive patch requests (n_u, n_v)", patches * sizeof(glm::ivec2));
     }
     rows_ = net.rows();
     cols_ = net.cols();

@@ -6,7 +6,9 @@
 // patch's second differences. Per square it writes the surface point at its
 // centre, the radius of a ball holding the square, and the largest
 // Muu + 2 Muv + Mvv of the square and its 3 x 3 neighbours; per patch the
-// largest of a square (engine/adaptive_screen.cpp's screenCurvature).
+// largest of a square and each of Muu, Muv, Mvv at its largest over the
+// squares, the terms apart for the levels per direction below 9
+// (engine/adaptive_screen.cpp's screenCurvature).
 // Runs when the net changes; adaptive_levels.comp reads the result per camera.
 #include "bindings.h"
 #include "adaptive_params.glsl"
@@ -16,6 +18,7 @@
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 
 layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
+// x: the largest Muu + 2 Muv + Mvv of a square; y, z, w: the largest Muu, Muv, Mvv of a square.
 layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) writeonly buffer Curvature { vec4 curvature[]; };
 struct Cell {
     vec4 centre;  // xyz: the surface point at the square's centre, w: a ball's radius holding the square
@@ -26,7 +29,7 @@ layout(std430, binding = BINDING_ADAPTIVE_CELLS) writeonly buffer Cells { Cell c
 #define SQUARES ADAPTIVE_CURVATURE_GROUP_SIZE  // CELLS^2
 shared float cellBounds[SQUARES];
 shared vec3 centres[SQUARES];
-shared float patchBounds[ADAPTIVE_GROUP_SIZE];
+shared vec4 patchBounds[ADAPTIVE_GROUP_SIZE];  // as curvature[p], over this lane's squares
 vec3 c[4][4];  // the patch's points less its first: differences of nearby points keep their bits
 
 // r, c >= 0: GLSL leaves % of a negative number undefined.
@@ -86,7 +89,7 @@ void main() {
     vec2 first = firstBound();
     int lane = int(gl_LocalInvocationID.x);
     float half_ = 0.5 / float(CELLS);
-    float largest = 0.0;
+    vec4 largest = vec4(0.0);
     for (int cell = lane; cell < SQUARES; cell += ADAPTIVE_GROUP_SIZE) {
         int a = cell / CELLS, b = cell % CELLS;
         float u = (float(a) + 0.5) / float(CELLS), v = (float(b) + 0.5) / float(CELLS);
@@ -104,7 +107,7 @@ void main() {
                                  length(vv) + half_ * (t.z + t.w)));
         cellBounds[cell] = bound.x + 2.0 * bound.y + bound.z;
         centres[cell] = position + origin;
-        largest = max(largest, cellBounds[cell]);
+        largest = max(largest, vec4(cellBounds[cell], bound));
     }
     patchBounds[lane] = largest;
     barrier();
@@ -122,5 +125,5 @@ void main() {
         if (lane < step) patchBounds[lane] = max(patchBounds[lane], patchBounds[lane + step]);
         barrier();
     }
-    if (lane == 0) curvature[p] = vec4(patchBounds[0], 0.0, 0.0, 0.0);
+    if (lane == 0) curvature[p] = patchBounds[0];
 }

@@ -1,12 +1,14 @@
 #version 430 core
 // The screen's levels (engine/adaptive_screen.cpp's screenRequests, in float),
-// every camera move: each patch requests the coarsest level whose grid meets
-// the pixel tolerance as the camera sees it (engine/adaptive_screen.h). Each
-// patch's uPatchLanes invocations (adaptive_packing.glsl) share its 64
-// sub-squares: the largest bound of
+// every camera move: each patch requests the coarsest levels (n_u, n_v) whose
+// grid meets the pixel tolerance as the camera sees it
+// (engine/adaptive_screen.h). Each patch's uPatchLanes invocations
+// (adaptive_packing.glsl) share its 64 sub-squares: the largest bound of
 // its 3 x 3 neighbours (adaptive_curvature.comp) over the tolerance at the
-// square's nearest depth and widest angle to the view axis; below level 9,
-// the patch's bound at its control points' nearest depth and widest angle.
+// square's nearest depth and widest angle to the view axis gives one level
+// for both directions; below level 9, each direction its own, the pair of
+// fewest cells whose bound (the pair's, over the squares) meets the
+// tolerance at the control points' nearest depth and widest angle.
 // adaptive_edges.comp then makes the shared edges' levels.
 #include "bindings.h"
 #include "adaptive_params.glsl"
@@ -18,9 +20,10 @@ struct Cell {
     vec4 bound;
 };
 layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 points[]; };
+// x: the largest Muu + 2 Muv + Mvv of a square; y, z, w: the largest Muu, Muv, Mvv (adaptive_curvature.comp).
 layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) readonly buffer Curvature { vec4 curvature[]; };
 layout(std430, binding = BINDING_ADAPTIVE_CELLS) readonly buffer Cells { Cell cells[]; };
-layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) writeonly buffer Requests { int requests[]; };
+layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) writeonly buffer Requests { ivec2 requests[]; };
 
 #include "adaptive_packing.glsl"
 
@@ -63,7 +66,7 @@ HullView hullView(int r, int c) {
 // is skipped, which changes no level. Every square's ball has its centre on
 // the surface, in the hull, and the same radius, so its depth is at least
 // the hull's less the radius and its distance at most the hull's plus it;
-// its bound is at most the patch's largest square bound (curvature[p]).
+// its bound is at most the patch's largest square bound (curvature[p].x).
 // The margins (1e-4 of the distance, 1 %) cover float rounding many times.
 bool squaresCoarse(int p, HullView hull) {
     float radius = cells[p * ADAPTIVE_CURVATURE_GROUP_SIZE].centre.w;
@@ -86,13 +89,41 @@ float worstSquares(int p, int lane, int lanes) {
     return worst;
 }
 
-// Patch p's level from its squares' largest bound over tolerance.
-int patchRequest(int p, HullView hull, float worst) {
+// The hull's levels, each at most 9 (and uMaxLevel): the pair of spans with
+// the fewest cells s_u s_v whose h = 1 / s meet
+// h_u^2 Muu + 2 h_u h_v Muv + h_v^2 Mvv <= 8 tolerance with each term's
+// largest (curvature[p].yzw), the smaller s_u on a tie; (9, 9) when none
+// does (9 meets the squares' rule). As engine/adaptive_levels.cpp's
+// tightestBoundedRequest: for each s_u the fewest s_v, and no more s_u once
+// they cannot pay.
+ivec2 hullRequest(int p, float tolerance) {
+    int most = min(ADAPTIVE_CURVATURE_CELLS, uMaxLevel - 1), bestCells = most * most + 1;
+    ivec2 best = ivec2(most + 1);
+    vec3 m = curvature[p].yzw;
+    float budget = 8.0 * tolerance;
+    for (int spansU = 1; spansU <= most; ++spansU) {
+        float hu = 1.0 / float(spansU);
+        int spansV = 1;
+        for (; spansV <= most; ++spansV) {
+            float hv = 1.0 / float(spansV);
+            if (hu * hu * m.x + 2.0 * hu * hv * m.y + hv * hv * m.z <= budget) break;
+        }
+        if (spansV > most) continue;
+        if (spansU * spansV < bestCells) {
+            bestCells = spansU * spansV;
+            best = ivec2(spansU + 1, spansV + 1);
+        }
+        if (spansV == 1 || spansU >= bestCells) break;
+    }
+    return best;
+}
+
+// Patch p's levels from its squares' largest bound over tolerance.
+ivec2 patchRequest(int p, HullView hull, float worst) {
     int level = levelFor(worst);
-    // Coarser than the squares: the patch's bound at its hull's nearest depth and widest angle.
-    if (level < ADAPTIVE_CURVATURE_CELLS + 1)
-        level = min(levelFor(curvature[p].x / toleranceAt(hull.depth, hull.cosine)), ADAPTIVE_CURVATURE_CELLS + 1);
-    return level;
+    if (level >= ADAPTIVE_CURVATURE_CELLS + 1) return ivec2(level);
+    // Coarser than the squares: each direction its own, at the hull's nearest depth and widest angle.
+    return hullRequest(p, toleranceAt(hull.depth, hull.cosine));
 }
 
 void main() {

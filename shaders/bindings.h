@@ -12,15 +12,15 @@
 #define BINDING_TANGENTS_V 4
 #define BINDING_OVERLAY_POINTS 5 /* overlay.vert: the control points */
 #define BINDING_OVERLAY_MARKS 16 /* overlay.vert: per point, 2 in the selection, 0 < w <= 1 a soft weight, 0 plain */
-#define BINDING_ADAPTIVE_LEVELS 6   /* adaptive_*.comp: per patch (interior, edgeU, edgeV, 0) */
+#define BINDING_ADAPTIVE_LEVELS 6   /* adaptive_*.comp: per patch (interiorU, edgeU, edgeV, interiorV) */
 #define BINDING_ADAPTIVE_OFFSETS 7  /* per patch (first vertex, first triangle, vertices, triangles) */
 #define BINDING_ADAPTIVE_INDICES 8  /* adaptive_index.comp: the triangles' vertex indices */
 #define BINDING_ADAPTIVE_COMMAND 9  /* adaptive_scan.comp: the draw's DrawElementsIndirectCommand */
-#define BINDING_ADAPTIVE_CURVATURE 10 /* adaptive_curvature.comp: per patch, the largest Muu + 2 Muv + Mvv of a sub-square */
+#define BINDING_ADAPTIVE_CURVATURE 10 /* adaptive_curvature.comp: per patch, the largest Muu + 2 Muv + Mvv of a sub-square, then each term's largest */
 #define BINDING_ADAPTIVE_STATS 11     /* adaptive_scan.comp: (vertices, triangles, lowest level, highest level) */
 #define BINDING_ADAPTIVE_CHANGED 13 /* 1 when the levels (or the net) changed: else scan, evaluate and index keep what they wrote */
 #define BINDING_ADAPTIVE_CELLS 14    /* adaptive_curvature.comp: per sub-square centre, ball and neighbours' bound */
-#define BINDING_ADAPTIVE_REQUESTS 15 /* adaptive_levels.comp: each patch's level, before the edges' */
+#define BINDING_ADAPTIVE_REQUESTS 15 /* adaptive_levels.comp: each patch's levels (n_u, n_v), before the edges' */
 #define BINDING_ADAPTIVE_TRIANGLE_PATCHES 12 /* adaptive_index.comp: each triangle's patch (surface.frag's patch view) */
 
 /* Uniform blocks */

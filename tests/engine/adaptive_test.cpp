@@ -45,6 +45,22 @@ std::map<std::pair<std::uint32_t, std::uint32_t>, int> directedEdges(const Surfa
     return edges;
 }
 
+// Every directed edge once and its reverse once (no T-junction, no repeated
+// face), V - E + F = 0 (a torus, every vertex used).
+void checkClosedTorus(const AdaptiveTessellation& t) {
+    const auto edges = directedEdges(t.mesh);
+    std::size_t boundary = 0, repeated = 0;
+    for (const auto& [edge, count] : edges) {
+        if (count != 1) ++repeated;
+        if (!edges.count({edge.second, edge.first})) ++boundary;
+    }
+    CHECK(boundary == 0);  // a T-junction leaves the longer edge with no partner
+    CHECK(repeated == 0);
+    const std::size_t faces = t.mesh.quads.size() + t.mesh.triangles.size();
+    CHECK(t.mesh.positions.size() + faces == edges.size() / 2);
+    CHECK(t.triangleCount() == adaptiveTriangleCount(t.levels));
+}
+
 // The vertices patch p's faces put on side s (u = 0, u = 1, v = 0, v = 1), by parameter along it.
 std::map<double, std::uint32_t> sideVertices(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets,
                                              int p, int s) {
@@ -66,19 +82,7 @@ TEST_CASE("adaptive: random per-patch levels give a closed mesh with no T-juncti
     for (int trial = 0; trial < 20; ++trial) {
         const int rows = 4 + trial % 3, cols = 4 + trial % 4;
         const ControlNet net = randomNet(rows, cols, unsigned(trial));
-        const AdaptiveTessellation t = tessellateAdaptive(net, randomLevels(rows, cols, rng));
-        const auto edges = directedEdges(t.mesh);
-        std::size_t boundary = 0, repeated = 0;
-        for (const auto& [edge, count] : edges) {
-            if (count != 1) ++repeated;
-            if (!edges.count({edge.second, edge.first})) ++boundary;
-        }
-        CHECK(boundary == 0);  // a T-junction leaves the longer edge with no partner
-        CHECK(repeated == 0);
-        // A torus: V - E + F = 0, and every vertex is used.
-        const std::size_t faces = t.mesh.quads.size() + t.mesh.triangles.size();
-        CHECK(t.mesh.positions.size() + faces == edges.size() / 2);
-        CHECK(t.triangleCount() == adaptiveTriangleCount(t.levels));
+        checkClosedTorus(tessellateAdaptive(net, randomLevels(rows, cols, rng)));
     }
 }
 
@@ -350,7 +354,10 @@ TEST_CASE("adaptive: screen levels keep every sampled point within the tolerance
     };
     for (const Case& c : {Case{"default donut", ControlNet::defaultDonut(), 30.0f, 35.0f, 1.0f, 0.5f},
                           Case{"default donut from above, near", ControlNet::defaultDonut(), 0.0f, 80.0f, 0.5f, 0.5f},
+                          Case{"default donut at 8 px, each direction its own level", ControlNet::defaultDonut(), 30.0f,
+                               35.0f, 1.0f, 8.0f},
                           Case{"wobbly torus", wobblyTorus(8, 8), 30.0f, 35.0f, 1.0f, 0.5f},
+                          Case{"wobbly torus 64 x 64", wobblyTorus(64, 64), 30.0f, 35.0f, 1.0f, 0.5f},
                           Case{"random net", randomNet(6, 5, 8), 10.0f, 20.0f, 0.7f, 2.0f}}) {
         INFO(c.name);
         OrbitCamera camera = OrbitCamera::framing(surfaceBounds(c.net), c.yaw, c.pitch, 40.0f, aspect);
@@ -420,5 +427,95 @@ TEST_CASE("adaptive: with sides no coarser than the interior every face fits in 
                          << levels.sideLevel(4, 2) << " " << levels.sideLevel(4, 3));
         CHECK(widest <= 1.0 + 1e-12);
         CHECK(widest >= 1.0 - 1e-12);
+    }
+}
+
+namespace {
+
+// The tolerance at a patch's control points' nearest depth and widest angle
+// to the view axis (never below the viewport corners'), from docs/adaptive.md.
+double hullTolerance(const ControlNet& net, PatchId patch, const ScreenView& screen) {
+    const glm::dmat4 view(screen.view);
+    double depth = std::numeric_limits<double>::infinity(), cosine = 1.0;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) {
+            const glm::dvec3 eye(view * glm::dvec4(glm::dvec3(net.at(patch.row + i, patch.col + j)), 1.0));
+            depth = std::min(depth, -eye.z);
+            cosine = std::min(cosine, -eye.z > 0.0 ? -eye.z / glm::length(eye) : 0.0);
+        }
+    const double corner = 1.0 / std::sqrt(1.0 + std::pow(1.0 / screen.projection[0][0], 2.0) +
+                                           std::pow(1.0 / screen.projection[1][1], 2.0));
+    const double perDepth = 2.0 * screen.pixels / (double(screen.projection[1][1]) * screen.viewportHeight);
+    return perDepth * std::max(depth, double(screen.nearPlane)) * std::max(cosine, corner);
+}
+
+// Cells of 1 / spansU by 1 / spansV meet `tolerance` by the bound with these M.
+bool cellsMeet(const PatchCurvature& m, int spansU, int spansV, double tolerance) {
+    const double hu = 1.0 / spansU, hv = 1.0 / spansV;
+    return hu * hu * m.uu + 2.0 * hu * hv * m.uv + hv * hv * m.vv <= 8.0 * tolerance;
+}
+
+}  // namespace
+
+// Below level 9 the screen's patches get a level per direction from the
+// hull's tolerance: the pair of fewest cells that meets the bound with each
+// term's largest over the squares (checked here by brute force over every
+// pair), and on a torus fewer triangles in all than one level for both
+// directions (the rule before, computed here: the coarsest n whose cells
+// meet every square's Muu + 2 Muv + Mvv).
+TEST_CASE("adaptive: screen levels below 9 take a level per direction, the fewest cells the bound allows", "[adaptive]") {
+    constexpr float aspect = 16.0f / 9.0f;
+    struct Case {
+        const char* name;
+        ControlNet net;
+        float pixels;
+    };
+    for (const Case& c : {Case{"wobbly torus 64 x 64", wobblyTorus(64, 64), 0.5f},
+                          Case{"default donut", ControlNet::defaultDonut(), 16.0f}}) {
+        INFO(c.name << " at " << c.pixels << " px");
+        const OrbitCamera camera = OrbitCamera::framing(surfaceBounds(c.net), 30.0f, 35.0f, 40.0f, aspect);
+        const ScreenView screen = screenOf(camera, aspect, c.pixels);
+        const std::vector<LevelRequest> requests = screenRequests(c.net, screen);
+        std::vector<LevelRequest> square;
+        int directional = 0, fewer = 0;
+        for (int p = 0; p < c.net.patchCount(); ++p) {
+            const LevelRequest n = requests[std::size_t(p)];
+            INFO("patch " << p << ": " << n.u << " x " << n.v);
+            // The hull decides every patch of these views (not the squares, nor its fallback (9, 9)).
+            REQUIRE(n.u <= 9);
+            REQUIRE(n.v <= 9);
+            REQUIRE((n.u - 1) * (n.v - 1) < 64);
+            const LocalCurvature local = localCurvature(c.net, c.net.patch(p));
+            const double tolerance = hullTolerance(c.net, c.net.patch(p), screen);
+            const auto squaresMeet = [&](int spans) {
+                for (const PatchCurvature& m : local.cells)
+                    if (!cellsMeet(m, spans, spans, tolerance)) return false;
+                return true;
+            };
+            int squareLevel = 2;
+            while (squareLevel < 9 && !squaresMeet(squareLevel - 1)) ++squareLevel;
+            square.push_back({squareLevel, squareLevel});
+            PatchCurvature m;  // each term's largest over the squares
+            for (const PatchCurvature& q : local.cells)
+                m = {std::max(m.uu, q.uu), std::max(m.uv, q.uv), std::max(m.vv, q.vv)};
+            const int cells = (n.u - 1) * (n.v - 1);
+            CHECK(cellsMeet(m, n.u - 1, n.v - 1, tolerance * (1.0 + 1e-9)));
+            for (int a = 1; a <= 8; ++a)
+                for (int b = 1; b <= 8; ++b)
+                    if (a * b < cells || (a * b == cells && a < n.u - 1)) {
+                        INFO("pair " << a + 1 << " x " << b + 1);
+                        CHECK_FALSE(cellsMeet(m, a, b, tolerance * (1.0 - 1e-9)));
+                    }
+            directional += n.u != n.v;
+            fewer += cells < (squareLevel - 1) * (squareLevel - 1);
+        }
+        const AdaptiveLevels levels = screenLevels(c.net, screen);
+        const std::size_t triangles = adaptiveTriangleCount(levels);
+        const std::size_t squareTriangles = adaptiveTriangleCount(levelsFromRequests(c.net.rows(), c.net.cols(), square));
+        INFO(directional << " patches with n_u != n_v, " << fewer << " with fewer cells; triangles " << triangles
+                         << " against " << squareTriangles << " at one level for both directions");
+        CHECK(directional > 0);
+        CHECK(triangles < squareTriangles);
+        checkClosedTorus(tessellateAdaptive(c.net, levels));
     }
 }

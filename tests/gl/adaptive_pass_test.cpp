@@ -280,6 +280,19 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         const AdaptiveLevels levels = compare(small, net, 0.5f, cap);
         CHECK(levels.maxLevel() == cap);
     }
+    SECTION("the wobbly 64 x 64 net: below level 9 each direction its own") {
+        const ControlNet net = wobblyTorus(64, 64);
+        scene.camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, 200.0f / 150.0f);
+        for (const float pixels : {0.1f, 0.03f}) {  // 0.5 px on 720 rows is 0.1 on these 150
+            INFO(pixels << " px");
+            const int cap = pass.levelCap(net.patchCount());
+            compare(pass, net, pixels, cap);
+            // Which the engine's requests show (the GPU's are not read back): n_u != n_v.
+            int directional = 0;
+            for (const LevelRequest& n : screenRequests(net, screenOf(scene, pixels), cap)) directional += n.u != n.v;
+            CHECK(directional > net.patchCount() / 2);
+        }
+    }
     SECTION("at a GPU's workgroup width: the same levels") {
         AdaptivePass wide({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 64});
         compare(wide, randomNet(9, 7, 2), 0.5f, wide.levelCap(63));
