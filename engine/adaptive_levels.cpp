@@ -174,11 +174,12 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelReq
             levels.edgeV[p] = std::max(requested[p].u, requested[std::size_t(levels.patchIndex(r, c - 1))].u);
         }
     for (int p = 0; p < levels.patchCount(); ++p) {
-        bool allTwo = true;
-        for (int side = 0; side < 4; ++side) allTwo = allTwo && levels.sideLevel(p, side) == 2;
+        // Sides u = 0, 1 run along v, v = 0, 1 along u: both 2 leave one cell that way (then the request is 2).
+        const bool oneCellV = levels.sideLevel(p, 0) == 2 && levels.sideLevel(p, 1) == 2;
+        const bool oneCellU = levels.sideLevel(p, 2) == 2 && levels.sideLevel(p, 3) == 2;
         const LevelRequest n = requested[std::size_t(p)];
-        levels.interiorU[std::size_t(p)] = allTwo ? 2 : std::max(n.u, 3);
-        levels.interiorV[std::size_t(p)] = allTwo ? 2 : std::max(n.v, 3);
+        levels.interiorU[std::size_t(p)] = oneCellU ? 2 : std::max(n.u, 3);
+        levels.interiorV[std::size_t(p)] = oneCellV ? 2 : std::max(n.v, 3);
     }
     return levels;
 }

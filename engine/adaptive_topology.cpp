@@ -122,6 +122,40 @@ void stripFaces(const PatchView& view, int patch, int s, const std::function<voi
     }
 }
 
+// A patch one cell deep across (interior 2 that way; its two sides across
+// are 2): the strip between its two other sides, A = side sA (0 or 2) and
+// B = side sA + 1, merged as stripFaces merges (both polylines whole, corners
+// included). Each face spans one segment of one side and a point of the
+// other within half a segment of it, so no more than the wider segment.
+void bandFaces(const PatchView& view, int patch, int sA, const std::function<void(const AdaptiveFace&)>& emit) {
+    const int mA = view.side(sA), mB = view.side(sA + 1);
+    const bool reverse = sA == 0;  // A = u = 0 and B = u = 1 run clockwise in (u, v) when read this way
+    const auto triangle = [&](std::uint32_t i0, glm::dvec2 p0, std::uint32_t i1, glm::dvec2 p1, std::uint32_t i2,
+                              glm::dvec2 p2) {
+        if (reverse) std::swap(i1, i2), std::swap(p1, p2);
+        emit({patch, 3, {i0, i1, i2, 0}, {p0, p1, p2, glm::dvec2(0.0)}});
+    };
+    const auto a = [&](int k) { return onSide(sA, fraction(k, mA - 1), 0.0); };
+    const auto b = [&](int j) { return onSide(sA, fraction(j, mB - 1), 1.0); };
+    const std::int64_t aSpan = mA - 1, bSpan = mB - 1;
+    int k = 0, j = 0;
+    while (k < mA - 1 || j < mB - 1) {
+        bool advanceA = j == mB - 1;
+        if (k < mA - 1 && j < mB - 1) {
+            const std::int64_t midA = (2 * k + 1) * bSpan, midB = (2 * j + 1) * aSpan;
+            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= aSpan);
+        }
+        if (advanceA) {
+            triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA, k + 1), a(k + 1), view.sideVertex(sA + 1, j), b(j));
+            ++k;
+        } else {
+            triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA + 1, j + 1), b(j + 1), view.sideVertex(sA + 1, j),
+                     b(j));
+            ++j;
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<std::uint32_t> adaptiveVertexOffsets(const AdaptiveLevels& levels) {
@@ -155,11 +189,12 @@ void forEachPatchFace(const AdaptiveLevels& levels, const std::vector<std::uint3
                       const std::function<void(const AdaptiveFace&)>& face) {
     const PatchView view(levels, offsets, patch);
     const int nu = view.interiorU(), nv = view.interiorV();
-    if (nu == 2) {  // all sides 2: one quad of the four corners
+    if (nu == 2 && nv == 2) {  // all sides 2: one quad of the four corners
         face({patch, 4, {view.sideVertex(0, 0), view.sideVertex(1, 0), view.sideVertex(1, 1), view.sideVertex(0, 1)},
               {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)}});
         return;
     }
+    if (nu == 2 || nv == 2) return bandFaces(view, patch, nv == 2 ? 2 : 0, face);
     for (int i = 1; i + 1 < nu - 1; ++i)
         for (int j = 1; j + 1 < nv - 1; ++j) {
             const double u0 = fraction(i, nu - 1), u1 = fraction(i + 1, nu - 1);
@@ -177,8 +212,13 @@ std::size_t adaptiveTriangleCount(const AdaptiveLevels& levels) {
     std::size_t count = 0;
     for (int p = 0; p < levels.patchCount(); ++p) {
         const int nu = levels.interiorU[std::size_t(p)], nv = levels.interiorV[std::size_t(p)];
-        if (nu == 2) {
+        if (nu == 2 && nv == 2) {
             count += 2;
+            continue;
+        }
+        if (nu == 2 || nv == 2) {  // a band between the sides along the other direction
+            const int sA = nv == 2 ? 2 : 0;
+            count += std::size_t(levels.sideLevel(p, sA) - 1) + std::size_t(levels.sideLevel(p, sA + 1) - 1);
             continue;
         }
         count += 2 * std::size_t(nu - 3) * std::size_t(nv - 3);

@@ -3,8 +3,8 @@
 // engine's levelsFromRequests): each shared edge the finer of its two
 // patches' requests in its own direction (the edge u = 0 runs along v: the
 // larger n_v; v = 0 the larger n_u), the interior the patch's own, each
-// direction at least 3 unless all four of its sides are 2 (then it is one
-// quad). One invocation per patch. A level that changed sets `changed`; the
+// direction at least 3 unless both sides along it are 2 (then 2: one cell
+// that way, a band; one quad when all four are 2). One invocation per patch. A level that changed sets `changed`; the
 // kernels after the scan do nothing while it is 0 (most camera moves keep
 // every level; the CPU sets it for a new net).
 #include "bindings.h"
@@ -27,8 +27,8 @@ void main() {
     ivec2 left = request(r, c - 1), right = request(r, c + 1);
     // The sides u = 0, u = 1 (along v) and v = 0, v = 1 (along u); this patch owns u = 0 and v = 0.
     int sideU0 = max(n.y, up.y), sideU1 = max(n.y, down.y), sideV0 = max(n.x, left.x), sideV1 = max(n.x, right.x);
-    bool allTwo = sideU0 == 2 && sideU1 == 2 && sideV0 == 2 && sideV1 == 2;
-    ivec4 chosen = ivec4(allTwo ? 2 : max(n.x, 3), sideU0, sideV0, allTwo ? 2 : max(n.y, 3));
+    bool oneCellV = sideU0 == 2 && sideU1 == 2, oneCellU = sideV0 == 2 && sideV1 == 2;
+    ivec4 chosen = ivec4(oneCellU ? 2 : max(n.x, 3), sideU0, sideV0, oneCellV ? 2 : max(n.y, 3));
     if (levels[p] != chosen) {
         levels[p] = chosen;
         atomicOr(changed, 1u);

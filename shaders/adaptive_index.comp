@@ -2,8 +2,8 @@
 // The adaptive mesh's triangles (engine/adaptive_topology.h, line for line):
 // each patch's uPatchLanes invocations (adaptive_packing.glsl) stride over
 // the interior grid's quads (two triangles each), then over the four sides,
-// each merging one side's transition strip, writing from the patch's first
-// triangle on. Each
+// each merging one side's transition strip (a patch one cell deep one way:
+// one band between two sides), writing from the patch's first triangle on. Each
 // triangle's patch goes with it, for surface.frag's patch view.
 #include "bindings.h"
 #include "adaptive_params.glsl"
@@ -79,17 +79,43 @@ void strip(int p, int r, int c, int s, uint triangle) {
     }
 }
 
+// A patch one cell deep across (engine/adaptive_topology.cpp's bandFaces):
+// the strip between side a (0 or 2) and side a + 1, both whole.
+void band(int p, int r, int c, int a, uint triangle) {
+    int mA = sideLevel(p, a), mB = sideLevel(p, a + 1);
+    bool reverse = a == 0;  // u = 0 and u = 1 read this way run clockwise in (u, v)
+    int k = 0, j = 0;
+    while (k < mA - 1 || j < mB - 1) {
+        bool advanceA = j == mB - 1;
+        if (k < mA - 1 && j < mB - 1) {
+            int midA = (2 * k + 1) * (mB - 1), midB = (2 * j + 1) * (mA - 1);
+            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= mA - 1);
+        }
+        uint first = sideVertex(r, c, a, k), b = sideVertex(r, c, a + 1, j);
+        uint next = advanceA ? sideVertex(r, c, a, k + 1) : sideVertex(r, c, a + 1, j + 1);
+        if (reverse) emit(p, triangle, first, b, next);
+        else emit(p, triangle, first, next, b);
+        ++triangle;
+        if (advanceA) ++k;
+        else ++j;
+    }
+}
+
 // Lanes lane, lane + lanes, ... of patch (r, c)'s triangles: the interior quads, then the four strips.
 void indexPatch(int p, int r, int c, int lane, int lanes) {
     int nu = interiorLevelU(p), nv = interiorLevelV(p);
     uint first = offsets[p].y;
-    if (nu == 2) {  // one quad of the four corners
+    if (nu == 2 && nv == 2) {  // one quad of the four corners
         if (lane == 0) {
             uint a = sideVertex(r, c, 0, 0), b = sideVertex(r, c, 1, 0), d = sideVertex(r, c, 1, 1),
                  e = sideVertex(r, c, 0, 1);
             emit(p, first, a, b, d);
             emit(p, first + 1u, a, d, e);
         }
+        return;
+    }
+    if (nu == 2 || nv == 2) {  // one band: one lane
+        if (lane == 0) band(p, r, c, nv == 2 ? 2 : 0, first);
         return;
     }
     int cellsU = nu - 3, cellsV = nv - 3;

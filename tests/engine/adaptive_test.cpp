@@ -25,8 +25,8 @@ using namespace donut;
 
 namespace {
 
-AdaptiveLevels randomLevels(int rows, int cols, std::mt19937& rng) {
-    std::uniform_int_distribution<int> level(2, 9);
+AdaptiveLevels randomLevels(int rows, int cols, std::mt19937& rng, int highest = 9) {
+    std::uniform_int_distribution<int> level(2, highest);
     std::vector<LevelRequest> requested;  // each direction its own
     for (int p = 0; p < rows * cols; ++p) {
         const int u = level(rng);
@@ -82,27 +82,30 @@ TEST_CASE("adaptive: random per-patch levels give a closed mesh with no T-juncti
     for (int trial = 0; trial < 20; ++trial) {
         const int rows = 4 + trial % 3, cols = 4 + trial % 4;
         const ControlNet net = randomNet(rows, cols, unsigned(trial));
-        checkClosedTorus(tessellateAdaptive(net, randomLevels(rows, cols, rng)));
+        // Levels 2 .. 3 give many patches one cell deep one way (bands), 2 .. 9 mostly strips.
+        checkClosedTorus(tessellateAdaptive(net, randomLevels(rows, cols, rng, trial % 2 == 0 ? 9 : 3)));
     }
 }
 
 TEST_CASE("adaptive: each patch's faces tile its parameter square without folds", "[adaptive]") {
     std::mt19937 rng(3);
-    const AdaptiveLevels levels = randomLevels(5, 7, rng);
-    const auto offsets = adaptiveVertexOffsets(levels);
-    for (int p = 0; p < levels.patchCount(); ++p) {
-        double area = 0.0;
-        bool folded = false;
-        forEachPatchFace(levels, offsets, p, [&](const AdaptiveFace& f) {
-            for (int k = 1; k + 1 < f.corners; ++k) {
-                const glm::dvec2 a = f.uv[std::size_t(k)] - f.uv[0], b = f.uv[std::size_t(k + 1)] - f.uv[0];
-                const double twice = a.x * b.y - a.y * b.x;
-                folded = folded || twice <= 0.0;
-                area += twice / 2.0;
-            }
-        });
-        CHECK_FALSE(folded);
-        CHECK(area == Approx(1.0).epsilon(1e-12));
+    for (const int highest : {9, 3}) {
+        const AdaptiveLevels levels = randomLevels(5, 7, rng, highest);
+        const auto offsets = adaptiveVertexOffsets(levels);
+        for (int p = 0; p < levels.patchCount(); ++p) {
+            double area = 0.0;
+            bool folded = false;
+            forEachPatchFace(levels, offsets, p, [&](const AdaptiveFace& f) {
+                for (int k = 1; k + 1 < f.corners; ++k) {
+                    const glm::dvec2 a = f.uv[std::size_t(k)] - f.uv[0], b = f.uv[std::size_t(k + 1)] - f.uv[0];
+                    const double twice = a.x * b.y - a.y * b.x;
+                    folded = folded || twice <= 0.0;
+                    area += twice / 2.0;
+                }
+            });
+            CHECK_FALSE(folded);
+            CHECK(area == Approx(1.0).epsilon(1e-12));
+        }
     }
 }
 
@@ -397,19 +400,23 @@ TEST_CASE("adaptive: screen levels follow the camera and refuse a bad tolerance"
 
 // Why the GPU's screen levels (adaptive_levels.comp) need no raising loop:
 // when a patch's sides are at least as fine as its interior along them,
-// every face, transition strips included, spans at most one interior cell in
+// every face, transition strips and bands included, spans at most one interior cell in
 // u (of the u level) and in v (of the v level), so the grid cell's bound
 // covers it. A face a little wider would fail here.
 TEST_CASE("adaptive: with sides no coarser than the interior every face fits in one cell", "[adaptive]") {
     std::mt19937 rng(27);
     for (int trial = 0; trial < 400; ++trial) {
         std::uniform_int_distribution<int> interior(3, 80);
-        const int nu = interior(rng), nv = interior(rng);
+        // Every fourth trial one cell deep in v, every fourth in u: a band between the other two sides.
+        const int nu = trial % 4 == 1 ? 2 : interior(rng), nv = trial % 4 == 0 ? 2 : interior(rng);
         AdaptiveLevels levels = levelsFromRequests(3, 3, std::vector<LevelRequest>(9, {nu, nv}));
         // Patch 4 (row 1, col 1): each side somewhere from the interior along it to 6 times that.
         std::uniform_int_distribution<int> alongV(nv, 6 * nv), alongU(nu, 6 * nu);
-        levels.edgeU[4] = alongV(rng), levels.edgeU[7] = alongV(rng);
-        levels.edgeV[4] = alongU(rng), levels.edgeV[5] = alongU(rng);
+        // A band's sides across stay 2 (one cell), else it would not be one.
+        if (nv > 2) levels.edgeU[4] = alongV(rng), levels.edgeU[7] = alongV(rng);
+        if (nu > 2) levels.edgeV[4] = alongU(rng), levels.edgeV[5] = alongU(rng);
+        REQUIRE(levels.interiorU[4] == nu);
+        REQUIRE(levels.interiorV[4] == nv);
         const auto offsets = adaptiveVertexOffsets(levels);
         const double cell[2] = {1.0 / (nu - 1), 1.0 / (nv - 1)};
         double widest = 0.0;

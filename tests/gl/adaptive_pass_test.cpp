@@ -73,8 +73,10 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
                                              std::pair{64, 1}, std::pair{8, 2});
     INFO("workgroup size " << groupSize << ", invocations per patch " << lanes);
     AdaptivePass pass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, groupSize, lanes});
-    for (const ControlNet& net : {ControlNet::defaultDonut(), randomNet(6, 5, 4), randomNet(5, 9, 9)}) {
-        const AdaptiveLevels levels = randomLevels(net, 11, 2, 12);
+    // Levels 2 .. 3: many patches one cell deep one way (a band between two sides).
+    for (const auto& [net, highest] : {std::pair{ControlNet::defaultDonut(), 12}, std::pair{randomNet(6, 5, 4), 12},
+                                       std::pair{randomNet(5, 9, 9), 12}, std::pair{randomNet(7, 8, 3), 3}}) {
+        const AdaptiveLevels levels = randomLevels(net, 11, 2, highest);
         const AdaptiveTessellation cpu = tessellateAdaptive(net, levels);
         pass.evaluate(net, levels, cpu.mesh.orientation);
         REQUIRE(pass.stats().vertices == cpu.mesh.positions.size());
@@ -105,7 +107,7 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
         // Float evaluation of the same parameters: within float rounding of the double one.
         const auto positions = pass.readPositions();
         double worst = 0.0;
-        for (std::size_t k = 0; k < positions.size(); ++k)
+        for (std::size_t k = 0; k < cpu.mesh.positions.size(); ++k)  // the buffer may hold more, from a larger net
             worst = std::max(worst, double(glm::length(glm::vec3(positions[k]) - cpu.mesh.positions[k])));
         CHECK(worst / net.extent() < 1e-5);
     }
