@@ -72,6 +72,26 @@ glm::dvec2 onSide(int s, double t, double depth) {
     }
 }
 
+// Walks two polylines' segments in the order of their midpoints: A's
+// k = 0 .. aSpan - 1 (midpoint (k + 1/2) / aSpan) and B's j = bFirst ..
+// bLast - 1 ((j + 1/2) / bSpan), compared in integers; at a tie the segment
+// nearer the middle goes second, so a mirrored patch gets the mirrored
+// strip. step(true, k, j) takes A's segment k, step(false, k, j) B's j.
+template <class Step>
+void mergeSegments(std::int64_t aSpan, int bFirst, int bLast, std::int64_t bSpan, const Step& step) {
+    int k = 0, j = bFirst;
+    while (k < aSpan || j < bLast) {
+        bool advanceA = j == bLast;
+        if (k < aSpan && j < bLast) {
+            const std::int64_t midA = (2 * k + 1) * bSpan, midB = (2 * j + 1) * aSpan;
+            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= aSpan);
+        }
+        step(advanceA, k, j);
+        if (advanceA) ++k;
+        else ++j;
+    }
+}
+
 // The strip between side s's edge vertices A_0 .. A_{m-1} and the first
 // interior row B_1 .. B_{n-2} (n the interior level along the side), merging
 // their segments in the order of their midpoints (k + 1/2) / (m - 1) and
@@ -101,25 +121,15 @@ void stripFaces(const PatchView& view, int patch, int s, const std::function<voi
         f.uv = {p0, p1, p2, glm::dvec2(0.0)};
         emit(f);
     };
-    const std::int64_t mSpan = m - 1, nSpan = n - 1;
-    int k = 0, j = 1;
-    while (k < m - 1 || j < n - 2) {
-        bool advanceA = j == n - 2;
-        if (k < m - 1 && j < n - 2) {
-            const std::int64_t midA = (2 * k + 1) * nSpan, midB = (2 * j + 1) * mSpan;
-            // At a tie, the segment nearer the side's middle goes second: mirrored patches mirror the strip.
-            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= mSpan);
-        }
+    // The row's segments j = 1 .. n - 3, between its vertices B_1 .. B_{n-2}.
+    mergeSegments(m - 1, 1, n - 2, n - 1, [&](bool advanceA, int k, int j) {
         const glm::dvec2 a = onSide(s, fraction(k, m - 1), 0.0), b = onSide(s, fraction(j, n - 1), h);
-        if (advanceA) {
+        if (advanceA)
             triangle(view.sideVertex(s, k), a, view.sideVertex(s, k + 1), onSide(s, fraction(k + 1, m - 1), 0.0),
                      bIndex(j), b);
-            ++k;
-        } else {
+        else
             triangle(view.sideVertex(s, k), a, bIndex(j + 1), onSide(s, fraction(j + 1, n - 1), h), bIndex(j), b);
-            ++j;
-        }
-    }
+    });
 }
 
 // A patch one cell deep across (interior 2 that way; its two sides across
@@ -137,23 +147,13 @@ void bandFaces(const PatchView& view, int patch, int sA, const std::function<voi
     };
     const auto a = [&](int k) { return onSide(sA, fraction(k, mA - 1), 0.0); };
     const auto b = [&](int j) { return onSide(sA, fraction(j, mB - 1), 1.0); };
-    const std::int64_t aSpan = mA - 1, bSpan = mB - 1;
-    int k = 0, j = 0;
-    while (k < mA - 1 || j < mB - 1) {
-        bool advanceA = j == mB - 1;
-        if (k < mA - 1 && j < mB - 1) {
-            const std::int64_t midA = (2 * k + 1) * bSpan, midB = (2 * j + 1) * aSpan;
-            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= aSpan);
-        }
-        if (advanceA) {
+    mergeSegments(mA - 1, 0, mB - 1, mB - 1, [&](bool advanceA, int k, int j) {
+        if (advanceA)
             triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA, k + 1), a(k + 1), view.sideVertex(sA + 1, j), b(j));
-            ++k;
-        } else {
+        else
             triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA + 1, j + 1), b(j + 1), view.sideVertex(sA + 1, j),
                      b(j));
-            ++j;
-        }
-    }
+    });
 }
 
 }  // namespace

@@ -58,16 +58,22 @@ uint innerVertex(int p, int s, int j) {
     return interiorVertex(p, j, interiorLevelV(p) - 2);
 }
 
+// Whether the merge takes A's segment k next, not B's j (engine/adaptive_topology.cpp's
+// mergeSegments): A's k < aSpan by midpoint (k + 1/2) / aSpan, B's j < bLast by
+// (j + 1/2) / bSpan; at a tie the one nearer the middle goes second.
+bool takesA(int k, int aSpan, int j, int bLast, int bSpan) {
+    if (j == bLast) return true;
+    if (k == aSpan) return false;
+    int midA = (2 * k + 1) * bSpan, midB = (2 * j + 1) * aSpan;
+    return midA < midB || (midA == midB && 2 * k + 1 <= aSpan);
+}
+
 void strip(int p, int r, int c, int s, uint triangle) {
     int m = sideLevel(p, s), n = alongSide(p, s);
     bool reverse = s == 0 || s == 3;  // these sides run clockwise in (u, v)
     int k = 0, j = 1;
     while (k < m - 1 || j < n - 2) {
-        bool advanceA = j == n - 2;
-        if (k < m - 1 && j < n - 2) {
-            int midA = (2 * k + 1) * (n - 1), midB = (2 * j + 1) * (m - 1);
-            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= m - 1);
-        }
+        bool advanceA = takesA(k, m - 1, j, n - 2, n - 1);
         uint a = sideVertex(r, c, s, k), b = innerVertex(p, s, j);
         uint next = advanceA ? sideVertex(r, c, s, k + 1) : innerVertex(p, s, j + 1);
         // A: (A_k, A_k+1, B_j); B: (A_k, B_j+1, B_j); reversed sides swap the last two.
@@ -86,11 +92,7 @@ void band(int p, int r, int c, int a, uint triangle) {
     bool reverse = a == 0;  // u = 0 and u = 1 read this way run clockwise in (u, v)
     int k = 0, j = 0;
     while (k < mA - 1 || j < mB - 1) {
-        bool advanceA = j == mB - 1;
-        if (k < mA - 1 && j < mB - 1) {
-            int midA = (2 * k + 1) * (mB - 1), midB = (2 * j + 1) * (mA - 1);
-            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= mA - 1);
-        }
+        bool advanceA = takesA(k, mA - 1, j, mB - 1, mB - 1);
         uint first = sideVertex(r, c, a, k), b = sideVertex(r, c, a + 1, j);
         uint next = advanceA ? sideVertex(r, c, a, k + 1) : sideVertex(r, c, a + 1, j + 1);
         if (reverse) emit(p, triangle, first, b, next);
