@@ -7,8 +7,8 @@
 // its 3 x 3 neighbours (adaptive_curvature.comp) over the tolerance at the
 // square's nearest depth and widest angle to the view axis gives one level
 // for both directions; below level 9, each direction its own, the pair of
-// fewest cells whose bound (the pair's, over the squares) meets the
-// tolerance at the control points' nearest depth and widest angle.
+// fewest cells whose bound, each term at its largest over the squares,
+// meets the tolerance at the control points' nearest depth and widest angle.
 // adaptive_edges.comp then makes the shared edges' levels.
 #include "bindings.h"
 #include "adaptive_params.glsl"
