@@ -114,6 +114,13 @@ double LocalCurvature::largestSquareBound() const {
     return worst;
 }
 
+PatchCurvature LocalCurvature::largestTerms() const {
+    PatchCurvature largest;
+    for (const PatchCurvature& m : cells)
+        largest = {std::max(largest.uu, m.uu), std::max(largest.uv, m.uv), std::max(largest.vv, m.vv)};
+    return largest;
+}
+
 int AdaptiveLevels::sideLevel(int patch, int side) const {
     const int r = patch / cols, c = patch % cols;
     switch (side) {
@@ -167,11 +174,12 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelReq
             levels.edgeV[p] = std::max(requested[p].u, requested[std::size_t(levels.patchIndex(r, c - 1))].u);
         }
     for (int p = 0; p < levels.patchCount(); ++p) {
-        bool allTwo = true;
-        for (int side = 0; side < 4; ++side) allTwo = allTwo && levels.sideLevel(p, side) == 2;
+        // Sides u = 0, 1 run along v, v = 0, 1 along u: both 2 leave one cell that way (then the request is 2).
+        const bool oneCellV = levels.sideLevel(p, 0) == 2 && levels.sideLevel(p, 1) == 2;
+        const bool oneCellU = levels.sideLevel(p, 2) == 2 && levels.sideLevel(p, 3) == 2;
         const LevelRequest n = requested[std::size_t(p)];
-        levels.interiorU[std::size_t(p)] = allTwo ? 2 : std::max(n.u, 3);
-        levels.interiorV[std::size_t(p)] = allTwo ? 2 : std::max(n.v, 3);
+        levels.interiorU[std::size_t(p)] = oneCellU ? 2 : std::max(n.u, 3);
+        levels.interiorV[std::size_t(p)] = oneCellV ? 2 : std::max(n.v, 3);
     }
     return levels;
 }
@@ -196,6 +204,10 @@ double widestCellV(const PatchCurvature& m, double hu, double budget) {
 }  // namespace
 
 LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel) {
+    return tightestBoundedRequest(curvature.cells, tolerance, maxLevel);
+}
+
+LevelRequest tightestBoundedRequest(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel) {
     const double budget = 8.0 * tolerance;
     LevelRequest best{0, 0};
     double bestCells = std::numeric_limits<double>::infinity();
@@ -204,7 +216,7 @@ LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tole
     for (int spansU = 1; spansU < maxLevel; ++spansU) {
         const double hu = 1.0 / spansU;
         double hv = std::numeric_limits<double>::infinity();
-        for (const PatchCurvature& cell : curvature.cells) hv = std::min(hv, widestCellV(cell, hu, budget));
+        for (const PatchCurvature& bound : bounds) hv = std::min(hv, widestCellV(bound, hu, budget));
         if (hv <= 0.0) continue;
         const double spansV = std::max(1.0, std::ceil(1.0 / hv));
         if (spansV + 1.0 > double(maxLevel)) continue;

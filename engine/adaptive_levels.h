@@ -36,6 +36,9 @@ struct LocalCurvature {
     // side h over that square.
     double squareBound(int a, int b) const;
     double largestSquareBound() const;  // over the patch
+    // Each of Muu, Muv, Mvv at its largest over the squares: one bound for
+    // a face that touches any of them (the terms apart, each its own square).
+    PatchCurvature largestTerms() const;
 };
 LocalCurvature localCurvature(const ControlNet& net, PatchId patch);
 
@@ -57,7 +60,8 @@ struct LevelRequest {
 // (r - 1, c) (its u = 1 edge); edgeV[p] that of v = 0 (along u), shared with
 // (r, c - 1). Each shared edge is the finer of its two patches' requests in
 // its own direction; the interior is the patch's request, each direction at
-// least 3 unless all four of its edges are 2 (then the patch is one quad).
+// least 3 unless both sides along it are 2: then it is 2 (one cell that way,
+// adaptive_topology.h's band; one quad when all four sides are 2).
 struct AdaptiveLevels {
     int rows = 0, cols = 0;
     std::vector<int> interiorU, interiorV, edgeU, edgeV;
@@ -83,6 +87,8 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& re
 // every square (the directional terms apart, the mixed one shared), at most
 // maxLevel each; {0, 0} when none does.
 LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel);
+// The same for these bounds, each to be met on its own.
+LevelRequest tightestBoundedRequest(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel);
 
 // The per-patch requests whose grid cells meet `tolerance` by the bound on
 // every square, at most maxLevel. That covers every face of the

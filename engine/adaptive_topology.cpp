@@ -72,6 +72,26 @@ glm::dvec2 onSide(int s, double t, double depth) {
     }
 }
 
+// Walks two polylines' segments in the order of their midpoints: A's
+// k = 0 .. aSpan - 1 (midpoint (k + 1/2) / aSpan) and B's j = bFirst ..
+// bLast - 1 ((j + 1/2) / bSpan), compared in integers; at a tie the segment
+// nearer the middle goes second, so a mirrored patch gets the mirrored
+// strip. step(true, k, j) takes A's segment k, step(false, k, j) B's j.
+template <class Step>
+void mergeSegments(std::int64_t aSpan, int bFirst, int bLast, std::int64_t bSpan, const Step& step) {
+    int k = 0, j = bFirst;
+    while (k < aSpan || j < bLast) {
+        bool advanceA = j == bLast;
+        if (k < aSpan && j < bLast) {
+            const std::int64_t midA = (2 * k + 1) * bSpan, midB = (2 * j + 1) * aSpan;
+            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= aSpan);
+        }
+        step(advanceA, k, j);
+        if (advanceA) ++k;
+        else ++j;
+    }
+}
+
 // The strip between side s's edge vertices A_0 .. A_{m-1} and the first
 // interior row B_1 .. B_{n-2} (n the interior level along the side), merging
 // their segments in the order of their midpoints (k + 1/2) / (m - 1) and
@@ -101,25 +121,39 @@ void stripFaces(const PatchView& view, int patch, int s, const std::function<voi
         f.uv = {p0, p1, p2, glm::dvec2(0.0)};
         emit(f);
     };
-    const std::int64_t mSpan = m - 1, nSpan = n - 1;
-    int k = 0, j = 1;
-    while (k < m - 1 || j < n - 2) {
-        bool advanceA = j == n - 2;
-        if (k < m - 1 && j < n - 2) {
-            const std::int64_t midA = (2 * k + 1) * nSpan, midB = (2 * j + 1) * mSpan;
-            // At a tie, the segment nearer the side's middle goes second: mirrored patches mirror the strip.
-            advanceA = midA < midB || (midA == midB && 2 * k + 1 <= mSpan);
-        }
+    // The row's segments j = 1 .. n - 3, between its vertices B_1 .. B_{n-2}.
+    mergeSegments(m - 1, 1, n - 2, n - 1, [&](bool advanceA, int k, int j) {
         const glm::dvec2 a = onSide(s, fraction(k, m - 1), 0.0), b = onSide(s, fraction(j, n - 1), h);
-        if (advanceA) {
+        if (advanceA)
             triangle(view.sideVertex(s, k), a, view.sideVertex(s, k + 1), onSide(s, fraction(k + 1, m - 1), 0.0),
                      bIndex(j), b);
-            ++k;
-        } else {
+        else
             triangle(view.sideVertex(s, k), a, bIndex(j + 1), onSide(s, fraction(j + 1, n - 1), h), bIndex(j), b);
-            ++j;
-        }
-    }
+    });
+}
+
+// A patch one cell deep across (interior 2 that way; its two sides across
+// are 2): the strip between its two other sides, A = side sA (0 or 2) and
+// B = side sA + 1, merged as stripFaces merges (both polylines whole, corners
+// included). Each face spans one segment of one side and a point of the
+// other within half a segment of it, so no more than the wider segment.
+void bandFaces(const PatchView& view, int patch, int sA, const std::function<void(const AdaptiveFace&)>& emit) {
+    const int mA = view.side(sA), mB = view.side(sA + 1);
+    const bool reverse = sA == 0;  // A = u = 0 and B = u = 1 run clockwise in (u, v) when read this way
+    const auto triangle = [&](std::uint32_t i0, glm::dvec2 p0, std::uint32_t i1, glm::dvec2 p1, std::uint32_t i2,
+                              glm::dvec2 p2) {
+        if (reverse) std::swap(i1, i2), std::swap(p1, p2);
+        emit({patch, 3, {i0, i1, i2, 0}, {p0, p1, p2, glm::dvec2(0.0)}});
+    };
+    const auto a = [&](int k) { return onSide(sA, fraction(k, mA - 1), 0.0); };
+    const auto b = [&](int j) { return onSide(sA, fraction(j, mB - 1), 1.0); };
+    mergeSegments(mA - 1, 0, mB - 1, mB - 1, [&](bool advanceA, int k, int j) {
+        if (advanceA)
+            triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA, k + 1), a(k + 1), view.sideVertex(sA + 1, j), b(j));
+        else
+            triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA + 1, j + 1), b(j + 1), view.sideVertex(sA + 1, j),
+                     b(j));
+    });
 }
 
 }  // namespace
@@ -155,11 +189,12 @@ void forEachPatchFace(const AdaptiveLevels& levels, const std::vector<std::uint3
                       const std::function<void(const AdaptiveFace&)>& face) {
     const PatchView view(levels, offsets, patch);
     const int nu = view.interiorU(), nv = view.interiorV();
-    if (nu == 2) {  // all sides 2: one quad of the four corners
+    if (nu == 2 && nv == 2) {  // all sides 2: one quad of the four corners
         face({patch, 4, {view.sideVertex(0, 0), view.sideVertex(1, 0), view.sideVertex(1, 1), view.sideVertex(0, 1)},
               {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)}});
         return;
     }
+    if (nu == 2 || nv == 2) return bandFaces(view, patch, nv == 2 ? 2 : 0, face);
     for (int i = 1; i + 1 < nu - 1; ++i)
         for (int j = 1; j + 1 < nv - 1; ++j) {
             const double u0 = fraction(i, nu - 1), u1 = fraction(i + 1, nu - 1);
@@ -177,8 +212,13 @@ std::size_t adaptiveTriangleCount(const AdaptiveLevels& levels) {
     std::size_t count = 0;
     for (int p = 0; p < levels.patchCount(); ++p) {
         const int nu = levels.interiorU[std::size_t(p)], nv = levels.interiorV[std::size_t(p)];
-        if (nu == 2) {
+        if (nu == 2 && nv == 2) {
             count += 2;
+            continue;
+        }
+        if (nu == 2 || nv == 2) {  // a band between the sides along the other direction
+            const int sA = nv == 2 ? 2 : 0;
+            count += std::size_t(levels.sideLevel(p, sA) - 1) + std::size_t(levels.sideLevel(p, sA + 1) - 1);
             continue;
         }
         count += 2 * std::size_t(nu - 3) * std::size_t(nv - 3);

@@ -73,8 +73,10 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
                                              std::pair{64, 1}, std::pair{8, 2});
     INFO("workgroup size " << groupSize << ", invocations per patch " << lanes);
     AdaptivePass pass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, groupSize, lanes});
-    for (const ControlNet& net : {ControlNet::defaultDonut(), randomNet(6, 5, 4), randomNet(5, 9, 9)}) {
-        const AdaptiveLevels levels = randomLevels(net, 11, 2, 12);
+    // Levels 2 .. 3: many patches one cell deep one way (a band between two sides).
+    for (const auto& [net, highest] : {std::pair{ControlNet::defaultDonut(), 12}, std::pair{randomNet(6, 5, 4), 12},
+                                       std::pair{randomNet(5, 9, 9), 12}, std::pair{randomNet(7, 8, 3), 3}}) {
+        const AdaptiveLevels levels = randomLevels(net, 11, 2, highest);
         const AdaptiveTessellation cpu = tessellateAdaptive(net, levels);
         pass.evaluate(net, levels, cpu.mesh.orientation);
         REQUIRE(pass.stats().vertices == cpu.mesh.positions.size());
@@ -105,7 +107,7 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
         // Float evaluation of the same parameters: within float rounding of the double one.
         const auto positions = pass.readPositions();
         double worst = 0.0;
-        for (std::size_t k = 0; k < positions.size(); ++k)
+        for (std::size_t k = 0; k < cpu.mesh.positions.size(); ++k)  // the buffer may hold more, from a larger net
             worst = std::max(worst, double(glm::length(glm::vec3(positions[k]) - cpu.mesh.positions[k])));
         CHECK(worst / net.extent() < 1e-5);
     }
@@ -279,6 +281,19 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         CHECK(std::int64_t(net.patchCount()) * cap * cap * adaptiveBytesPerVertexSlot > budget);
         const AdaptiveLevels levels = compare(small, net, 0.5f, cap);
         CHECK(levels.maxLevel() == cap);
+    }
+    SECTION("the wobbly 64 x 64 net: below level 9 each direction its own") {
+        const ControlNet net = wobblyTorus(64, 64);
+        scene.camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, 200.0f / 150.0f);
+        for (const float pixels : {0.1f, 0.03f}) {  // 0.5 px on 720 rows is 0.1 on these 150
+            INFO(pixels << " px");
+            const int cap = pass.levelCap(net.patchCount());
+            compare(pass, net, pixels, cap);
+            // Which the engine's requests show (the GPU's are not read back): n_u != n_v.
+            int directional = 0;
+            for (const LevelRequest& n : screenRequests(net, screenOf(scene, pixels), cap)) directional += n.u != n.v;
+            CHECK(directional > net.patchCount() / 2);
+        }
     }
     SECTION("at a GPU's workgroup width: the same levels") {
         AdaptivePass wide({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, 64});
