@@ -17,7 +17,7 @@ namespace donut {
 
 namespace {
 
-constexpr int modeFlatColour = 3;  // surface.frag's MODE_FLAT_COLOUR
+constexpr int modeFlatColour = 3;  // surface.frag's MODE_FLAT_COLOUR (the wire); SurfaceShading's are 0 .. 2
 // A grouped instance's indices stay within 4 MiB (a patch drawn fine has
 // enough triangles that its instance costs nothing extra).
 constexpr std::int64_t maxGridIndices = std::int64_t(1) << 20;
@@ -43,22 +43,32 @@ gl::VertexArrayName makeVertexArray() {
 
 }  // namespace
 
-SurfacePass::ProgramState SurfacePass::makeProgram(const std::string& label, const std::string& shaderDir,
-                                                  const char* vertexShader, const char* defines) {
-    gl::Program program(
-        {label, shaderDir, {{GL_VERTEX_SHADER, vertexShader, ""}, {GL_FRAGMENT_SHADER, "surface.frag", defines}}});
-    const GLint grid = program.uniform("uGrid"), mode = program.uniform("uMode");
-    return {std::move(program), grid, mode};
+SurfacePass::ProgramState SurfacePass::makeProgram(const std::string& shaderDir, bool adaptive, int mode) {
+    static constexpr const char* modeNames[] = {"shaded", "normals", "patch id", "wire"};
+    std::string defines = fmt::format("#define SURFACE_MODE {}", mode);
+    if (adaptive) defines += "\n#define ADAPTIVE_MESH";
+    gl::Program program({fmt::format("surface{}: {}", adaptive ? " (adaptive mesh)" : "", modeNames[mode]),
+                         shaderDir,
+                         {{GL_VERTEX_SHADER, adaptive ? "adaptive_surface.vert" : "surface.vert", ""},
+                          {GL_FRAGMENT_SHADER, "surface.frag", defines}}});
+    const GLint grid = program.uniform("uGrid");
+    return {std::move(program), grid};
+}
+
+const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, int mode) {
+    std::optional<ProgramState>& slot = (adaptive ? adaptivePrograms_ : gridPrograms_)[std::size_t(mode)];
+    if (!slot) slot = makeProgram(shaderDir_, adaptive, mode);
+    return *slot;
 }
 
 SurfacePass::SurfacePass(const SurfacePassDesc& desc)
     : shaderDir_(desc.shaderDir),
-      grid_(makeProgram("surface", desc.shaderDir, "surface.vert", "")),
       vertexArray_(makeVertexArray()),
       block_({"surface pass state (SurfaceBlock)", sizeof(SurfaceBlock), nullptr, GL_DYNAMIC_DRAW}) {
     const DrawTuning device = drawTuning();
     maxPatchesPerInstance_ = desc.maxPatchesPerInstance > 0 ? desc.maxPatchesPerInstance : device.maxPatchesPerInstance;
     groupPatchesAbove_ = device.groupPatchesAbove;
+    program(false, 0);  // the gold one now: a shader that does not build fails at start-up
 }
 
 void SurfacePass::setBumpMap(const HeightField* field) {
@@ -92,8 +102,7 @@ void SurfacePass::ensureGridIndices(int level, int patches) {
     indexedPatches_ = patches;
 }
 
-void SurfacePass::upload(const ProgramState& program, int rows, int cols, int level, const SurfaceDrawParams& p,
-                         int drawnLevel, int patchesPerInstance) const {
+void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patchesPerInstance) const {
     const float bumpStrength = p.style.bump && bumpSlopes_ ? p.style.bumpStrength : 0.0f;
     const SurfaceBlock block{p.view,
                              p.projection,
@@ -107,10 +116,8 @@ void SurfacePass::upload(const ProgramState& program, int rows, int cols, int le
                              glm::vec4(p.wireColour, 1.0f),
                              glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
                              glm::ivec4(drawnLevel, patchesPerInstance, 0, 0)};
-    program.program.use();
     block_.update(0, sizeof(block), &block);
     block_.bindBase(GL_UNIFORM_BUFFER, BINDING_SURFACE_BLOCK);
-    glUniform3i(program.gridLocation, rows, cols, level);
     // Without a bump map the shader samples nothing (uShape.y == 0), but the
     // unit is still set: no texture another pass left there (the state rule).
     if (bumpSlopes_) {
@@ -121,8 +128,13 @@ void SurfacePass::upload(const ProgramState& program, int rows, int cols, int le
     }
 }
 
-void SurfacePass::drawFillAndWire(const ProgramState& program, const SurfaceDrawParams& params, GLenum outwardFace,
-                                  const std::function<void()>& drawCall) const {
+void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const SurfaceDrawParams& params,
+                                  GLenum outwardFace, const std::function<void()>& drawCall) {
+    const auto use = [&](int mode) {
+        const ProgramState& state = program(adaptive, mode);
+        state.program.use();
+        glUniform3i(state.gridLocation, grid.x, grid.y, grid.z);
+    };
     glBindVertexArray(vertexArray_.id());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
@@ -131,7 +143,7 @@ void SurfacePass::drawFillAndWire(const ProgramState& program, const SurfaceDraw
         glCullFace(outwardFace == GL_FRONT ? GL_BACK : GL_FRONT);
     }
     if (params.style.fill) {
-        glUniform1i(program.modeLocation, int(params.style.shading));
+        use(int(params.style.shading));
         // Push the fill back a little so wire lines on it win the depth test.
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
@@ -139,7 +151,7 @@ void SurfacePass::drawFillAndWire(const ProgramState& program, const SurfaceDraw
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
     if (params.style.wireframe) {
-        glUniform1i(program.modeLocation, modeFlatColour);
+        use(modeFlatColour);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
         drawCall();
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
@@ -155,12 +167,12 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
     const int patches = grid.rows * grid.cols;
     const int perInstance = patchesPerInstance(patches, drawnLevel, maxPatchesPerInstance_, groupPatchesAbove_, maxGridIndices);
     ensureGridIndices(drawnLevel, perInstance);
-    upload(grid_, grid.rows, grid.cols, grid.level, params, drawnLevel, perInstance);
+    upload(params, drawnLevel, perInstance);
     surface.bindStorage();
     const GLsizei instances = GLsizei(patches / perInstance);
     // Triangles are wound so that t_u x t_v is their front; the orientation
     // says whether that is the outside.
-    drawFillAndWire(grid_, params, params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
+    drawFillAndWire(false, {grid.rows, grid.cols, grid.level}, params, params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
     });
@@ -168,11 +180,9 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
 
 void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params) {
     if (mesh.empty()) return;
-    if (!adaptive_)
-        adaptive_ = makeProgram("surface: adaptive mesh", shaderDir_, "adaptive_surface.vert", "#define ADAPTIVE_MESH");
-    upload(*adaptive_, mesh.rows(), mesh.cols(), 0, params, 0, 1);
+    upload(params, 0, 1);
     // adaptive_index.comp winds every triangle outward.
-    drawFillAndWire(*adaptive_, params, GL_FRONT, [&] {
+    drawFillAndWire(true, {mesh.rows(), mesh.cols(), 0}, params, GL_FRONT, [&] {
         mesh.bindForDraw();
         glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr);
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);

@@ -15,7 +15,9 @@
 #include "passes/surface_buffers.h"
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -70,21 +72,22 @@ private:
     void ensureGridIndices(int level, int patches);
     struct ProgramState {
         gl::Program program;
-        GLint gridLocation = -1, modeLocation = -1;
+        GLint gridLocation = -1;
     };
-    void upload(const ProgramState& program, int rows, int cols, int level, const SurfaceDrawParams& params,
-                int drawnLevel, int patchesPerInstance) const;
+    // The surface's program for a mesh and a mode (surface.frag's SURFACE_MODE:
+    // SurfaceShading's three, then the wire), linked on first use.
+    const ProgramState& program(bool adaptive, int mode);
+    static ProgramState makeProgram(const std::string& shaderDir, bool adaptive, int mode);
+    // The state block and the bump texture, shared by every program.
+    void upload(const SurfaceDrawParams& params, int drawnLevel, int patchesPerInstance) const;
     // The fill, then the wire, each by `drawCall`; `outwardFace` (GL_FRONT or
     // GL_BACK) faces out of the donut, and the other is culled from the fill.
-    void drawFillAndWire(const ProgramState& program, const SurfaceDrawParams& params, GLenum outwardFace,
-                         const std::function<void()>& drawCall) const;
-
-    static ProgramState makeProgram(const std::string& label, const std::string& shaderDir, const char* vertexShader,
-                                    const char* defines);
+    // `grid`: uGrid, (rows, cols, N).
+    void drawFillAndWire(bool adaptive, const glm::ivec3& grid, const SurfaceDrawParams& params, GLenum outwardFace,
+                         const std::function<void()>& drawCall);
 
     std::string shaderDir_;
-    ProgramState grid_;
-    std::optional<ProgramState> adaptive_;  // linked on first use
+    std::array<std::optional<ProgramState>, 4> gridPrograms_, adaptivePrograms_;
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
     gl::Buffer block_;

@@ -10,6 +10,13 @@
 #define MODE_NORMALS 1
 #define MODE_PATCH_ID 2
 #define MODE_FLAT_COLOUR 3
+// One program per mode (SurfacePass defines SURFACE_MODE): llvmpipe runs
+// every branch of a fragment shader, taken or not, so a debug view chosen by
+// a uniform cost each gold pixel its work too (the adaptive mesh's patch id
+// is a storage read per pixel: about 2 ms of a 64 x 64 net's frame).
+#ifndef SURFACE_MODE
+#define SURFACE_MODE MODE_SHADED
+#endif
 
 in vec3 vEyePosition;
 in vec3 vTangentU;
@@ -36,7 +43,6 @@ int patchIndex() { return vPatch; }
 #endif
 
 uniform ivec3 uGrid;  // (rows, cols, N) as in surface_grid.glsl
-uniform int uMode;    // set per draw: the fill, then the wireframe
 layout(binding = TEXTURE_UNIT_BUMP) uniform sampler2D uBumpSlopes;
 
 out vec4 fragColour;
@@ -50,11 +56,10 @@ vec3 patchColour(int patchIndex) {
 }
 
 void main() {
+#if SURFACE_MODE == MODE_FLAT_COLOUR
+    fragColour = vec4(uFlatColour.xyz, 1.0);
+#else
     vec2 st = texCoord();  // before any branch: it takes derivatives
-    if (uMode == MODE_FLAT_COLOUR) {
-        fragColour = vec4(uFlatColour.xyz, 1.0);
-        return;
-    }
     float orientation = uShape.x;
     vec3 unitU = unitOrZero(vTangentU), unitV = unitOrZero(vTangentV);
     vec3 regular = orientation * unitCrossDirection(unitU, unitV);
@@ -67,11 +72,12 @@ void main() {
         normal = bumpedNormal(orientation * cross(vTangentU, vTangentV), regular, normal, unitU, unitV, gradient.x,
                               gradient.y);
     }
-    if (uMode == MODE_NORMALS) {
-        fragColour = vec4(normal * 0.5 + 0.5, 1.0);
-    } else if (uMode == MODE_PATCH_ID) {
-        fragColour = vec4(patchColour(patchIndex()) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
-    } else {
-        fragColour = vec4(phong(blockLight(), blockMaterial(), normal, normalize(-vEyePosition)), 1.0);
-    }
+#if SURFACE_MODE == MODE_NORMALS
+    fragColour = vec4(normal * 0.5 + 0.5, 1.0);
+#elif SURFACE_MODE == MODE_PATCH_ID
+    fragColour = vec4(patchColour(patchIndex()) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
+#else
+    fragColour = vec4(phong(blockLight(), blockMaterial(), normal, normalize(-vEyePosition)), 1.0);
+#endif
+#endif
 }
