@@ -13,6 +13,7 @@
 #include "bindings.h"
 #include "adaptive_params.glsl"
 #include "bspline_basis.glsl"
+#include "lane_math.glsl"
 
 #define CELLS ADAPTIVE_CURVATURE_CELLS
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
@@ -32,8 +33,8 @@ shared vec3 centres[SQUARES];
 shared vec4 patchBounds[ADAPTIVE_GROUP_SIZE];  // as curvature[p], over this lane's squares
 vec3 c[4][4];  // the patch's points less its first: differences of nearby points keep their bits
 
-// r, c >= 0: GLSL leaves % of a negative number undefined.
-int pointIndex(int r, int c) { return (r % uGrid.x) * uGrid.y + (c % uGrid.y); }
+// 0 <= r < rows + 3, 0 <= c < cols + 3 (lane_math.glsl; nets have at least 4 of each).
+int pointIndex(int r, int c) { return wrapOnce(r, uGrid.x) * uGrid.y + wrapOnce(c, uGrid.y); }
 
 // Bounds of |p_u| and |p_v| over the patch: the largest first differences.
 vec2 firstBound() {

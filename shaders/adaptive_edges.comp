@@ -9,6 +9,7 @@
 // every level; the CPU sets it for a new net).
 #include "bindings.h"
 #include "adaptive_params.glsl"
+#include "lane_math.glsl"
 
 layout(local_size_x = ADAPTIVE_GROUP_SIZE) in;  // from the pass (passes/device_tuning.h)
 
@@ -16,13 +17,14 @@ layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) readonly buffer Requests { i
 layout(std430, binding = BINDING_ADAPTIVE_LEVELS) buffer Levels { ivec4 levels[]; };
 layout(std430, binding = BINDING_ADAPTIVE_CHANGED) buffer Changed { uint changed; };
 
-// r, c >= -1: GLSL leaves % of a negative number undefined.
-ivec2 request(int r, int c) { return requests[((r + uGrid.x) % uGrid.x) * uGrid.y + ((c + uGrid.y) % uGrid.y)]; }
+// One patch off the net at most (lane_math.glsl).
+ivec2 request(int r, int c) { return requests[wrapOnce(r, uGrid.x) * uGrid.y + wrapOnce(c, uGrid.y)]; }
 
 void main() {
     int p = int(gl_GlobalInvocationID.x);
     if (p >= uGrid.x * uGrid.y) return;
-    int r = p / uGrid.y, c = p % uGrid.y;
+    ivec2 rc = divMod(p, uGrid.y);
+    int r = rc.x, c = rc.y;
     ivec2 n = request(r, c), up = request(r - 1, c), down = request(r + 1, c);
     ivec2 left = request(r, c - 1), right = request(r, c + 1);
     // The sides u = 0, u = 1 (along v) and v = 0, v = 1 (along u); this patch owns u = 0 and v = 0.

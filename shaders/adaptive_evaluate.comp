@@ -33,7 +33,8 @@ vec2 ownedParameter(int p, int k) {
     k -= mu - 2;
     if (k < mv - 2) return vec2(float(k + 1) / float(mv - 1), 0.0);
     k -= mv - 2;
-    return vec2(float(k / (nv - 2) + 1) / float(nu - 1), float(k % (nv - 2) + 1) / float(nv - 1));
+    ivec2 ij = divMod(k, nv - 2);
+    return vec2(float(ij.x + 1) / float(nu - 1), float(ij.y + 1) / float(nv - 1));
 }
 
 // Vertices lane, lane + lanes, ... of those patch (r, c) owns.
@@ -46,8 +47,9 @@ void evaluatePatch(int p, int r, int c, int lane, int lanes) {
         vec3 position = vec3(0.0), tu = vec3(0.0), tv = vec3(0.0);
         for (int i = 0; i < 4; ++i) {
             vec3 row = vec3(0.0), rowDv = vec3(0.0);
+            int rowStart = wrapOnce(r + i, uGrid.x) * uGrid.y;
             for (int j = 0; j < 4; ++j) {
-                vec3 point = points[patchIndex(r + i, c + j)].xyz;
+                vec3 point = points[rowStart + wrapOnce(c + j, uGrid.y)].xyz;
                 row += bv[j] * point;
                 rowDv += dv[j] * point;
             }

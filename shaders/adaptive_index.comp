@@ -122,7 +122,8 @@ void indexPatch(int p, int r, int c, int lane, int lanes) {
     }
     int cellsU = nu - 3, cellsV = nv - 3;
     for (int q = lane; q < cellsU * cellsV; q += lanes) {
-        int i = q / cellsV + 1, j = q % cellsV + 1;
+        ivec2 cell = divMod(q, cellsV);
+        int i = cell.x + 1, j = cell.y + 1;
         uint a = interiorVertex(p, i, j), b = interiorVertex(p, i + 1, j), d = interiorVertex(p, i + 1, j + 1),
              e = interiorVertex(p, i, j + 1);
         emit(p, first + 2u * uint(q), a, b, d);

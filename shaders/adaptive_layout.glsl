@@ -1,20 +1,20 @@
 // Mirror of engine/adaptive_topology.h: the packed layout of the adaptive
 // mesh and each patch's faces. Needs uGrid (rows, cols; adaptive_params.glsl) and the Levels buffer:
 // per patch (interiorU, edgeU, edgeV, interiorV), AdaptiveLevels' four vectors.
+#include "lane_math.glsl"
 layout(std430, binding = BINDING_ADAPTIVE_LEVELS) readonly buffer Levels { ivec4 levels[]; };
 
-int patchIndex(int r, int c) {
-    return ((r % uGrid.x + uGrid.x) % uGrid.x) * uGrid.y + ((c % uGrid.y + uGrid.y) % uGrid.y);
-}
+// -rows <= r < 2 rows, -cols <= c < 2 cols (lane_math.glsl).
+int patchIndex(int r, int c) { return wrapOnce(r, uGrid.x) * uGrid.y + wrapOnce(c, uGrid.y); }
 int interiorLevelU(int p) { return levels[p].x; }
 int interiorLevelV(int p) { return levels[p].w; }
 // Sides u = 0, u = 1, v = 0, v = 1 (AdaptiveLevels::sideLevel).
+// Sides 1 and 3 are the next patch's 0 and 2; one read, by selects (lane_math.glsl).
 int sideLevel(int p, int s) {
-    int r = p / uGrid.y, c = p % uGrid.y;
-    if (s == 0) return levels[p].y;
-    if (s == 1) return levels[patchIndex(r + 1, c)].y;
-    if (s == 2) return levels[p].z;
-    return levels[patchIndex(r, c + 1)].z;
+    ivec2 rc = divMod(p, uGrid.y);
+    int owner = s == 1 ? patchIndex(rc.x + 1, rc.y) : (s == 3 ? patchIndex(rc.x, rc.y + 1) : p);
+    ivec4 owned = levels[owner];
+    return s <= 1 ? owned.y : owned.z;
 }
 // The interior level along side s (AdaptiveLevels::alongSide).
 int alongSide(int p, int s) { return s <= 1 ? interiorLevelV(p) : interiorLevelU(p); }

@@ -29,8 +29,8 @@ layout(std430, binding = BINDING_ADAPTIVE_REQUESTS) writeonly buffer Requests { 
 
 shared float ratios[ADAPTIVE_GROUP_SIZE];
 
-// r, c >= 0: GLSL leaves % of a negative number undefined.
-int pointIndex(int r, int c) { return (r % uGrid.x) * uGrid.y + (c % uGrid.y); }
+// 0 <= r < rows + 3, 0 <= c < cols + 3 (lane_math.glsl; nets have at least 4 of each).
+int pointIndex(int r, int c) { return wrapOnce(r, uGrid.x) * uGrid.y + wrapOnce(c, uGrid.y); }
 
 // The tolerance in object space for points of eye depth >= depth whose rays
 // are at most this far off the view axis (cosine; never below the corners').

@@ -5,6 +5,7 @@
 // (one each when uPatchLanes is the group size). The workgroups are counted
 // over x, then y (AdaptivePass::dispatchPatches): one dispatch dimension may
 // hold no more than 65 535 of them. Needs uGrid and uPatchLanes (adaptive_params.glsl).
+#include "lane_math.glsl"
 struct PatchSlot {
     int p;      // the patch, r * cols + c; meaningful only when `valid`
     int r, c;
@@ -16,7 +17,9 @@ PatchSlot patchSlot() {
     int perGroup = ADAPTIVE_GROUP_SIZE / uPatchLanes;
     int group = int(gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x);
     int local = int(gl_LocalInvocationID.x);
-    int p = group * perGroup + local / uPatchLanes;
+    ivec2 slot = divMod(local, uPatchLanes);
+    int p = group * perGroup + slot.x;
     bool valid = p < uGrid.x * uGrid.y;
-    return PatchSlot(p, p / uGrid.y, p % uGrid.y, local % uPatchLanes, valid);
+    ivec2 rc = divMod(p, uGrid.y);
+    return PatchSlot(p, rc.x, rc.y, slot.y, valid);
 }
