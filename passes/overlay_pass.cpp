@@ -33,8 +33,11 @@ std::vector<std::uint32_t> netEdges(const ControlNet& net) {
 }  // namespace
 
 OverlayPass::OverlayPass(const OverlayPassDesc& desc)
-    : program_({"overlay", desc.shaderDir,
-                {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}}),
+    : lines_({"overlay lines", desc.shaderDir,
+              {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}}),
+      pointSprites_({"overlay points", desc.shaderDir,
+                     {{GL_VERTEX_SHADER, "overlay.vert", "#define OVERLAY_POINTS"},
+                      {GL_FRAGMENT_SHADER, "overlay.frag", "#define OVERLAY_POINTS"}}}),
       vertexArray_(makeVertexArray()) {}
 
 bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
@@ -71,29 +74,32 @@ void OverlayPass::setMarks(const std::vector<float>& marks) {
     marks_.update(0, uploadedMarks_.size() * sizeof(float), uploadedMarks_.data());
 }
 
-void OverlayPass::drawAll(bool hiddenPass) const {
-    glUniform1i(program_.uniform("uHiddenPass"), hiddenPass ? 1 : 0);
-    glUniform1i(program_.uniform("uDrawingPoints"), 0);
+void OverlayPass::setUniforms(const gl::Program& program, const OverlayDrawParams& p, bool hiddenPass) const {
+    program.use();
+    const glm::mat4 viewProjection = p.projection * p.view;
+    glUniformMatrix4fv(program.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+    glUniform1i(program.uniform("uHiddenPass"), hiddenPass ? 1 : 0);
+    glUniform1i(program.uniform("uSelected"), p.selected);
+    glUniform1i(program.uniform("uHovered"), p.hovered);
+    glUniform1f(program.uniform("uPointSize"), p.pointSize);
+    glUniform3fv(program.uniform("uPointColour"), 1, glm::value_ptr(p.pointColour));
+    glUniform3fv(program.uniform("uHoverColour"), 1, glm::value_ptr(p.hoverColour));
+    glUniform3fv(program.uniform("uSelectedColour"), 1, glm::value_ptr(p.selectedColour));
+    glUniform3fv(program.uniform("uLineColour"), 1, glm::value_ptr(p.lineColour));
+    glUniform3fv(program.uniform("uSetColour"), 1, glm::value_ptr(p.setColour));
+    glUniform3fv(program.uniform("uSoftColour"), 1, glm::value_ptr(p.softColour));
+}
+
+void OverlayPass::drawAll(const OverlayDrawParams& p, bool hiddenPass) const {
+    setUniforms(lines_, p, hiddenPass);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edges_.id());
     glDrawElements(GL_LINES, edgeIndexCount_, GL_UNSIGNED_INT, nullptr);
-    glUniform1i(program_.uniform("uDrawingPoints"), 1);
+    setUniforms(pointSprites_, p, hiddenPass);
     glDrawArrays(GL_POINTS, 0, pointCount_);
 }
 
 void OverlayPass::draw(const OverlayDrawParams& p) const {
     if (pointCount_ == 0) return;
-    program_.use();
-    const glm::mat4 viewProjection = p.projection * p.view;
-    glUniformMatrix4fv(program_.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
-    glUniform1i(program_.uniform("uSelected"), p.selected);
-    glUniform1i(program_.uniform("uHovered"), p.hovered);
-    glUniform1f(program_.uniform("uPointSize"), p.pointSize);
-    glUniform3fv(program_.uniform("uPointColour"), 1, glm::value_ptr(p.pointColour));
-    glUniform3fv(program_.uniform("uHoverColour"), 1, glm::value_ptr(p.hoverColour));
-    glUniform3fv(program_.uniform("uSelectedColour"), 1, glm::value_ptr(p.selectedColour));
-    glUniform3fv(program_.uniform("uLineColour"), 1, glm::value_ptr(p.lineColour));
-    glUniform3fv(program_.uniform("uSetColour"), 1, glm::value_ptr(p.setColour));
-    glUniform3fv(program_.uniform("uSoftColour"), 1, glm::value_ptr(p.softColour));
     points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_OVERLAY_POINTS);
     marks_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_OVERLAY_MARKS);
     glBindVertexArray(vertexArray_.id());
@@ -102,10 +108,10 @@ void OverlayPass::draw(const OverlayDrawParams& p) const {
     glDepthMask(GL_FALSE);  // the overlay never hides the surface or itself
     if (p.xray) {
         glDepthFunc(GL_GREATER);
-        drawAll(true);
+        drawAll(p, true);
     }
     glDepthFunc(GL_LEQUAL);
-    drawAll(false);
+    drawAll(p, false);
     glDepthMask(GL_TRUE);
     glDisable(GL_PROGRAM_POINT_SIZE);
     glBindVertexArray(0);

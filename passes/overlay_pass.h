@@ -50,9 +50,12 @@ public:
     void draw(const OverlayDrawParams& params) const;
 
 private:
-    void drawAll(bool hiddenPass) const;
+    void drawAll(const OverlayDrawParams& params, bool hiddenPass) const;
+    void setUniforms(const gl::Program& program, const OverlayDrawParams& params, bool hiddenPass) const;
 
-    gl::Program program_;
+    // Lines and points apart (OVERLAY_POINTS): a line's fragments skip the
+    // disc's discard, so the depth test rejects hidden lines before shading.
+    gl::Program lines_, pointSprites_;
     gl::VertexArrayName vertexArray_;
     gl::Buffer points_, edges_, marks_;
     std::vector<float> uploadedMarks_;

@@ -1,12 +1,13 @@
 #version 430 core
-// Round points with a dark rim, flat lines; uHiddenPass draws what the
-// surface hides (x-ray), dimmer.
+// Round points with a dark rim (OVERLAY_POINTS), flat lines; uHiddenPass
+// draws what the surface hides (x-ray), dimmer. Lines and points are two
+// programs: a discard anywhere in a program stops llvmpipe from rejecting
+// hidden fragments before shading, and it runs every branch.
 #include "bindings.h"
 
 flat in int vRole;
 flat in float vWeight;
 
-uniform int uDrawingPoints;
 uniform int uHiddenPass;
 uniform vec3 uPointColour;
 uniform vec3 uHoverColour;
@@ -19,7 +20,8 @@ out vec4 fragColour;
 
 void main() {
     vec3 colour = uLineColour;
-    if (uDrawingPoints != 0) {
+#ifdef OVERLAY_POINTS
+    {
         vec2 offset = gl_PointCoord * 2.0 - 1.0;
         float r = dot(offset, offset);
         if (r > 1.0) discard;
@@ -30,5 +32,6 @@ void main() {
                             : uPointColour;
         if (r > 0.55) colour *= 0.25;  // rim: points read against the gold
     }
+#endif
     fragColour = vec4(uHiddenPass != 0 ? colour * 0.45 : colour, 1.0);
 }

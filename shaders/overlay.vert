@@ -11,7 +11,6 @@ uniform mat4 uViewProjection;
 uniform int uSelected;  // -1: none
 uniform int uHovered;   // -1: none
 uniform float uPointSize;
-uniform int uDrawingPoints;
 
 flat out int vRole;  // 0 plain (or soft), 1 hovered, 2 active, 3 in the selection
 flat out float vWeight;  // a soft edit's weight, 0 plain
@@ -21,7 +20,9 @@ void main() {
     float mark = overlayMarks[gl_VertexID];
     vRole = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : (mark > 1.5 ? 3 : 0));
     vWeight = mark > 1.5 ? 0.0 : mark;
-    // Lines stay plain; points grow when hovered or selected.
-    if (uDrawingPoints == 0) vRole = 0, vWeight = 0.0;
+    // Lines (OverlayPass's program without OVERLAY_POINTS) stay plain; points grow when hovered or selected.
+#ifndef OVERLAY_POINTS
+    vRole = 0, vWeight = 0.0;
+#endif
     gl_PointSize = uPointSize * (vRole == 2 ? 1.6 : (vRole == 1 || vRole == 3 ? 1.35 : 1.0 + 0.25 * vWeight));
 }
