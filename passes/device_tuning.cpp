@@ -99,16 +99,20 @@ DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
     // One level for every patch: a held move of a 256-point selection of a
     // 64 x 64 net stretches a few patches until the level asked is 9 (524 288
     // triangles, about 150 ms a frame here); while editing, the grid stays
-    // within 32 768 triangles (level 3 on 4 096 patches; the seed's 4 x 4 net
-    // is never limited below N = 33). Measured: docs/editor.md.
-    p.editTriangleBudget = 32768;
+    // within 8 192 triangles: level 2 on 4 096 patches (one quad each, edges
+    // of about 22 px around the ring at 1280 x 720, within drawEdgePixels),
+    // 5 on a 16 x 16 net, 17 on the seed's 4 x 4 (24 px edges ask about 13
+    // at rest). Against 32 768 (level 3 on 4 096 patches) the held
+    // move went from 19.9 to 16.2 ms median on the quiet machine; measured:
+    // docs/editor.md.
+    p.editTriangleBudget = 8192;
     // llvmpipe's draw module runs its vertex pipeline once per instance, on
     // the thread that also bins every triangle before the raster threads
-    // start: about 1.5 us an instance, 6 ms a frame for a 64 x 64 net's 4 096
-    // patches drawn one an instance. 64 patches an instance (a 64 x 64 net:
-    // one patch row) take that to 0.1 ms; the triangles are the same.
+    // start. 64 patches an instance (a 64 x 64 net: one patch row) instead of
+    // one: the held move above 20.7 -> 19.6 ms median (quiet machine, two
+    // runs each); the triangles are the same.
     p.maxPatchesPerInstance = 64;
-    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 24 px, at most 32768 "
+    p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 24 px, at most 8192 "
                "triangles while editing, up to 64 patches an instance on nets of over 256";
     return p;
 }

@@ -33,8 +33,11 @@ TEST_CASE("device tuning: rows per workgroup aim at the workgroup target within 
 }
 
 TEST_CASE("device tuning: a software rasteriser keeps edits within a triangle budget; a GPU has none", "[tuning]") {
-    CHECK(drawTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)").editTriangleBudget == 32768);
+    CHECK(drawTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)").editTriangleBudget == 8192);
     CHECK(drawTuningFor("NVIDIA Corporation", "NVIDIA GeForce RTX 3070/PCIe/SSE2").editTriangleBudget == 0);
+    // Grouped instances on the software rasteriser only; a GPU draws one per patch.
+    CHECK(drawTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)").maxPatchesPerInstance == 64);
+    CHECK(drawTuningFor("NVIDIA Corporation", "NVIDIA GeForce RTX 3070/PCIe/SSE2").maxPatchesPerInstance == 1);
 }
 
 TEST_CASE("device tuning: adaptive patches share workgroups only while a dispatch keeps the target", "[tuning]") {
