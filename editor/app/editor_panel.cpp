@@ -26,6 +26,16 @@ EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restora
     copyInto(loadPath_, editor.savePath());
 }
 
+bool EditorPanel::ShownPoint::follow(const Editor& editor, int followed, bool hold) {
+    const bool moving = editor.grabbing() || editor.nudging();
+    const double now = ImGui::GetTime();
+    if (hold || (point == followed && moving && now - at < 0.25)) return false;
+    position = editor.net().point(followed);
+    point = followed;
+    at = now;
+    return true;
+}
+
 void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const HudNumbers& stats, const Autosave& autosave,
                        const Logger& log, const WindowLayout& layout, float pixelsPerUnit) {
     const float unit = pixelsPerUnit > 0.0f ? 1.0f / pixelsPerUnit : 1.0f;  // ImGui works in window units
@@ -84,7 +94,8 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
                     stats.evaluationIncludesCompile ? " (first: includes the compile)" : "");
         const auto selected = editor.selected();
         if (selected) {
-            const glm::vec3 p = editor.net().point(*selected);
+            hudPoint_.follow(editor, *selected);
+            const glm::vec3 p = hudPoint_.position;
             ImGui::Text("point %d (%.3f, %.3f, %.3f)", *selected, p.x, p.y, p.z);
         } else {
             ImGui::TextUnformatted("no point selected");
@@ -167,21 +178,11 @@ void EditorPanel::drawSelection(Editor& editor) {
     if (ImGui::Button("next >")) editor.selectNext();
     const auto selected = editor.selected();
     if (selected) {
-        // Follows the point unless the user is typing in the field; while a
-        // gesture moves it, 4 times a second, as the HUD's frame time (the
-        // HUD shows it every frame): a change redraws the whole panel, about
-        // 4 ms a frame on a software rasteriser (UiLayer).
-        const bool typing = typedFor_ == selected && ImGui::IsAnyItemActive();
-        const bool moving = editor.grabbing() || editor.nudging();
-        const double now = ImGui::GetTime();
-        if (!typing && (typedFor_ != selected || !moving || now - typedAt_ >= 0.25)) {
-            typed_ = editor.net().point(*selected);
-            typedAt_ = now;
-        }
-        typedFor_ = selected;
+        // Follows the point unless the user is typing in the field.
+        typed_.follow(editor, *selected, typed_.point == selected && ImGui::IsAnyItemActive());
         ImGui::Text("point %d (row %d, col %d)", *selected, *selected / editor.net().cols(), *selected % editor.net().cols());
-        if (ImGui::InputFloat3("position", glm::value_ptr(typed_), "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
-            editor.setPointPosition(*selected, typed_);
+        if (ImGui::InputFloat3("position", glm::value_ptr(typed_.position), "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
+            editor.setPointPosition(*selected, typed_.position);
     } else {
         ImGui::TextUnformatted("click a point, or Tab");
     }

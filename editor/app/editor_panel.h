@@ -57,9 +57,19 @@ private:
 
     std::optional<ControlNet> restorable_;
     std::array<char, 1024> savePath_{}, loadPath_{};
-    glm::vec3 typed_{0.0f};
-    std::optional<int> typedFor_;
-    double typedAt_ = -1.0;  // ImGui's clock when typed_ last followed the point
+    // A point's position as shown: while a gesture moves the net, refreshed
+    // 4 times a second, as the HUD's frame time (each change renders that
+    // ImGui window again, UiLayer: about 4 ms for the panel and 1 ms for the
+    // HUD a frame on a software rasteriser); else every frame.
+    struct ShownPoint {
+        glm::vec3 position{0.0f};
+        std::optional<int> point;
+        double at = -1.0;  // ImGui's clock when it last followed the point
+        // Follows `point` now unless a gesture moves it and the last refresh is recent.
+        bool follow(const Editor& editor, int point, bool hold = false);
+    };
+    ShownPoint typed_;     // the panel's position field (held while the user types in it)
+    mutable ShownPoint hudPoint_;
     struct Typed {  // the typed transform values
         glm::vec3 move{0.0f};
         float degrees = 30.0f;
