@@ -392,6 +392,29 @@ private:
         };
         std::optional<OffscreenTarget> multisampled;  // when the draw tuning multisamples (passes/device_tuning.h)
         const auto readBack = [&] { return readFramebuffer(width, height); };
+        // The frame time changes every frame: shown 4 times a second, it
+        // stays readable. While input moves the picture continuously (a held
+        // key, a drag, an orbit, a replay) the other numbers change on most
+        // frames too, and each change renders the HUD's window again (UiLayer,
+        // about 1 ms a frame on llvmpipe): they follow at the same pace then,
+        // and at once otherwise (a single change; the last frame before the
+        // window sleeps, so an evaluation's time is never left unshown).
+        const auto refreshHud = [&](bool continuous) {
+            const bool due = glfwGetTime() - hudUpdated >= 0.25 || hud.idle;
+            if (due) {
+                hud.frameMilliseconds = timer.stats().medianMilliseconds();
+                hud.framesPerSecond = timer.stats().framesPerSecond();
+                hudUpdated = glfwGetTime();
+            }
+            if (continuous && !due) return;
+            hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
+            hud.evaluationIncludesCompile = renderer.evaluationIncludesCompile();
+            hud.vertices = renderer.vertexCount();
+            hud.triangles = renderer.triangleCount();
+            hud.drawLevel = renderer.lastDraw();
+            hud.adaptive = renderer.adaptiveDescription();
+            hud.previewLevel = renderer.previewLevel();
+        };
         // The scene into the view (multisampled offscreen and resolved, or
         // straight into the window), then the panel beside it and the HUD
         // over it, into the window.
@@ -448,25 +471,9 @@ private:
             renderer.prepare(editor_);
             if (width == 0 || height == 0 || !pacer.shouldDraw()) continue;
 
-            // The frame time changes every frame; shown 4 times a second, the
-            // panel is redrawn only then (UiLayer) and stays readable. An
-            // evaluation's time is shown as soon as it ran: the last one before
-            // the window goes idle would otherwise never be.
             // The last frame before sleeping says so: its numbers stay on screen.
             hud.idle = !replaying() && !input_.continuous() && pacer.lastBeforeIdle();
-            if (glfwGetTime() - hudUpdated >= 0.25 || hud.idle) {
-                hud.frameMilliseconds = timer.stats().medianMilliseconds();
-                hud.framesPerSecond = timer.stats().framesPerSecond();
-                hudUpdated = glfwGetTime();
-            }
-            hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
-            hud.evaluationIncludesCompile = renderer.evaluationIncludesCompile();
-            hud.vertices = renderer.vertexCount();
-            hud.triangles = renderer.triangleCount();
-            hud.drawLevel = renderer.lastDraw();
-            hud.adaptive = renderer.adaptiveDescription();
-            hud.previewLevel = renderer.previewLevel();
-
+            refreshHud(replaying() || input_.continuous());
             drawWithPanel();
             screenshotIfAsked(readBack);
             window.swapBuffers();
@@ -480,6 +487,7 @@ private:
             relayout();
             if (width == 0 || height == 0) throw Error("the window is minimised: no screenshot");
             renderer.prepare(editor_);
+            refreshHud(false);
             // Twice: auto-sized ImGui windows settle one frame late.
             for (int pass = 0; pass < 2; ++pass) drawWithPanel();
             return readFramebuffer(width, height);
