@@ -21,6 +21,24 @@ void copyInto(std::array<char, 1024>& buffer, const std::string& text) {
 
 }  // namespace
 
+void sameLineIfFits(float width) {
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float right = ImGui::GetItemRectMax().x + style.ItemSpacing.x + width;
+    // ImGui clips a window's items half its padding past the content region.
+    const float visible = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x + 0.5f * style.WindowPadding.x;
+    if (right <= visible) ImGui::SameLine();
+}
+
+float widthBeforeLabel(float preferred, const char* label) {
+    const float room = ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(label, nullptr, true).x -
+                       ImGui::GetStyle().ItemInnerSpacing.x;
+    return std::max(std::min(preferred, room), 1.0f);
+}
+
+float buttonWidth(const char* label) {
+    return ImGui::CalcTextSize(label, nullptr, true).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+}
+
 EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restorable) : restorable_(std::move(restorable)) {
     copyInto(savePath_, editor.savePath());
     copyInto(loadPath_, editor.savePath());
@@ -164,7 +182,7 @@ void EditorPanel::drawDisplay(Editor& editor) {
         ImGui::SetTooltip("Per-patch levels chosen on the GPU within this many pixels of the surface, crack-free");
     if (d.adaptive) {
         ImGui::SameLine();
-        ImGui::SetNextItemWidth(120.0f);
+        ImGui::SetNextItemWidth(widthBeforeLabel(120.0f, "px"));
         ImGui::SliderFloat("px", &d.adaptivePixels, 0.1f, 8.0f, "%.2f",
                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);  // typed values too
     }

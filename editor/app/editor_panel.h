@@ -30,6 +30,15 @@ struct HudNumbers {
     bool idle = false;     // the last frame before the window sleeps until something changes
 };
 
+// ImGui::SameLine() when an item `width` wide (window units) still fits on
+// this row of the window, else nothing: the item starts the next row. Rows
+// of buttons wrap in a narrow window instead of running past its edge.
+void sameLineIfFits(float width);
+// An item's width on this row, at most `preferred`, that leaves its `label` room.
+float widthBeforeLabel(float preferred, const char* label);
+// A button's width for `label` (SmallButton: the same width, less height).
+float buttonWidth(const char* label);
+
 class EditorPanel {
 public:
     // `restorable`: an autosaved net to offer (never in replays).

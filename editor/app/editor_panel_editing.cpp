@@ -17,7 +17,7 @@ void selectionButtons(Editor& editor) {
         {"column", SelectionCommand::column}};
     bool first = true;
     for (const auto& [label, command] : buttons) {
-        if (!std::exchange(first, false)) ImGui::SameLine();
+        if (!std::exchange(first, false)) sameLineIfFits(buttonWidth(label));
         if (ImGui::SmallButton(label)) editor.changeSelection(command);
     }
 }
@@ -26,7 +26,7 @@ void proportionalControls(Editor& editor) {
     ProportionalSettings soft = editor.proportional();
     bool changed = ImGui::Checkbox("proportional", &soft.on);
     ImGui::SameLine();
-    ImGui::SetNextItemWidth(120.0f);
+    ImGui::SetNextItemWidth(widthBeforeLabel(120.0f, "radius"));
     float radius = float(soft.radius);
     if (ImGui::SliderFloat("radius", &radius, 0.05f, 50.0f, "%.3g", ImGuiSliderFlags_Logarithmic)) {
         soft.radius = double(radius);
@@ -48,38 +48,38 @@ void EditorPanel::drawEditing(Editor& editor) {
     ImGui::Text("%d of %d points selected", editor.selection().count(), editor.net().pointCount());
     selectionButtons(editor);
     ImGui::Text("pivot: %s", toString(editor.pivot()));
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("next pivot"));
     if (ImGui::SmallButton("next pivot")) editor.cyclePivot();
 
     Typed& t = typedTransform_;
     ImGui::InputFloat3("##move", glm::value_ptr(t.move), "%.3f");
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Move by"));
     if (ImGui::Button("Move by")) editor.transformSelection(TransformKind::move, t.move, 0.0);
     ImGui::SetNextItemWidth(80.0f);
     ImGui::InputFloat("##degrees", &t.degrees, 0.0f, 0.0f, "%.2f");
-    ImGui::SameLine();
+    sameLineIfFits(70.0f);
     ImGui::SetNextItemWidth(70.0f);
     ImGui::Combo("##axis", &t.axis, "view\0X\0Y\0Z\0");
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Rotate (degrees)"));
     if (ImGui::Button("Rotate (degrees)")) {
         const glm::vec3 axis = t.axis == 0 ? glm::vec3(0.0f) : axisVector(AxisLock(t.axis));
         editor.transformSelection(TransformKind::rotate, axis, double(t.degrees));
     }
     ImGui::SetNextItemWidth(80.0f);
     ImGui::InputFloat("##factor", &t.factor, 0.0f, 0.0f, "%.3f");
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Scale by"));
     if (ImGui::Button("Scale by")) editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), double(t.factor));
-    ImGui::SameLine();
+    sameLineIfFits(80.0f);
     ImGui::SetNextItemWidth(80.0f);
     ImGui::InputFloat("##push", &t.push, 0.0f, 0.0f, "%.3f");
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Push by"));
     if (ImGui::Button("Push by")) editor.transformSelection(TransformKind::push, glm::vec3(0.0f), double(t.push));
 
     proportionalControls(editor);
     if (ImGui::Button("Refine rows")) editor.refine(RefineDirection::rows);
-    ImGui::SameLine();
+    sameLineIfFits(buttonWidth("Refine columns"));
     if (ImGui::Button("Refine columns")) editor.refine(RefineDirection::cols);
-    ImGui::SameLine();
+    sameLineIfFits(ImGui::CalcTextSize("256 x 256").x);
     ImGui::Text("%d x %d", editor.net().rows(), editor.net().cols());
 }
 
