@@ -417,8 +417,8 @@ private:
         };
         // The scene into the view (multisampled offscreen and resolved, or
         // straight into the window), then the panel beside it and the HUD
-        // over it, into the window.
-        const auto drawWithPanel = [&] {
+        // over it, into the window; the HUD's numbers are this frame's draw.
+        const auto drawWithPanel = [&](bool continuous) {
             const PixelBox& view = layout.view;
             const int viewBottom = height - view.y - view.height;  // GL's rows go up
             if (samples > 1) {
@@ -432,6 +432,7 @@ private:
                 glViewport(view.x, viewBottom, view.width, view.height);
                 renderer.draw(editor_);
             }
+            refreshHud(continuous);
             glViewport(0, 0, width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
@@ -473,8 +474,7 @@ private:
 
             // The last frame before sleeping says so: its numbers stay on screen.
             hud.idle = !replaying() && !input_.continuous() && pacer.lastBeforeIdle();
-            refreshHud(replaying() || input_.continuous());
-            drawWithPanel();
+            drawWithPanel(replaying() || input_.continuous());
             screenshotIfAsked(readBack);
             window.swapBuffers();
             pacer.drew();
@@ -487,9 +487,8 @@ private:
             relayout();
             if (width == 0 || height == 0) throw Error("the window is minimised: no screenshot");
             renderer.prepare(editor_);
-            refreshHud(false);
             // Twice: auto-sized ImGui windows settle one frame late.
-            for (int pass = 0; pass < 2; ++pass) drawWithPanel();
+            for (int pass = 0; pass < 2; ++pass) drawWithPanel(false);
             return readFramebuffer(width, height);
         };
         int code = 0;
