@@ -27,6 +27,11 @@ WindowContext::WindowContext(const ContextDesc& desc, const Logger& log) {
     glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, desc.debug ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_VISIBLE, desc.visible ? GLFW_TRUE : GLFW_FALSE);
     glfwWindowHint(GLFW_SAMPLES, desc.samples > 1 ? desc.samples : 0);
+    // Nothing draws with stencil. With it, a depth clear must keep the
+    // stencil bits of a packed depth-stencil buffer: llvmpipe then clears
+    // depth value by value instead of filling memory (about 1 ms a frame at
+    // 1280 x 720: the 64 x 64 adaptive orbit 19.1 -> 18.1 ms).
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
     window_ = glfwCreateWindow(desc.width, desc.height, desc.title.c_str(), nullptr, nullptr);
     if (window_ == nullptr) {
         const std::string reason = lastGlfwError();
