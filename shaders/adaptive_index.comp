@@ -18,24 +18,42 @@ layout(std430, binding = BINDING_ADAPTIVE_CHANGED) readonly buffer Changed { uin
 layout(std430, binding = BINDING_ADAPTIVE_INDICES) writeonly buffer Indices { uint indices[]; };
 layout(std430, binding = BINDING_ADAPTIVE_TRIANGLE_PATCHES) writeonly buffer TrianglePatches { uint trianglePatches[]; };
 
-uint blockEdgeU(int p) { return offsets[p].x + 1u; }
-uint blockEdgeV(int p) { return blockEdgeU(p) + uint(levels[p].y - 2); }
-uint blockInterior(int p) { return blockEdgeV(p) + uint(levels[p].z - 2); }
+// What patch p's triangles read of the layout, read once (each storage read
+// runs one lane at a time on llvmpipe): its sides' levels, and for side s
+// vertex k (running with increasing u or v) start[s] at k = 0, end[s] at
+// k = m[s] - 1, base[s] + k between (engine/adaptive_topology.h's owned
+// blocks: the corner, then the edge along v, then the edge along u, then the
+// interior); the interior vertex (i, j) is interior + (i - 1) (nv - 2) + j - 1.
+struct PatchFrame {
+    ivec4 m;            // the sides' levels, u = 0, u = 1, v = 0, v = 1 (AdaptiveLevels::sideLevel)
+    uvec4 start, end, base;
+    uint interior;
+    int nu, nv;         // the interior levels
+};
 
-uint interiorVertex(int p, int i, int j) {
-    return blockInterior(p) + uint(i - 1) * uint(interiorLevelV(p) - 2) + uint(j - 1);
+PatchFrame patchFrame(int p, int r, int c) {
+    int below = patchIndex(r + 1, c), right = patchIndex(r, c + 1), belowRight = patchIndex(r + 1, c + 1);
+    ivec4 own = levels[p], belowLevels = levels[below], rightLevels = levels[right];
+    uint corner = offsets[p].x, belowCorner = offsets[below].x, rightCorner = offsets[right].x,
+         belowRightCorner = offsets[belowRight].x;
+    PatchFrame f;
+    f.m = ivec4(own.y, belowLevels.y, own.z, rightLevels.z);
+    f.nu = own.x;
+    f.nv = own.w;
+    // Sides u = 0 and u = 1 run along v: each owner's edge along v (its block after the corner) ends at the
+    // corner of the patch to its right; v = 0 and v = 1 run along u: the owner's edge along u ends below it.
+    f.start = uvec4(corner, belowCorner, corner, rightCorner);
+    f.end = uvec4(rightCorner, belowRightCorner, belowCorner, belowRightCorner);
+    f.base = uvec4(corner, belowCorner, corner + uint(own.y - 2), rightCorner + uint(rightLevels.y - 2));
+    f.interior = corner + 1u + uint(own.y - 2) + uint(own.z - 2);
+    return f;
 }
 
-// Vertex k of side s of patch (r, c), running with increasing u or v.
-uint sideVertex(int r, int c, int s, int k) {
-    int m = sideLevel(patchIndex(r, c), s);
-    int ownerRow = s == 1 ? r + 1 : r, ownerCol = s == 3 ? c + 1 : c;
-    bool alongV = s <= 1;
-    int owner = patchIndex(ownerRow, ownerCol);
-    if (k == 0) return offsets[owner].x;
-    if (k == m - 1)
-        return offsets[alongV ? patchIndex(ownerRow, ownerCol + 1) : patchIndex(ownerRow + 1, ownerCol)].x;
-    return (alongV ? blockEdgeU(owner) : blockEdgeV(owner)) + uint(k - 1);
+uint interiorVertex(PatchFrame f, int i, int j) { return f.interior + uint(i - 1) * uint(f.nv - 2) + uint(j - 1); }
+
+// Vertex k of side s, by selects.
+uint sideVertex(PatchFrame f, int s, int k) {
+    return k == 0 ? f.start[s] : (k == f.m[s] - 1 ? f.end[s] : f.base[s] + uint(k));
 }
 
 void emit(int p, uint triangle, uint a, uint b, uint c) {
@@ -51,11 +69,10 @@ void emit(int p, uint triangle, uint a, uint b, uint c) {
 }
 
 // Vertex j of the first interior row along side s.
-uint innerVertex(int p, int s, int j) {
-    if (s == 0) return interiorVertex(p, 1, j);
-    if (s == 1) return interiorVertex(p, interiorLevelU(p) - 2, j);
-    if (s == 2) return interiorVertex(p, j, 1);
-    return interiorVertex(p, j, interiorLevelV(p) - 2);
+uint innerVertex(PatchFrame f, int s, int j) {
+    int i = s == 0 ? 1 : (s == 1 ? f.nu - 2 : j);
+    int jj = s <= 1 ? j : (s == 2 ? 1 : f.nv - 2);
+    return interiorVertex(f, i, jj);
 }
 
 // Whether the merge takes A's segment k next, not B's j (engine/adaptive_topology.cpp's
@@ -68,14 +85,14 @@ bool takesA(int k, int aSpan, int j, int bLast, int bSpan) {
     return midA < midB || (midA == midB && 2 * k + 1 <= aSpan);
 }
 
-void strip(int p, int r, int c, int s, uint triangle) {
-    int m = sideLevel(p, s), n = alongSide(p, s);
+void strip(int p, PatchFrame f, int s, uint triangle) {
+    int m = f.m[s], n = s <= 1 ? f.nv : f.nu;  // AdaptiveLevels::alongSide
     bool reverse = s == 0 || s == 3;  // these sides run clockwise in (u, v)
     int k = 0, j = 1;
     while (k < m - 1 || j < n - 2) {
         bool advanceA = takesA(k, m - 1, j, n - 2, n - 1);
-        uint a = sideVertex(r, c, s, k), b = innerVertex(p, s, j);
-        uint next = advanceA ? sideVertex(r, c, s, k + 1) : innerVertex(p, s, j + 1);
+        uint a = sideVertex(f, s, k), b = innerVertex(f, s, j);
+        uint next = advanceA ? sideVertex(f, s, k + 1) : innerVertex(f, s, j + 1);
         // A: (A_k, A_k+1, B_j); B: (A_k, B_j+1, B_j); reversed sides swap the last two.
         if (reverse) emit(p, triangle, a, b, next);
         else emit(p, triangle, a, next, b);
@@ -87,14 +104,14 @@ void strip(int p, int r, int c, int s, uint triangle) {
 
 // A patch one cell deep across (engine/adaptive_topology.cpp's bandFaces):
 // the strip between side a (0 or 2) and side a + 1, both whole.
-void band(int p, int r, int c, int a, uint triangle) {
-    int mA = sideLevel(p, a), mB = sideLevel(p, a + 1);
+void band(int p, PatchFrame f, int a, uint triangle) {
+    int mA = f.m[a], mB = f.m[a + 1];
     bool reverse = a == 0;  // u = 0 and u = 1 read this way run clockwise in (u, v)
     int k = 0, j = 0;
     while (k < mA - 1 || j < mB - 1) {
         bool advanceA = takesA(k, mA - 1, j, mB - 1, mB - 1);
-        uint first = sideVertex(r, c, a, k), b = sideVertex(r, c, a + 1, j);
-        uint next = advanceA ? sideVertex(r, c, a, k + 1) : sideVertex(r, c, a + 1, j + 1);
+        uint first = sideVertex(f, a, k), b = sideVertex(f, a + 1, j);
+        uint next = advanceA ? sideVertex(f, a, k + 1) : sideVertex(f, a + 1, j + 1);
         if (reverse) emit(p, triangle, first, b, next);
         else emit(p, triangle, first, next, b);
         ++triangle;
@@ -105,34 +122,34 @@ void band(int p, int r, int c, int a, uint triangle) {
 
 // Lanes lane, lane + lanes, ... of patch (r, c)'s triangles: the interior quads, then the four strips.
 void indexPatch(int p, int r, int c, int lane, int lanes) {
-    int nu = interiorLevelU(p), nv = interiorLevelV(p);
+    PatchFrame f = patchFrame(p, r, c);
+    int nu = f.nu, nv = f.nv;
     uint first = offsets[p].y;
     if (nu == 2 && nv == 2) {  // one quad of the four corners
         if (lane == 0) {
-            uint a = sideVertex(r, c, 0, 0), b = sideVertex(r, c, 1, 0), d = sideVertex(r, c, 1, 1),
-                 e = sideVertex(r, c, 0, 1);
+            uint a = sideVertex(f, 0, 0), b = sideVertex(f, 1, 0), d = sideVertex(f, 1, 1), e = sideVertex(f, 0, 1);
             emit(p, first, a, b, d);
             emit(p, first + 1u, a, d, e);
         }
         return;
     }
     if (nu == 2 || nv == 2) {  // one band: one lane
-        if (lane == 0) band(p, r, c, nv == 2 ? 2 : 0, first);
+        if (lane == 0) band(p, f, nv == 2 ? 2 : 0, first);
         return;
     }
     int cellsU = nu - 3, cellsV = nv - 3;
     for (int q = lane; q < cellsU * cellsV; q += lanes) {
         ivec2 cell = divMod(q, cellsV);
         int i = cell.x + 1, j = cell.y + 1;
-        uint a = interiorVertex(p, i, j), b = interiorVertex(p, i + 1, j), d = interiorVertex(p, i + 1, j + 1),
-             e = interiorVertex(p, i, j + 1);
+        uint a = interiorVertex(f, i, j), b = interiorVertex(f, i + 1, j), d = interiorVertex(f, i + 1, j + 1),
+             e = interiorVertex(f, i, j + 1);
         emit(p, first + 2u * uint(q), a, b, d);
         emit(p, first + 2u * uint(q) + 1u, a, d, e);
     }
     for (int side = lane; side < 4; side += lanes) {
         uint triangle = first + 2u * uint(cellsU * cellsV);
-        for (int s = 0; s < side; ++s) triangle += stripTriangleCount(p, s);
-        strip(p, r, c, side, triangle);
+        for (int s = 0; s < side; ++s) triangle += uint(f.m[s] - 1 + (s <= 1 ? nv : nu) - 3);  // stripTriangleCount
+        strip(p, f, side, triangle);
     }
 }
 
