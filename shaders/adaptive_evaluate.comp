@@ -24,9 +24,9 @@ layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 po
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
 
-// (u, v) of the patch's k-th owned vertex.
-vec2 ownedParameter(int p, int k) {
-    int mu = levels[p].y, mv = levels[p].z, nu = interiorLevelU(p), nv = interiorLevelV(p);
+// (u, v) of the patch's k-th owned vertex; `own` is its levels[p].
+vec2 ownedParameter(ivec4 own, int k) {
+    int mu = own.y, mv = own.z, nu = own.x, nv = own.w;
     if (k == 0) return vec2(0.0);
     k -= 1;
     if (k < mu - 2) return vec2(0.0, float(k + 1) / float(mu - 1));
@@ -37,19 +37,26 @@ vec2 ownedParameter(int p, int k) {
     return vec2(float(ij.x + 1) / float(nu - 1), float(ij.y + 1) / float(nv - 1));
 }
 
-// Vertices lane, lane + lanes, ... of those patch (r, c) owns.
+// Vertices lane, lane + lanes, ... of those patch (r, c) owns. Its 16
+// control points and levels are read once (each storage read runs one lane
+// at a time on llvmpipe), not once a vertex.
 void evaluatePatch(int p, int r, int c, int lane, int lanes) {
     uint first = offsets[p].x, count = offsets[p].z;
+    ivec4 own = levels[p];
+    vec3 control[16];
+    for (int i = 0; i < 4; ++i) {
+        int rowStart = wrapOnce(r + i, uGrid.x) * uGrid.y;
+        for (int j = 0; j < 4; ++j) control[i * 4 + j] = points[rowStart + wrapOnce(c + j, uGrid.y)].xyz;
+    }
     for (uint k = uint(lane); k < count; k += uint(lanes)) {
-        vec2 uv = ownedParameter(p, int(k));
+        vec2 uv = ownedParameter(own, int(k));
         vec4 bu = bsplineBasis(uv.x), du = bsplineDerivative(uv.x);
         vec4 bv = bsplineBasis(uv.y), dv = bsplineDerivative(uv.y);
         vec3 position = vec3(0.0), tu = vec3(0.0), tv = vec3(0.0);
         for (int i = 0; i < 4; ++i) {
             vec3 row = vec3(0.0), rowDv = vec3(0.0);
-            int rowStart = wrapOnce(r + i, uGrid.x) * uGrid.y;
             for (int j = 0; j < 4; ++j) {
-                vec3 point = points[rowStart + wrapOnce(c + j, uGrid.y)].xyz;
+                vec3 point = control[i * 4 + j];
                 row += bv[j] * point;
                 rowDv += dv[j] * point;
             }
