@@ -3,6 +3,7 @@
 #include "editor/app/editor_panel.h"
 #include "editor/app/editor_renderer.h"
 #include "editor/app/ui_layer.h"
+#include "editor/core/ui_mouse_mask.h"
 #include "editor/core/autosave.h"
 #include "editor/core/editor_input.h"
 #include "editor/core/frame_stats.h"
@@ -68,16 +69,6 @@ bool writeScreenshot(const std::string& path, const Image& image, const Logger& 
     } catch (const Error& e) {
         log.error(e.what());
         return false;
-    }
-}
-
-// Clicks and the wheel that ImGui takes (the mouse is over the panel) must
-// not also edit the net. The keyboard needs no mask: GlfwInputBackend gives
-// it to the panel only while a text field is being edited.
-void maskForUi(input::InputSnapshot& snapshot) {
-    if (ImGui::GetIO().WantCaptureMouse) {
-        snapshot.mouse.buttons = {};
-        snapshot.mouse.scroll = glm::vec2(0.0f);
     }
 }
 
@@ -258,7 +249,10 @@ private:
             // (tests/editor/xdotool_keys.sh) wait for this.
             if (++liveSteps_ == 3) log_.info("window ready for input");
             const double time = liveTime - liveStart_;
-            timeline_.setFilter(maskForUi);
+            // Clicks and the wheel the panel takes must not also edit the net
+            // (UiMouseMask). The keyboard needs no mask: GlfwInputBackend gives
+            // it to the panel only while a text field is being edited.
+            timeline_.setFilter([this](input::InputSnapshot& s) { uiMouse_.apply(s.mouse, ImGui::GetIO().WantCaptureMouse); });
             inputArrived_ = live->deliver(timeline_, time, -liveStart_) || inputArrived_;
             timeline_.advance(time);
         }
@@ -522,6 +516,7 @@ private:
     std::optional<input::TraceRecorder> recorder_;
     double liveStart_ = 0.0;
     int liveSteps_ = 0;
+    UiMouseMask uiMouse_;
     bool inputArrived_ = false;  // the devices delivered something since the last frame: draw
     ScreenshotNamer namer_;
     StopSignals signals_;
