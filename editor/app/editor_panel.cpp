@@ -105,7 +105,7 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
         if (!stats.idle)
             ImGui::Text("frame %.1f ms (%.0f fps, median)", stats.frameMilliseconds, stats.framesPerSecond);
         else if (stats.frameMilliseconds > 0.0)
-            ImGui::Text("view idle (drawing: %.1f ms a frame, median)", stats.frameMilliseconds);
+            ImGui::Text("view idle (frames took %.1f ms, median)", stats.frameMilliseconds);  // fits the HUD's 380 px
         else
             ImGui::TextUnformatted("view idle: redrawn on change");
         ImGui::Text("evaluation %.2f ms%s", stats.evaluationMilliseconds,
