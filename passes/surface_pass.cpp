@@ -68,7 +68,7 @@ SurfacePass::SurfacePass(const SurfacePassDesc& desc)
     const DrawTuning device = drawTuning();
     maxPatchesPerInstance_ = desc.maxPatchesPerInstance > 0 ? desc.maxPatchesPerInstance : device.maxPatchesPerInstance;
     groupPatchesAbove_ = device.groupPatchesAbove;
-    program(false, 0);  // the gold one now: a shader that does not build fails at start-up
+    program(false, int(SurfaceShading::shaded));  // now: a shader that does not build fails at start-up
 }
 
 void SurfacePass::setBumpMap(const HeightField* field) {

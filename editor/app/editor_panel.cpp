@@ -44,14 +44,13 @@ EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restora
     copyInto(loadPath_, editor.savePath());
 }
 
-bool EditorPanel::ShownPoint::follow(const Editor& editor, int followed, bool hold) {
+void EditorPanel::ShownPoint::follow(const Editor& editor, int followed, bool hold) {
     const bool moving = editor.grabbing() || editor.nudging();
     const double now = ImGui::GetTime();
-    if (hold || (point == followed && moving && now - at < 0.25)) return false;
+    if (hold || (point == followed && moving && now - at < 0.25)) return;
     position = editor.net().point(followed);
     point = followed;
     at = now;
-    return true;
 }
 
 void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const HudNumbers& stats, const Autosave& autosave,

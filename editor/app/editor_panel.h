@@ -75,7 +75,7 @@ private:
         std::optional<int> point;
         double at = -1.0;  // ImGui's clock when it last followed the point
         // Follows `point` now unless a gesture moves it and the last refresh is recent.
-        bool follow(const Editor& editor, int point, bool hold = false);
+        void follow(const Editor& editor, int point, bool hold = false);
     };
     ShownPoint typed_;     // the panel's position field (held while the user types in it)
     mutable ShownPoint hudPoint_;

@@ -3,10 +3,10 @@
 #include "editor/app/editor_panel.h"
 #include "editor/app/editor_renderer.h"
 #include "editor/app/ui_layer.h"
-#include "editor/core/ui_mouse_mask.h"
 #include "editor/core/autosave.h"
 #include "editor/core/editor_input.h"
 #include "editor/core/frame_stats.h"
+#include "editor/core/ui_mouse_mask.h"
 #include "editor/core/window_layout.h"
 
 #include "engine/error.h"

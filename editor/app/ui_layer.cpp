@@ -93,8 +93,9 @@ void UiLayer::draw(ImDrawData* data, int width, int height, const PixelBox& opaq
     const PixelBox inset{opaque.x + 1, opaque.y + 1, opaque.width - 2, opaque.height - 2};
     const PixelBox shown = intersection(inset, PixelBox{0, 0, width, height});
     if (!shown.empty()) layer_.copy(0, glRect(shown, height));
-    for (const LayerWindow& window : cached_)
-        for (const PixelBox& part : subtract(window.box, shown)) layer_.composite(0, glRect(part, height));
+    std::vector<PixelBox> boxes;
+    for (const LayerWindow& window : cached_) boxes.push_back(window.box);
+    for (const PixelBox& part : coverOnce(boxes, shown)) layer_.composite(0, glRect(part, height));
 }
 
 }  // namespace donut::editor

@@ -41,6 +41,21 @@ std::vector<PixelBox> subtract(const PixelBox& box, const PixelBox& hole) {
     return parts;
 }
 
+std::vector<PixelBox> coverOnce(const std::vector<PixelBox>& boxes, const PixelBox& hole) {
+    std::vector<PixelBox> cover;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        std::vector<PixelBox> parts = subtract(boxes[i], hole);
+        for (std::size_t earlier = 0; earlier < i; ++earlier) {
+            std::vector<PixelBox> left;
+            for (const PixelBox& part : parts)
+                for (const PixelBox& piece : subtract(part, boxes[earlier])) left.push_back(piece);
+            parts = std::move(left);
+        }
+        cover.insert(cover.end(), parts.begin(), parts.end());
+    }
+    return cover;
+}
+
 LayerPlan planLayerRedraw(const std::vector<LayerWindow>& cached, const std::vector<LayerWindow>& now) {
     LayerPlan plan;
     // A window came or went (a popup, a tooltip): their order may have changed too.

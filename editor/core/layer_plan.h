@@ -35,5 +35,9 @@ PixelBox boundingBox(const PixelBox& a, const PixelBox& b);  // of the non-empty
 PixelBox intersection(const PixelBox& a, const PixelBox& b);  // empty when they do not overlap
 // The parts of `box` outside `hole`: at most four boxes, none empty.
 std::vector<PixelBox> subtract(const PixelBox& box, const PixelBox& hole);
+// Boxes that cover each pixel of the union of `boxes` outside `hole` once:
+// the layer holds the windows already composed, so a pixel where two of
+// them overlap (a tooltip over the HUD) is blended into the frame once.
+std::vector<PixelBox> coverOnce(const std::vector<PixelBox>& boxes, const PixelBox& hole);
 
 }  // namespace donut::editor

@@ -85,3 +85,28 @@ TEST_CASE("layer plan: boxes overlap, bound and subtract as sets of pixels") {
         CHECK(parts.size() <= 4);
     }
 }
+
+TEST_CASE("layer plan: the cover blends each pixel of the windows outside the opaque box once") {
+    std::mt19937 random(11);
+    std::uniform_int_distribution<int> position(-3, 20), size(0, 12), count(0, 4);
+    for (int trial = 0; trial < 300; ++trial) {
+        std::vector<PixelBox> boxes(std::size_t(count(random)));
+        for (PixelBox& b : boxes) b = {position(random), position(random), size(random), size(random)};
+        const PixelBox hole{position(random), position(random), size(random), size(random)};
+        INFO(trial);
+        const std::vector<PixelBox> cover = coverOnce(boxes, hole);
+        for (int y = -5; y < 40; ++y)
+            for (int x = -5; x < 40; ++x) {
+                bool inAny = false;
+                for (const PixelBox& b : boxes) inAny = inAny || inside(b, x, y);
+                int covering = 0;
+                for (const PixelBox& part : cover) covering += inside(part, x, y) ? 1 : 0;
+                REQUIRE(covering == (inAny && !inside(hole, x, y) ? 1 : 0));
+            }
+    }
+    // A tooltip over the HUD: their overlap once, the panel's box not at all.
+    const std::vector<PixelBox> hudAndTooltip{hud, {900, 100, 200, 40}};
+    int area = 0;
+    for (const PixelBox& part : coverOnce(hudAndTooltip, panel)) area += part.width * part.height;
+    CHECK(area == 290 * 150 + 200 * 40 - 120 * 40);  // the overlap: x 980 .. 1100, y 100 .. 140
+}
