@@ -56,10 +56,16 @@ ScreenCurvature screenCurvature(const ControlNet& net, PatchId patch) {
                 for (std::size_t j = 0; j < 4; ++j) cell.centre += bu[i] * bv[j] * c[i][j];
             // Half a square's side each way in u and in v.
             cell.radius = 0.5 / localCells * (firstU + firstV);
+            // Each term at its largest over the 3 x 3 neighbours, then summed:
+            // a face may take Muu from one square and Mvv from another.
+            PatchCurvature around;
             for (int da = -1; da <= 1; ++da)
                 for (int db = -1; db <= 1; ++db)
-                    if (a + da >= 0 && a + da < localCells && b + db >= 0 && b + db < localCells)
-                        cell.neighbourBound = std::max(cell.neighbourBound, local.squareBound(a + da, b + db));
+                    if (a + da >= 0 && a + da < localCells && b + db >= 0 && b + db < localCells) {
+                        const PatchCurvature& m = local.cells[std::size_t((a + da) * localCells + b + db)];
+                        around = {std::max(around.uu, m.uu), std::max(around.uv, m.uv), std::max(around.vv, m.vv)};
+                    }
+            cell.neighbourBound = around.uu + 2.0 * around.uv + around.vv;
             out.cells.push_back(cell);
         }
     }

@@ -64,11 +64,9 @@ double cornerCosine(const glm::mat4& projection);
 // First one level for both directions, the coarsest n with
 // h^2 B <= 8 tolerance, h = 1 / (n - 1): for n >= 9 (h <= 1/8) a face
 // touching x's square lies within its 3 x 3 neighbours, so each square takes
-// B, its neighbours' largest Muu + 2 Muv + Mvv, over the tolerance at its own
-// nearest depth (a ball around its centre point holds it), and that n is the
-// patch's in both directions. (B is the largest sum of one square, not the
-// sum of each term's largest: a face over squares whose terms peak apart is
-// bounded by it only up to that difference; docs/adaptive.md.) Below 9 the
+// B = Muu + 2 Muv + Mvv with each term its largest over those neighbours,
+// over the tolerance at its own nearest depth (a ball around its centre
+// point holds it), and that n is the patch's in both directions. Below 9 the
 // squares' depths are not used: the patch lies in its control points' hull,
 // every face in the patch, and with the tolerance at the hull's nearest
 // depth and widest angle each direction gets its own level: the pair with
@@ -84,7 +82,7 @@ struct ScreenCurvature {
     struct Cell {
         glm::dvec3 centre{0.0};      // the surface point at the square's centre
         double radius = 0.0;         // of a ball around it holding the square
-        double neighbourBound = 0.0; // the largest Muu + 2 Muv + Mvv of the square and its 3 x 3 neighbours
+        double neighbourBound = 0.0; // Muu + 2 Muv + Mvv, each its largest over the square and its 3 x 3 neighbours
     };
     std::vector<Cell> cells;  // localCells^2, u-major
 };

@@ -4,8 +4,9 @@
 // (8 x 8), each square bounding |p_uu|, |p_uv|, |p_vv| on itself by the second derivatives at
 // its centre plus half its side times the third differences, never above the
 // patch's second differences. Per square it writes the surface point at its
-// centre, the radius of a ball holding the square, and the largest
-// Muu + 2 Muv + Mvv of the square and its 3 x 3 neighbours; per patch the
+// centre, the radius of a ball holding the square, and Muu + 2 Muv + Mvv
+// with each term its largest over the square and its 3 x 3 neighbours (a
+// face may take one term from one square, another from the next); per patch the
 // largest of a square and each of Muu, Muv, Mvv at its largest over the
 // squares, the terms apart for the levels per direction below 9
 // (engine/adaptive_screen.cpp's screenCurvature).
@@ -23,12 +24,12 @@ layout(std430, binding = BINDING_CONTROL_POINTS) readonly buffer Points { vec4 p
 layout(std430, binding = BINDING_ADAPTIVE_CURVATURE) writeonly buffer Curvature { vec4 curvature[]; };
 struct Cell {
     vec4 centre;  // xyz: the surface point at the square's centre, w: a ball's radius holding the square
-    vec4 bound;   // x: the largest Muu + 2 Muv + Mvv of the square and its neighbours
+    vec4 bound;   // x: Muu + 2 Muv + Mvv, each term its largest over the square and its neighbours
 };
 layout(std430, binding = BINDING_ADAPTIVE_CELLS) writeonly buffer Cells { Cell cells[]; };
 
 #define SQUARES ADAPTIVE_CURVATURE_GROUP_SIZE  // CELLS^2
-shared float cellBounds[SQUARES];
+shared vec3 cellTerms[SQUARES];  // a square's Muu, Muv, Mvv
 shared vec3 centres[SQUARES];
 shared vec4 patchBounds[ADAPTIVE_GROUP_SIZE];  // as curvature[p], over this lane's squares
 vec3 c[4][4];  // the patch's points less its first: differences of nearby points keep their bits
@@ -106,19 +107,20 @@ void main() {
             }
         vec3 bound = min(m, vec3(length(uu) + half_ * (t.x + t.y), length(uv) + half_ * (t.y + t.z),
                                  length(vv) + half_ * (t.z + t.w)));
-        cellBounds[cell] = bound.x + 2.0 * bound.y + bound.z;
+        cellTerms[cell] = bound;
         centres[cell] = position + origin;
-        largest = max(largest, vec4(cellBounds[cell], bound));
+        largest = max(largest, vec4(bound.x + 2.0 * bound.y + bound.z, bound));
     }
     patchBounds[lane] = largest;
     barrier();
     for (int cell = lane; cell < SQUARES; cell += ADAPTIVE_GROUP_SIZE) {
         int a = cell / CELLS, b = cell % CELLS;
-        float neighbours = 0.0;
+        vec3 around = vec3(0.0);
         for (int da = -1; da <= 1; ++da)
             for (int db = -1; db <= 1; ++db)
                 if (a + da >= 0 && a + da < CELLS && b + db >= 0 && b + db < CELLS)
-                    neighbours = max(neighbours, cellBounds[(a + da) * CELLS + b + db]);
+                    around = max(around, cellTerms[(a + da) * CELLS + b + db]);
+        float neighbours = around.x + 2.0 * around.y + around.z;
         // Half a square's side each way in u and in v.
         cells[p * SQUARES + cell] = Cell(vec4(centres[cell], half_ * (first.x + first.y)), vec4(neighbours, 0.0, 0.0, 0.0));
     }

@@ -3,8 +3,8 @@
 // every camera move: each patch requests the coarsest levels (n_u, n_v) whose
 // grid meets the pixel tolerance as the camera sees it
 // (engine/adaptive_screen.h). Each patch's uPatchLanes invocations
-// (adaptive_packing.glsl) share its 64 sub-squares: the largest bound of
-// its 3 x 3 neighbours (adaptive_curvature.comp) over the tolerance at the
+// (adaptive_packing.glsl) share its 64 sub-squares: the bound of its 3 x 3
+// neighbours, each term at its largest there (adaptive_curvature.comp), over the tolerance at the
 // square's nearest depth and widest angle to the view axis gives one level
 // for both directions; below level 9, each direction its own, the pair of
 // fewest cells whose bound, each term at its largest over the squares,

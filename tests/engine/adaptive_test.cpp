@@ -376,6 +376,37 @@ TEST_CASE("adaptive: screen levels keep every sampled point within the tolerance
     }
 }
 
+TEST_CASE("adaptive: a square's bound from level 9 up takes each term at its largest over its neighbours",
+          "[adaptive]") {
+    // A face touching square (a, b) lies within its 3 x 3 neighbours and may take Muu from one of them and
+    // Mvv from another: the sum of each term's largest bounds it, one square's largest sum does not.
+    for (const auto& [name, net] : {std::pair{"default donut", ControlNet::defaultDonut()},
+                                    std::pair{"wobbly torus", wobblyTorus(8, 8)}}) {
+        INFO(name);
+        int apart = 0;  // squares where the terms peak in different neighbours
+        for (int p = 0; p < net.patchCount(); ++p) {
+            const LocalCurvature local = localCurvature(net, net.patch(p));
+            const ScreenCurvature screen = screenCurvature(net, net.patch(p));
+            REQUIRE(screen.cells.size() == local.cells.size());
+            for (int a = 0; a < localCells; ++a)
+                for (int b = 0; b < localCells; ++b) {
+                    double uu = 0.0, uv = 0.0, vv = 0.0, oneSquare = 0.0;
+                    for (int x = std::max(a - 1, 0); x <= std::min(a + 1, localCells - 1); ++x)
+                        for (int y = std::max(b - 1, 0); y <= std::min(b + 1, localCells - 1); ++y) {
+                            const PatchCurvature& m = local.cells[std::size_t(x * localCells + y)];
+                            uu = std::max(uu, m.uu), uv = std::max(uv, m.uv), vv = std::max(vv, m.vv);
+                            oneSquare = std::max(oneSquare, m.uu + 2.0 * m.uv + m.vv);
+                        }
+                    const double bound = screen.cells[std::size_t(a * localCells + b)].neighbourBound;
+                    CHECK(bound >= uu + 2.0 * uv + vv);
+                    if (uu + 2.0 * uv + vv > oneSquare * (1.0 + 1e-9)) ++apart;
+                }
+        }
+        // The case arises on these nets (p_uv peaks where p_uu and p_vv do not): the check above can fail.
+        CHECK(apart > 0);
+    }
+}
+
 TEST_CASE("adaptive: screen levels follow the camera and refuse a bad tolerance", "[adaptive]") {
     const ControlNet net = wobblyTorus(8, 8);
     const OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, 1.5f);
