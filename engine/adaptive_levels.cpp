@@ -173,13 +173,11 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelReq
             levels.edgeU[p] = std::max(requested[p].v, requested[std::size_t(levels.patchIndex(r - 1, c))].v);
             levels.edgeV[p] = std::max(requested[p].u, requested[std::size_t(levels.patchIndex(r, c - 1))].u);
         }
+    // The interior is the request: a request of 2 is one cell that way, a band
+    // whatever its ends (adaptive_topology.h).
     for (int p = 0; p < levels.patchCount(); ++p) {
-        // Sides u = 0, 1 run along v, v = 0, 1 along u: both 2 leave one cell that way (then the request is 2).
-        const bool oneCellV = levels.sideLevel(p, 0) == 2 && levels.sideLevel(p, 1) == 2;
-        const bool oneCellU = levels.sideLevel(p, 2) == 2 && levels.sideLevel(p, 3) == 2;
-        const LevelRequest n = requested[std::size_t(p)];
-        levels.interiorU[std::size_t(p)] = oneCellU ? 2 : std::max(n.u, 3);
-        levels.interiorV[std::size_t(p)] = oneCellV ? 2 : std::max(n.v, 3);
+        levels.interiorU[std::size_t(p)] = requested[std::size_t(p)].u;
+        levels.interiorV[std::size_t(p)] = requested[std::size_t(p)].v;
     }
     return levels;
 }

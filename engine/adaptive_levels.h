@@ -59,9 +59,8 @@ struct LevelRequest {
 // of the edge u = 0 of patch (r, c) (it runs along v), shared with patch
 // (r - 1, c) (its u = 1 edge); edgeV[p] that of v = 0 (along u), shared with
 // (r, c - 1). Each shared edge is the finer of its two patches' requests in
-// its own direction; the interior is the patch's request, each direction at
-// least 3 unless both sides along it are 2: then it is 2 (one cell that way,
-// adaptive_topology.h's band; one quad when all four sides are 2).
+// its own direction; the interior is the patch's request (2 one way: one
+// cell that way, adaptive_topology.h's band; one quad when all four sides are 2).
 struct AdaptiveLevels {
     int rows = 0, cols = 0;
     std::vector<int> interiorU, interiorV, edgeU, edgeV;

@@ -132,27 +132,46 @@ void stripFaces(const PatchView& view, int patch, int s, const std::function<voi
     });
 }
 
-// A patch one cell deep across (interior 2 that way; its two sides across
-// are 2): the strip between its two other sides, A = side sA (0 or 2) and
-// B = side sA + 1, merged as stripFaces merges (both polylines whole, corners
+// A patch one cell deep across (interior 2 that way: it requested 2): the
+// strip between its two other sides, A = side sA (0 or 2) and B = side
+// sA + 1, merged as stripFaces merges (both polylines whole, corners
 // included). Each face spans one segment of one side and a point of the
 // other within half a segment of it, so no more than the wider segment.
+// The ends, the sides across (C at the first segments, D at the last),
+// replace the first and last faces' edge A_0 B_0 and A_last B_last by fans
+// from the face's third vertex: one triangle where an end is 2, its
+// segments' worth where a neighbour made it finer. A fan spans one segment
+// of A or B along the band and the whole (one requested) cell across it.
 void bandFaces(const PatchView& view, int patch, int sA, const std::function<void(const AdaptiveFace&)>& emit) {
     const int mA = view.side(sA), mB = view.side(sA + 1);
+    const int sC = sA == 2 ? 0 : 2, mC = view.side(sC), mD = view.side(sC + 1);
     const bool reverse = sA == 0;  // A = u = 0 and B = u = 1 run clockwise in (u, v) when read this way
-    const auto triangle = [&](std::uint32_t i0, glm::dvec2 p0, std::uint32_t i1, glm::dvec2 p1, std::uint32_t i2,
-                              glm::dvec2 p2) {
-        if (reverse) std::swap(i1, i2), std::swap(p1, p2);
-        emit({patch, 3, {i0, i1, i2, 0}, {p0, p1, p2, glm::dvec2(0.0)}});
+    struct Corner {
+        std::uint32_t index;
+        glm::dvec2 uv;
     };
-    const auto a = [&](int k) { return onSide(sA, fraction(k, mA - 1), 0.0); };
-    const auto b = [&](int j) { return onSide(sA, fraction(j, mB - 1), 1.0); };
+    const auto triangle = [&](Corner p0, Corner p1, Corner p2) {
+        if (reverse) std::swap(p1, p2);
+        emit({patch, 3, {p0.index, p1.index, p2.index, 0}, {p0.uv, p1.uv, p2.uv, glm::dvec2(0.0)}});
+    };
+    const auto on = [&](int s, int k, int m) { return Corner{view.sideVertex(s, k), onSide(s, fraction(k, m - 1), 0.0)}; };
+    const auto a = [&](int k) { return on(sA, k, mA); };
+    const auto b = [&](int j) { return on(sA + 1, j, mB); };
+    // C runs from A_0 to B_0 and D from A_last to B_last (sides run with increasing u or v).
+    const auto c = [&](int k) { return on(sC, k, mC); };
+    const auto d = [&](int k) { return on(sC + 1, k, mD); };
     mergeSegments(mA - 1, 0, mB - 1, mB - 1, [&](bool advanceA, int k, int j) {
-        if (advanceA)
-            triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA, k + 1), a(k + 1), view.sideVertex(sA + 1, j), b(j));
-        else
-            triangle(view.sideVertex(sA, k), a(k), view.sideVertex(sA + 1, j + 1), b(j + 1), view.sideVertex(sA + 1, j),
-                     b(j));
+        // This step's face: (A_k, A_k+1, B_j) or (A_k, B_j+1, B_j).
+        const Corner apex = advanceA ? a(k + 1) : b(j + 1);
+        if (k == 0 && j == 0) {  // its edge A_0 B_0 is the end C
+            for (int i = 0; i + 1 < mC; ++i) triangle(c(i), apex, c(i + 1));
+        } else if (advanceA && k == mA - 2 && j == mB - 1) {  // (A_k, A_last, B_last): edge A_last B_last is D
+            for (int i = 0; i + 1 < mD; ++i) triangle(a(k), d(i), d(i + 1));
+        } else if (!advanceA && k == mA - 1 && j == mB - 2) {  // (A_last, B_last, B_j)
+            for (int i = 0; i + 1 < mD; ++i) triangle(d(i), d(i + 1), b(j));
+        } else {
+            triangle(a(k), apex, b(j));
+        }
     });
 }
 
@@ -189,7 +208,8 @@ void forEachPatchFace(const AdaptiveLevels& levels, const std::vector<std::uint3
                       const std::function<void(const AdaptiveFace&)>& face) {
     const PatchView view(levels, offsets, patch);
     const int nu = view.interiorU(), nv = view.interiorV();
-    if (nu == 2 && nv == 2) {  // all sides 2: one quad of the four corners
+    const bool quad = view.side(0) == 2 && view.side(1) == 2 && view.side(2) == 2 && view.side(3) == 2;
+    if (nu == 2 && nv == 2 && quad) {  // all sides 2: one quad of the four corners
         face({patch, 4, {view.sideVertex(0, 0), view.sideVertex(1, 0), view.sideVertex(1, 1), view.sideVertex(0, 1)},
               {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(1, 1), glm::dvec2(0, 1)}});
         return;
@@ -212,13 +232,10 @@ std::size_t adaptiveTriangleCount(const AdaptiveLevels& levels) {
     std::size_t count = 0;
     for (int p = 0; p < levels.patchCount(); ++p) {
         const int nu = levels.interiorU[std::size_t(p)], nv = levels.interiorV[std::size_t(p)];
-        if (nu == 2 && nv == 2) {
-            count += 2;
-            continue;
-        }
-        if (nu == 2 || nv == 2) {  // a band between the sides along the other direction
-            const int sA = nv == 2 ? 2 : 0;
-            count += std::size_t(levels.sideLevel(p, sA) - 1) + std::size_t(levels.sideLevel(p, sA + 1) - 1);
+        if (nu == 2 || nv == 2) {  // a band between the sides along the other direction, fans at its ends (one quad: 2)
+            const int sA = nv == 2 ? 2 : 0, sC = nv == 2 ? 0 : 2;
+            count += std::size_t(levels.sideLevel(p, sA) - 1) + std::size_t(levels.sideLevel(p, sA + 1) - 1) +
+                     std::size_t(levels.sideLevel(p, sC) - 2) + std::size_t(levels.sideLevel(p, sC + 1) - 2);
             continue;
         }
         count += 2 * std::size_t(nu - 3) * std::size_t(nv - 3);

@@ -19,9 +19,11 @@
 // interior row along it, merged in order of the segments' midpoints (ties broken
 // towards the middle, so a mirrored patch gets the mirrored strip). A patch
 // whose edges are all 2 and interior 2 x 2 is one quad. A patch of interior
-// level 2 in v only (its sides u = 0, 1, along v, are 2) has no interior
-// vertex: it is one band of triangles between its sides v = 0 and v = 1,
-// their segments merged the same way; likewise interior 2 in u only, between
+// level 2 in v (it requested one cell that way) has no interior vertex: it
+// is one band of triangles between its sides v = 0 and v = 1, their
+// segments merged the same way, and its sides u = 0, 1 (2 unless a
+// neighbour made them finer) close the band's ends as fans from the first
+// and last faces' third vertex; likewise interior 2 in u only, between
 // u = 0 and u = 1.
 #include "engine/adaptive_levels.h"
 

@@ -2,9 +2,9 @@
 // Levels from the requests (n_u, n_v) adaptive_levels.comp wrote (the
 // engine's levelsFromRequests): each shared edge the finer of its two
 // patches' requests in its own direction (the edge u = 0 runs along v: the
-// larger n_v; v = 0 the larger n_u), the interior the patch's own, each
-// direction at least 3 unless both sides along it are 2 (then 2: one cell
-// that way, a band; one quad when all four are 2). One invocation per patch. A level that changed sets `changed`; the
+// larger n_v; v = 0 the larger n_u), the interior the patch's own (2 one
+// way: one cell that way, a band; one quad when all four sides are 2). One
+// invocation per patch. A level that changed sets `changed`; the
 // kernels after the scan do nothing while it is 0 (most camera moves keep
 // every level; the CPU sets it for a new net).
 #include "bindings.h"
@@ -25,12 +25,9 @@ void main() {
     if (p >= uGrid.x * uGrid.y) return;
     ivec2 rc = divMod(p, uGrid.y);
     int r = rc.x, c = rc.y;
-    ivec2 n = request(r, c), up = request(r - 1, c), down = request(r + 1, c);
-    ivec2 left = request(r, c - 1), right = request(r, c + 1);
+    ivec2 n = request(r, c), up = request(r - 1, c), left = request(r, c - 1);
     // The sides u = 0, u = 1 (along v) and v = 0, v = 1 (along u); this patch owns u = 0 and v = 0.
-    int sideU0 = max(n.y, up.y), sideU1 = max(n.y, down.y), sideV0 = max(n.x, left.x), sideV1 = max(n.x, right.x);
-    bool oneCellV = sideU0 == 2 && sideU1 == 2, oneCellU = sideV0 == 2 && sideV1 == 2;
-    ivec4 chosen = ivec4(oneCellU ? 2 : max(n.x, 3), sideU0, sideV0, oneCellV ? 2 : max(n.y, 3));
+    ivec4 chosen = ivec4(n.x, max(n.y, up.y), max(n.x, left.x), n.y);
     if (levels[p] != chosen) {
         levels[p] = chosen;
         atomicOr(changed, 1u);

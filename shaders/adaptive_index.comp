@@ -68,6 +68,12 @@ void emit(int p, uint triangle, uint a, uint b, uint c) {
     trianglePatches[triangle] = uint(p);
 }
 
+// (a, b, c) counter-clockwise in (u, v), or (a, c, b) where the side read runs clockwise.
+void emitWound(int p, uint triangle, uint a, uint b, uint c, bool reverse) {
+    if (reverse) emit(p, triangle, a, c, b);
+    else emit(p, triangle, a, b, c);
+}
+
 // Vertex j of the first interior row along side s.
 uint innerVertex(PatchFrame f, int s, int j) {
     int i = s == 0 ? 1 : (s == 1 ? f.nu - 2 : j);
@@ -93,9 +99,8 @@ void strip(int p, PatchFrame f, int s, uint triangle) {
         bool advanceA = takesA(k, m - 1, j, n - 2, n - 1);
         uint a = sideVertex(f, s, k), b = innerVertex(f, s, j);
         uint next = advanceA ? sideVertex(f, s, k + 1) : innerVertex(f, s, j + 1);
-        // A: (A_k, A_k+1, B_j); B: (A_k, B_j+1, B_j); reversed sides swap the last two.
-        if (reverse) emit(p, triangle, a, b, next);
-        else emit(p, triangle, a, next, b);
+        // A: (A_k, A_k+1, B_j); B: (A_k, B_j+1, B_j).
+        emitWound(p, triangle, a, next, b, reverse);
         ++triangle;
         if (advanceA) ++k;
         else ++j;
@@ -103,18 +108,30 @@ void strip(int p, PatchFrame f, int s, uint triangle) {
 }
 
 // A patch one cell deep across (engine/adaptive_topology.cpp's bandFaces):
-// the strip between side a (0 or 2) and side a + 1, both whole.
+// the strip between side a (0 or 2) and side a + 1, both whole; its ends,
+// sides e and e + 1, replace the first and last faces' end edges by fans.
 void band(int p, PatchFrame f, int a, uint triangle) {
-    int mA = f.m[a], mB = f.m[a + 1];
+    int mA = f.m[a], mB = f.m[a + 1], e = a == 2 ? 0 : 2, mC = f.m[e], mD = f.m[e + 1];
     bool reverse = a == 0;  // u = 0 and u = 1 read this way run clockwise in (u, v)
     int k = 0, j = 0;
     while (k < mA - 1 || j < mB - 1) {
         bool advanceA = takesA(k, mA - 1, j, mB - 1, mB - 1);
         uint first = sideVertex(f, a, k), b = sideVertex(f, a + 1, j);
         uint next = advanceA ? sideVertex(f, a, k + 1) : sideVertex(f, a + 1, j + 1);
-        if (reverse) emit(p, triangle, first, b, next);
-        else emit(p, triangle, first, next, b);
-        ++triangle;
+        // The face (first, next, b); reversed sides swap the last two.
+        if (k == 0 && j == 0) {  // the end C (from A_0 to B_0) replaces edge (first, b): a fan from next
+            for (int i = 0; i + 1 < mC; ++i, ++triangle)
+                emitWound(p, triangle, sideVertex(f, e, i), next, sideVertex(f, e, i + 1), reverse);
+        } else if (advanceA && k == mA - 2 && j == mB - 1) {  // the end D replaces edge (next, b): a fan from first
+            for (int i = 0; i + 1 < mD; ++i, ++triangle)
+                emitWound(p, triangle, first, sideVertex(f, e + 1, i), sideVertex(f, e + 1, i + 1), reverse);
+        } else if (!advanceA && k == mA - 1 && j == mB - 2) {  // D replaces edge (first, next): a fan to b
+            for (int i = 0; i + 1 < mD; ++i, ++triangle)
+                emitWound(p, triangle, sideVertex(f, e + 1, i), sideVertex(f, e + 1, i + 1), b, reverse);
+        } else {
+            emitWound(p, triangle, first, next, b, reverse);
+            ++triangle;
+        }
         if (advanceA) ++k;
         else ++j;
     }
@@ -125,7 +142,7 @@ void indexPatch(int p, int r, int c, int lane, int lanes) {
     PatchFrame f = patchFrame(p, r, c);
     int nu = f.nu, nv = f.nv;
     uint first = offsets[p].y;
-    if (nu == 2 && nv == 2) {  // one quad of the four corners
+    if (nu == 2 && nv == 2 && f.m == ivec4(2)) {  // one quad of the four corners
         if (lane == 0) {
             uint a = sideVertex(f, 0, 0), b = sideVertex(f, 1, 0), d = sideVertex(f, 1, 1), e = sideVertex(f, 0, 1);
             emit(p, first, a, b, d);

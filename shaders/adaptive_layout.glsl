@@ -25,10 +25,9 @@ uint patchVertexCount(int p) {
 uint stripTriangleCount(int p, int s) { return uint(sideLevel(p, s) - 1 + alongSide(p, s) - 3); }
 uint patchTriangleCount(int p) {
     int nu = interiorLevelU(p), nv = interiorLevelV(p);
-    if (nu == 2 && nv == 2) return 2u;
-    if (nu == 2 || nv == 2) {  // a band between the sides along the other direction
-        int a = nv == 2 ? 2 : 0;
-        return uint(sideLevel(p, a) - 1 + sideLevel(p, a + 1) - 1);
+    if (nu == 2 || nv == 2) {  // a band between the sides along the other direction, fans at its ends (one quad: 2)
+        int a = nv == 2 ? 2 : 0, e = nv == 2 ? 0 : 2;
+        return uint(sideLevel(p, a) - 1 + sideLevel(p, a + 1) - 1 + sideLevel(p, e) - 2 + sideLevel(p, e + 1) - 2);
     }
     uint count = 2u * uint((nu - 3) * (nv - 3));
     for (int s = 0; s < 4; ++s) count += stripTriangleCount(p, s);

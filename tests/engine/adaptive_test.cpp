@@ -443,9 +443,9 @@ TEST_CASE("adaptive: with sides no coarser than the interior every face fits in 
         AdaptiveLevels levels = levelsFromRequests(3, 3, std::vector<LevelRequest>(9, {nu, nv}));
         // Patch 4 (row 1, col 1): each side somewhere from the interior along it to 6 times that.
         std::uniform_int_distribution<int> alongV(nv, 6 * nv), alongU(nu, 6 * nu);
-        // A band's sides across stay 2 (one cell), else it would not be one.
-        if (nv > 2) levels.edgeU[4] = alongV(rng), levels.edgeU[7] = alongV(rng);
-        if (nu > 2) levels.edgeV[4] = alongU(rng), levels.edgeV[5] = alongU(rng);
+        // A band's ends (its sides across) too: finer ends close it with fans.
+        levels.edgeU[4] = alongV(rng), levels.edgeU[7] = alongV(rng);
+        levels.edgeV[4] = alongU(rng), levels.edgeV[5] = alongU(rng);
         REQUIRE(levels.interiorU[4] == nu);
         REQUIRE(levels.interiorV[4] == nv);
         const auto offsets = adaptiveVertexOffsets(levels);
