@@ -5,8 +5,10 @@
 // hidden fragments before shading, and it runs every branch.
 #include "bindings.h"
 
+#ifdef OVERLAY_POINTS
 flat in int vRole;
 flat in float vWeight;
+#endif
 
 uniform int uHiddenPass;
 uniform vec3 uPointColour;

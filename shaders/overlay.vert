@@ -12,17 +12,21 @@ uniform int uSelected;  // -1: none
 uniform int uHovered;   // -1: none
 uniform float uPointSize;
 
+// Lines (OverlayPass's program without OVERLAY_POINTS) are plain: no
+// outputs but the position (each output is set up per line on llvmpipe's
+// one binning thread: 8 192 lines of a 64 x 64 net).
+#ifdef OVERLAY_POINTS
 flat out int vRole;  // 0 plain (or soft), 1 hovered, 2 active, 3 in the selection
 flat out float vWeight;  // a soft edit's weight, 0 plain
+#endif
 
 void main() {
     gl_Position = uViewProjection * vec4(overlayPoints[gl_VertexID].xyz, 1.0);
+#ifdef OVERLAY_POINTS
     float mark = overlayMarks[gl_VertexID];
     vRole = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : (mark > 1.5 ? 3 : 0));
     vWeight = mark > 1.5 ? 0.0 : mark;
-    // Lines (OverlayPass's program without OVERLAY_POINTS) stay plain; points grow when hovered or selected.
-#ifndef OVERLAY_POINTS
-    vRole = 0, vWeight = 0.0;
-#endif
+    // Points grow when hovered or selected.
     gl_PointSize = uPointSize * (vRole == 2 ? 1.6 : (vRole == 1 || vRole == 3 ? 1.35 : 1.0 + 0.25 * vWeight));
+#endif
 }
