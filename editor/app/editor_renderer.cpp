@@ -44,6 +44,11 @@ void EditorRenderer::draw(const Editor& editor) {
     } else {
         scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, d.surface, editor.grabbing() || editor.nudging());
     }
+    // Each finished pass goes to the GPU at once, to be drawn while this
+    // thread prepares the next (llvmpipe rasterises a flushed scene on its
+    // threads while this one bins the next: the 64 x 64 orbit's draw and
+    // swap took 0.16 .. 0.75 ms less in four runs, frames alternating).
+    glFlush();
     if (!d.controlNet) return;
     OverlayDrawParams overlay;
     overlay.view = editor.camera().view();
@@ -54,6 +59,7 @@ void EditorRenderer::draw(const Editor& editor) {
     overlay.pointSize = pointSize(editor, overlay.pointSize);
     overlay_.setMarks(marks(editor));
     overlay_.draw(overlay);
+    glFlush();  // the panel's ImGui frame is built on the CPU next
 }
 
 const std::vector<float>& EditorRenderer::marks(const Editor& editor) {
