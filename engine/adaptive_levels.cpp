@@ -201,8 +201,68 @@ double widestCellV(const PatchCurvature& m, double hu, double budget) {
 
 }  // namespace
 
+namespace {
+
+// Squares an interval of a `spans`-th of the patch can touch (ceil(8 / spans) + 1), at most all of them.
+int squaresTouched(int spans) { return std::min(localCells, (localCells + spans - 1) / spans + 1); }
+
+// Each term at its largest over every w_u x w_v window of a patch's squares, computed once per window size.
+class WindowBounds {
+public:
+    explicit WindowBounds(const LocalCurvature& curvature) : curvature_(curvature) {}
+
+    const std::vector<PatchCurvature>& of(int wu, int wv) {
+        std::vector<PatchCurvature>& windows = cache_[std::size_t((wu - 1) * localCells + wv - 1)];
+        if (!windows.empty()) return windows;
+        for (int a = 0; a + wu <= localCells; ++a)
+            for (int b = 0; b + wv <= localCells; ++b) {
+                PatchCurvature m;
+                for (int x = a; x < a + wu; ++x)
+                    for (int y = b; y < b + wv; ++y) {
+                        const PatchCurvature& square = curvature_.cells[std::size_t(x * localCells + y)];
+                        m = {std::max(m.uu, square.uu), std::max(m.uv, square.uv), std::max(m.vv, square.vv)};
+                    }
+                windows.push_back(m);
+            }
+        return windows;
+    }
+
+private:
+    const LocalCurvature& curvature_;
+    std::array<std::vector<PatchCurvature>, std::size_t(localCells * localCells)> cache_;
+};
+
+bool meetsEvery(const std::vector<PatchCurvature>& bounds, double hu, double hv, double budget) {
+    for (const PatchCurvature& m : bounds)
+        if (m.uu * hu * hu + 2.0 * m.uv * hu * hv + m.vv * hv * hv > budget) return false;
+    return true;
+}
+
+}  // namespace
+
 LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel) {
-    return tightestBoundedRequest(curvature.cells, tolerance, maxLevel);
+    const double budget = 8.0 * tolerance;
+    WindowBounds windows(curvature);
+    LevelRequest best{0, 0};
+    double bestCells = std::numeric_limits<double>::infinity();
+    for (int spansU = 1; spansU < maxLevel; ++spansU) {
+        const double hu = 1.0 / spansU;
+        // Each square on its own gives the fewest spans in v that could do (a window's terms are at least
+        // its squares'); then more while a window of squares that a face of hu x hv can touch fails with
+        // each term its largest there (a face may take Muu from one square and Mvv from another).
+        double hv = std::numeric_limits<double>::infinity();
+        for (const PatchCurvature& bound : curvature.cells) hv = std::min(hv, widestCellV(bound, hu, budget));
+        if (hv <= 0.0) continue;
+        double spansV = std::max(1.0, std::ceil(1.0 / hv));
+        while (spansV + 1.0 <= double(maxLevel) &&
+               !meetsEvery(windows.of(squaresTouched(spansU), squaresTouched(int(spansV))), hu, 1.0 / spansV, budget))
+            ++spansV;
+        if (spansV + 1.0 > double(maxLevel)) continue;
+        const double cells = double(spansU) * spansV;
+        if (cells < bestCells) bestCells = cells, best = {spansU + 1, int(spansV) + 1};
+        if (spansV == 1.0 || double(spansU) >= bestCells) break;
+    }
+    return best;
 }
 
 LevelRequest tightestBoundedRequest(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel) {

@@ -81,12 +81,14 @@ AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelReq
 // The same level in both directions.
 AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested);
 
-// The coarsest (n_u, n_v), fewest cells (n_u - 1)(n_v - 1), whose grid cells
-// meet the bound h_u^2 Muu + 2 h_u h_v Muv + h_v^2 Mvv <= 8 tolerance on
-// every square (the directional terms apart, the mixed one shared), at most
-// maxLevel each; {0, 0} when none does.
+// The coarsest (n_u, n_v), fewest cells (n_u - 1)(n_v - 1), whose faces of
+// at most h_u x h_v meet the bound h_u^2 Muu + 2 h_u h_v Muv + h_v^2 Mvv <=
+// 8 tolerance (the directional terms apart, the mixed one shared), with each
+// term its largest over the squares such a face can touch (ceil(8 h) + 1
+// each way: every window of them), at most maxLevel each; {0, 0} when none
+// does.
 LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel);
-// The same for these bounds, each to be met on its own.
+// The same for these bounds, each to be met on its own (one bound for the whole patch: the screen's).
 LevelRequest tightestBoundedRequest(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel);
 
 // The per-patch requests whose grid cells meet `tolerance` by the bound on

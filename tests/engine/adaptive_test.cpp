@@ -376,6 +376,51 @@ TEST_CASE("adaptive: screen levels keep every sampled point within the tolerance
     }
 }
 
+TEST_CASE("adaptive: bound levels hold for a face whose terms peak in different squares", "[adaptive]") {
+    // Any h_u x h_v box in the patch (a face of the levels' grid lies in one) meets the bound with each
+    // term its largest over the squares the box touches, found here by sliding the box in steps of a
+    // sixteenth of a square.
+    const auto holds = [](const LocalCurvature& local, LevelRequest n, double tolerance) {
+        const double hu = 1.0 / (n.u - 1), hv = 1.0 / (n.v - 1);
+        const auto squares = [](double from, double length) {
+            const int first = std::clamp(int(std::floor(from * localCells)), 0, localCells - 1);
+            const int last = std::clamp(int(std::ceil((from + length) * localCells)) - 1, first, localCells - 1);
+            return std::pair{first, last};
+        };
+        constexpr int steps = localCells * 16;
+        for (int i = 0; i <= steps; ++i)
+            for (int j = 0; j <= steps; ++j) {
+                const double x = std::min(double(i) / steps, 1.0 - hu), y = std::min(double(j) / steps, 1.0 - hv);
+                const auto [a0, a1] = squares(x, hu);
+                const auto [b0, b1] = squares(y, hv);
+                PatchCurvature m;
+                for (int a = a0; a <= a1; ++a)
+                    for (int b = b0; b <= b1; ++b) {
+                        const PatchCurvature& q = local.cells[std::size_t(a * localCells + b)];
+                        m = {std::max(m.uu, q.uu), std::max(m.uv, q.uv), std::max(m.vv, q.vv)};
+                    }
+                if (deviationBound(m, hu, hv) > tolerance * (1.0 + 1e-12)) return false;
+            }
+        return true;
+    };
+    int apart = 0;  // patches where each square on its own allows coarser levels than a face can take
+    for (const auto& [name, net] : {std::pair{"default donut", ControlNet::defaultDonut()},
+                                    std::pair{"wobbly torus", wobblyTorus(8, 8)}})
+        for (const double tolerance : {1e-3, 1e-2}) {
+            INFO(name << " at " << tolerance);
+            for (int p = 0; p < net.patchCount(); ++p) {
+                const LocalCurvature local = localCurvature(net, net.patch(p));
+                const LevelRequest n = tightestBoundedRequest(local, tolerance, 1025);
+                INFO("patch " << p << ": " << n.u << " x " << n.v);
+                REQUIRE(n.u >= 2);
+                CHECK(holds(local, n, tolerance));
+                apart += !holds(local, tightestBoundedRequest(local.cells, tolerance, 1025), tolerance);
+            }
+        }
+    // The case arises on these nets: the check above can fail.
+    CHECK(apart > 0);
+}
+
 TEST_CASE("adaptive: a square's bound from level 9 up takes each term at its largest over its neighbours",
           "[adaptive]") {
     // A face touching square (a, b) lies within its 3 x 3 neighbours and may take Muu from one of them and
