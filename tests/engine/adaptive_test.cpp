@@ -8,6 +8,7 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
 #include "engine/sample_nets.h"
+#include "support/screen_level_rule.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -513,33 +514,6 @@ TEST_CASE("adaptive: with sides no coarser than the interior every face fits in 
     }
 }
 
-namespace {
-
-// The tolerance at a patch's control points' nearest depth and widest angle
-// to the view axis (never below the viewport corners'), from docs/adaptive.md.
-double hullTolerance(const ControlNet& net, PatchId patch, const ScreenView& screen) {
-    const glm::dmat4 view(screen.view);
-    double depth = std::numeric_limits<double>::infinity(), cosine = 1.0;
-    for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) {
-            const glm::dvec3 eye(view * glm::dvec4(glm::dvec3(net.at(patch.row + i, patch.col + j)), 1.0));
-            depth = std::min(depth, -eye.z);
-            cosine = std::min(cosine, -eye.z > 0.0 ? -eye.z / glm::length(eye) : 0.0);
-        }
-    const double corner = 1.0 / std::sqrt(1.0 + std::pow(1.0 / screen.projection[0][0], 2.0) +
-                                           std::pow(1.0 / screen.projection[1][1], 2.0));
-    const double perDepth = 2.0 * screen.pixels / (double(screen.projection[1][1]) * screen.viewportHeight);
-    return perDepth * std::max(depth, double(screen.nearPlane)) * std::max(cosine, corner);
-}
-
-// Cells of 1 / spansU by 1 / spansV meet `tolerance` by the bound with these M.
-bool cellsMeet(const PatchCurvature& m, int spansU, int spansV, double tolerance) {
-    const double hu = 1.0 / spansU, hv = 1.0 / spansV;
-    return hu * hu * m.uu + 2.0 * hu * hv * m.uv + hv * hv * m.vv <= 8.0 * tolerance;
-}
-
-}  // namespace
-
 // Below level 9 the screen's patches get a level per direction from the
 // hull's tolerance: the pair of fewest cells that meets the bound with each
 // term's largest over the squares (checked here by brute force over every
@@ -569,10 +543,10 @@ TEST_CASE("adaptive: screen levels below 9 take a level per direction, the fewes
             REQUIRE(n.v <= 9);
             REQUIRE((n.u - 1) * (n.v - 1) < 64);
             const LocalCurvature local = localCurvature(c.net, c.net.patch(p));
-            const double tolerance = hullTolerance(c.net, c.net.patch(p), screen);
+            const double tolerance = test::hullTolerance(c.net, c.net.patch(p), screen);
             const auto squaresMeet = [&](int spans) {
                 for (const PatchCurvature& m : local.cells)
-                    if (!cellsMeet(m, spans, spans, tolerance)) return false;
+                    if (!test::cellsMeet(m, spans, spans, tolerance)) return false;
                 return true;
             };
             int squareLevel = 2;
@@ -582,13 +556,7 @@ TEST_CASE("adaptive: screen levels below 9 take a level per direction, the fewes
             for (const PatchCurvature& q : local.cells)
                 m = {std::max(m.uu, q.uu), std::max(m.uv, q.uv), std::max(m.vv, q.vv)};
             const int cells = (n.u - 1) * (n.v - 1);
-            CHECK(cellsMeet(m, n.u - 1, n.v - 1, tolerance * (1.0 + 1e-9)));
-            for (int a = 1; a <= 8; ++a)
-                for (int b = 1; b <= 8; ++b)
-                    if (a * b < cells || (a * b == cells && a < n.u - 1)) {
-                        INFO("pair " << a + 1 << " x " << b + 1);
-                        CHECK_FALSE(cellsMeet(m, a, b, tolerance * (1.0 - 1e-9)));
-                    }
+            CHECK(test::fewestCellsPair(m, n, tolerance, 1e-9));
             directional += n.u != n.v;
             fewer += cells < (squareLevel - 1) * (squareLevel - 1);
         }

@@ -10,6 +10,7 @@
 #include "passes/adaptive_pass.h"
 #include "render_scene.h"
 #include "support/scratch_dir.h"
+#include "support/screen_level_rule.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -201,24 +202,34 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
         const auto gpu = under.readLevels();
 
         REQUIRE(gpu.size() == std::size_t(net.patchCount()));
-        // The GPU bounds in float, the engine in double: a level may differ by one where the
-        // bound sits on a level's boundary, never by more.
         AdaptiveLevels chosen{net.rows(), net.cols(), {}, {}, {}, {}};
-        int equal = 0, values = 0;
-        for (std::size_t p = 0; p < gpu.size(); ++p) {
-            for (const auto& [g, c] : {std::pair{gpu[p].x, cpu.interiorU[p]}, std::pair{gpu[p].y, cpu.edgeU[p]},
-                                       std::pair{gpu[p].z, cpu.edgeV[p]}, std::pair{gpu[p].w, cpu.interiorV[p]}}) {
-                INFO("patch " << p << ": the GPU's " << g << ", the engine's " << c);
-                CHECK(std::abs(g - c) <= 1);
-                equal += g == c;
-                ++values;
-            }
-            chosen.interiorU.push_back(gpu[p].x);
-            chosen.interiorV.push_back(gpu[p].w);
-            chosen.edgeU.push_back(gpu[p].y);
-            chosen.edgeV.push_back(gpu[p].z);
+        for (const glm::ivec4& l : gpu) {
+            chosen.interiorU.push_back(l.x);
+            chosen.edgeU.push_back(l.y);
+            chosen.edgeV.push_back(l.z);
+            chosen.interiorV.push_back(l.w);
         }
-        CHECK(equal >= values * 9 / 10);
+        // The GPU bounds in float, the engine in double: an interior level may differ by one where
+        // the bound sits on a level's boundary. Below 9 a pair of directions that flips there may
+        // make another pair the fewest cells (more than one apart): then it is the rule's pair up to
+        // float rounding. The shared edges follow the GPU's own interiors exactly.
+        int equal = 0;
+        for (int p = 0; p < net.patchCount(); ++p) {
+            const std::size_t i = std::size_t(p);
+            const LevelRequest g{gpu[i].x, gpu[i].w}, c{cpu.interiorU[i], cpu.interiorV[i]};
+            INFO("patch " << p << ": the GPU's " << g.u << " x " << g.v << ", the engine's " << c.u << " x " << c.v);
+            if (std::abs(g.u - c.u) > 1 || std::abs(g.v - c.v) > 1) {
+                REQUIRE(std::max({g.u, g.v, c.u, c.v}) <= 9);
+                const PatchId patch = net.patch(p);
+                CHECK(test::fewestCellsPair(screenCurvature(net, patch).terms, g, test::hullTolerance(net, patch, screen),
+                                            1e-4));
+            }
+            equal += g == c;
+            const int r = p / net.cols(), col = p % net.cols();
+            CHECK(chosen.edgeU[i] == std::max(g.v, chosen.interiorV[std::size_t(chosen.patchIndex(r - 1, col))]));
+            CHECK(chosen.edgeV[i] == std::max(g.u, chosen.interiorU[std::size_t(chosen.patchIndex(r, col - 1))]));
+        }
+        CHECK(equal >= net.patchCount() * 9 / 10);
         // The totals are those of the levels it chose.
         const AdaptiveStats stats = under.stats();
         CHECK(stats.vertices == adaptiveVertexOffsets(chosen).back());
