@@ -199,10 +199,6 @@ double widestCellV(const PatchCurvature& m, double hu, double budget) {
     return std::numeric_limits<double>::infinity();
 }
 
-}  // namespace
-
-namespace {
-
 // Squares an interval of a `spans`-th of the patch can touch (ceil(8 / spans) + 1), at most all of them.
 int squaresTouched(int spans) { return std::min(localCells, (localCells + spans - 1) / spans + 1); }
 
@@ -238,25 +234,22 @@ bool meetsEvery(const std::vector<PatchCurvature>& bounds, double hu, double hv,
     return true;
 }
 
-}  // namespace
-
-LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel) {
+// The search both overloads run: spans in u from 1 up; for each the fewest
+// spans in v that every bound allows on its own (a quadratic), raised while
+// `enough(spansU, spansV, budget)` says no. The v spans only fall as the u spans
+// grow, so the search stops once more u spans cannot pay.
+template <class Enough>
+LevelRequest fewestCells(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel, const Enough& enough) {
     const double budget = 8.0 * tolerance;
-    WindowBounds windows(curvature);
     LevelRequest best{0, 0};
     double bestCells = std::numeric_limits<double>::infinity();
     for (int spansU = 1; spansU < maxLevel; ++spansU) {
         const double hu = 1.0 / spansU;
-        // Each square on its own gives the fewest spans in v that could do (a window's terms are at least
-        // its squares'); then more while a window of squares that a face of hu x hv can touch fails with
-        // each term its largest there (a face may take Muu from one square and Mvv from another).
         double hv = std::numeric_limits<double>::infinity();
-        for (const PatchCurvature& bound : curvature.cells) hv = std::min(hv, widestCellV(bound, hu, budget));
+        for (const PatchCurvature& bound : bounds) hv = std::min(hv, widestCellV(bound, hu, budget));
         if (hv <= 0.0) continue;
         double spansV = std::max(1.0, std::ceil(1.0 / hv));
-        while (spansV + 1.0 <= double(maxLevel) &&
-               !meetsEvery(windows.of(squaresTouched(spansU), squaresTouched(int(spansV))), hu, 1.0 / spansV, budget))
-            ++spansV;
+        while (spansV + 1.0 <= double(maxLevel) && !enough(spansU, int(spansV), budget)) ++spansV;
         if (spansV + 1.0 > double(maxLevel)) continue;
         const double cells = double(spansU) * spansV;
         if (cells < bestCells) bestCells = cells, best = {spansU + 1, int(spansV) + 1};
@@ -265,24 +258,20 @@ LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tole
     return best;
 }
 
+}  // namespace
+
+LevelRequest tightestBoundedRequest(const LocalCurvature& curvature, double tolerance, int maxLevel) {
+    // Each square on its own gives the fewest spans in v that could do (a window's terms are at least its
+    // squares'); then more while a window of squares that a face of h_u x h_v can touch fails with each
+    // term its largest there (a face may take Muu from one square and Mvv from another).
+    WindowBounds windows(curvature);
+    return fewestCells(curvature.cells, tolerance, maxLevel, [&](int spansU, int spansV, double budget) {
+        return meetsEvery(windows.of(squaresTouched(spansU), squaresTouched(spansV)), 1.0 / spansU, 1.0 / spansV, budget);
+    });
+}
+
 LevelRequest tightestBoundedRequest(const std::vector<PatchCurvature>& bounds, double tolerance, int maxLevel) {
-    const double budget = 8.0 * tolerance;
-    LevelRequest best{0, 0};
-    double bestCells = std::numeric_limits<double>::infinity();
-    // Spans in u from 1 up; for each the fewest spans in v that every square allows. The v spans only
-    // fall as the u spans grow, so the search stops once more u spans cannot pay.
-    for (int spansU = 1; spansU < maxLevel; ++spansU) {
-        const double hu = 1.0 / spansU;
-        double hv = std::numeric_limits<double>::infinity();
-        for (const PatchCurvature& bound : bounds) hv = std::min(hv, widestCellV(bound, hu, budget));
-        if (hv <= 0.0) continue;
-        const double spansV = std::max(1.0, std::ceil(1.0 / hv));
-        if (spansV + 1.0 > double(maxLevel)) continue;
-        const double cells = double(spansU) * spansV;
-        if (cells < bestCells) bestCells = cells, best = {spansU + 1, int(spansV) + 1};
-        if (spansV == 1.0 || double(spansU) >= bestCells) break;
-    }
-    return best;
+    return fewestCells(bounds, tolerance, maxLevel, [](int, int, double) { return true; });
 }
 
 std::vector<LevelRequest> boundedRequests(const ControlNet& net, double tolerance, int maxLevel) {
