@@ -8,14 +8,22 @@
 
 namespace donut {
 
-glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, glm::vec3 toEye) {
-    const glm::vec3 L = light.direction;
+PhongTerms phongTerms(const Light& light, const Material& material) {
+    return {light.direction, light.ambient * material.ambient, light.diffuse * material.diffuse,
+            light.specular * material.specular, material.shininess};
+}
+
+glm::vec3 phong(const PhongTerms& terms, glm::vec3 normal, glm::vec3 toEye) {
+    const glm::vec3 L = terms.direction;
     const float NdotL = glm::dot(normal, L);
     const glm::vec3 R = glm::reflect(-L, normal);
     const float RdotV = std::max(glm::dot(R, toEye), 0.0f);
-    const float specular = NdotL > 0.0f ? std::pow(RdotV, material.shininess) : 0.0f;
-    return light.ambient * material.ambient + light.diffuse * material.diffuse * std::max(NdotL, 0.0f) +
-           light.specular * material.specular * specular;
+    const float specular = NdotL > 0.0f ? std::pow(RdotV, terms.shininess) : 0.0f;
+    return terms.ambient + terms.diffuse * std::max(NdotL, 0.0f) + terms.specular * specular;
+}
+
+glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, glm::vec3 toEye) {
+    return phong(phongTerms(light, material), normal, toEye);
 }
 
 glm::vec3 bumpedNormal(glm::vec3 N, glm::vec3 regular, glm::vec3 normal, glm::vec3 unitU, glm::vec3 unitV, float dTdu,

@@ -33,7 +33,22 @@ struct Material {
     float shininess = 128.0f * 0.4f;
 };
 
+// What phong() needs of a light and a material: their products, formed
+// once per draw. The surface pass uploads these, so its fragment shader reads
+// 17 uniform floats instead of 28 (llvmpipe loads each uniform float of a
+// fragment shader lane by lane: the 64 x 64 adaptive orbit frame was about
+// 0.7 ms shorter in interleaved runs, docs/adaptive.md).
+struct PhongTerms {
+    glm::vec3 direction{0.0f, 0.0f, 1.0f};  // toward the light, eye space, unit
+    glm::vec3 ambient{0.0f};                // La * ka
+    glm::vec3 diffuse{0.0f};                // Ld * kd
+    glm::vec3 specular{0.0f};               // Ls * ks
+    float shininess = 1.0f;
+};
+PhongTerms phongTerms(const Light& light, const Material& material);
+
 // normal and toEye: unit vectors in eye space; the light gives L.
+glm::vec3 phong(const PhongTerms& terms, glm::vec3 normal, glm::vec3 toEye);
 glm::vec3 phong(const Light& light, const Material& material, glm::vec3 normal, glm::vec3 toEye);
 
 // Formula (4), normalised, on N = t_u x t_v (finite for every accepted net,

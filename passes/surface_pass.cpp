@@ -5,6 +5,7 @@
 #include "engine/draw_level.h"
 #include "passes/device_tuning.h"
 #include "engine/error.h"
+#include "engine/shading.h"
 #include "shaders/bindings.h"
 
 #include <glm/vec4.hpp>
@@ -26,13 +27,13 @@ constexpr std::int64_t maxGridIndices = std::int64_t(1) << 20;
 struct SurfaceBlock {
     glm::mat4 view;
     glm::mat4 projection;
-    glm::vec4 lightDirection, lightAmbient, lightDiffuse, lightSpecular;
-    glm::vec4 materialAmbient, materialDiffuse, materialSpecular;  // w: shininess
+    glm::vec4 lightDirection;
+    glm::vec4 ambientTerm, diffuseTerm, specularTerm;  // PhongTerms (engine/shading.h); w: shininess
     glm::vec4 flatColour;
     glm::vec4 shape;  // orientation, bump strength
     glm::ivec4 draw;  // drawn level, patches an instance
 };
-static_assert(sizeof(SurfaceBlock) == 2 * 64 + 10 * 16, "SurfaceBlock must match surface_block.glsl");
+static_assert(sizeof(SurfaceBlock) == 2 * 64 + 7 * 16, "SurfaceBlock must match surface_block.glsl");
 
 gl::VertexArrayName makeVertexArray() {
     GLuint id = 0;
@@ -104,15 +105,13 @@ void SurfacePass::ensureGridIndices(int level, int patches) {
 
 void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patchesPerInstance) const {
     const float bumpStrength = p.style.bump && bumpSlopes_ ? p.style.bumpStrength : 0.0f;
+    const PhongTerms terms = phongTerms(p.style.light, p.style.material);
     const SurfaceBlock block{p.view,
                              p.projection,
-                             glm::vec4(p.style.light.direction, 0.0f),
-                             glm::vec4(p.style.light.ambient, 0.0f),
-                             glm::vec4(p.style.light.diffuse, 0.0f),
-                             glm::vec4(p.style.light.specular, 0.0f),
-                             glm::vec4(p.style.material.ambient, 0.0f),
-                             glm::vec4(p.style.material.diffuse, 0.0f),
-                             glm::vec4(p.style.material.specular, p.style.material.shininess),
+                             glm::vec4(terms.direction, 0.0f),
+                             glm::vec4(terms.ambient, 0.0f),
+                             glm::vec4(terms.diffuse, 0.0f),
+                             glm::vec4(terms.specular, terms.shininess),
                              glm::vec4(p.wireColour, 1.0f),
                              glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
                              glm::ivec4(drawnLevel, patchesPerInstance, 0, 0)};

@@ -6,34 +6,21 @@
 #include "bindings.h"
 
 #ifdef OVERLAY_POINTS
-flat in int vRole;
-flat in float vWeight;
-#endif
-
+flat in vec3 vColour;  // hidden-pass dimming included (overlay.vert)
+#else
 uniform int uHiddenPass;
-uniform vec3 uPointColour;
-uniform vec3 uHoverColour;
-uniform vec3 uSelectedColour;
 uniform vec3 uLineColour;
-uniform vec3 uSetColour;
-uniform vec3 uSoftColour;
+#endif
 
 out vec4 fragColour;
 
 void main() {
-    vec3 colour = uLineColour;
 #ifdef OVERLAY_POINTS
-    {
-        vec2 offset = gl_PointCoord * 2.0 - 1.0;
-        float r = dot(offset, offset);
-        if (r > 1.0) discard;
-        colour = vRole == 2 ? uSelectedColour
-               : vRole == 3 ? uSetColour
-               : vRole == 1 ? uHoverColour
-               : vWeight > 0.0 ? mix(uSoftColour * 0.45, uSoftColour, vWeight)  // any soft weight reads as such
-                            : uPointColour;
-        if (r > 0.55) colour *= 0.25;  // rim: points read against the gold
-    }
+    vec2 offset = gl_PointCoord * 2.0 - 1.0;
+    float r = dot(offset, offset);
+    if (r > 1.0) discard;
+    fragColour = vec4(r > 0.55 ? vColour * 0.25 : vColour, 1.0);  // rim: points read against the gold
+#else
+    fragColour = vec4(uHiddenPass != 0 ? uLineColour * 0.45 : uLineColour, 1.0);
 #endif
-    fragColour = vec4(uHiddenPass != 0 ? colour * 0.45 : colour, 1.0);
 }

@@ -11,22 +11,36 @@ uniform mat4 uViewProjection;
 uniform int uSelected;  // -1: none
 uniform int uHovered;   // -1: none
 uniform float uPointSize;
+uniform int uHiddenPass;  // x-ray's pass over what the surface hides: dimmer
+uniform vec3 uPointColour;
+uniform vec3 uHoverColour;
+uniform vec3 uSelectedColour;
+uniform vec3 uSetColour;
+uniform vec3 uSoftColour;
 
 // Lines (OverlayPass's program without OVERLAY_POINTS) are plain: no
 // outputs but the position (each output is set up per line on llvmpipe's
 // one binning thread: 8 192 lines of a 64 x 64 net).
 #ifdef OVERLAY_POINTS
-flat out int vRole;  // 0 plain (or soft), 1 hovered, 2 active, 3 in the selection
-flat out float vWeight;  // a soft edit's weight, 0 plain
+// A point's colour is chosen here, once a point, not per pixel: llvmpipe
+// loads each uniform float of a fragment shader lane by lane.
+flat out vec3 vColour;
 #endif
 
 void main() {
     gl_Position = uViewProjection * vec4(overlayPoints[gl_VertexID].xyz, 1.0);
 #ifdef OVERLAY_POINTS
     float mark = overlayMarks[gl_VertexID];
-    vRole = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : (mark > 1.5 ? 3 : 0));
-    vWeight = mark > 1.5 ? 0.0 : mark;
+    // 0 plain (or soft), 1 hovered, 2 active, 3 in the selection
+    int role = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : (mark > 1.5 ? 3 : 0));
+    float weight = mark > 1.5 ? 0.0 : mark;  // a soft edit's weight, 0 plain
     // Points grow when hovered or selected.
-    gl_PointSize = uPointSize * (vRole == 2 ? 1.6 : (vRole == 1 || vRole == 3 ? 1.35 : 1.0 + 0.25 * vWeight));
+    gl_PointSize = uPointSize * (role == 2 ? 1.6 : (role == 1 || role == 3 ? 1.35 : 1.0 + 0.25 * weight));
+    vec3 colour = role == 2 ? uSelectedColour
+                : role == 3 ? uSetColour
+                : role == 1 ? uHoverColour
+                : weight > 0.0 ? mix(uSoftColour * 0.45, uSoftColour, weight)  // any soft weight reads as such
+                               : uPointColour;
+    vColour = uHiddenPass != 0 ? colour * 0.45 : colour;
 #endif
 }

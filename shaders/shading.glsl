@@ -1,17 +1,16 @@
 // Mirror of engine/shading.h (Phong, one directional light) and of the
 // finite-difference rule in engine/bump_image.h / bump_gradient.h; all in eye space.
 #include "robust_normal.glsl"
-struct Light { vec3 direction; vec3 ambient; vec3 diffuse; vec3 specular; };
-struct Material { vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };
+// The light's and the material's products (engine/shading.h's PhongTerms).
+struct PhongTerms { vec3 direction; vec3 ambient; vec3 diffuse; vec3 specular; float shininess; };
 
-vec3 phong(Light light, Material material, vec3 normal, vec3 toEye) {
-    vec3 L = light.direction;
+vec3 phong(PhongTerms terms, vec3 normal, vec3 toEye) {
+    vec3 L = terms.direction;
     float NdotL = dot(normal, L);
     vec3 R = reflect(-L, normal);
     float RdotV = max(dot(R, toEye), 0.0);
-    float specular = NdotL > 0.0 ? pow(RdotV, material.shininess) : 0.0;
-    return light.ambient * material.ambient + light.diffuse * material.diffuse * max(NdotL, 0.0) +
-           light.specular * material.specular * specular;
+    float specular = NdotL > 0.0 ? pow(RdotV, terms.shininess) : 0.0;
+    return terms.ambient + terms.diffuse * max(NdotL, 0.0) + terms.specular * specular;
 }
 
 // Mirror of engine/shading.cpp's bumpedNormal: formula (4) of the seed on the

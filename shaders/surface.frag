@@ -77,7 +77,7 @@ void main() {
 #elif SURFACE_MODE == MODE_PATCH_ID
     fragColour = vec4(patchColour(patchIndex()) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
 #else
-    fragColour = vec4(phong(blockLight(), blockMaterial(), normal, normalize(-vEyePosition)), 1.0);
+    fragColour = vec4(phong(blockPhongTerms(), normal, normalize(-vEyePosition)), 1.0);
 #endif
 #endif
 }

@@ -5,18 +5,17 @@ layout(std140, binding = BINDING_SURFACE_BLOCK) uniform SurfaceBlock {
     mat4 uView;
     mat4 uProjection;
     vec4 uLightDirection;   // eye space, xyz
-    vec4 uLightAmbient;
-    vec4 uLightDiffuse;
-    vec4 uLightSpecular;
-    vec4 uMaterialAmbient;
-    vec4 uMaterialDiffuse;
-    vec4 uMaterialSpecular; // w: shininess
+    // The light's and the material's products (engine/shading.h's
+    // PhongTerms): llvmpipe loads each uniform float of a fragment shader
+    // lane by lane, so fewer of them pay.
+    vec4 uAmbientTerm;
+    vec4 uDiffuseTerm;
+    vec4 uSpecularTerm;     // w: shininess
     vec4 uFlatColour;       // the wireframe
     vec4 uShape;            // x: +1 when t_u x t_v points out of the donut, else -1; y: bump strength (0: none)
     ivec4 uDraw;            // x: drawn level (vertices per drawn patch edge, engine/draw_level.h); y: patches an instance
 };
 
-Light blockLight() { return Light(uLightDirection.xyz, uLightAmbient.xyz, uLightDiffuse.xyz, uLightSpecular.xyz); }
-Material blockMaterial() {
-    return Material(uMaterialAmbient.xyz, uMaterialDiffuse.xyz, uMaterialSpecular.xyz, uMaterialSpecular.w);
+PhongTerms blockPhongTerms() {
+    return PhongTerms(uLightDirection.xyz, uAmbientTerm.xyz, uDiffuseTerm.xyz, uSpecularTerm.xyz, uSpecularTerm.w);
 }
