@@ -35,7 +35,7 @@ struct Material {
 
 // What phong() needs of a light and a material: their products, formed
 // once per draw. The surface pass uploads these, so its fragment shader reads
-// 17 uniform floats instead of 28 (llvmpipe loads each uniform float of a
+// 17 uniform floats instead of 26 (llvmpipe loads each uniform float of a
 // fragment shader lane by lane: the 64 x 64 adaptive orbit frame was about
 // 0.7 ms shorter in interleaved runs, docs/adaptive.md).
 struct PhongTerms {
