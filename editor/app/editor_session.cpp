@@ -6,6 +6,7 @@
 #include "editor/core/autosave.h"
 #include "editor/core/editor_input.h"
 #include "editor/core/frame_stats.h"
+#include "editor/core/hud_pace.h"
 #include "editor/core/ui_mouse_mask.h"
 #include "editor/core/window_layout.h"
 
@@ -375,7 +376,7 @@ private:
         const bool liveAfterReplay = !desc_.exitAfterReplay;
         FrameTimer timer;
         HudNumbers hud;
-        double hudUpdated = -1.0;
+        HudPace hudPace;
         int width = 0, height = 0;
         WindowLayout layout;
         float pixelsPerUnit = 1.0f;  // framebuffer pixels per ImGui unit
@@ -386,21 +387,15 @@ private:
         };
         std::optional<OffscreenTarget> multisampled;  // when the draw tuning multisamples (passes/device_tuning.h)
         const auto readBack = [&] { return readFramebuffer(width, height); };
-        // The frame time changes every frame: shown 4 times a second, it
-        // stays readable. While input moves the picture continuously (a held
-        // key, a drag, an orbit, a replay) the other numbers change on most
-        // frames too, and each change renders the HUD's window again (UiLayer,
-        // about 1 ms a frame on llvmpipe): they follow at the same pace then,
-        // and at once otherwise (a single change; the last frame before the
-        // window sleeps, so an evaluation's time is never left unshown).
-        const auto refreshHud = [&](bool continuous) {
-            const bool due = glfwGetTime() - hudUpdated >= 0.25 || hud.idle;
-            if (due) {
+        // The HUD's numbers: 4 times a second while input moves the picture,
+        // at once otherwise (editor/core/hud_pace.h).
+        const auto refreshHud = [&](bool pictureMoving) {
+            const HudPace::Refresh refresh = hudPace.next(glfwGetTime(), pictureMoving, hud.idle);
+            if (refresh.frameTime) {
                 hud.frameMilliseconds = timer.stats().medianMilliseconds();
                 hud.framesPerSecond = timer.stats().framesPerSecond();
-                hudUpdated = glfwGetTime();
             }
-            if (continuous && !due) return;
+            if (!refresh.pictureNumbers) return;
             hud.evaluationMilliseconds = renderer.evaluationMilliseconds();
             hud.evaluationIncludesCompile = renderer.evaluationIncludesCompile();
             hud.vertices = renderer.vertexCount();
@@ -412,7 +407,7 @@ private:
         // The scene into the view (multisampled offscreen and resolved, or
         // straight into the window), then the panel beside it and the HUD
         // over it, into the window; the HUD's numbers are this frame's draw.
-        const auto drawWithPanel = [&](bool continuous) {
+        const auto drawWithPanel = [&](bool pictureMoving) {
             const PixelBox& view = layout.view;
             const int viewBottom = height - view.y - view.height;  // GL's rows go up
             if (samples > 1) {
@@ -426,7 +421,7 @@ private:
                 glViewport(view.x, viewBottom, view.width, view.height);
                 renderer.draw(editor_);
             }
-            refreshHud(continuous);
+            refreshHud(pictureMoving);
             glViewport(0, 0, width, height);
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
@@ -468,7 +463,7 @@ private:
 
             // The last frame before sleeping says so: its numbers stay on screen.
             hud.idle = !replaying() && !input_.continuous() && pacer.lastBeforeIdle();
-            drawWithPanel(replaying() || input_.continuous());
+            drawWithPanel(inputMovesPicture(replaying(), input_.continuous(), input_.snapshot().mouse));
             screenshotIfAsked(readBack);
             window.swapBuffers();
             pacer.drew();
