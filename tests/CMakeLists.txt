@@ -17,8 +17,11 @@ function(donut_add_tests name)
   cmake_parse_arguments(ARG "" "KIND" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE donut_test_main donut_warnings ${ARG_LIBS})
-  catch_discover_tests(${name} TEST_PREFIX "${ARG_KIND}." PROPERTIES LABELS ${ARG_KIND}
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # --warn NoTests: a test whose name the discovery mangled (Catch2 2.13's
+  # CatchAddTests splits a name at each ';', catchorg/Catch2#2674) runs
+  # nothing; without it that would pass.
+  catch_discover_tests(${name} TEST_PREFIX "${ARG_KIND}." EXTRA_ARGS --warn NoTests
+                       PROPERTIES LABELS ${ARG_KIND} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
 add_subdirectory(engine)

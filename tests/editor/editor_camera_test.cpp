@@ -72,8 +72,9 @@ bool allPointsInside(const Editor& editor, float margin) {
 
 }  // namespace
 
-TEST_CASE("a view not moved since it was framed is framed again for a new shape; a moved one is kept") {
+TEST_CASE("a view not moved since it was framed is framed again for a new shape, a moved one is kept") {
     EditorDriver d;
+    d.tap("f");  // framed (the driver starts level, looking from +x: a moved view)
     // Tall and narrow (a 900 x 600 window less its docked panel, then narrower):
     // the framing for the old shape would cut the donut's sides off.
     for (const Viewport shape : {Viewport{560, 600}, Viewport{300, 900}, Viewport{1600, 400}}) {

@@ -128,7 +128,7 @@ TEST_CASE("tessellation level goes up and down by one per press, clamped to 2 ..
     REQUIRE_THAT(d.editor.status(), Catch::Contains("refused"));
 }
 
-TEST_CASE("save and load round-trip the net; a bad file is refused and the net kept") {
+TEST_CASE("save and load round-trip the net, a bad file is refused and the net kept") {
     const auto dir = donut::test::scratchDir("editor_save_load");
     EditorSettings settings = EditorDriver::defaultSettings();
     settings.savePath = (dir / "edited.json").string();

@@ -82,7 +82,7 @@ TEST_CASE("axis lock Z keeps a drag on the vertical line through the point") {
     REQUIRE(d.editor.axisLock() == AxisLock::none);
 }
 
-TEST_CASE("the wheel moves a grabbed point in depth; Escape cancels the grab") {
+TEST_CASE("the wheel moves a grabbed point in depth, Escape cancels the grab") {
     EditorDriver d;
     const glm::vec3 start = d.editor.net().point(1);
     d.mouseTo(d.pixelOf(1));

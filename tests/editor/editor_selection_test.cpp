@@ -122,7 +122,7 @@ TEST_CASE("selection actions through the default bindings") {
     REQUIRE(d.editor.level() == 33);  // Ctrl+Keypad + is not N up
 }
 
-TEST_CASE("shift-click toggles points; a drag with Shift pressed late stays a fine drag") {
+TEST_CASE("shift-click toggles points, a drag with Shift pressed late stays a fine drag") {
     EditorDriver d;
     for (int point : {2, 6, 10}) {
         d.snap.keyboard.press(key("left_shift"));
@@ -150,7 +150,7 @@ TEST_CASE("shift-click toggles points; a drag with Shift pressed late stays a fi
     REQUIRE(d.editor.history().undoCount() == 1);
 }
 
-TEST_CASE("a Ctrl box drag selects what picking can see; with x-ray the hidden points too; Alt removes") {
+TEST_CASE("a Ctrl box drag selects what picking can see, with x-ray the hidden points too, Alt removes") {
     EditorDriver d;
     d.editor.camera().setPitch(30.0f);
     const OrbitCamera& camera = d.editor.camera();

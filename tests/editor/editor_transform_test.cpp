@@ -194,7 +194,7 @@ TEST_CASE("symmetric editing moves a selection without moving any point twice") 
     REQUIRE(d.editor.history().undoCount() == 1);
 }
 
-TEST_CASE("held rotate, scale and push keys are one undo step each; undo gives the net back exactly") {
+TEST_CASE("held rotate, scale and push keys are one undo step each, undo gives the net back exactly") {
     EditorDriver d;
     d.editor.select(4);
     d.chordTap("left_alt", "r");  // row 1
@@ -257,7 +257,7 @@ TEST_CASE("proportional editing through the bindings: O toggles, the radius foll
     REQUIRE_FALSE(d.editor.proportional().on);
 }
 
-TEST_CASE("refining in the editor keeps the surface and the selection; undo gives the coarse net exactly") {
+TEST_CASE("refining in the editor keeps the surface and the selection, undo gives the coarse net exactly") {
     EditorDriver d;
     d.editor.select(5);
     d.tap("f5");

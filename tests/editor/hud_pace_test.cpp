@@ -6,7 +6,7 @@ using donut::editor::HudPace;
 using donut::editor::inputMovesPicture;
 using donut::input::MouseState;
 
-TEST_CASE("HUD pace: a held mouse button, a held timed input or a replay moves the picture; a free pointer does not",
+TEST_CASE("HUD pace: a held mouse button, a held timed input or a replay moves the picture, a free pointer does not",
           "[hud]") {
     MouseState mouse;
     mouse.position = {300.0f, 200.0f};

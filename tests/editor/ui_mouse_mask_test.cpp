@@ -45,7 +45,7 @@ TEST_CASE("ui mouse mask: a press in the view stays the editor's wherever the po
     CHECK_FALSE(leftSeen(mask, at(-100, 300, false)));  // released
 }
 
-TEST_CASE("ui mouse mask: a press while ImGui wants the mouse is the panel's; the wheel goes to the panel there") {
+TEST_CASE("ui mouse mask: a press while ImGui wants the mouse is the panel's, the wheel goes to the panel there") {
     UiMouseMask mask;
     CHECK_FALSE(leftSeen(mask, at(900, 40, true), true));  // on the HUD or a popup over the view
     CHECK_FALSE(leftSeen(mask, at(500, 300, true)));       // still held: the panel's

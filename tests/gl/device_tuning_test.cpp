@@ -12,7 +12,7 @@ TEST_CASE("device tuning: llvmpipe gets one AVX2 step per workgroup and few work
     CHECK(!t.reason.empty());
 }
 
-TEST_CASE("device tuning: NVIDIA gets a warp per workgroup; AMD a wavefront; others a warp", "[tuning]") {
+TEST_CASE("device tuning: NVIDIA gets a warp per workgroup, AMD a wavefront, others a warp", "[tuning]") {
     const EvaluateTuning nvidia = evaluateTuningFor("NVIDIA Corporation", "NVIDIA H100 80GB HBM3/PCIe/SSE2");
     CHECK(nvidia.device == "NVIDIA");
     CHECK(nvidia.rowGroupSize == 32);
@@ -32,7 +32,7 @@ TEST_CASE("device tuning: rows per workgroup aim at the workgroup target within 
     CHECK(rowsPerWorkgroup(100, 0, 16) == 16);     // a zero target does not divide by zero
 }
 
-TEST_CASE("device tuning: a software rasteriser keeps edits within a triangle budget; a GPU has none", "[tuning]") {
+TEST_CASE("device tuning: a software rasteriser keeps edits within a triangle budget, a GPU has none", "[tuning]") {
     CHECK(drawTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)").editTriangleBudget == 8192);
     CHECK(drawTuningFor("NVIDIA Corporation", "NVIDIA GeForce RTX 3070/PCIe/SSE2").editTriangleBudget == 0);
     // Grouped instances on the software rasteriser only; a GPU draws one per patch.

@@ -247,7 +247,7 @@ TEST_CASE("glTF: the tangent frame's bitangent points where t decreases", "[inte
     }
 }
 
-TEST_CASE("glTF: no normal map, no texture; the .gltf names its buffer by URI", "[interchange]") {
+TEST_CASE("glTF: no normal map, no texture, the .gltf names its buffer by URI", "[interchange]") {
     const UniformMesh u = uniformMesh(ControlNet::defaultDonut(), 3);
     const TextureSeam seam = splitTextureSeam(u.mesh, gridTexCoords(u.grid));
     const GltfScene plain{u.mesh, seam, pbrFromPhong(Material{}), "", "donut test"};

@@ -44,7 +44,7 @@ TEST_CASE("diagnosis: a regular donut has nothing to report", "[diagnosis]") {
     CHECK(formatDiagnosis(report.diagnosis).empty());
 }
 
-TEST_CASE("diagnosis: a collapsed ring row makes the surface touch itself; the mesh is closed as built", "[diagnosis]") {
+TEST_CASE("diagnosis: a collapsed ring row makes the surface touch itself, the mesh is closed as built", "[diagnosis]") {
     const ControlNet net = collapseRingRow(ControlNet::defaultDonut(), 0);
     const Report report = buildReport(net, 9, test::cpuSource);
     const Diagnosis& d = report.diagnosis;

@@ -122,7 +122,7 @@ TEST_CASE("camera: pixel rays agree with the projection (y down from the top row
     CHECK(up.y > 0.0f);
 }
 
-TEST_CASE("camera: panning drags the target with the cursor; orbit keeps distance and target", "[camera]") {
+TEST_CASE("camera: panning drags the target with the cursor, orbit keeps distance and target", "[camera]") {
     OrbitCamera c = OrbitCamera::framing(surfaceBounds(ControlNet::defaultDonut()), 30.0f, 35.0f, 40.0f, 1.0f);
     const int w = 500, h = 500;
     const glm::vec3 before = c.target();

@@ -74,7 +74,7 @@ TEST_CASE("render config: bad values are refused as file: key: why", "[config]")
     refuses(R"({"material": {"shininess": NaN}})", "malformed JSON");
 }
 
-TEST_CASE("render config: a missing file warns and gives the defaults; a bad one throws", "[config]") {
+TEST_CASE("render config: a missing file warns and gives the defaults, a bad one throws", "[config]") {
     const auto dir = test::scratchDir("render_config");
     std::vector<std::string> warnings;
     const Logger log([&](LogLevel level, std::string_view m) {
