@@ -12,7 +12,8 @@ namespace donut {
 
 ReferenceRenderer::ReferenceRenderer(const ControlNet& net, const RenderConfig& config, const HeightField* bump,
                                      int level)
-    : net_(net), config_(config), bump_(bump), caster_(net, level), orientation_(netOrientation(net)) {}
+    : net_(net), config_(config), bump_(bump), caster_(net, level), orientation_(netOrientation(net)),
+      phongTerms_(phongTerms(config.light, config.material)) {}
 
 std::optional<ShadedSample> ReferenceRenderer::shadePixel(const OrbitCamera& camera, glm::vec2 pixel, int width,
                                                           int height) const {
@@ -28,7 +29,7 @@ std::optional<ShadedSample> ReferenceRenderer::shadePixel(const OrbitCamera& cam
         slope = bumpGradient(*bump_, st, net_.rows(), net_.cols(), config_.bump.strength);
     }
     ShadedSample sample{*hit, orientation_ * bumpedNormal(tu, tv, slope.x, slope.y), {}};
-    sample.colour = phong(config_.light, config_.material, sample.normalEye, glm::normalize(-P));
+    sample.colour = phong(phongTerms_, sample.normalEye, glm::normalize(-P));
     return sample;
 }
 

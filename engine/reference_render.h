@@ -11,6 +11,7 @@
 #include "bump_image.h"
 #include "orbit_camera.h"
 #include "render_config.h"
+#include "shading.h"
 #include "surface_raycast.h"
 
 #include <cstdint>
@@ -44,6 +45,7 @@ private:
     const HeightField* bump_;
     SurfaceRaycaster caster_;
     float orientation_;
+    PhongTerms phongTerms_;  // formed once, as the surface pass does per draw
 };
 
 }  // namespace donut
