@@ -10,16 +10,12 @@
 #include "passes/gl/object.h"
 #include "passes/gl/program.h"
 #include "passes/gl/texture.h"
+#include "passes/pixel_rect.h"
 
 #include <string>
 #include <vector>
 
 namespace donut {
-
-struct PixelRect {
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // GL window pixels (y up), half-open
-    bool empty() const { return x1 <= x0 || y1 <= y0; }
-};
 
 struct CachedLayerDesc {
     std::string label = "cached layer";

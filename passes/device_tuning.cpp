@@ -112,8 +112,20 @@ DrawTuning drawTuningFor(std::string_view, std::string_view renderer) {
     // one: the held move above 20.7 -> 19.6 ms median (quiet machine, two
     // runs each); the triangles are the same.
     p.maxPatchesPerInstance = 64;
+    // Under X, llvmpipe's swap sends every pixel of the window to the X
+    // server, and a frame copies the cached panel into the window with its
+    // blitter (a draw on the CPU: about 0.8 ms at 1280 x 720). With the panel
+    // already on screen, a frame that presents only its view
+    // (GLX_MESA_copy_sub_buffer) does neither. Orbit replays in a 1280 x 720
+    // window, medians in interleaved pairs: the default donut 5.31 -> 4.94 ms
+    // (four pairs), the 64 x 64 adaptive orbit 15.27 -> 15.00 (six) and
+    // 12.89 -> 12.72 (eight, a faster minute). Not on a GPU: there the copy is
+    // nearly free, and a sub-buffer copy is not synchronised to the display
+    // as a swap is.
+    p.presentViewOnly = true;
     p.reason = "software rasteriser: 1 sample while editing (4 in pictures), drawn edges up to 24 px, at most 8192 "
-               "triangles while editing, up to 64 patches an instance on nets of over 256";
+               "triangles while editing, up to 64 patches an instance on nets of over 256, a frame presents its view "
+               "alone while the panel on screen is unchanged";
     return p;
 }
 

@@ -64,6 +64,10 @@ struct DrawTuning {
     // the seed's 16 are always one an instance, as the seed asks.
     int maxPatchesPerInstance = 1;
     int groupPatchesAbove = 256;
+    // A window frame whose docked panel is already on screen presents its
+    // view alone, where the window can (WindowContext::canPresentRegion;
+    // editor/core/window_present.h).
+    bool presentViewOnly = false;
     std::string reason;  // one line for the log
 };
 

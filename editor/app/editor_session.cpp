@@ -9,6 +9,7 @@
 #include "editor/core/hud_pace.h"
 #include "editor/core/ui_mouse_mask.h"
 #include "editor/core/window_layout.h"
+#include "editor/core/window_present.h"
 
 #include "engine/error.h"
 #include "engine/image.h"
@@ -169,10 +170,10 @@ private:
 // Interval between presented frames, with the levels in force.
 class FrameTimer {
 public:
-    void presented(const Editor& editor, int drawnLevel, bool afterIdle) {
+    void presented(const Editor& editor, int drawnLevel, bool afterIdle, bool viewOnly = false) {
         const auto now = std::chrono::steady_clock::now();
         stats_.add({std::chrono::duration<double, std::milli>(now - previous_).count(), editor.level(), drawnLevel,
-                    afterIdle, editor.netRevision()});
+                    afterIdle, editor.netRevision(), viewOnly});
         previous_ = now;
     }
     void start() { previous_ = std::chrono::steady_clock::now(); }
@@ -263,9 +264,15 @@ private:
 
     bool replaying() const { return replay_ && !replay_->done; }
 
-    void screenshotIfAsked(const std::function<Image()>& read) {
-        if (!editor_.takeScreenshotRequest()) return;
-        writeScreenshot(desc_.finalScreenshotPath.empty() ? namer_.next() : desc_.finalScreenshotPath, read(), log_);
+    // The frame just drawn, when a screenshot was asked for: read before the
+    // frame is presented (a swap leaves the back buffer undefined), written
+    // after, so that its log line says the frame is on screen.
+    std::optional<Image> readScreenshotIfAsked(const std::function<Image()>& read) {
+        if (!editor_.takeScreenshotRequest()) return std::nullopt;
+        return read();
+    }
+    void writeScreenshotIfRead(const std::optional<Image>& image) {
+        if (image) writeScreenshot(desc_.finalScreenshotPath.empty() ? namer_.next() : desc_.finalScreenshotPath, *image, log_);
     }
 
     // `offerOpen`: the panel still offers an earlier autosave; keep that file.
@@ -330,7 +337,7 @@ private:
                 glFinish();
                 timer.presented(editor_, renderer.lastDraw().drawn, false);
             }
-            screenshotIfAsked(frame);
+            writeScreenshotIfRead(readScreenshotIfAsked(frame));
         }
         logStop();
         renderer.prepare(editor_);
@@ -369,10 +376,24 @@ private:
                               samples, samples == 1 ? "" : "s"));
 
         FramePacer pacer;
-        // A window uncovered or resized needs its picture again.
-        glfwSetWindowUserPointer(window.window(), &pacer);
-        glfwSetWindowRefreshCallback(window.window(),
-                                     [](GLFWwindow* w) { static_cast<FramePacer*>(glfwGetWindowUserPointer(w))->noteActivity(); });
+        // What a frame sends to the screen: its view alone while the panel on
+        // screen is unchanged, where the device and the window allow it.
+        WindowPresent present(device.presentViewOnly && window.canPresentRegion());
+        if (device.presentViewOnly)
+            log_.info(window.canPresentRegion()
+                          ? "frames present their view alone while the panel on screen is unchanged (GLX_MESA_copy_sub_buffer)"
+                          : "this window cannot present a region (no GLX_MESA_copy_sub_buffer): every frame is presented whole");
+        // A window uncovered or resized needs its picture again, all of it.
+        struct WindowEvents {
+            FramePacer& pacer;
+            WindowPresent& present;
+        } windowEvents{pacer, present};
+        glfwSetWindowUserPointer(window.window(), &windowEvents);
+        glfwSetWindowRefreshCallback(window.window(), [](GLFWwindow* w) {
+            auto& events = *static_cast<WindowEvents*>(glfwGetWindowUserPointer(w));
+            events.pacer.noteActivity();
+            events.present.invalidate();
+        });
         const bool liveAfterReplay = !desc_.exitAfterReplay;
         FrameTimer timer;
         HudNumbers hud;
@@ -407,7 +428,9 @@ private:
         // The scene into the view (multisampled offscreen and resolved, or
         // straight into the window), then the panel beside it and the HUD
         // over it, into the window; the HUD's numbers are this frame's draw.
-        const auto drawWithPanel = [&](bool pictureMoving) {
+        // The panel is copied in when `copyPanel` or when it changed. Returns
+        // whether the UI changed the window outside the view.
+        const auto drawWithPanel = [&](bool pictureMoving, bool copyPanel) {
             const PixelBox& view = layout.view;
             const int viewBottom = height - view.y - view.height;  // GL's rows go up
             if (samples > 1) {
@@ -429,7 +452,7 @@ private:
             panel.draw(editor_, input_, hud, autosave_, log_, layout, pixelsPerUnit);
             ImGui::Render();
             devices.panelFrameDone();
-            ui.draw(ImGui::GetDrawData(), width, height, layout.panel);
+            return ui.draw(ImGui::GetDrawData(), width, height, layout.panel, layout.view, copyPanel);
         };
         if (!replay_) liveStart_ = glfwGetTime();
         bool slept = false;
@@ -445,7 +468,10 @@ private:
             if (deadline) *deadline += liveStart_;
             slept = pacer.waitOrPoll(busy, !input_.snapshot().gamepads.empty(), deadline) || slept;
             relayout();
-            if (width != lastWidth || height != lastHeight) pacer.noteActivity();
+            if (width != lastWidth || height != lastHeight) {
+                pacer.noteActivity();
+                present.invalidate();
+            }
             lastWidth = width;
             lastHeight = height;
             const bool panelShown = editor_.display().panel;
@@ -454,6 +480,7 @@ private:
             if (editor_.display().panel != panelShown) {  // shown or hidden by this step: the view's new shape now
                 relayout();
                 pacer.noteActivity();
+                present.invalidate();
             }
             // A held nudge or camera key changes the picture with no event
             // (X sends no repeats for it under Xvfb): draw while time moves it.
@@ -463,11 +490,19 @@ private:
 
             // The last frame before sleeping says so: its numbers stay on screen.
             hud.idle = !replaying() && !input_.continuous() && pacer.lastBeforeIdle();
-            drawWithPanel(inputMovesPicture(replaying(), input_.continuous(), input_.snapshot().mouse));
-            screenshotIfAsked(readBack);
-            window.swapBuffers();
+            const bool changedOutsideView = drawWithPanel(
+                inputMovesPicture(replaying(), input_.continuous(), input_.snapshot().mouse),
+                present.needsPanel(editor_.screenshotRequested()));
+            const std::optional<Image> screenshot = readScreenshotIfAsked(readBack);
+            const bool whole = present.presentsWhole(changedOutsideView);
+            if (whole)
+                window.swapBuffers();
+            else
+                window.presentRegion(glWindowRect(layout.view, height));
+            present.presented(whole);
+            writeScreenshotIfRead(screenshot);
             pacer.drew();
-            timer.presented(editor_, renderer.lastDraw().drawn, slept);
+            timer.presented(editor_, renderer.lastDraw().drawn, slept, !whole);
             slept = false;
         }
         logStop();
@@ -477,7 +512,7 @@ private:
             if (width == 0 || height == 0) throw Error("the window is minimised: no screenshot");
             renderer.prepare(editor_);
             // Twice: auto-sized ImGui windows settle one frame late.
-            for (int pass = 0; pass < 2; ++pass) drawWithPanel(false);
+            for (int pass = 0; pass < 2; ++pass) drawWithPanel(false, true);
             return readFramebuffer(width, height);
         };
         int code = 0;

@@ -48,12 +48,11 @@ LayerWindow describe(const ImDrawList& list, int width, int height) {
     return {h.value, PixelBox{x0, y0, x1 - x0, y1 - y0}};
 }
 
-// GL's window rows go up.
-PixelRect glRect(const PixelBox& box, int height) {
+}  // namespace
+
+PixelRect glWindowRect(const PixelBox& box, int height) {
     return {box.x, height - box.y - box.height, box.x + box.width, height - box.y};
 }
-
-}  // namespace
 
 void UiLayer::render(ImDrawData& data, const LayerPlan& plan, int width, int height) {
     if (plan.everything) {
@@ -62,7 +61,7 @@ void UiLayer::render(ImDrawData& data, const LayerPlan& plan, int width, int hei
         return;
     }
     std::vector<PixelRect> regions;
-    for (const PixelBox& box : plan.clear) regions.push_back(glRect(box, height));
+    for (const PixelBox& box : plan.clear) regions.push_back(glWindowRect(box, height));
     layer_.beginPartialRedraw(regions);
     // The same frame with only the windows that changed, in their order.
     std::vector<ImDrawList*> lists;
@@ -79,12 +78,14 @@ void UiLayer::render(ImDrawData& data, const LayerPlan& plan, int width, int hei
     ImGui_ImplOpenGL3_RenderDrawData(&some);
 }
 
-void UiLayer::draw(ImDrawData* data, int width, int height, const PixelBox& opaque) {
-    if (data == nullptr || width <= 0 || height <= 0) return;
+bool UiLayer::draw(ImDrawData* data, int width, int height, const PixelBox& opaque, const PixelBox& view, bool copyPanel) {
+    if (data == nullptr || width <= 0 || height <= 0) return false;
     std::vector<LayerWindow> now;
     for (int n = 0; n < data->CmdListsCount; ++n) now.push_back(describe(*data->CmdLists[n], width, height));
     LayerPlan plan = planLayerRedraw(layer_.sized(width, height) ? cached_ : std::vector<LayerWindow>{}, now);
+    bool changedOutsideView = false;
     if (!plan.nothing()) {
+        changedOutsideView = changesOutside(plan, view);
         render(*data, plan, width, height);
         cached_ = std::move(now);
         ++redraws_;
@@ -92,10 +93,11 @@ void UiLayer::draw(ImDrawData* data, int width, int height, const PixelBox& opaq
     // A pixel in from its sides: a fractional UI scale may leave its edge pixels partly covered.
     const PixelBox inset{opaque.x + 1, opaque.y + 1, opaque.width - 2, opaque.height - 2};
     const PixelBox shown = intersection(inset, PixelBox{0, 0, width, height});
-    if (!shown.empty()) layer_.copy(0, glRect(shown, height));
+    if (!shown.empty() && (copyPanel || changedOutsideView)) layer_.copy(0, glWindowRect(shown, height));
     std::vector<PixelBox> boxes;
     for (const LayerWindow& window : cached_) boxes.push_back(window.box);
-    for (const PixelBox& part : coverOnce(boxes, shown)) layer_.composite(0, glRect(part, height));
+    for (const PixelBox& part : coverOnce(boxes, shown)) layer_.composite(0, glWindowRect(part, height));
+    return changedOutsideView;
 }
 
 }  // namespace donut::editor

@@ -176,6 +176,7 @@ public:
 
     void requestScreenshot() { screenshotRequested_ = true; }
     bool takeScreenshotRequest() { return std::exchange(screenshotRequested_, false); }
+    bool screenshotRequested() const { return screenshotRequested_; }
 
     // The last thing the editor said (also logged), for the HUD.
     const std::string& status() const { return status_; }

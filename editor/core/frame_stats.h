@@ -18,6 +18,9 @@ struct FrameRecord {
     // the idle time, not a frame's cost, and stays out of the HUD's median.
     bool afterIdle = false;
     std::uint64_t netRevision = 0;  // Editor::netRevision() shown: which frames showed an edit
+    // Only the view was presented: the panel on screen was left as it was
+    // (editor/core/window_present.h).
+    bool viewOnly = false;
 };
 
 class FrameStats {
@@ -33,7 +36,8 @@ public:
     double framesPerSecond() const;  // 1000 / median, 0 when unknown
 
     // {"frames": [{"ms": 16.2, "level": 33, "drawn_level": 33, "net_revision": 4}, ...]}, with
-    // "after_idle": true on frames that followed an idle wait.
+    // "after_idle": true on frames that followed an idle wait and
+    // "view_only": true on those that presented only the view.
     std::string json() const;
     // Atomically; throws donut::Error naming the path and the reason.
     void write(const std::string& path) const;

@@ -76,4 +76,10 @@ LayerPlan planLayerRedraw(const std::vector<LayerWindow>& cached, const std::vec
     return plan;
 }
 
+bool changesOutside(const LayerPlan& plan, const PixelBox& inside) {
+    if (plan.everything) return true;
+    return std::any_of(plan.clear.begin(), plan.clear.end(),
+                       [&](const PixelBox& area) { return !subtract(area, inside).empty(); });
+}
+
 }  // namespace donut::editor

@@ -29,6 +29,10 @@ struct LayerPlan {
 
 // `cached`: the windows as the layer holds them (empty: it holds nothing).
 LayerPlan planLayerRedraw(const std::vector<LayerWindow>& cached, const std::vector<LayerWindow>& now);
+// Whether the plan changes any pixel outside `inside` (a plan of everything
+// may change any pixel): the session then presents the whole window, not
+// only its view (editor/core/window_present.h).
+bool changesOutside(const LayerPlan& plan, const PixelBox& inside);
 
 bool overlaps(const PixelBox& a, const PixelBox& b);
 PixelBox boundingBox(const PixelBox& a, const PixelBox& b);  // of the non-empty ones

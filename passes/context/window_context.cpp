@@ -5,6 +5,11 @@
 #include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <string_view>
+
 namespace donut {
 
 namespace {
@@ -42,6 +47,7 @@ WindowContext::WindowContext(const ContextDesc& desc, const Logger& log) {
     glfwSwapInterval(desc.vsync ? 1 : 0);
     try {
         finishSetUp([](const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }, desc, log);
+        findRegionPresent();
     } catch (...) {
         glfwDestroyWindow(window_);
         glfwTerminate();
@@ -52,6 +58,39 @@ WindowContext::WindowContext(const ContextDesc& desc, const Logger& log) {
 WindowContext::~WindowContext() {
     glfwDestroyWindow(window_);
     glfwTerminate();
+}
+
+void WindowContext::findRegionPresent() {
+    using GetDisplay = void* (*)();
+    using GetGlxWindow = unsigned long (*)(GLFWwindow*);
+    using DefaultScreen = int (*)(void*);
+    using QueryExtensions = const char* (*)(void* display, int screen);
+    const auto getDisplay = reinterpret_cast<GetDisplay>(dlsym(RTLD_DEFAULT, "glfwGetX11Display"));
+    const auto getGlxWindow = reinterpret_cast<GetGlxWindow>(dlsym(RTLD_DEFAULT, "glfwGetGLXWindow"));
+    const auto defaultScreen = reinterpret_cast<DefaultScreen>(dlsym(RTLD_DEFAULT, "XDefaultScreen"));
+    const auto queryExtensions = reinterpret_cast<QueryExtensions>(glfwGetProcAddress("glXQueryExtensionsString"));
+    const auto copySubBuffer = reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
+    if (!getDisplay || !getGlxWindow || !defaultScreen || !queryExtensions || !copySubBuffer) return;
+    void* display = getDisplay();
+    const unsigned long drawable = display ? getGlxWindow(window_) : 0;
+    const char* extensions = drawable ? queryExtensions(display, defaultScreen(display)) : nullptr;
+    // Names in the list are separated by spaces: match a whole one.
+    const std::string_view name = "GLX_MESA_copy_sub_buffer";
+    bool offered = false;
+    for (std::string_view rest = extensions ? extensions : ""; !rest.empty() && !offered;) {
+        const std::size_t end = std::min(rest.find(' '), rest.size());
+        offered = rest.substr(0, end) == name;
+        rest.remove_prefix(std::min(end + 1, rest.size()));
+    }
+    if (!offered) return;
+    copySubBuffer_ = copySubBuffer;
+    display_ = display;
+    drawable_ = drawable;
+}
+
+void WindowContext::presentRegion(const PixelRect& rect) {
+    if (!copySubBuffer_) throw Error("presentRegion: this window cannot present a region (canPresentRegion())");
+    copySubBuffer_(display_, drawable_, rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0);
 }
 
 void WindowContext::makeCurrent() { glfwMakeContextCurrent(window_); }

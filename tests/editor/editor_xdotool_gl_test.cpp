@@ -7,6 +7,7 @@
 #include "support/scratch_dir.h"
 
 #include "engine/control_net.h"
+#include "engine/image.h"
 #include "engine/net_file.h"
 #include "engine/render_config.h"
 
@@ -179,4 +180,85 @@ TEST_CASE("xdotool: shift-click three points, box-select one more, rotate them h
     // Undone: the net saved is the one it opened.
     CHECK(loadNet((s.dir / "saved.json").string()) == ControlNet::defaultDonut());
 }
+#ifdef DONUT_X_CAPTURE
+namespace {
+
+// A binary PPM (P6, maxval 255) as donut_x_capture writes it, as RGBA.
+Image readPpm(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string magic;
+    int width = 0, height = 0, maximum = 0;
+    in >> magic >> width >> height >> maximum;
+    in.get();  // the one whitespace byte before the pixels
+    REQUIRE((magic == "P6" && maximum == 255 && width > 0 && height > 0));
+    std::vector<char> rgb(std::size_t(width) * std::size_t(height) * 3);
+    REQUIRE(in.read(rgb.data(), std::streamsize(rgb.size())));
+    Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * std::size_t(height) * 4, 255)};
+    for (std::size_t i = 0; i < std::size_t(width) * std::size_t(height); ++i)
+        for (std::size_t c = 0; c < 3; ++c) image.rgba[i * 4 + c] = std::uint8_t(rgb[i * 3 + c]);
+    return image;
+}
+
+struct BoxDifference {
+    int largest = 0;          // of any channel, 0 .. 255
+    long pixelsAbove8 = 0;    // pixels with a channel more than 8/255 apart
+};
+
+BoxDifference difference(const Image& a, const Image& b, const editor::PixelBox& box) {
+    BoxDifference d;
+    for (int y = box.y; y < box.y + box.height; ++y)
+        for (int x = box.x; x < box.x + box.width; ++x) {
+            int most = 0;
+            for (int c = 0; c < 3; ++c) most = std::max(most, std::abs(int(a.pixel(x, y)[c]) - int(b.pixel(x, y)[c])));
+            d.largest = std::max(d.largest, most);
+            d.pixelsAbove8 += most > 8 ? 1 : 0;
+        }
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("xdotool: frames that present their view alone leave the panel on screen and show the view they drew") {
+    const Session s = runScenario("present", DONUT_X_CAPTURE);
+    INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
+    REQUIRE(s.exitCode == 0);
+    // The device tuning asks for it on a software rasteriser; llvmpipe's GLX
+    // offers GLX_MESA_copy_sub_buffer, zink's does not (every frame whole):
+    // either way the window must show what the frames drew.
+    const bool regions = s.count("frames present their view alone while the panel on screen is unchanged") == 1;
+    REQUIRE((regions || s.count("this window cannot present a region") == 1));
+    std::ifstream framesFile(s.dir / "frames.json");
+    REQUIRE(framesFile);
+    const auto frames = nlohmann::json::parse(framesFile).at("frames");
+    const long viewOnly = std::count_if(frames.begin(), frames.end(), [](const auto& f) { return f.value("view_only", false); });
+    INFO(viewOnly << " of " << frames.size() << " frames presented their view alone");
+    if (regions)
+        REQUIRE(viewOnly >= 1);
+    else
+        REQUIRE(viewOnly == 0);
+
+    // The screenshot is F12's frame: the panel copied into it (it is read
+    // from the frame), presented as the orbit's frames are (with regions, its
+    // view alone: nothing outside the view changed), and logged after it was
+    // presented.
+    // The window was read from the X server after that log line, and every
+    // frame since (the key's release) presented the same view, at most with
+    // new numbers on the HUD.
+    const Image shot = readPng((s.dir / "donut-screenshot-001.png").string());
+    const Image shown = readPpm(s.dir / "window.ppm");
+    REQUIRE((shown.width == shot.width && shown.height == shot.height));
+    const editor::WindowLayout layout = editor::layoutWindow(shot.width, shot.height, 1.0f, true);
+    // The panel: sent to the screen only by the first frames, drawn whole; the
+    // same pixels as the screenshot's, exactly.
+    CHECK(difference(shot, shown, layout.panel).largest == 0);
+    // The view: the orbit's last, as F12's frame drew it. Had the frames that
+    // present their view alone sent nothing, the window would still show the
+    // view before the drag, which moved the donut by about 120 px: tens of
+    // thousands of pixels apart. The HUD's numbers (a frame time) change a few
+    // thousand at most.
+    const BoxDifference view = difference(shot, shown, layout.view);
+    INFO("view: largest difference " << view.largest << ", " << view.pixelsAbove8 << " pixels above 8/255");
+    CHECK(view.pixelsAbove8 <= long(layout.view.width) * layout.view.height / 100);
+}
+#endif
 #endif

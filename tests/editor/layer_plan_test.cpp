@@ -110,3 +110,18 @@ TEST_CASE("layer plan: the cover blends each pixel of the windows outside the op
     for (const PixelBox& part : coverOnce(hudAndTooltip, panel)) area += part.width * part.height;
     CHECK(area == 290 * 150 + 200 * 40 - 120 * 40);  // the overlap: x 980 .. 1100, y 100 .. 140
 }
+
+TEST_CASE("layer plan: a change inside the view leaves the panel on screen, one reaching past it does not") {
+    const PixelBox view{340, 0, 940, 720};
+    const std::vector<LayerWindow> before{{1, panel}, {2, hud}};
+    // The HUD's numbers changed: all of it is inside the view.
+    CHECK_FALSE(changesOutside(planLayerRedraw(before, {{1, panel}, {3, hud}}), view));
+    // The panel changed.
+    CHECK(changesOutside(planLayerRedraw(before, {{4, panel}, {2, hud}}), view));
+    // The HUD grew one pixel into the panel's columns.
+    CHECK(changesOutside(planLayerRedraw(before, {{1, panel}, {3, PixelBox{339, 10, 300, 150}}}), view));
+    // A tooltip came: everything is rendered, anything may have changed.
+    CHECK(changesOutside(planLayerRedraw(before, {{1, panel}, {2, hud}, {5, PixelBox{400, 300, 80, 20}}}), view));
+    // Nothing changed.
+    CHECK_FALSE(changesOutside(planLayerRedraw(before, before), view));
+}

@@ -14,6 +14,8 @@
 #     select X1 Y1 X2 Y2 X3 Y3 BX0 BY0 BX1 BY1: shift-click three points (window pixels), a Ctrl
 #            box drag from (BX0, BY0) to (BX1, BY1), R held (rotate), O (proportional on), three
 #            Ctrl+Shift wheel steps (its radius), ctrl+z, ctrl+s
+#     present CAPTURE: a right-button orbit, F12 (-> DIR/donut-screenshot-001.png), then what the
+#            X server shows of the window (CAPTURE, the donut_x_capture tool -> DIR/window.ppm)
 set -euo pipefail
 
 binary=$1 dir=$2 scenario=$3
@@ -22,8 +24,9 @@ points=("$@")
 log="$dir/log.txt"
 limit_s=60   # per step: far above what a loaded 2-core machine needs
 
-"$binary" --net "$dir/start.json" --tess 33 --size 1024x768 --save "$dir/saved.json" \
-  --autosave "$dir/autosave.json" --frame-stats "$dir/frames.json" > "$log" 2>&1 &
+# In DIR: screenshots (F12) are written to the working directory.
+(cd "$dir" && exec "$binary" --net "$dir/start.json" --tess 33 --size 1024x768 --save "$dir/saved.json" \
+  --autosave "$dir/autosave.json" --frame-stats "$dir/frames.json") > "$log" 2>&1 &
 editor=$!
 # SIGTERM ends the editor cleanly (it finishes its frame and saves to --save):
 # let it, before xvfb-run takes the display away.
@@ -118,6 +121,18 @@ case $scenario in
     wait_for "undid rotate"
     xdotool key ctrl+s
     wait_for "saved $dir/saved.json"
+    ;;
+  present)
+    # The orbit's frames present their view alone (the panel on screen is
+    # unchanged). F12's frame is drawn whole, read back, presented, and then
+    # logged: once the log says so, the window shows that frame (or a later
+    # one of the same view).
+    xdotool mousemove --window "$window" --sync 600 400 mousedown 3
+    for step in $(seq 1 12); do xdotool mousemove --window "$window" --sync $((600 + 10 * step)) 400; done
+    xdotool mouseup 3
+    xdotool key F12
+    wait_for "wrote donut-screenshot-001.png"
+    "${points[0]}" "$window" "$dir/window.ppm"
     ;;
   *) echo "xdotool_keys: unknown scenario '$scenario'" >&2; exit 2 ;;
 esac
