@@ -17,20 +17,31 @@ class WindowPresent {
 public:
     explicit WindowPresent(bool viewOnlyPossible) : possible_(viewOnlyPossible) {}
 
-    // The screen's copy of the window may be stale: uncovered, resized, laid out anew.
-    void invalidate() { panelOnScreen_ = false; }
+    // The screen's copy of the window may be stale: uncovered, resized, laid
+    // out anew. Two whole frames follow: llvmpipe's GLX takes a window's new
+    // size at the first draw after a swap, so the first frame after a resize
+    // may still be drawn at the size before it (its panel cut and shifted).
+    void invalidate() { wholeFramesToCome_ = wholeFramesAfterInvalidate; }
     // Before a frame is drawn: whether the panel must be copied into it even
     // if it did not change (the UI layer copies it when it changed).
-    bool needsPanel(bool readBack) const { return !possible_ || !panelOnScreen_ || readBack; }
+    bool needsPanel(bool readBack) const { return !possible_ || wholeFramesToCome_ > 0 || readBack; }
     // After it was drawn: `changedOutsideView`, the UI layer changed pixels
     // outside the view (and so copied the panel). Whole, or the view alone.
-    bool presentsWhole(bool changedOutsideView) const { return !possible_ || !panelOnScreen_ || changedOutsideView; }
+    bool presentsWhole(bool changedOutsideView) const {
+        return !possible_ || wholeFramesToCome_ > 0 || changedOutsideView;
+    }
     // After it was presented.
-    void presented(bool whole) { panelOnScreen_ = panelOnScreen_ || whole; }
+    void presented(bool whole) {
+        if (whole && wholeFramesToCome_ > 0) --wholeFramesToCome_;
+    }
+
+    static constexpr int wholeFramesAfterInvalidate = 2;
 
 private:
     bool possible_ = false;
-    bool panelOnScreen_ = false;  // the screen shows the panel as the UI layer holds it
+    // Whole frames still to present before the screen shows the panel as
+    // the UI layer holds it; the window's first frames count as a resize.
+    int wholeFramesToCome_ = wholeFramesAfterInvalidate;
 };
 
 }  // namespace donut::editor

@@ -237,28 +237,34 @@ TEST_CASE("xdotool: frames that present their view alone leave the panel on scre
     else
         REQUIRE(viewOnly == 0);
 
-    // The screenshot is F12's frame: the panel copied into it (it is read
-    // from the frame), presented as the orbit's frames are (with regions, its
-    // view alone: nothing outside the view changed), and logged after it was
-    // presented.
-    // The window was read from the X server after that log line, and every
-    // frame since (the key's release) presented the same view, at most with
-    // new numbers on the HUD.
-    const Image shot = readPng((s.dir / "donut-screenshot-001.png").string());
-    const Image shown = readPpm(s.dir / "window.ppm");
-    REQUIRE((shown.width == shot.width && shown.height == shot.height));
-    const editor::WindowLayout layout = editor::layoutWindow(shot.width, shot.height, 1.0f, true);
-    // The panel: sent to the screen only by the first frames, drawn whole; the
-    // same pixels as the screenshot's, exactly.
-    CHECK(difference(shot, shown, layout.panel).largest == 0);
-    // The view: the orbit's last, as F12's frame drew it. Had the frames that
-    // present their view alone sent nothing, the window would still show the
-    // view before the drag, which moved the donut by about 120 px: tens of
-    // thousands of pixels apart. The HUD's numbers (a frame time) change a few
-    // thousand at most.
-    const BoxDifference view = difference(shot, shown, layout.view);
-    INFO("view: largest difference " << view.largest << ", " << view.pixelsAbove8 << " pixels above 8/255");
-    CHECK(view.pixelsAbove8 <= long(layout.view.width) * layout.view.height / 100);
+    // A screenshot is F12's frame: the panel copied into it (it is read from
+    // the frame), presented as the orbit's frames are (with regions, its view
+    // alone when nothing outside the view changed), and logged after it was
+    // presented. The window was read from the X server after that log line,
+    // and every frame since (the key's release) presented the same view, at
+    // most with new numbers on the HUD. So the screen must show that frame:
+    // after the orbit, and after the resize (read after the second F12 there).
+    for (const auto& [shotFile, shownFile] : {std::pair{"donut-screenshot-001.png", "window.ppm"},
+                                              std::pair{"donut-screenshot-003.png", "resized.ppm"}}) {
+        INFO(shotFile << " against " << shownFile);
+        const Image shot = readPng((s.dir / shotFile).string());
+        const Image shown = readPpm(s.dir / shownFile);
+        REQUIRE((shown.width == shot.width && shown.height == shot.height));
+        const editor::WindowLayout layout = editor::layoutWindow(shot.width, shot.height, 1.0f, true);
+        // The panel: sent to the screen only by frames drawn whole; the same
+        // pixels as the screenshot's, exactly. (Right after a resize, a frame
+        // drawn at the old size would have shifted it.)
+        CHECK(difference(shot, shown, layout.panel).largest == 0);
+        // The view: the orbit's last, as F12's frame drew it. Had the frames
+        // that present their view alone sent nothing, the window would still
+        // show the view before the drag, which moved the donut by about 120 px:
+        // tens of thousands of pixels apart. The HUD's numbers (a frame time)
+        // change a few thousand at most.
+        const BoxDifference view = difference(shot, shown, layout.view);
+        INFO("view: largest difference " << view.largest << ", " << view.pixelsAbove8 << " pixels above 8/255");
+        CHECK(view.pixelsAbove8 <= long(layout.view.width) * layout.view.height / 100);
+    }
+    CHECK(readPng((s.dir / "donut-screenshot-003.png").string()).width == 1200);
 }
 #endif
 #endif

@@ -22,30 +22,43 @@ Frame frame(WindowPresent& present, bool layerChangedOutsideView = false, bool r
 
 }  // namespace
 
-TEST_CASE("window present: the first frame is whole, then frames present the view alone") {
+TEST_CASE("window present: the first two frames are whole, then frames present the view alone") {
     WindowPresent present(true);
     CHECK(frame(present).whole);
-    const Frame second = frame(present);
-    CHECK_FALSE(second.whole);
-    CHECK_FALSE(second.panelCopied);
+    CHECK(frame(present).whole);
+    const Frame third = frame(present);
+    CHECK_FALSE(third.whole);
+    CHECK_FALSE(third.panelCopied);
     CHECK_FALSE(frame(present).whole);
 }
 
-TEST_CASE("window present: a change outside the view, a resize or an uncovered window make one frame whole") {
+TEST_CASE("window present: a change outside the view makes one frame whole, a resize or an uncovered window two") {
     WindowPresent present(true);
+    frame(present);
     frame(present);
     const Frame changed = frame(present, true);  // the panel changed
     CHECK(changed.whole);
     CHECK(changed.panelCopied);
     CHECK_FALSE(frame(present).whole);
-    present.invalidate();  // resized, uncovered, or the panel shown or hidden
+    // Resized, uncovered, or the panel shown or hidden. The first frame after a
+    // resize may be drawn at the old size (llvmpipe's GLX): a second one is whole too.
+    present.invalidate();
     CHECK(present.needsPanel(false));
+    CHECK(frame(present).whole);
+    CHECK(frame(present).whole);
+    CHECK_FALSE(frame(present).whole);
+    // Invalidated again after one of them: two from then.
+    present.invalidate();
+    CHECK(frame(present).whole);
+    present.invalidate();
+    CHECK(frame(present).whole);
     CHECK(frame(present).whole);
     CHECK_FALSE(frame(present).whole);
 }
 
 TEST_CASE("window present: a frame read back has the panel in it, and presents as any other") {
     WindowPresent present(true);
+    frame(present);
     frame(present);
     const Frame shot = frame(present, false, true);
     CHECK(shot.panelCopied);

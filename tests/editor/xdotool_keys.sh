@@ -15,7 +15,9 @@
 #            box drag from (BX0, BY0) to (BX1, BY1), R held (rotate), O (proportional on), three
 #            Ctrl+Shift wheel steps (its radius), ctrl+z, ctrl+s
 #     present CAPTURE: a right-button orbit, F12 (-> DIR/donut-screenshot-001.png), then what the
-#            X server shows of the window (CAPTURE, the donut_x_capture tool -> DIR/window.ppm)
+#            X server shows of the window (CAPTURE, the donut_x_capture tool -> DIR/window.ppm);
+#            the window resized to 1200 x 900, F12 twice (-> 002, 003), the window again
+#            (-> DIR/resized.ppm)
 set -euo pipefail
 
 binary=$1 dir=$2 scenario=$3
@@ -133,6 +135,14 @@ case $scenario in
     xdotool key F12
     wait_for "wrote donut-screenshot-001.png"
     "${points[0]}" "$window" "$dir/window.ppm"
+    # Resized: the second F12's frame is at least the second after it (the
+    # first may be drawn at the old size).
+    xdotool windowsize --sync "$window" 1200 900
+    xdotool key F12
+    wait_for "wrote donut-screenshot-002.png"
+    xdotool key F12
+    wait_for "wrote donut-screenshot-003.png"
+    "${points[0]}" "$window" "$dir/resized.ppm"
     ;;
   *) echo "xdotool_keys: unknown scenario '$scenario'" >&2; exit 2 ;;
 esac
