@@ -20,8 +20,8 @@ public:
     GLFWwindow* window() const { return window_; }
     void swapBuffers();
     // Whether presentRegion works here: an X11 window with a GLX context
-    // whose driver offers GLX_MESA_copy_sub_buffer (Mesa's: llvmpipe, zink,
-    // its X11 hardware drivers). Elsewhere only swapBuffers.
+    // whose driver offers GLX_MESA_copy_sub_buffer (Mesa's llvmpipe does,
+    // its zink does not). Elsewhere only swapBuffers.
     bool canPresentRegion() const { return copySubBuffer_ != nullptr; }
     // Sends `rect` of the back buffer to the window; the window keeps the
     // rest of what it shows, and the back buffer stays as it is (no swap).
