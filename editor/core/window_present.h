@@ -8,9 +8,9 @@
 // shows as it is now copies nothing into the panel's part and presents its
 // view alone. Whatever may have changed the window outside its view makes
 // the next frames whole: one after the UI layer changed there, two after a
-// resize, an uncovered window or a new layout. A frame read back (a screenshot) has the panel
-// copied into it, since it is read from the frame, not from the screen, but
-// is still presented as any other. No GL, no GLFW.
+// resize, an uncovered window or a new layout. A frame read back (a
+// screenshot) has the panel copied into it, since it is read from the frame,
+// not from the screen, but is still presented as any other. No GL, no GLFW.
 namespace donut::editor {
 
 class WindowPresent {
