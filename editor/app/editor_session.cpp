@@ -432,7 +432,7 @@ private:
         // whether the UI changed the window outside the view.
         const auto drawWithPanel = [&](bool pictureMoving, bool copyPanel) {
             const PixelBox& view = layout.view;
-            const int viewBottom = height - view.y - view.height;  // GL's rows go up
+            const int viewBottom = glWindowRect(view, height).y0;  // GL's rows go up
             if (samples > 1) {
                 if (!multisampled || multisampled->width() != view.width || multisampled->height() != view.height)
                     multisampled.emplace(OffscreenTargetDesc{"editor frame", view.width, view.height, samples});
