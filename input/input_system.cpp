@@ -315,8 +315,12 @@ void InputSystem::update(const InputSnapshot& s, double time) {
             for (const auto& [control, chordSize] : claims)
                 if (chordSize > b.chord.size()) hidden.insert(control);
             e = evaluateTimed(r, s, hidden, dt);
-            for (const auto& p : b.inputs())
-                claimed = claimed || (hidden.count(p.controlId()) && !consumed.count(p.controlId()));
+            // Claimed whether or not a higher context also consumed it: a
+            // chord there (Ctrl+A in "edit") takes A from "global" as well.
+            for (const auto& p : b.inputs()) {
+                const auto claim = claims.find(p.controlId());
+                claimed = claimed || (claim != claims.end() && claim->second > b.chord.size());
+            }
         }
         const float defaultThreshold = type == ActionType::button ? 0.5f : 0.0f;
         const float press = b.threshold.value_or(defaultThreshold);
@@ -325,8 +329,10 @@ void InputSystem::update(const InputSnapshot& s, double time) {
         r.actuated = actuated;
         // An input a held chord took (Ctrl+Z) or a canceled one stays ignored
         // until it is released, so letting go of Ctrl first does not fire Z.
+        // Released means up on the device: a higher context's consuming it
+        // (the chord's own, Ctrl+A) does not let go of it.
         if (claimed || r.latched) {
-            const bool stillHeld = (b.chord.empty() || chordHeld(b, s)) && evaluateTimed(r, s, consumed, dt).strength > 0.0f;
+            const bool stillHeld = (b.chord.empty() || chordHeld(b, s)) && evaluateTimed(r, s, {}, dt).strength > 0.0f;
             r.latched = stillHeld;
             actuated = false;
             r.actuated = false;

@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace donut;
 using namespace donut::input;
 using namespace donut::input::actions;
@@ -77,6 +79,46 @@ TEST_CASE("defaults: Ctrl+Z undoes Ctrl+Shift+Z redoes Z alone locks to Z", "[in
     e.snap.keyboard.press(key("z"));
     e.step();
     CHECK(e.fired() == std::vector<std::string>{kAxisLockZ});
+}
+
+// A person's quick Ctrl+A often lets go of Ctrl before A (xdotool's `key
+// ctrl+a` does, found in the window): the chord's action fires once, and
+// the key left held fires nothing of its own until it is pressed again.
+TEST_CASE("defaults: a chord let go before its key fires the chord's action only (Ctrl+A Alt+A Ctrl+Keypad+ Shift+Space)",
+          "[input][defaults]") {
+    struct Case {
+        const char* modifier;
+        const char* key;
+        const char* chordAction;
+        const char* plainAction;
+    };
+    for (const Case& c : {Case{"left_control", "a", kSelectAll, kToggleAdaptive},
+                          Case{"left_alt", "a", kSelectNone, kToggleAdaptive},
+                          Case{"left_control", "kp_add", kSelectMore, kTessUp},
+                          Case{"left_shift", "space", kSelectToggle, kPick}}) {
+        INFO(c.modifier << "+" << c.key);
+        Editor e;
+        e.step();
+        e.snap.keyboard.press(key(c.modifier));
+        e.step();
+        e.snap.keyboard.press(key(c.key));
+        e.step();
+        auto fired = e.fired();
+        CHECK(std::count(fired.begin(), fired.end(), std::string(c.chordAction)) == 1);
+        CHECK(std::count(fired.begin(), fired.end(), std::string(c.plainAction)) == 0);
+        e.snap.keyboard.press(key(c.modifier), false);
+        for (int held = 0; held < 3; ++held) {
+            e.step();
+            fired = e.fired();
+            CHECK(std::count(fired.begin(), fired.end(), std::string(c.plainAction)) == 0);
+        }
+        e.snap.keyboard.press(key(c.key), false);
+        e.step();
+        e.snap.keyboard.press(key(c.key));
+        e.step();
+        fired = e.fired();
+        CHECK(std::count(fired.begin(), fired.end(), std::string(c.plainAction)) == 1);
+    }
 }
 
 TEST_CASE("defaults: Tab selects next Shift+Tab previous with repeat", "[input][defaults]") {

@@ -135,6 +135,35 @@ TEST_CASE("system: a held chord takes its key - releasing the chord first does n
     CHECK_FALSE(d.system.triggered("undo"));
 }
 
+// The same with the chord in the higher context, which also consumes the key
+// (as Ctrl+A, select all in "edit", and A, adaptive mode in "global"): a
+// quick tap often lets go of Ctrl first, as xdotool's `key ctrl+a` does.
+TEST_CASE("system: a chord in a higher context takes its key - releasing the chord first does not fire the lower plain key",
+          "[input][system]") {
+    Driver d(R"({"contexts": [
+        {"name": "high", "priority": 10, "bindings": {
+            "undo": [{"path": "/keyboard/key/z", "chord": ["/keyboard/key/control"], "trigger": "pressed"}]}},
+        {"name": "low", "priority": 0, "bindings": {"lock_z": [{"path": "/keyboard/key/z", "trigger": "pressed"}]}}]})");
+    d.step(0.0);
+    d.snap.keyboard.press(key("left_control"));
+    d.step(0.1);
+    d.snap.keyboard.press(key("z"));
+    d.step(0.2);
+    CHECK(d.system.triggered("undo"));
+    CHECK_FALSE(d.system.triggered("lock_z"));
+    d.snap.keyboard.press(key("left_control"), false);
+    d.step(0.3);
+    CHECK_FALSE(d.system.triggered("lock_z"));
+    d.step(0.4);
+    CHECK_FALSE(d.system.state("lock_z").down);
+    d.snap.keyboard.press(key("z"), false);
+    d.step(0.5);
+    d.snap.keyboard.press(key("z"));
+    d.step(0.6);
+    CHECK(d.system.triggered("lock_z"));
+    CHECK_FALSE(d.system.triggered("undo"));
+}
+
 TEST_CASE("system: a higher-priority context consumes its input - disabled the lower one sees it", "[input][system]") {
     Driver d(R"({"contexts": [
         {"name": "low", "priority": 0, "bindings": {"fire": [{"path": "/keyboard/key/f"}]}},
