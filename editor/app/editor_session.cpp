@@ -173,7 +173,7 @@ public:
     void presented(const Editor& editor, int drawnLevel, bool afterIdle, bool viewOnly = false) {
         const auto now = std::chrono::steady_clock::now();
         stats_.add({std::chrono::duration<double, std::milli>(now - previous_).count(), editor.level(), drawnLevel,
-                    afterIdle, editor.netRevision(), viewOnly});
+                    afterIdle, editor.netRevision(), viewOnly, editor.display().adaptive});
         previous_ = now;
     }
     void start() { previous_ = std::chrono::steady_clock::now(); }

@@ -39,9 +39,10 @@ std::string FrameStats::json() const {
     std::string out = "{\"frames\": [";
     for (std::size_t i = 0; i < frames_.size(); ++i) {
         const FrameRecord& f = frames_[i];
-        out += fmt::format("{}\n  {{\"ms\": {:.3f}, \"level\": {}, \"drawn_level\": {}, \"net_revision\": {}{}{}}}",
+        out += fmt::format("{}\n  {{\"ms\": {:.3f}, \"level\": {}, \"drawn_level\": {}, \"net_revision\": {}{}{}{}}}",
                            i ? "," : "", f.milliseconds, f.level, f.drawnLevel, f.netRevision,
-                           f.afterIdle ? ", \"after_idle\": true" : "", f.viewOnly ? ", \"view_only\": true" : "");
+                           f.afterIdle ? ", \"after_idle\": true" : "", f.viewOnly ? ", \"view_only\": true" : "",
+                           f.adaptive ? ", \"adaptive\": true" : "");
     }
     out += frames_.empty() ? "]}\n" : "\n]}\n";
     return out;

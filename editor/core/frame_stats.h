@@ -21,6 +21,7 @@ struct FrameRecord {
     // Only the view was presented: the panel on screen was left as it was
     // (editor/core/window_present.h).
     bool viewOnly = false;
+    bool adaptive = false;  // drawn in adaptive mode (the levels above are then the grid's, not drawn)
 };
 
 class FrameStats {
@@ -36,8 +37,9 @@ public:
     double framesPerSecond() const;  // 1000 / median, 0 when unknown
 
     // {"frames": [{"ms": 16.2, "level": 33, "drawn_level": 33, "net_revision": 4}, ...]}, with
-    // "after_idle": true on frames that followed an idle wait and
-    // "view_only": true on those that presented only the view.
+    // "after_idle": true on frames that followed an idle wait,
+    // "view_only": true on those that presented only the view and
+    // "adaptive": true on those drawn in adaptive mode.
     std::string json() const;
     // Atomically; throws donut::Error naming the path and the reason.
     void write(const std::string& path) const;

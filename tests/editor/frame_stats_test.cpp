@@ -29,8 +29,9 @@ TEST_CASE("frame stats: the file lists every presented frame with its levels", "
     stats.add({16.25, 33, 33, false, 7});
     stats.add({1200.0, 257, 65, true});
     stats.add({std::numeric_limits<double>::quiet_NaN(), 9, 9, false, 0, true});  // never written as NaN; view only
+    stats.add({12.5, 33, 33, false, 7, false, true});                             // adaptive
     const auto parsed = nlohmann::json::parse(stats.json());
-    REQUIRE(parsed.at("frames").size() == 3);
+    REQUIRE(parsed.at("frames").size() == 4);
     const auto& first = parsed["frames"][0];
     CHECK(first.at("ms").get<double>() == Approx(16.25));
     CHECK(first.at("level").get<int>() == 33);
@@ -38,9 +39,13 @@ TEST_CASE("frame stats: the file lists every presented frame with its levels", "
     CHECK(first.at("net_revision").get<std::uint64_t>() == 7);
     CHECK_FALSE(first.contains("after_idle"));
     CHECK_FALSE(first.contains("view_only"));
+    CHECK_FALSE(first.contains("adaptive"));
     CHECK(parsed["frames"][1].at("drawn_level").get<int>() == 65);
     CHECK(parsed["frames"][1].at("after_idle").get<bool>());
     CHECK(parsed["frames"][2].at("ms").get<double>() == 0.0);
     CHECK(parsed["frames"][2].at("view_only").get<bool>());
+    CHECK_FALSE(parsed["frames"][2].contains("adaptive"));
+    CHECK(parsed["frames"][3].at("adaptive").get<bool>());
+    CHECK_FALSE(parsed["frames"][3].contains("view_only"));
     CHECK(nlohmann::json::parse(FrameStats{}.json()).at("frames").empty());
 }
