@@ -218,6 +218,30 @@ BoxDifference difference(const Image& a, const Image& b, const editor::PixelBox&
 
 }  // namespace
 
+TEST_CASE("xdotool: fast chords whose modifier is let go first fire the chord alone (ctrl+a alt+a ctrl+KP_Add shift+space)") {
+    const Session s = runScenario("chords");
+    INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
+    REQUIRE(s.exitCode == 0);
+    CHECK(s.count("select all: 16 selected") == 2);
+    CHECK(s.count("select none: 0 selected") == 1);
+    CHECK(s.count("select more: 16 selected") == 1);
+    CHECK(s.count("tessellation level N =") == 0);  // the keypad's + alone raises N
+    // Shift+Space toggled nothing (no point under the pointer); Space alone
+    // would have picked nothing and emptied the set, which the invert shows.
+    CHECK(s.count("select invert: 0 selected") == 1);
+    // A alone toggles adaptive mode: only the last, plain A did.
+    std::ifstream framesFile(s.dir / "frames.json");
+    REQUIRE(framesFile);
+    const auto frames = nlohmann::json::parse(framesFile).at("frames");
+    REQUIRE(frames.size() >= 2);
+    int switches = 0;
+    for (std::size_t i = 1; i < frames.size(); ++i)
+        switches += frames[i].value("adaptive", false) != frames[i - 1].value("adaptive", false) ? 1 : 0;
+    CHECK_FALSE(frames.front().value("adaptive", false));
+    CHECK(frames.back().value("adaptive", false));
+    CHECK(switches == 1);
+}
+
 TEST_CASE("xdotool: frames that present their view alone leave the panel on screen and show the view they drew") {
     const Session s = runScenario("present", DONUT_X_CAPTURE);
     INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());

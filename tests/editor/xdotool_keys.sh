@@ -14,6 +14,8 @@
 #     select X1 Y1 X2 Y2 X3 Y3 BX0 BY0 BX1 BY1: shift-click three points (window pixels), a Ctrl
 #            box drag from (BX0, BY0) to (BX1, BY1), R held (rotate), O (proportional on), three
 #            Ctrl+Shift wheel steps (its radius), ctrl+z, ctrl+s
+#     chords: ctrl+a, alt+a, ctrl+a, ctrl+KP_Add, shift+space, ctrl+i (each as xdotool taps it:
+#            the modifier let go before the key), then a (adaptive mode on) and F12
 #     present CAPTURE: a right-button orbit, F12 (-> DIR/donut-screenshot-001.png), then what the
 #            X server shows of the window (CAPTURE, the donut_x_capture tool -> DIR/window.ppm);
 #            the window resized to 1200 x 900, F12 twice (-> 002, 003), the window again
@@ -123,6 +125,25 @@ case $scenario in
     wait_for "undid rotate"
     xdotool key ctrl+s
     wait_for "saved $dir/saved.json"
+    ;;
+  chords)
+    # xdotool's key lets go of a chord's modifier before its key, as a quick
+    # hand often does: each chord fires its action alone, never its key's.
+    xdotool key ctrl+a
+    wait_for "select all: 16 selected"
+    xdotool key alt+a
+    wait_for "select none: 0 selected"
+    xdotool key ctrl+a
+    wait_for "select all: 16 selected" 2
+    xdotool key ctrl+KP_Add
+    wait_for "select more"
+    xdotool key shift+space  # nothing under the pointer: the set stays (a Space alone would empty it)
+    wait_for "16 selected" 4
+    xdotool key ctrl+i
+    wait_for "select invert"
+    xdotool key a
+    xdotool key F12
+    wait_for "wrote donut-screenshot-001.png"
     ;;
   present)
     # The orbit's frames present their view alone (the panel on screen is
