@@ -121,6 +121,30 @@ TEST_CASE("defaults: a chord let go before its key fires the chord's action only
     }
 }
 
+// The mouse too: a Ctrl box drag let go Ctrl first must not turn into a
+// grab of the point under the pointer for the rest of the drag.
+TEST_CASE("defaults: a Ctrl box drag let go Ctrl first does not grab until the button is pressed again",
+          "[input][defaults]") {
+    Editor e;
+    e.step();
+    e.snap.keyboard.press(key("left_control"));
+    e.step();
+    e.snap.mouse.buttons[0] = true;  // left
+    e.step();
+    CHECK(e.system.state(kSelectBox).down);
+    CHECK_FALSE(e.system.state(kGrab).down);
+    e.snap.keyboard.press(key("left_control"), false);
+    for (int held = 0; held < 3; ++held) {
+        e.step();
+        CHECK_FALSE(e.system.state(kGrab).down);
+    }
+    e.snap.mouse.buttons[0] = false;
+    e.step();
+    e.snap.mouse.buttons[0] = true;
+    e.step();
+    CHECK(e.system.state(kGrab).down);
+}
+
 TEST_CASE("defaults: Tab selects next Shift+Tab previous with repeat", "[input][defaults]") {
     Editor e;
     e.step();
