@@ -137,17 +137,26 @@ const ActionState& InputSystem::state(std::string_view action) const {
     return actions_[std::size_t(actionIndex(action))].state;
 }
 
-bool InputSystem::chordHeld(const Binding& b, const InputSnapshot& s) const {
-    for (const auto& p : b.chord) {
-        float best = 0.0f;
-        if (p.device() == DeviceKind::gamepad) {
-            for (const auto& pad : s.gamepads) best = std::max(best, std::abs(readControl(p, s, &pad).x));
-        } else {
-            best = std::abs(readControl(p, s, nullptr).x);
-        }
-        if (best < 0.5f) return false;
+bool InputSystem::held(const InputPath& p, const InputSnapshot& s) const {
+    float best = 0.0f;
+    if (p.device() == DeviceKind::gamepad) {
+        for (const auto& pad : s.gamepads) best = std::max(best, std::abs(readControl(p, s, &pad).x));
+    } else {
+        best = std::abs(readControl(p, s, nullptr).x);
     }
-    return true;
+    return best >= 0.5f;
+}
+
+bool InputSystem::chordHeld(const Binding& b, const InputSnapshot& s) const {
+    return std::all_of(b.chord.begin(), b.chord.end(), [&](const InputPath& p) { return held(p, s); });
+}
+
+// As shortcuts everywhere: Ctrl pressed while R is held (a rotate, as a
+// Blender hand presses Ctrl to snap) is not Ctrl+R (reset). Buttons only: a
+// mouse delta under a held right button is a drag however it started.
+bool InputSystem::chordCameLate(const Binding& b, const InputSnapshot& s) const {
+    return !b.chord.empty() && b.path && b.path->kind() == ValueKind::button && held(*b.path, previous_) &&
+           !chordHeld(b, previous_) && chordHeld(b, s);
 }
 
 InputSystem::Evaluated InputSystem::evaluate(const Binding& b, const InputSnapshot& s, const std::set<long>& hidden,
@@ -275,12 +284,16 @@ void InputSystem::update(const InputSnapshot& s, double time) {
     for (const auto& pad : previous_.gamepads)
         if (!s.gamepad(pad.id)) disconnected.insert(pad.id);
 
-    // Inputs claimed by held chords: bindings with fewer chord keys do not see them.
+    // Inputs claimed by held chords: bindings with fewer chord keys do not see
+    // them. A chord that came after its button (or is latched) claims nothing:
+    // the button stays with what it was doing.
     std::map<long, std::size_t> claims;
-    for (const auto& r : runtimes_) {
+    for (auto& r : runtimes_) {
         const Binding& b = bindingOf(r);
         if (b.chord.empty() || !contextEnabled(bindings_.contexts[std::size_t(r.context)].name)) continue;
         if (!chordHeld(b, s)) continue;
+        if (chordCameLate(b, s)) r.latched = true;
+        if (r.latched) continue;
         for (const auto& p : b.inputs()) claims[p.controlId()] = std::max(claims[p.controlId()], b.chord.size());
     }
 

@@ -4,7 +4,9 @@
 //
 // Per update, contexts are visited from the highest priority down. A binding
 // whose chord is held hides bindings of the same input with fewer chord keys
-// in every context (Ctrl+Z undoes instead of locking to Z). An input a
+// in every context (Ctrl+Z undoes instead of locking to Z); a chord fires
+// only when its button goes down with the chord held (R held, then Ctrl, is
+// still R, not Ctrl+R). An input a
 // context actuates is consumed: lower contexts read it as released. Several
 // bindings of one action combine: button any, axis largest magnitude,
 // vector2 longest, pose the device used last.
@@ -113,7 +115,10 @@ private:
         return bindings_.contexts[std::size_t(r.context)].bindings[std::size_t(r.binding)];
     }
     int actionIndex(std::string_view name) const;
+    bool held(const InputPath& p, const InputSnapshot& s) const;  // at least half way, on any gamepad
     bool chordHeld(const Binding& b, const InputSnapshot& s) const;
+    // The chord completed while the binding's button was already down.
+    bool chordCameLate(const Binding& b, const InputSnapshot& s) const;
     Evaluated evaluate(const Binding& b, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
     Evaluated evaluateTimed(const BindingRuntime& r, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
     void noteLastUsed(const InputSnapshot& s);

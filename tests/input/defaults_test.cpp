@@ -145,6 +145,40 @@ TEST_CASE("defaults: a Ctrl box drag let go Ctrl first does not grab until the b
     CHECK(e.system.state(kGrab).down);
 }
 
+// A Blender hand presses Ctrl during a transform (to snap there): R or S
+// held, then Ctrl, must not reset the net or save it, and the transform goes
+// on; the same for a grab with the mouse (Ctrl then is not a box).
+TEST_CASE("defaults: Ctrl pressed during a held R, S, A or grab fires no Ctrl shortcut", "[input][defaults]") {
+    struct Case {
+        const char* key;  // nullptr: the left mouse button
+        const char* held;
+        const char* chordAction;
+    };
+    for (const Case& c : {Case{"r", kRotate, kReset}, Case{"s", kScale, kSave}, Case{"a", kToggleAdaptive, kSelectAll},
+                          Case{nullptr, kGrab, kSelectBox}}) {
+        INFO((c.key ? c.key : "left button"));
+        Editor e;
+        e.step();
+        if (c.key) e.snap.keyboard.press(key(c.key));
+        else e.snap.mouse.buttons[0] = true;
+        e.step();
+        const bool continuous = std::string(c.held) != kToggleAdaptive;  // a toggle fires once, the others act while held
+        const auto acting = [&](const char* action) {
+            const Phase phase = e.system.state(action).phase;
+            return phase == Phase::started || phase == Phase::ongoing;
+        };
+        if (continuous) CHECK(acting(c.held));
+        e.snap.keyboard.press(key("left_control"));
+        for (int held = 0; held < 3; ++held) {
+            e.step();
+            const auto fired = e.fired();
+            CHECK(std::count(fired.begin(), fired.end(), std::string(c.chordAction)) == 0);
+            CHECK_FALSE(acting(c.chordAction));
+            if (continuous) CHECK(acting(c.held));
+        }
+    }
+}
+
 TEST_CASE("defaults: Tab selects next Shift+Tab previous with repeat", "[input][defaults]") {
     Editor e;
     e.step();

@@ -164,6 +164,33 @@ TEST_CASE("system: a chord in a higher context takes its key - releasing the cho
     CHECK_FALSE(d.system.triggered("undo"));
 }
 
+// Shortcuts fire when their key goes down with the chord held: Z held, then
+// Ctrl, is not Ctrl+Z, and Z keeps its own binding.
+TEST_CASE("system: a chord completed after its button does not fire - the button stays its plain binding's", "[input][system]") {
+    Driver d(R"({"contexts": [
+        {"name": "edit", "priority": 10, "bindings": {"lock_z": [{"path": "/keyboard/key/z", "trigger": "pressed"}]}},
+        {"name": "global", "priority": 0, "bindings": {
+            "undo": [{"path": "/keyboard/key/z", "chord": ["/keyboard/key/control"], "trigger": "pressed"}]}}]})");
+    d.step(0.0);
+    d.snap.keyboard.press(key("z"));
+    d.step(0.1);
+    CHECK(d.system.triggered("lock_z"));
+    d.snap.keyboard.press(key("left_control"));
+    d.step(0.2);
+    CHECK_FALSE(d.system.triggered("undo"));
+    CHECK(d.system.state("lock_z").down);
+    d.step(0.3);
+    CHECK_FALSE(d.system.triggered("undo"));
+    CHECK(d.system.state("lock_z").down);
+    // Z let go and pressed again under the held Ctrl: that is Ctrl+Z.
+    d.snap.keyboard.press(key("z"), false);
+    d.step(0.4);
+    d.snap.keyboard.press(key("z"));
+    d.step(0.5);
+    CHECK(d.system.triggered("undo"));
+    CHECK_FALSE(d.system.triggered("lock_z"));
+}
+
 TEST_CASE("system: a higher-priority context consumes its input - disabled the lower one sees it", "[input][system]") {
     Driver d(R"({"contexts": [
         {"name": "low", "priority": 0, "bindings": {"fire": [{"path": "/keyboard/key/f"}]}},
