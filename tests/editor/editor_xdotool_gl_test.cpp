@@ -218,7 +218,7 @@ BoxDifference difference(const Image& a, const Image& b, const editor::PixelBox&
 
 }  // namespace
 
-TEST_CASE("xdotool: fast chords whose modifier is let go first fire the chord alone (ctrl+a alt+a ctrl+KP_Add shift+space)") {
+TEST_CASE("xdotool: fast chords whose modifier is let go first fire the chord alone - Ctrl during a held R or S is no chord") {
     const Session s = runScenario("chords");
     INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
     REQUIRE(s.exitCode == 0);
@@ -229,6 +229,12 @@ TEST_CASE("xdotool: fast chords whose modifier is let go first fire the chord al
     // Shift+Space toggled nothing (no point under the pointer); Space alone
     // would have picked nothing and emptied the set, which the invert shows.
     CHECK(s.count("select invert: 0 selected") == 1);
+    // Ctrl during a held R and a held S: both transforms ran to their end,
+    // and neither Ctrl+R (reset) nor Ctrl+S (save) fired.
+    CHECK(s.count("rotated 16 points") == 1);
+    CHECK(s.count("scaled 16 points") == 1);
+    CHECK(s.count("reset to the default donut") == 0);
+    CHECK(s.count("saved ") == 1);  // the save at exit (SIGTERM) alone
     // A alone toggles adaptive mode: only the last, plain A did.
     std::ifstream framesFile(s.dir / "frames.json");
     REQUIRE(framesFile);

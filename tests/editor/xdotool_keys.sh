@@ -14,8 +14,9 @@
 #     select X1 Y1 X2 Y2 X3 Y3 BX0 BY0 BX1 BY1: shift-click three points (window pixels), a Ctrl
 #            box drag from (BX0, BY0) to (BX1, BY1), R held (rotate), O (proportional on), three
 #            Ctrl+Shift wheel steps (its radius), ctrl+z, ctrl+s
-#     chords: ctrl+a, alt+a, ctrl+a, ctrl+KP_Add, shift+space, ctrl+i (each as xdotool taps it:
-#            the modifier let go before the key), then a (adaptive mode on) and F12
+#     chords: ctrl+a, alt+a, ctrl+a, ctrl+KP_Add, shift+space (each as xdotool taps it: the
+#            modifier let go before the key), R then S held with Ctrl pressed during each,
+#            ctrl+i, then a (adaptive mode on) and F12
 #     present CAPTURE: a right-button orbit, F12 (-> DIR/donut-screenshot-001.png), then what the
 #            X server shows of the window (CAPTURE, the donut_x_capture tool -> DIR/window.ppm);
 #            the window resized to 1200 x 900, F12 twice (-> 002, 003), the window again
@@ -139,6 +140,16 @@ case $scenario in
     wait_for "select more"
     xdotool key shift+space  # nothing under the pointer: the set stays (a Space alone would empty it)
     wait_for "16 selected" 4
+    # Ctrl pressed during a held R, then a held S (as a Blender hand snaps):
+    # the transforms go on, no Ctrl+R (reset) or Ctrl+S (save).
+    for transform in r s; do
+      xdotool keydown "$transform"
+      wait_for "16 points (release the keys to finish)" "$([ $transform = r ] && echo 1 || echo 2)"
+      xdotool keydown ctrl
+      sleep 0.2  # the hold duration (an input)
+      xdotool keyup ctrl keyup "$transform"
+    done
+    wait_for "scaled 16 points"
     xdotool key ctrl+i
     wait_for "select invert"
     xdotool key a
