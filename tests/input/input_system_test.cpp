@@ -106,62 +106,41 @@ TEST_CASE("system: a stick cannot feed a button without a threshold - with one i
     CHECK(d.at(0.1, "jump").down);
 }
 
-TEST_CASE("system: a held chord takes its key - releasing the chord first does not fire the plain key", "[input][system]") {
-    Driver d(R"({"contexts": [
-        {"name": "edit", "priority": 10, "bindings": {"lock_z": [{"path": "/keyboard/key/z", "trigger": "pressed"}]}},
-        {"name": "global", "priority": 0, "bindings": {
-            "undo": [{"path": "/keyboard/key/z", "chord": ["/keyboard/key/control"], "trigger": "pressed"}]}}]})");
-    d.step(0.0);
-    d.snap.keyboard.press(key("right_control"));
-    d.step(0.1);
-    d.snap.keyboard.press(key("z"));
-    d.step(0.2);
-    CHECK(d.system.triggered("undo"));
-    CHECK_FALSE(d.system.state("lock_z").down);
-    CHECK(d.system.state("lock_z").phase == Phase::idle);
-    // Chord released first, Z still held: undo ends, Z alone does not fire.
-    d.snap.keyboard.press(key("right_control"), false);
-    d.step(0.3);
-    CHECK(d.system.phase("undo") == Phase::completed);
-    CHECK_FALSE(d.system.triggered("lock_z"));
-    d.step(0.4);
-    CHECK_FALSE(d.system.state("lock_z").down);
-    // Released and pressed again: Z is Z.
-    d.snap.keyboard.press(key("z"), false);
-    d.step(0.5);
-    d.snap.keyboard.press(key("z"));
-    d.step(0.6);
-    CHECK(d.system.triggered("lock_z"));
-    CHECK_FALSE(d.system.triggered("undo"));
-}
-
-// The same with the chord in the higher context, which also consumes the key
-// (as Ctrl+A, select all in "edit", and A, adaptive mode in "global"): a
-// quick tap often lets go of Ctrl first, as xdotool's `key ctrl+a` does.
-TEST_CASE("system: a chord in a higher context takes its key - releasing the chord first does not fire the lower plain key",
+// With the chord in the lower context, and in the higher one, which then
+// also consumes the key (as Ctrl+A, select all in "edit", and A, adaptive
+// mode in "global"): a quick tap often lets go of Ctrl first, as xdotool's
+// `key ctrl+a` does.
+TEST_CASE("system: a held chord takes its key - releasing the chord first does not fire the plain key, in either context",
           "[input][system]") {
-    Driver d(R"({"contexts": [
-        {"name": "high", "priority": 10, "bindings": {
-            "undo": [{"path": "/keyboard/key/z", "chord": ["/keyboard/key/control"], "trigger": "pressed"}]}},
-        {"name": "low", "priority": 0, "bindings": {"lock_z": [{"path": "/keyboard/key/z", "trigger": "pressed"}]}}]})");
-    d.step(0.0);
-    d.snap.keyboard.press(key("left_control"));
-    d.step(0.1);
-    d.snap.keyboard.press(key("z"));
-    d.step(0.2);
-    CHECK(d.system.triggered("undo"));
-    CHECK_FALSE(d.system.triggered("lock_z"));
-    d.snap.keyboard.press(key("left_control"), false);
-    d.step(0.3);
-    CHECK_FALSE(d.system.triggered("lock_z"));
-    d.step(0.4);
-    CHECK_FALSE(d.system.state("lock_z").down);
-    d.snap.keyboard.press(key("z"), false);
-    d.step(0.5);
-    d.snap.keyboard.press(key("z"));
-    d.step(0.6);
-    CHECK(d.system.triggered("lock_z"));
-    CHECK_FALSE(d.system.triggered("undo"));
+    const std::string lockZ = R"("lock_z": [{"path": "/keyboard/key/z", "trigger": "pressed"}])";
+    const std::string undo = R"("undo": [{"path": "/keyboard/key/z", "chord": ["/keyboard/key/control"], "trigger": "pressed"}])";
+    for (const bool chordAbove : {false, true}) {
+        INFO((chordAbove ? "the chord in the higher context" : "the chord in the lower context"));
+        Driver d(R"({"contexts": [{"name": "high", "priority": 10, "bindings": {)" + (chordAbove ? undo : lockZ) +
+                 R"(}}, {"name": "low", "priority": 0, "bindings": {)" + (chordAbove ? lockZ : undo) + "}}]}");
+        d.step(0.0);
+        d.snap.keyboard.press(key("right_control"));
+        d.step(0.1);
+        d.snap.keyboard.press(key("z"));
+        d.step(0.2);
+        CHECK(d.system.triggered("undo"));
+        CHECK_FALSE(d.system.state("lock_z").down);
+        CHECK(d.system.state("lock_z").phase == Phase::idle);
+        // Chord released first, Z still held: undo ends, Z alone does not fire.
+        d.snap.keyboard.press(key("right_control"), false);
+        d.step(0.3);
+        CHECK(d.system.phase("undo") == Phase::completed);
+        CHECK_FALSE(d.system.triggered("lock_z"));
+        d.step(0.4);
+        CHECK_FALSE(d.system.state("lock_z").down);
+        // Released and pressed again: Z is Z.
+        d.snap.keyboard.press(key("z"), false);
+        d.step(0.5);
+        d.snap.keyboard.press(key("z"));
+        d.step(0.6);
+        CHECK(d.system.triggered("lock_z"));
+        CHECK_FALSE(d.system.triggered("undo"));
+    }
 }
 
 // Shortcuts fire when their key goes down with the chord held: Z held, then
