@@ -84,28 +84,32 @@ TEST_CASE("timeline: three taps inside one frame count three", "[input][timeline
 }
 
 TEST_CASE("timeline: Ctrl+Z is decided when Z goes down - inside one frame and across frames", "[input][timeline]") {
-    // xdotool's order: ctrl down, z down, z up, ctrl up, 12 ms apart.
-    for (const double frame : {0.001, 1.0 / 60.0, 0.1, 1.0}) {
-        INFO("frame " << frame);
-        Fed fed;
-        fed.timeline.advance(0.0);
-        double t = 0.0;
-        for (const auto& [name, down] : std::vector<std::pair<const char*, bool>>{
-                 {"left_control", true}, {"z", true}, {"z", false}, {"left_control", false}}) {
-            t += 0.012;
-            while (fed.timeline.time() + frame < t) fed.timeline.advance(fed.timeline.time() + frame);
-            fed.key(t, name, down);
-        }
-        fed.timeline.advance(t + frame);
-        CHECK(fed.fired["undo"] == 1);
-        CHECK(fed.fired["lock_z"] == 0);
+    // Either release order, 12 ms apart: Z first, or Ctrl first, as
+    // xdotool's `key ctrl+z` does (ctrl down, z down, ctrl up, z up; recorded).
+    using Order = std::vector<std::pair<const char*, bool>>;
+    for (const Order& order : {Order{{"left_control", true}, {"z", true}, {"z", false}, {"left_control", false}},
+                               Order{{"left_control", true}, {"z", true}, {"left_control", false}, {"z", false}}}) {
+        for (const double frame : {0.001, 1.0 / 60.0, 0.1, 1.0}) {
+            INFO("frame " << frame << ", " << order[2].first << " let go first");
+            Fed fed;
+            fed.timeline.advance(0.0);
+            double t = 0.0;
+            for (const auto& [name, down] : order) {
+                t += 0.012;
+                while (fed.timeline.time() + frame < t) fed.timeline.advance(fed.timeline.time() + frame);
+                fed.key(t, name, down);
+            }
+            fed.timeline.advance(t + frame);
+            CHECK(fed.fired["undo"] == 1);
+            CHECK(fed.fired["lock_z"] == 0);
 
-        // Z alone, the same way: the axis lock.
-        fed.key(t + 0.1, "z", true);
-        fed.key(t + 0.11, "z", false);
-        fed.timeline.advance(t + 0.2);
-        CHECK(fed.fired["undo"] == 1);
-        CHECK(fed.fired["lock_z"] == 1);
+            // Z alone, the same way: the axis lock.
+            fed.key(t + 0.1, "z", true);
+            fed.key(t + 0.11, "z", false);
+            fed.timeline.advance(t + 0.2);
+            CHECK(fed.fired["undo"] == 1);
+            CHECK(fed.fired["lock_z"] == 1);
+        }
     }
 }
 
