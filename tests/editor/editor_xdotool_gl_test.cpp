@@ -71,6 +71,13 @@ Session runScenario(const std::string& scenario, const std::string& arguments = 
     return s;
 }
 
+// The session's --frame-stats entries (written when the editor exits).
+nlohmann::json framesOf(const Session& s) {
+    std::ifstream file(s.dir / "frames.json");
+    REQUIRE(file);
+    return nlohmann::json::parse(file).at("frames");
+}
+
 }  // namespace
 
 TEST_CASE("xdotool: a fast Tab selects - a held Up nudges - fast ctrl+s ctrl+z ctrl+s save the edit then the original") {
@@ -117,9 +124,7 @@ TEST_CASE("xdotool: three fast right-bracket taps raise N by three - Tabs never 
     // 50 ms of the 1 s hold). What was shown, however slow the frames: the
     // frames showing the point on its way (neither the first net nor the
     // last) were on screen for most of the hold.
-    std::ifstream framesFile(s.dir / "frames.json");
-    REQUIRE(framesFile);
-    const auto frames = nlohmann::json::parse(framesFile).at("frames");
+    const auto frames = framesOf(s);
     REQUIRE(frames.size() >= 2);
     const auto first = frames.front().at("net_revision").get<std::uint64_t>();
     const auto last = frames.back().at("net_revision").get<std::uint64_t>();
@@ -236,9 +241,7 @@ TEST_CASE("xdotool: fast chords whose modifier is let go first fire the chord al
     CHECK(s.count("reset to the default donut") == 0);
     CHECK(s.count("saved ") == 1);  // the save at exit (SIGTERM) alone
     // A alone toggles adaptive mode: only the last, plain A did.
-    std::ifstream framesFile(s.dir / "frames.json");
-    REQUIRE(framesFile);
-    const auto frames = nlohmann::json::parse(framesFile).at("frames");
+    const auto frames = framesOf(s);
     REQUIRE(frames.size() >= 2);
     int switches = 0;
     for (std::size_t i = 1; i < frames.size(); ++i)
@@ -257,9 +260,7 @@ TEST_CASE("xdotool: frames that present their view alone leave the panel on scre
     // either way the window must show what the frames drew.
     const bool regions = s.count("frames present their view alone while the panel on screen is unchanged") == 1;
     REQUIRE((regions || s.count("this window cannot present a region") == 1));
-    std::ifstream framesFile(s.dir / "frames.json");
-    REQUIRE(framesFile);
-    const auto frames = nlohmann::json::parse(framesFile).at("frames");
+    const auto frames = framesOf(s);
     const long viewOnly = std::count_if(frames.begin(), frames.end(), [](const auto& f) { return f.value("view_only", false); });
     INFO(viewOnly << " of " << frames.size() << " frames presented their view alone");
     if (regions)
