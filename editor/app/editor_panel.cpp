@@ -89,13 +89,17 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
         ImGui::GetForegroundDrawList()->AddRect(ImVec2(std::min(a.x, b.x), std::min(a.y, b.y)),
                                                 ImVec2(std::max(a.x, b.x), std::max(a.y, b.y)), IM_COL32(255, 200, 60, 255));
     }
-    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - 10, viewport->WorkPos.y + 10),
-                            ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    const HudBox place = placeHud(view, 1.0f / unit);
+    if (!place.shown()) return;
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + place.right, viewport->WorkPos.y + place.top), ImGuiCond_Always,
+                            ImVec2(1.0f, 0.0f));
     ImGui::SetNextWindowBgAlpha(0.45f);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(380.0f, viewport->WorkSize.y));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0.0f, 0.0f), ImVec2(place.maxWidth, place.maxHeight));
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
     if (ImGui::Begin("hud", nullptr, flags)) {
+        // Every line wraps within the box (a small window's HUD grows down, not over the panel).
+        ImGui::PushTextWrapPos(place.maxWidth - ImGui::GetStyle().WindowPadding.x);
         std::string level = stats.drawLevel.evaluated == editor.level() ? describeDrawLevel(stats.drawLevel)
                                                                        : fmt::format("N = {}", editor.level());
         if (stats.previewLevel > 0) level = fmt::format("N = {}, evaluated at {} while editing", editor.level(), stats.previewLevel);
@@ -104,7 +108,7 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
         if (!stats.idle)
             ImGui::Text("frame %.1f ms (%.0f fps, median)", stats.frameMilliseconds, stats.framesPerSecond);
         else if (stats.frameMilliseconds > 0.0)
-            ImGui::Text("view idle (frames took %.1f ms, median)", stats.frameMilliseconds);  // fits the HUD's 380 px
+            ImGui::Text("view idle (frames took %.1f ms, median)", stats.frameMilliseconds);
         else
             ImGui::TextUnformatted("view idle: redrawn on change");
         ImGui::Text("evaluation %.2f ms%s", stats.evaluationMilliseconds,
@@ -127,11 +131,8 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
         // The same rule the input backend routes keys by (KeyboardRouter).
         ImGui::TextUnformatted(ImGui::GetIO().WantTextInput ? "keyboard: panel field (Enter or Esc gives it back)"
                                                             : "keyboard: editor");
-        if (!editor.status().empty()) {
-            ImGui::PushTextWrapPos(360.0f);
-            ImGui::TextWrapped("%s", editor.status().c_str());
-            ImGui::PopTextWrapPos();
-        }
+        if (!editor.status().empty()) ImGui::TextUnformatted(editor.status().c_str());
+        ImGui::PopTextWrapPos();
     }
     ImGui::End();
 }

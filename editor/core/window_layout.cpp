@@ -19,4 +19,14 @@ WindowLayout layoutWindow(int width, int height, float pixelsPerUnit, bool panel
     return layout;
 }
 
+HudBox placeHud(const PixelBox& view, float pixelsPerUnit) {
+    if (view.empty() || !(pixelsPerUnit > 0.0f)) return {};
+    const float unit = 1.0f / pixelsPerUnit;
+    const float width = float(view.width) * unit - 2.0f * HudDock::marginUnits;
+    const float height = float(view.height) * unit - 2.0f * HudDock::marginUnits;
+    if (width < HudDock::minimumUnits || height <= 0.0f) return {};
+    return {float(view.x + view.width) * unit - HudDock::marginUnits, float(view.y) * unit + HudDock::marginUnits,
+            std::min(width, HudDock::preferredUnits), height};
+}
+
 }  // namespace donut::editor

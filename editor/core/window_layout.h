@@ -30,4 +30,23 @@ struct PanelDock {
 // `pixelsPerUnit`: framebuffer pixels per UI unit (a HiDPI window's scale).
 WindowLayout layoutWindow(int width, int height, float pixelsPerUnit, bool panelShown);
 
+struct HudDock {
+    static constexpr float preferredUnits = 380.0f;  // its widest rows fit
+    static constexpr float marginUnits = 10.0f;      // from the view's edges
+    // Narrower than this, its lines would wrap a word or two each: not shown.
+    static constexpr float minimumUnits = 160.0f;
+};
+
+// Where the HUD goes, in UI units: its top right corner `right`, `top` in the
+// view's top right corner, within `maxWidth` x `maxHeight`, so that it stays
+// inside the view and a small window's HUD wraps its lines instead of
+// covering the panel. maxWidth 0: the view is too small to show it.
+struct HudBox {
+    float right = 0.0f, top = 0.0f;
+    float maxWidth = 0.0f, maxHeight = 0.0f;
+    bool shown() const { return maxWidth > 0.0f; }
+};
+
+HudBox placeHud(const PixelBox& view, float pixelsPerUnit);
+
 }  // namespace donut::editor

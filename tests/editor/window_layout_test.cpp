@@ -32,3 +32,35 @@ TEST_CASE("window layout: hidden, or a minimised window, and the view is the who
     CHECK(layoutWindow(0, 0, 1.0f, true).view.empty());
     CHECK(layoutWindow(0, 0, 1.0f, true).panel.empty());
 }
+
+TEST_CASE("window layout: the HUD stays inside the view, off the panel, however small the window") {
+    using donut::editor::HudDock;
+    using donut::editor::placeHud;
+    for (float scale : {1.0f, 2.0f}) {
+        for (int width : {3840, 1280, 640, 400, 320}) {
+            for (int height : {2160, 720, 300, 240}) {
+                INFO(width << " x " << height << " at " << scale << " pixels per unit");
+                const auto layout = layoutWindow(int(width * scale), int(height * scale), scale, true);
+                const auto hud = placeHud(layout.view, scale);
+                if (!hud.shown()) {
+                    // Only where its lines would no longer fit a few words.
+                    CHECK(float(layout.view.width) / scale < HudDock::minimumUnits + 2.0f * HudDock::marginUnits);
+                    continue;
+                }
+                const float left = hud.right - hud.maxWidth;
+                CHECK(left >= float(layout.view.x) / scale + HudDock::marginUnits);  // the panel ends at view.x
+                CHECK(hud.right <= float(layout.view.x + layout.view.width) / scale - HudDock::marginUnits);
+                CHECK(hud.top + hud.maxHeight <= float(layout.view.height) / scale - HudDock::marginUnits);
+                CHECK(hud.maxWidth <= HudDock::preferredUnits);
+            }
+        }
+    }
+    // A wide view: the HUD's usual 380 units, 10 from the view's top right corner.
+    const auto wide = placeHud(layoutWindow(1280, 720, 1.0f, true).view, 1.0f);
+    CHECK(wide.right == 1270.0f);
+    CHECK(wide.top == 10.0f);
+    CHECK(wide.maxWidth == 380.0f);
+    // 400 x 300: the panel takes 160 pixels, the HUD the 220 left of the view's 240.
+    CHECK(placeHud(layoutWindow(400, 300, 1.0f, true).view, 1.0f).maxWidth == 220.0f);
+    CHECK_FALSE(placeHud(layoutWindow(250, 300, 1.0f, true).view, 1.0f).shown());
+}
