@@ -35,7 +35,9 @@ KeyboardRouter::ToPanel KeyboardRouter::toPanel(int key, Action action) {
         case Action::repeat: return down ? ToPanel::now : ToPanel::no;
         case Action::release:
             if (!down) return ToPanel::no;
-            if (unseen_.count(key) || clickUnseen_) {
+            // Any press or click the panel has not seen yet: it must see it
+            // with this key still down (Ctrl seen, then A, then Ctrl up: Ctrl+A).
+            if (!unseen_.empty() || clickUnseen_) {
                 if (std::find(heldBack_.begin(), heldBack_.end(), key) == heldBack_.end()) heldBack_.push_back(key);
                 return ToPanel::heldBack;
             }

@@ -16,9 +16,10 @@
 //   the editor: its repeats are its own bindings' business;
 // - the panel (Dear ImGui 1.86) reads key state once per frame, so a key
 //   pressed and released before the panel's next frame would never be seen
-//   down, and a Ctrl let go right after a click would be up when the frame
-//   handles the click: such a release (of a key the panel has not seen down
-//   yet, or after a click it has not seen yet) is held back until
+//   down, a Ctrl let go right after a click would be up when the frame
+//   handles the click, and a Ctrl let go right after A (ctrl+a, the frame
+//   having seen Ctrl alone) would be up when the frame sees A: a release
+//   while the panel has not yet seen some press or click is held back until
 //   panelFrameDone().
 #include <set>
 #include <vector>

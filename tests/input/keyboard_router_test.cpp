@@ -89,3 +89,22 @@ TEST_CASE("keyboard router: Ctrl let go right after a click stays down for the p
     router.panelFrameDone();
     CHECK(router.route(kCtrl, Action::release) == Route{true, ToPanel::now});
 }
+
+TEST_CASE("keyboard router: Ctrl seen by a frame, then A, then Ctrl let go: Ctrl stays down until a frame sees Ctrl+A",
+          "[input][router]") {
+    // xdotool's ctrl+a in a panel field (ctrl down, a down, ctrl up, a up)
+    // with a frame between the two presses: the panel must still see both
+    // down in one frame, or its select-all is a plain A.
+    KeyboardRouter router({kCtrl});
+    router.handOver(Owner::panel);
+    CHECK(router.route(kCtrl, Action::press) == panelNow);
+    router.panelFrameDone();  // the panel saw Ctrl down
+    CHECK(router.route(kA, Action::press) == panelNow);
+    CHECK(router.route(kCtrl, Action::release) == Route{false, ToPanel::heldBack});
+    CHECK(router.route(kA, Action::release) == Route{false, ToPanel::heldBack});
+    CHECK(router.panelFrameDone() == std::vector<int>{kCtrl, kA});  // in the order they went up
+    // Every press seen: releases go through at once.
+    CHECK(router.route(kCtrl, Action::press) == panelNow);
+    router.panelFrameDone();
+    CHECK(router.route(kCtrl, Action::release) == panelNow);
+}
