@@ -1,5 +1,6 @@
 #include "editor/app/editor_panel.h"
 
+#include "input/editor_actions.h"
 #include "input/legend.h"
 
 #include <fmt/format.h>
@@ -17,6 +18,13 @@ void copyInto(std::array<char, 1024>& buffer, const std::string& text) {
     const std::size_t n = std::min(text.size(), buffer.size() - 1);
     std::memcpy(buffer.data(), text.data(), n);
     buffer[n] = '\0';
+}
+
+// The keys bound to save, as the legend names them ("Ctrl+S"); "Save" when none is.
+std::string saveKeys(const input::InputSystem& input) {
+    for (const auto& entry : input::bindingLegend(input))
+        if (entry.action == input::actions::kSave && !entry.inputs.empty()) return entry.inputs.front();
+    return "Save";
 }
 
 }  // namespace
@@ -71,7 +79,7 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Hu
         drawDisplay(editor);
         drawSelection(editor);
         drawEditing(editor);
-        drawFile(editor);
+        drawFile(editor, input);
         drawLighting(editor);
         drawLegend(input);
         ImGui::PopItemWidth();
@@ -218,7 +226,7 @@ void EditorPanel::drawSelection(Editor& editor) {
     if (ImGui::Checkbox("symmetric editing", &symmetric)) editor.setSymmetric(symmetric);
 }
 
-void EditorPanel::drawFile(Editor& editor) {
+void EditorPanel::drawFile(Editor& editor, const input::InputSystem& input) {
     if (!ImGui::CollapsingHeader("Edit and file", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::BeginDisabled(!editor.history().canUndo());
     if (ImGui::Button("Undo")) editor.undo();
@@ -229,12 +237,19 @@ void EditorPanel::drawFile(Editor& editor) {
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Reset net")) editor.resetNet();
-    ImGui::InputText("##save", savePath_.data(), savePath_.size());
+    // Enter in a field does what its button does (and gives the keyboard back).
+    const bool saveEntered = ImGui::InputText("##save", savePath_.data(), savePath_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ImGui::Button("Save")) editor.saveAs(savePath_.data());
-    ImGui::InputText("##load", loadPath_.data(), loadPath_.size());
+    if (ImGui::Button("Save") || saveEntered) editor.saveAs(savePath_.data());
+    // Typed and not saved there (or refused): the save key still saves where the net was last saved or loaded.
+    if (editor.savePath() != savePath_.data()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("%s saves to %s", saveKeys(input).c_str(), editor.savePath().c_str());
+        ImGui::PopStyleColor();
+    }
+    const bool loadEntered = ImGui::InputText("##load", loadPath_.data(), loadPath_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if (ImGui::Button("Load") && editor.load(loadPath_.data())) copyInto(savePath_, editor.savePath());
+    if ((ImGui::Button("Load") || loadEntered) && editor.load(loadPath_.data())) copyInto(savePath_, editor.savePath());
     if (ImGui::Button("Screenshot")) editor.requestScreenshot();
 }
 

@@ -60,7 +60,7 @@ private:
     // The selection, transforms with typed values, soft edits and
     // refinement (editor_panel_editing.cpp).
     void drawEditing(Editor& editor);
-    void drawFile(Editor& editor);
+    void drawFile(Editor& editor, const input::InputSystem& input);
     void drawLighting(Editor& editor);
     void drawLegend(const input::InputSystem& input) const;
 

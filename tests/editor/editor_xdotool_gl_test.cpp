@@ -251,6 +251,25 @@ TEST_CASE("xdotool: fast chords whose modifier is let go first fire the chord al
     CHECK(switches == 1);
 }
 
+TEST_CASE("xdotool: the panel's Save field saves on Enter - a refused path keeps the net and Ctrl+S's last good path") {
+    const Session s = runScenario("file");
+    INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
+    REQUIRE(s.exitCode == 0);
+    // Enter in the field is its Save button: the missing folder refused, nothing written.
+    const auto missing = s.dir / "missing" / "net.json";
+    CHECK(s.count(missing.string()) >= 1);
+    CHECK(lastWith(s.log, "the net is still here, unsaved").find(missing.string()) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.dir / "missing"));
+    // Ctrl+S then saved the nudged net where it was last saved (the --save path), not the refused one.
+    REQUIRE(s.count("moved point 0") == 1);
+    CHECK(s.count("saved " + (s.dir / "saved.json").string()) >= 1);
+    const ControlNet nudged = loadNet((s.dir / "saved.json").string());
+    CHECK(nudged.point(0) != ControlNet::defaultDonut().point(0));
+    // A good path typed and Enter saves there, and Ctrl+S goes on saving there.
+    CHECK(s.count("saved " + (s.dir / "other.json").string()) == 2);
+    CHECK(loadNet((s.dir / "other.json").string()).point(0) == nudged.point(0));
+}
+
 TEST_CASE("xdotool: frames that present their view alone leave the panel on screen and show the view they drew") {
     const Session s = runScenario("present", DONUT_X_CAPTURE);
     INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());

@@ -17,6 +17,8 @@
 #     chords: ctrl+a, alt+a, ctrl+a, ctrl+KP_Add, shift+space (each as xdotool taps it: the
 #            modifier let go before the key), R then S held with Ctrl pressed during each,
 #            ctrl+i, then a (adaptive mode on) and F12
+#     file:  the panel's Save field: a path in a missing folder typed and Enter (refused), Tab,
+#            held Up, ctrl+s (-> DIR/saved.json), alt+a, DIR/other.json typed and Enter, ctrl+s
 #     present CAPTURE: a right-button orbit, F12 (-> DIR/donut-screenshot-001.png), then what the
 #            X server shows of the window (CAPTURE, the donut_x_capture tool -> DIR/window.ppm);
 #            the window resized to 1200 x 900, F12 twice (-> 002, 003), the window again
@@ -155,6 +157,32 @@ case $scenario in
     xdotool key a
     xdotool key F12
     wait_for "wrote donut-screenshot-001.png"
+    ;;
+  file)
+    # The Save field is the panel's first text field (no point selected, so
+    # the control point section is one row short).
+    type_into_save_field() {
+      xdotool mousemove --window "$window" --sync 120 633 click 1
+      wait_for "keyboard: panel" "$1"
+      xdotool key ctrl+a
+      xdotool type --delay 5 "$2"
+      xdotool key Return
+      wait_for "keyboard: editor" "$1"
+    }
+    type_into_save_field 1 "$dir/missing/net.json"
+    wait_for "the net is still here, unsaved"
+    xdotool mousemove --sync 1000 740
+    xdotool key Tab
+    hold_up 1
+    xdotool key ctrl+s
+    wait_for "saved $dir/saved.json"
+    xdotool key alt+a  # none selected: the panel's rows where they were
+    wait_for "select none"
+    type_into_save_field 2 "$dir/other.json"
+    wait_for "saved $dir/other.json"
+    xdotool mousemove --sync 1000 740
+    xdotool key ctrl+s
+    wait_for "saved $dir/other.json" 2
     ;;
   present)
     # The orbit's frames present their view alone (the panel on screen is
