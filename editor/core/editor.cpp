@@ -133,7 +133,13 @@ void Editor::finishEdits() {
 bool Editor::beginGesture(TransformKind kind, const char* verb) {
     if (gesture_ && gesture_->kind() == kind) return true;
     finishGesture();
-    if (selection_.empty()) return false;
+    if (selection_.empty()) {
+        // Once per held key or typed value, not once per update.
+        if (!saidNothingSelected_)
+            say(LogLevel::info, fmt::format("{}: nothing selected (click a point, or Tab)", toString(kind)));
+        saidNothingSelected_ = true;
+        return false;
+    }
     const Transform shape = transformShape(kind, pivotPoint(net_, selection_, pivot_), glm::dvec3(axisVector(axisLock_)),
                                            -glm::dvec3(cameraAxes(camera_).forward));
     gesture_.emplace(net_, selection_, proportional_, shape, fmt::format("{} {}", verb, pointsLabel()));
@@ -227,6 +233,7 @@ void Editor::holdStep(TransformKind kind, const glm::dvec3& delta, double amount
 }
 
 void Editor::endNudge() {
+    saidNothingSelected_ = false;
     if (!grab_) finishGesture();
 }
 

@@ -186,6 +186,7 @@ private:
     void say(LogLevel level, const std::string& message);
     void sayMoved(const Gesture& gesture);  // "moved point P to (x, y, z)": the end of a gesture
     std::string moveRefusal_;  // of the move in progress, for sayMoved
+    bool saidNothingSelected_ = false;  // since the transform keys were last let go
     // Finds the net's symmetries; off with the message `refusal` + why when it has none.
     bool findSymmetry(const char* refusal);
     // A gesture of `kind` over the selection (ending one of another kind);

@@ -32,8 +32,9 @@ inline const Logger& quietLog() {
 inline input::Key key(const char* name) { return *input::keyFromName(name); }
 
 struct EditorDriver {
-    explicit EditorDriver(ControlNet net = ControlNet::defaultDonut(), EditorSettings settings = defaultSettings())
-        : editor(std::move(net), std::move(settings), quietLog()),
+    explicit EditorDriver(ControlNet net = ControlNet::defaultDonut(), EditorSettings settings = defaultSettings(),
+                          const Logger& log = quietLog())
+        : editor(std::move(net), std::move(settings), log),
           input(input::editorActions(), input::defaultBindings()) {
         inputDriver.attach(input, editor);
         snap.mouse.windowSize = {float(editor.viewport().width), float(editor.viewport().height)};

@@ -12,7 +12,10 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 using namespace donut;
 using namespace donut::editor;
@@ -226,6 +229,28 @@ TEST_CASE("held rotate, scale and push keys are one undo step each, undo gives t
     REQUIRE(d.editor.net() == rotated);
     d.chordTap("left_control", "z");
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
+}
+
+TEST_CASE("a transform key held with nothing selected says so once and changes nothing") {
+    std::vector<std::string> said;
+    const Logger log([&](LogLevel, std::string_view m) { said.emplace_back(m); }, LogLevel::info);
+    EditorDriver d(ControlNet::defaultDonut(), EditorDriver::defaultSettings(), log);
+    REQUIRE(d.editor.selection().empty());
+    const auto count = [&](const std::string& text) { return std::count(said.begin(), said.end(), text); };
+    d.hold("r", 0.5);  // 32 updates with R down
+    CHECK(count("rotate: nothing selected (click a point, or Tab)") == 1);
+    d.hold("p", 0.25);
+    d.hold("up", 0.25);
+    CHECK(count("push: nothing selected (click a point, or Tab)") == 1);
+    CHECK(count("move: nothing selected (click a point, or Tab)") == 1);
+    d.hold("r", 0.25);  // a new hold: said again
+    CHECK(count("rotate: nothing selected (click a point, or Tab)") == 2);
+    // A typed value from the panel, twice: once each.
+    CHECK_FALSE(d.editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
+    CHECK_FALSE(d.editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
+    CHECK(count("scale: nothing selected (click a point, or Tab)") == 2);
+    CHECK(d.editor.net() == ControlNet::defaultDonut());
+    CHECK_FALSE(d.editor.history().canUndo());
 }
 
 TEST_CASE("proportional editing through the bindings: O toggles, the radius follows the keys") {
