@@ -65,7 +65,9 @@ void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) 
         editor.holdTransform(TransformKind::push, push.axis);
         if (!active(move) && !active(depth) && !active(rotate) && !active(scale) && !active(push)) editor.endNudge();
     }
-    editor.changeProportionalRadius(input.state(a::kProportionalRadius).axis);
+    // Steps when it fires: the wheel's, or one a key press and its repeats (Blender's Page Up / Down).
+    if (const input::ActionState& radius = input.state(a::kProportionalRadius); radius.triggered)
+        editor.changeProportionalRadius(radius.axis);
     if (input.triggered(a::kCyclePivot)) editor.cyclePivot();
     if (input.triggered(a::kToggleProportional)) editor.toggleProportional();
     if (input.triggered(a::kCycleFalloff)) editor.cycleFalloff();

@@ -258,11 +258,20 @@ TEST_CASE("proportional editing through the bindings: O toggles, the radius foll
     d.tap("o");
     REQUIRE(d.editor.proportional().on);
     const double radius = d.editor.proportional().radius;
+    // Alt+Page Up / Down: a step of 1.1 a press, however short (as Blender's
+    // Page Up / Down); held, a step at the press, at 0.4 s, then every 0.2 s.
     d.snap.keyboard.press(key("left_alt"));
-    d.hold("page_up", 1.0);  // 5 steps a second, 1.1 each
+    d.step();
+    d.tap("page_up");
+    CHECK(d.editor.proportional().radius == Approx(radius * 1.1).epsilon(1e-6));
+    d.tap("page_down");
+    CHECK(d.editor.proportional().radius == Approx(radius).epsilon(1e-6));
+    d.hold("page_up", 1.0);  // steps at 0, 0.4, 0.6 and 0.8 s
     d.snap.keyboard.press(key("left_alt"), false);
     d.step();
-    CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 5.0)).epsilon(1e-3));
+    CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 4.0)).epsilon(1e-6));
+    d.tap("page_up");  // Alt let go: Page Up is the depth nudge (nothing selected), not the radius
+    CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 4.0)).epsilon(1e-6));
     // Ctrl+Shift+wheel: a step each; the camera does not zoom meanwhile.
     const float distance = d.editor.camera().distance();
     d.snap.keyboard.press(key("left_control"));
@@ -274,7 +283,7 @@ TEST_CASE("proportional editing through the bindings: O toggles, the radius foll
     d.snap.keyboard.press(key("left_control"), false);
     d.snap.keyboard.press(key("left_shift"), false);
     d.step();
-    CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 2.0)).epsilon(1e-3));
+    CHECK(d.editor.proportional().radius == Approx(radius * 1.1).epsilon(1e-6));
     CHECK(d.editor.camera().distance() == distance);
     d.chordTap("left_shift", "o");  // cycle_falloff
     CHECK(d.editor.proportional().falloff == Falloff::sphere);
