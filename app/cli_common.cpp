@@ -30,6 +30,28 @@ CLI::Validator positiveNumber(const std::string& what) {
         "> 0");
 }
 
+CLI::Validator numberWithin(const std::string& what, double low, double high) {
+    return CLI::Validator(
+        [what, low, high](const std::string& text) -> std::string {
+            double value = 0.0;
+            const bool parsed = CLI::detail::lexical_cast(text, value);
+            return parsed && std::isfinite(value) && value >= low && value <= high
+                       ? ""
+                       : fmt::format("must be {} from {} to {}, not {}", what, low, high, text);
+        },
+        fmt::format("{} .. {}", low, high));
+}
+
+CLI::Validator finiteNumber(const std::string& what) {
+    return CLI::Validator(
+        [what](const std::string& text) -> std::string {
+            double value = 0.0;
+            const bool parsed = CLI::detail::lexical_cast(text, value);
+            return parsed && std::isfinite(value) ? "" : fmt::format("must be a finite number of {}, not {}", what, text);
+        },
+        "finite");
+}
+
 void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection) {
     command
         .add_option("--deflection", deflection,

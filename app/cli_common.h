@@ -27,6 +27,10 @@ void addNetOption(CLI::App& command, CommonOptions& options);
 CLI::Option* addTessellationOption(CLI::App& command, CommonOptions& options);
 // Refuses what is not a finite number above 0: "must be a positive <what>, not -1".
 CLI::Validator positiveNumber(const std::string& what);
+// Refuses what is not a finite number within [low, high]: "must be <what> from -89 to 89, not 95";
+// without bounds, what is not a finite number: "must be a finite number of <what>, not nan".
+CLI::Validator numberWithin(const std::string& what, double low, double high);
+CLI::Validator finiteNumber(const std::string& what);
 // --deflection D (object-space units), the adaptive mesh instead of a uniform --tess.
 void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection);
 void addGlOptions(CLI::App& command, CommonOptions& options);

@@ -88,7 +88,13 @@ int runRender(const RenderOptions& o, const Logger& log) {
     view.yawDegrees = o.yaw.value_or(view.yawDegrees);
     view.pitchDegrees = o.pitch.value_or(view.pitchDegrees);
     OrbitCamera camera = configuredCamera(net, view, aspect);
-    if (o.distance) camera.setDistance(*o.distance);
+    if (o.distance) {
+        // The camera keeps between 0.05 and 50 scene radii away: say so rather than draw another distance.
+        if (*o.distance < camera.minDistance() || *o.distance > camera.maxDistance())
+            throw Error(fmt::format("--distance {}: out of range for this net ({:.3g} .. {:.3g}, 0.05 to 50 times its radius)",
+                                    *o.distance, camera.minDistance(), camera.maxDistance()));
+        camera.setDistance(*o.distance);
+    }
 
     SceneStyle style;
     style.light = config.light;
@@ -122,9 +128,12 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
     addNetOption(*command, o->common);
     CLI::Option* tessellation = addTessellationOption(*command, o->common);
     addBumpOptions(*command, o->bumpPath, o->noBump, "Render without bump mapping");
-    command->add_option("--yaw", o->yaw, "Camera yaw in degrees about +z (default from config/render.json)");
-    command->add_option("--pitch", o->pitch, "Camera pitch in degrees above the ring's plane");
-    command->add_option("--distance", o->distance, "Camera distance to the donut's centre (default: frame it)");
+    command->add_option("--yaw", o->yaw, "Camera yaw in degrees about +z (default from config/render.json)")
+        ->check(finiteNumber("degrees"));
+    command->add_option("--pitch", o->pitch, "Camera pitch in degrees above the ring's plane")
+        ->check(numberWithin("degrees", -OrbitCamera::maxPitchDegrees, OrbitCamera::maxPitchDegrees));
+    command->add_option("--distance", o->distance, "Camera distance to the donut's centre (default: frame it)")
+        ->check(positiveNumber("distance"));
     command->add_flag("--wire", o->wire, "Draw the tessellation's lines over the surface");
     command->add_flag("--wire-only", o->wireOnly, "Draw only the tessellation's lines");
     command->add_option("--shading", o->shading, "phong, normals or patches")->capture_default_str();

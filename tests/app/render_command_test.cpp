@@ -85,6 +85,12 @@ TEST_CASE("render command: bad arguments fail with one line and no file", "[rend
         {"render --out " + out + " --tess 1", "below the minimum 2"},
         {"render --out " + out + " --samples 64", "samples per pixel is out of range"},
         {"render --out /nonexistent-dir/x.png --size 16x16", "cannot write '/nonexistent-dir/x.png'"},
+        // The camera: what it would clamp or cannot use is refused, not drawn otherwise.
+        {"render --out " + out + " --yaw nan", "--yaw: must be a finite number of degrees, not nan"},
+        {"render --out " + out + " --pitch 95", "--pitch: must be degrees from -89 to 89, not 95"},
+        {"render --out " + out + " --distance -5", "--distance: must be a positive distance, not -5"},
+        {"render --out " + out + " --size 16x16 --distance 0.01", "--distance 0.01: out of range for this net ("},
+        {"render --out " + out + " --size 16x16 --distance 1e9", "--distance 1000000000: out of range for this net ("},
     };
     test::checkEachFailsWithOneLine(cases);
     CHECK(std::filesystem::is_empty(dir));
