@@ -247,6 +247,11 @@ bool Editor::runGesture(Gesture gesture, const Transform& transform) {
 
 bool Editor::transformSelection(TransformKind kind, const glm::vec3& vector, double amount) {
     finishEdits();
+    if (kind == TransformKind::scale && !(amount > 0.0 && std::isfinite(amount))) {
+        // Scales are e^a (so a soft edit can weigh them): no factor of 0 or below.
+        say(LogLevel::warning, fmt::format("scale by {:g} refused: the factor must be above 0 (1 keeps the points)", amount));
+        return false;
+    }
     if (!beginGesture(kind, "typed")) return false;
     const Transform typed = typedTransform(gesture_->transform(), glm::dvec3(vector), amount);
     if (!std::isfinite(typed.amount)) return say(LogLevel::warning, "a typed value must give a finite transform"), false;

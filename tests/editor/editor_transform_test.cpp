@@ -253,6 +253,22 @@ TEST_CASE("a transform key held with nothing selected says so once and changes n
     CHECK_FALSE(d.editor.history().canUndo());
 }
 
+TEST_CASE("a typed scale of 0 or below is refused with why, and changes nothing") {
+    std::vector<std::string> said;
+    const Logger log([&](LogLevel, std::string_view m) { said.emplace_back(m); }, LogLevel::info);
+    EditorDriver d(ControlNet::defaultDonut(), EditorDriver::defaultSettings(), log);
+    d.editor.select(4);
+    for (double factor : {0.0, -1.0, std::nan("")}) {
+        INFO(factor);
+        CHECK_FALSE(d.editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), factor));
+        REQUIRE_FALSE(said.empty());
+        CHECK(said.back().find("the factor must be above 0") != std::string::npos);
+    }
+    CHECK(said.back() == "scale by nan refused: the factor must be above 0 (1 keeps the points)");
+    CHECK(d.editor.net() == ControlNet::defaultDonut());
+    CHECK_FALSE(d.editor.history().canUndo());
+}
+
 TEST_CASE("proportional editing through the bindings: O toggles, the radius follows the keys") {
     EditorDriver d;
     d.tap("o");
