@@ -4,10 +4,10 @@
 
 namespace donut::editor {
 
-void EditHistory::record(ControlNet before, std::string label) {
+void EditHistory::record(ControlNet before, std::string label, std::optional<std::string> pathBefore) {
     for (const Step& step : redo_) bytes_ -= step.bytes();
     redo_.clear();
-    undo_.push_back({std::move(before), std::move(label)});
+    undo_.push_back({std::move(before), std::move(label), std::move(pathBefore)});
     bytes_ += undo_.back().bytes();
     while (undo_.size() > 1 && (undo_.size() > maxSteps_ || bytes_ > maxBytes_)) {
         bytes_ -= undo_.front().bytes();
@@ -16,26 +16,26 @@ void EditHistory::record(ControlNet before, std::string label) {
     }
 }
 
-std::string EditHistory::undo(ControlNet& current) {
-    if (undo_.empty()) return {};
-    Step step = std::move(undo_.back());
-    undo_.pop_back();
+std::string EditHistory::swapWith(Step& step, ControlNet& current, std::string& path) {
     bytes_ -= step.bytes();
     std::swap(step.net, current);  // a load may have changed the net's size
+    if (step.path) std::swap(*step.path, path);
     bytes_ += step.bytes();
-    redo_.push_back(std::move(step));
-    return redo_.back().label;
+    return step.label;
 }
 
-std::string EditHistory::redo(ControlNet& current) {
+std::string EditHistory::undo(ControlNet& current, std::string& path) {
+    if (undo_.empty()) return {};
+    redo_.push_back(std::move(undo_.back()));
+    undo_.pop_back();
+    return swapWith(redo_.back(), current, path);
+}
+
+std::string EditHistory::redo(ControlNet& current, std::string& path) {
     if (redo_.empty()) return {};
-    Step step = std::move(redo_.back());
+    undo_.push_back(std::move(redo_.back()));
     redo_.pop_back();
-    bytes_ -= step.bytes();
-    std::swap(step.net, current);
-    bytes_ += step.bytes();
-    undo_.push_back(std::move(step));
-    return undo_.back().label;
+    return swapWith(undo_.back(), current, path);
 }
 
 }  // namespace donut::editor

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,15 +21,20 @@ public:
         : maxSteps_(maxSteps), maxBytes_(maxBytes) {}
 
     // Records one finished edit: `before` is what undo brings back. Clears
-    // the redo list.
-    void record(ControlNet before, std::string label);
+    // the redo list. A step that also changed where the net is saved (a
+    // load) gives the path before it: undo brings that back too, so that a
+    // save after undoing a load does not write the old net over the file
+    // just loaded.
+    void record(ControlNet before, std::string label, std::optional<std::string> pathBefore = std::nullopt);
 
     bool canUndo() const { return !undo_.empty(); }
     bool canRedo() const { return !redo_.empty(); }
-    // Swaps `current` with the stored net; returns the step's label, or an
-    // empty string when there is nothing to undo / redo.
-    std::string undo(ControlNet& current);
-    std::string redo(ControlNet& current);
+    // Swaps `current` with the stored net (and `path` with the stored path,
+    // for a step that has one); returns the step's label, or an empty string
+    // when there is nothing to undo / redo.
+    std::string undo(ControlNet& current, std::string& path);
+    std::string redo(ControlNet& current, std::string& path);
+    std::string undo(ControlNet& current) { std::string unused; return undo(current, unused); }
     std::size_t undoCount() const { return undo_.size(); }
     std::size_t redoCount() const { return redo_.size(); }
     // What the stored snapshots take: points and labels.
@@ -42,8 +48,12 @@ private:
     struct Step {
         ControlNet net;
         std::string label;
-        std::size_t bytes() const { return net.points().size() * sizeof(glm::vec3) + label.size(); }
+        std::optional<std::string> path;
+        std::size_t bytes() const {
+            return net.points().size() * sizeof(glm::vec3) + label.size() + (path ? path->size() : 0);
+        }
     };
+    std::string swapWith(Step& step, ControlNet& current, std::string& path);
     std::size_t maxSteps_, maxBytes_;
     std::size_t bytes_ = 0, dropped_ = 0;
     std::deque<Step> undo_;

@@ -355,7 +355,7 @@ void Editor::netReplaced() {
 
 void Editor::undo() {
     finishEdits();
-    const std::string label = history_.undo(net_);
+    const std::string label = history_.undo(net_, settings_.savePath);
     if (label.empty()) return say(LogLevel::info, "nothing to undo");
     netReplaced();
     say(LogLevel::info, "undid " + label);
@@ -363,16 +363,16 @@ void Editor::undo() {
 
 void Editor::redo() {
     finishEdits();
-    const std::string label = history_.redo(net_);
+    const std::string label = history_.redo(net_, settings_.savePath);
     if (label.empty()) return say(LogLevel::info, "nothing to redo");
     netReplaced();
     say(LogLevel::info, "redid " + label);
 }
 
-void Editor::replaceNet(ControlNet net, const std::string& label) {
+void Editor::replaceNet(ControlNet net, const std::string& label, std::optional<std::string> savePathBefore) {
     finishEdits();
     if (net == net_) return;
-    history_.record(std::exchange(net_, std::move(net)), label);
+    history_.record(std::exchange(net_, std::move(net)), label, std::move(savePathBefore));
     netReplaced();
 }
 
@@ -401,7 +401,8 @@ bool Editor::load(const std::string& path) {
     finishEdits();
     try {
         ControlNet loaded = loadNet(path);
-        replaceNet(std::move(loaded), "load " + path);
+        // Undone, the load gives back where the net was saved too (the file just loaded is not the old net's).
+        replaceNet(std::move(loaded), "load " + path, settings_.savePath);
     } catch (const Error& e) {
         say(LogLevel::error, fmt::format("{}; keeping the current net", e.what()));
         return false;

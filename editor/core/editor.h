@@ -147,8 +147,9 @@ public:
     bool saveAs(const std::string& path);
     // A bad file is refused with a message and the current net kept.
     bool load(const std::string& path);
-    // Replaces the net (restore from autosave), undoable.
-    void replaceNet(ControlNet net, const std::string& label);
+    // Replaces the net (restore from autosave) as one undo step; `savePathBefore`:
+    // the step also changed the save path (a load), and undo restores it.
+    void replaceNet(ControlNet net, const std::string& label, std::optional<std::string> savePathBefore = std::nullopt);
     const std::string& savePath() const { return settings_.savePath; }
     bool unsavedChanges() const { return editRevision_ != savedRevision_; }
 

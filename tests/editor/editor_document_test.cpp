@@ -155,6 +155,37 @@ TEST_CASE("save and load round-trip the net, a bad file is refused and the net k
     REQUIRE(d.editor.net() == unsaved);
 }
 
+TEST_CASE("undoing a load gives back the save path too: a save then does not write the old net over the loaded file") {
+    const auto dir = donut::test::scratchDir("editor_undo_load");
+    EditorSettings settings = EditorDriver::defaultSettings();
+    settings.savePath = (dir / "mine.json").string();
+    const std::string other = (dir / "other.json").string();
+    ControlNet otherNet = ControlNet::defaultDonut();
+    otherNet.setPoint(0, {9.0f, 9.0f, 9.0f});
+    saveNet(other, otherNet);
+    EditorDriver d(ControlNet::defaultDonut(), settings);
+    d.tap("tab");
+    d.hold("right", 0.5);
+    const ControlNet mine = d.editor.net();
+
+    REQUIRE(d.editor.load(other));
+    CHECK(d.editor.savePath() == other);
+    d.chordTap("left_control", "z");  // the wrong file: back to my net, and to my path
+    REQUIRE(d.editor.net() == mine);
+    CHECK(d.editor.savePath() == settings.savePath);
+    d.chordTap("left_control", "s");
+    CHECK(loadNet(other) == otherNet);  // untouched
+    CHECK(loadNet(settings.savePath) == mine);
+    // Redone, the load is back with its path; other undo steps leave the path alone.
+    d.chordTap("left_control", "y");
+    CHECK(d.editor.net() == otherNet);
+    CHECK(d.editor.savePath() == other);
+    d.hold("up", 0.25);
+    d.chordTap("left_control", "z");
+    CHECK(d.editor.net() == otherNet);
+    CHECK(d.editor.savePath() == other);
+}
+
 TEST_CASE("a save into a folder that does not exist fails with a message and keeps the net") {
     EditorSettings settings = EditorDriver::defaultSettings();
     settings.savePath = (donut::test::scratchDir("editor_save_fail") / "missing" / "net.json").string();
