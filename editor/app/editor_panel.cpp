@@ -48,7 +48,7 @@ float buttonWidth(const char* label) {
 }
 
 EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restorable) : restorable_(std::move(restorable)) {
-    copyInto(savePath_, editor.savePath());
+    copyInto(savePath_, fieldSavePath_ = editor.savePath());
     copyInto(loadPath_, editor.savePath());
 }
 
@@ -237,6 +237,8 @@ void EditorPanel::drawFile(Editor& editor, const input::InputSystem& input) {
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Reset net")) editor.resetNet();
+    // The save path changed (a load, its undo or redo, a save elsewhere): the field shows it.
+    if (editor.savePath() != fieldSavePath_) copyInto(savePath_, fieldSavePath_ = editor.savePath());
     // Enter in a field does what its button does (and gives the keyboard back).
     const bool saveEntered = ImGui::InputText("##save", savePath_.data(), savePath_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
@@ -249,7 +251,7 @@ void EditorPanel::drawFile(Editor& editor, const input::InputSystem& input) {
     }
     const bool loadEntered = ImGui::InputText("##load", loadPath_.data(), loadPath_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
-    if ((ImGui::Button("Load") || loadEntered) && editor.load(loadPath_.data())) copyInto(savePath_, editor.savePath());
+    if (ImGui::Button("Load") || loadEntered) editor.load(loadPath_.data());
     if (ImGui::Button("Screenshot")) editor.requestScreenshot();
 }
 

@@ -66,6 +66,7 @@ private:
 
     std::optional<ControlNet> restorable_;
     std::array<char, 1024> savePath_{}, loadPath_{};
+    std::string fieldSavePath_;  // the editor's save path when the Save field last took it
     // A point's position as shown: while a gesture moves the net, refreshed
     // 4 times a second, as the HUD's frame time (each change renders that
     // ImGui window again, UiLayer: about 4 ms for the panel and 1 ms for the
