@@ -34,7 +34,6 @@ public:
     // when there is nothing to undo / redo.
     std::string undo(ControlNet& current, std::string& path);
     std::string redo(ControlNet& current, std::string& path);
-    std::string undo(ControlNet& current) { std::string unused; return undo(current, unused); }
     std::size_t undoCount() const { return undo_.size(); }
     std::size_t redoCount() const { return redo_.size(); }
     // What the stored snapshots take: points and labels.

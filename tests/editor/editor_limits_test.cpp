@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <string>
+
 using namespace donut;
 using namespace donut::editor;
 using namespace donut::editor::test;
@@ -62,7 +64,9 @@ TEST_CASE("editor: the history keeps at most its steps and its bytes, the newest
     // Undo swaps the current (small) net into the redo step: the count follows.
     const std::size_t largeStep = large.points().size() * sizeof(glm::vec3) + 5, smallStep = 16 * sizeof(glm::vec3) + 5;
     ControlNet current = ControlNet::defaultDonut();
-    budget.undo(current);
+    std::string path = "net.json";
+    budget.undo(current, path);
+    CHECK(path == "net.json");  // no step here changed the path
     CHECK(current == large);
     CHECK(budget.bytes() == largeStep + smallStep);
     budget.record(ControlNet::defaultDonut(), "small");  // clears the redo step
