@@ -18,6 +18,7 @@ namespace donut::editor {
 Editor::Editor(ControlNet net, EditorSettings settings, const Logger& log)
     : log_(log), settings_(std::move(settings)), net_(std::move(net)), selection_(net_.rows(), net_.cols()),
       level_(settings_.level),
+      chosenLevel_(settings_.level),
       display_(DisplaySettings::fromConfig(settings_.config)) {
     display_.surface.exact = settings_.exactDraw;
     setMaxLevel(settings_.maxLevel);
@@ -417,10 +418,16 @@ bool Editor::load(const std::string& path) {
 
 void Editor::setMaxLevel(int level) {
     settings_.maxLevel = std::max(level, minLevel);
-    if (level_ > settings_.maxLevel) {
-        level_ = settings_.maxLevel;
-        say(LogLevel::warning, fmt::format("N lowered to {}, the maximum for this net", level_));
-    }
+    // A finer net lowers N; once the net allows it again (an undo of the
+    // refinement), N goes back to what was chosen.
+    const int next = std::min(chosenLevel_, settings_.maxLevel);
+    if (next < level_)
+        say(LogLevel::warning, fmt::format("N lowered to {}, the maximum for this net", next));
+    else if (next > level_ && next == chosenLevel_)
+        say(LogLevel::info, fmt::format("N back to {}, as chosen (this net allows it again)", next));
+    else if (next > level_)
+        say(LogLevel::info, fmt::format("N raised to {}, the maximum for this net ({} chosen)", next, chosenLevel_));
+    level_ = next;
 }
 
 bool Editor::setLevel(int level) {
@@ -428,13 +435,13 @@ bool Editor::setLevel(int level) {
     if (clamped != level)
         say(LogLevel::info, fmt::format("N = {} is out of range; N stays within {} .. {}", level, minLevel, settings_.maxLevel));
     if (clamped != level_) say(LogLevel::info, fmt::format("tessellation level N = {}", clamped));
-    level_ = clamped;
+    level_ = chosenLevel_ = clamped;
     return clamped == level;
 }
 
 void Editor::levelRefused(int kept, const std::string& reason) {
     say(LogLevel::warning, fmt::format("N = {} refused: {}; keeping N = {}", level_, reason, kept));
-    level_ = kept;
+    level_ = chosenLevel_ = kept;
 }
 
 // --- display and camera

@@ -156,7 +156,7 @@ public:
     // --- tessellation level N, minLevel .. maxLevel
     int level() const { return level_; }
     int maxLevel() const { return settings_.maxLevel; }
-    void setMaxLevel(int level);
+    void setMaxLevel(int level);  // lowers N to it; raises N back towards the chosen N
     bool setLevel(int level);  // false (and a message) when clamped
     void levelUp() { setLevel(level_ + 1); }
     void levelDown() { setLevel(level_ - 1); }
@@ -234,6 +234,7 @@ private:
     AxisLock axisLock_ = AxisLock::none;
     std::optional<NetSymmetry> symmetry_;
     int level_;
+    int chosenLevel_;  // the N last asked for (setLevel, --tess): level_ when the net allows it
     DisplaySettings display_;
     OrbitCamera camera_;
     OrbitCamera framedCamera_;  // camera_ as frameCamera() left it

@@ -128,6 +128,33 @@ TEST_CASE("tessellation level goes up and down by one per press, clamped to 2 ..
     REQUIRE_THAT(d.editor.status(), Catch::Contains("refused"));
 }
 
+TEST_CASE("a finer net lowers N to its maximum, and undoing the refinement gives back the N chosen") {
+    EditorDriver d;
+    REQUIRE(d.editor.level() == 33);
+    // What the renderer does each frame: the GPU's maximum for the net in hand.
+    d.editor.setMaxLevel(17);  // refined twice: 256 x 256
+    CHECK(d.editor.level() == 17);
+    CHECK(d.editor.status() == "N lowered to 17, the maximum for this net");
+    d.editor.setMaxLevel(23);  // one refinement undone
+    CHECK(d.editor.level() == 23);
+    CHECK(d.editor.status() == "N raised to 23, the maximum for this net (33 chosen)");
+    d.editor.setMaxLevel(64);  // both undone
+    CHECK(d.editor.level() == 33);
+    CHECK(d.editor.status() == "N back to 33, as chosen (this net allows it again)");
+    // An N chosen while lowered is the one kept.
+    d.editor.setMaxLevel(17);
+    d.tap("left_bracket");
+    REQUIRE(d.editor.level() == 16);
+    d.editor.setMaxLevel(64);
+    CHECK(d.editor.level() == 16);
+    // A refused N is not asked for again.
+    d.editor.setLevel(40);
+    d.editor.levelRefused(30, "over the memory budget");
+    d.editor.setMaxLevel(20);
+    d.editor.setMaxLevel(64);
+    CHECK(d.editor.level() == 30);
+}
+
 TEST_CASE("save and load round-trip the net, a bad file is refused and the net kept") {
     const auto dir = donut::test::scratchDir("editor_save_load");
     EditorSettings settings = EditorDriver::defaultSettings();
