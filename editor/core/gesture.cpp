@@ -39,15 +39,21 @@ ControlNet Gesture::apply(const Transform& transform, const NetSymmetry* symmetr
 }
 
 std::string Gesture::describeResult(const ControlNet& now) const {
+    // Symmetric editing moves images of the gesture's points too: say how many moved in all.
+    int changed = 0;
+    for (int i = 0; i < now.pointCount(); ++i) changed += now.point(i) != before_.point(i) ? 1 : 0;
+    const std::string images =
+        std::size_t(changed) > points_.size() ? fmt::format(" ({} points in all, with the symmetric images)", changed) : "";
     if (points_.size() == 1) {
         const glm::vec3 p = now.point(points_.front().point);
-        return fmt::format("{} point {} to ({:.3f}, {:.3f}, {:.3f})", pastTense(kind()), points_.front().point, p.x, p.y, p.z);
+        return fmt::format("{} point {} to ({:.3f}, {:.3f}, {:.3f}){}", pastTense(kind()), points_.front().point, p.x, p.y,
+                           p.z, images);
     }
     const auto soft = std::size_t(
         std::count_if(points_.begin(), points_.end(), [](const WeightedPoint& p) { return p.weight < 1.0; }));
     const std::size_t firm = points_.size() - soft;
-    return fmt::format("{} {} point{}{}", pastTense(kind()), firm, firm == 1 ? "" : "s",
-                       soft ? fmt::format(" and {} softly", soft) : "");
+    return fmt::format("{} {} point{}{}{}", pastTense(kind()), firm, firm == 1 ? "" : "s",
+                       soft ? fmt::format(" and {} softly", soft) : "", images);
 }
 
 void Gesture::accept(const Transform& transform) {

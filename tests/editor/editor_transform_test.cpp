@@ -195,6 +195,8 @@ TEST_CASE("symmetric editing moves a selection without moving any point twice") 
         requireNear(d.editor.net().point(i), p + glm::vec3(0.0f, 0.0f, p.z < 0 ? 1.0f : -1.0f), 1e-6f);
     }
     REQUIRE(d.editor.history().undoCount() == 1);
+    // The message counts the images too: the selected row's 4, and all 16 in all.
+    CHECK(d.editor.status() == "moved 4 points (16 points in all, with the symmetric images)");
 }
 
 TEST_CASE("held rotate, scale and push keys are one undo step each, undo gives the net back exactly") {
