@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 
 namespace donut::app {
 
@@ -20,36 +21,32 @@ CLI::Option* addTessellationOption(CLI::App& command, CommonOptions& options) {
         ->capture_default_str();
 }
 
-CLI::Validator positiveNumber(const std::string& what) {
+namespace {
+
+// A finite number that `accepts` takes; else "must be <mustBe>, not <text>".
+CLI::Validator finiteNumberWhere(std::function<bool(double)> accepts, const std::string& mustBe, const std::string& name) {
     return CLI::Validator(
-        [what](const std::string& text) -> std::string {
+        [accepts = std::move(accepts), mustBe](const std::string& text) -> std::string {
             double value = 0.0;
             const bool parsed = CLI::detail::lexical_cast(text, value);
-            return parsed && std::isfinite(value) && value > 0.0 ? "" : "must be a positive " + what + ", not " + text;
+            return parsed && std::isfinite(value) && accepts(value) ? "" : "must be " + mustBe + ", not " + text;
         },
-        "> 0");
+        name);
+}
+
+}  // namespace
+
+CLI::Validator positiveNumber(const std::string& what) {
+    return finiteNumberWhere([](double v) { return v > 0.0; }, "a positive " + what, "> 0");
 }
 
 CLI::Validator numberWithin(const std::string& what, double low, double high) {
-    return CLI::Validator(
-        [what, low, high](const std::string& text) -> std::string {
-            double value = 0.0;
-            const bool parsed = CLI::detail::lexical_cast(text, value);
-            return parsed && std::isfinite(value) && value >= low && value <= high
-                       ? ""
-                       : fmt::format("must be {} from {} to {}, not {}", what, low, high, text);
-        },
-        fmt::format("{} .. {}", low, high));
+    return finiteNumberWhere([low, high](double v) { return v >= low && v <= high; },
+                             fmt::format("{} from {} to {}", what, low, high), fmt::format("{} .. {}", low, high));
 }
 
 CLI::Validator finiteNumber(const std::string& what) {
-    return CLI::Validator(
-        [what](const std::string& text) -> std::string {
-            double value = 0.0;
-            const bool parsed = CLI::detail::lexical_cast(text, value);
-            return parsed && std::isfinite(value) ? "" : fmt::format("must be a finite number of {}, not {}", what, text);
-        },
-        "finite");
+    return finiteNumberWhere([](double) { return true; }, "a finite number of " + what, "finite");
 }
 
 void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection) {
