@@ -14,9 +14,10 @@ endif()
 donut_add_tests(bench_pure_tests KIND pure SOURCES ${bench_pure_sources} LIBS donut_bench_evaluators)
 donut_add_tests(bench_gl_tests KIND gl SOURCES evaluators_agree_test.cpp LIBS donut_bench_evaluators)
 
-# Every benchmark kind once at the smallest size, plus a size over the memory
-# budget (skipped with its message): judged by exit status and output
-# (quick_pass.cmake says what each check is for).
+# One row of every benchmark kind donut-bench lists, at its cheapest size, plus
+# a size over the memory budget (skipped with its message): judged by exit
+# status and output, and failing on a kind with no row run (quick_pass.cmake
+# says what a kind is and what each check is for).
 add_test(NAME gl.donut_bench_quick_pass
          COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:donut-bench> -P ${CMAKE_CURRENT_SOURCE_DIR}/quick_pass.cmake)
 set_tests_properties(gl.donut_bench_quick_pass PROPERTIES LABELS gl TIMEOUT 120)
