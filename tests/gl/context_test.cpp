@@ -4,10 +4,56 @@
 
 #include <EGL/egl.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <string>
 
 using namespace donut;
+
+namespace {
+
+// What is wrong with `renderer` for the driver a test pass asked for (empty:
+// nothing). Mesa's GL_RENDERER starts with the driver's name: "llvmpipe (LLVM
+// 15.0.6, 256 bits)", "zink (llvmpipe (LLVM 15.0.6, 256 bits))" (zink over
+// lavapipe), so zink's contains "llvmpipe" too and only its start tells them apart.
+std::string driverProblem(const std::string& driver, const std::string& renderer) {
+    if (driver != "llvmpipe" && driver != "zink")
+        return "DONUT_GL_DRIVER is '" + driver + "': expected llvmpipe or zink (scripts/with-gl-driver)";
+    const bool named = renderer.rfind(driver, 0) == 0 &&
+                       (renderer.size() == driver.size() ||
+                        !(std::isalnum(static_cast<unsigned char>(renderer[driver.size()])) || renderer[driver.size()] == '_'));
+    if (named) return {};
+    return "DONUT_GL_DRIVER is " + driver + " but GL_RENDERER is '" + renderer + "': the loader gave another driver";
+}
+
+}  // namespace
+
+// scripts/with-gl-driver exports DONUT_GL_DRIVER for each GL pass of
+// scripts/test: a pass whose loader fell back to another driver (zink to
+// llvmpipe, say) fails here instead of running the same driver twice. Unset
+// (a plain ctest), the renderer is only reported.
+TEST_CASE("context: the renderer is the driver DONUT_GL_DRIVER names", "[context]") {
+    const GlInfo& info = test::headlessContext().info();
+    const char* driver = std::getenv("DONUT_GL_DRIVER");
+    if (!driver) {
+        WARN("DONUT_GL_DRIVER is unset, not checked: GL_RENDERER is '" << info.renderer << "'");
+        return;
+    }
+    CHECK(driverProblem(driver, info.renderer) == std::string());
+}
+
+TEST_CASE("context: the driver check tells llvmpipe from zink by the renderer's first word", "[context]") {
+    const std::string llvmpipe = "llvmpipe (LLVM 15.0.6, 256 bits)";
+    const std::string zink = "zink (llvmpipe (LLVM 15.0.6, 256 bits))";
+    CHECK(driverProblem("llvmpipe", llvmpipe).empty());
+    CHECK(driverProblem("zink", zink).empty());
+    CHECK(driverProblem("zink", "zink Vulkan 1.3(llvmpipe (LLVM 15.0.7, 256 bits) (MESA_LLVMPIPE))").empty());
+    CHECK_THAT(driverProblem("zink", llvmpipe), Catch::Contains("DONUT_GL_DRIVER is zink but GL_RENDERER is '" + llvmpipe));
+    CHECK_THAT(driverProblem("llvmpipe", zink), Catch::Contains("DONUT_GL_DRIVER is llvmpipe but GL_RENDERER is '" + zink));
+    CHECK_FALSE(driverProblem("zink", "zinkish (x)").empty());
+    CHECK_THAT(driverProblem("", llvmpipe), Catch::Contains("DONUT_GL_DRIVER is '': expected llvmpipe or zink"));
+    CHECK_THAT(driverProblem("softpipe", "softpipe"), Catch::Contains("DONUT_GL_DRIVER is 'softpipe'"));
+}
 
 TEST_CASE("context: headless EGL gives OpenGL 4.3 core or newer", "[context]") {
     const GlInfo& info = test::headlessContext().info();
