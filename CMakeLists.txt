@@ -13,6 +13,12 @@ endif()
 
 option(DONUT_WITH_VTK "Build the VTK reference tessellation and mesh checks" ON)
 option(DONUT_REQUIRE_VTK "Fail to configure when VTK is missing (scripts/test sets it)" OFF)
+# The same for what other tests need; without these they are left out with a
+# warning (tests/editor/CMakeLists.txt, tests/bench/CMakeLists.txt).
+option(DONUT_REQUIRE_BENCHMARK "Fail to configure when Google Benchmark is missing: donut-bench and its tests (scripts/test sets it)" OFF)
+option(DONUT_REQUIRE_XVFB "Fail to configure when xvfb-run is missing: the windowed editor tests (scripts/test sets it)" OFF)
+option(DONUT_REQUIRE_XDOTOOL "Fail to configure when xdotool is missing: the real-window key tests (scripts/test sets it)" OFF)
+option(DONUT_REQUIRE_XLIB "Fail to configure when Xlib is missing: the test of what the window shows (scripts/test sets it)" OFF)
 option(DONUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Tests, donut-bench and the fuzzers are donut's own: off when donut is
 # included in another project with add_subdirectory.
@@ -87,9 +93,13 @@ if(DONUT_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_subdirectory(benchmarks)
+  elseif(DONUT_REQUIRE_BENCHMARK)
+    message(FATAL_ERROR "donut: Google Benchmark not found (install libbenchmark-dev, scripts/setup does): donut-bench and its tests are required here")
   else()
     message(WARNING "donut: Google Benchmark not found (install libbenchmark-dev): donut-bench is left out")
   endif()
+elseif(DONUT_REQUIRE_BENCHMARK)
+  message(FATAL_ERROR "donut: DONUT_REQUIRE_BENCHMARK is ON but DONUT_BENCHMARKS is OFF: donut-bench would be left out")
 endif()
 
 if(DONUT_FUZZ AND PROJECT_IS_TOP_LEVEL)

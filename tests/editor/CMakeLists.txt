@@ -13,25 +13,42 @@ donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp editor
 add_dependencies(editor_gl_tests donut)
 donut_add_tests(editor_renderer_gl_tests KIND gl SOURCES editor_renderer_gl_test.cpp LIBS donut_editor_app)
 target_compile_definitions(editor_gl_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
+# Each tool missing leaves its tests out with a warning; with its
+# DONUT_REQUIRE_* (scripts/test sets them) configuring fails instead. A path
+# given or cached that is no longer there counts as missing.
+function(donut_test_tool_missing found require what)
+  if(found)
+    return()
+  endif()
+  if(${require})
+    message(FATAL_ERROR "donut: ${what} are required here (${require})")
+  endif()
+  message(WARNING "donut: ${what} are left out")
+endfunction()
+
 find_program(DONUT_XVFB_RUN xvfb-run)
-if(DONUT_XVFB_RUN)
+if(DONUT_XVFB_RUN AND EXISTS "${DONUT_XVFB_RUN}")
   target_compile_definitions(editor_gl_tests PRIVATE DONUT_XVFB_RUN="${DONUT_XVFB_RUN}")
-else()
-  message(WARNING "donut: xvfb-run not found (install xvfb): the windowed editor smoke test is left out")
+  set(xvfb_found TRUE)
 endif()
+donut_test_tool_missing("${xvfb_found}" DONUT_REQUIRE_XVFB
+  "xvfb-run not found (install xvfb, scripts/setup does): the windowed editor smoke test and the real-window key tests")
 find_program(DONUT_XDOTOOL xdotool)
-find_package(X11)
-if(DONUT_XDOTOOL)
+if(DONUT_XDOTOOL AND EXISTS "${DONUT_XDOTOOL}")
   target_compile_definitions(editor_gl_tests PRIVATE DONUT_XDOTOOL="${DONUT_XDOTOOL}")
-  # What the X server shows of the window, for the test of frames that present their view alone.
-  if(X11_FOUND)
+  set(xdotool_found TRUE)
+endif()
+donut_test_tool_missing("${xdotool_found}" DONUT_REQUIRE_XDOTOOL
+  "xdotool not found (install xdotool, scripts/setup does): the real-window key tests")
+# What the X server shows of the window, for the test of frames that present their view alone.
+find_package(X11)
+if(X11_FOUND)
+  if(xdotool_found)
     add_executable(donut_x_capture x_capture.cpp)
     target_link_libraries(donut_x_capture PRIVATE X11::X11 donut_warnings)
     add_dependencies(editor_gl_tests donut_x_capture)
     target_compile_definitions(editor_gl_tests PRIVATE DONUT_X_CAPTURE="$<TARGET_FILE:donut_x_capture>")
-  else()
-    message(WARNING "donut: Xlib not found (scripts/setup installs libx11-dev): the test of what the window shows is left out")
   endif()
-else()
-  message(WARNING "donut: xdotool not found (scripts/setup installs it): the real-window key tests are left out")
 endif()
+donut_test_tool_missing("${X11_FOUND}" DONUT_REQUIRE_XLIB
+  "Xlib not found (install libx11-dev, scripts/setup does): the test of what the window shows and its capture tool")
