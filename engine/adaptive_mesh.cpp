@@ -4,6 +4,7 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
 #include "engine/robust_normal.h"
+#include "engine/worst_error.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -25,8 +26,8 @@ void sampleTriangle(const std::array<glm::dvec3, 3>& p, const std::array<glm::dv
             const glm::dvec2 uv = a * t[0] + b * t[1] + c * t[2];
             const double d = glm::length(a * p[0] + b * p[1] + c * p[2] - exact(patch, uv.x, uv.y));
             ++out.samples;
-            patchWorst = std::max(patchWorst, d);
-            if (d > out.worst) out.worst = d, out.patch = patch, out.u = uv.x, out.v = uv.y;
+            patchWorst = worseError(patchWorst, d);
+            if (isWorseError(d, out.worst)) out.worst = d, out.patch = patch, out.u = uv.x, out.v = uv.y;
         }
 }
 
@@ -139,27 +140,73 @@ Deviation measureDeviation(const AdaptiveTessellation& t, const ExactSurface& ex
 
 namespace {
 
-// The worst sample of patch p's uniform grid cells at levels nu x nv.
+// The worst sample of patch p's uniform grid cells at levels nu x nv, each
+// cell on both diagonals at `density`. Every sample is a point of the lattice
+// of density x density steps per cell, so `exact` is asked once per lattice
+// point (the reference's Cox-de Boor is the slow part).
 double uniformPatchDeviation(const ControlNet& net, int p, LevelRequest levels, const ExactSurface& exact,
                              int density, Deviation& out) {
     const PatchId patch = net.patch(p);
-    const int spanU = levels.u - 1, spanV = levels.v - 1;
-    std::vector<glm::dvec3> grid;
-    grid.reserve(std::size_t(levels.u) * std::size_t(levels.v));
+    const int K = density, spanU = levels.u - 1, spanV = levels.v - 1;
+    const std::size_t latticeV = std::size_t(K * spanV + 1);
+    std::vector<glm::dvec3> lattice;
+    lattice.reserve(std::size_t(K * spanU + 1) * latticeV);
+    for (int a = 0; a <= K * spanU; ++a)
+        for (int b = 0; b <= K * spanV; ++b) lattice.push_back(exact(patch, double(a) / (K * spanU), double(b) / (K * spanV)));
+    const auto exactAt = [&](int a, int b) -> const glm::dvec3& { return lattice[std::size_t(a) * latticeV + std::size_t(b)]; };
+    // The mesh's vertices: the surface at the cell corners, rounded to float as the mesh stores them.
+    const auto vertex = [&](int i, int j) {
+        return glm::dvec3(glm::vec3(evaluateSurface(net, patch, double(i) / spanU, double(j) / spanV).position));
+    };
+    std::vector<glm::dvec3> corners;
+    corners.reserve(std::size_t(levels.u) * std::size_t(levels.v));
     for (int i = 0; i <= spanU; ++i)
-        for (int j = 0; j <= spanV; ++j)
-            grid.emplace_back(glm::vec3(evaluateSurface(net, patch, double(i) / spanU, double(j) / spanV).position));
-    double worst = 0.0;
-    const auto at = [&](int i, int j) { return grid[std::size_t(i) * std::size_t(levels.v) + std::size_t(j)]; };
+        for (int j = 0; j <= spanV; ++j) corners.push_back(vertex(i, j));
+    const auto corner = [&](int i, int j) { return corners[std::size_t(i) * std::size_t(levels.v) + std::size_t(j)]; };
+    WorstError worst;
+    const std::array<std::array<int, 2>, 4> at{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
     for (int i = 0; i < spanU; ++i)
-        for (int j = 0; j < spanV; ++j) {
-            const double u0 = double(i) / spanU, u1 = double(i + 1) / spanU, v0 = double(j) / spanV,
-                         v1 = double(j + 1) / spanV;
-            sampleFace({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)},
-                       {glm::dvec2(u0, v0), glm::dvec2(u1, v0), glm::dvec2(u1, v1), glm::dvec2(u0, v1)}, 4, patch,
-                       exact, density, out, worst);
-        }
-    return worst;
+        for (int j = 0; j < spanV; ++j)
+            for (const auto& t : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
+                for (int wa = 0; wa <= K; ++wa)
+                    for (int wb = 0; wa + wb <= K; ++wb) {
+                        const int wc = K - wa - wb;
+                        const auto& A = at[std::size_t(t[0])];
+                        const auto& B = at[std::size_t(t[1])];
+                        const auto& C = at[std::size_t(t[2])];
+                        const int x = wa * A[0] + wb * B[0] + wc * C[0], y = wa * A[1] + wb * B[1] + wc * C[1];
+                        const glm::dvec3 mesh = (double(wa) * corner(i + A[0], j + A[1]) +
+                                                 double(wb) * corner(i + B[0], j + B[1]) +
+                                                 double(wc) * corner(i + C[0], j + C[1])) / double(K);
+                        const double d = glm::length(mesh - exactAt(K * i + x, K * j + y));
+                        ++out.samples;
+                        worst.add(d);
+                        if (isWorseError(d, out.worst))
+                            out.worst = d, out.patch = patch, out.u = double(K * i + x) / (K * spanU),
+                            out.v = double(K * j + y) / (K * spanV);
+                    }
+    return worst.value();
+}
+
+// Whether every patch's uniform grid at `levels` is within `tolerance` of `exact` at sampledDensity.
+bool uniformGridMeets(const ControlNet& net, LevelRequest levels, double tolerance, const ExactSurface& exact) {
+    for (int p = 0; p < net.patchCount(); ++p) {
+        Deviation scratch;
+        if (!(uniformPatchDeviation(net, p, levels, exact, sampledDensity, scratch) <= tolerance)) return false;
+    }
+    return true;
+}
+
+// `grid`, found on the engine's lattice sampler, confirmed against `exact`
+// (the reference, for donut check): raised in both directions while it
+// misses there (float rounding between the two); {0, 0} past maxLevel.
+LevelRequest confirmedUniformGrid(const ControlNet& net, LevelRequest grid, double tolerance,
+                                  const ExactSurface& exact, int maxLevel) {
+    while (!uniformGridMeets(net, grid, tolerance, exact)) {
+        if (grid.u >= maxLevel && grid.v >= maxLevel) return {0, 0};
+        grid = {std::min(grid.u + 1, maxLevel), std::min(grid.v + 1, maxLevel)};
+    }
+    return grid;
 }
 
 }  // namespace
@@ -193,7 +240,7 @@ AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLe
         choice.deviation = measureDeviation(choice.tessellation, truth, sampledDensity);
         bool raised = false;
         for (std::size_t p = 0; p < requested.size(); ++p)
-            if (choice.deviation.perPatch[p] > tolerance) {
+            if (!(choice.deviation.perPatch[p] <= tolerance)) {  // a NaN sample raises it too
                 LevelRequest& n = requested[p];
                 if (n.u >= maxLevel && n.v >= maxLevel)
                     throw Error(fmt::format("deflection {}: patch {} still deviates {:.3g} at level {}", tolerance, p,
@@ -207,12 +254,12 @@ AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLe
 }
 
 int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSurface& exact, int maxLevel) {
+    // Searched patch by patch on the engine's lattice sampler at the density the adaptive levels are
+    // chosen at (the same samples: a fair comparison), then confirmed against `exact`.
     int level = 2;
     for (int p = 0; p < net.patchCount(); ++p) {
-        Deviation scratch;
-        const auto meets = [&](int n) {
-            return uniformPatchDeviation(net, p, {n, n}, exact, defaultSampleDensity, scratch) <= tolerance;
-        };
+        UniformGridTest test(net, p, sampledDensity);
+        const auto meets = [&](int n) { return test.meets({n, n}, tolerance); };
         if (meets(level)) continue;
         // The patch needs more than `level`: double until it meets, then bisect.
         int low = level, high = level;
@@ -227,7 +274,7 @@ int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSur
         }
         level = high;
     }
-    return level;
+    return confirmedUniformGrid(net, {level, level}, tolerance, exact, maxLevel).u;
 }
 
 }  // namespace donut
@@ -239,7 +286,7 @@ LevelRequest coarsestUniformGrid(const ControlNet& net, double tolerance, const 
     if (square < 2) return {0, 0};
     // Searched on the engine's lattice sampler (fast), then confirmed against `exact`.
     std::vector<UniformGridTest> tests;
-    for (int p = 0; p < net.patchCount(); ++p) tests.emplace_back(net, p, defaultSampleDensity);
+    for (int p = 0; p < net.patchCount(); ++p) tests.emplace_back(net, p, sampledDensity);
     std::size_t failed = 0;  // the patch that failed last goes first
     const auto meets = [&](int nu, int nv) {
         for (std::size_t k = 0; k < tests.size(); ++k) {
@@ -248,17 +295,9 @@ LevelRequest coarsestUniformGrid(const ControlNet& net, double tolerance, const 
         }
         return true;
     };
-    LevelRequest grid = fewestCells(meets, {square, square}, {maxLevel, maxLevel});
-    for (;;) {
-        bool all = true;
-        for (int p = 0; p < net.patchCount() && all; ++p) {
-            Deviation scratch;
-            all = uniformPatchDeviation(net, p, grid, exact, defaultSampleDensity, scratch) <= tolerance;
-        }
-        if (all) return grid;
-        if (grid.u >= maxLevel || grid.v >= maxLevel) return {square, square};
-        grid = {grid.u + 1, grid.v + 1};  // float rounding between the two samplers
-    }
+    const LevelRequest grid =
+        confirmedUniformGrid(net, fewestCells(meets, {square, square}, {maxLevel, maxLevel}), tolerance, exact, maxLevel);
+    return grid.u == 0 ? LevelRequest{square, square} : grid;
 }
 
 }  // namespace donut

@@ -76,15 +76,18 @@ std::string sampledGuarantee(double tolerance);
 AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel = maxAdaptiveLevel,
                               const ExactSurface& exact = {});
 
-// The coarsest uniform N whose sampled deviation is within `tolerance`
-// (each patch searched on its own: N meets it when every patch does), at
-// most maxLevel; 0 when none does.
+// The coarsest uniform N whose samples are within `tolerance`: searched
+// patch by patch (N meets it when every patch does) on the lattice sampler
+// at sampledDensity, the density the adaptive levels are chosen at (the same
+// samples: a fair comparison), then confirmed against `exact` (the reference,
+// for donut check) and raised while it misses there; at most maxLevel, 0 when
+// none meets it.
 int coarsestUniformLevel(const ControlNet& net, double tolerance, const ExactSurface& exact,
                          int maxLevel = maxAdaptiveLevel);
 
-// The coarsest uniform grid N_u x N_v (fewest cells) for every patch whose
-// samples (the same sampler) are within `tolerance`, searched from the square
-// level `square` (coarsestUniformLevel's); {0, 0} when square is 0.
+// The coarsest uniform grid N_u x N_v (fewest cells) for every patch, found
+// and confirmed the same way, searched from the square level `square`
+// (coarsestUniformLevel's); {0, 0} when square is 0.
 LevelRequest coarsestUniformGrid(const ControlNet& net, double tolerance, const ExactSurface& exact, int square,
                                  int maxLevel = maxAdaptiveLevel);
 

@@ -2,6 +2,7 @@
 
 #include "cpu_evaluator.h"
 #include "error.h"
+#include "worst_error.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -65,7 +66,7 @@ double refinementDifference(const ControlNet& coarse, const ControlNet& fine, Re
                             int samplesPerPatch) {
     const int n = std::max(samplesPerPatch, 1);
     const bool rows = direction == RefineDirection::rows;
-    double largest = 0.0;
+    WorstError largest;
     for (int patch = 0; patch < coarse.patchCount(); ++patch) {
         const PatchId id = coarse.patch(patch);
         for (int i = 0; i < n; ++i)
@@ -75,10 +76,10 @@ double refinementDifference(const ControlNet& coarse, const ControlNet& fine, Re
                 const auto [fc, fv] = rows ? std::pair{id.col, v} : refinedParameter(id.col, v);
                 const glm::dvec3 a = evaluateSurface(coarse, id, u, v).position;
                 const glm::dvec3 b = evaluateSurface(fine, {fr, fc}, fu, fv).position;
-                largest = std::max(largest, glm::length(a - b));
+                largest.add(glm::length(a - b));
             }
     }
-    return largest;
+    return largest.value();
 }
 
 }  // namespace donut

@@ -19,12 +19,15 @@ bool sameGrid(const SurfaceGrid& a, const SurfaceGrid& b) {
     return a.rows == b.rows && a.cols == b.cols && a.level == b.level;
 }
 
-}  // namespace
-
-double worseError(double a, double b) {
-    if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<double>::quiet_NaN();
-    return std::max(a, b);
+// The same grid and every array of both as long as a's positions: a short
+// read-back is an infinite error, never an out-of-bounds read.
+bool sameLayout(const SurfaceSamples& a, const SurfaceSamples& b) {
+    const std::size_t n = a.positions.size();
+    return sameGrid(a.grid, b.grid) && b.positions.size() == n && a.tangentsU.size() == n && b.tangentsU.size() == n &&
+           a.tangentsV.size() == n && b.tangentsV.size() == n;
 }
+
+}  // namespace
 
 double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples, std::size_t stride) {
     const SurfaceGrid& grid = samples.grid;
@@ -46,7 +49,7 @@ double maxErrorAgainstExact(const ControlNet& net, const SurfaceSamples& samples
 }
 
 double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const SurfaceSamples& b) {
-    if (!sameGrid(a.grid, b.grid) || a.positions.size() != b.positions.size()) return std::numeric_limits<double>::infinity();
+    if (!sameLayout(a, b)) return std::numeric_limits<double>::infinity();
     double worst = 0.0;
     for (std::size_t i = 0; i < a.positions.size(); ++i) {
         worst = worseError(worst, double(glm::length(a.positions[i] - b.positions[i])));
@@ -57,10 +60,8 @@ double maxSampleDifference(const ControlNet& net, const SurfaceSamples& a, const
 }
 
 std::size_t bitwiseDifferentVertices(const SurfaceSamples& a, const SurfaceSamples& b) {
+    if (!sameLayout(a, b)) return std::numeric_limits<std::size_t>::max();
     const std::size_t n = a.positions.size();
-    if (!sameGrid(a.grid, b.grid) || b.positions.size() != n || a.tangentsU.size() != n || b.tangentsU.size() != n ||
-        a.tangentsV.size() != n || b.tangentsV.size() != n)
-        return std::numeric_limits<std::size_t>::max();
     const auto same = [](const glm::vec4& x, const glm::vec4& y) { return std::memcmp(&x, &y, sizeof(x)) == 0; };
     std::size_t count = 0;
     for (std::size_t i = 0; i < n; ++i)

@@ -3,14 +3,11 @@
 // fraction of the net's extent (tangents scale with the net too).
 #include "control_net.h"
 #include "surface_samples.h"
+#include "worst_error.h"
 
 #include <cstddef>
 
 namespace donut {
-
-// The larger of two errors, where a NaN is the worst of all (std::max drops
-// it, and an all-NaN read-back would score 0).
-double worseError(double a, double b);
 
 // Largest distance of position, t_u or t_v from the exact (double) formula,
 // over every `stride`-th vertex and the last; infinity when the samples'

@@ -4,13 +4,52 @@
 #include "check_report.h"
 #include "poly_data.h"
 
+#include "engine/worst_error.h"
+
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 namespace donut::reference {
 
 ExactSurface referenceSurface(const ControlNet& net) {
-    return [&net](PatchId patch, double u, double v) { return evaluate(net, patch, u, v).position; };
+    return [&net](PatchId patch, double u, double v) { return evaluatePosition(net, patch, u, v); };
+}
+
+Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
+    constexpr int n = checkSampleDensity;
+    Deviation out;
+    out.perPatch.assign(std::size_t(t.levels.patchCount()), 0.0);
+    const auto sampleTriangle = [&](const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec2, 3>& uv,
+                                    PatchId patch, WorstError& patchWorst) {
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; i + j <= n; ++j) {
+                const int k = n - i - j;
+                if (i == n || j == n || k == n) continue;  // a corner: a vertex, which every sampler sees
+                const double a = double(i) / n, b = double(j) / n, c = double(k) / n;
+                const glm::dvec2 at = a * uv[0] + b * uv[1] + c * uv[2];
+                const double d = glm::length(a * p[0] + b * p[1] + c * p[2] - evaluatePosition(net, patch, at.x, at.y));
+                ++out.samples;
+                patchWorst.add(d);
+                if (isWorseError(d, out.worst)) out.worst = d, out.patch = patch, out.u = at.x, out.v = at.y;
+            }
+    };
+    for (int p = 0; p < t.levels.patchCount(); ++p) {
+        const PatchId patch{p / t.levels.cols, p % t.levels.cols};
+        WorstError patchWorst;
+        forEachPatchFace(t.levels, t.offsets, p, [&](const AdaptiveFace& f) {
+            const auto corner = [&](int k) { return glm::dvec3(t.mesh.positions[f.index[std::size_t(k)]]); };
+            // A triangle as it is; a quad on both diagonals, since a reader may split it either way.
+            const std::vector<std::array<int, 3>> triangles =
+                f.corners == 3 ? std::vector<std::array<int, 3>>{{0, 1, 2}}
+                               : std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}};
+            for (const auto& [a, b, c] : triangles)
+                sampleTriangle({corner(a), corner(b), corner(c)},
+                               {f.uv[std::size_t(a)], f.uv[std::size_t(b)], f.uv[std::size_t(c)]}, patch, patchWorst);
+        });
+        out.perPatch[std::size_t(p)] = patchWorst.value();
+    }
+    return out;
 }
 
 bool AdaptiveReport::passed() const {
@@ -24,7 +63,7 @@ namespace {
 CheckResult deviationCheck(const AdaptiveReport& r) {
     const Deviation& d = r.deviation;
     return {"adaptive.deviation",
-            d.worst <= r.tolerance,
+            d.worst <= r.tolerance,  // false for a NaN sample
             fmt::format("{} samples, worst {:.4g} (tolerance {:.4g}) at patch ({}, {}), u = {:.4f}, v = {:.4f}",
                         d.samples, d.worst, r.tolerance, d.patch.row, d.patch.col, d.u, d.v),
             {{"max_deviation", d.worst}, {"tolerance", r.tolerance}, {"samples", double(d.samples)}}};
@@ -47,7 +86,7 @@ AdaptiveReport buildAdaptiveReport(const ControlNet& net, double tolerance) {
     report.raisedBySampling = choice.raisedBySampling;
     report.boundedTriangles = choice.boundedTriangles;
     report.guarantee = sampledGuarantee(tolerance);
-    report.deviation = measureDeviation(t, exact, checkSampleDensity);
+    report.deviation = checkDeviation(net, t);
     report.uniformLevel = coarsestUniformLevel(net, tolerance, exact);
     const auto triangles = [&](LevelRequest n) {
         return std::size_t(net.patchCount()) * 2 * std::size_t(std::max(n.u - 1, 0)) * std::size_t(std::max(n.v - 1, 0));

@@ -8,6 +8,7 @@
 
 #include "engine/adaptive_mesh.h"
 
+#include <numeric>
 #include <ostream>
 #include <string>
 
@@ -24,7 +25,7 @@ struct AdaptiveReport {
     int raisedBySampling = 0;
     std::size_t boundedTriangles = 0;  // at the bound's levels, before the sampled lowering
     std::string guarantee;             // what the levels guarantee (sampledGuarantee)
-    Deviation deviation;         // against the reference, at the check's own density
+    Deviation deviation;         // against the reference, at the check's own samples (checkDeviation)
     int uniformLevel = 0;        // coarsest uniform N meeting the tolerance (0: none up to the cap)
     std::size_t uniformTriangles = 0;
     LevelRequest uniformGrid;    // coarsest uniform N_u x N_v meeting it ({0, 0}: none)
@@ -34,9 +35,19 @@ struct AdaptiveReport {
     bool passed() const;
 };
 
-// Density of the check's samples per triangle edge (the choice samples at
-// engine's sampledDensity, a multiple of it: these points are among those).
-inline constexpr int checkSampleDensity = 6;
+// The check's own samples, apart from the chooser's: each triangle of the
+// mesh (a quad on both diagonals) at its barycentric points (i, j, k) / 13,
+// corners left out (the vertices), against the reference's evaluatePosition.
+// 13 is prime to the chooser's density 12 (engine's sampledDensity), so none
+// of these 102 points a triangle is one the chooser measured (i / 13 = a / 12
+// only at 0 and 1): on each triangle they lie between its 91, closer
+// together, and a chooser
+// that sampled too little, or measured against a wrong surface, is caught.
+inline constexpr int checkSampleDensity = 13;
+static_assert(std::gcd(checkSampleDensity, sampledDensity) == 1, "the check samples where the chooser did not");
+
+// The adaptive mesh's largest deviation from the reference at the check's samples.
+Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& tessellation);
 
 AdaptiveReport buildAdaptiveReport(const ControlNet& net, double tolerance);
 std::string formatAdaptiveTable(const AdaptiveReport& report);

@@ -65,6 +65,33 @@ ReferencePoint evaluate(const ControlNet& net, PatchId patch, double u, double v
     return evaluate(net, patch, patchWeights(u), patchWeights(v));
 }
 
+std::array<double, 4> patchBasis(double t) {
+    constexpr int span = 3;
+    const double s = span + t;
+    std::array<double, 4> n{1.0, 0.0, 0.0, 0.0}, left{}, right{};
+    for (std::size_t j = 1; j <= 3; ++j) {
+        left[j] = s - knot(span + 1 - int(j));
+        right[j] = knot(span + int(j)) - s;
+        double saved = 0.0;
+        for (std::size_t r = 0; r < j; ++r) {
+            const double temp = n[r] / (right[r + 1] + left[j - r]);
+            n[r] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        n[j] = saved;
+    }
+    return n;
+}
+
+glm::dvec3 evaluatePosition(const ControlNet& net, PatchId patch, double u, double v) {
+    const std::array<double, 4> wu = patchBasis(u), wv = patchBasis(v);
+    glm::dvec3 out(0.0);
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            out += wu[std::size_t(i)] * wv[std::size_t(j)] * glm::dvec3(net.at(patch.row + i, patch.col + j));
+    return out;
+}
+
 GridParameter gridParameter(const SurfaceGrid& grid, int ring, int tube) {
     const int span = grid.span();
     return {{ring / span, tube / span}, double(ring % span) / span, double(tube % span) / span};

@@ -34,6 +34,16 @@ struct ReferencePoint {
 };
 
 ReferencePoint evaluate(const ControlNet& net, PatchId patch, double u, double v);
+
+// The 4 cubic B-splines that are non-zero on the knot interval [3, 4], at
+// 3 + t: the Cox-de Boor recursion unrolled into its triangle (The NURBS
+// Book's BasisFuns, A2.2), all four at once: the same values as
+// patchWeights(t).value at a fraction of the recursion's cost.
+std::array<double, 4> patchBasis(double t);
+
+// The surface point alone (no tangents), from patchBasis: the dense samplers'
+// exact surface.
+glm::dvec3 evaluatePosition(const ControlNet& net, PatchId patch, double u, double v);
 // The same with the weights at u and v already computed (grids reuse them).
 ReferencePoint evaluate(const ControlNet& net, PatchId patch, const CubicWeights& atU, const CubicWeights& atV);
 

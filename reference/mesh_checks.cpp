@@ -4,6 +4,7 @@
 
 #include "engine/error.h"
 #include "engine/surface_mesh.h"
+#include "engine/worst_error.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -37,10 +38,6 @@ double CheckResult::figure(std::string_view figureName) const {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-
-// An error that is NaN (a broken sample) must count as the worst, not vanish
-// in std::max.
-double worst(double current, double error) { return std::isfinite(error) ? std::max(current, error) : infinity; }
 
 // A vector with no direction (zero, or not finite) agrees with none: 180.
 double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
@@ -128,10 +125,10 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
             const std::size_t i = grid.globalIndex(ring, tube);
             const glm::dvec3 p(samples.positions[i]), tu(samples.tangentsU[i]), tv(samples.tangentsV[i]);
             const double e = glm::length(p - exact.position) / extent;
-            maxPosition = worst(maxPosition, e);
+            maxPosition = worseError(maxPosition, e);
             sumSquares += e * e;
-            maxTangent = worst(maxTangent,
-                               std::max(glm::length(tu - exact.tangentU), glm::length(tv - exact.tangentV)) / extent);
+            maxTangent = worseError(maxTangent,
+                               worseError(glm::length(tu - exact.tangentU), glm::length(tv - exact.tangentV)) / extent);
             normals.emplace_back(glm::cross(tu, tv), glm::cross(exact.tangentU, exact.tangentV));
             maxNormalLength = std::max(maxNormalLength, glm::length(normals.back().second));
         }
@@ -143,7 +140,7 @@ std::vector<CheckResult> checkPointwise(const ControlNet& net, const SurfaceSamp
             ++skipped;
             continue;
         }
-        maxAngle = worst(maxAngle, angleDegrees(sampled, exact));
+        maxAngle = worseError(maxAngle, angleDegrees(sampled, exact));
     }
     const double rms = std::sqrt(sumSquares / double(grid.vertexCount()));
     const double n = double(grid.vertexCount());
@@ -235,7 +232,7 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
         const glm::dvec3 a = tuple3(analytic, i), b = tuple3(pointNormals, i);
         const double angle = angleDegrees(a, b);
         if (!(angle < 90.0)) inward.push_back(std::size_t(i));  // NaN counts as wrong
-        maxAngle = worst(maxAngle, angle);
+        maxAngle = worseError(maxAngle, angle);
     }
     const auto inwardPoints = inward.size();
     vtkIdType flippedFaces = 0;

@@ -1,6 +1,8 @@
 // `donut export --deflection D`: the adaptive mesh as a user gets it, read
 // back from the file: closed, wound and normalled outward, with transition
-// triangles, and the same mesh `donut check --deflection` reports on.
+// triangles. That the file is the mesh `donut check --deflection` reports on,
+// and within D of the reference between the chooser's samples, is checked
+// where the reference is (tests/reference/check_command_test.cpp).
 #include "engine/net_file.h"
 #include "engine/sample_nets.h"
 #include "run_donut.h"

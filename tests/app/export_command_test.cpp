@@ -4,6 +4,7 @@
 #include "run_donut.h"
 #include "watertight.h"
 #include "support/scratch_dir.h"
+#include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -30,11 +31,11 @@ void checkExport(const ControlNet& net, int level, const ObjMesh& mesh) {
         for (int b = 0; b < grid.tubeCount(); ++b) {
             const auto k = grid.globalIndex(a, b);
             const auto exact = evaluateGridVertex(net, grid, a, b);
-            worstPosition = std::max(worstPosition, glm::length(mesh.positions[k] - exact.position) / net.extent());
+            worstPosition = worseError(worstPosition, glm::length(mesh.positions[k] - exact.position) / net.extent());
             const glm::dvec3 n = glm::normalize(glm::cross(exact.tangentU, exact.tangentV));
             // The sign is the exporter's choice (outward); the line must agree.
             const double cosine = std::min(1.0, std::abs(glm::dot(n, glm::normalize(mesh.normals[k]))));
-            worstAngle = std::max(worstAngle, std::acos(cosine) * 180.0 / M_PI);
+            worstAngle = worseError(worstAngle, std::acos(cosine) * 180.0 / M_PI);
         }
     INFO("worst position error " << worstPosition << " of the extent, worst normal angle " << worstAngle << " degrees");
     CHECK(worstPosition < 1e-5);

@@ -9,6 +9,7 @@
 #include "engine/error.h"
 #include "engine/sample_nets.h"
 #include "support/screen_level_rule.h"
+#include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -232,27 +233,36 @@ TEST_CASE("adaptive: the mesh is wound and normalled outward", "[adaptive]") {
 
 // Issue 23's targets at D = 1e-3: 0.8 of the coarsest uniform square grid's
 // triangles on the default donut, 0.7 on the wobbly 16 x 16 torus, 0.25 on
-// the 24 x 24 bump.
+// the 24 x 24 bump; and against the fair comparison, the coarsest uniform
+// N_u x N_v grid (docs/adaptive.md), measured 0.861, 0.689 and 0.128
+// (issue 35): asserted at 0.88, 0.72 and 0.15. Both baselines are searched at
+// the density the adaptive levels are chosen at, and each is checked here to
+// meet the tolerance where one level fewer does not.
 TEST_CASE("adaptive: lowered levels beat the coarsest uniform grid", "[adaptive]") {
     struct Case {
         const char* name;
         ControlNet net;
-        double share;
+        double squareShare, gridShare;
     };
-    for (const Case& c : {Case{"default donut", ControlNet::defaultDonut(), 0.8},
-                          Case{"wobbly 16 x 16", wobblyTorus(16, 16), 0.7},
-                          Case{"bump 24 x 24", bumpedTorus(24, 24), 0.25}}) {
+    for (const Case& c : {Case{"default donut", ControlNet::defaultDonut(), 0.8, 0.88},
+                          Case{"wobbly 16 x 16", wobblyTorus(16, 16), 0.7, 0.72},
+                          Case{"bump 24 x 24", bumpedTorus(24, 24), 0.25, 0.15}}) {
         INFO(c.name);
         constexpr double tolerance = 1e-3;
         const AdaptiveChoice choice = chooseAdaptive(c.net, tolerance);
-        const int uniform = coarsestUniformLevel(c.net, tolerance, engineSurface(c.net));
+        const ExactSurface exact = engineSurface(c.net);
+        const int uniform = coarsestUniformLevel(c.net, tolerance, exact);
         REQUIRE(uniform > 0);
-        CHECK(measureUniformDeviation(c.net, uniform, engineSurface(c.net)).worst <= tolerance);
-        CHECK(measureUniformDeviation(c.net, uniform - 1, engineSurface(c.net)).worst > tolerance);
-        const double uniformTriangles = double(c.net.patchCount()) * 2.0 * (uniform - 1) * (uniform - 1);
-        INFO("adaptive " << choice.tessellation.triangleCount() << ", uniform N = " << uniform << ": "
-                         << uniformTriangles);
-        CHECK(double(choice.tessellation.triangleCount()) <= c.share * uniformTriangles);
+        CHECK(measureUniformDeviation(c.net, uniform, exact, sampledDensity).worst <= tolerance);
+        CHECK(measureUniformDeviation(c.net, uniform - 1, exact, sampledDensity).worst > tolerance);
+        const LevelRequest grid = coarsestUniformGrid(c.net, tolerance, exact, uniform);
+        const auto triangles = [&](LevelRequest n) { return double(c.net.patchCount()) * 2.0 * (n.u - 1) * (n.v - 1); };
+        const double adaptive = double(choice.tessellation.triangleCount());
+        INFO("adaptive " << adaptive << ", uniform N = " << uniform << ": " << triangles({uniform, uniform})
+                         << ", grid " << grid.u << " x " << grid.v << ": " << triangles(grid) << " (shares "
+                         << adaptive / triangles({uniform, uniform}) << ", " << adaptive / triangles(grid) << ")");
+        CHECK(adaptive <= c.squareShare * triangles({uniform, uniform}));
+        CHECK(adaptive <= c.gridShare * triangles(grid));
     }
 }
 
@@ -286,7 +296,7 @@ TEST_CASE("adaptive: the coarsest uniform grid per direction", "[adaptive]") {
     CHECK(grid.u != grid.v);  // the ring and the tube differ
     const auto meets = [&](LevelRequest n) {
         for (int p = 0; p < net.patchCount(); ++p)
-            if (!UniformGridTest(net, p, defaultSampleDensity).meets(n, tolerance)) return false;
+            if (!UniformGridTest(net, p, sampledDensity).meets(n, tolerance)) return false;
         return true;
     };
     CHECK(meets(grid));
@@ -331,7 +341,7 @@ double screenDeviation(const ControlNet& net, const AdaptiveLevels& levels, cons
                 }
                 const glm::dvec3 a = toPixels(mesh), b = toPixels(exact(net.patch(f.patch), uv.x, uv.y));
                 if (a.z > screen.nearPlane && b.z > screen.nearPlane)
-                    worst = std::max(worst, glm::length(glm::dvec2(a) - glm::dvec2(b)));
+                    worst = worseError(worst, glm::length(glm::dvec2(a) - glm::dvec2(b)));
             }
     };
     for (int p = 0; p < levels.patchCount(); ++p)

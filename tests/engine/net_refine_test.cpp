@@ -5,6 +5,7 @@
 #include "engine/error.h"
 #include "engine/net_refine.h"
 #include "engine/sample_nets.h"
+#include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -28,12 +29,12 @@ glm::dvec3 surfaceAt(const ControlNet& net, double s, double t) {
 double largestDifference(const ControlNet& coarse, const ControlNet& fine, int rowFactor, int colFactor) {
     std::mt19937 random(7);
     std::uniform_real_distribution<double> ring(0.0, double(coarse.rows())), tube(0.0, double(coarse.cols()));
-    double largest = 0.0;
+    WorstError largest;
     for (int k = 0; k < 2000; ++k) {
         const double s = ring(random), t = tube(random);
-        largest = std::max(largest, glm::length(surfaceAt(coarse, s, t) - surfaceAt(fine, s * rowFactor, t * colFactor)));
+        largest.add(glm::length(surfaceAt(coarse, s, t) - surfaceAt(fine, s * rowFactor, t * colFactor)));
     }
-    return largest;
+    return largest.value();
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "engine/sample_nets.h"
 #include "engine/shading.h"
 #include "engine/surface_mesh.h"
+#include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -101,10 +102,9 @@ TEST_CASE("robust normal: mesh normals do not change with the net's scale", "[no
         const SurfaceMesh mesh = buildSurfaceMesh(samplesOf(scaledNet(net, scale), 9));
         REQUIRE(mesh.normals.size() == reference.normals.size());
         CHECK(mesh.orientation == reference.orientation);
-        float worst = 0.0f;
-        for (std::size_t i = 0; i < mesh.normals.size(); ++i)
-            worst = std::max(worst, glm::length(mesh.normals[i] - reference.normals[i]));
-        CHECK(worst < 1e-5f);
+        WorstError worst;
+        for (std::size_t i = 0; i < mesh.normals.size(); ++i) worst.add(glm::length(mesh.normals[i] - reference.normals[i]));
+        CHECK(worst.value() < 1e-5);
     }
 }
 

@@ -6,6 +6,7 @@
 #include "engine/adaptive_screen.h"
 #include "engine/net_revision.h"
 #include "engine/sample_nets.h"
+#include "engine/worst_error.h"
 #include "image_compare.h"
 #include "passes/adaptive_pass.h"
 #include "render_scene.h"
@@ -16,6 +17,7 @@
 #include <glm/geometric.hpp>
 
 #include <cstring>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -28,6 +30,16 @@ int surfacePixels(const Image& image) {
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) count += !test::isBlack(image, x, y);
     return count;
+}
+
+// The largest distance between the GPU's positions and the engine's mesh
+// vertices (NaN-propagating; the buffer may hold more, from a larger net, but
+// never fewer: a short read-back is an infinite difference).
+double worstPositionDifference(const std::vector<glm::vec4>& gpu, const SurfaceMesh& cpu) {
+    if (gpu.size() < cpu.positions.size()) return std::numeric_limits<double>::infinity();
+    WorstError worst;
+    for (std::size_t k = 0; k < cpu.positions.size(); ++k) worst.add(glm::length(glm::vec3(gpu[k]) - cpu.positions[k]));
+    return worst.value();
 }
 
 AdaptiveLevels randomLevels(const ControlNet& net, unsigned seed, int low, int high) {
@@ -106,11 +118,7 @@ TEST_CASE("adaptive pass: the GPU's vertices and triangles are the engine's", "[
         for (std::size_t k = 0; k < expected.size(); ++k) different += indices[k] != expected[k];
         CHECK(different == 0);
         // Float evaluation of the same parameters: within float rounding of the double one.
-        const auto positions = pass.readPositions();
-        double worst = 0.0;
-        for (std::size_t k = 0; k < cpu.mesh.positions.size(); ++k)  // the buffer may hold more, from a larger net
-            worst = std::max(worst, double(glm::length(glm::vec3(positions[k]) - cpu.mesh.positions[k])));
-        CHECK(worst / net.extent() < 1e-5);
+        CHECK(worstPositionDifference(pass.readPositions(), cpu.mesh) / net.extent() < 1e-5);
     }
 }
 
@@ -269,12 +277,7 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
                 now.edgeV.push_back(l.z);
             }
             const AdaptiveTessellation cpu = tessellateAdaptive(scene.net, now);
-            const auto gpu = pass.readPositions();
-            REQUIRE(gpu.size() >= cpu.mesh.positions.size());
-            double worst = 0.0;
-            for (std::size_t k = 0; k < cpu.mesh.positions.size(); ++k)
-                worst = std::max(worst, double(glm::length(glm::vec3(gpu[k]) - cpu.mesh.positions[k])));
-            CHECK(worst / scene.net.extent() < 1e-5);
+            CHECK(worstPositionDifference(pass.readPositions(), cpu.mesh) / scene.net.extent() < 1e-5);
         }
         // Unchanged net and camera: nothing to do.
         const auto revision = nextNetRevision();

@@ -1,5 +1,6 @@
 #include "engine/reference_render.h"
 #include "render_scene.h"
+#include "engine/worst_error.h"
 
 #include <glm/geometric.hpp>
 
@@ -70,14 +71,14 @@ TEST_CASE("render: Phong shading matches the CPU reference at interior pixels", 
     const ReferenceRenderer reference(scene.net, withBump(scene.config, false, 0.0f), nullptr);
     const auto samples = interiorPixels(scene, reference, 7);
     REQUIRE(samples.size() > 100);
-    float worst = 0.0f;
-    for (const auto& [at, sample] : samples)
-        worst = std::max(worst, maxChannelDifference(glm::clamp(sample.colour, 0.0f, 1.0f), pixelColour(image, at)));
-    INFO(samples.size() << " pixels, worst channel difference " << worst * 255.0f << "/255");
+    const double worst = worstError(samples, [&](const auto& s) {
+        return maxChannelDifference(glm::clamp(s.second.colour, 0.0f, 1.0f), pixelColour(image, s.first));
+    });
+    INFO(samples.size() << " pixels, worst channel difference " << worst * 255.0 << "/255");
     // The pixel is shaded from the N = 48 tessellation's interpolated
     // tangents, the reference from the exact surface; 3/255 covers that and
     // 8-bit rounding (measured: under 1/255 on llvmpipe).
-    CHECK(worst <= 3.0f / 255.0f);
+    CHECK(worst <= 3.0 / 255.0);
 }
 
 TEST_CASE("render: with the headlight, the highlight sits where the normal faces the camera", "[render]") {
@@ -154,16 +155,17 @@ TEST_CASE("render: the shader's perturbed normal equals formula (4) on the CPU",
     const ReferenceRenderer flat(scene.net, withBump(scene.config, false, 0.0f), nullptr);
     const auto samples = interiorPixels(scene, bumped, 7);
     REQUIRE(samples.size() > 100);
-    float worst = 0.0f, largestTilt = 0.0f;
+    WorstError worst;
+    float largestTilt = 0.0f;
     for (const auto& [at, sample] : samples) {
         const auto unbumped = flat.shadePixel(scene.camera, glm::vec2(at) + 0.5f, scene.width, scene.height);
         REQUIRE(unbumped);
         largestTilt = std::max(largestTilt, glm::length(sample.normalEye - unbumped->normalEye));
-        worst = std::max(worst, maxChannelDifference(sample.normalEye * 0.5f + 0.5f, pixelColour(image, at)));
+        worst.add(maxChannelDifference(sample.normalEye * 0.5f + 0.5f, pixelColour(image, at)));
     }
-    INFO("worst channel difference " << worst * 255.0f << "/255, largest tilt " << largestTilt);
+    INFO("worst channel difference " << worst.value() * 255.0 << "/255, largest tilt " << largestTilt);
     CHECK(largestTilt > 0.2f);      // the bump really moves the normals...
-    CHECK(worst <= 3.0f / 255.0f);  // ...and exactly as formula (4) says (8-bit rounding + tessellation)
+    CHECK(worst.value() <= 3.0 / 255.0);  // ...and exactly as formula (4) says (8-bit rounding + tessellation)
 }
 
 TEST_CASE("render: a net whose t_u x t_v points inward is lit as the same surface", "[render]") {

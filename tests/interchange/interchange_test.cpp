@@ -15,6 +15,7 @@
 #include "engine/pbr_material.h"
 #include "engine/stl_writer.h"
 #include "engine/texture_seam.h"
+#include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>
 #include <glm/common.hpp>
@@ -155,7 +156,7 @@ TEST_CASE("normal map: a texel decoded in glTF's tangent frame is formula (4) at
             const glm::dvec3 B = -glm::normalize(p.tangentV - glm::dot(p.tangentV, T) * T);
             const glm::dvec3 expected(glm::dot(bumped, T), glm::dot(bumped, B), glm::dot(bumped, n));
             const glm::dvec3 decoded(decodeNormalTexel(map.pixel(x, y)));
-            worst = std::max(worst, glm::length(decoded - expected));
+            worst = worseError(worst, glm::length(decoded - expected));
             tilted += expected.z < 0.999;
         }
     INFO("worst difference " << worst);

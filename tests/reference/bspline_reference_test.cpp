@@ -5,6 +5,7 @@
 #include "reference/poly_data.h"
 
 #include "engine/cpu_evaluator.h"
+#include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -47,6 +48,18 @@ TEST_CASE("reference weights form a partition of unity, are non-negative and van
     CHECK(at0.value[3] == 0.0);
     CHECK(at1.value[0] == 0.0);
     CHECK(at1.value[3] == Approx(1.0 / 6));
+}
+
+TEST_CASE("reference: the unrolled triangle gives the recursion's weights, and positions from them", "[reference]") {
+    for (int k = 0; k <= 97; ++k) {
+        const double t = k / 97.0;
+        const auto triangle = patchBasis(t);
+        const CubicWeights recursion = patchWeights(t);
+        for (std::size_t i = 0; i < 4; ++i) CHECK(triangle[i] == Approx(recursion.value[i]).margin(1e-15));
+    }
+    const ControlNet net = ControlNet::defaultDonut();
+    for (const auto& [u, v] : {std::pair{0.0, 0.0}, std::pair{0.3, 0.8}, std::pair{1.0, 0.5}})
+        CHECK(distance(evaluatePosition(net, {1, 2}, u, v), evaluate(net, {1, 2}, u, v).position) < 1e-14);
 }
 
 TEST_CASE("reference derivatives match central differences of the recursion", "[reference]") {
@@ -184,11 +197,12 @@ TEST_CASE("reference samples match the engine's CPU evaluator on every grid vert
             CAPTURE(net.rows(), net.cols(), level);
             const SurfaceSamples r = referenceSamples(net, level), c = test::cpuSamples(net, level);
             REQUIRE(r.positions.size() == c.positions.size());
-            double worst = 0.0;
-            for (std::size_t i = 0; i < r.positions.size(); ++i)
-                worst = std::max({worst, double(glm::length(r.positions[i] - c.positions[i])),
-                                  double(glm::length(r.tangentsU[i] - c.tangentsU[i])),
-                                  double(glm::length(r.tangentsV[i] - c.tangentsV[i]))});
-            CHECK(worst < 1e-5 * net.extent());
+            WorstError worst;
+            for (std::size_t i = 0; i < r.positions.size(); ++i) {
+                worst.add(glm::length(r.positions[i] - c.positions[i]));
+                worst.add(glm::length(r.tangentsU[i] - c.tangentsU[i]));
+                worst.add(glm::length(r.tangentsV[i] - c.tangentsV[i]));
+            }
+            CHECK(worst.value() < 1e-5 * net.extent());
         }
 }

@@ -1,41 +1,30 @@
 // `donut check` as a user runs it: the real binary, headless.
 #include "reference_test_support.h"
 
+#include "app/obj_reader.h"
+#include "app/run_donut.h"
+
 #include "engine/net_file.h"
 #include "engine/sample_nets.h"
+#include "engine/worst_error.h"
+#include "reference/adaptive_check.h"
+#include "reference/bspline_reference.h"
 #include "support/scratch_dir.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
-#include <cstdio>
 #include <fstream>
+#include <tuple>
+#include <vector>
 #include <string>
-#include <sys/wait.h>
 
 using namespace donut;
 
-namespace {
-
-struct Run {
-    int exitCode = -1;
-    std::string output;  // stdout and stderr together
-};
-
-Run runDonut(const std::string& arguments) {
-    Run run;
-    FILE* pipe = ::popen((std::string(DONUT_BINARY) + " " + arguments + " 2>&1").c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::array<char, 4096> buffer{};
-    for (std::size_t n; (n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
-        run.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
-}
-
-}  // namespace
+using Run = test::RunResult;
+using test::runDonut;
 
 TEST_CASE("donut check passes on the default donut and prints the table", "[cli][check]") {
     const Run run = runDonut("check --tess 9");
@@ -114,6 +103,7 @@ TEST_CASE("donut check explains a collapsed ring row and refuses a net with no e
     for (const char* notFinite : {"nan", "inf"}) CHECK(run.output.find(notFinite) == std::string::npos);
     const Run json = runDonut("check --tess 9 --json --net " + path.string());
     INFO(json.output);
+    CHECK(json.exitCode == 1);
     const auto doc = nlohmann::json::parse(json.output);
     CHECK(doc["diagnosis"]["touching_pair_count"] == 12);
     CHECK(json.output.find("null") == std::string::npos);  // every figure has a value
@@ -139,12 +129,18 @@ TEST_CASE("donut check --deflection: the default donut within 1e-3, with the uni
     CHECK(doc["levels"]["min"].get<int>() <= doc["levels"]["max"].get<int>());
     // Today's export at N = 33 misses 1e-3 (issue 15: 2.4e-3), so the uniform level is finer.
     CHECK(doc["uniform"]["level"].get<int>() > 33);
+    // The check's samples are its own (13 a triangle edge, prime to the chooser's 12): about 3.6
+    // times the 3.2 million of a density-6 subset of the chooser's points.
+    CHECK(doc["samples"].get<double>() > 1e7);
     // Issue 23: levels lowered by sampling beat the coarsest uniform square grid, and say so.
     CHECK(doc["triangles"].get<double>() <= 0.8 * doc["uniform"]["triangles"].get<double>());
     CHECK(doc["triangles"].get<double>() < doc["bounded_triangles"].get<double>());
     CHECK(doc["guarantee"].get<std::string>().find("sampled: every triangle within 0.001") == 0);
-    // The best uniform grid per direction is no worse than the square one.
+    // The best uniform grid per direction is no worse than the square one, and adaptive beats it
+    // too (the fair comparison, docs/adaptive.md: measured 0.861; both baselines searched at the
+    // chooser's density and confirmed against the reference).
     CHECK(doc["uniform_grid"]["triangles"].get<double>() <= doc["uniform"]["triangles"].get<double>());
+    CHECK(doc["triangles"].get<double>() <= 0.88 * doc["uniform_grid"]["triangles"].get<double>());
     CHECK(doc["uniform_grid"]["level_u"].get<int>() != doc["uniform_grid"]["level_v"].get<int>());
     std::vector<std::string> names;
     for (const auto& c : doc["checks"]) names.push_back(c["name"]);
@@ -170,7 +166,7 @@ TEST_CASE("donut check --deflection: random nets within 1e-3 of the reference", 
     }
 }
 
-TEST_CASE("donut check --deflection: the bumped 24 x 24 net needs at most 25 percent of uniform", "[cli][check][adaptive]") {
+TEST_CASE("donut check --deflection: the bumped 24 x 24 net needs at most 15 percent of the best uniform grid", "[cli][check][adaptive]") {
     const auto dir = test::scratchDir("check_adaptive_bump");
     const auto path = dir / "bumped.json";
     saveNet(path.string(), bumpedTorus(24, 24));
@@ -182,6 +178,98 @@ TEST_CASE("donut check --deflection: the bumped 24 x 24 net needs at most 25 per
           std::string::npos);
     CHECK(run.output.find("coarsest uniform grid meeting it: N_u x N_v = ") != std::string::npos);
     const Run json = runDonut("check --deflection 2e-3 --json --net " + path.string());
+    INFO(json.output);
+    REQUIRE(json.exitCode == 0);
     const auto doc = nlohmann::json::parse(json.output);
+    CHECK(doc["passed"] == true);
+    // Measured 0.133 of the square grid and 0.134 of the best N_u x N_v one.
     CHECK(doc["triangles"].get<double>() <= 0.25 * doc["uniform"]["triangles"].get<double>());
+    CHECK(doc["triangles"].get<double>() <= 0.15 * doc["uniform_grid"]["triangles"].get<double>());
+}
+
+namespace {
+
+// The largest distance of the exported faces from the reference surface, each
+// triangle (a quad on both diagonals) sampled at the check's barycentric points
+// (i, j, k) / 13 less its corners: none of them is a point the chooser sampled
+// (its lattice is / 12). A corner's parameters come from its `vt`: OBJ writes
+// (s, 1 - t) with s = (r + u) / rows and t = (c + v) / cols (docs/formats.md);
+// the face's patch is the one its centre lies in.
+struct FileDeviation {
+    double worst = 0.0;
+    std::size_t samples = 0;
+};
+
+FileDeviation fileDeviation(const ControlNet& net, const test::ObjFaces& mesh) {
+    constexpr int n = reference::checkSampleDensity;
+    FileDeviation out;
+    WorstError worst;
+    for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+        const auto& face = mesh.faces[f];
+        REQUIRE(mesh.faceTexCoords[f].size() == face.size());
+        std::vector<glm::dvec2> at;  // (r + u, c + v) of each corner
+        glm::dvec2 centre(0.0);
+        for (const std::size_t t : mesh.faceTexCoords[f]) {
+            const glm::dvec2 vt = mesh.texCoords[t];
+            at.emplace_back(vt.x * net.rows(), (1.0 - vt.y) * net.cols());
+            centre += at.back() / double(face.size());
+        }
+        const PatchId patch{std::clamp(int(centre.x), 0, net.rows() - 1), std::clamp(int(centre.y), 0, net.cols() - 1)};
+        const glm::dvec2 origin(patch.row, patch.col);
+        const std::vector<std::array<std::size_t, 3>> triangles =
+            face.size() == 3 ? std::vector<std::array<std::size_t, 3>>{{0, 1, 2}}
+                             : std::vector<std::array<std::size_t, 3>>{{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}};
+        for (const auto& corner : triangles)
+            for (int i = 0; i <= n; ++i)
+                for (int j = 0; i + j <= n; ++j) {
+                    const int k = n - i - j;
+                    if (i == n || j == n || k == n) continue;
+                    const std::array<double, 3> w{double(i) / n, double(j) / n, double(k) / n};
+                    glm::dvec3 point(0.0);
+                    glm::dvec2 uv(0.0);
+                    for (std::size_t c = 0; c < 3; ++c) {
+                        point += w[c] * mesh.positions[face[corner[c]]];
+                        uv += w[c] * (at[corner[c]] - origin);
+                    }
+                    worst.add(glm::length(point - reference::evaluatePosition(net, patch, uv.x, uv.y)));
+                    ++out.samples;
+                }
+    }
+    out.worst = worst.value();
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("export --deflection: the file is within D of the reference between the chooser's samples, and is the mesh "
+          "check reports on",
+          "[cli][check][adaptive]") {
+    const auto dir = test::scratchDir("check_export_adaptive");
+    const auto bumpedPath = dir / "bumped.json";
+    saveNet(bumpedPath.string(), bumpedTorus(12, 12));
+    constexpr double deflection = 4e-3;
+    for (const auto& [name, net, netArgument] :
+         {std::tuple{"default", ControlNet::defaultDonut(), std::string()},
+          std::tuple{"bumped", bumpedTorus(12, 12), " --net " + bumpedPath.string()}}) {
+        INFO(name);
+        const auto obj = dir / (std::string(name) + ".obj");
+        const Run exported = runDonut("export --deflection 4e-3 --out " + obj.string() + netArgument);
+        INFO(exported.output);
+        REQUIRE(exported.exitCode == 0);
+        const Run checked = runDonut("check --deflection 4e-3 --json" + netArgument);
+        INFO(checked.output);
+        REQUIRE(checked.exitCode == 0);
+        const auto doc = nlohmann::json::parse(checked.output);
+        CHECK(doc["passed"] == true);
+        const test::ObjFaces mesh = test::readObjFaces(obj);
+        std::size_t triangles = 0;
+        for (const auto& face : mesh.faces) triangles += face.size() - 2;
+        CHECK(mesh.positions.size() == doc["vertices"].get<std::size_t>());
+        CHECK(triangles == doc["triangles"].get<std::size_t>());
+        const FileDeviation d = fileDeviation(net, mesh);
+        INFO(d.samples << " samples of the file, worst " << d.worst);
+        CHECK(d.samples > 100 * triangles);
+        CHECK(d.worst <= deflection);
+        CHECK(d.worst > 0.5 * deflection);  // the levels are as coarse as D allows, not finer
+    }
 }

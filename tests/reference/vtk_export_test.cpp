@@ -8,6 +8,7 @@
 #include "engine/error.h"
 #include "engine/surface_mesh.h"
 #include "support/scratch_dir.h"
+#include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -45,7 +46,7 @@ double maxDifference(vtkDataArray* array, const std::vector<glm::vec3>& expected
     double worst = 0.0;
     for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
         for (int k = 0; k < 3; ++k)
-            worst = std::max(worst, std::abs(array->GetComponent(i, k) - double(expected[std::size_t(i)][k])));
+            worst = worseError(worst, std::abs(array->GetComponent(i, k) - double(expected[std::size_t(i)][k])));
     return worst;
 }
 
