@@ -1,10 +1,17 @@
 // Renders a .glb with three.js in headless Chromium (WebGL on SwiftShader)
-// and writes what the page posts back: PREFIX_picture.png (the shaded view)
-// and PREFIX_silhouette.png (white where the donut covers a pixel's centre).
+// and writes what the page posts back: PREFIX_picture.png (the shaded view),
+// PREFIX_flat.png (the same without the normal map) and
+// PREFIX_silhouette.png (white where the donut covers a pixel's centre).
 //   node tools/interop/threejs_render.mjs FILE.glb PREFIX WIDTHxHEIGHT [CHROMIUM]
 // A small HTTP server on 127.0.0.1 serves the page, three.js (node_modules)
-// and the model; the run ends when the page has posted both pictures, or
-// fails with the page's error. Exit 0 on success.
+// and the model; the run ends when the page has posted the pictures, or
+// fails with the page's error. Exit 0 on success, 1 on the page's failure or
+// when the picture is not the camera's: the page must project with the
+// aspect ratio the file's camera has (not one of its own), and the viewport
+// WIDTHxHEIGHT must have that aspect within half a pixel of width.
+// DONUT_THREEJS_FAULT=a,b (for the tests' mutation checks) injects faults:
+// "aspect=X" serves the .glb with its camera's aspectRatio replaced by X (a
+// wrong export); the others go to the page (threejs_page.html lists them).
 import {spawn} from 'node:child_process';
 import fs from 'node:fs';
 import http from 'node:http';
@@ -19,7 +26,47 @@ if (!glb || !prefix || !/^\d+x\d+$/.test(size ?? '')) {
   process.exit(2);
 }
 const [width, height] = size.split('x').map(Number);
-const types = {'.html': 'text/html', '.js': 'text/javascript', '.glb': 'model/gltf-binary'};
+const faults = (process.env.DONUT_THREEJS_FAULT ?? '').split(',').filter(Boolean);
+const aspectFault = faults.find((f) => f.startsWith('aspect='));
+const pageFaults = faults.filter((f) => f !== aspectFault);
+
+// A .glb: a 12-byte header, a JSON chunk (padded with spaces), a BIN chunk.
+function glbJson(bytes) {
+  if (bytes.readUInt32LE(0) !== 0x46546c67 || bytes.readUInt32LE(16) !== 0x4e4f534a) throw new Error(`${glb} is not a .glb`);
+  return JSON.parse(bytes.subarray(20, 20 + bytes.readUInt32LE(12)).toString());
+}
+function withJson(bytes, json) {
+  let text = Buffer.from(JSON.stringify(json));
+  text = Buffer.concat([text, Buffer.alloc((4 - text.length % 4) % 4, 0x20)]);
+  const rest = bytes.subarray(20 + bytes.readUInt32LE(12));
+  const header = Buffer.alloc(20);
+  header.writeUInt32LE(0x46546c67, 0);
+  header.writeUInt32LE(2, 4);
+  header.writeUInt32LE(20 + text.length + rest.length, 8);
+  header.writeUInt32LE(text.length, 12);
+  header.writeUInt32LE(0x4e4f534a, 16);
+  return Buffer.concat([header, text, rest]);
+}
+let model = fs.readFileSync(glb);
+if (aspectFault) {
+  const json = glbJson(model);
+  json.cameras[0].perspective.aspectRatio = Number(aspectFault.slice('aspect='.length));
+  model = withJson(model, json);
+}
+const fileAspect = glbJson(model).cameras?.[0]?.perspective?.aspectRatio;
+
+// The page's report: the camera must be the file's, the viewport its shape.
+function aspectProblems(report) {
+  const problems = [];
+  if (!(fileAspect > 0)) problems.push(`the file's camera has no aspectRatio (${fileAspect})`);
+  else {
+    if (!(Math.abs(report.cameraAspect - fileAspect) <= 1e-6 * fileAspect))
+      problems.push(`three.js projects with aspect ${report.cameraAspect}, the file's camera has ${fileAspect}`);
+    if (!(Math.abs(width - fileAspect * height) <= 0.5))
+      problems.push(`the viewport ${width}x${height} (aspect ${width / height}) is not the camera's aspect ${fileAspect}`);
+  }
+  return problems;
+}const types = {'.html': 'text/html', '.js': 'text/javascript', '.glb': 'model/gltf-binary'};
 
 function serveFile(res, file) {
   fs.readFile(file, (err, data) => {
@@ -60,14 +107,21 @@ const server = http.createServer(async (req, res) => {
       fs.writeFileSync(`${prefix}_${path.basename(url.pathname)}.png`, data);
     } else if (url.pathname === '/done') {
       if (process.env.DONUT_THREEJS_LOG) console.log(log);
-      finish(0, `three.js r${threeRevision()} in Chromium (${data.toString()}): wrote ${prefix}_picture.png, ${prefix}_silhouette.png`);
+      const report = JSON.parse(data.toString());
+      const problems = aspectProblems(report);
+      const faultNote = faults.length ? ` (faults injected: ${faults.join(', ')})` : '';
+      if (problems.length) finish(1, `three.js: ${problems.join('; ')}${faultNote}`);
+      else
+        finish(0, `three.js r${threeRevision()} in Chromium (${report.renderer}): camera aspect ${report.cameraAspect} ` +
+                  `(the file's ${fileAspect}), ${report.materials} material(s), ${report.normalMaps} with a normal map` +
+                  `${faultNote}: wrote ${prefix}_picture.png, ${prefix}_flat.png, ${prefix}_silhouette.png`);
     } else {
       finish(1, `the page failed: ${data.toString()}`);
     }
     return;
   }
   if (url.pathname === '/index.html') serveFile(res, path.join(here, 'threejs_page.html'));
-  else if (url.pathname === '/model.glb') serveFile(res, path.resolve(glb));
+  else if (url.pathname === '/model.glb') res.writeHead(200, {'Content-Type': types['.glb']}).end(model);
   else if (url.pathname.startsWith('/three/')) {
     const file = path.normalize(path.join(here, 'node_modules', url.pathname));
     if (!file.startsWith(path.join(here, 'node_modules', 'three'))) res.writeHead(403).end();
@@ -91,7 +145,7 @@ server.listen(0, '127.0.0.1', () => {
     '--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
     '--enable-webgl', '--ignore-gpu-blocklist', '--no-first-run', '--disable-extensions',
     `--user-data-dir=${profile}`, `--window-size=${width},${height}`,
-    `http://127.0.0.1:${port}/index.html?width=${width}&height=${height}`,
+    `http://127.0.0.1:${port}/index.html?width=${width}&height=${height}&fault=${encodeURIComponent(pageFaults.join(','))}`,
   ], {stdio: ['ignore', 'ignore', 'pipe'], detached: true});
 
   browser.stderr.on('data', (d) => { log += d; });
