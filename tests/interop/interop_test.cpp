@@ -5,6 +5,7 @@
 #include "run_donut.h"
 #include "support/scratch_dir.h"
 
+#include "engine/bump_image.h"
 #include "engine/cpu_evaluator.h"
 #include "engine/image.h"
 #include "engine/net_file.h"
@@ -109,7 +110,8 @@ TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with n
     requireValidGltf(files);
 }
 
-TEST_CASE("blender: each format imports closed and manifold, with the volume, UVs and material written", "[interop]") {
+TEST_CASE("blender: each format imports closed and manifold, with the volume, UVs in [0, 1] and material written, "
+          "the glTF's normal map image bound and loaded", "[interop]") {
     const auto dir = test::scratchDir("interop_blender");
     const int level = 9;
     // The default donut is a 4 x 4 net: 32 x 32 unique vertices at N = 9;
@@ -123,6 +125,21 @@ TEST_CASE("blender: each format imports closed and manifold, with the volume, UV
         double volume;
         bool uv, material, normalMap, mergeSeam;
     };
+    // What Blender's Image Texture must hold: the normal map the .gltf
+    // export wrote beside it (the .glb embeds the same bytes), as read here
+    // by libspng: the bump texture's size and the mean 8-bit value of each
+    // channel, which Blender's pixels must reproduce when they are loaded.
+    const auto normalMapSpec = [&dir]() {
+        const Image normal = readPng((dir / "donut_normal.png").string());
+        REQUIRE(normal.width == bumpWidth);
+        REQUIRE(normal.height == bumpHeight);
+        double sum[3] = {0, 0, 0};
+        for (std::size_t i = 0; i < normal.rgba.size(); i += 4)
+            for (int c = 0; c < 3; ++c) sum[c] += normal.rgba[i + std::size_t(c)];
+        const double n = double(normal.width) * double(normal.height);
+        return nlohmann::json{{"width", normal.width}, {"height", normal.height},
+                              {"mean", {sum[0] / n, sum[1] / n, sum[2] / n}}};
+    };
     const std::vector<Case> cases = {
         {"donut.glb", "", withSeam, volume, true, true, true, true},
         {"donut.gltf", "", withSeam, volume, true, true, true, true},
@@ -131,13 +148,13 @@ TEST_CASE("blender: each format imports closed and manifold, with the volume, UV
         {"donut.ply", "", unique, volume, false, false, false, false},
         {"donut.stl", fmt::format("--scale {}", mm), unique, volume * mm * mm * mm, false, false, false, false},
     };
+    for (const Case& c : cases) exportTo(dir / c.file, fmt::format("--tess {} {}", level, c.options));
+    const nlohmann::json normalMap = normalMapSpec();
     nlohmann::json specs = nlohmann::json::array();
-    for (const Case& c : cases) {
-        exportTo(dir / c.file, fmt::format("--tess {} {}", level, c.options));
+    for (const Case& c : cases)
         specs.push_back({{"path", (dir / c.file).string()}, {"vertices", c.vertices}, {"volume", c.volume},
-                         {"uv", c.uv}, {"material", c.material}, {"normal_map", c.normalMap},
+                         {"uv", c.uv}, {"material", c.material}, {"normal_map", c.normalMap ? normalMap : nlohmann::json(false)},
                          {"merge_seam", c.mergeSeam}, {"uv_group", c.uv ? "donut" : ""}});
-    }
     requireValidGltf({dir / "donut.glb", dir / "donut.gltf"});
     const fs::path specFile = dir / "spec.json";
     std::ofstream(specFile) << specs.dump(1);
@@ -152,16 +169,21 @@ TEST_CASE("blender: each format imports closed and manifold, with the volume, UV
         INFO(report);
         CHECK(report.size() >= 4);
         CHECK(report.substr(report.size() - 4) == ": ok");
+        // The script measured what it was asked to (a spec it misread would skip them).
+        if (c.uv) CHECK_THAT(report, Catch::Contains(R"("uv_range": [[0.0, 0.0], [1.0, 1.0]])"));
+        if (c.normalMap) CHECK_THAT(report, Catch::Contains(R"("normal_map": "bound and loaded")"));
     }
     // The glTF's (s, t) and the OBJ's (s, 1 - t) are the same UVs in Blender.
     CHECK_THAT(run.output, Catch::Contains("donut.obj and " + (dir / "donut.glb").string()) &&
                                !Catch::Contains(": differ"));
 }
 
-TEST_CASE("three.js: Chromium draws the .glb from its camera with the silhouette of donut render", "[interop]") {
+TEST_CASE("three.js: Chromium draws the .glb from its camera, at its aspect, with the silhouette of donut render, "
+          "gold, and bumped by the normal map", "[interop]") {
     requireTools();
     const auto dir = test::scratchDir("interop_threejs");
-    const std::string size = "640x360";  // the camera's 16:9
+    const int width = 640, height = 360;  // the camera's 16:9
+    const std::string size = fmt::format("{}x{}", width, height);
     exportTo(dir / "donut.glb", "--tess 17");
     requireValidGltf({dir / "donut.glb"});
     // One sample per pixel, as the browser's canvas without antialiasing:

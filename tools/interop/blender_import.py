@@ -1,16 +1,34 @@
 # Imports donut's exports into Blender and checks what a user would get:
 #   blender -b --factory-startup --python tools/interop/blender_import.py -- SPEC.json
 # SPEC.json lists the files: [{"path": ..., "vertices": N, "volume": V,
-# "uv": true, "material": true, "normal_map": true, "merge_seam": true,
-# "uv_group": "name"}, ...].
+# "uv": true, "material": true, "merge_seam": true, "uv_group": "name",
+# "normal_map": false or {"width": W, "height": H, "mean": [r, g, b]}}, ...]
+# (the normal map as the test read it from the exported PNG: its size and
+# its mean 8-bit value per channel).
 # For each: the vertex count as written, 0 boundary and 0 non-manifold edges
 # (glTF: after merging the seam's repeated vertices by distance, as
-# "Merge by Distance" does), a UV layer and a material where written (and a
-# Normal Map node fed by an image where the glTF has a normalTexture), and
+# "Merge by Distance" does), a UV layer and a material where written, and
 # the signed volume within 1e-4 relative of the expected one; files of one
-# uv_group must give their common vertices the same UVs. Prints one line per
-# file (and per pair compared) and exits 1 on any failure.
+# uv_group must give their common vertices the same UVs.
+# Where a UV layer is written, its coordinates must be finite and lie in
+# [0, 1] x [0, 1] (within 1e-6), covering it: the minimum 0 and the maximum
+# 1 on both axes (donut's texture wraps the donut once each way, the seam's
+# vertices carrying 1). Where the glTF has a normalTexture: a tangent-space
+# Normal Map node feeding the Principled BSDF's Normal, its Color linked
+# from an Image Texture node whose image is loaded: its size the exported
+# normal map's, all its W x H pixels there, and their mean per channel that
+# of the PNG within 0.05 (of 255). Prints one line per file (and per pair
+# compared) and exits 1 on any failure.
+# DONUT_BLENDER_FAULT=a,b (for the tests' mutation checks) damages what was
+# imported before it is checked, so the checks must fail: "unlink-normal-image"
+# removes the link into the Normal Map's Color, "blank-normal-image" binds a
+# new black image of the right size instead, "small-normal-image" scales the
+# image to half its size (its mean kept), "missing-normal-image" points
+# the image at a file that is not there (nothing loaded), "uv-out-of-range"
+# moves one UV by +1.5 in u, "uv-nan" makes one UV NaN.
 import json
+import math
+import os
 import sys
 
 # Debian 12's Blender 3.4 glTF importer uses numpy.bool, which numpy 1.24
@@ -51,14 +69,89 @@ def import_file(path):
     return meshes[0]
 
 
-def has_normal_map(material):
+def normal_map_problems(material, expected):
+    """What is wrong with the material's normal map; [] when nothing is."""
     if material is None or not material.use_nodes:
-        return False
-    for node in material.node_tree.nodes:
-        if node.type == "NORMAL_MAP":
-            inputs = node.inputs["Color"].links
-            return bool(inputs) and inputs[0].from_node.type == "TEX_IMAGE" and inputs[0].from_node.image is not None
-    return False
+        return ["no node material"]
+    nodes = [n for n in material.node_tree.nodes if n.type == "NORMAL_MAP"]
+    if len(nodes) != 1:
+        return [f"{len(nodes)} Normal Map nodes, expected 1"]
+    node = nodes[0]
+    problems = []
+    if node.space != "TANGENT":
+        problems.append(f"the Normal Map node is in {node.space} space, not TANGENT")
+    if not any(link.to_node.type == "BSDF_PRINCIPLED" and link.to_socket.name == "Normal"
+               for link in node.outputs["Normal"].links):
+        problems.append("the Normal Map node does not feed the Principled BSDF's Normal")
+    links = node.inputs["Color"].links
+    if not links or links[0].from_node.type != "TEX_IMAGE":
+        return problems + ["the Normal Map node's Color is not linked from an Image Texture node"]
+    image = links[0].from_node.image
+    if image is None:
+        return problems + ["the Normal Map's Image Texture node has no image"]
+    width, height = image.size
+    pixels = numpy.empty(len(image.pixels), numpy.float32)  # floats in [0, 1], all channels
+    image.pixels.foreach_get(pixels)
+    if pixels.size == 0 or image.channels < 3 or pixels.size != width * height * image.channels:
+        return problems + [f"the normal map image {image.name!r} is not loaded ({width} x {height}, "
+                           f"{image.channels} channels, {pixels.size} pixel values)"]
+    if (width, height) != (expected["width"], expected["height"]):
+        problems.append(f"the normal map image {image.name!r} is {width} x {height}, "
+                        f"the exported one {expected['width']} x {expected['height']}")
+    mean = pixels.reshape(-1, image.channels)[:, :3].astype(numpy.float64).mean(axis=0) * 255.0
+    worst = max(abs(a - b) for a, b in zip(mean, expected["mean"]))
+    if not worst <= 0.05:
+        problems.append(f"the normal map image's mean is {[round(float(m), 3) for m in mean]}, "
+                        f"the exported PNG's {[round(m, 3) for m in expected['mean']]}")
+    return problems
+
+
+# The UV layer's coordinates: finite, in [0, 1] x [0, 1], reaching 0 and 1
+# on both axes. Returns (problems, the range found).
+def uv_problems(mesh):
+    layer = mesh.uv_layers.active.data
+    uv = numpy.empty(len(layer) * 2, numpy.float64)
+    layer.foreach_get("uv", uv)
+    uv = uv.reshape(-1, 2)
+    if uv.size == 0:
+        return ["an empty UV layer"], None
+    if not numpy.isfinite(uv).all():
+        return [f"{int((~numpy.isfinite(uv)).any(axis=1).sum())} UVs not finite"], None
+    low, high = uv.min(axis=0), uv.max(axis=0)
+    found = [[round(float(v), 7) for v in low], [round(float(v), 7) for v in high]]
+    problems = []
+    outside = int(((uv < -1e-6) | (uv > 1 + 1e-6)).any(axis=1).sum())
+    if outside:
+        problems.append(f"{outside} UVs outside [0, 1] x [0, 1] (they span {found})")
+    elif not (numpy.abs(low) <= 1e-6).all() or not (numpy.abs(high - 1) <= 1e-6).all():
+        problems.append(f"the UVs span {found}, not all of [0, 1] x [0, 1]")
+    return problems, found
+
+
+def inject_faults(mesh):
+    material = mesh.materials[0] if mesh.materials else None
+    normal = None
+    if material is not None and material.use_nodes:
+        normal = next((n for n in material.node_tree.nodes if n.type == "NORMAL_MAP"), None)
+    image_node = normal.inputs["Color"].links[0].from_node if normal is not None and normal.inputs["Color"].links else None
+    if "unlink-normal-image" in faults and normal is not None:
+        for link in list(normal.inputs["Color"].links):
+            material.node_tree.links.remove(link)
+    if "blank-normal-image" in faults and image_node is not None:
+        image_node.image = bpy.data.images.new("blank", image_node.image.size[0], image_node.image.size[1])
+    if "small-normal-image" in faults and image_node is not None:
+        image_node.image.scale(image_node.image.size[0] // 2, image_node.image.size[1] // 2)
+    if "missing-normal-image" in faults and image_node is not None:
+        image_node.image = bpy.data.images.new("missing", 4, 4)
+        image_node.image.source = "FILE"
+        image_node.image.filepath = "/nonexistent/donut_normal.png"
+        image_node.image.reload()
+    if mesh.uv_layers and ("uv-out-of-range" in faults or "uv-nan" in faults):
+        uv = mesh.uv_layers.active.data[len(mesh.uv_layers.active.data) // 2].uv
+        uv[0] = uv[0] + 1.5 if "uv-out-of-range" in faults else math.nan
+
+
+faults = set(filter(None, os.environ.get("DONUT_BLENDER_FAULT", "").split(",")))
 
 
 # The UVs each vertex has in its faces, by vertex index: a vertex off the
@@ -98,6 +191,7 @@ def check(spec):
     obj = import_file(spec["path"])
     mesh = obj.data
     problems = []
+    inject_faults(mesh)
     found = {"vertices": len(mesh.vertices), "uv_layers": len(mesh.uv_layers), "materials": len(mesh.materials)}
     if found["vertices"] != spec["vertices"]:
         problems.append(f"{found['vertices']} vertices, {spec['vertices']} written")
@@ -105,8 +199,13 @@ def check(spec):
         problems.append("no UV layer")
     if spec.get("material") and found["materials"] < 1:
         problems.append("no material")
-    if spec.get("normal_map") and not has_normal_map(mesh.materials[0] if mesh.materials else None):
-        problems.append("no normal map image in the material")
+    if spec.get("uv") and mesh.uv_layers:
+        uv, found["uv_range"] = uv_problems(mesh)
+        problems += uv
+    if spec.get("normal_map"):
+        normal = normal_map_problems(mesh.materials[0] if mesh.materials else None, spec["normal_map"])
+        found["normal_map"] = "bound and loaded" if not normal else "wrong"
+        problems += normal
     if spec.get("uv_group") and mesh.uv_layers:
         uv_groups.setdefault(spec["uv_group"], []).append((spec["path"], vertex_uvs(mesh)))
     bm = bmesh.new()
@@ -128,6 +227,7 @@ def check(spec):
     if not relative <= 1e-4:
         problems.append(f"volume {found['volume']:.8g}, expected {spec['volume']:.8g} (relative error {relative:.3g})")
     print(f"blender {bpy.app.version_string}: {spec['path']}: {json.dumps(found)}"
+          + (f" (faults injected: {', '.join(sorted(faults))})" if faults else "")
           + (": " + "; ".join(problems) if problems else ": ok"), flush=True)
     return not problems
 
