@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -83,6 +84,60 @@ std::vector<bool> coverage(const Image& image, const std::uint8_t* background) {
             mask[std::size_t(y) * std::size_t(image.width) + std::size_t(x)] = difference > 8;
         }
     return mask;
+}
+
+// HSV of an 8-bit display colour: hue in degrees, saturation and value in [0, 1].
+struct Hsv {
+    double hue = 0.0, saturation = 0.0, value = 0.0;
+};
+
+Hsv hsv(const std::uint8_t* p) {
+    const double r = p[0] / 255.0, g = p[1] / 255.0, b = p[2] / 255.0;
+    const double high = std::max({r, g, b}), low = std::min({r, g, b}), range = high - low;
+    Hsv out;
+    out.value = high;
+    out.saturation = high > 0.0 ? range / high : 0.0;
+    if (range <= 0.0) return out;
+    if (high == r) out.hue = 60.0 * std::fmod((g - b) / range + 6.0, 6.0);
+    else if (high == g) out.hue = 60.0 * ((b - r) / range + 2.0);
+    else out.hue = 60.0 * ((r - g) / range + 4.0);
+    return out;
+}
+
+// The mask shrunk by r pixels: a pixel stays when its (2r + 1)^2 square lies in it.
+std::vector<bool> eroded(const std::vector<bool>& mask, int width, int height, int r) {
+    std::vector<bool> out(mask.size(), false);
+    for (int y = r; y < height - r; ++y)
+        for (int x = r; x < width - r; ++x) {
+            bool all = true;
+            for (int dy = -r; dy <= r && all; ++dy)
+                for (int dx = -r; dx <= r && all; ++dx) all = mask[std::size_t(y + dy) * std::size_t(width) + std::size_t(x + dx)];
+            out[std::size_t(y) * std::size_t(width) + std::size_t(x)] = all;
+        }
+    return out;
+}
+
+// The picture's high-frequency energy inside `inside` (which must keep 1
+// pixel off the picture's edge): the mean square of the luma (Rec. 709
+// weights on the 8-bit display values) minus its 3 x 3 box blur.
+double highFrequencyEnergy(const Image& image, const std::vector<bool>& inside) {
+    const auto luma = [&image](int x, int y) {
+        const std::uint8_t* p = image.pixel(x, y);
+        return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    };
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (int y = 1; y < image.height - 1; ++y)
+        for (int x = 1; x < image.width - 1; ++x) {
+            if (!inside[std::size_t(y) * std::size_t(image.width) + std::size_t(x)]) continue;
+            double blur = 0.0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) blur += luma(x + dx, y + dy);
+            const double detail = luma(x, y) - blur / 9.0;
+            sum += detail * detail;
+            ++count;
+        }
+    return count ? sum / double(count) : 0.0;
 }
 
 }  // namespace
@@ -192,24 +247,90 @@ TEST_CASE("three.js: Chromium draws the .glb from its camera, at its aspect, wit
         fmt::format("render --tess 17 --exact --samples 1 --size {} --out '{}'", size, (dir / "donut_render.png").string()));
     INFO(render.output);
     REQUIRE(render.exitCode == 0);
+    // threejs_render.mjs fails unless three.js projects with the file's
+    // camera aspect and the viewport has that aspect (within half a pixel).
     const auto three = test::runCommand(fmt::format("node '{}/threejs_render.mjs' '{}' '{}' {}", interopDir,
                                                     (dir / "donut.glb").string(), (dir / "three").string(), size));
     INFO(three.output);
     REQUIRE(three.exitCode == 0);
+    {
+        const auto at = three.output.find("camera aspect ");
+        REQUIRE(at != std::string::npos);
+        CHECK(std::stod(three.output.substr(at + 14)) == Approx(double(width) / height).epsilon(1e-6));
+    }
     const Image ours = readPng((dir / "donut_render.png").string());
     const Image theirs = readPng((dir / "three_silhouette.png").string());
-    REQUIRE(ours.width == theirs.width);
-    REQUIRE(ours.height == theirs.height);
+    const Image picture = readPng((dir / "three_picture.png").string());
+    const Image flat = readPng((dir / "three_flat.png").string());
+    for (const Image* image : {&ours, &theirs, &picture, &flat}) {
+        REQUIRE(image->width == width);
+        REQUIRE(image->height == height);
+    }
     const std::uint8_t background[3] = {31, 31, 36};  // config/render.json's (0.12, 0.12, 0.14)
     const std::uint8_t black[3] = {0, 0, 0};
     const auto a = coverage(ours, background), b = coverage(theirs, black);
-    std::size_t both = 0, either = 0;
+    std::size_t both = 0, either = 0, silhouette = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
         both += a[i] && b[i];
         either += a[i] || b[i];
+        silhouette += b[i];
     }
     const double iou = double(both) / double(std::max<std::size_t>(either, 1));
     INFO("silhouette IoU " << iou << " over " << either << " pixels");
     CHECK(either > a.size() / 10);  // the donut fills a good part of the picture
     CHECK(iou >= 0.99);
+
+    // Gold. The material is the seed's Phong gold diffuse, display values
+    // (0.75164, 0.60648, 0.22648): hue 43.4 degrees, saturation 0.70; its
+    // glTF base colour is that decoded to linear, F0 = (0.525, 0.326, 0.042)
+    // (hue 35.3 in linear values). A metal lit by white light (the headlight,
+    // the grey room) shows k (F0 + a (1 - F0)) in linear, k <= 1 the light,
+    // a in [0, 1] Fresnel's whitening at grazing angles. Written as sRGB,
+    // over k in [0.05, 1] and a in [0, 0.8], that is hue 35.8 to 43.4
+    // degrees (34.3 to 44.0 rounded to 8 bits); saturation 0.70 to 0.85 at
+    // a = 0 (the sRGB toe saturates dark values), 0.31 to 0.37 at a = 0.25,
+    // 0.05 at a = 0.8. Measured (r172, SwiftShader) on the judged pixels:
+    // hue 36.5 to 43.0 (1st to 99th percentile), median 41.6; saturation
+    // median 0.685, 5th percentile 0.48. A gold pixel: hue in [33, 47] (the
+    // locus and 1 to 3 degrees for 8 bits) and saturation at least 0.30
+    // (a <= 0.25). Judged are the silhouette's pixels (1 pixel in) whose
+    // brightest channel is in [32, 250] of 255: dark ones have a hue good to
+    // several degrees only, and where the headlight's mirror image clips
+    // red (then green) the hue runs to 60. Required: at least 50% of the
+    // silhouette judged (measured 91%), 95% of those gold (measured 99.8%)
+    // and their median saturation at least 0.55 (measured 0.685; a grey
+    // metal has 0, a pale gold less).
+    const auto inside = eroded(b, width, height, 1);
+    std::size_t judged = 0, gold = 0;
+    std::vector<double> saturations;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            if (!inside[std::size_t(y) * std::size_t(width) + std::size_t(x)]) continue;
+            const Hsv c = hsv(picture.pixel(x, y));
+            if (c.value < 32.0 / 255.0 || c.value > 250.0 / 255.0) continue;
+            ++judged;
+            saturations.push_back(c.saturation);
+            gold += c.hue >= 33.0 && c.hue <= 47.0 && c.saturation >= 0.30;
+        }
+    REQUIRE(judged > 0);
+    std::nth_element(saturations.begin(), saturations.begin() + std::ptrdiff_t(saturations.size() / 2), saturations.end());
+    const double medianSaturation = saturations[saturations.size() / 2];
+    const double goldShare = double(gold) / double(judged);
+    INFO("gold: " << judged << " of " << silhouette << " silhouette pixels judged, " << goldShare
+                  << " of them gold, median saturation " << medianSaturation);
+    CHECK(double(judged) >= 0.5 * double(silhouette));
+    CHECK(goldShare >= 0.95);
+    CHECK(medianSaturation >= 0.55);
+
+    // The bump: the normal map's sprinkles are fine detail the smooth mesh
+    // has not. The high-frequency energy inside the silhouette (2 pixels in,
+    // so the 3 x 3 blur never meets the background) of the picture over that
+    // of the same view with the normal map taken off: 1 exactly without a
+    // normal map; measured 102 (142.8 / 1.39). Required: at least 20.
+    const auto deep = eroded(b, width, height, 2);
+    const double bumped = highFrequencyEnergy(picture, deep), smooth = highFrequencyEnergy(flat, deep);
+    INFO("high-frequency energy " << bumped << " with the normal map, " << smooth << " without: ratio "
+                                  << bumped / std::max(smooth, 1e-12));
+    CHECK(smooth > 0.0);
+    CHECK(bumped >= 20.0 * smooth);
 }
