@@ -24,7 +24,9 @@ struct CheckOptions {
     bool quiet = false;
 };
 
-int runCheckCommand(const CheckOptions& options, const Logger& log) {
+int runCheckCommand(const CheckOptions& options, const Logger& terminalLog) {
+    // With --json stdout is the report alone: the log (a --gl-debug message) goes to stderr.
+    const Logger log = options.json ? stderrLogger(terminalLog.threshold()) : terminalLog;
     const ControlNet net = loadNetOrDefault(options.common);
     if (options.deflection > 0.0) return reference::runAdaptiveCheck(net, options.deflection, options.json, std::cout);
     const auto context = openHeadless(options.common, log);

@@ -59,7 +59,9 @@ void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& d
 }
 
 void addGlOptions(CLI::App& command, CommonOptions& options) {
-    command.add_flag("--gl-debug", options.glDebug, "Log every KHR_debug message and GL error");
+    // DONUT_GL_DEBUG=1 turns it on as well: every test that starts donut sets it (tests/CMakeLists.txt).
+    command.add_flag("--gl-debug", options.glDebug, "Log every KHR_debug message and GL error, and fail on any error or warning")
+        ->envname("DONUT_GL_DEBUG");
     command.add_option("--shader-dir", options.shaderDir, "Directory of the GLSL shaders");
 }
 

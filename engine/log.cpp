@@ -14,15 +14,25 @@ std::string_view toString(LogLevel level) {
     return "?";
 }
 
-Logger::Logger()
-    : sink_([](LogLevel level, std::string_view message) {
-          std::FILE* out = level >= LogLevel::warning ? stderr : stdout;
-          if (level >= LogLevel::warning)
-              std::fprintf(out, "donut: %.*s: %.*s\n", int(toString(level).size()), toString(level).data(),
-                           int(message.size()), message.data());
-          else
-              std::fprintf(out, "%.*s\n", int(message.size()), message.data());
-          std::fflush(out);
-      }) {}
+namespace {
+
+// Warnings and errors to stderr, named; the rest to `quiet` as it is.
+Logger::Sink printTo(std::FILE* quiet) {
+    return [quiet](LogLevel level, std::string_view message) {
+        std::FILE* out = level >= LogLevel::warning ? stderr : quiet;
+        if (level >= LogLevel::warning)
+            std::fprintf(out, "donut: %.*s: %.*s\n", int(toString(level).size()), toString(level).data(),
+                         int(message.size()), message.data());
+        else
+            std::fprintf(out, "%.*s\n", int(message.size()), message.data());
+        std::fflush(out);
+    };
+}
+
+}  // namespace
+
+Logger::Logger() : sink_(printTo(stdout)) {}
+
+Logger stderrLogger(LogLevel threshold) { return Logger(printTo(stderr), threshold); }
 
 }  // namespace donut

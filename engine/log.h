@@ -36,4 +36,9 @@ private:
     LogLevel threshold_ = LogLevel::info;
 };
 
+// Every message on stderr, info as well: for a command whose stdout is a
+// document (check --json), so a log line (a --gl-debug message) never lands
+// inside it.
+Logger stderrLogger(LogLevel threshold = LogLevel::info);
+
 }  // namespace donut

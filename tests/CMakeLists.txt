@@ -20,8 +20,11 @@ function(donut_add_tests name)
   # --warn NoTests: a test whose name the discovery mangled (Catch2 2.13's
   # CatchAddTests splits a name at each ';', catchorg/Catch2#2674) runs
   # nothing; without it that would pass.
+  # DONUT_GL_DEBUG=1: every `donut` a test starts runs as with --gl-debug, so
+  # any GL error or KHR_debug warning fails it (app/cli_common.cpp).
   catch_discover_tests(${name} TEST_PREFIX "${ARG_KIND}." EXTRA_ARGS --warn NoTests
-                       PROPERTIES LABELS ${ARG_KIND} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+                       PROPERTIES LABELS ${ARG_KIND} ENVIRONMENT DONUT_GL_DEBUG=1
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endfunction()
 
 add_subdirectory(engine)

@@ -121,7 +121,8 @@ TEST_CASE("export: --gl-debug routes KHR_debug messages to the log", "[export]")
     INFO(withDebug.output);
     REQUIRE(withDebug.exitCode == 0);
     CHECK_THAT(withDebug.output, Catch::Contains("GL marker (application, id 1): KHR_debug messages are logged"));
-    const auto without = test::runDonut("export --tess 4 --out " + out);
+    const auto without = test::runCommand("env -u DONUT_GL_DEBUG " + std::string(DONUT_BINARY) + " export --tess 4 --out " + out);
+    REQUIRE(without.exitCode == 0);
     CHECK_THAT(without.output, !Catch::Contains("GL marker"));
 }
 

@@ -60,8 +60,8 @@ void requireValidGltf(const std::vector<fs::path>& files) {
 // reports it (its convergence table, vtkMassProperties), checked against the
 // engine's own enclosedVolume() on the way.
 double checkVolume(int level) {
-    const auto run = test::runDonut(fmt::format("check --json --tess {}", level));
-    INFO(run.output);
+    const auto run = test::runDonutStdout(fmt::format("check --json --tess {}", level));
+    INFO(run.output << run.errors);
     REQUIRE(run.exitCode == 0);
     double volume = 0.0;
     const auto report = nlohmann::json::parse(run.output);

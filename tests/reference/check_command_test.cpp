@@ -43,8 +43,8 @@ TEST_CASE("donut check --json prints one JSON report", "[cli][check]") {
     const auto dir = test::scratchDir("check_json");
     const auto path = dir / "net.json";
     saveNet(path.string(), test::randomNet(5, 7, 101));
-    const Run run = runDonut("check --tess 5 --json --net " + path.string());
-    INFO(run.output);
+    const Run run = test::runDonutStdout("check --tess 5 --json --net " + path.string());
+    INFO(run.output << run.errors);
     CHECK(run.exitCode == 0);
     const auto doc = nlohmann::json::parse(run.output);
     CHECK(doc["passed"] == true);
@@ -101,8 +101,8 @@ TEST_CASE("donut check explains a collapsed ring row and refuses a net with no e
     CHECK(run.output.find("2 singular points") != std::string::npos);
     CHECK(run.output.find("Euler characteristic 0: closed") != std::string::npos);
     for (const char* notFinite : {"nan", "inf"}) CHECK(run.output.find(notFinite) == std::string::npos);
-    const Run json = runDonut("check --tess 9 --json --net " + path.string());
-    INFO(json.output);
+    const Run json = test::runDonutStdout("check --tess 9 --json --net " + path.string());
+    INFO(json.output << json.errors);
     CHECK(json.exitCode == 1);
     const auto doc = nlohmann::json::parse(json.output);
     CHECK(doc["diagnosis"]["touching_pair_count"] == 12);
