@@ -59,10 +59,8 @@ void parseSize(const std::string& text, int& width, int& height) {
 }
 
 SurfaceShading parseShading(const std::string& name) {
-    if (name == "phong") return SurfaceShading::shaded;
-    if (name == "normals") return SurfaceShading::normals;
-    if (name == "patches") return SurfaceShading::patchId;
-    throw Error(fmt::format("--shading '{}': expected phong, normals or patches", name));
+    if (const auto mode = shadingNamed(name)) return *mode;
+    throw Error(fmt::format("--shading '{}': expected {}", name, chosenShadingNames()));
 }
 
 int runRender(const RenderOptions& o, const Logger& log) {
@@ -136,7 +134,7 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
         ->check(positiveNumber("distance"));
     command->add_flag("--wire", o->wire, "Draw the tessellation's lines over the surface");
     command->add_flag("--wire-only", o->wireOnly, "Draw only the tessellation's lines");
-    command->add_option("--shading", o->shading, "phong, normals or patches")->capture_default_str();
+    command->add_option("--shading", o->shading, chosenShadingNames())->capture_default_str();
     command->add_option("--samples", o->samples, "Multisampling: samples per pixel (1 = off; default 4)");
     command->add_flag("--exact", o->exact,
                       "Draw every evaluated vertex (by default triangles finer than the device's pixel target are merged)");

@@ -47,8 +47,10 @@ function(donut_install_package)
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/donut/${dir})
   endforeach()
 
-  # Headers: engine/, input/ (not the GLFW adapter) and passes/.
+  # Headers: engine/, input/ (not the GLFW adapter), passes/, and the tables
+  # C++ and GLSL share (shaders/*.h: scene_style.h includes shading_modes.h).
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine ${PROJECT_SOURCE_DIR}/input ${PROJECT_SOURCE_DIR}/passes
+                    ${PROJECT_SOURCE_DIR}/shaders
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/donut FILES_MATCHING PATTERN "*.h" PATTERN glfw EXCLUDE)
   install(DIRECTORY ${DONUT_GLAD_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/donut)
 

@@ -16,9 +16,9 @@ static_assert(localCells == ADAPTIVE_CURVATURE_CELLS && ADAPTIVE_CURVATURE_GROUP
 
 namespace {
 
-gl::Program computeProgram(const AdaptivePassDesc& desc, const char* file, int groupSize, std::string defines = {}) {
+gl::ProgramDesc computeProgram(const AdaptivePassDesc& desc, const char* file, int groupSize, std::string defines = {}) {
     defines += fmt::format("#define ADAPTIVE_GROUP_SIZE {}", groupSize);
-    return gl::Program({std::string("adaptive: ") + file, desc.shaderDir, {{GL_COMPUTE_SHADER, file, defines}}});
+    return {std::string("adaptive: ") + file, desc.shaderDir, {{GL_COMPUTE_SHADER, file, defines}}};
 }
 
 bool powerOfTwoUpTo(int value, int most) { return value >= 1 && value <= most && (value & (value - 1)) == 0; }
@@ -56,18 +56,32 @@ static_assert(sizeof(ParamsBlock) == 96, "std140 layout of adaptive_params.glsl"
 
 AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc) : AdaptivePass(desc, adaptiveTuning()) {}
 
+std::vector<gl::ProgramDesc> AdaptivePass::programDescs(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning) {
+    const int group = groupSizeFor(desc, tuning);
+    return {computeProgram(desc, "adaptive_curvature.comp", group),
+            computeProgram(desc, "adaptive_levels.comp", group),
+            computeProgram(desc, "adaptive_edges.comp", group),
+            computeProgram(desc, "adaptive_scan.comp", group,
+                           fmt::format("#define ADAPTIVE_SCAN_GROUP_SIZE {}\n", tuning.scanGroupSize)),
+            computeProgram(desc, "adaptive_evaluate.comp", group),
+            computeProgram(desc, "adaptive_index.comp", group)};
+}
+
 AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning)
+    : AdaptivePass(desc, tuning, programDescs(desc, tuning)) {}
+
+AdaptivePass::AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning,
+                           const std::vector<gl::ProgramDesc>& programs)
     : memoryBudgetBytes_(desc.memoryBudgetBytes),
       groupSize_(groupSizeFor(desc, tuning)),
       targetWorkgroups_(tuning.targetWorkgroups),
       patchLanes_(desc.patchLanes),
-      curvature_(computeProgram(desc, "adaptive_curvature.comp", groupSize_)),
-      levelsFromScreen_(computeProgram(desc, "adaptive_levels.comp", groupSize_)),
-      edges_(computeProgram(desc, "adaptive_edges.comp", groupSize_)),
-      scan_(computeProgram(desc, "adaptive_scan.comp", groupSize_,
-                           fmt::format("#define ADAPTIVE_SCAN_GROUP_SIZE {}\n", tuning.scanGroupSize))),
-      evaluate_(computeProgram(desc, "adaptive_evaluate.comp", groupSize_)),
-      index_(computeProgram(desc, "adaptive_index.comp", groupSize_)),
+      curvature_(programs[0]),
+      levelsFromScreen_(programs[1]),
+      edges_(programs[2]),
+      scan_(programs[3]),
+      evaluate_(programs[4]),
+      index_(programs[5]),
       command_(storage("adaptive draw command (DrawElementsIndirectCommand)", 5 * sizeof(std::uint32_t))),
       stats_(storage("adaptive totals (vertices, triangles, lowest, highest level)", sizeof(glm::uvec4))),
       changed_(storage("adaptive levels or net changed (uint)", sizeof(std::uint32_t))),

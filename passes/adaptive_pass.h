@@ -64,6 +64,8 @@ class AdaptivePass {
 public:
     explicit AdaptivePass(const AdaptivePassDesc& desc);  // with the current context's adaptiveTuning()
     AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning);
+    // The programs it builds with `tuning`, in the order of its kernels (program_test compiles them).
+    static std::vector<gl::ProgramDesc> programDescs(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning);
 
     // Evaluates `net` at `levels`; `orientation` is netOrientation(net) (the
     // triangles are wound outward). Throws donut::Error for levels of another net.
@@ -115,6 +117,7 @@ private:
     void bindParams(const ScreenView* screen, float orientation) const;
     void setChanged(bool changed) const;
     // The bound program over every patch, patchLanes() invocations each (adaptive_packing.glsl).
+    AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning, const std::vector<gl::ProgramDesc>& programs);
     void dispatchPatches(const gl::Program& program) const;
     void bindStorage() const;  // every buffer at its binding (shaders/bindings.h)
     bool sameNet(const ControlNet& net, std::uint64_t revision) const {

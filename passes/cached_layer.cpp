@@ -18,10 +18,14 @@ gl::VertexArrayName makeVertexArray(const std::string& label) {
 
 }  // namespace
 
+gl::ProgramDesc CachedLayer::programDesc(const CachedLayerDesc& desc) {
+    return {desc.label + " composite", desc.shaderDir,
+            {{GL_VERTEX_SHADER, "layer_composite.vert", ""}, {GL_FRAGMENT_SHADER, "layer_composite.frag", ""}}};
+}
+
 CachedLayer::CachedLayer(const CachedLayerDesc& desc)
     : label_(desc.label),
-      program_({desc.label + " composite", desc.shaderDir,
-                {{GL_VERTEX_SHADER, "layer_composite.vert", ""}, {GL_FRAGMENT_SHADER, "layer_composite.frag", ""}}}),
+      program_(programDesc(desc)),
       vertexArray_(makeVertexArray(desc.label)) {}
 
 void CachedLayer::beginRedraw(int width, int height) {

@@ -25,6 +25,8 @@ struct CachedLayerDesc {
 class CachedLayer {
 public:
     explicit CachedLayer(const CachedLayerDesc& desc);
+    // Its program (program_test compiles it).
+    static gl::ProgramDesc programDesc(const CachedLayerDesc& desc);
 
     // Binds the layer's framebuffer at width x height (reallocating on a new
     // size) and clears it to transparent: draw the content next.

@@ -35,26 +35,37 @@ GLuint groupsFor(std::int64_t invocations, std::int64_t groupSize) {
 
 namespace {
 
-gl::Program buildProgram(const EvaluatePassDesc& desc, int rowGroupSize, int capacity, int runCapacity) {
-    const std::string defines =
-        fmt::format("#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}\n#define EVALUATE_RUN_CAPACITY {}",
-                    rowGroupSize, capacity, runCapacity);
-    return gl::Program(
-        gl::ProgramDesc{"evaluate: evaluate.comp", desc.shaderDir, {{GL_COMPUTE_SHADER, "evaluate.comp", defines}}});
+int rowGroupSizeOf(const EvaluatePassDesc& desc) {
+    return desc.rowGroupSize > 0 ? desc.rowGroupSize : evaluateTuning().rowGroupSize;
 }
+
+// Control points a uniform block holds on this context (at most maxUniformCapacity).
+int uniformCapacityOfContext() {
+    return std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)));
+}
+
+// A band of R patch rows of C columns has at most R (C + 1) / 2 runs, and
+// R (C + 3) < the point capacity (bandLayout): half of it always holds them.
+int runCapacityFor(int uniformCapacity) { return uniformCapacity / 2; }
 
 }  // namespace
 
+gl::ProgramDesc EvaluatePass::programDesc(const EvaluatePassDesc& desc) {
+    const int capacity = uniformCapacityOfContext();
+    const std::string defines =
+        fmt::format("#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}\n#define EVALUATE_RUN_CAPACITY {}",
+                    rowGroupSizeOf(desc), capacity, runCapacityFor(capacity));
+    return {"evaluate: evaluate.comp", desc.shaderDir, {{GL_COMPUTE_SHADER, "evaluate.comp", defines}}};
+}
+
 EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
-    : rowGroupSize_(desc.rowGroupSize > 0 ? desc.rowGroupSize : evaluateTuning().rowGroupSize),
+    : rowGroupSize_(rowGroupSizeOf(desc)),
       partialUpdates_(desc.partialUpdates),
       targetWorkgroups_(desc.targetWorkgroups > 0 ? desc.targetWorkgroups : evaluateTuning().targetWorkgroups),
-      uniformCapacity_(std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)))),
+      uniformCapacity_(uniformCapacityOfContext()),
       uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))),
-      // A band of R patch rows of C columns has at most R (C + 1) / 2 runs,
-      // and R (C + 3) < the point capacity (bandLayout): half of it always holds them.
-      runCapacity_(uniformCapacity_ / 2) {
-    program_ = buildProgram(desc, rowGroupSize_, uniformCapacity_, runCapacity_);
+      runCapacity_(runCapacityFor(uniformCapacity_)) {
+    program_ = gl::Program(programDesc(desc));
     limits_ = queryGpuLimits(desc.memoryBudgetBytes);
 }
 

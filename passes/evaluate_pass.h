@@ -45,6 +45,8 @@ public:
 
     // Throws donut::Error when the kernel does not compile.
     explicit EvaluatePass(const EvaluatePassDesc& desc);
+    // The program it builds on the current context (program_test compiles it).
+    static gl::ProgramDesc programDesc(const EvaluatePassDesc& desc);
 
     // Uploads what changed and dispatches when the net or the level differ
     // from the last call; returns whether it dispatched. Throws donut::Error

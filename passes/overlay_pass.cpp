@@ -32,13 +32,16 @@ std::vector<std::uint32_t> netEdges(const ControlNet& net) {
 
 }  // namespace
 
+std::array<gl::ProgramDesc, 2> OverlayPass::programDescs(const OverlayPassDesc& desc) {
+    return {gl::ProgramDesc{"overlay lines", desc.shaderDir,
+                            {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}},
+            gl::ProgramDesc{"overlay points", desc.shaderDir,
+                            {{GL_VERTEX_SHADER, "overlay.vert", "#define OVERLAY_POINTS"},
+                             {GL_FRAGMENT_SHADER, "overlay.frag", "#define OVERLAY_POINTS"}}}};
+}
+
 OverlayPass::OverlayPass(const OverlayPassDesc& desc)
-    : lines_({"overlay lines", desc.shaderDir,
-              {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}}),
-      pointSprites_({"overlay points", desc.shaderDir,
-                     {{GL_VERTEX_SHADER, "overlay.vert", "#define OVERLAY_POINTS"},
-                      {GL_FRAGMENT_SHADER, "overlay.frag", "#define OVERLAY_POINTS"}}}),
-      vertexArray_(makeVertexArray()) {}
+    : lines_(programDescs(desc)[0]), pointSprites_(programDescs(desc)[1]), vertexArray_(makeVertexArray()) {}
 
 bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
     if (revision != 0 && revision == uploadedRevision_) return false;

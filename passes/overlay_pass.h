@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <string>
+#include <array>
 #include <vector>
 
 namespace donut {
@@ -39,6 +40,8 @@ struct OverlayPassDesc {
 class OverlayPass {
 public:
     explicit OverlayPass(const OverlayPassDesc& desc);
+    // Its two programs, lines then points (program_test compiles them).
+    static std::array<gl::ProgramDesc, 2> programDescs(const OverlayPassDesc& desc);
 
     // Uploads the points (and the edges when the net's size changed); the
     // revision (engine/net_revision.h) of the last upload costs nothing.

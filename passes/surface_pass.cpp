@@ -18,7 +18,6 @@ namespace donut {
 
 namespace {
 
-constexpr int modeFlatColour = 3;  // surface.frag's MODE_FLAT_COLOUR (the wire); SurfaceShading's are 0 .. 2
 // A grouped instance's indices stay within 4 MiB (a patch drawn fine has
 // enough triangles that its instance costs nothing extra).
 constexpr std::int64_t maxGridIndices = std::int64_t(1) << 20;
@@ -44,21 +43,29 @@ gl::VertexArrayName makeVertexArray() {
 
 }  // namespace
 
-SurfacePass::ProgramState SurfacePass::makeProgram(const std::string& shaderDir, bool adaptive, int mode) {
-    static constexpr const char* modeNames[] = {"shaded", "normals", "patch id", "wire"};
-    std::string defines = fmt::format("#define SURFACE_MODE {}", mode);
+gl::ProgramDesc SurfacePass::programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode) {
+    std::string defines = fmt::format("#define SURFACE_MODE {}", int(mode));
     if (adaptive) defines += "\n#define ADAPTIVE_MESH";
-    gl::Program program({fmt::format("surface{}: {}", adaptive ? " (adaptive mesh)" : "", modeNames[mode]),
-                         shaderDir,
-                         {{GL_VERTEX_SHADER, adaptive ? "adaptive_surface.vert" : "surface.vert", ""},
-                          {GL_FRAGMENT_SHADER, "surface.frag", defines}}});
-    const GLint grid = program.uniform("uGrid");
-    return {std::move(program), grid};
+    return {fmt::format("surface{}: {}", adaptive ? " (adaptive mesh)" : "", surfaceShadingModes[std::size_t(mode)].label),
+            shaderDir,
+            {{GL_VERTEX_SHADER, adaptive ? "adaptive_surface.vert" : "surface.vert", ""},
+             {GL_FRAGMENT_SHADER, "surface.frag", defines}}};
 }
 
-const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, int mode) {
+std::vector<gl::ProgramDesc> SurfacePass::programDescs(const std::string& shaderDir) {
+    std::vector<gl::ProgramDesc> all;
+    for (const bool adaptive : {false, true})
+        for (const SurfaceShadingMode& m : surfaceShadingModes) all.push_back(programDesc(shaderDir, adaptive, m.mode));
+    return all;
+}
+
+const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, SurfaceShading mode) {
     std::optional<ProgramState>& slot = (adaptive ? adaptivePrograms_ : gridPrograms_)[std::size_t(mode)];
-    if (!slot) slot = makeProgram(shaderDir_, adaptive, mode);
+    if (!slot) {
+        gl::Program linked(programDesc(shaderDir_, adaptive, mode));
+        const GLint grid = linked.uniform("uGrid");
+        slot = ProgramState{std::move(linked), grid};
+    }
     return *slot;
 }
 
@@ -69,7 +76,7 @@ SurfacePass::SurfacePass(const SurfacePassDesc& desc)
     const DrawTuning device = drawTuning();
     maxPatchesPerInstance_ = desc.maxPatchesPerInstance > 0 ? desc.maxPatchesPerInstance : device.maxPatchesPerInstance;
     groupPatchesAbove_ = device.groupPatchesAbove;
-    program(false, int(SurfaceShading::shaded));  // now: a shader that does not build fails at start-up
+    program(false, SurfaceShading::shaded);  // now: a shader that does not build fails at start-up
 }
 
 void SurfacePass::setBumpMap(const HeightField* field) {
@@ -129,7 +136,7 @@ void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patches
 
 void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const SurfaceDrawParams& params,
                                   GLenum outwardFace, const std::function<void()>& drawCall) {
-    const auto use = [&](int mode) {
+    const auto use = [&](SurfaceShading mode) {
         const ProgramState& state = program(adaptive, mode);
         state.program.use();
         glUniform3i(state.gridLocation, grid.x, grid.y, grid.z);
@@ -142,7 +149,7 @@ void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const S
         glCullFace(outwardFace == GL_FRONT ? GL_BACK : GL_FRONT);
     }
     if (params.style.fill) {
-        use(int(params.style.shading));
+        use(params.style.shading);
         // Push the fill back a little so wire lines on it win the depth test.
         glEnable(GL_POLYGON_OFFSET_FILL);
         glPolygonOffset(1.0f, 1.0f);
@@ -150,7 +157,7 @@ void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const S
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
     if (params.style.wireframe) {
-        use(modeFlatColour);
+        use(SurfaceShading::flatColour);
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
         drawCall();
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

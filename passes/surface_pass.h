@@ -18,6 +18,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <vector>
 #include <functional>
 #include <optional>
 #include <string>
@@ -61,6 +62,12 @@ public:
     // The adaptive mesh (its triangles are wound outward; drawnLevel is not used).
     void drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params);
 
+    // The program the pass builds for a mesh and a mode (surface.frag's
+    // SURFACE_MODE, shaders/shading_modes.h), and every one of them: what
+    // program_test compiles.
+    static gl::ProgramDesc programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode);
+    static std::vector<gl::ProgramDesc> programDescs(const std::string& shaderDir);
+
     // Triangles of the grid drawn at `drawnLevel` (0: N), before culling.
     static std::size_t triangleCount(const SurfaceGrid& grid, int drawnLevel = 0) {
         const std::size_t cells = std::size_t(drawnLevel > 0 ? drawnLevel - 1 : grid.span());
@@ -74,10 +81,8 @@ private:
         gl::Program program;
         GLint gridLocation = -1;
     };
-    // The surface's program for a mesh and a mode (surface.frag's SURFACE_MODE:
-    // SurfaceShading's three, then the wire), linked on first use.
-    const ProgramState& program(bool adaptive, int mode);
-    static ProgramState makeProgram(const std::string& shaderDir, bool adaptive, int mode);
+    // The surface's program for a mesh and a mode, linked on first use.
+    const ProgramState& program(bool adaptive, SurfaceShading mode);
     // The state block and the bump texture, shared by every program.
     void upload(const SurfaceDrawParams& params, int drawnLevel, int patchesPerInstance) const;
     // The fill, then the wire, each by `drawCall`; `outwardFace` (GL_FRONT or
@@ -87,7 +92,7 @@ private:
                          const std::function<void()>& drawCall);
 
     std::string shaderDir_;
-    std::array<std::optional<ProgramState>, 4> gridPrograms_, adaptivePrograms_;
+    std::array<std::optional<ProgramState>, SURFACE_MODE_COUNT> gridPrograms_, adaptivePrograms_;
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
     gl::Buffer block_;

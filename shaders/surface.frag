@@ -6,10 +6,7 @@
 #include "shading.glsl"
 #include "surface_block.glsl"
 
-#define MODE_SHADED 0
-#define MODE_NORMALS 1
-#define MODE_PATCH_ID 2
-#define MODE_FLAT_COLOUR 3
+#include "shading_modes.h"
 // One program per mode (SurfacePass defines SURFACE_MODE): llvmpipe runs
 // every branch of a fragment shader, taken or not, so a debug view chosen by
 // a uniform cost each gold pixel its work too (the adaptive mesh's patch id

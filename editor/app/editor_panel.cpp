@@ -9,10 +9,30 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 namespace donut::editor {
 
 namespace {
+
+// The shading modes a person chooses, from shaders/shading_modes.h's table.
+void shadingCombo(SurfaceShading& shading) {
+    static const std::vector<SurfaceShadingMode> chosen = [] {
+        std::vector<SurfaceShadingMode> modes;
+        for (const SurfaceShadingMode& m : surfaceShadingModes)
+            if (m.chosen) modes.push_back(m);
+        return modes;
+    }();
+    int current = 0;
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+        if (chosen[i].mode == shading) current = int(i);
+    const auto label = [](void*, int i, const char** text) {
+        *text = chosen[std::size_t(i)].label;
+        return true;
+    };
+    if (ImGui::Combo("shading", &current, label, nullptr, int(chosen.size())))
+        shading = chosen[std::size_t(current)].mode;
+}
 
 void copyInto(std::array<char, 1024>& buffer, const std::string& text) {
     const std::size_t n = std::min(text.size(), buffer.size() - 1);
@@ -173,9 +193,7 @@ void EditorPanel::drawDisplay(Editor& editor) {
     ImGui::SameLine();
     ImGui::RadioButton("wire", &style, int(SurfaceStyle::wire));
     setSurfaceStyle(d.surface, SurfaceStyle(style));
-    int shading = int(d.surface.shading);
-    ImGui::Combo("shading", &shading, "Phong\0normals\0patch id\0");
-    d.surface.shading = SurfaceShading(shading);
+    shadingCombo(d.surface.shading);
     ImGui::Checkbox("bump", &d.surface.bump);
     ImGui::SameLine();
     ImGui::SliderFloat("strength", &d.surface.bumpStrength, 0.0f, 1.0f);

@@ -1,12 +1,19 @@
 #include "engine/error.h"
 #include "gl_fixture.h"
+#include "passes/adaptive_pass.h"
+#include "passes/cached_layer.h"
+#include "passes/device_tuning.h"
+#include "passes/evaluate_pass.h"
 #include "passes/gl/program.h"
+#include "passes/overlay_pass.h"
+#include "passes/surface_pass.h"
 #include "passes/gl/shader_source.h"
 #include "support/scratch_dir.h"
 
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <vector>
 
 using namespace donut;
 
@@ -52,47 +59,42 @@ TEST_CASE("shaders: a compile error names the file, the line and the driver's me
 TEST_CASE("shaders: every shader in shaders/ compiles and links, in each way a pass builds it", "[shaders]") {
     test::GlErrorGuard guard;
     test::headlessContext();
-    const std::string group = "#define ADAPTIVE_GROUP_SIZE 8";
-    // Each program as its pass or benchmark builds it (the defines they pass).
-    const std::vector<gl::ProgramDesc> programs = {
-        {"evaluate", "", {{GL_COMPUTE_SHADER, "evaluate.comp", "#define EVALUATE_ROW_GROUP_SIZE 8\n#define CONTROL_POINT_CAPACITY 4096\n#define EVALUATE_RUN_CAPACITY 2048"}}},
-        {"adaptive curvature", "", {{GL_COMPUTE_SHADER, "adaptive_curvature.comp", group}}},
-        {"adaptive levels", "", {{GL_COMPUTE_SHADER, "adaptive_levels.comp", group}}},
-        {"adaptive edges", "", {{GL_COMPUTE_SHADER, "adaptive_edges.comp", group}}},
-        {"adaptive scan", "", {{GL_COMPUTE_SHADER, "adaptive_scan.comp", group}}},
-        {"adaptive scan, llvmpipe's", "", {{GL_COMPUTE_SHADER, "adaptive_scan.comp", "#define ADAPTIVE_SCAN_GROUP_SIZE 128\n" + group}}},
-        {"adaptive evaluate", "", {{GL_COMPUTE_SHADER, "adaptive_evaluate.comp", group}}},
-        {"adaptive index", "", {{GL_COMPUTE_SHADER, "adaptive_index.comp", group}}},
-        // SurfacePass's programs: each mode (SURFACE_MODE 0 .. 3), on the grid and on the adaptive mesh.
-        {"surface", "", {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define SURFACE_MODE 0"}}},
-        {"surface normals", "", {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define SURFACE_MODE 1"}}},
-        {"surface patch id", "", {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define SURFACE_MODE 2"}}},
-        {"surface wire", "", {{GL_VERTEX_SHADER, "surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define SURFACE_MODE 3"}}},
-        {"adaptive surface", "",
-         {{GL_VERTEX_SHADER, "adaptive_surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define SURFACE_MODE 0\n#define ADAPTIVE_MESH"}}},
-        {"adaptive surface patch id", "",
-         {{GL_VERTEX_SHADER, "adaptive_surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define SURFACE_MODE 2\n#define ADAPTIVE_MESH"}}},
-        {"adaptive surface wire", "",
-         {{GL_VERTEX_SHADER, "adaptive_surface.vert", ""}, {GL_FRAGMENT_SHADER, "surface.frag", "#define SURFACE_MODE 3\n#define ADAPTIVE_MESH"}}},
-        {"overlay lines", "", {{GL_VERTEX_SHADER, "overlay.vert", ""}, {GL_FRAGMENT_SHADER, "overlay.frag", ""}}},
-        {"overlay points", "",
-         {{GL_VERTEX_SHADER, "overlay.vert", "#define OVERLAY_POINTS"}, {GL_FRAGMENT_SHADER, "overlay.frag", "#define OVERLAY_POINTS"}}},
-        {"layer", "", {{GL_VERTEX_SHADER, "layer_composite.vert", ""}, {GL_FRAGMENT_SHADER, "layer_composite.frag", ""}}},
-        {"naive kernel", "", {{GL_COMPUTE_SHADER, "evaluate_naive.comp", ""}}},
-        {"rows ssbo kernel", "", {{GL_COMPUTE_SHADER, "evaluate_rows_ssbo.comp", ""}}},
-        {"store roof", "", {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp", ""}}},
-        {"store roof, rows", "",
-         {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp", "#define ROOF_ROWS_PER_WORKGROUP 1\n#define ROOF_GROUP_SIZE 8"}}},
-        {"seed vertex shader", "", {{GL_VERTEX_SHADER, "evaluate_seed.vert", "#define CONTROL_POINT_CAPACITY 1024"}}},
-    };
+    const std::string dir = test::shaderDir();
+    // Each program as its pass builds it, from the pass's own list (a new mode in
+    // shaders/shading_modes.h or a new kernel is compiled here with no edit): the
+    // surface's every mode on both meshes, linked on first use in the pass, so a
+    // mode no test draws is still compiled; the adaptive kernels with llvmpipe's
+    // tuning and a GPU's (their scan sizes differ), and the device's.
+    std::vector<gl::ProgramDesc> programs = SurfacePass::programDescs(dir);
+    programs.push_back(EvaluatePass::programDesc({dir}));
+    for (const AdaptiveTuning& tuning :
+         {adaptiveTuning(), adaptiveTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)"),
+          adaptiveTuningFor("NVIDIA Corporation", "NVIDIA H100")})
+        for (const gl::ProgramDesc& p : AdaptivePass::programDescs({dir}, tuning)) programs.push_back(p);
+    for (const gl::ProgramDesc& p : OverlayPass::programDescs({dir})) programs.push_back(p);
+    programs.push_back(CachedLayer::programDesc({"layer", dir}));
+    // The benchmarks' kernels (benchmarks/: built and checked for agreement by
+    // donut-bench's tests too), as they build them.
+    for (gl::ProgramDesc p : std::vector<gl::ProgramDesc>{
+             {"naive kernel", "", {{GL_COMPUTE_SHADER, "evaluate_naive.comp", ""}}},
+             {"rows ssbo kernel", "", {{GL_COMPUTE_SHADER, "evaluate_rows_ssbo.comp", ""}}},
+             {"store roof", "", {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp", ""}}},
+             {"store roof, rows", "",
+              {{GL_COMPUTE_SHADER, "evaluate_store_roof.comp", "#define ROOF_ROWS_PER_WORKGROUP 1\n#define ROOF_GROUP_SIZE 8"}}},
+             {"seed vertex shader", "", {{GL_VERTEX_SHADER, "evaluate_seed.vert", "#define CONTROL_POINT_CAPACITY 1024"}}},
+         }) {
+        p.shaderDir = dir;
+        programs.push_back(p);
+    }
+    CHECK(programs.size() >= 2 * SURFACE_MODE_COUNT + 1 + 3 * 6 + 2 + 1 + 5);
     std::set<std::string> covered;
-    for (gl::ProgramDesc desc : programs) {
+    for (const gl::ProgramDesc& desc : programs) {
         INFO(desc.label);
-        desc.shaderDir = test::shaderDir();
         CHECK_NOTHROW(gl::Program(desc));
         for (const auto& stage : desc.stages) covered.insert(stage.file);
     }
-    // A new shader file must be added above, so that no build ships one that does not compile.
+    // A new shader file must be built by a pass above (or listed with the benchmarks'), so that no
+    // build ships one that does not compile.
     int files = 0;
     for (const auto& entry : std::filesystem::directory_iterator(test::shaderDir())) {
         const std::string ext = entry.path().extension().string();
