@@ -10,6 +10,7 @@
 #include "engine/sample_nets.h"
 #include "support/screen_level_rule.h"
 #include "engine/worst_error.h"
+#include "support/screen_deviation.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -314,45 +315,6 @@ TEST_CASE("adaptive: a tolerance that is not a positive number, or too fine, is 
 
 namespace {
 
-// The largest distance on screen, in pixels, between a sampled point of a
-// face and the exact surface point of the same parameter, both projected
-// (sampled as measureDeviation samples: barycentric points at density 4, a
-// quad on both diagonals), over the faces in front of the near plane.
-double screenDeviation(const ControlNet& net, const AdaptiveLevels& levels, const ScreenView& screen, float aspect) {
-    const AdaptiveTessellation t = tessellateAdaptive(net, levels);
-    const ExactSurface exact = engineSurface(net);
-    const glm::dmat4 clip = glm::dmat4(screen.projection) * glm::dmat4(screen.view);
-    const double height = screen.viewportHeight, width = height * aspect;
-    const auto toPixels = [&](const glm::dvec3& p) {
-        const glm::dvec4 c = clip * glm::dvec4(p, 1.0);
-        return glm::dvec3(c.x / c.w * width / 2.0, c.y / c.w * height / 2.0, c.w);
-    };
-    double worst = 0.0;
-    const auto sample = [&](const AdaptiveFace& f, std::array<int, 3> corner) {
-        constexpr int density = 4;
-        for (int i = 0; i <= density; ++i)
-            for (int j = 0; i + j <= density; ++j) {
-                const double w[3] = {double(i) / density, double(j) / density, double(density - i - j) / density};
-                glm::dvec3 mesh(0.0);
-                glm::dvec2 uv(0.0);
-                for (int k = 0; k < 3; ++k) {
-                    mesh += w[k] * glm::dvec3(t.mesh.positions[f.index[std::size_t(corner[std::size_t(k)])]]);
-                    uv += w[k] * f.uv[std::size_t(corner[std::size_t(k)])];
-                }
-                const glm::dvec3 a = toPixels(mesh), b = toPixels(exact(net.patch(f.patch), uv.x, uv.y));
-                if (a.z > screen.nearPlane && b.z > screen.nearPlane)
-                    worst = worseError(worst, glm::length(glm::dvec2(a) - glm::dvec2(b)));
-            }
-    };
-    for (int p = 0; p < levels.patchCount(); ++p)
-        forEachPatchFace(levels, t.offsets, p, [&](const AdaptiveFace& f) {
-            if (f.corners == 3) return sample(f, {0, 1, 2});
-            for (const auto& corners : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
-                sample(f, corners);
-        });
-    return worst;
-}
-
 ScreenView screenOf(const OrbitCamera& camera, float aspect, float pixels) {
     return {camera.view(), camera.projection(aspect), 720, pixels, camera.nearPlane()};
 }
@@ -378,7 +340,7 @@ TEST_CASE("adaptive: screen levels keep every sampled point within the tolerance
         camera.setDistance(camera.distance() * c.zoom);
         const ScreenView screen = screenOf(camera, aspect, c.pixels);
         const AdaptiveLevels levels = screenLevels(c.net, screen);
-        const double worst = screenDeviation(c.net, levels, screen, aspect);
+        const double worst = test::screenDeviation(c.net, levels, screen, aspect).worst;
         INFO("levels " << levels.minLevel() << " .. " << levels.maxLevel() << ", worst " << worst << " px");
         // First order in the deviation (a pixel's thousandth is the second order's room here).
         CHECK(worst <= c.pixels * 1.001);

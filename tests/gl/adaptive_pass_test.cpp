@@ -11,7 +11,7 @@
 #include "passes/adaptive_pass.h"
 #include "render_scene.h"
 #include "support/scratch_dir.h"
-#include "support/screen_level_rule.h"
+#include "support/screen_deviation.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -217,27 +217,34 @@ TEST_CASE("adaptive pass: the levels chosen on the GPU for the screen are the en
             chosen.edgeV.push_back(l.z);
             chosen.interiorV.push_back(l.w);
         }
-        // The GPU bounds in float, the engine in double: an interior level may differ by one where
-        // the bound sits on a level's boundary. Below 9 a pair of directions that flips there may
-        // make another pair the fewest cells (more than one apart): then it is the rule's pair up to
-        // float rounding. The shared edges follow the GPU's own interiors exactly.
+        // The GPU bounds in float, the engine in double: a level may differ where the bound sits on a
+        // level's boundary. Each patch where they differ is judged by neither bound but by the exact
+        // surface on screen: the GPU's levels keep every sampled point (density 8) of the patch within
+        // the tolerance; and no more than 2% of the patches may differ. The shared edges follow the
+        // GPU's own interiors exactly.
         int equal = 0;
+        std::vector<int> differing;
         for (int p = 0; p < net.patchCount(); ++p) {
             const std::size_t i = std::size_t(p);
             const LevelRequest g{gpu[i].x, gpu[i].w}, c{cpu.interiorU[i], cpu.interiorV[i]};
-            INFO("patch " << p << ": the GPU's " << g.u << " x " << g.v << ", the engine's " << c.u << " x " << c.v);
-            if (std::abs(g.u - c.u) > 1 || std::abs(g.v - c.v) > 1) {
-                REQUIRE(std::max({g.u, g.v, c.u, c.v}) <= 9);
-                const PatchId patch = net.patch(p);
-                CHECK(test::fewestCellsPair(screenCurvature(net, patch).terms, g, test::hullTolerance(net, patch, screen),
-                                            1e-4));
-            }
-            equal += g == c;
+            if (g == c) ++equal;
+            else differing.push_back(p);
             const int r = p / net.cols(), col = p % net.cols();
             CHECK(chosen.edgeU[i] == std::max(g.v, chosen.interiorV[std::size_t(chosen.patchIndex(r - 1, col))]));
             CHECK(chosen.edgeV[i] == std::max(g.u, chosen.interiorU[std::size_t(chosen.patchIndex(r, col - 1))]));
         }
-        CHECK(equal >= net.patchCount() * 9 / 10);
+        if (!differing.empty()) {
+            const test::ScreenDeviation onScreen =
+                test::screenDeviation(net, chosen, screen, float(scene.width) / float(scene.height), 8);
+            for (const int p : differing) {
+                const std::size_t i = std::size_t(p);
+                INFO("patch " << p << ": the GPU's " << gpu[i].x << " x " << gpu[i].w << ", the engine's "
+                              << cpu.interiorU[i] << " x " << cpu.interiorV[i] << "; on screen "
+                              << onScreen.perPatch[i] << " px of " << pixels);
+                CHECK(onScreen.perPatch[i] <= double(pixels));
+            }
+        }
+        CHECK(equal >= net.patchCount() - net.patchCount() / 50);
         // The totals are those of the levels it chose.
         const AdaptiveStats stats = under.stats();
         CHECK(stats.vertices == adaptiveVertexOffsets(chosen).back());
