@@ -34,3 +34,11 @@ foreach(dir IN ITEMS gl input reference app fuzz_regressions render_cpu faults e
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The figures' scripts keep every attempt (issue 35): each records a run that
+# exits 0, 1 or 2, fails or is stopped, against a fake measured program (no
+# timing is judged).
+foreach(script IN ITEMS frame-goal bench-repeat)
+  add_test(NAME "pure.${script}: every run leaves its record" COMMAND ${PROJECT_SOURCE_DIR}/scripts/${script} --self-test)
+  set_tests_properties("pure.${script}: every run leaves its record" PROPERTIES LABELS pure TIMEOUT 60)
+endforeach()

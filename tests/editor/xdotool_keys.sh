@@ -35,12 +35,21 @@ limit_s=60   # per step: far above what a loaded 2-core machine needs
 (cd "$dir" && exec "$binary" --net "$dir/start.json" --tess 33 --size 1024x768 --save "$dir/saved.json" \
   --autosave "$dir/autosave.json" --frame-stats "$dir/frames.json") > "$log" 2>&1 &
 editor=$!
-# SIGTERM ends the editor cleanly (it finishes its frame and saves to --save):
-# let it, before xvfb-run takes the display away.
+# SIGTERM ends the editor cleanly (it finishes its frame and saves to --save,
+# exit 0): let it, before xvfb-run takes the display away. Its exit status is
+# the script's when the steps passed, so a session that ends in an error (a
+# GL error under DONUT_GL_DEBUG, a failed save) fails the test.
 stop_editor() {
-  kill "$editor" 2>/dev/null || return 0
-  for _ in $(seq 1 200); do kill -0 "$editor" 2>/dev/null || return 0; sleep 0.05; done
+  local status=$? editor_status=0
+  kill "$editor" 2>/dev/null || true
+  for _ in $(seq 1 200); do kill -0 "$editor" 2>/dev/null || break; sleep 0.05; done
   kill -9 "$editor" 2>/dev/null || true
+  wait "$editor" || editor_status=$?
+  if [ "$status" -eq 0 ] && [ "$editor_status" -ne 0 ]; then
+    echo "xdotool_keys: the editor exited with status $editor_status (its log: $log)" >&2
+    exit "$editor_status"
+  fi
+  exit "$status"
 }
 trap stop_editor EXIT
 

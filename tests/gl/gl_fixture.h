@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +32,12 @@ inline GlContext& headlessContext() {
     return *context;
 }
 
-inline std::string shaderDir() { return DONUT_SOURCE_DIR "/shaders"; }
+// The source tree's shaders, or $DONUT_SHADER_DIR's as the donut binary takes
+// it (scripts/mutation-check injects shader faults through it).
+inline std::string shaderDir() {
+    const char* env = std::getenv("DONUT_SHADER_DIR");
+    return env != nullptr && *env != '\0' ? env : DONUT_SOURCE_DIR "/shaders";
+}
 
 // Checks, at scope exit, that no GL error and no KHR_debug error or warning
 // arrived (docs/hardening.md: the state rule).
