@@ -62,15 +62,6 @@ struct InputSnapshot {
         return gamepads.back();
     }
     void disconnectGamepad(int id) { std::erase_if(gamepads, [id](const GamepadState& g) { return g.id == id; }); }
-
-    // When the UI has the focus (ImGui wants the mouse or keyboard): the
-    // actions see nothing pressed, but the pointer still has its position.
-    void releaseKeyboard() { keyboard = {}; }
-    void releaseMouse() {
-        mouse.buttons = {};
-        mouse.delta = glm::vec2(0.0f);
-        mouse.scroll = glm::vec2(0.0f);
-    }
     bool operator==(const InputSnapshot&) const = default;
 };
 
