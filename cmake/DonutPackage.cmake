@@ -3,8 +3,10 @@
 # binaries, libraries, public headers and share/donut/, and the CMake package
 # that find_package(donut 0.2 CONFIG) reads (docs/api.md).
 #
-# Exported targets: donut::engine (no GL), donut::input (no GL) and donut::gl
-# (contexts and passes: GL, EGL, GLFW). donut::detail_* are their private
+# Exported targets: donut::base (donut::Error, the Logger, readFile and atomic
+# writes), donut::engine (no GL; links donut::base), donut::input (no GL;
+# links donut::base alone) and donut::gl (contexts and passes: GL, EGL,
+# GLFW). donut::detail_* are their private
 # static dependencies, exported only because static libraries need them at
 # link time.
 
@@ -57,7 +59,7 @@ function(donut_install_package)
   # Two export sets, so that a program using only donut::engine needs no GL
   # packages to configure (donutConfig.cmake loads the second only when they
   # are there).
-  install(TARGETS donut_engine donut_input donut_stb donut_spng EXPORT donutEngineTargets
+  install(TARGETS donut_base donut_engine donut_input donut_stb donut_spng EXPORT donutEngineTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(TARGETS donut_passes donut_glad EXPORT donutGlTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   foreach(set IN ITEMS donutEngineTargets donutGlTargets)
