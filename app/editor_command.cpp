@@ -2,12 +2,12 @@
 
 #include "editor/app/editor_session.h"
 #include "editor/core/autosave.h"
+#include "editor/input/default_bindings.h"
+#include "editor/input/editor_actions.h"
 
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 #include "input/bindings_file.h"
-#include "input/default_bindings.h"
-#include "input/editor_actions.h"
 #include "input/legend.h"
 
 #include <fmt/format.h>
@@ -64,9 +64,10 @@ namespace {
 int printBindingLegend(const EditorOptions& o, const Logger& log) {
     const std::string path = resolveConfigPath(o.bindingsPath, "bindings.json");
     const input::BindingSet bindings =
-        std::filesystem::exists(path) ? input::parseBindings(readFile(path), path, input::editorActions())
-                                      : input::loadBindingsOr(path, input::editorActions(), input::defaultBindings(), log);
-    fmt::print("{}", input::formatLegend(input::bindingLegend(bindings, input::editorActions(), {}, {})));
+        std::filesystem::exists(path) ? input::parseBindings(readFile(path), path, editor::editorActions())
+                                      : input::loadBindingsOr(path, editor::editorActions(), editor::defaultBindings(),
+                                                              editor::defaultBindings(), log);
+    fmt::print("{}", input::formatLegend(input::bindingLegend(bindings, editor::editorActions(), {}, {})));
     return 0;
 }
 
@@ -83,9 +84,9 @@ int runEditor(const EditorOptions& o, const Logger& log) {
     desc.settings.savePath = !o.savePath.empty() ? o.savePath : !o.common.netPath.empty() ? o.common.netPath : "donut_net.json";
     const HeightField bump = o.noBump ? HeightField{} : loadBumpOrWarn(o.bumpPath, log);
     desc.bump = &bump;
-    const input::BindingSet defaults = input::defaultBindings();
+    const input::BindingSet defaults = editor::defaultBindings();
     desc.bindingsPath = resolveConfigPath(o.bindingsPath, "bindings.json");
-    desc.bindings = input::loadBindingsOr(desc.bindingsPath, input::editorActions(), defaults, log);
+    desc.bindings = input::loadBindingsOr(desc.bindingsPath, editor::editorActions(), defaults, defaults, log);
     desc.shaderDir = resolveShaderDir(o.common);
     desc.glDebug = o.common.glDebug;
     desc.headless = o.headless;

@@ -2,13 +2,17 @@
 # picking, symmetry, undo, autosave; driven by the input layer's actions, no
 # GL, no devices); donut_scene draws the donut (shared with `donut render`);
 # donut_editor_app is the window / headless loop with the overlay and ImGui.
+# donut_editor_input (input/) is the editor's vocabulary: its actions and its
+# built-in bindings.
+add_subdirectory(input)
+
 add_library(donut_editor STATIC
   core/autosave.cpp core/display_settings.cpp core/edit_history.cpp core/editor.cpp core/editor_input.cpp
   core/frame_stats.cpp core/picking.cpp core/symmetry.cpp core/selection.cpp core/proportional.cpp core/transform.cpp
   core/gesture.cpp core/view_geometry.cpp core/window_layout.cpp core/point_size.cpp core/layer_plan.cpp core/ui_mouse_mask.cpp
   core/hud_pace.cpp)
 target_include_directories(donut_editor PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(donut_editor PUBLIC donut_engine donut_input PRIVATE fmt::fmt donut_warnings)
+target_link_libraries(donut_editor PUBLIC donut_engine donut_editor_input PRIVATE fmt::fmt donut_warnings)
 
 add_library(donut_scene STATIC scene/scene_renderer.cpp)
 target_include_directories(donut_scene PUBLIC ${PROJECT_SOURCE_DIR})

@@ -20,10 +20,10 @@ if(TARGET donut_editor)
   donut_add_fuzzer(fuzz_editor SOURCES fuzz_editor.cpp LIBS donut_editor)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_bindings.cpp)
-  donut_add_fuzzer(fuzz_bindings SOURCES fuzz_bindings.cpp LIBS donut_input)
+  donut_add_fuzzer(fuzz_bindings SOURCES fuzz_bindings.cpp LIBS donut_editor_input)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_trace.cpp)
-  donut_add_fuzzer(fuzz_trace SOURCES fuzz_trace.cpp LIBS donut_input)
+  donut_add_fuzzer(fuzz_trace SOURCES fuzz_trace.cpp LIBS donut_editor_input)
 endif()
 
 # `cmake --build build-fuzz --target donut_fuzzers` builds only these.

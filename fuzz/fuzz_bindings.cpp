@@ -3,12 +3,12 @@
 #include "fuzz_common.h"
 
 #include "input/bindings_file.h"
-#include "input/editor_actions.h"
+#include "editor/input/editor_actions.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     using namespace donut;
     try {
-        (void)input::parseBindings(fuzz::asText(data, size), "fuzz.json", input::editorActions());
+        (void)input::parseBindings(fuzz::asText(data, size), "fuzz.json", editor::editorActions());
     } catch (const Error&) {
     }
     return 0;

@@ -4,8 +4,8 @@
 // editor's default bindings (held repeats, chords, pads that come and go).
 #include "fuzz_common.h"
 
-#include "input/default_bindings.h"
-#include "input/editor_actions.h"
+#include "editor/input/default_bindings.h"
+#include "editor/input/editor_actions.h"
 #include "input/input_timeline.h"
 #include "input/trace.h"
 
@@ -17,7 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         input::TracePlayer lines = player;
         // A trace's times may be huge; replay a bounded prefix only.
         for (int step = 0; step < 256 && !player.finished(); ++step) (void)player.next();
-        input::InputSystem system(input::editorActions(), input::defaultBindings());
+        input::InputSystem system(editor::editorActions(), editor::defaultBindings());
         input::InputTimeline timeline(system);
         for (int step = 0; step < 256 && !lines.finished(); ++step) lines.deliverStep(timeline);
     } catch (const Error&) {

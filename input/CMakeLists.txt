@@ -1,24 +1,36 @@
 # The input layer. donut_input (installed as donut::input) is the pure core (snapshots + time -> actions,
 # bindings, traces, the event timeline, keyboard routing, legend; no GLFW or
-# GL); donut_input_glfw is the thin GLFW adapter (callbacks -> events).
-
-# The built-in defaults are config/bindings.json, embedded at configure time.
-set(DONUT_BINDINGS_JSON ${PROJECT_SOURCE_DIR}/config/bindings.json)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DONUT_BINDINGS_JSON})
-file(READ ${DONUT_BINDINGS_JSON} DONUT_DEFAULT_BINDINGS_JSON)
-configure_file(default_bindings_json.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/input/default_bindings_json.h @ONLY)
+# GL); donut_input_glfw is the thin GLFW adapter (callbacks -> events). It
+# knows devices, bindings and actions, not the editor: the editor declares its
+# actions and default bindings (editor/input/).
 
 add_library(donut_input STATIC
-  action.cpp bindings.cpp bindings_file.cpp controls.cpp default_bindings.cpp editor_actions.cpp
-  gamepad_normalize.cpp input_path.cpp input_system.cpp input_timeline.cpp keyboard_router.cpp legend.cpp modifiers.cpp trace_format.cpp
-  trace_player.cpp trace_recorder.cpp triggers.cpp)
+  action.cpp bindings.cpp bindings_file.cpp controls.cpp gamepad_normalize.cpp input_path.cpp input_system.cpp
+  input_timeline.cpp keyboard_router.cpp legend.cpp modifiers.cpp trace_format.cpp trace_player.cpp trace_recorder.cpp
+  triggers.cpp)
 add_library(donut::input ALIAS donut_input)
 set_target_properties(donut_input PROPERTIES EXPORT_NAME input)
 donut_public_includes(donut_input)
-target_include_directories(donut_input PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(donut_input PUBLIC donut_engine glm::glm
+# Of the engine only the base layer (error.h, log.h, readFile): checked below.
+target_link_libraries(donut_input PUBLIC donut_base glm::glm
                       PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 donut_private_warnings(donut_input)
+
+# The input layer links no donut target but donut_base (the adapter also
+# donut_input and the warning flags): checked when the whole project is configured, so a link added
+# anywhere later counts too.
+function(donut_check_input_links)
+  foreach(target IN ITEMS donut_input donut_input_glfw)
+    get_target_property(links ${target} LINK_LIBRARIES)
+    foreach(lib IN LISTS links)
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" lib "${lib}")
+      if(lib MATCHES "^donut" AND NOT lib MATCHES "^(donut_base|donut::base|donut_input|donut::input|donut_warnings)$")
+        message(FATAL_ERROR "${target} links ${lib}: the input layer links only donut_base of donut's targets")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL donut_check_input_links)
 
 add_library(donut_input_glfw STATIC glfw/glfw_backend.cpp glfw/glfw_keys.cpp)
 target_include_directories(donut_input_glfw PUBLIC ${PROJECT_SOURCE_DIR})

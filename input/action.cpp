@@ -8,6 +8,12 @@ const ActionDef* findAction(const ActionCatalog& catalog, std::string_view name)
     return nullptr;
 }
 
+std::optional<ActionId> findActionId(const ActionCatalog& catalog, std::string_view name) {
+    for (std::size_t i = 0; i < catalog.size(); ++i)
+        if (catalog[i].name == name) return ActionId{int(i)};
+    return std::nullopt;
+}
+
 std::string_view toString(ActionType type) {
     switch (type) {
         case ActionType::button: return "button";

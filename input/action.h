@@ -4,6 +4,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,9 +48,20 @@ struct ActionDef {
     std::string description;
 };
 
+// The actions a program declares. An action's id is its place here.
 using ActionCatalog = std::vector<ActionDef>;
 
+// What a program reads an action by (InputSystem::state(id), O(1)): its place
+// in the catalog the InputSystem was built from. Names are for files and
+// set-up: look one up once (InputSystem::action, findActionId), or declare
+// the catalog and its ids together (editor/input/editor_actions.h).
+struct ActionId {
+    int index = -1;
+    bool operator==(const ActionId&) const = default;
+};
+
 const ActionDef* findAction(const ActionCatalog& catalog, std::string_view name);
+std::optional<ActionId> findActionId(const ActionCatalog& catalog, std::string_view name);
 
 std::string_view toString(ActionType type);
 std::string_view toString(Phase phase);

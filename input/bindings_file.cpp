@@ -1,7 +1,5 @@
 #include "input/bindings_file.h"
 
-#include "input/default_bindings.h"
-
 #include "engine/atomic_file.h"
 #include "engine/error.h"
 
@@ -327,11 +325,11 @@ BindingSet parseBindings(std::string_view text, const std::string& fileName, con
     return set;
 }
 
-BindingSet loadBindingsOr(const std::string& path, const ActionCatalog& catalog, const BindingSet& current,
-                          const Logger& logger) {
+BindingSet loadBindingsOr(const std::string& path, const ActionCatalog& catalog, const BindingSet& defaults,
+                          const BindingSet& current, const Logger& logger) {
     if (!std::filesystem::exists(path)) {
         logger.warning(fmt::format("{}: no bindings file, using the built-in default bindings", path));
-        return parseBindings(defaultBindingsJson(), "built-in defaults", catalog);
+        return defaults;
     }
     try {
         return parseBindings(readFile(path), path, catalog);

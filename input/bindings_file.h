@@ -17,10 +17,11 @@ namespace donut::input {
 // bindings of the same input (with the same chord) in one context.
 BindingSet parseBindings(std::string_view json, const std::string& fileName, const ActionCatalog& catalog);
 
-// Reads and validates `path`. A missing file gives the built-in defaults and a
-// warning; an invalid one is logged as an error and `current` is returned, so
-// a bad edit never leaves the editor without bindings.
-BindingSet loadBindingsOr(const std::string& path, const ActionCatalog& catalog, const BindingSet& current,
-                          const Logger& logger);
+// Reads and validates `path`. A missing file gives `defaults` (the program's
+// built-in bindings) and a warning; an invalid one is logged as an error and
+// `current` is returned, so a bad edit never leaves the program without
+// bindings.
+BindingSet loadBindingsOr(const std::string& path, const ActionCatalog& catalog, const BindingSet& defaults,
+                          const BindingSet& current, const Logger& logger);
 
 }  // namespace donut::input

@@ -1,10 +1,5 @@
 #include "input/input_system.h"
 
-#include "input/bindings_file.h"
-#include "input/default_bindings.h"
-
-#include "engine/atomic_file.h"
-
 #include "engine/error.h"
 
 #include <fmt/format.h>
@@ -13,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <variant>
 
 namespace donut::input {
@@ -53,21 +47,6 @@ InputSystem::InputSystem(const ActionCatalog& catalog, BindingSet bindings)
 void InputSystem::setBindings(BindingSet bindings) {
     bindings_ = std::move(bindings);
     rebuild();
-}
-
-bool InputSystem::reloadBindings(const std::string& path, const Logger& logger) {
-    if (!std::filesystem::exists(path)) {
-        logger.warning(fmt::format("{}: no bindings file, using the built-in default bindings", path));
-        setBindings(parseBindings(defaultBindingsJson(), "built-in defaults", catalog_));
-        return true;
-    }
-    try {
-        setBindings(parseBindings(readFile(path), path, catalog_));
-        return true;
-    } catch (const Error& e) {
-        logger.error(fmt::format("{} (keeping the bindings from {})", e.what(), bindings_.source));
-        return false;
-    }
 }
 
 void InputSystem::rebuild() {
@@ -133,8 +112,12 @@ std::vector<std::string> InputSystem::enabledContexts() const {
     return names;
 }
 
-const ActionState& InputSystem::state(std::string_view action) const {
-    return actions_[std::size_t(actionIndex(action))].state;
+ActionId InputSystem::action(std::string_view name) const { return ActionId{actionIndex(name)}; }
+
+const ActionState& InputSystem::state(ActionId action) const {
+    if (action.index < 0 || std::size_t(action.index) >= actions_.size())
+        throw Error(fmt::format("input action id {} is not in the catalog of {} actions", action.index, actions_.size()));
+    return actions_[std::size_t(action.index)].state;
 }
 
 bool InputSystem::held(const InputPath& p, const InputSnapshot& s) const {
@@ -274,20 +257,11 @@ void InputSystem::updatePose(int action, const InputSnapshot& s) {
     a.state.changed = a.state.pose != before.pose || a.state.posePresent != before.posePresent;
 }
 
-void InputSystem::update(const InputSnapshot& s, double time) {
-    deltaTime_ = started_ ? std::max(0.0, time - lastTime_) : 0.0;
-    const float dt = float(deltaTime_);
-    events_.clear();
-    noteLastUsed(s);
-
-    std::set<int> disconnected;
-    for (const auto& pad : previous_.gamepads)
-        if (!s.gamepad(pad.id)) disconnected.insert(pad.id);
-
-    // Inputs claimed by held chords: bindings with fewer chord keys do not see
-    // them. A chord that came after its button (or is latched) claims nothing:
-    // the button stays with what it was doing.
-    std::map<long, std::size_t> claims;
+// Inputs claimed by held chords: bindings with fewer chord keys do not see
+// them. A chord that came after its button (or is latched) claims nothing:
+// the button stays with what it was doing.
+InputSystem::Claims InputSystem::claimChords(const InputSnapshot& s) {
+    Claims claims;
     for (auto& r : runtimes_) {
         const Binding& b = bindingOf(r);
         if (b.chord.empty() || !contextEnabled(bindings_.contexts[std::size_t(r.context)].name)) continue;
@@ -296,13 +270,54 @@ void InputSystem::update(const InputSnapshot& s, double time) {
         if (r.latched) continue;
         for (const auto& p : b.inputs()) claims[p.controlId()] = std::max(claims[p.controlId()], b.chord.size());
     }
+    return claims;
+}
 
-    struct Result {
-        glm::vec2 value{0.0f};
-        bool actuated = false, active = false, fired = false;
-        std::set<int> gamepads;
-    };
-    std::vector<Result> results(runtimes_.size());
+// One binding in this update: its value, whether it is actuated (after
+// hysteresis, chords and latches) and what its trigger says. `consumed`: the
+// inputs higher contexts actuated.
+InputSystem::BindingResult InputSystem::updateBinding(BindingRuntime& r, const InputSnapshot& s, const Claims& claims,
+                                                      const std::set<long>& consumed, float dt, double time) {
+    const Binding& b = bindingOf(r);
+    const ActionType type = catalog_[std::size_t(r.action)].type;
+    Evaluated e;
+    bool claimed = false;
+    if (b.chord.empty() || chordHeld(b, s)) {
+        std::set<long> hidden = consumed;
+        for (const auto& [control, chordSize] : claims)
+            if (chordSize > b.chord.size()) hidden.insert(control);
+        e = evaluateTimed(r, s, hidden, dt);
+        // Claimed whether or not a higher context also consumed it: a
+        // chord there (Ctrl+A in "edit") takes A from "global" as well.
+        for (const auto& p : b.inputs()) {
+            const auto claim = claims.find(p.controlId());
+            claimed = claimed || (claim != claims.end() && claim->second > b.chord.size());
+        }
+    }
+    const float defaultThreshold = type == ActionType::button ? 0.5f : 0.0f;
+    const float press = b.threshold.value_or(defaultThreshold);
+    const Hysteresis hysteresis{press, b.releaseThreshold.value_or(press)};
+    bool actuated = hysteresis.next(r.actuated, e.strength);
+    r.actuated = actuated;
+    // An input a held chord took (Ctrl+Z) or a canceled one stays ignored
+    // until it is released, so letting go of Ctrl first does not fire Z.
+    // Released means up on the device: a higher context's consuming it
+    // (the chord's own, Ctrl+A) does not let go of it.
+    if (claimed || r.latched) {
+        const bool stillHeld = (b.chord.empty() || chordHeld(b, s)) && evaluateTimed(r, s, {}, dt).strength > 0.0f;
+        r.latched = stillHeld;
+        actuated = false;
+        r.actuated = false;
+    }
+    const TriggerResult t = r.trigger.update(b.trigger, actuated, time);
+    return {e.value, actuated, t.active, t.fired, std::move(e.gamepads), std::move(e.usedControls)};
+}
+
+// Every binding, contexts from the highest priority down: what a context
+// actuates (and consumes) is hidden from the contexts below it.
+std::vector<InputSystem::BindingResult> InputSystem::updateBindings(const InputSnapshot& s, float dt, double time) {
+    const Claims claims = claimChords(s);
+    std::vector<BindingResult> results(runtimes_.size());
     std::set<long> consumed, consumedByThisContext;
     int currentContext = -1;
     for (std::size_t i = 0; i < runtimes_.size(); ++i) {
@@ -313,48 +328,88 @@ void InputSystem::update(const InputSnapshot& s, double time) {
             currentContext = r.context;
         }
         const Context& context = bindings_.contexts[std::size_t(r.context)];
-        const Binding& b = bindingOf(r);
-        const ActionType type = catalog_[std::size_t(r.action)].type;
-        if (type == ActionType::pose) continue;
+        if (catalog_[std::size_t(r.action)].type == ActionType::pose) continue;
         if (!contextEnabled(context.name)) {
             r.trigger.reset();
             r.actuated = r.latched = false;
             continue;
         }
-        Evaluated e;
-        bool claimed = false;
-        if (b.chord.empty() || chordHeld(b, s)) {
-            std::set<long> hidden = consumed;
-            for (const auto& [control, chordSize] : claims)
-                if (chordSize > b.chord.size()) hidden.insert(control);
-            e = evaluateTimed(r, s, hidden, dt);
-            // Claimed whether or not a higher context also consumed it: a
-            // chord there (Ctrl+A in "edit") takes A from "global" as well.
-            for (const auto& p : b.inputs()) {
-                const auto claim = claims.find(p.controlId());
-                claimed = claimed || (claim != claims.end() && claim->second > b.chord.size());
-            }
-        }
-        const float defaultThreshold = type == ActionType::button ? 0.5f : 0.0f;
-        const float press = b.threshold.value_or(defaultThreshold);
-        const Hysteresis hysteresis{press, b.releaseThreshold.value_or(press)};
-        bool actuated = hysteresis.next(r.actuated, e.strength);
-        r.actuated = actuated;
-        // An input a held chord took (Ctrl+Z) or a canceled one stays ignored
-        // until it is released, so letting go of Ctrl first does not fire Z.
-        // Released means up on the device: a higher context's consuming it
-        // (the chord's own, Ctrl+A) does not let go of it.
-        if (claimed || r.latched) {
-            const bool stillHeld = (b.chord.empty() || chordHeld(b, s)) && evaluateTimed(r, s, {}, dt).strength > 0.0f;
-            r.latched = stillHeld;
-            actuated = false;
-            r.actuated = false;
-        }
-        const TriggerResult t = r.trigger.update(b.trigger, actuated, time);
-        if (actuated && context.consume) consumedByThisContext.insert(e.usedControls.begin(), e.usedControls.end());
-        results[i] = {e.value, actuated, t.active, t.fired, std::move(e.gamepads)};
+        results[i] = updateBinding(r, s, claims, consumed, dt, time);
+        if (results[i].actuated && context.consume)
+            consumedByThisContext.insert(results[i].usedControls.begin(), results[i].usedControls.end());
     }
+    return results;
+}
 
+// One non-pose action from its bindings' results: value, phase and events.
+void InputSystem::updateAction(std::size_t ai, const std::vector<BindingResult>& results,
+                               const std::set<int>& disconnected, double time) {
+    ActionRuntime& a = actions_[ai];
+    const ActionType type = catalog_[ai].type;
+    const ActionState before = a.state;
+    bool active = false, fired = false, down = false;
+    glm::vec2 value{0.0f};
+    std::set<int> pads;
+    for (std::size_t i = 0; i < runtimes_.size(); ++i) {
+        if (runtimes_[i].action != int(ai)) continue;
+        const BindingResult& res = results[i];
+        down = down || res.actuated;
+        fired = fired || res.fired;
+        if (!res.active) continue;
+        active = true;
+        pads.insert(res.gamepads.begin(), res.gamepads.end());
+        if (type == ActionType::axis ? std::abs(res.value.x) > std::abs(value.x) : longer(res.value, value))
+            value = res.value;
+    }
+    bool lostDevice = false;
+    for (int id : a.gamepads) lostDevice = lostDevice || disconnected.count(id) > 0;
+
+    ActionState& st = a.state;
+    if (lostDevice && a.active) {
+        // A vanished gamepad ends what it was doing: canceled, value
+        // cleared, and its bindings ignored until released.
+        for (std::size_t i = 0; i < runtimes_.size(); ++i) {
+            if (runtimes_[i].action != int(ai)) continue;
+            runtimes_[i].trigger.reset();
+            runtimes_[i].latched = true;
+        }
+        active = fired = down = false;
+        value = glm::vec2(0.0f);
+        pads.clear();
+        st.phase = Phase::canceled;
+    } else if (active && !a.active) {
+        st.phase = Phase::started;
+        a.firedThisActivation = fired;
+    } else if (active) {
+        st.phase = Phase::ongoing;
+        a.firedThisActivation = a.firedThisActivation || fired;
+    } else if (a.active) {
+        st.phase = a.firedThisActivation || fired ? Phase::completed : Phase::canceled;
+    } else {
+        st.phase = Phase::idle;
+    }
+    a.active = active;
+    a.gamepads = std::move(pads);
+    st.triggered = fired;
+    st.down = type == ActionType::button ? down && !lostDevice : active;
+    st.vector = type == ActionType::button ? glm::vec2(down ? 1.0f : 0.0f, 0.0f) : value;
+    st.axis = type == ActionType::vector2 ? glm::length(value) : st.vector.x;
+    st.changed = st.down != before.down || st.vector != before.vector;
+    if (st.phase == Phase::started || st.phase == Phase::completed || st.phase == Phase::canceled || st.triggered)
+        events_.push_back({time, catalog_[ai].name, st.phase, st.triggered});
+}
+
+void InputSystem::update(const InputSnapshot& s, double time) {
+    deltaTime_ = started_ ? std::max(0.0, time - lastTime_) : 0.0;
+    const float dt = float(deltaTime_);
+    events_.clear();
+    noteLastUsed(s);
+
+    std::set<int> disconnected;
+    for (const auto& pad : previous_.gamepads)
+        if (!s.gamepad(pad.id)) disconnected.insert(pad.id);
+
+    const std::vector<BindingResult> results = updateBindings(s, dt, time);
     for (std::size_t ai = 0; ai < actions_.size(); ++ai) {
         if (catalog_[ai].type == ActionType::pose) {
             updatePose(int(ai), s);
@@ -362,58 +417,7 @@ void InputSystem::update(const InputSnapshot& s, double time) {
                 events_.push_back({time, catalog_[ai].name, actions_[ai].state.phase, false});
             continue;
         }
-        ActionRuntime& a = actions_[ai];
-        const ActionState before = a.state;
-        bool active = false, fired = false, down = false;
-        glm::vec2 value{0.0f};
-        std::set<int> pads;
-        for (std::size_t i = 0; i < runtimes_.size(); ++i) {
-            if (runtimes_[i].action != int(ai)) continue;
-            const Result& res = results[i];
-            down = down || res.actuated;
-            fired = fired || res.fired;
-            if (!res.active) continue;
-            active = true;
-            pads.insert(res.gamepads.begin(), res.gamepads.end());
-            if (catalog_[ai].type == ActionType::axis ? std::abs(res.value.x) > std::abs(value.x) : longer(res.value, value))
-                value = res.value;
-        }
-        bool lostDevice = false;
-        for (int id : a.gamepads) lostDevice = lostDevice || disconnected.count(id) > 0;
-
-        ActionState& st = a.state;
-        if (lostDevice && a.active) {
-            // A vanished gamepad ends what it was doing: canceled, value
-            // cleared, and its bindings ignored until released.
-            for (std::size_t i = 0; i < runtimes_.size(); ++i) {
-                if (runtimes_[i].action != int(ai)) continue;
-                runtimes_[i].trigger.reset();
-                runtimes_[i].latched = true;
-            }
-            active = fired = down = false;
-            value = glm::vec2(0.0f);
-            pads.clear();
-            st.phase = Phase::canceled;
-        } else if (active && !a.active) {
-            st.phase = Phase::started;
-            a.firedThisActivation = fired;
-        } else if (active) {
-            st.phase = Phase::ongoing;
-            a.firedThisActivation = a.firedThisActivation || fired;
-        } else if (a.active) {
-            st.phase = a.firedThisActivation || fired ? Phase::completed : Phase::canceled;
-        } else {
-            st.phase = Phase::idle;
-        }
-        a.active = active;
-        a.gamepads = std::move(pads);
-        st.triggered = fired;
-        st.down = catalog_[ai].type == ActionType::button ? down && !lostDevice : active;
-        st.vector = catalog_[ai].type == ActionType::button ? glm::vec2(down ? 1.0f : 0.0f, 0.0f) : value;
-        st.axis = catalog_[ai].type == ActionType::vector2 ? glm::length(value) : st.vector.x;
-        st.changed = st.down != before.down || st.vector != before.vector;
-        if (st.phase == Phase::started || st.phase == Phase::completed || st.phase == Phase::canceled || st.triggered)
-            events_.push_back({time, catalog_[ai].name, st.phase, st.triggered});
+        updateAction(ai, results, disconnected, time);
     }
 
     previous_ = s;

@@ -14,8 +14,6 @@
 #include "input/bindings.h"
 #include "input/snapshot.h"
 
-#include "engine/log.h"
-
 #include <functional>
 #include <map>
 #include <optional>
@@ -52,9 +50,6 @@ public:
     // Active actions end canceled; context switches of contexts that still
     // exist are kept.
     void setBindings(BindingSet bindings);
-    // Loads `path` (see loadBindingsOr); returns false and keeps the current
-    // bindings when the file is invalid.
-    bool reloadBindings(const std::string& path, const Logger& logger);
     const BindingSet& bindings() const { return bindings_; }
     const ActionCatalog& catalog() const { return catalog_; }
 
@@ -77,10 +72,15 @@ public:
     std::optional<double> nextDeadline() const;
     bool needsTime() const { return continuous() || nextDeadline().has_value(); }
 
-    const ActionState& state(std::string_view action) const;  // throws donut::Error for an unknown action
-    bool triggered(std::string_view action) const { return state(action).triggered; }
-    bool down(std::string_view action) const { return state(action).down; }
-    Phase phase(std::string_view action) const { return state(action).phase; }
+    // The id of the catalog's action `name`, for set-up (a program that
+    // declares its catalog knows its ids already); throws donut::Error for an
+    // unknown action.
+    ActionId action(std::string_view name) const;
+    // O(1); throws donut::Error for an id outside the catalog.
+    const ActionState& state(ActionId action) const;
+    bool triggered(ActionId action) const { return state(action).triggered; }
+    bool down(ActionId action) const { return state(action).down; }
+    Phase phase(ActionId action) const { return state(action).phase; }
 
     const std::vector<ActionEvent>& events() const { return events_; }  // of the last update
     const InputSnapshot& snapshot() const { return previous_; }
@@ -109,6 +109,14 @@ private:
         std::set<long> usedControls;
         std::set<int> gamepads;
     };
+    // One binding's outcome in an update, for its action to combine.
+    struct BindingResult {
+        glm::vec2 value{0.0f};
+        bool actuated = false, active = false, fired = false;
+        std::set<int> gamepads;
+        std::set<long> usedControls;  // what it consumes when actuated
+    };
+    using Claims = std::map<long, std::size_t>;  // control -> the most chord keys of a held chord on it
 
     void rebuild();
     const Binding& bindingOf(const BindingRuntime& r) const {
@@ -122,6 +130,12 @@ private:
     Evaluated evaluate(const Binding& b, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
     Evaluated evaluateTimed(const BindingRuntime& r, const InputSnapshot& s, const std::set<long>& hidden, float dt) const;
     void noteLastUsed(const InputSnapshot& s);
+    Claims claimChords(const InputSnapshot& s);
+    BindingResult updateBinding(BindingRuntime& r, const InputSnapshot& s, const Claims& claims,
+                                const std::set<long>& consumed, float dt, double time);
+    std::vector<BindingResult> updateBindings(const InputSnapshot& s, float dt, double time);
+    void updateAction(std::size_t action, const std::vector<BindingResult>& results, const std::set<int>& disconnected,
+                      double time);
     void updatePose(int action, const InputSnapshot& s);
 
     ActionCatalog catalog_;

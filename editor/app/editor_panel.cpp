@@ -1,6 +1,6 @@
 #include "editor/app/editor_panel.h"
 
-#include "input/editor_actions.h"
+#include "editor/input/editor_actions.h"
 #include "input/legend.h"
 
 #include <fmt/format.h>
@@ -43,7 +43,7 @@ void copyInto(std::array<char, 1024>& buffer, const std::string& text) {
 // The keys bound to save, as the legend names them ("Ctrl+S"); "Save" when none is.
 std::string saveKeys(const input::InputSystem& input) {
     for (const auto& entry : input::bindingLegend(input))
-        if (entry.action == input::actions::kSave && !entry.inputs.empty()) return entry.inputs.front();
+        if (entry.action == actionName(actions::kSave) && !entry.inputs.empty()) return entry.inputs.front();
     return "Save";
 }
 

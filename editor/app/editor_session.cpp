@@ -13,7 +13,7 @@
 
 #include "engine/error.h"
 #include "engine/image.h"
-#include "input/editor_actions.h"
+#include "editor/input/editor_actions.h"
 #include "input/glfw/glfw_backend.h"
 #include "input/input_system.h"
 #include "input/input_timeline.h"
@@ -188,7 +188,7 @@ class Session {
 public:
     Session(const SessionDesc& desc, const Logger& log)
         : desc_(desc), log_(log), editor_(desc.net, desc.settings, log),
-          input_(input::editorActions(), desc.bindings), timeline_(input_), autosave_(desc.autosavePath) {
+          input_(editorActions(), desc.bindings), timeline_(input_), autosave_(desc.autosavePath) {
         log.info(fmt::format("bindings: {}", desc.bindings.source));
         driver_.attach(input_, editor_);
         // Every update (one per event, deadline and frame) drives the editor.

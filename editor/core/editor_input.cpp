@@ -1,6 +1,6 @@
 #include "editor/core/editor_input.h"
 
-#include "input/editor_actions.h"
+#include "editor/input/editor_actions.h"
 
 #include <glm/trigonometric.hpp>
 
@@ -9,7 +9,7 @@
 
 namespace donut::editor {
 
-namespace a = input::actions;
+namespace a = actions;
 using input::Phase;
 
 namespace {
@@ -86,7 +86,7 @@ void EditorInput::applySelection(const input::InputSystem& input, Editor& editor
     if (input.triggered(a::kSelectToggle) && pointer.posePresent) editor.toggleAt(pointer.pose.screen);
     if (input.triggered(a::kSelectNext)) editor.selectNext();
     if (input.triggered(a::kSelectPrevious)) editor.selectPrevious();
-    static const std::pair<const char*, SelectionCommand> commands[] = {
+    static const std::pair<input::ActionId, SelectionCommand> commands[] = {
         {a::kSelectRow, SelectionCommand::row},       {a::kSelectColumn, SelectionCommand::column},
         {a::kSelectAll, SelectionCommand::all},       {a::kSelectNone, SelectionCommand::none},
         {a::kSelectInvert, SelectionCommand::invert}, {a::kSelectMore, SelectionCommand::more},

@@ -1,5 +1,5 @@
 #pragma once
-// Drives the Editor from the input layer's actions (input/editor_actions.h),
+// Drives the Editor from its actions (editor/input/editor_actions.h),
 // once per update: the only place that knows which action does what. It also
 // switches the "drag" context on while a mouse grab is held (the wheel then
 // moves the point in depth and Escape / the right button cancel), and the

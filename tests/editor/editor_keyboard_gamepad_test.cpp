@@ -97,7 +97,7 @@ TEST_CASE("a gamepad lost in the middle of a move ends it cleanly (replayed from
     while (!player.finished()) {
         d.input.update(player.next(), d.time);
         d.inputDriver.apply(d.input, d.editor);
-        sawCanceled = sawCanceled || d.input.phase(input::actions::kMove) == input::Phase::canceled;
+        sawCanceled = sawCanceled || d.input.phase(actions::kMove) == input::Phase::canceled;
         d.time += kStep;
     }
     REQUIRE(sawCanceled);

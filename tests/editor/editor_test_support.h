@@ -6,8 +6,8 @@
 #include "editor/core/editor_input.h"
 
 #include "engine/log.h"
-#include "input/default_bindings.h"
-#include "input/editor_actions.h"
+#include "editor/input/default_bindings.h"
+#include "editor/input/editor_actions.h"
 #include "input/input_system.h"
 
 #include <catch2/catch.hpp>
@@ -35,7 +35,7 @@ struct EditorDriver {
     explicit EditorDriver(ControlNet net = ControlNet::defaultDonut(), EditorSettings settings = defaultSettings(),
                           const Logger& log = quietLog())
         : editor(std::move(net), std::move(settings), log),
-          input(input::editorActions(), input::defaultBindings()) {
+          input(editorActions(), defaultBindings()) {
         inputDriver.attach(input, editor);
         snap.mouse.windowSize = {float(editor.viewport().width), float(editor.viewport().height)};
         snap.mouse.position = snap.mouse.windowSize * 0.5f;

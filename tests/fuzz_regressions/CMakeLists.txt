@@ -3,8 +3,8 @@
 # must parse or be refused with donut::Error. Plain g++ build, no libFuzzer.
 set(fuzz_regression_libs donut_engine)
 set(fuzz_regression_defs "")
-if(TARGET donut_input AND EXISTS ${PROJECT_SOURCE_DIR}/input/bindings_file.h)
-  list(APPEND fuzz_regression_libs donut_input)
+if(TARGET donut_editor_input AND EXISTS ${PROJECT_SOURCE_DIR}/input/bindings_file.h)
+  list(APPEND fuzz_regression_libs donut_editor_input)
   list(APPEND fuzz_regression_defs DONUT_FUZZ_WITH_INPUT=1)
 endif()
 # The targets past the parsers run here as plain functions (their invariants

@@ -10,7 +10,7 @@
 #include "engine/render_config.h"
 #if DONUT_FUZZ_WITH_INPUT
 #include "input/bindings_file.h"
-#include "input/editor_actions.h"
+#include "editor/input/editor_actions.h"
 #include "input/trace.h"
 #endif
 
@@ -129,7 +129,7 @@ TEST_CASE("fuzz regressions: pseudo-random editing sequences with selections, tr
 #if DONUT_FUZZ_WITH_INPUT
 TEST_CASE("fuzz regressions: bindings files are read or refused with a message", "[fuzz]") {
     replayAll("bindings", [](std::string_view text, const std::string& name) {
-        input::parseBindings(text, name, input::editorActions());
+        input::parseBindings(text, name, editor::editorActions());
     });
 }
 
@@ -144,8 +144,8 @@ TEST_CASE("fuzz regressions: a number beyond a double in a trace or bindings fil
     CHECK_THROWS_AS(input::TracePlayer::parse(trace, "t.jsonl"), Error);
     CHECK_THROWS_WITH(input::TracePlayer::parse(trace, "t.jsonl"), Contains("t.jsonl:2:") && Contains("too large"));
     const std::string bindings = "{\"version\": 1, \"contexts\": [{\"name\": \"c\", \"priority\": 1e400}]}";
-    CHECK_THROWS_AS(input::parseBindings(bindings, "b.json", input::editorActions()), Error);
-    CHECK_THROWS_WITH(input::parseBindings(bindings, "b.json", input::editorActions()),
+    CHECK_THROWS_AS(input::parseBindings(bindings, "b.json", editor::editorActions()), Error);
+    CHECK_THROWS_WITH(input::parseBindings(bindings, "b.json", editor::editorActions()),
                       Contains("b.json") && Contains("too large"));
 }
 #endif

@@ -1,8 +1,5 @@
 #include "input_test_support.h"
 
-#include "input/default_bindings.h"
-#include "input/editor_actions.h"
-
 #include "engine/error.h"
 #include "support/scratch_dir.h"
 
@@ -177,9 +174,13 @@ TEST_CASE("bindings file: a missing file gives the built-in defaults with a warn
     std::vector<std::string> lines;
     const Logger logger([&](LogLevel level, std::string_view m) { lines.push_back(fmt::format("{}: {}", toString(level), m)); });
     const auto dir = donut::test::scratchDir("bindings_missing");
-    const auto set = loadBindingsOr((dir / "nope.json").string(), editorActions(), BindingSet{}, logger);
+    BindingSet defaults = bindingsFrom(oneContext(R"({"jump": [{"path": "/keyboard/key/j"}]})"));
+    defaults.source = "built-in defaults";
+    const BindingSet current = bindingsFrom(oneContext("{}"));
+    const auto set = loadBindingsOr((dir / "nope.json").string(), testActions(), defaults, current, logger);
     CHECK(set.source == "built-in defaults");
-    CHECK(set.context("edit") != nullptr);
+    REQUIRE(set.context("main") != nullptr);
+    CHECK(set.context("main")->bindings.size() == 1);
     REQUIRE(lines.size() == 1);
     CHECK_THAT(lines[0], Contains("warning: ") && Contains("nope.json: no bindings file, using the built-in default bindings"));
 }
@@ -192,19 +193,18 @@ TEST_CASE("bindings file: a bad file is reported and the previous bindings stay 
     std::ofstream(good) << oneContext(R"({"jump": [{"path": "/keyboard/key/j"}]})");
     std::ofstream(bad) << oneContext(R"({"jump": [{"path": "/keyboard/key/jj"}]})");
 
-    InputSystem system(testActions(), bindingsFrom(oneContext("{}")));
-    REQUIRE(system.reloadBindings(good, logger));
-    CHECK(system.bindings().source == good);
-    CHECK_FALSE(system.reloadBindings(bad, logger));
-    CHECK(system.bindings().source == good);
+    const BindingSet defaults = bindingsFrom(oneContext("{}"));
+    const BindingSet loaded = loadBindingsOr(good, testActions(), defaults, defaults, logger);
+    CHECK(loaded.source == good);
+    InputSystem system(testActions(), loaded);
+    const BindingSet kept = loadBindingsOr(bad, testActions(), defaults, system.bindings(), logger);
+    CHECK(kept.source == good);
     REQUIRE(lines.size() == 1);
     CHECK_THAT(lines[0], Contains("error: " + bad + ": context 'main': action 'jump': binding 1 (/keyboard/key/jj)") &&
                              Contains("keeping the bindings from " + good));
+    system.setBindings(kept);
     InputSnapshot snap;
     snap.keyboard.press(key("j"));
     system.update(snap, 0.0);
-    CHECK(system.down("jump"));  // the good file's binding still works
-
-    const auto kept = loadBindingsOr(bad, testActions(), system.bindings(), logger);
-    CHECK(kept.source == good);
+    CHECK(system.down(act::jump));  // the good file's binding still works
 }

@@ -1,6 +1,8 @@
+// The editor's built-in bindings (editor/input/): config/bindings.json and
+// editorActions() as the input layer reads them.
+#include "editor/input/default_bindings.h"
+#include "editor/input/editor_actions.h"
 #include "input/bindings_file.h"
-#include "input/default_bindings.h"
-#include "input/editor_actions.h"
 #include "input/input_system.h"
 #include "input/legend.h"
 
@@ -13,7 +15,15 @@
 
 using namespace donut;
 using namespace donut::input;
-using namespace donut::input::actions;
+using namespace donut::editor;
+using namespace donut::editor::actions;
+
+namespace Catch {
+template <>
+struct StringMaker<ActionId> {
+    static std::string convert(ActionId id) { return std::string(actionName(id)); }
+};
+}  // namespace Catch
 
 namespace {
 
@@ -27,11 +37,11 @@ struct Editor {
         system.update(snap, time);
         time += 0.125;
     }
-    std::vector<std::string> fired() {
-        std::vector<std::string> names;
+    std::vector<ActionId> fired() {
+        std::vector<ActionId> ids;
         for (const auto& e : system.events())
-            if (e.triggered) names.push_back(e.action);
-        return names;
+            if (e.triggered) ids.push_back(system.action(e.action));
+        return ids;
     }
 };
 
@@ -45,6 +55,24 @@ TEST_CASE("defaults: config/bindings.json is what is built in and it is valid", 
           formatLegend(bindingLegend(defaultBindings(), editorActions(), {}, {})));
 }
 
+TEST_CASE("defaults: an editor action's id is its row, and the system built from editorActions() agrees",
+          "[input][defaults]") {
+    const InputSystem system{editorActions(), defaultBindings()};
+    REQUIRE(editorActions().size() == kEditorActionRows.size());
+    for (std::size_t i = 0; i < kEditorActionRows.size(); ++i) {
+        const ActionId id{int(i)};
+        INFO(kEditorActionRows[i].name);
+        CHECK(editorActions()[i].name == kEditorActionRows[i].name);
+        CHECK(editorActions()[i].type == kEditorActionRows[i].type);
+        CHECK(actionName(id) == kEditorActionRows[i].name);
+        CHECK(system.action(kEditorActionRows[i].name) == id);
+        CHECK(system.state(id).type == kEditorActionRows[i].type);
+    }
+    CHECK(actionName(kSave) == "save");
+    CHECK(actionName(kPointer) == "pointer");
+    CHECK(system.state(kMove).type == ActionType::vector2);
+}
+
 TEST_CASE("defaults: every editor action has keyboard/mouse and gamepad bindings", "[input][defaults]") {
     const auto set = defaultBindings();
     for (const auto& def : editorActions()) {
@@ -56,7 +84,7 @@ TEST_CASE("defaults: every editor action has keyboard/mouse and gamepad bindings
         CHECK(keyboardMouse);
         // The mouse drag and its cancel have no gamepad twin: the gamepad
         // moves the selected point with its stick directly.
-        if (def.name != kGrab && def.name != kCancel) CHECK(gamepad);
+        if (def.name != actionName(kGrab) && def.name != actionName(kCancel)) CHECK(gamepad);
     }
 }
 
@@ -66,19 +94,19 @@ TEST_CASE("defaults: Ctrl+Z undoes Ctrl+Shift+Z redoes Z alone locks to Z", "[in
     e.snap.keyboard.press(key("left_control"));
     e.snap.keyboard.press(key("z"));
     e.step();
-    CHECK(e.fired() == std::vector<std::string>{kUndo});
+    CHECK(e.fired() == std::vector<ActionId>{kUndo});
     e.snap.keyboard = {};
     e.step();
     e.snap.keyboard.press(key("left_control"));
     e.snap.keyboard.press(key("right_shift"));
     e.snap.keyboard.press(key("z"));
     e.step();
-    CHECK(e.fired() == std::vector<std::string>{kFine, kRedo});  // Shift is also the fine modifier
+    CHECK(e.fired() == std::vector<ActionId>{kFine, kRedo});  // Shift is also the fine modifier
     e.snap.keyboard = {};
     e.step();
     e.snap.keyboard.press(key("z"));
     e.step();
-    CHECK(e.fired() == std::vector<std::string>{kAxisLockZ});
+    CHECK(e.fired() == std::vector<ActionId>{kAxisLockZ});
 }
 
 // A person's quick Ctrl+A often lets go of Ctrl before A (xdotool's `key
@@ -89,8 +117,8 @@ TEST_CASE("defaults: a chord let go before its key fires the chord's action only
     struct Case {
         const char* modifier;
         const char* key;
-        const char* chordAction;
-        const char* plainAction;
+        ActionId chordAction;
+        ActionId plainAction;
     };
     for (const Case& c : {Case{"left_control", "a", kSelectAll, kToggleAdaptive},
                           Case{"left_alt", "a", kSelectNone, kToggleAdaptive},
@@ -104,20 +132,20 @@ TEST_CASE("defaults: a chord let go before its key fires the chord's action only
         e.snap.keyboard.press(key(c.key));
         e.step();
         auto fired = e.fired();
-        CHECK(std::count(fired.begin(), fired.end(), std::string(c.chordAction)) == 1);
-        CHECK(std::count(fired.begin(), fired.end(), std::string(c.plainAction)) == 0);
+        CHECK(std::count(fired.begin(), fired.end(), c.chordAction) == 1);
+        CHECK(std::count(fired.begin(), fired.end(), c.plainAction) == 0);
         e.snap.keyboard.press(key(c.modifier), false);
         for (int held = 0; held < 3; ++held) {
             e.step();
             fired = e.fired();
-            CHECK(std::count(fired.begin(), fired.end(), std::string(c.plainAction)) == 0);
+            CHECK(std::count(fired.begin(), fired.end(), c.plainAction) == 0);
         }
         e.snap.keyboard.press(key(c.key), false);
         e.step();
         e.snap.keyboard.press(key(c.key));
         e.step();
         fired = e.fired();
-        CHECK(std::count(fired.begin(), fired.end(), std::string(c.plainAction)) == 1);
+        CHECK(std::count(fired.begin(), fired.end(), c.plainAction) == 1);
     }
 }
 
@@ -151,8 +179,8 @@ TEST_CASE("defaults: a Ctrl box drag let go Ctrl first does not grab until the b
 TEST_CASE("defaults: Ctrl pressed during a held R, S, A or grab fires no Ctrl shortcut", "[input][defaults]") {
     struct Case {
         const char* key;  // nullptr: the left mouse button
-        const char* held;
-        const char* chordAction;
+        ActionId held;
+        ActionId chordAction;
     };
     for (const Case& c : {Case{"r", kRotate, kReset}, Case{"s", kScale, kSave}, Case{"a", kToggleAdaptive, kSelectAll},
                           Case{nullptr, kGrab, kSelectBox}}) {
@@ -162,8 +190,8 @@ TEST_CASE("defaults: Ctrl pressed during a held R, S, A or grab fires no Ctrl sh
         if (c.key) e.snap.keyboard.press(key(c.key));
         else e.snap.mouse.buttons[0] = true;
         e.step();
-        const bool continuous = std::string(c.held) != kToggleAdaptive;  // a toggle fires once, the others act while held
-        const auto acting = [&](const char* action) {
+        const bool continuous = c.held != kToggleAdaptive;  // a toggle fires once, the others act while held
+        const auto acting = [&](ActionId action) {
             const Phase phase = e.system.state(action).phase;
             return phase == Phase::started || phase == Phase::ongoing;
         };
@@ -172,7 +200,7 @@ TEST_CASE("defaults: Ctrl pressed during a held R, S, A or grab fires no Ctrl sh
         for (int held = 0; held < 3; ++held) {
             e.step();
             const auto fired = e.fired();
-            CHECK(std::count(fired.begin(), fired.end(), std::string(c.chordAction)) == 0);
+            CHECK(std::count(fired.begin(), fired.end(), c.chordAction) == 0);
             CHECK_FALSE(acting(c.chordAction));
             if (continuous) CHECK(acting(c.held));
         }
@@ -195,7 +223,7 @@ TEST_CASE("defaults: Tab selects next Shift+Tab previous with repeat", "[input][
     e.snap.keyboard.press(key("left_shift"));
     e.snap.keyboard.press(key("tab"));
     e.step();
-    CHECK(e.fired() == std::vector<std::string>{kSelectPrevious, kFine});
+    CHECK(e.fired() == std::vector<ActionId>{kSelectPrevious, kFine});
 }
 
 TEST_CASE("defaults: while dragging the wheel moves in depth instead of zooming", "[input][defaults]") {

@@ -12,23 +12,23 @@ using namespace donut::input::test;
 
 TEST_CASE("system: a pressed button goes started+fired ongoing completed idle", "[input][system]") {
     Driver d(oneContext(R"({"jump": [{"path": "/keyboard/key/space", "trigger": "pressed"}]})"));
-    CHECK(d.at(0.0, "jump").phase == Phase::idle);
+    CHECK(d.at(0.0, act::jump).phase == Phase::idle);
     d.snap.keyboard.press(key("space"));
-    const auto s1 = d.at(0.01, "jump");
+    const auto s1 = d.at(0.01, act::jump);
     CHECK(s1.phase == Phase::started);
     CHECK(s1.triggered);
     CHECK(s1.down);
     CHECK(s1.changed);
-    const auto s2 = d.at(0.02, "jump");
+    const auto s2 = d.at(0.02, act::jump);
     CHECK(s2.phase == Phase::ongoing);
     CHECK_FALSE(s2.triggered);
     CHECK_FALSE(s2.changed);
     d.snap.keyboard.press(key("space"), false);
-    const auto s3 = d.at(0.03, "jump");
+    const auto s3 = d.at(0.03, act::jump);
     CHECK(s3.phase == Phase::completed);
     CHECK_FALSE(s3.down);
     CHECK(s3.changed);
-    CHECK(d.at(0.04, "jump").phase == Phase::idle);
+    CHECK(d.at(0.04, act::jump).phase == Phase::idle);
 }
 
 TEST_CASE("system: hold released early is canceled - held long enough it fires and completes", "[input][system]") {
@@ -36,36 +36,36 @@ TEST_CASE("system: hold released early is canceled - held long enough it fires a
     auto& pad = d.snap.connectGamepad(0);
     d.step(0.0);
     pad.buttons[std::size_t(GamepadButton::a)] = true;
-    CHECK(d.at(0.1, "grab").phase == Phase::started);
-    CHECK_FALSE(d.at(0.4, "grab").triggered);
+    CHECK(d.at(0.1, act::grab).phase == Phase::started);
+    CHECK_FALSE(d.at(0.4, act::grab).triggered);
     pad.buttons[std::size_t(GamepadButton::a)] = false;
-    CHECK(d.at(0.5, "grab").phase == Phase::canceled);
+    CHECK(d.at(0.5, act::grab).phase == Phase::canceled);
 
     pad.buttons[std::size_t(GamepadButton::a)] = true;
-    CHECK(d.at(1.0, "grab").phase == Phase::started);
-    const auto reached = d.at(1.5, "grab");
+    CHECK(d.at(1.0, act::grab).phase == Phase::started);
+    const auto reached = d.at(1.5, act::grab);
     CHECK(reached.triggered);
     CHECK(reached.phase == Phase::ongoing);
-    CHECK_FALSE(d.at(1.6, "grab").triggered);  // once
+    CHECK_FALSE(d.at(1.6, act::grab).triggered);  // once
     pad.buttons[std::size_t(GamepadButton::a)] = false;
-    CHECK(d.at(1.7, "grab").phase == Phase::completed);
+    CHECK(d.at(1.7, act::grab).phase == Phase::completed);
 }
 
 TEST_CASE("system: tap fires on quick release - a long press ends canceled while still held", "[input][system]") {
     Driver d(oneContext(R"({"fire": [{"path": "/mouse/button/left", "trigger": {"type": "tap", "duration": 0.2}}]})"));
     d.step(0.0);
     d.snap.mouse.buttons[0] = true;
-    CHECK(d.at(0.1, "fire").phase == Phase::started);
+    CHECK(d.at(0.1, act::fire).phase == Phase::started);
     d.snap.mouse.buttons[0] = false;
-    const auto tap = d.at(0.2, "fire");
+    const auto tap = d.at(0.2, act::fire);
     CHECK(tap.triggered);
     CHECK(tap.phase == Phase::completed);
 
     d.snap.mouse.buttons[0] = true;
     d.step(1.0);
-    CHECK(d.at(1.3, "fire").phase == Phase::canceled);
+    CHECK(d.at(1.3, act::fire).phase == Phase::canceled);
     d.snap.mouse.buttons[0] = false;
-    CHECK_FALSE(d.at(1.4, "fire").triggered);
+    CHECK_FALSE(d.at(1.4, act::fire).triggered);
 }
 
 TEST_CASE("system: a held stick steps with repeat and hysteresis stops jitter re-pressing", "[input][system]") {
@@ -76,7 +76,7 @@ TEST_CASE("system: a held stick steps with repeat and hysteresis stops jitter re
     auto run = [&](double t, float x) {
         pad.sticks[0].x = x;
         d.step(t);
-        steps += d.system.triggered("step") ? 1 : 0;
+        steps += d.system.triggered(act::step) ? 1 : 0;
     };
     run(0.0, 0.0f);
     run(0.125, 0.55f);  // below the press threshold
@@ -93,7 +93,7 @@ TEST_CASE("system: a held stick steps with repeat and hysteresis stops jitter re
     run(1.125, 0.3f);  // released
     run(1.25, 0.9f);  // a new press steps at once
     CHECK(steps == 4);
-    CHECK(d.system.state("step").phase == Phase::started);
+    CHECK(d.system.state(act::step).phase == Phase::started);
 }
 
 TEST_CASE("system: a stick cannot feed a button without a threshold - with one it works both ways", "[input][system]") {
@@ -101,9 +101,9 @@ TEST_CASE("system: a stick cannot feed a button without a threshold - with one i
     Driver d(oneContext(R"({"jump": [{"path": "/gamepad/stick/left", "threshold": 0.5}]})"));
     auto& pad = d.snap.connectGamepad(0);
     pad.sticks[0] = {-0.3f, -0.3f};  // length 0.42
-    CHECK_FALSE(d.at(0.0, "jump").down);
+    CHECK_FALSE(d.at(0.0, act::jump).down);
     pad.sticks[0] = {-0.4f, -0.4f};  // length 0.57
-    CHECK(d.at(0.1, "jump").down);
+    CHECK(d.at(0.1, act::jump).down);
 }
 
 // With the chord in the lower context, and in the higher one, which then
@@ -123,23 +123,23 @@ TEST_CASE("system: a held chord takes its key - releasing the chord first does n
         d.step(0.1);
         d.snap.keyboard.press(key("z"));
         d.step(0.2);
-        CHECK(d.system.triggered("undo"));
-        CHECK_FALSE(d.system.state("lock_z").down);
-        CHECK(d.system.state("lock_z").phase == Phase::idle);
+        CHECK(d.system.triggered(act::undo));
+        CHECK_FALSE(d.system.state(act::lock_z).down);
+        CHECK(d.system.state(act::lock_z).phase == Phase::idle);
         // Chord released first, Z still held: undo ends, Z alone does not fire.
         d.snap.keyboard.press(key("right_control"), false);
         d.step(0.3);
-        CHECK(d.system.phase("undo") == Phase::completed);
-        CHECK_FALSE(d.system.triggered("lock_z"));
+        CHECK(d.system.phase(act::undo) == Phase::completed);
+        CHECK_FALSE(d.system.triggered(act::lock_z));
         d.step(0.4);
-        CHECK_FALSE(d.system.state("lock_z").down);
+        CHECK_FALSE(d.system.state(act::lock_z).down);
         // Released and pressed again: Z is Z.
         d.snap.keyboard.press(key("z"), false);
         d.step(0.5);
         d.snap.keyboard.press(key("z"));
         d.step(0.6);
-        CHECK(d.system.triggered("lock_z"));
-        CHECK_FALSE(d.system.triggered("undo"));
+        CHECK(d.system.triggered(act::lock_z));
+        CHECK_FALSE(d.system.triggered(act::undo));
     }
 }
 
@@ -153,21 +153,21 @@ TEST_CASE("system: a chord completed after its button does not fire - the button
     d.step(0.0);
     d.snap.keyboard.press(key("z"));
     d.step(0.1);
-    CHECK(d.system.triggered("lock_z"));
+    CHECK(d.system.triggered(act::lock_z));
     d.snap.keyboard.press(key("left_control"));
     d.step(0.2);
-    CHECK_FALSE(d.system.triggered("undo"));
-    CHECK(d.system.state("lock_z").down);
+    CHECK_FALSE(d.system.triggered(act::undo));
+    CHECK(d.system.state(act::lock_z).down);
     d.step(0.3);
-    CHECK_FALSE(d.system.triggered("undo"));
-    CHECK(d.system.state("lock_z").down);
+    CHECK_FALSE(d.system.triggered(act::undo));
+    CHECK(d.system.state(act::lock_z).down);
     // Z let go and pressed again under the held Ctrl: that is Ctrl+Z.
     d.snap.keyboard.press(key("z"), false);
     d.step(0.4);
     d.snap.keyboard.press(key("z"));
     d.step(0.5);
-    CHECK(d.system.triggered("undo"));
-    CHECK_FALSE(d.system.triggered("lock_z"));
+    CHECK(d.system.triggered(act::undo));
+    CHECK_FALSE(d.system.triggered(act::lock_z));
 }
 
 TEST_CASE("system: a higher-priority context consumes its input - disabled the lower one sees it", "[input][system]") {
@@ -177,16 +177,16 @@ TEST_CASE("system: a higher-priority context consumes its input - disabled the l
         {"name": "shared", "priority": 3, "consume": false, "bindings": {"grab": [{"path": "/keyboard/key/f"}]}}]})");
     d.snap.keyboard.press(key("f"));
     d.step(0.0);
-    CHECK(d.system.down("jump"));
-    CHECK_FALSE(d.system.down("grab"));
-    CHECK_FALSE(d.system.down("fire"));
+    CHECK(d.system.down(act::jump));
+    CHECK_FALSE(d.system.down(act::grab));
+    CHECK_FALSE(d.system.down(act::fire));
     CHECK(d.system.enabledContexts() == std::vector<std::string>{"high", "shared", "low"});
 
     REQUIRE(d.system.setContextEnabled("high", false));
     d.step(0.1);
-    CHECK(d.system.phase("jump") == Phase::completed);  // it was firing (down trigger) while active
-    CHECK(d.system.down("grab"));
-    CHECK(d.system.down("fire"));  // "shared" does not consume
+    CHECK(d.system.phase(act::jump) == Phase::completed);  // it was firing (down trigger) while active
+    CHECK(d.system.down(act::grab));
+    CHECK(d.system.down(act::fire));  // "shared" does not consume
     CHECK_FALSE(d.system.setContextEnabled("nope", true));
     CHECK_FALSE(d.system.contextEnabled("nope"));
 }
@@ -200,12 +200,12 @@ TEST_CASE("system: an input released in a higher context is not consumed", "[inp
         {"name": "low", "priority": 0, "bindings": {"steer": [{"path": "/gamepad/stick/right/x"}]}}]})");
     d.snap.connectGamepad(0).sticks[1] = {0.3f, 0.0f};
     d.step(0.0);
-    CHECK(d.system.state("look").vector == glm::vec2(0.0f));
-    CHECK(d.system.state("steer").axis == Approx(0.3f));
+    CHECK(d.system.state(act::look).vector == glm::vec2(0.0f));
+    CHECK(d.system.state(act::steer).axis == Approx(0.3f));
     d.snap.gamepads[0].sticks[1] = {0.9f, 0.0f};
     d.step(0.1);
-    CHECK(d.system.state("look").vector.x == Approx(0.8f));
-    CHECK(d.system.state("steer").axis == 0.0f);
+    CHECK(d.system.state(act::look).vector.x == Approx(0.8f));
+    CHECK(d.system.state(act::steer).axis == 0.0f);
 }
 
 TEST_CASE("system: two devices on one action combine (any largest magnitude longest)", "[input][system]") {
@@ -225,37 +225,37 @@ TEST_CASE("system: two devices on one action combine (any largest magnitude long
     auto pad = [&](int i) -> GamepadState& { return d.snap.gamepads[std::size_t(i)]; };
     // Button: any. Keyboard then pad 1 then pad 0 keep one continuous press.
     d.snap.keyboard.press(key("space"));
-    CHECK(d.at(0.0, "jump").phase == Phase::started);
+    CHECK(d.at(0.0, act::jump).phase == Phase::started);
     pad(1).buttons[0] = true;
     d.snap.keyboard.press(key("space"), false);
-    CHECK(d.at(0.1, "jump").phase == Phase::ongoing);
+    CHECK(d.at(0.1, act::jump).phase == Phase::ongoing);
     pad(0).buttons[0] = true;
     pad(1).buttons[0] = false;
-    CHECK(d.at(0.2, "jump").phase == Phase::ongoing);
+    CHECK(d.at(0.2, act::jump).phase == Phase::ongoing);
     pad(0).buttons[0] = false;
-    CHECK(d.at(0.3, "jump").phase == Phase::completed);
+    CHECK(d.at(0.3, act::jump).phase == Phase::completed);
 
     // Axis: the largest magnitude wins, sign kept.
     d.snap.keyboard.press(key("d"));  // +1
     pad(0).sticks[0] = {-0.5f, 0.0f};
-    CHECK(d.at(0.4, "steer").axis == Approx(1.0f));
+    CHECK(d.at(0.4, act::steer).axis == Approx(1.0f));
     d.snap.keyboard.press(key("d"), false);
-    CHECK(d.at(0.5, "steer").axis == Approx(-0.5f));
+    CHECK(d.at(0.5, act::steer).axis == Approx(-0.5f));
     pad(1).sticks[0] = {0.8f, 0.0f};  // two pads: the stronger one
-    CHECK(d.at(0.6, "steer").axis == Approx(0.8f));
+    CHECK(d.at(0.6, act::steer).axis == Approx(0.8f));
 
     // Vector2: the longest wins; a keyboard diagonal has length 1.
     d.snap.keyboard.press(key("up"));
     d.snap.keyboard.press(key("right"));
     pad(0).sticks[0] = {0.0f, 0.0f};
     pad(1).sticks[0] = {0.0f, 0.5f};  // inverted: (0, -0.5)
-    const auto look = d.at(0.7, "look");
+    const auto look = d.at(0.7, act::look);
     CHECK(look.vector.x == Approx(0.70710678f));
     CHECK(look.vector.y == Approx(0.70710678f));
     CHECK(look.axis == Approx(1.0f));
     d.snap.keyboard.press(key("up"), false);
     d.snap.keyboard.press(key("right"), false);
-    CHECK(d.at(0.8, "look").vector == glm::vec2(0.0f, -0.5f));
+    CHECK(d.at(0.8, act::look).vector == glm::vec2(0.0f, -0.5f));
 }
 
 TEST_CASE("system: a gamepad disconnected mid-hold cancels the action no stuck drag", "[input][system]") {
@@ -266,24 +266,24 @@ TEST_CASE("system: a gamepad disconnected mid-hold cancels the action no stuck d
     pad.sticks[0] = {0.5f, 0.5f};
     d.step(0.0);
     d.step(0.1);
-    REQUIRE(d.system.phase("grab") == Phase::ongoing);
-    REQUIRE(d.system.phase("look") == Phase::ongoing);
+    REQUIRE(d.system.phase(act::grab) == Phase::ongoing);
+    REQUIRE(d.system.phase(act::look) == Phase::ongoing);
 
     d.snap.disconnectGamepad(2);
     d.step(0.2);
-    CHECK(d.system.phase("grab") == Phase::canceled);
-    CHECK_FALSE(d.system.down("grab"));
-    CHECK(d.system.phase("look") == Phase::canceled);
-    CHECK(d.system.state("look").vector == glm::vec2(0.0f));
+    CHECK(d.system.phase(act::grab) == Phase::canceled);
+    CHECK_FALSE(d.system.down(act::grab));
+    CHECK(d.system.phase(act::look) == Phase::canceled);
+    CHECK(d.system.state(act::look).vector == glm::vec2(0.0f));
     const auto& events = d.system.events();
     CHECK(std::count(events.begin(), events.end(), ActionEvent{0.2, "grab", Phase::canceled, false}) == 1);
     d.step(0.3);
-    CHECK(d.system.phase("grab") == Phase::idle);
+    CHECK(d.system.phase(act::grab) == Phase::idle);
 
     // Reconnected with A held: a fresh grab, not the old one resumed.
     d.snap.connectGamepad(2, "Test Pad").buttons[std::size_t(GamepadButton::a)] = true;
     d.step(0.4);
-    CHECK(d.system.phase("grab") == Phase::started);
+    CHECK(d.system.phase(act::grab) == Phase::started);
 }
 
 TEST_CASE("system: after a disconnect cancel another pad still holding must release first", "[input][system]") {
@@ -293,15 +293,15 @@ TEST_CASE("system: after a disconnect cancel another pad still holding must rele
     d.step(0.0);
     d.snap.disconnectGamepad(0);
     d.step(0.1);
-    CHECK(d.system.phase("grab") == Phase::canceled);
+    CHECK(d.system.phase(act::grab) == Phase::canceled);
     d.step(0.2);
-    CHECK(d.system.phase("grab") == Phase::idle);  // pad 1 still holds A: ignored
-    CHECK_FALSE(d.system.down("grab"));
+    CHECK(d.system.phase(act::grab) == Phase::idle);  // pad 1 still holds A: ignored
+    CHECK_FALSE(d.system.down(act::grab));
     d.snap.gamepads[0].buttons[0] = false;
     d.step(0.3);
     d.snap.gamepads[0].buttons[0] = true;
     d.step(0.4);
-    CHECK(d.system.phase("grab") == Phase::started);
+    CHECK(d.system.phase(act::grab) == Phase::started);
 }
 
 TEST_CASE("system: a disconnect of another gamepad leaves the action alone", "[input][system]") {
@@ -311,7 +311,7 @@ TEST_CASE("system: a disconnect of another gamepad leaves the action alone", "[i
     d.step(0.0);
     d.snap.disconnectGamepad(1);
     d.step(0.1);
-    CHECK(d.system.phase("grab") == Phase::ongoing);
+    CHECK(d.system.phase(act::grab) == Phase::ongoing);
 }
 
 TEST_CASE("system: the pose follows the mouse or the gamepad crosshair once the gamepad is used", "[input][system]") {
@@ -319,7 +319,7 @@ TEST_CASE("system: the pose follows the mouse or the gamepad crosshair once the 
     d.snap.mouse.windowSize = {800.0f, 600.0f};
     d.snap.mouse.position = {600.0f, 150.0f};
     d.system.setPointerProjection([](glm::vec2 p) { return Ray{{p, 5.0f}, {0.0f, 1.0f, 0.0f}}; });
-    const auto a = d.at(0.0, "aim");
+    const auto a = d.at(0.0, act::aim);
     CHECK(a.posePresent);
     CHECK(a.phase == Phase::started);
     CHECK(a.pose.screen == glm::vec2(0.5f, 0.5f));
@@ -328,29 +328,29 @@ TEST_CASE("system: the pose follows the mouse or the gamepad crosshair once the 
 
     auto& pad = d.snap.connectGamepad(0);
     d.step(0.1);
-    CHECK(d.system.state("aim").pose.screen == glm::vec2(0.5f, 0.5f));  // connected but not used yet
+    CHECK(d.system.state(act::aim).pose.screen == glm::vec2(0.5f, 0.5f));  // connected but not used yet
     pad.buttons[0] = true;
     d.step(0.2);
     CHECK(d.system.lastUsedDevice() == DeviceKind::gamepad);
-    CHECK(d.system.state("aim").pose.screen == glm::vec2(0.0f));
+    CHECK(d.system.state(act::aim).pose.screen == glm::vec2(0.0f));
     d.snap.mouse.position = {0.0f, 600.0f};
     d.step(0.3);
-    CHECK(d.system.state("aim").pose.screen == glm::vec2(-1.0f, -1.0f));
-    CHECK(d.system.state("aim").changed);
+    CHECK(d.system.state(act::aim).pose.screen == glm::vec2(-1.0f, -1.0f));
+    CHECK(d.system.state(act::aim).changed);
 
     d.snap.mouse.present = false;
     d.snap.gamepads.clear();
     d.step(0.4);
-    CHECK_FALSE(d.system.state("aim").posePresent);
-    CHECK(d.system.phase("aim") == Phase::completed);
+    CHECK_FALSE(d.system.state(act::aim).posePresent);
+    CHECK(d.system.phase(act::aim) == Phase::completed);
 }
 
 TEST_CASE("system: delta_time turns a held key into an amount per update", "[input][system]") {
     Driver d(oneContext(R"({"steer": [{"path": "/keyboard/key/d", "modifiers": [{"type": "scale", "factor": 4}, "delta_time"]}]})"));
     d.snap.keyboard.press(key("d"));
-    CHECK(d.at(1.0, "steer").axis == 0.0f);  // the first update has no step
-    CHECK(d.at(1.25, "steer").axis == Approx(1.0f));
-    CHECK(d.at(1.375, "steer").axis == Approx(0.5f));
+    CHECK(d.at(1.0, act::steer).axis == 0.0f);  // the first update has no step
+    CHECK(d.at(1.25, act::steer).axis == Approx(1.0f));
+    CHECK(d.at(1.375, act::steer).axis == Approx(0.5f));
     CHECK(d.system.deltaTime() == Approx(0.125));
 }
 
@@ -358,17 +358,33 @@ TEST_CASE("system: mouse delta with a button chord and the swizzle of an axis", 
     Driver d(oneContext(R"({"look": [{"path": "/mouse/delta", "chord": ["/mouse/button/right"]},
                                      {"path": "/mouse/scroll/y", "modifiers": ["swizzle"]}]})"));
     d.snap.mouse.delta = {3.0f, -2.0f};
-    CHECK(d.at(0.0, "look").vector == glm::vec2(0.0f));
+    CHECK(d.at(0.0, act::look).vector == glm::vec2(0.0f));
     d.snap.mouse.buttons[std::size_t(MouseButton::right)] = true;
-    CHECK(d.at(0.1, "look").vector == glm::vec2(3.0f, -2.0f));
+    CHECK(d.at(0.1, act::look).vector == glm::vec2(3.0f, -2.0f));
     d.snap.mouse = MouseState{};
     d.snap.mouse.scroll = {0.0f, 2.0f};
-    CHECK(d.at(0.2, "look").vector == glm::vec2(0.0f, 2.0f));
+    CHECK(d.at(0.2, act::look).vector == glm::vec2(0.0f, 2.0f));
 }
 
 TEST_CASE("system: unknown action names are refused", "[input][system]") {
     Driver d(oneContext("{}"));
-    CHECK_THROWS_WITH(d.system.state("jmup"), Catch::Contains("unknown input action 'jmup'"));
+    CHECK_THROWS_WITH(d.system.action("jmup"), Catch::Contains("unknown input action 'jmup'"));
+}
+
+TEST_CASE("system: an action is read by its id, its place in the catalog", "[input][system]") {
+    Driver d(oneContext(R"({"jump": [{"path": "/keyboard/key/space"}], "lock_z": [{"path": "/keyboard/key/z"}]})"));
+    for (std::size_t i = 0; i < testActions().size(); ++i) {
+        CHECK(d.system.action(testActions()[i].name) == ActionId{int(i)});
+        CHECK(findActionId(testActions(), testActions()[i].name) == ActionId{int(i)});
+    }
+    CHECK_FALSE(findActionId(testActions(), "jmup").has_value());
+    d.snap.keyboard.press(key("z"));
+    CHECK(d.at(0.0, act::lock_z).down);
+    CHECK_FALSE(d.system.down(act::jump));
+    CHECK(d.system.state(act::lock_z).type == ActionType::button);
+    CHECK(d.system.state(act::look).type == ActionType::vector2);
+    CHECK_THROWS_WITH(d.system.state(ActionId{9}), Catch::Contains("input action id 9 is not in the catalog of 9 actions"));
+    CHECK_THROWS_AS(d.system.state(ActionId{}), Error);
 }
 
 TEST_CASE("system: new bindings cancel what was active", "[input][system]") {
@@ -378,23 +394,23 @@ TEST_CASE("system: new bindings cancel what was active", "[input][system]") {
     d.system.setBindings(bindingsFrom(oneContext(R"({"jump": [{"path": "/keyboard/key/j"}]})")));
     CHECK(d.system.events() == std::vector<ActionEvent>{{0.0, "jump", Phase::canceled, false}});
     d.step(0.1);
-    CHECK_FALSE(d.system.down("jump"));
+    CHECK_FALSE(d.system.down(act::jump));
 }
 
 TEST_CASE("system: disabling a context mid-hold cancels its action", "[input][system]") {
     Driver d(oneContext(R"({"grab": [{"path": "/keyboard/key/g", "trigger": {"type": "hold", "duration": 1.0}}]})"));
     d.snap.keyboard.press(key("g"));
     d.step(0.0);
-    REQUIRE(d.system.phase("grab") == Phase::started);
+    REQUIRE(d.system.phase(act::grab) == Phase::started);
     d.system.setContextEnabled("main", false);
     d.step(0.5);
-    CHECK(d.system.phase("grab") == Phase::canceled);
+    CHECK(d.system.phase(act::grab) == Phase::canceled);
     d.step(1.5);
-    CHECK_FALSE(d.system.triggered("grab"));  // the hold never completes while disabled
+    CHECK_FALSE(d.system.triggered(act::grab));  // the hold never completes while disabled
     d.system.setContextEnabled("main", true);
     d.step(1.6);
-    CHECK(d.system.phase("grab") == Phase::started);  // a held key starts afresh
-    CHECK_FALSE(d.system.triggered("grab"));
+    CHECK(d.system.phase(act::grab) == Phase::started);  // a held key starts afresh
+    CHECK_FALSE(d.system.triggered(act::grab));
     d.step(2.6);
-    CHECK(d.system.triggered("grab"));
+    CHECK(d.system.triggered(act::grab));
 }

@@ -19,6 +19,11 @@ inline const ActionCatalog& testActions() {
     return catalog;
 }
 
+// The ids of testActions(): their places in it.
+namespace act {
+inline constexpr ActionId jump{0}, fire{1}, step{2}, steer{3}, look{4}, aim{5}, grab{6}, undo{7}, lock_z{8};
+}  // namespace act
+
 // One context "main" holding `bindings` (the JSON object of action -> list).
 inline std::string oneContext(const std::string& bindings) {
     return R"({"contexts": [{"name": "main", "priority": 0, "bindings": )" + bindings + "}]}";
@@ -35,7 +40,7 @@ struct Driver {
     InputSystem system;
     InputSnapshot snap;
     double time = 0.0;
-    const ActionState& at(double t, const char* action) {
+    const ActionState& at(double t, ActionId action) {
         time = t;
         system.update(snap, t);
         return system.state(action);

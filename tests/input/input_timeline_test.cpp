@@ -69,7 +69,7 @@ TEST_CASE("timeline: a press and release between two frames fire a pressed bindi
     fed.key(0.009, "space", false);
     fed.timeline.advance(1.0 / 60.0);
     CHECK(fed.fired["jump"] == 1);
-    CHECK_FALSE(fed.system.down("jump"));
+    CHECK_FALSE(fed.system.down(act::jump));
 }
 
 TEST_CASE("timeline: three taps inside one frame count three", "[input][timeline]") {
@@ -169,7 +169,7 @@ TEST_CASE("timeline: a held key scaled by delta_time moves exactly for the time 
         double moved = 0.0;
         int starts = 0;
         fed.timeline.setListener([&](const InputSnapshot&, double) {
-            const ActionState& look = fed.system.state("look");
+            const ActionState& look = fed.system.state(act::look);
             moved += look.vector.x;
             starts += look.phase == Phase::started;
         });
@@ -194,7 +194,7 @@ TEST_CASE("timeline: cursor motion makes no updates and a click sees the cursor 
     std::optional<glm::vec2> aimAtGrab;
     fed.timeline.setListener([&](const InputSnapshot& seen, double) {
         fed.times.push_back(0.0);
-        if (fed.system.triggered("grab")) aimAtGrab = seen.mouse.position;
+        if (fed.system.triggered(act::grab)) aimAtGrab = seen.mouse.position;
     });
     const auto before = fed.times.size();
     for (int i = 0; i < 300; ++i) {
@@ -212,7 +212,7 @@ TEST_CASE("timeline: cursor motion makes no updates and a click sees the cursor 
 TEST_CASE("timeline: a drag's last motion before the release counts with the button held", "[input][timeline]") {
     Fed fed;
     double steered = 0.0;
-    fed.timeline.setListener([&](const InputSnapshot&, double) { steered += fed.system.state("steer").axis; });
+    fed.timeline.setListener([&](const InputSnapshot&, double) { steered += fed.system.state(act::steer).axis; });
     fed.timeline.advance(0.0);
     fed.timeline.apply(InputEvent::button(0.01, MouseButton::right, true));
     fed.timeline.apply(InputEvent::cursor(0.02, {30.0f, 0.0f}));

@@ -73,7 +73,7 @@ TEST_CASE("trace: a recorded session replays to the same action sequence", "[inp
         recorder.record(t, snap);
         live.update(snap, t);
         for (auto& line : eventLog(live)) liveLog.push_back(std::move(line));
-        liveLook.push_back(live.state("look").vector);
+        liveLook.push_back(live.state(act::look).vector);
     }
     // The session did what it was scripted to: the test below compares something.
     auto has = [&](const std::string& s) { return std::find(liveLog.begin(), liveLog.end(), s) != liveLog.end(); };
@@ -94,7 +94,7 @@ TEST_CASE("trace: a recorded session replays to the same action sequence", "[inp
         const double t = player.time();
         replay.update(player.next(), t);
         for (auto& line : eventLog(replay)) replayLog.push_back(std::move(line));
-        replayLook.push_back(replay.state("look").vector);
+        replayLook.push_back(replay.state(act::look).vector);
     }
     CHECK(player.finished());
     CHECK(replayLog == liveLog);
