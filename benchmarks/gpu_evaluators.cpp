@@ -39,14 +39,9 @@ gl::RenderbufferName createColour() {
 }
 
 gl::FramebufferName createFramebuffer(const gl::RenderbufferName& colour) {
-    GLuint id = 0;
-    glGenFramebuffers(1, &id);
-    glBindFramebuffer(GL_FRAMEBUFFER, id);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    if (status != GL_FRAMEBUFFER_COMPLETE) throw Error(fmt::format("seed evaluator: framebuffer incomplete (0x{:x})", status));
-    return gl::FramebufferName(id);
+    return gl::completeFramebuffer("seed evaluator's 1 x 1 target", [&] {
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.id());
+    });
 }
 
 }  // namespace

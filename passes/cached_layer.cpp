@@ -7,17 +7,6 @@
 
 namespace donut {
 
-namespace {
-
-gl::VertexArrayName makeVertexArray(const std::string& label) {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    gl::setLabel(GL_VERTEX_ARRAY, id, label + " (no attributes)");
-    return gl::VertexArrayName(id);
-}
-
-}  // namespace
-
 gl::ProgramDesc CachedLayer::programDesc(const CachedLayerDesc& desc) {
     return {desc.label + " composite", desc.shaderDir,
             {{GL_VERTEX_SHADER, "layer_composite.vert", ""}, {GL_FRAGMENT_SHADER, "layer_composite.frag", ""}}};
@@ -26,21 +15,15 @@ gl::ProgramDesc CachedLayer::programDesc(const CachedLayerDesc& desc) {
 CachedLayer::CachedLayer(const CachedLayerDesc& desc)
     : label_(desc.label),
       program_(programDesc(desc)),
-      vertexArray_(makeVertexArray(desc.label)) {}
+      vertexArray_(gl::emptyVertexArray(desc.label)) {}
 
 void CachedLayer::beginRedraw(int width, int height) {
     if (!sized(width, height)) {
         texture_ = gl::Texture2D({label_ + " colour", width, height, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, nullptr, GL_NEAREST,
                                   GL_CLAMP_TO_EDGE});
-        GLuint id = 0;
-        glGenFramebuffers(1, &id);
-        framebuffer_ = gl::FramebufferName(id);
-        glBindFramebuffer(GL_FRAMEBUFFER, id);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.id(), 0);
-        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-        if (status != GL_FRAMEBUFFER_COMPLETE)
-            throw Error(fmt::format("framebuffer '{}' is incomplete (0x{:x})", label_, status));
-        gl::setLabel(GL_FRAMEBUFFER, id, label_);
+        framebuffer_ = gl::completeFramebuffer(label_, [this] {
+            glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_.id(), 0);
+        });
     }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     glViewport(0, 0, width, height);

@@ -23,17 +23,10 @@ gl::RenderbufferName makeRenderbuffer(GLenum format, int width, int height, int 
 }
 
 gl::FramebufferName makeFramebuffer(GLuint colour, GLuint depth, const std::string& label) {
-    GLuint id = 0;
-    glGenFramebuffers(1, &id);
-    gl::FramebufferName name(id);
-    glBindFramebuffer(GL_FRAMEBUFFER, id);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-    if (depth != 0) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    if (status != GL_FRAMEBUFFER_COMPLETE) throw Error(fmt::format("framebuffer '{}' is incomplete (0x{:x})", label, status));
-    gl::setLabel(GL_FRAMEBUFFER, id, label);
-    return name;
+    return gl::completeFramebuffer(label, [&] {
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+        if (depth != 0) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    });
 }
 
 }  // namespace

@@ -12,13 +12,6 @@ namespace donut {
 
 namespace {
 
-gl::VertexArrayName makeVertexArray() {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    gl::setLabel(GL_VERTEX_ARRAY, id, "overlay (vertex pulling, no attributes)");
-    return gl::VertexArrayName(id);
-}
-
 std::vector<std::uint32_t> netEdges(const ControlNet& net) {
     std::vector<std::uint32_t> indices;
     indices.reserve(std::size_t(net.pointCount()) * 4);
@@ -41,7 +34,7 @@ std::array<gl::ProgramDesc, 2> OverlayPass::programDescs(const OverlayPassDesc& 
 }
 
 OverlayPass::OverlayPass(const OverlayPassDesc& desc)
-    : lines_(programDescs(desc)[0]), pointSprites_(programDescs(desc)[1]), vertexArray_(makeVertexArray()) {}
+    : lines_(programDescs(desc)[0]), pointSprites_(programDescs(desc)[1]), vertexArray_(gl::emptyVertexArray("overlay (vertex pulling)")) {}
 
 bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
     if (revision != 0 && revision == uploadedRevision_) return false;

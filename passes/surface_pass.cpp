@@ -34,13 +34,6 @@ struct SurfaceBlock {
 };
 static_assert(sizeof(SurfaceBlock) == 2 * 64 + 7 * 16, "SurfaceBlock must match surface_block.glsl");
 
-gl::VertexArrayName makeVertexArray() {
-    GLuint id = 0;
-    glGenVertexArrays(1, &id);
-    gl::setLabel(GL_VERTEX_ARRAY, id, "surface (vertex pulling, no attributes)");
-    return gl::VertexArrayName(id);
-}
-
 }  // namespace
 
 gl::ProgramDesc SurfacePass::programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode) {
@@ -71,7 +64,7 @@ const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, SurfaceShad
 
 SurfacePass::SurfacePass(const SurfacePassDesc& desc)
     : shaderDir_(desc.shaderDir),
-      vertexArray_(makeVertexArray()),
+      vertexArray_(gl::emptyVertexArray("surface (vertex pulling)")),
       block_({"surface pass state (SurfaceBlock)", sizeof(SurfaceBlock), nullptr, GL_DYNAMIC_DRAW}) {
     const DrawTuning device = drawTuning();
     maxPatchesPerInstance_ = desc.maxPatchesPerInstance > 0 ? desc.maxPatchesPerInstance : device.maxPatchesPerInstance;

@@ -3,6 +3,7 @@
 // in one of these; a raw GLuint is only ever borrowed (id()).
 #include "passes/gl/gl.h"
 
+#include <functional>
 #include <string_view>
 #include <utility>
 
@@ -54,5 +55,13 @@ using FramebufferName = Object<FramebufferTraits>;
 using RenderbufferName = Object<RenderbufferTraits>;
 using ShaderName = Object<ShaderTraits>;
 using ProgramName = Object<ProgramTraits>;
+
+// A vertex array with no attributes, for passes that pull their vertices
+// from storage buffers by gl_VertexID; labelled "LABEL (no attributes)".
+VertexArrayName emptyVertexArray(std::string_view label);
+
+// A framebuffer whose attachments `attach` makes while it is bound, checked
+// complete (donut::Error naming it otherwise) and labelled; left unbound.
+FramebufferName completeFramebuffer(std::string_view label, const std::function<void()>& attach);
 
 }  // namespace donut::gl
