@@ -38,9 +38,13 @@ struct ExportOptions {
 
 // Refuses options that the output format does not use, before any work.
 void checkExportOptions(const ExportOptions& o) {
-    checkMeshFormat(o.out);
-    if (o.scale && !isStlPath(o.out))
-        throw Error(fmt::format("--scale is for .stl (millimetres per unit); '{}' is not an STL file", o.out));
+    const MeshFormat& format = meshFormatOf(o.out);
+    if (o.scale && !format.scale) {
+        std::string scaled;
+        for (const MeshFormat& f : meshFormats())
+            if (f.scale) scaled += std::string(scaled.empty() ? "" : ", ") + std::string(f.extension);
+        throw Error(fmt::format("--scale is for {} (millimetres per unit); '{}' is not one of them", scaled, o.out));
+    }
 }
 
 // The camera `donut render` frames the donut with at its default size.
@@ -66,7 +70,7 @@ LookSources loadLookSources(const ExportOptions& o, const Logger& log) {
     const BumpSettings& bump = sources.config.bump;
     if (o.noBump || !bump.enabled || bump.strength == 0.0f) return sources;
     sources.bump = loadBumpOrWarn(o.bumpPath, log);
-    if (!sources.bump.empty() && isObjPath(o.out)) sources.bumpBytes = readFile(resolveBumpPath(o.bumpPath));
+    if (!sources.bump.empty() && meshFormatOf(o.out).bumpFile) sources.bumpBytes = readFile(resolveBumpPath(o.bumpPath));
     return sources;
 }
 
@@ -173,9 +177,7 @@ void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     auto options = std::make_shared<ExportOptions>();
     CLI::App* command = cli.add_subcommand("export", "Evaluate the surface on the GPU and write it as a mesh");
     command
-        ->add_option("--out", options->out,
-                     "Output file: .obj (+ .mtl and PNGs), .ply (binary), .stl (binary), .glb, .gltf (+ .bin and PNG)"
-                     " (plus .vtp with VTK)")
+        ->add_option("--out", options->out, "Output file: " + meshFormatsHelp())
         ->required();
     addNetOption(*command, options->common);
     addDeflectionOption(*command, addTessellationOption(*command, options->common), options->deflection);

@@ -16,6 +16,7 @@
 #endif
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 
 namespace donut::app {
@@ -23,7 +24,6 @@ namespace donut::app {
 namespace {
 
 namespace fs = std::filesystem;
-using Progress = std::function<void(double)>;
 
 std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
@@ -41,112 +41,171 @@ FileToStream bytesFile(const std::string& path, const std::string& bytes) {
     return {path, [&bytes](const ByteSink& write) { write(bytes); }};
 }
 
-void writeGltfFiles(const std::string& path, const SurfaceMesh& mesh, const MeshLook& look, const TextureSeam& seam,
-                    const Progress& onProgress, WrittenMesh& written) {
-    const GltfScene scene{mesh, seam, pbrFromPhong(look.material), look.normalMapPng, "donut " + versionString(),
-                           look.camera};
-    if (lowerExtension(path) == ".glb") {
-        streamFilesAtomically({{path, [&](const ByteSink& write) { writeGlb(scene, write, onProgress); }}});
-        written.files = {path};
-        return;
-    }
-    const std::string bin = beside(path, ".bin"), png = beside(path, "_normal.png");
-    const bool map = !look.normalMapPng.empty();
-    const std::string json = gltfJson(scene, fileName(bin), map ? fileName(png) : "");
-    std::vector<FileToStream> files = {
-        bytesFile(path, json), {bin, [&](const ByteSink& write) { writeGltfBuffer(scene, write, onProgress); }}};
-    if (map) files.push_back(bytesFile(png, look.normalMapPng));
-    streamFilesAtomically(files);
-    for (const auto& f : files) written.files.push_back(f.path);
+// ---- The writers of the rows below ----
+
+// Streamed: the file never exists as a whole in memory.
+void writeStreamedObj(const MeshToWrite& in, WrittenMesh&) {
+    streamFileAtomically(in.path, [&](const ByteSink& write) { writeObj(in.mesh, write, in.onProgress); });
 }
 
-void writeTexturedObj(const std::string& path, const SurfaceMesh& mesh, const MeshLook& look, const TextureSeam& seam,
-                      const Progress& onProgress, WrittenMesh& written) {
-    const std::string mtl = beside(path, ".mtl"), bump = beside(path, "_bump.png"), normal = beside(path, "_normal.png");
+void writeTexturedObj(const MeshToWrite& in, WrittenMesh& written) {
+    const std::string mtl = beside(in.path, ".mtl"), bump = beside(in.path, "_bump.png"),
+                      normal = beside(in.path, "_normal.png");
     const std::string material = "donut_gold";
+    const MeshLook& look = in.look;
     const bool maps = !look.normalMapPng.empty() && !look.bumpPng.empty();
     const std::string mtlText = formatMtl(look.material, material,
                                           maps ? MtlMaps{fileName(bump), fileName(normal), look.bumpStrength} : MtlMaps{});
-    const ObjTextures textures{&seam, fileName(mtl), material};
-    std::vector<FileToStream> files = {{path, [&](const ByteSink& write) { writeObj(mesh, write, onProgress, textures); }},
-                                       bytesFile(mtl, mtlText)};
+    const ObjTextures textures{in.seam, fileName(mtl), material};
+    std::vector<FileToStream> files = {
+        {in.path, [&](const ByteSink& write) { writeObj(in.mesh, write, in.onProgress, textures); }},
+        bytesFile(mtl, mtlText)};
     if (maps) {
         files.push_back(bytesFile(bump, look.bumpPng));
         files.push_back(bytesFile(normal, look.normalMapPng));
     }
     streamFilesAtomically(files);
     for (const auto& f : files) written.files.push_back(f.path);
+    written.repeatsTexCoordsOnly = true;
+}
+
+// OBJ: with its .mtl and maps unless --no-material.
+void writeObjFiles(const MeshToWrite& in, WrittenMesh& written) {
+    if (in.seam) writeTexturedObj(in, written);
+    else writeStreamedObj(in, written);
+}
+
+void writePlyFile(const MeshToWrite& in, WrittenMesh&) {
+    streamFileAtomically(in.path, [&](const ByteSink& write) { writePly(in.mesh, write, in.onProgress); });
+}
+
+void writeStlFile(const MeshToWrite& in, WrittenMesh&) {
+    streamFileAtomically(in.path, [&](const ByteSink& write) {
+        writeStl(in.mesh, in.look.stlMillimetresPerUnit, write, in.onProgress);
+    });
+}
+
+GltfScene gltfScene(const MeshToWrite& in) {
+    return {in.mesh, *in.seam, pbrFromPhong(in.look.material), in.look.normalMapPng, "donut " + versionString(),
+            in.look.camera};
+}
+
+void writeGlbFile(const MeshToWrite& in, WrittenMesh& written) {
+    const GltfScene scene = gltfScene(in);
+    streamFilesAtomically({{in.path, [&](const ByteSink& write) { writeGlb(scene, write, in.onProgress); }}});
+    written.vertices = in.seam->vertexCount();
+}
+
+void writeGltfFiles(const MeshToWrite& in, WrittenMesh& written) {
+    const GltfScene scene = gltfScene(in);
+    const std::string bin = beside(in.path, ".bin"), png = beside(in.path, "_normal.png");
+    const bool map = !in.look.normalMapPng.empty();
+    const std::string json = gltfJson(scene, fileName(bin), map ? fileName(png) : "");
+    std::vector<FileToStream> files = {
+        bytesFile(in.path, json),
+        {bin, [&](const ByteSink& write) { writeGltfBuffer(scene, write, in.onProgress); }}};
+    if (map) files.push_back(bytesFile(png, in.look.normalMapPng));
+    streamFilesAtomically(files);
+    for (const auto& f : files) written.files.push_back(f.path);
+    written.vertices = in.seam->vertexCount();
+}
+
+#if DONUT_WITH_REFERENCE
+// VTK's XML writer makes the whole file in memory (reference/vtk_export.h).
+void writeVtpFile(const MeshToWrite& in, WrittenMesh&) { reference::writeMesh(in.path, in.mesh); }
+constexpr auto vtpWriter = &writeVtpFile;
+#else
+constexpr void (*vtpWriter)(const MeshToWrite&, WrittenMesh&) = nullptr;
+#endif
+
+using Look = MeshLookUse;
+
+// ---- The registry: one row per format (docs/formats.md's table agrees; a test checks) ----
+//  extension, note for --out's help, tangents, look, bumpFile, scale, streams, needsVtk, writer
+constexpr std::array formats = {
+    MeshFormat{".obj", "+ .mtl and PNGs", false, Look::unlessNoMaterial, true, false, true, false, &writeObjFiles},
+    MeshFormat{".ply", "binary", true, Look::none, false, false, true, false, &writePlyFile},
+    MeshFormat{".stl", "binary", false, Look::none, false, true, true, false, &writeStlFile},
+    MeshFormat{".glb", "", true, Look::always, false, false, true, false, &writeGlbFile},
+    MeshFormat{".gltf", "+ .bin and PNG", true, Look::always, false, false, true, false, &writeGltfFiles},
+    MeshFormat{".vtp", "", true, Look::none, false, false, false, true, vtpWriter},
+};
+
+std::string joined(const std::vector<std::string>& parts) {
+    std::string text;
+    for (const auto& part : parts) text += (text.empty() ? "" : ", ") + part;
+    return text;
 }
 
 }  // namespace
 
-std::string supportedMeshExtensions() {
-    return DONUT_WITH_REFERENCE ? ".obj, .ply, .stl, .glb, .gltf, .vtp" : ".obj, .ply, .stl, .glb, .gltf";
+std::span<const MeshFormat> meshFormats() { return formats; }
+
+const MeshFormat* findMeshFormat(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    for (const MeshFormat& format : formats)
+        if (format.extension == ext && format.inThisBuild()) return &format;
+    return nullptr;
 }
 
-bool isStlPath(const std::string& path) { return lowerExtension(path) == ".stl"; }
-bool isObjPath(const std::string& path) { return lowerExtension(path) == ".obj"; }
-
-bool meshFormatStoresTangents(const std::string& path) {
+const MeshFormat& meshFormatOf(const std::string& path) {
+    if (const MeshFormat* format = findMeshFormat(path)) return *format;
     const std::string ext = lowerExtension(path);
-    return ext != ".obj" && ext != ".stl";
-}
-
-bool meshFormatHasLook(const std::string& path, bool objMaterial) {
-    const std::string ext = lowerExtension(path);
-    return ext == ".glb" || ext == ".gltf" || (ext == ".obj" && objMaterial);
-}
-
-void checkMeshFormat(const std::string& path) {
-    const std::string ext = lowerExtension(path);
-    if (ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".glb" || ext == ".gltf") return;
-#if DONUT_WITH_REFERENCE
-    if (reference::isVtkMeshPath(path)) return;
-#endif
     throw Error(fmt::format("'{}': unknown mesh format '{}' (this build writes {})", path,
                             ext.empty() ? std::string("(no extension)") : ext, supportedMeshExtensions()));
 }
 
+void checkMeshFormat(const std::string& path) { meshFormatOf(path); }
+
+std::string supportedMeshExtensions() {
+    std::vector<std::string> extensions;
+    for (const MeshFormat& format : formats)
+        if (format.inThisBuild()) extensions.emplace_back(format.extension);
+    return joined(extensions);
+}
+
+std::string meshFormatsHelp() {
+    std::vector<std::string> everywhere, withVtk;
+    for (const MeshFormat& format : formats) {
+        std::string entry(format.extension);
+        if (!format.note.empty()) entry += fmt::format(" ({})", format.note);
+        (format.needsVtk ? withVtk : everywhere).push_back(entry);
+    }
+    std::string text = joined(everywhere);
+    if (!withVtk.empty()) text += fmt::format(" (plus {} with VTK)", joined(withVtk));
+    return text;
+}
+
+bool meshFormatStoresTangents(const std::string& path) {
+    const MeshFormat* format = findMeshFormat(path);
+    return format && format->tangents;
+}
+
+bool meshFormatHasLook(const std::string& path, bool objMaterial) {
+    const MeshFormat* format = findMeshFormat(path);
+    return format && format->carriesLook(objMaterial);
+}
+
 WrittenMesh writeMeshFile(const std::string& path, const SurfaceMesh& mesh, const MeshLook& look,
-                          const Progress& onProgress) {
-    checkMeshFormat(path);
-    const std::string ext = lowerExtension(path);
+                          const std::function<void(double)>& onProgress) {
+    const MeshFormat& format = meshFormatOf(path);
     WrittenMesh written;
     written.vertices = mesh.positions.size();
-#if DONUT_WITH_REFERENCE
-    if (reference::isVtkMeshPath(path)) {
-        reference::writeMesh(path, mesh);  // .vtp through VTK
-        written.files = {path};
-        return written;
-    }
-#endif
     try {
         requireFinite(mesh);
     } catch (const Error& e) {
         throw Error(fmt::format("cannot write '{}': {}", path, e.what()));
     }
-    if (meshFormatHasLook(path, look.objMaterial)) {
+    std::optional<TextureSeam> seam;
+    if (format.carriesLook(look.objMaterial)) {
         if (look.texCoords.size() != mesh.positions.size())
             throw Error(fmt::format("cannot write '{}': {} texture coordinates for {} vertices", path,
                                     look.texCoords.size(), mesh.positions.size()));
-        const TextureSeam seam = splitTextureSeam(mesh, look.texCoords);
-        written.seamRepeats = seam.repeats();
-        if (ext == ".obj") {
-            written.repeatsTexCoordsOnly = true;
-            writeTexturedObj(path, mesh, look, seam, onProgress, written);
-        } else {
-            written.vertices = seam.vertexCount();
-            writeGltfFiles(path, mesh, look, seam, onProgress, written);
-        }
-        return written;
+        seam = splitTextureSeam(mesh, look.texCoords);
+        written.seamRepeats = seam->repeats();
     }
-    // Streamed: the file never exists as a whole in memory.
-    streamFileAtomically(path, [&](const ByteSink& write) {
-        if (ext == ".ply") writePly(mesh, write, onProgress);
-        else if (ext == ".stl") writeStl(mesh, look.stlMillimetresPerUnit, write, onProgress);
-        else writeObj(mesh, write, onProgress);
-    });
-    written.files = {path};
+    format.write({path, mesh, look, seam ? &*seam : nullptr, onProgress}, written);
+    if (written.files.empty()) written.files = {path};
     return written;
 }
 

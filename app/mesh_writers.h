@@ -1,6 +1,8 @@
 #pragma once
-// Writes an exported mesh in the format its file extension names, with the
-// files beside it that the format refers to (docs/formats.md).
+// The export formats: one registry (meshFormats()), one row per format with
+// what it carries and its writer. Everything else that depends on the format
+// (the CLI's list and help text, its checks, which mesh to build, whether to
+// bake a look, docs/formats.md's table, checked by a test) comes from the rows.
 #include "engine/gltf_writer.h"
 #include "engine/shading.h"
 #include "engine/surface_mesh.h"
@@ -9,8 +11,14 @@
 
 #include <functional>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
+
+namespace donut {
+struct TextureSeam;
+}
 
 namespace donut::app {
 
@@ -34,10 +42,52 @@ struct WrittenMesh {
     bool repeatsTexCoordsOnly = false;  // OBJ: positions stay shared, only `vt` repeats
 };
 
-// Throws donut::Error for an unknown extension or a failed write; the write
-// is atomic, for all the files together, so a failure never leaves a partial
-// file. The mesh file is streamed, with `onProgress(fraction written)` now
-// and then.
+// What a row's writer is given: the mesh, already checked for non-finite
+// numbers, and, for a format that carries the look, the look and its texture
+// seam (null otherwise).
+struct MeshToWrite {
+    const std::string& path;
+    const SurfaceMesh& mesh;
+    const MeshLook& look;
+    const TextureSeam* seam;
+    const std::function<void(double)>& onProgress;
+};
+
+// Texture coordinates and the material (they come together, in a MeshLook).
+enum class MeshLookUse { none, always, unlessNoMaterial };
+
+// One export format: everything donut knows about it.
+struct MeshFormat {
+    std::string_view extension;  // lower case, with its dot; matched case-insensitively
+    std::string_view note;       // for --out's help, e.g. "binary", "+ .mtl and PNGs"; may be empty
+    bool tangents;               // stores t_u and t_v (the mesh keeps them)
+    MeshLookUse look;            // texture coordinates and the material
+    bool bumpFile;               // writes the bump texture's own PNG beside it (OBJ's map_Bump)
+    bool scale;                  // takes --scale (millimetres per unit)
+    bool streams;                // the mesh file is streamed in pieces, with progress
+    bool needsVtk;               // only in builds with VTK (reference/)
+    // Writes the files, all or none; null where this build lacks the format.
+    void (*write)(const MeshToWrite& in, WrittenMesh& written);
+
+    bool inThisBuild() const { return write != nullptr; }
+    bool carriesLook(bool objMaterial) const {
+        return look == MeshLookUse::always || (look == MeshLookUse::unlessNoMaterial && objMaterial);
+    }
+};
+
+// Every format the source knows, in this build or not, in the help's order.
+std::span<const MeshFormat> meshFormats();
+
+// The row of `path`'s extension (case-insensitive) in this build, or null.
+const MeshFormat* findMeshFormat(const std::string& path);
+// The same, but throws donut::Error for an extension this build does not
+// write: "'x.3mf': unknown mesh format '.3mf' (this build writes .obj, ...)".
+const MeshFormat& meshFormatOf(const std::string& path);
+
+// Throws donut::Error for an unknown extension, for a mesh with a number that
+// is not finite, or for a failed write; the write is atomic, for all the files
+// together, so a failure never leaves a partial file. A streamed format's
+// mesh file calls `onProgress(fraction written)` now and then.
 WrittenMesh writeMeshFile(const std::string& path, const SurfaceMesh& mesh, const MeshLook& look = {},
                           const std::function<void(double)>& onProgress = {});
 
@@ -50,10 +100,11 @@ void checkMeshFormat(const std::string& path);
 bool meshFormatStoresTangents(const std::string& path);
 // Whether it writes texture coordinates and a material from a MeshLook.
 bool meshFormatHasLook(const std::string& path, bool objMaterial);
-bool isStlPath(const std::string& path);
-bool isObjPath(const std::string& path);
 
 // The extensions writeMeshFile understands in this build, e.g. ".obj, .vtp".
 std::string supportedMeshExtensions();
+// The formats for --out's help: ".obj (+ .mtl and PNGs), .ply (binary), ...
+// (plus .vtp with VTK)".
+std::string meshFormatsHelp();
 
 }  // namespace donut::app

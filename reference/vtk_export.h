@@ -1,9 +1,10 @@
 #pragma once
-// Export of the evaluated surface: .vtp (vtkXMLPolyDataWriter, for ParaView)
-// and binary .ply (written here, since vtkPLYWriter drops normals; the tests
-// read it back with vtkPLYReader), with normals and tangents as point data.
-// The bytes are made in memory and then written to disk atomically
-// (engine/atomic_file.h), so a failure never leaves a partial file.
+// Export of the evaluated surface as .vtp (vtkXMLPolyDataWriter, for
+// ParaView), with normals and tangents as point data: the .vtp row of the
+// export formats (app/mesh_writers.h). Every other format, .ply among them,
+// is the engine's streamed writer. The bytes are made in memory and then
+// written to disk atomically (engine/atomic_file.h), so a failure never
+// leaves a partial file.
 #include "engine/atomic_file.h"
 #include "engine/surface_mesh.h"
 #include "engine/surface_samples.h"
@@ -12,15 +13,8 @@
 
 namespace donut::reference {
 
-enum class MeshFormat { vtp, ply };
-
-// By the path's extension (case-insensitive); throws donut::Error naming the
-// path and the formats there are.
-MeshFormat meshFormatFor(const std::string& path);
-
-// True for the extensions this file writes (.vtp, .ply).
-bool isVtkMeshPath(const std::string& path);
-
+// Throws donut::Error, writing nothing, for a path whose extension is not
+// .vtp (case-insensitive) or a mesh with a number that is not finite.
 void writeMesh(const std::string& path, const SurfaceMesh& mesh, const AtomicWriteHooks& hooks = {});
 void writeMesh(const std::string& path, const SurfaceSamples& samples, const AtomicWriteHooks& hooks = {});
 

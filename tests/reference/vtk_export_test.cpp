@@ -1,5 +1,6 @@
-// .vtp and .ply export: what is written reads back through VTK's own readers,
-// with normals and tangents, and a failed write leaves no partial file.
+// .vtp export (reference/vtk_export.h) and the engine's streamed .ply: what
+// is written reads back through VTK's own readers, with normals and tangents,
+// and a failed write leaves no partial file.
 #include "reference_test_support.h"
 
 #include "reference/poly_data.h"
@@ -77,12 +78,12 @@ TEST_CASE("vtp export reads back with the mesh, normals and tangents", "[export]
     CHECK(checkOrientation(back).passed);
 }
 
-TEST_CASE("ply export reads back with the mesh, normals and tangents", "[export]") {
+TEST_CASE("the streamed ply reads back through vtkPLYReader with the mesh, normals and tangents", "[export]") {
     const auto dir = test::scratchDir("reference_ply");
-    const SurfaceSamples samples = test::cpuSamples(ControlNet::defaultDonut(), 9);
-    const SurfaceMesh mesh = buildSurfaceMesh(samples);
-    const auto path = dir / "donut.PLY";  // the extension is case-insensitive
-    writeMesh(path.string(), samples);
+    const SurfaceMesh mesh = buildSurfaceMesh(test::cpuSamples(ControlNet::defaultDonut(), 9));
+    const auto path = dir / "donut.ply";
+    // As `donut export --out donut.ply` writes it (app/mesh_writers.cpp's .ply row).
+    streamFileAtomically(path.string(), [&](const ByteSink& write) { writePly(mesh, write); });
     const auto back = readBack<vtkPLYReader>(path);
     REQUIRE(back->GetNumberOfPoints() == vtkIdType(mesh.positions.size()));
     CHECK(back->GetNumberOfPolys() == vtkIdType(mesh.quads.size()));
@@ -99,13 +100,18 @@ TEST_CASE("ply export reads back with the mesh, normals and tangents", "[export]
     }
 }
 
-TEST_CASE("export refuses an unknown extension and writes nothing", "[export]") {
+TEST_CASE("vtk export writes .vtp only: another extension is refused and nothing written", "[export]") {
     const auto dir = test::scratchDir("reference_bad_ext");
     const SurfaceMesh mesh = buildSurfaceMesh(test::cpuSamples(ControlNet::defaultDonut(), 3));
-    CHECK_THROWS_WITH(writeMesh((dir / "donut.stl").string(), mesh), Catch::Contains("unknown mesh format '.stl'"));
-    CHECK_FALSE(isVtkMeshPath("donut.obj"));
-    CHECK(isVtkMeshPath("x/donut.Vtp"));
+    for (const char* file : {"donut.stl", "donut.ply", "donut.obj"}) {
+        const std::string path = (dir / file).string();
+        CHECK_THROWS_WITH(writeMesh(path, mesh),
+                          fmt::format("cannot write '{}': unknown mesh format '{}' (VTK export writes .vtp only)", path,
+                                      std::filesystem::path(file).extension().string()));
+    }
     CHECK(std::filesystem::is_empty(dir));
+    writeMesh((dir / "donut.Vtp").string(), mesh);  // the extension is case-insensitive
+    CHECK(std::filesystem::exists(dir / "donut.Vtp"));
 }
 
 TEST_CASE("a failed export leaves the existing file intact and no temporary file", "[export]") {
@@ -118,7 +124,7 @@ TEST_CASE("a failed export leaves the existing file intact and no temporary file
     CHECK_THROWS_WITH(writeMesh(path.string(), mesh, hooks), "simulated crash");
     CHECK(readFile(path.string()) == "old");
     CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
-    CHECK_THROWS_AS(writeMesh((dir / "missing" / "donut.ply").string(), mesh), Error);
+    CHECK_THROWS_AS(writeMesh((dir / "missing" / "donut.vtp").string(), mesh), Error);
 }
 
 TEST_CASE("export refuses a mesh holding NaN or infinity and writes no file", "[export]") {
@@ -133,14 +139,13 @@ TEST_CASE("export refuses a mesh holding NaN or infinity and writes no file", "[
         for (const float bad : {std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::infinity()}) {
             SurfaceMesh mesh = good;
             (mesh.*array)[5].y = bad;
-            for (const char* file : {"donut.vtp", "donut.ply"}) {
-                INFO(name << " " << bad << " " << file);
-                CHECK_THROWS_WITH(writeMesh((dir / file).string(), mesh),
-                                  Catch::Contains(fmt::format("cannot write '{}': the mesh holds a number that is not "
-                                                              "finite (vertex 5: {} (",
-                                                              (dir / file).string(), name)) &&
-                                      Catch::Contains("refused, nothing written"));
-            }
+            INFO(name << " " << bad);
+            const std::string path = (dir / "donut.vtp").string();
+            CHECK_THROWS_WITH(writeMesh(path, mesh),
+                              Catch::Contains(fmt::format("cannot write '{}': the mesh holds a number that is not "
+                                                          "finite (vertex 5: {} (",
+                                                          path, name)) &&
+                                  Catch::Contains("refused, nothing written"));
             CHECK_THROWS_WITH(formatObj(mesh), Catch::Contains(fmt::format("vertex 5: {}", name)));
         }
     CHECK(std::filesystem::is_empty(dir));
