@@ -5,3 +5,5 @@ add_dependencies(app_tests donut)
 if(TARGET donut_reference)
   target_compile_definitions(app_tests PRIVATE DONUT_TEST_WITH_CHECK=1)
 endif()
+# The registry of export formats, without GL (app/mesh_writers.h).
+donut_add_tests(app_format_tests KIND pure SOURCES mesh_formats_test.cpp LIBS donut_cli)
