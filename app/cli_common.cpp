@@ -97,13 +97,6 @@ HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log) {
     }
 }
 
-OrbitCamera configuredCamera(const ControlNet& net, const CameraSettings& settings, float aspect) {
-    OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), settings.yawDegrees, settings.pitchDegrees,
-                                              settings.fovDegrees, aspect);
-    if (settings.distance > 0.0f) camera.setDistance(settings.distance);
-    return camera;
-}
-
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log) {
     ContextDesc desc;
     desc.debug = options.glDebug;

@@ -1,10 +1,12 @@
 #pragma once
 // Options and set-up shared by the command-line commands.
 #include "engine/bump_image.h"
+#include "engine/camera_framing.h"
 #include "engine/control_net.h"
 #include "engine/log.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
+#include "engine/tessellation_limits.h"
 #include "passes/context/gl_context.h"
 
 #include <CLI/CLI.hpp>
@@ -13,8 +15,6 @@
 #include <string>
 
 namespace donut::app {
-
-inline constexpr int defaultTessellationLevel = 33;
 
 struct CommonOptions {
     std::string netPath;  // empty: the seed's default donut
@@ -47,9 +47,6 @@ HeightField loadBumpOrWarn(const std::string& explicitPath, const Logger& log);
 void addBumpOptions(CLI::App& command, std::string& bumpPath, bool& noBump, const std::string& what);
 // The file loadBumpOrWarn reads.
 std::string resolveBumpPath(const std::string& explicitPath);
-// The camera of config/render.json framing the net's surface for a picture of
-// `aspect` (width / height): what `donut render` shows and `export` puts in a glTF.
-OrbitCamera configuredCamera(const ControlNet& net, const CameraSettings& settings, float aspect);
 std::unique_ptr<GlContext> openHeadless(const CommonOptions& options, const Logger& log);
 // With --gl-debug: throws donut::Error when the driver reported any GL error
 // or KHR_debug error or warning (called before a command writes its output,

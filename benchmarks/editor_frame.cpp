@@ -48,9 +48,9 @@ void benchEditorFrame(benchmark::State& state, int requestedLevel) {
     settings.viewport = {width, height};
     editor::Editor editor(ControlNet::defaultDonut(), settings, f.log);
     f.renderer.prepare(editor);  // learns the GPU's maximum N
-    const int level = requestedLevel > 0 ? requestedLevel : editor.maxLevel();
-    if (!editor.setLevel(level)) {
-        state.SkipWithError(fmt::format("N = {} is above this GPU's maximum {}", level, editor.maxLevel()).c_str());
+    const int level = requestedLevel > 0 ? requestedLevel : editor.levels().maxLevel();
+    if (!editor.levels().setLevel(level)) {
+        state.SkipWithError(fmt::format("N = {} is above this GPU's maximum {}", level, editor.levels().maxLevel()).c_str());
         return;
     }
     f.renderer.prepare(editor);
@@ -58,7 +58,7 @@ void benchEditorFrame(benchmark::State& state, int requestedLevel) {
     f.renderer.draw(editor);  // the first draw at a level compiles and allocates
     glFinish();
     for (auto _ : state) {
-        editor.camera().orbit(3.0f, 0.0f);
+        editor.view().camera().orbit(3.0f, 0.0f);
         const auto start = std::chrono::steady_clock::now();
         f.renderer.prepare(editor);
         f.target.bind();

@@ -10,7 +10,8 @@ add_library(donut_editor STATIC
   core/autosave.cpp core/display_settings.cpp core/edit_history.cpp core/editor.cpp core/editor_input.cpp
   core/frame_stats.cpp core/picking.cpp core/symmetry.cpp core/selection.cpp core/proportional.cpp core/transform.cpp
   core/gesture.cpp core/view_geometry.cpp core/window_layout.cpp core/point_size.cpp core/layer_plan.cpp core/ui_mouse_mask.cpp
-  core/hud_pace.cpp)
+  core/hud_pace.cpp core/editor_document.cpp core/editor_view.cpp core/level_policy.cpp core/pick_cache.cpp
+  core/selection_controller.cpp core/gesture_controller.cpp)
 target_include_directories(donut_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_editor PUBLIC donut_engine donut_editor_input PRIVATE fmt::fmt donut_warnings)
 

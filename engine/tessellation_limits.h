@@ -13,6 +13,8 @@ struct GpuLimits {
 };
 
 inline constexpr int minTessellationLevel = 2;
+// N when none is given: the editor's, --tess's.
+inline constexpr int defaultTessellationLevel = 33;
 
 // Highest N for a rows x cols net (never below 2 unless the net cannot fit at all).
 int maxTessellationLevel(int rows, int cols, const GpuLimits& limits);

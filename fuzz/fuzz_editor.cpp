@@ -52,15 +52,15 @@ glm::vec2 screen(fuzz::ByteReader& in) {
 // The selection, transforms, soft edits and refinement (issue 21).
 void actOnSelection(Editor& e, fuzz::ByteReader& in) {
     switch (in.byte() % 10) {
-        case 0: e.toggleAt(screen(in)); break;
-        case 1: e.changeSelection(SelectionCommand(in.range(0, 6))); break;
-        case 2: e.beginBox(screen(in)); e.boxTo(screen(in)); e.finishBox(in.byte() % 2 == 0); break;
-        case 3: e.holdTransform(TransformKind(in.range(0, 3)), in.coordinate(false)); break;
-        case 4: e.transformSelection(TransformKind(in.range(0, 3)), in.point(false), in.coordinate(false)); break;
-        case 5: e.cyclePivot(); break;
-        case 6: e.toggleProportional(); break;
-        case 7: e.changeProportionalRadius(in.coordinate(false)); break;
-        case 8: e.cycleFalloff(); break;
+        case 0: e.selector().toggleAt(screen(in)); break;
+        case 1: e.selector().change(SelectionCommand(in.range(0, 6))); break;
+        case 2: e.selector().beginBox(screen(in)); e.selector().boxTo(screen(in)); e.selector().finishBox(in.byte() % 2 == 0); break;
+        case 3: e.gestures().holdTransform(TransformKind(in.range(0, 3)), in.coordinate(false)); break;
+        case 4: e.gestures().transformSelection(TransformKind(in.range(0, 3)), in.point(false), in.coordinate(false)); break;
+        case 5: e.gestures().cyclePivot(); break;
+        case 6: e.gestures().toggleProportional(); break;
+        case 7: e.gestures().changeProportionalRadius(in.coordinate(false)); break;
+        case 8: e.gestures().cycleFalloff(); break;
         default:
             // Refinement multiplies the net; keep the fuzzed nets small.
             if (e.net().pointCount() <= 1024) e.refine(in.byte() % 2 ? RefineDirection::rows : RefineDirection::cols);
@@ -72,43 +72,43 @@ void act(Editor& e, fuzz::ByteReader& in) {
     switch (in.byte() % 24) {
         case 22:
         case 23: actOnSelection(e, in); break;
-        case 0: e.pickAt(screen(in)); break;
-        case 1: e.beginGrab(screen(in)); break;
+        case 0: e.selector().pickAt(screen(in)); break;
+        case 1: e.gestures().beginGrab(screen(in)); break;
         case 2:
-        case 3: e.dragTo(screen(in), in.byte() % 2 == 0); break;
-        case 4: e.dragDepth(in.coordinate(false), in.byte() % 2 == 0); break;
-        case 5: e.finishGrab(); break;
-        case 6: e.cancelGrab(); break;
+        case 3: e.gestures().dragTo(screen(in), in.byte() % 2 == 0); break;
+        case 4: e.gestures().dragDepth(in.coordinate(false), in.byte() % 2 == 0); break;
+        case 5: e.gestures().finishGrab(); break;
+        case 6: e.gestures().cancelGrab(); break;
         case 7:
-        case 8: e.nudge(in.point(false), in.byte() % 2 == 0); break;
-        case 9: e.endNudge(); break;
-        case 10: e.setPointPosition(in.range(0, e.net().pointCount() - 1), in.point(false)); break;
-        case 11: e.toggleAxisLock(AxisLock(in.range(1, 3))); break;
-        case 12: e.setSymmetric(in.byte() % 2 == 0); break;
+        case 8: e.gestures().nudge(in.point(false), in.byte() % 2 == 0); break;
+        case 9: e.gestures().endNudge(); break;
+        case 10: e.gestures().setPointPosition(in.range(0, e.net().pointCount() - 1), in.point(false)); break;
+        case 11: e.gestures().toggleAxisLock(AxisLock(in.range(1, 3))); break;
+        case 12: e.gestures().setSymmetric(in.byte() % 2 == 0); break;
         case 13:
         case 14: e.undo(); break;
         case 15: e.redo(); break;
         case 16: e.resetNet(); break;
-        case 17: e.levelUp(); break;
-        case 18: e.levelDown(); break;
-        case 19: e.camera().setYaw(in.coordinate(false)); e.camera().setPitch(in.coordinate(false)); break;
-        case 20: e.frameCamera(); break;
-        default: e.select(in.range(-1, e.net().pointCount())); break;
+        case 17: e.levels().up(); break;
+        case 18: e.levels().down(); break;
+        case 19: e.view().camera().setYaw(in.coordinate(false)); e.view().camera().setPitch(in.coordinate(false)); break;
+        case 20: e.view().frame(); break;
+        default: e.selector().select(in.range(-1, e.net().pointCount())); break;
     }
 }
 
 void checkState(const Editor& e) {
     const ControlNet& net = e.net();
     fuzz::require(checkNet(net.rows(), net.cols(), net.points()).empty(), "the net is one the rule accepts");
-    const EditHistory& h = e.history();
+    const EditHistory& h = e.document().history();
     fuzz::require(h.undoCount() <= h.maxSteps() && h.redoCount() <= h.maxSteps(), "history steps bounded");
     fuzz::require(h.bytes() <= h.maxBytes(), "history bytes bounded");
-    fuzz::require(e.level() >= Editor::minLevel && e.level() <= e.maxLevel(), "level in range");
-    fuzz::require(std::isfinite(e.camera().distance()) && std::isfinite(e.camera().eye().x), "camera finite");
+    fuzz::require(e.levels().level() >= minTessellationLevel && e.levels().level() <= e.levels().maxLevel(), "level in range");
+    fuzz::require(std::isfinite(e.view().camera().distance()) && std::isfinite(e.view().camera().eye().x), "camera finite");
     const Selection& s = e.selection();
     fuzz::require(s.rows() == net.rows() && s.cols() == net.cols(), "the selection fits the net");
     fuzz::require(!s.active() || s.contains(*s.active()), "the active point is selected");
-    fuzz::require(std::isfinite(e.proportional().radius) && e.proportional().radius > 0.0, "radius finite");
+    fuzz::require(std::isfinite(e.gestures().proportional().radius) && e.gestures().proportional().radius > 0.0, "radius finite");
 }
 
 }  // namespace
@@ -125,16 +125,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         act(editor, in);
         checkState(editor);
     }
-    editor.finishGrab();
-    editor.endNudge();
+    editor.gestures().finishGrab();
+    editor.gestures().endNudge();
     // The end may sit below the tip of the history (undone steps not redone).
     const ControlNet end = editor.net();
-    const std::size_t belowTip = editor.history().redoCount();
+    const std::size_t belowTip = editor.document().history().redoCount();
     // 200 actions make at most 200 steps of at most 12 x 12 points: none dropped.
-    fuzz::require(editor.history().droppedSteps() == 0, "no step dropped");
-    while (editor.history().canUndo()) editor.undo();
+    fuzz::require(editor.document().history().droppedSteps() == 0, "no step dropped");
+    while (editor.document().history().canUndo()) editor.undo();
     fuzz::require(sameBits(editor.net(), start), "undo all gives the starting net bit for bit");
-    while (editor.history().canRedo()) editor.redo();
+    while (editor.document().history().canRedo()) editor.redo();
     for (std::size_t k = 0; k < belowTip; ++k) editor.undo();
     fuzz::require(sameBits(editor.net(), end), "redo all, then undo the steps that were undone, gives the end bit for bit");
     checkState(editor);

@@ -68,12 +68,12 @@ float buttonWidth(const char* label) {
 }
 
 EditorPanel::EditorPanel(const Editor& editor, std::optional<ControlNet> restorable) : restorable_(std::move(restorable)) {
-    copyInto(savePath_, fieldSavePath_ = editor.savePath());
-    copyInto(loadPath_, editor.savePath());
+    copyInto(savePath_, fieldSavePath_ = editor.document().savePath());
+    copyInto(loadPath_, editor.document().savePath());
 }
 
 void EditorPanel::ShownPoint::follow(const Editor& editor, int followed, bool hold) {
-    const bool moving = editor.grabbing() || editor.nudging();
+    const bool moving = editor.gestures().grabbing() || editor.gestures().nudging();
     const double now = ImGui::GetTime();
     if (hold || (point == followed && moving && now - at < 0.25)) return;
     position = editor.net().point(followed);
@@ -109,7 +109,7 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Hu
 
 void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit) const {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
-    if (const auto box = editor.boxRect()) {
+    if (const auto box = editor.selector().boxRect()) {
         // The view's pixels to ImGui's window coordinates.
         const glm::vec2 origin(float(view.x), float(view.y));
         const glm::vec2 a0 = (box->a + origin) * unit, b0 = (box->b + origin) * unit;
@@ -128,9 +128,9 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
     if (ImGui::Begin("hud", nullptr, flags)) {
         // Every line wraps within the box (a small window's HUD grows down, not over the panel).
         ImGui::PushTextWrapPos(place.maxWidth - ImGui::GetStyle().WindowPadding.x);
-        std::string level = stats.drawLevel.evaluated == editor.level() ? describeDrawLevel(stats.drawLevel)
-                                                                       : fmt::format("N = {}", editor.level());
-        if (stats.previewLevel > 0) level = fmt::format("N = {}, evaluated at {} while editing", editor.level(), stats.previewLevel);
+        std::string level = stats.drawLevel.evaluated == editor.levels().level() ? describeDrawLevel(stats.drawLevel)
+                                                                       : fmt::format("N = {}", editor.levels().level());
+        if (stats.previewLevel > 0) level = fmt::format("N = {}, evaluated at {} while editing", editor.levels().level(), stats.previewLevel);
         ImGui::TextUnformatted(stats.adaptive.empty() ? level.c_str() : stats.adaptive.c_str());
         ImGui::Text("%zu vertices, %zu triangles drawn", stats.vertices, stats.triangles);
         if (!stats.idle)
@@ -141,7 +141,7 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
             ImGui::TextUnformatted("view idle: redrawn on change");
         ImGui::Text("evaluation %.2f ms%s", stats.evaluationMilliseconds,
                     stats.evaluationIncludesCompile ? " (first: includes the compile)" : "");
-        const auto selected = editor.selected();
+        const auto selected = editor.selection().active();
         if (selected) {
             hudPoint_.follow(editor, *selected);
             const glm::vec3 p = hudPoint_.position;
@@ -149,13 +149,13 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
         } else {
             ImGui::TextUnformatted("no point selected");
         }
-        ImGui::Text("%d selected, pivot %s", editor.selection().count(), toString(editor.pivot()));
-        if (const ProportionalSettings& soft = editor.proportional(); soft.on)
+        ImGui::Text("%d selected, pivot %s", editor.selection().count(), toString(editor.gestures().pivot()));
+        if (const ProportionalSettings& soft = editor.gestures().proportional(); soft.on)
             ImGui::Text("proportional: %s, radius %.3g, %s", toString(soft.falloff), soft.radius, toString(soft.distance));
         if (const auto difference = editor.lastRefinementDifference())
             ImGui::Text("last refinement: surface moved %.2g of its extent (sampled)", *difference);
-        ImGui::Text("axis %s%s%s", toString(editor.axisLock()), editor.symmetric() ? "   symmetric" : "",
-                    editor.unsavedChanges() ? "   unsaved" : "");
+        ImGui::Text("axis %s%s%s", toString(editor.gestures().axisLock()), editor.gestures().symmetric() ? "   symmetric" : "",
+                    editor.document().unsavedChanges() ? "   unsaved" : "");
         // The same rule the input backend routes keys by (KeyboardRouter).
         ImGui::TextUnformatted(ImGui::GetIO().WantTextInput ? "keyboard: panel field (Enter or Esc gives it back)"
                                                             : "keyboard: editor");
@@ -182,9 +182,9 @@ void EditorPanel::drawRestoreOffer(Editor& editor, const Autosave& autosave, con
 
 void EditorPanel::drawDisplay(Editor& editor) {
     if (!ImGui::CollapsingHeader("Surface", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    int level = editor.level();
-    if (ImGui::SliderInt("N", &level, Editor::minLevel, editor.maxLevel(), "%d", ImGuiSliderFlags_AlwaysClamp))
-        editor.setLevel(level);
+    int level = editor.levels().level();
+    if (ImGui::SliderInt("N", &level, minTessellationLevel, editor.levels().maxLevel(), "%d", ImGuiSliderFlags_AlwaysClamp))
+        editor.levels().setLevel(level);
     DisplaySettings& d = editor.display();
     int style = int(surfaceStyle(d.surface));
     ImGui::RadioButton("shaded", &style, int(SurfaceStyle::shaded));
@@ -212,25 +212,25 @@ void EditorPanel::drawDisplay(Editor& editor) {
         ImGui::SliderFloat("px", &d.adaptivePixels, 0.1f, 8.0f, "%.2f",
                            ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);  // typed values too
     }
-    if (ImGui::Button("Frame the donut")) editor.frameCamera();
+    if (ImGui::Button("Frame the donut")) editor.view().frame();
 }
 
 void EditorPanel::drawSelection(Editor& editor) {
     if (!ImGui::CollapsingHeader("Control point", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    if (ImGui::Button("< previous")) editor.selectPrevious();
+    if (ImGui::Button("< previous")) editor.selector().selectPrevious();
     ImGui::SameLine();
-    if (ImGui::Button("next >")) editor.selectNext();
-    const auto selected = editor.selected();
+    if (ImGui::Button("next >")) editor.selector().selectNext();
+    const auto selected = editor.selection().active();
     if (selected) {
         // Follows the point unless the user is typing in the field.
         typed_.follow(editor, *selected, typed_.point == selected && ImGui::IsAnyItemActive());
         ImGui::Text("point %d (row %d, col %d)", *selected, *selected / editor.net().cols(), *selected % editor.net().cols());
         if (ImGui::InputFloat3("position", glm::value_ptr(typed_.position), "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
-            editor.setPointPosition(*selected, typed_.position);
+            editor.gestures().setPointPosition(*selected, typed_.position);
     } else {
         ImGui::TextUnformatted("click a point, or Tab");
     }
-    int lock = int(editor.axisLock());
+    int lock = int(editor.gestures().axisLock());
     const int before = lock;
     ImGui::RadioButton("free", &lock, int(AxisLock::none));
     ImGui::SameLine();
@@ -239,32 +239,32 @@ void EditorPanel::drawSelection(Editor& editor) {
     ImGui::RadioButton("Y", &lock, int(AxisLock::y));
     ImGui::SameLine();
     ImGui::RadioButton("Z", &lock, int(AxisLock::z));
-    if (lock != before) editor.toggleAxisLock(lock == int(AxisLock::none) ? editor.axisLock() : AxisLock(lock));
-    bool symmetric = editor.symmetric();
-    if (ImGui::Checkbox("symmetric editing", &symmetric)) editor.setSymmetric(symmetric);
+    if (lock != before) editor.gestures().toggleAxisLock(lock == int(AxisLock::none) ? editor.gestures().axisLock() : AxisLock(lock));
+    bool symmetric = editor.gestures().symmetric();
+    if (ImGui::Checkbox("symmetric editing", &symmetric)) editor.gestures().setSymmetric(symmetric);
 }
 
 void EditorPanel::drawFile(Editor& editor, const input::InputSystem& input) {
     if (!ImGui::CollapsingHeader("Edit and file", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    ImGui::BeginDisabled(!editor.history().canUndo());
+    ImGui::BeginDisabled(!editor.document().history().canUndo());
     if (ImGui::Button("Undo")) editor.undo();
     ImGui::EndDisabled();
     ImGui::SameLine();
-    ImGui::BeginDisabled(!editor.history().canRedo());
+    ImGui::BeginDisabled(!editor.document().history().canRedo());
     if (ImGui::Button("Redo")) editor.redo();
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Reset net")) editor.resetNet();
     // The save path changed (a load, its undo or redo, a save elsewhere): the field shows it.
-    if (editor.savePath() != fieldSavePath_) copyInto(savePath_, fieldSavePath_ = editor.savePath());
+    if (editor.document().savePath() != fieldSavePath_) copyInto(savePath_, fieldSavePath_ = editor.document().savePath());
     // Enter in a field does what its button does (and gives the keyboard back).
     const bool saveEntered = ImGui::InputText("##save", savePath_.data(), savePath_.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::SameLine();
     if (ImGui::Button("Save") || saveEntered) editor.saveAs(savePath_.data());
     // Typed and not saved there (or refused): the save key still saves where the net was last saved or loaded.
-    if (editor.savePath() != savePath_.data()) {
+    if (editor.document().savePath() != savePath_.data()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("%s saves to %s", saveKeys(input).c_str(), editor.savePath().c_str());
+        ImGui::TextWrapped("%s saves to %s", saveKeys(input).c_str(), editor.document().savePath().c_str());
         ImGui::PopStyleColor();
     }
     const bool loadEntered = ImGui::InputText("##load", loadPath_.data(), loadPath_.size(), ImGuiInputTextFlags_EnterReturnsTrue);

@@ -18,12 +18,12 @@ void selectionButtons(Editor& editor) {
     bool first = true;
     for (const auto& [label, command] : buttons) {
         if (!std::exchange(first, false)) sameLineIfFits(buttonWidth(label));
-        if (ImGui::SmallButton(label)) editor.changeSelection(command);
+        if (ImGui::SmallButton(label)) editor.selector().change(command);
     }
 }
 
 void proportionalControls(Editor& editor) {
-    ProportionalSettings soft = editor.proportional();
+    ProportionalSettings soft = editor.gestures().proportional();
     bool changed = ImGui::Checkbox("proportional", &soft.on);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(widthBeforeLabel(120.0f, "radius"));
@@ -38,7 +38,7 @@ void proportionalControls(Editor& editor) {
     int distance = int(soft.distance);
     changed |= ImGui::Combo("distance", &distance, "in space\0along the net\0");
     soft.distance = ProportionalDistance(distance);
-    if (changed) editor.setProportional(soft);
+    if (changed) editor.gestures().setProportional(soft);
 }
 
 }  // namespace
@@ -47,14 +47,14 @@ void EditorPanel::drawEditing(Editor& editor) {
     if (!ImGui::CollapsingHeader("Selection and transforms", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::Text("%d of %d points selected", editor.selection().count(), editor.net().pointCount());
     selectionButtons(editor);
-    ImGui::Text("pivot: %s", toString(editor.pivot()));
+    ImGui::Text("pivot: %s", toString(editor.gestures().pivot()));
     sameLineIfFits(buttonWidth("next pivot"));
-    if (ImGui::SmallButton("next pivot")) editor.cyclePivot();
+    if (ImGui::SmallButton("next pivot")) editor.gestures().cyclePivot();
 
     Typed& t = typedTransform_;
     ImGui::InputFloat3("##move", glm::value_ptr(t.move), "%.3f");
     sameLineIfFits(buttonWidth("Move by"));
-    if (ImGui::Button("Move by")) editor.transformSelection(TransformKind::move, t.move, 0.0);
+    if (ImGui::Button("Move by")) editor.gestures().transformSelection(TransformKind::move, t.move, 0.0);
     ImGui::SetNextItemWidth(80.0f);
     ImGui::InputFloat("##degrees", &t.degrees, 0.0f, 0.0f, "%.2f");
     sameLineIfFits(70.0f);
@@ -63,17 +63,17 @@ void EditorPanel::drawEditing(Editor& editor) {
     sameLineIfFits(buttonWidth("Rotate (degrees)"));
     if (ImGui::Button("Rotate (degrees)")) {
         const glm::vec3 axis = t.axis == 0 ? glm::vec3(0.0f) : axisVector(AxisLock(t.axis));
-        editor.transformSelection(TransformKind::rotate, axis, double(t.degrees));
+        editor.gestures().transformSelection(TransformKind::rotate, axis, double(t.degrees));
     }
     ImGui::SetNextItemWidth(80.0f);
     ImGui::InputFloat("##factor", &t.factor, 0.0f, 0.0f, "%.3f");
     sameLineIfFits(buttonWidth("Scale by"));
-    if (ImGui::Button("Scale by")) editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), double(t.factor));
+    if (ImGui::Button("Scale by")) editor.gestures().transformSelection(TransformKind::scale, glm::vec3(0.0f), double(t.factor));
     sameLineIfFits(80.0f);
     ImGui::SetNextItemWidth(80.0f);
     ImGui::InputFloat("##push", &t.push, 0.0f, 0.0f, "%.3f");
     sameLineIfFits(buttonWidth("Push by"));
-    if (ImGui::Button("Push by")) editor.transformSelection(TransformKind::push, glm::vec3(0.0f), double(t.push));
+    if (ImGui::Button("Push by")) editor.gestures().transformSelection(TransformKind::push, glm::vec3(0.0f), double(t.push));
 
     proportionalControls(editor);
     if (ImGui::Button("Refine rows")) editor.refine(RefineDirection::rows);

@@ -14,35 +14,35 @@ EditorRenderer::EditorRenderer(const EditorRendererDesc& desc)
 void EditorRenderer::prepare(Editor& editor) {
     const ControlNet& net = editor.net();
     // Cheap (arithmetic on the GPU's limits), and an editor may be new.
-    if (const int max = scene_.maxLevel(net); max != editor.maxLevel()) editor.setMaxLevel(max);
-    overlay_.setNet(net, editor.netRevision());
+    if (const int max = scene_.maxLevel(net); max != editor.levels().maxLevel()) editor.levels().setMaxLevel(max);
+    overlay_.setNet(net, editor.document().netRevision());
     // The adaptive draw evaluates its own mesh (draw()); the grid waits until it is drawn again.
     if (editor.display().adaptive) return;
     try {
         // While a drag or nudge runs, only what the draw uses (SceneRenderer).
-        const bool editing = editor.grabbing() || editor.nudging();
+        const bool editing = editor.gestures().grabbing() || editor.gestures().nudging();
         const DrawLevel& drawn = scene_.lastDraw();
         const int preview = editing && !editor.display().surface.exact && drawn.coarsened() ? drawn.drawn : 0;
-        if (scene_.evaluate(net, editor.level(), editor.netRevision(), preview)) ++evaluations_;
-        evaluatedLevel_ = editor.level();
+        if (scene_.evaluate(net, editor.levels().level(), editor.document().netRevision(), preview)) ++evaluations_;
+        evaluatedLevel_ = editor.levels().level();
     } catch (const Error& e) {
-        editor.levelRefused(evaluatedLevel_ > 0 ? evaluatedLevel_ : Editor::minLevel, e.what());
+        editor.levels().refused(evaluatedLevel_ > 0 ? evaluatedLevel_ : minTessellationLevel, e.what());
     }
 }
 
 void EditorRenderer::draw(const Editor& editor) {
     const DisplaySettings& d = editor.display();
-    const Viewport& vp = editor.viewport();
+    const Viewport& vp = editor.view().viewport();
     clearFrame(background_);
     adaptiveDrawn_ = d.adaptive;
     if (d.adaptive) {
         // The panel's slider keeps the tolerance positive; the pass refuses any other.
-        if (scene_.drawAdaptive(editor.net(), editor.netRevision(), editor.camera(), vp.width, vp.height, d.surface,
+        if (scene_.drawAdaptive(editor.net(), editor.document().netRevision(), editor.view().camera(), vp.width, vp.height, d.surface,
                                 d.adaptivePixels))
             ++evaluations_;
         adaptivePixels_ = d.adaptivePixels;
     } else {
-        scene_.draw(editor.net(), editor.camera(), vp.width, vp.height, d.surface, editor.grabbing() || editor.nudging());
+        scene_.draw(editor.net(), editor.view().camera(), vp.width, vp.height, d.surface, editor.gestures().grabbing() || editor.gestures().nudging());
     }
     // Each finished pass goes to the GPU at once, to be drawn while this
     // thread prepares the next (llvmpipe rasterises a flushed scene on its
@@ -51,10 +51,10 @@ void EditorRenderer::draw(const Editor& editor) {
     glFlush();
     if (!d.controlNet) return;
     OverlayDrawParams overlay;
-    overlay.view = editor.camera().view();
-    overlay.projection = editor.camera().projection(vp.aspect());
-    overlay.selected = editor.selected().value_or(-1);
-    overlay.hovered = editor.hovered().value_or(-1);
+    overlay.view = editor.view().camera().view();
+    overlay.projection = editor.view().camera().projection(vp.aspect());
+    overlay.selected = editor.selection().active().value_or(-1);
+    overlay.hovered = editor.selector().hovered().value_or(-1);
     overlay.xray = d.xray;
     overlay.pointSize = pointSize(editor, overlay.pointSize);
     overlay_.setMarks(marks(editor));
@@ -63,20 +63,20 @@ void EditorRenderer::draw(const Editor& editor) {
 }
 
 const std::vector<float>& EditorRenderer::marks(const Editor& editor) {
-    MarksKey key{editor.netRevision(), editor.selection(), editor.proportional()};
+    MarksKey key{editor.document().netRevision(), editor.selection(), editor.gestures().proportional()};
     if (marksKey_ && *marksKey_ == key) return marks_;
     marks_.assign(std::size_t(editor.net().pointCount()), 0.0f);
-    if (editor.proportional().on)
-        for (const WeightedPoint& p : editor.softWeights()) marks_[std::size_t(p.point)] = float(p.weight);
+    if (editor.gestures().proportional().on)
+        for (const WeightedPoint& p : editor.gestures().softWeights()) marks_[std::size_t(p.point)] = float(p.weight);
     for (int p : editor.selection().points()) marks_[std::size_t(p)] = 2.0f;
     marksKey_ = std::move(key);
     return marks_;
 }
 
 float EditorRenderer::pointSize(const Editor& editor, float size) {
-    PointSizeKey key{editor.netRevision(), editor.camera(), editor.viewport(), size};
+    PointSizeKey key{editor.document().netRevision(), editor.view().camera(), editor.view().viewport(), size};
     if (pointSizeKey_ && *pointSizeKey_ == key) return pointSize_;
-    pointSize_ = crowdedPointSize(editor.net(), editor.camera(), editor.viewport(), size);
+    pointSize_ = crowdedPointSize(editor.net(), editor.view().camera(), editor.view().viewport(), size);
     pointSizeKey_ = std::move(key);
     return pointSize_;
 }

@@ -172,8 +172,8 @@ class FrameTimer {
 public:
     void presented(const Editor& editor, int drawnLevel, bool afterIdle, bool viewOnly = false) {
         const auto now = std::chrono::steady_clock::now();
-        stats_.add({std::chrono::duration<double, std::milli>(now - previous_).count(), editor.level(), drawnLevel,
-                    afterIdle, editor.netRevision(), viewOnly, editor.display().adaptive});
+        stats_.add({std::chrono::duration<double, std::milli>(now - previous_).count(), editor.levels().level(), drawnLevel,
+                    afterIdle, editor.document().netRevision(), viewOnly, editor.display().adaptive});
         previous_ = now;
     }
     void start() { previous_ = std::chrono::steady_clock::now(); }
@@ -220,7 +220,7 @@ public:
             log.info(fmt::format("an autosave ({}) differs from the opened net: the panel offers it", autosave_.path()));
         }
         restorable_ = std::move(restorable);
-        autosave_.skip(editor_.editRevision());
+        autosave_.skip(editor_.document().editRevision());
     }
 
     int run() { return desc_.headless ? runHeadless() : runWindow(); }
@@ -258,7 +258,7 @@ private:
             inputArrived_ = live->deliver(timeline_, time, -liveStart_) || inputArrived_;
             timeline_.advance(time);
         }
-        autosave_.update(editor_.net(), editor_.editRevision(), log_);
+        autosave_.update(editor_.net(), editor_.document().editRevision(), log_);
         return true;
     }
 
@@ -279,14 +279,14 @@ private:
     int finish(const std::function<Image()>& lastFrame, const FrameStats& frames, bool offerOpen = false) {
         int code = 0;
         // A drag or a held nudge in progress (a signal came) is kept as an edit.
-        editor_.finishGrab();
-        editor_.endNudge();
-        autosave_.update(editor_.net(), editor_.editRevision(), log_);
+        editor_.gestures().finishGrab();
+        editor_.gestures().endNudge();
+        autosave_.update(editor_.net(), editor_.document().editRevision(), log_);
         if (record_.is_open()) record_.flush();
         if (!desc_.finalSavePath.empty() && !editor_.saveAs(desc_.finalSavePath)) code = 1;
         // A clean exit with everything saved needs no restore next time;
         // unsaved edits stay in the autosave to be offered.
-        if (!editor_.unsavedChanges() && !offerOpen) autosave_.discard(log_);
+        if (!editor_.document().unsavedChanges() && !offerOpen) autosave_.discard(log_);
         if (!desc_.finalScreenshotPath.empty() && !writeScreenshot(desc_.finalScreenshotPath, lastFrame(), log_))
             code = 1;
         if (!desc_.frameStatsPath.empty()) {
@@ -311,7 +311,7 @@ private:
         contextDesc.debug = desc_.glDebug;
         const auto context = createHeadlessContext(contextDesc, log_);
         const DrawTuning device = drawTuning();
-        const Viewport vp = editor_.viewport();
+        const Viewport vp = editor_.view().viewport();
         OffscreenTarget target({"editor", vp.width, vp.height, desc_.samples > 0 ? desc_.samples : device.interactiveSamples});
         EditorRenderer renderer(
             {desc_.shaderDir, desc_.bump, desc_.settings.config.background, device.drawEdgePixels, device.editTriangleBudget});
@@ -352,8 +352,8 @@ private:
     int runWindow() {
         ContextDesc contextDesc;
         contextDesc.debug = desc_.glDebug;
-        contextDesc.width = editor_.viewport().width;
-        contextDesc.height = editor_.viewport().height;
+        contextDesc.width = editor_.view().viewport().width;
+        contextDesc.height = editor_.view().viewport().height;
         contextDesc.title = "donut editor";
         WindowContext window(contextDesc, log_);
         const DrawTuning device = drawTuning();
@@ -404,7 +404,7 @@ private:
         const auto relayout = [&] {
             window.framebufferSize(width, height);
             layout = dockPanel(window.window(), width, height, editor_.display().panel, devices, pixelsPerUnit);
-            if (!layout.view.empty()) editor_.setViewport({layout.view.width, layout.view.height});
+            if (!layout.view.empty()) editor_.view().setViewport({layout.view.width, layout.view.height});
         };
         std::optional<OffscreenTarget> multisampled;  // when the draw tuning multisamples (passes/device_tuning.h)
         const auto readBack = [&] { return readFramebuffer(width, height); };

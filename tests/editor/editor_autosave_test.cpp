@@ -17,18 +17,18 @@ TEST_CASE("autosave writes after each finished edit and offers the net back") {
     const auto path = (donut::test::scratchDir("editor_autosave") / "state" / "autosave.json").string();
     Autosave autosave(path);
     EditorDriver d;
-    autosave.update(d.editor.net(), d.editor.editRevision(), quietLog());
+    autosave.update(d.editor.net(), d.editor.document().editRevision(), quietLog());
     REQUIRE_FALSE(Autosave(path).restorable(ControlNet::defaultDonut(), quietLog()));  // same as opened: nothing to offer
 
     d.tap("tab");
     d.snap.keyboard.press(key("right"));
     d.run(0.25);
     // Mid-hold: the edit is not finished, the file still has the old net.
-    autosave.update(d.editor.net(), d.editor.editRevision(), quietLog());
+    autosave.update(d.editor.net(), d.editor.document().editRevision(), quietLog());
     REQUIRE(loadNet(path) == ControlNet::defaultDonut());
     d.snap.keyboard.press(key("right"), false);
     d.step();
-    autosave.update(d.editor.net(), d.editor.editRevision(), quietLog());
+    autosave.update(d.editor.net(), d.editor.document().editRevision(), quietLog());
     REQUIRE(loadNet(path) == d.editor.net());
 
     const auto offered = Autosave(path).restorable(ControlNet::defaultDonut(), quietLog());

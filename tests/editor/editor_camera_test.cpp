@@ -13,7 +13,7 @@ using namespace donut::editor::test;
 
 TEST_CASE("right-drag orbits, the wheel zooms, F frames the donut again") {
     EditorDriver d;
-    const float distance = d.editor.camera().distance();
+    const float distance = d.editor.view().camera().distance();
     d.snap.mouse.buttons[std::size_t(input::MouseButton::right)] = true;
     d.step();
     // 0.01 rad per pixel (config): 50 px right turns the donut right, so the
@@ -21,19 +21,19 @@ TEST_CASE("right-drag orbits, the wheel zooms, F frames the donut again") {
     d.mouseTo(d.snap.mouse.position + glm::vec2(50.0f, 0.0f));
     d.snap.mouse.buttons[std::size_t(input::MouseButton::right)] = false;
     d.step();
-    REQUIRE(d.editor.camera().yawDegrees() == Approx(-glm::degrees(0.5f)).margin(1e-3));
-    REQUIRE(d.editor.camera().pitchDegrees() == Approx(0.0f).margin(1e-4));
+    REQUIRE(d.editor.view().camera().yawDegrees() == Approx(-glm::degrees(0.5f)).margin(1e-3));
+    REQUIRE(d.editor.view().camera().pitchDegrees() == Approx(0.0f).margin(1e-4));
 
     d.snap.mouse.scroll = {0.0f, 1.0f};  // one step towards the screen: closer by 0.9
     d.step();
     d.snap.mouse.scroll = glm::vec2(0.0f);
     d.step();
-    REQUIRE(d.editor.camera().distance() == Approx(distance * 0.9f));
+    REQUIRE(d.editor.view().camera().distance() == Approx(distance * 0.9f));
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());  // the camera moved, not the net
 
     d.tap("f");  // the config's yaw 30, pitch 35, whole net in view
-    REQUIRE(d.editor.camera().yawDegrees() == Approx(30.0f));
-    REQUIRE(d.editor.camera().pitchDegrees() == Approx(35.0f));
+    REQUIRE(d.editor.view().camera().yawDegrees() == Approx(30.0f));
+    REQUIRE(d.editor.view().camera().pitchDegrees() == Approx(35.0f));
     for (int i = 0; i < d.editor.net().pointCount(); ++i) {
         const glm::vec2 p = d.pixelOf(i);
         INFO("point " << i << " at (" << p.x << ", " << p.y << ")");
@@ -53,16 +53,16 @@ TEST_CASE("the right stick orbits the camera") {
     d.snap.gamepads[0].sticks[std::size_t(input::GamepadStick::right)] = {0.0f, 0.0f};
     d.step();
     // The eye goes down as the donut tips towards the viewer.
-    REQUIRE(d.editor.camera().pitchDegrees() == Approx(-glm::degrees(0.625f)).margin(1e-3));
+    REQUIRE(d.editor.view().camera().pitchDegrees() == Approx(-glm::degrees(0.625f)).margin(1e-3));
 }
 
 namespace {
 
 // Every control point projects inside the viewport, with `margin` pixels to spare.
 bool allPointsInside(const Editor& editor, float margin) {
-    const Viewport& vp = editor.viewport();
+    const Viewport& vp = editor.view().viewport();
     for (int i = 0; i < editor.net().pointCount(); ++i) {
-        const auto p = projectToScreen(editor.camera(), vp, editor.net().point(i));
+        const auto p = projectToScreen(editor.view().camera(), vp, editor.net().point(i));
         if (!p || p->pixel.x < margin || p->pixel.y < margin || p->pixel.x > float(vp.width) - margin ||
             p->pixel.y > float(vp.height) - margin)
             return false;
@@ -78,20 +78,20 @@ TEST_CASE("a view not moved since it was framed is framed again for a new shape,
     // Tall and narrow (a 900 x 600 window less its docked panel, then narrower):
     // the framing for the old shape would cut the donut's sides off.
     for (const Viewport shape : {Viewport{560, 600}, Viewport{300, 900}, Viewport{1600, 400}}) {
-        d.editor.setViewport(shape);
+        d.editor.view().setViewport(shape);
         INFO(shape.width << " x " << shape.height);
         CHECK(allPointsInside(d.editor, 1.0f));
-        CHECK(d.editor.camera().yawDegrees() == Approx(30.0f));
+        CHECK(d.editor.view().camera().yawDegrees() == Approx(30.0f));
     }
     d.snap.mouse.scroll = {0.0f, 1.0f};  // zoomed in: the person's view now
     d.step();
     d.snap.mouse.scroll = glm::vec2(0.0f);
     d.step();
-    const OrbitCamera chosen = d.editor.camera();
-    d.editor.setViewport({800, 600});
-    CHECK(d.editor.camera() == chosen);
+    const OrbitCamera chosen = d.editor.view().camera();
+    d.editor.view().setViewport({800, 600});
+    CHECK(d.editor.view().camera() == chosen);
     d.tap("f");
-    d.editor.setViewport({400, 600});
+    d.editor.view().setViewport({400, 600});
     CHECK(allPointsInside(d.editor, 1.0f));
 }
 

@@ -38,7 +38,7 @@ TEST_CASE("the default donut has all 16 symmetries") {
 TEST_CASE("a symmetric edit moves every image of the point and keeps the donut symmetric") {
     EditorDriver d;
     d.tap("m");
-    REQUIRE(d.editor.symmetric());
+    REQUIRE(d.editor.gestures().symmetric());
     d.tap("tab");  // point 0, (2, 2, -2)
     d.hold("right", 0.5);  // 1 unit along world +y; admissible: (0.5, 0.5, 0)
     // All eight inner points move out along their diagonals by (0.5, 0.5).
@@ -53,8 +53,8 @@ TEST_CASE("symmetric editing uses only the symmetries the net has, and is refuse
     net.setPoint(1, {6.3f, 6.1f, -2.0f});
     net.setPoint(2, {6.3f, 6.1f, 2.0f});  // the z -> -z image of point 1: only that mirror is left
     EditorDriver d(net);
-    REQUIRE(d.editor.setSymmetric(true));
-    REQUIRE(d.editor.symmetry()->maps().size() == 2);
+    REQUIRE(d.editor.gestures().setSymmetric(true));
+    REQUIRE(d.editor.gestures().symmetry()->maps().size() == 2);
     d.tap("tab");
     d.tap("tab");  // point 1
     d.hold("up", 0.5);  // 1 unit along +z; its mirror image goes along -z
@@ -65,7 +65,7 @@ TEST_CASE("symmetric editing uses only the symmetries the net has, and is refuse
     lopsided.setPoint(1, {6.3f, 6.1f, -2.0f});
     EditorDriver e(lopsided);
     e.tap("m");
-    REQUIRE_FALSE(e.editor.symmetric());
+    REQUIRE_FALSE(e.editor.gestures().symmetric());
     REQUIRE_THAT(e.editor.status(), Catch::Contains("refused"));
     e.tap("tab");
     e.hold("right", 0.5);  // edits as usual, without symmetry
@@ -92,7 +92,7 @@ TEST_CASE("undo and redo step through whole grabs and held nudges") {
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
     d.chordTap("left_control", "y");
     REQUIRE(d.editor.net() == afterGrab);
-    REQUIRE(d.editor.axisLock() == AxisLock::none);  // Ctrl+Z / Ctrl+Y did not also lock Z / Y
+    REQUIRE(d.editor.gestures().axisLock() == AxisLock::none);  // Ctrl+Z / Ctrl+Y did not also lock Z / Y
 }
 
 TEST_CASE("reset brings back the default donut and can be undone") {
@@ -108,51 +108,51 @@ TEST_CASE("reset brings back the default donut and can be undone") {
 
 TEST_CASE("tessellation level goes up and down by one per press, clamped to 2 .. max") {
     EditorDriver d;
-    REQUIRE(d.editor.level() == 33);
+    REQUIRE(d.editor.levels().level() == 33);
     d.tap("right_bracket");
-    REQUIRE(d.editor.level() == 34);
+    REQUIRE(d.editor.levels().level() == 34);
     for (int k = 0; k < 3; ++k) d.tap("left_bracket");
-    REQUIRE(d.editor.level() == 31);
+    REQUIRE(d.editor.levels().level() == 31);
 
-    d.editor.setMaxLevel(32);
+    d.editor.levels().setMaxLevel(32);
     for (int k = 0; k < 3; ++k) d.tap("right_bracket");
-    REQUIRE(d.editor.level() == 32);
-    d.editor.setLevel(3);
+    REQUIRE(d.editor.levels().level() == 32);
+    d.editor.levels().setLevel(3);
     for (int k = 0; k < 3; ++k) d.tap("left_bracket");
-    REQUIRE(d.editor.level() == 2);
+    REQUIRE(d.editor.levels().level() == 2);
 
     // A level the GPU refuses goes back to the one it kept.
-    d.editor.setLevel(30);
-    d.editor.levelRefused(2, "over the memory budget");
-    REQUIRE(d.editor.level() == 2);
+    d.editor.levels().setLevel(30);
+    d.editor.levels().refused(2, "over the memory budget");
+    REQUIRE(d.editor.levels().level() == 2);
     REQUIRE_THAT(d.editor.status(), Catch::Contains("refused"));
 }
 
 TEST_CASE("a finer net lowers N to its maximum, and undoing the refinement gives back the N chosen") {
     EditorDriver d;
-    REQUIRE(d.editor.level() == 33);
+    REQUIRE(d.editor.levels().level() == 33);
     // What the renderer does each frame: the GPU's maximum for the net in hand.
-    d.editor.setMaxLevel(17);  // refined twice: 256 x 256
-    CHECK(d.editor.level() == 17);
+    d.editor.levels().setMaxLevel(17);  // refined twice: 256 x 256
+    CHECK(d.editor.levels().level() == 17);
     CHECK(d.editor.status() == "N lowered to 17, the maximum for this net");
-    d.editor.setMaxLevel(23);  // one refinement undone
-    CHECK(d.editor.level() == 23);
+    d.editor.levels().setMaxLevel(23);  // one refinement undone
+    CHECK(d.editor.levels().level() == 23);
     CHECK(d.editor.status() == "N raised to 23, the maximum for this net (33 chosen)");
-    d.editor.setMaxLevel(64);  // both undone
-    CHECK(d.editor.level() == 33);
+    d.editor.levels().setMaxLevel(64);  // both undone
+    CHECK(d.editor.levels().level() == 33);
     CHECK(d.editor.status() == "N back to 33, as chosen (this net allows it again)");
     // An N chosen while lowered is the one kept.
-    d.editor.setMaxLevel(17);
+    d.editor.levels().setMaxLevel(17);
     d.tap("left_bracket");
-    REQUIRE(d.editor.level() == 16);
-    d.editor.setMaxLevel(64);
-    CHECK(d.editor.level() == 16);
+    REQUIRE(d.editor.levels().level() == 16);
+    d.editor.levels().setMaxLevel(64);
+    CHECK(d.editor.levels().level() == 16);
     // A refused N is not asked for again.
-    d.editor.setLevel(40);
-    d.editor.levelRefused(30, "over the memory budget");
-    d.editor.setMaxLevel(20);
-    d.editor.setMaxLevel(64);
-    CHECK(d.editor.level() == 30);
+    d.editor.levels().setLevel(40);
+    d.editor.levels().refused(30, "over the memory budget");
+    d.editor.levels().setMaxLevel(20);
+    d.editor.levels().setMaxLevel(64);
+    CHECK(d.editor.levels().level() == 30);
 }
 
 TEST_CASE("save and load round-trip the net, a bad file is refused and the net kept") {
@@ -165,11 +165,11 @@ TEST_CASE("save and load round-trip the net, a bad file is refused and the net k
     const ControlNet saved = d.editor.net();
     d.chordTap("left_control", "s");
     REQUIRE(loadNet(settings.savePath) == saved);
-    REQUIRE_FALSE(d.editor.unsavedChanges());
+    REQUIRE_FALSE(d.editor.document().unsavedChanges());
 
     d.hold("up", 0.5);
     const ControlNet unsaved = d.editor.net();
-    REQUIRE(d.editor.unsavedChanges());
+    REQUIRE(d.editor.document().unsavedChanges());
     const std::string bad = (dir / "bad.json").string();
     std::ofstream(bad) << R"({"rows": 4, "cols": 4, "points": [[1, 2)";
     REQUIRE_FALSE(d.editor.load(bad));
@@ -196,21 +196,21 @@ TEST_CASE("undoing a load gives back the save path too: a save then does not wri
     const ControlNet mine = d.editor.net();
 
     REQUIRE(d.editor.load(other));
-    CHECK(d.editor.savePath() == other);
+    CHECK(d.editor.document().savePath() == other);
     d.chordTap("left_control", "z");  // the wrong file: back to my net, and to my path
     REQUIRE(d.editor.net() == mine);
-    CHECK(d.editor.savePath() == settings.savePath);
+    CHECK(d.editor.document().savePath() == settings.savePath);
     d.chordTap("left_control", "s");
     CHECK(loadNet(other) == otherNet);  // untouched
     CHECK(loadNet(settings.savePath) == mine);
     // Redone, the load is back with its path; other undo steps leave the path alone.
     d.chordTap("left_control", "y");
     CHECK(d.editor.net() == otherNet);
-    CHECK(d.editor.savePath() == other);
+    CHECK(d.editor.document().savePath() == other);
     d.hold("up", 0.25);
     d.chordTap("left_control", "z");
     CHECK(d.editor.net() == otherNet);
-    CHECK(d.editor.savePath() == other);
+    CHECK(d.editor.document().savePath() == other);
 }
 
 TEST_CASE("a save into a folder that does not exist fails with a message and keeps the net") {
@@ -222,14 +222,14 @@ TEST_CASE("a save into a folder that does not exist fails with a message and kee
     const ControlNet edited = d.editor.net();
     REQUIRE_FALSE(d.editor.save());
     REQUIRE(d.editor.net() == edited);
-    REQUIRE(d.editor.unsavedChanges());
+    REQUIRE(d.editor.document().unsavedChanges());
 }
 
 TEST_CASE("typed coordinates set the point as one undo step") {
     EditorDriver d;
-    REQUIRE(d.editor.setPointPosition(5, {-7.0f, 5.5f, -1.0f}));
+    REQUIRE(d.editor.gestures().setPointPosition(5, {-7.0f, 5.5f, -1.0f}));
     REQUIRE(d.editor.net().point(5) == glm::vec3(-7.0f, 5.5f, -1.0f));
-    REQUIRE_FALSE(d.editor.setPointPosition(5, {std::nanf(""), 0.0f, 0.0f}));
+    REQUIRE_FALSE(d.editor.gestures().setPointPosition(5, {std::nanf(""), 0.0f, 0.0f}));
     d.editor.undo();
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
 }

@@ -53,7 +53,7 @@ std::string heldBracket(double from, double to) {
 TEST_CASE("replay: a 5 ms Tab tap inside one 0.1 s step selects a point") {
     TimedEditor d;
     d.replay(keyTrace({{0.0, {}}, {0.132, {"tab"}}, {0.137, {}}, {0.3, {}}}), 0.1);
-    REQUIRE(d.editor.selected() == 0);
+    REQUIRE(d.editor.selection().active() == 0);
 }
 
 TEST_CASE("replay: Ctrl+Z undoes and Z locks the axis at every step length") {
@@ -61,10 +61,10 @@ TEST_CASE("replay: Ctrl+Z undoes and Z locks the axis at every step length") {
         INFO("step " << step);
         TimedEditor d;
         d.replay(kUndoThenLock, step);
-        REQUIRE(d.editor.history().undoCount() == 0);  // the nudge, undone
-        REQUIRE(d.editor.history().canRedo());
+        REQUIRE(d.editor.document().history().undoCount() == 0);  // the nudge, undone
+        REQUIRE(d.editor.document().history().canRedo());
         REQUIRE(d.editor.net() == ControlNet::defaultDonut());
-        REQUIRE(d.editor.axisLock() == AxisLock::z);  // toggled once: by Z alone
+        REQUIRE(d.editor.gestures().axisLock() == AxisLock::z);  // toggled once: by Z alone
     }
 }
 
@@ -85,13 +85,13 @@ TEST_CASE("replay: a held nudge moves as far at every step length") {
 
 TEST_CASE("three fast right-bracket taps inside one frame raise N by three") {
     TimedEditor d;
-    const int before = d.editor.level();
+    const int before = d.editor.levels().level();
     for (int i = 0; i < 3; ++i) {
         d.key(0.010 + 0.012 * i, "right_bracket", true);
         d.key(0.016 + 0.012 * i, "right_bracket", false);
     }
     d.timeline.advance(1.0 / 60.0);
-    REQUIRE(d.editor.level() == before + 3);
+    REQUIRE(d.editor.levels().level() == before + 3);
 }
 
 TEST_CASE("holding right-bracket changes N as much at 1/60 s steps as at 1/5 s steps") {
@@ -100,14 +100,14 @@ TEST_CASE("holding right-bracket changes N as much at 1/60 s steps as at 1/5 s s
         INFO("step " << step);
         TimedEditor d;
         d.replay(heldBracket(0.25, 1.2), step);
-        REQUIRE(d.editor.level() == 33 + 5);
+        REQUIRE(d.editor.levels().level() == 33 + 5);
     }
     // The issue's 1.0 s hold: whatever the step, the same N.
     TimedEditor sixtieth, fifth;
     sixtieth.replay(heldBracket(0.25, 1.25), 1.0 / 60.0);
     fifth.replay(heldBracket(0.25, 1.25), 1.0 / 5.0);
-    REQUIRE(sixtieth.editor.level() >= 33 + 5);
-    REQUIRE(fifth.editor.level() == sixtieth.editor.level());
+    REQUIRE(sixtieth.editor.levels().level() >= 33 + 5);
+    REQUIRE(fifth.editor.levels().level() == sixtieth.editor.levels().level());
 }
 
 TEST_CASE("old traces: every committed trace loads and nudge.jsonl replays through the timeline as before") {
@@ -120,5 +120,5 @@ TEST_CASE("old traces: every committed trace loads and nudge.jsonl replays throu
     // Tab x 3: point 2 (6, 6, 2); Right 0.5 s: 1 unit along +y; ] once.
     requireNear(d.editor.net().point(2), {6.0f, 7.0f, 2.0f});
     requireOthersUnchanged(d.editor.net(), {2});
-    REQUIRE(d.editor.level() == 34);
+    REQUIRE(d.editor.levels().level() == 34);
 }

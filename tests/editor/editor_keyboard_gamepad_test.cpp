@@ -11,7 +11,7 @@ using namespace donut::editor::test;
 TEST_CASE("arrow keys nudge the selected point along camera axes, one undo step per hold") {
     EditorDriver d;
     d.tap("tab");  // select_next from nothing: point 0, (2, 2, -2)
-    REQUIRE(d.editor.selected() == 0);
+    REQUIRE(d.editor.selection().active() == 0);
     d.hold("right", 0.5);  // 2 units/s (config) for 0.5 s along screen right = world +y
     requireNear(d.editor.net().point(0), {2.0f, 3.0f, -2.0f});
     d.hold("page_up", 0.25);  // depth: 2 units/s away from the eye = world -x
@@ -21,12 +21,12 @@ TEST_CASE("arrow keys nudge the selected point along camera axes, one undo step 
     d.snap.keyboard.press(key("left_shift"), false);
     requireNear(d.editor.net().point(0), {1.5f, 3.0f, -1.9f});
     requireOthersUnchanged(d.editor.net(), {0});
-    REQUIRE(d.editor.history().undoCount() == 3);
+    REQUIRE(d.editor.document().history().undoCount() == 3);
 }
 
 TEST_CASE("nudges follow the camera: from the other side, right is world -y") {
     EditorDriver d;
-    d.editor.camera().setYaw(180.0f);
+    d.editor.view().camera().setYaw(180.0f);
     d.tap("tab");
     d.hold("right", 0.5);
     requireNear(d.editor.net().point(0), {2.0f, 1.0f, -2.0f});
@@ -36,7 +36,7 @@ TEST_CASE("an axis lock keeps a nudge on that world axis") {
     EditorDriver d;
     d.tap("tab");
     d.tap("y");
-    d.editor.camera().setYaw(45.0f);  // screen right is now (-0.707, 0.707, 0)
+    d.editor.view().camera().setYaw(45.0f);  // screen right is now (-0.707, 0.707, 0)
     d.hold("right", 0.5);
     requireNear(d.editor.net().point(0), {2.0f, 2.0f + std::sqrt(0.5f), -2.0f});
 }
@@ -45,13 +45,13 @@ TEST_CASE("Tab and Shift+Tab step through the points and wrap") {
     EditorDriver d;
     d.tap("tab");
     d.tap("tab");
-    REQUIRE(d.editor.selected() == 1);
+    REQUIRE(d.editor.selection().active() == 1);
     d.snap.keyboard.press(key("left_shift"));
     d.tap("tab");
     d.tap("tab");
     d.snap.keyboard.press(key("left_shift"), false);
     d.step();
-    REQUIRE(d.editor.selected() == 15);  // wrapped past 0
+    REQUIRE(d.editor.selection().active() == 15);  // wrapped past 0
 }
 
 TEST_CASE("gamepad: d-pad selects, the left stick moves camera-relative, triggers move in depth") {
@@ -62,7 +62,7 @@ TEST_CASE("gamepad: d-pad selects, the left stick moves camera-relative, trigger
     d.step();
     pad.buttons[std::size_t(input::GamepadButton::dpad_right)] = false;
     d.run(0.25);
-    REQUIRE(d.editor.selected() == 0);
+    REQUIRE(d.editor.selection().active() == 0);
 
     // Full up: past the dead zone's upper edge reads 1; 3 units/s (config) for 0.5 s.
     d.snap.gamepads[0].sticks[std::size_t(input::GamepadStick::left)] = {0.0f, 1.0f};
@@ -77,7 +77,7 @@ TEST_CASE("gamepad: d-pad selects, the left stick moves camera-relative, trigger
     d.step();
     requireNear(d.editor.net().point(0), {1.25f, 2.0f, -0.5f});
     requireOthersUnchanged(d.editor.net(), {0});
-    REQUIRE(d.editor.history().undoCount() == 2);
+    REQUIRE(d.editor.document().history().undoCount() == 2);
 }
 
 TEST_CASE("a gamepad lost in the middle of a move ends it cleanly (replayed from a trace)") {
@@ -103,8 +103,8 @@ TEST_CASE("a gamepad lost in the middle of a move ends it cleanly (replayed from
     REQUIRE(sawCanceled);
     // 3 units/s for the 0.25 s the stick was held, then nothing: no stuck move.
     requireNear(d.editor.net().point(0), {2.0f, 2.0f, -1.25f});
-    REQUIRE_FALSE(d.editor.nudging());
-    REQUIRE(d.editor.history().undoCount() == 1);
+    REQUIRE_FALSE(d.editor.gestures().nudging());
+    REQUIRE(d.editor.document().history().undoCount() == 1);
     d.chordTap("left_control", "z");
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
 }
@@ -113,13 +113,13 @@ TEST_CASE("A toggles adaptive tessellation and leaves the net and N alone") {
     EditorDriver d;
     REQUIRE_FALSE(d.editor.display().adaptive);
     CHECK(d.editor.display().adaptivePixels == 0.5f);  // issue 15's default tolerance
-    const int level = d.editor.level();
+    const int level = d.editor.levels().level();
     d.tap("a");
     CHECK(d.editor.display().adaptive);
     d.tap("a");
     CHECK_FALSE(d.editor.display().adaptive);
-    CHECK(d.editor.level() == level);
-    CHECK(d.editor.history().undoCount() == 0);
+    CHECK(d.editor.levels().level() == level);
+    CHECK(d.editor.document().history().undoCount() == 0);
 }
 
 TEST_CASE("W cycles the surface through shaded then shaded with wireframe then wireframe and B toggles bump") {
@@ -138,5 +138,5 @@ TEST_CASE("W cycles the surface through shaded then shaded with wireframe then w
     const bool bump = surface.bump;
     d.tap("b");
     CHECK(surface.bump != bump);
-    CHECK(d.editor.history().undoCount() == 0);
+    CHECK(d.editor.document().history().undoCount() == 0);
 }

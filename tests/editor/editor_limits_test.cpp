@@ -16,30 +16,30 @@ using namespace donut::editor::test;
 TEST_CASE("editor: typed coordinates beyond +-1e18 are refused with the rule's reason, the net kept", "[editor][limits]") {
     EditorDriver d;
     const ControlNet before = d.editor.net();
-    CHECK_FALSE(d.editor.setPointPosition(5, {0.0f, 3e18f, 0.0f}));
+    CHECK_FALSE(d.editor.gestures().setPointPosition(5, {0.0f, 3e18f, 0.0f}));
     CHECK(d.editor.net() == before);
     CHECK(d.editor.status().find("move refused: control point 5 (row 1, col 1): y = 3e+18 is beyond +-1e+18") !=
           std::string::npos);
-    CHECK_FALSE(d.editor.history().canUndo());
-    CHECK(d.editor.setPointPosition(5, {0.0f, 9e17f, 0.0f}));  // within the bound
+    CHECK_FALSE(d.editor.document().history().canUndo());
+    CHECK(d.editor.gestures().setPointPosition(5, {0.0f, 9e17f, 0.0f}));  // within the bound
     CHECK(d.editor.net().point(5).y == 9e17f);
 }
 
 TEST_CASE("editor: nudges that would leave the bound stop there, symmetric images included", "[editor][limits]") {
     EditorDriver d;
-    d.editor.select(0);
-    REQUIRE(d.editor.setSymmetric(true));
+    d.editor.selector().select(0);
+    REQUIRE(d.editor.gestures().setSymmetric(true));
     // Nudges of 4e17 to the camera's right (world +y); symmetry keeps point 0
     // on its diagonal mirror plane, so each moves it 2e17 in x and y: the
     // sixth would pass 1e18.
-    for (int i = 0; i < 8; ++i) d.editor.nudge({4e17f, 0.0f, 0.0f}, false);
-    d.editor.endNudge();
+    for (int i = 0; i < 8; ++i) d.editor.gestures().nudge({4e17f, 0.0f, 0.0f}, false);
+    d.editor.gestures().endNudge();
     for (const auto& p : d.editor.net().points())
         for (int k = 0; k < 3; ++k) REQUIRE(std::abs(p[k]) <= 1e18f);
     INFO(d.editor.status() << "; point 0 at (" << d.editor.net().point(0).x << ", " << d.editor.net().point(0).y << ", "
                            << d.editor.net().point(0).z << ")");
     CHECK(d.editor.status().find("move refused") != std::string::npos);
-    CHECK(d.editor.history().undoCount() == 1);  // the moves that were made, one step
+    CHECK(d.editor.document().history().undoCount() == 1);  // the moves that were made, one step
     d.editor.undo();
     CHECK(d.editor.net() == ControlNet::defaultDonut());
 }

@@ -12,20 +12,20 @@ using namespace donut::editor::test;
 TEST_CASE("a click selects the point under the mouse and the selection stays after release") {
     EditorDriver d;
     d.mouseTo(d.pixelOf(1));
-    REQUIRE(d.editor.hovered() == 1);
-    REQUIRE_FALSE(d.editor.selected());  // hovering is not selecting
+    REQUIRE(d.editor.selector().hovered() == 1);
+    REQUIRE_FALSE(d.editor.selection().active());  // hovering is not selecting
     d.mouseButton(true);
     d.mouseButton(false);
     d.run(0.25);
-    REQUIRE(d.editor.selected() == 1);
+    REQUIRE(d.editor.selection().active() == 1);
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());  // a click without motion moves nothing
-    REQUIRE_FALSE(d.editor.history().canUndo());
+    REQUIRE_FALSE(d.editor.document().history().canUndo());
 
     // A click on empty background clears it.
     d.mouseTo({5.0f, 5.0f});
     d.mouseButton(true);
     d.mouseButton(false);
-    REQUIRE_FALSE(d.editor.selected());
+    REQUIRE_FALSE(d.editor.selection().active());
 }
 
 TEST_CASE("dragging moves the point in the plane through it parallel to the screen") {
@@ -35,16 +35,16 @@ TEST_CASE("dragging moves the point in the plane through it parallel to the scre
     const glm::vec2 at = d.pixelOf(1);
     d.mouseTo(at);
     d.mouseButton(true);
-    REQUIRE(d.editor.grabbing());
+    REQUIRE(d.editor.gestures().grabbing());
     // 80 px right and 40 px up, in four moves.
     for (int k = 1; k <= 4; ++k) d.mouseTo(at + glm::vec2(20.0f * float(k), -10.0f * float(k)));
     d.mouseButton(false);
-    REQUIRE_FALSE(d.editor.grabbing());
+    REQUIRE_FALSE(d.editor.gestures().grabbing());
     // Screen right is world +y, screen up is +z; depth (x) unchanged.
     requireNear(d.editor.net().point(1), start + glm::vec3(0.0f, float(80 * scale), float(40 * scale)), 1e-3f);
     requireOthersUnchanged(d.editor.net(), {1});
-    REQUIRE(d.editor.selected() == 1);
-    REQUIRE(d.editor.history().undoCount() == 1);  // one grab, one step
+    REQUIRE(d.editor.selection().active() == 1);
+    REQUIRE(d.editor.document().history().undoCount() == 1);  // one grab, one step
 }
 
 TEST_CASE("fine drag moves a tenth as far") {
@@ -68,7 +68,7 @@ TEST_CASE("axis lock Z keeps a drag on the vertical line through the point") {
     d.mouseTo(at);
     d.mouseButton(true);
     d.tap("z");
-    REQUIRE(d.editor.axisLock() == AxisLock::z);
+    REQUIRE(d.editor.gestures().axisLock() == AxisLock::z);
     d.mouseTo(at + glm::vec2(0.0f, -50.0f));  // 50 px up
     // The Z line through the point lies in the plane of the screen: it
     // follows the pointer exactly.
@@ -79,7 +79,7 @@ TEST_CASE("axis lock Z keeps a drag on the vertical line through the point") {
     REQUIRE(d.editor.net().point(1).y == start.y);
 
     d.tap("z");  // the same key again frees it
-    REQUIRE(d.editor.axisLock() == AxisLock::none);
+    REQUIRE(d.editor.gestures().axisLock() == AxisLock::none);
 }
 
 TEST_CASE("the wheel moves a grabbed point in depth, Escape cancels the grab") {
@@ -94,20 +94,20 @@ TEST_CASE("the wheel moves a grabbed point in depth, Escape cancels the grab") {
     d.step();
     // 0.25 units per wheel step (config/bindings.json), away from the eye: -x.
     requireNear(d.editor.net().point(1), start + glm::vec3(-0.5f, 0.0f, 0.0f), 1e-4f);
-    const float distanceBefore = d.editor.camera().distance();
+    const float distanceBefore = d.editor.view().camera().distance();
 
     d.tap("escape");
-    REQUIRE_FALSE(d.editor.grabbing());
+    REQUIRE_FALSE(d.editor.gestures().grabbing());
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
-    REQUIRE_FALSE(d.editor.history().canUndo());
+    REQUIRE_FALSE(d.editor.document().history().canUndo());
     d.mouseButton(false);
-    REQUIRE(d.editor.camera().distance() == distanceBefore);  // the wheel did not zoom meanwhile
+    REQUIRE(d.editor.view().camera().distance() == distanceBefore);  // the wheel did not zoom meanwhile
 }
 
 TEST_CASE("a point hidden by the surface is picked only with x-ray") {
     EditorDriver d;
-    d.editor.camera().setPitch(30.0f);
-    const OrbitCamera& camera = d.editor.camera();
+    d.editor.view().camera().setPitch(30.0f);
+    const OrbitCamera& camera = d.editor.view().camera();
     const SurfaceRaycaster surface(d.editor.net());
     int hiddenChecked = 0;
     for (int i = 0; i < d.editor.net().pointCount(); ++i) {
@@ -119,13 +119,13 @@ TEST_CASE("a point hidden by the surface is picked only with x-ray") {
         INFO("point " << i << (hidden ? " hidden" : " visible"));
         d.editor.display().xray = false;
         if (hidden) {
-            REQUIRE(d.editor.pointUnder(screen) != i);
+            REQUIRE(d.editor.selector().pointUnder(screen) != i);
             ++hiddenChecked;
         } else {
-            REQUIRE(d.editor.pointUnder(screen) == i);
+            REQUIRE(d.editor.selector().pointUnder(screen) == i);
         }
         d.editor.display().xray = true;
-        REQUIRE(d.editor.pointUnder(screen) == i);
+        REQUIRE(d.editor.selector().pointUnder(screen) == i);
     }
     REQUIRE(hiddenChecked > 0);  // from above, the far bottom points are behind the donut
 }
@@ -133,7 +133,7 @@ TEST_CASE("a point hidden by the surface is picked only with x-ray") {
 TEST_CASE("a window minimised to 0 x 0 keeps the editor running and its net intact") {
     EditorDriver d;
     d.tap("tab");  // point 0 selected while the window was open
-    d.editor.setViewport({0, 0});
+    d.editor.view().setViewport({0, 0});
     d.snap.mouse.windowSize = {0.0f, 0.0f};
     // Keyboard edits still apply (camera-relative: right = world +y)...
     d.hold("right", 0.5);
@@ -145,12 +145,12 @@ TEST_CASE("a window minimised to 0 x 0 keeps the editor running and its net inta
     d.mouseButton(true);
     d.mouseTo({10.0f, 10.0f});
     d.mouseButton(false);
-    REQUIRE_FALSE(d.editor.hovered());
-    REQUIRE_FALSE(d.editor.grabbing());
+    REQUIRE_FALSE(d.editor.selector().hovered());
+    REQUIRE_FALSE(d.editor.gestures().grabbing());
     REQUIRE(d.editor.net() == afterNudge);
     // Restored: picking works again.
-    d.editor.setViewport({800, 600});
+    d.editor.view().setViewport({800, 600});
     d.snap.mouse.windowSize = {800.0f, 600.0f};
     d.mouseTo(d.pixelOf(1));
-    REQUIRE(d.editor.hovered() == 1);
+    REQUIRE(d.editor.selector().hovered() == 1);
 }

@@ -41,21 +41,21 @@ TEST_CASE("editor renderer: a nudge at N = 257 is evaluated at the drawn level a
     editor::Editor editor(ControlNet::defaultDonut(), settings, test::glLog().logger);
     Frame frame(editor);
     frame.draw();  // learns the GPU's maximum N
-    REQUIRE(editor.setLevel(257));
+    REQUIRE(editor.levels().setLevel(257));
     frame.draw();
     const DrawLevel drawn = frame.renderer.lastDraw();
     REQUIRE(drawn.coarsened());
     CHECK(frame.renderer.previewLevel() == 0);
     CHECK(frame.renderer.vertexCount() == sharedVertices(257));
 
-    editor.select(5);
-    editor.nudge({0.0f, 0.4f, 0.0f}, false);
-    REQUIRE(editor.nudging());
+    editor.selector().select(5);
+    editor.gestures().nudge({0.0f, 0.4f, 0.0f}, false);
+    REQUIRE(editor.gestures().nudging());
     const Image during = frame.draw();
     CHECK(frame.renderer.previewLevel() == drawn.drawn);
     CHECK(frame.renderer.vertexCount() == sharedVertices(drawn.drawn));
 
-    editor.endNudge();
+    editor.gestures().endNudge();
     const Image after = frame.draw();
     CHECK(frame.renderer.previewLevel() == 0);
     CHECK(frame.renderer.vertexCount() == sharedVertices(257));
@@ -91,7 +91,7 @@ TEST_CASE("editor renderer: an unchanged net revision evaluates nothing and a ne
     ControlNet moved = ControlNet::defaultDonut();
     moved.setPoint(5, moved.point(5) + glm::vec3(0.0f, 0.4f, 0.0f));
     editor::Editor second(moved, settings, test::glLog().logger);
-    CHECK(second.netRevision() != first.netRevision());
+    CHECK(second.document().netRevision() != first.document().netRevision());
     frame.renderer.prepare(second);
     CHECK_FALSE(frame.renderer.evaluationIncludesCompile());  // a second evaluation ran
     frame.target.bind();

@@ -101,7 +101,7 @@ TEST_CASE("a refined selection keeps the same points and the active one") {
 TEST_CASE("selection actions through the default bindings") {
     EditorDriver d;
     d.tap("tab");
-    REQUIRE(d.editor.selected() == 0);
+    REQUIRE(d.editor.selection().active() == 0);
     d.chordTap("left_alt", "r");  // select_row: points 0..3
     REQUIRE(asSet(d.editor.selection()) == std::set<int>{0, 1, 2, 3});
     d.chordTap("left_alt", "c");  // select_column: 0, 4, 8, 12
@@ -119,7 +119,7 @@ TEST_CASE("selection actions through the default bindings") {
     REQUIRE(d.editor.selection().count() == 1);
     d.chordTap("left_control", "kp_add");
     REQUIRE(d.editor.selection().count() == 5);
-    REQUIRE(d.editor.level() == 33);  // Ctrl+Keypad + is not N up
+    REQUIRE(d.editor.levels().level() == 33);  // Ctrl+Keypad + is not N up
 }
 
 TEST_CASE("shift-click toggles points, a drag with Shift pressed late stays a fine drag") {
@@ -133,7 +133,7 @@ TEST_CASE("shift-click toggles points, a drag with Shift pressed late stays a fi
         d.step();
     }
     REQUIRE(asSet(d.editor.selection()) == std::set<int>{2, 6, 10});
-    REQUIRE(d.editor.selected() == 10);
+    REQUIRE(d.editor.selection().active() == 10);
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());  // no grab
     // Pressing on a selected point drags all three.
     const double scale = d.unitsPerPixel(d.editor.net().point(6));
@@ -147,13 +147,13 @@ TEST_CASE("shift-click toggles points, a drag with Shift pressed late stays a fi
     REQUIRE(d.editor.selection().count() == 3);
     for (int point : {2, 6, 10})
         requireNear(d.editor.net().point(point), ControlNet::defaultDonut().point(point) + glm::vec3(0.0f, float(10 * scale), 0.0f), 2e-3f);
-    REQUIRE(d.editor.history().undoCount() == 1);
+    REQUIRE(d.editor.document().history().undoCount() == 1);
 }
 
 TEST_CASE("a Ctrl box drag selects what picking can see, with x-ray the hidden points too, Alt removes") {
     EditorDriver d;
-    d.editor.camera().setPitch(30.0f);
-    const OrbitCamera& camera = d.editor.camera();
+    d.editor.view().camera().setPitch(30.0f);
+    const OrbitCamera& camera = d.editor.view().camera();
     const SurfaceRaycaster surface(d.editor.net());
     // The left half of the view, projected here with glm::project.
     const glm::mat4 view = camera.view(), projection = camera.projection(800.0f / 600.0f);
@@ -209,8 +209,8 @@ TEST_CASE("gamepad: X toggles under the crosshair, RB+X takes the row, B soft ed
     press({B::right_bumper, B::a});  // select_all
     REQUIRE(d.editor.selection().count() == 16);
     press({B::b});  // toggle_proportional
-    REQUIRE(d.editor.proportional().on);
-    const float yaw = d.editor.camera().yawDegrees();
+    REQUIRE(d.editor.gestures().proportional().on);
+    const float yaw = d.editor.view().camera().yawDegrees();
     // RB held and the right stick pushed: a rotation, not an orbit.
     pad.buttons[std::size_t(B::right_bumper)] = true;
     pad.sticks[std::size_t(input::GamepadStick::right)] = {1.0f, 0.0f};
@@ -218,8 +218,8 @@ TEST_CASE("gamepad: X toggles under the crosshair, RB+X takes the row, B soft ed
     pad.sticks[std::size_t(input::GamepadStick::right)] = {0.0f, 0.0f};
     pad.buttons[std::size_t(B::right_bumper)] = false;
     d.run(0.125);
-    REQUIRE(d.editor.camera().yawDegrees() == yaw);
-    REQUIRE(d.editor.history().undoCount() == 1);
+    REQUIRE(d.editor.view().camera().yawDegrees() == yaw);
+    REQUIRE(d.editor.document().history().undoCount() == 1);
     REQUIRE(d.editor.net() != ControlNet::defaultDonut());
     press({B::back});  // undo
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
@@ -232,15 +232,15 @@ TEST_CASE("gamepad: LB+A held spans a box from where the crosshair was in the sc
     d.run(0.25);
     // The crosshair is the view's centre: its ray meets the plane through
     // the camera's target right at the target, the box's anchor.
-    const glm::vec3 anchor = d.editor.camera().target();
+    const glm::vec3 anchor = d.editor.view().camera().target();
     pad.buttons[std::size_t(input::GamepadButton::left_bumper)] = true;
     pad.buttons[std::size_t(input::GamepadButton::a)] = true;
     pad.sticks[std::size_t(input::GamepadStick::right)] = {0.8f, 0.6f};  // LB + right stick: pan
     d.run(0.5);
     pad.sticks[std::size_t(input::GamepadStick::right)] = {0.0f, 0.0f};
     d.step();
-    REQUIRE(d.editor.boxRect().has_value());
-    const OrbitCamera& camera = d.editor.camera();
+    REQUIRE(d.editor.selector().boxRect().has_value());
+    const OrbitCamera& camera = d.editor.view().camera();
     REQUIRE(glm::length(camera.target() - anchor) > 1.0f);  // the view moved
     const glm::mat4 view = camera.view(), projection = camera.projection(800.0f / 600.0f);
     const glm::vec3 a = glm::project(anchor, view, projection, glm::vec4(0, 0, 800, 600));
@@ -254,7 +254,7 @@ TEST_CASE("gamepad: LB+A held spans a box from where the crosshair was in the sc
     d.step();
     pad.buttons[std::size_t(input::GamepadButton::left_bumper)] = false;
     d.step();
-    REQUIRE_FALSE(d.editor.boxRect().has_value());
+    REQUIRE_FALSE(d.editor.selector().boxRect().has_value());
     REQUIRE(!inside.empty());
     REQUIRE(asSet(d.editor.selection()) == inside);
 }

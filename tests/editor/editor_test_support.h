@@ -37,12 +37,12 @@ struct EditorDriver {
         : editor(std::move(net), std::move(settings), log),
           input(editorActions(), defaultBindings()) {
         inputDriver.attach(input, editor);
-        snap.mouse.windowSize = {float(editor.viewport().width), float(editor.viewport().height)};
+        snap.mouse.windowSize = {float(editor.view().viewport().width), float(editor.view().viewport().height)};
         snap.mouse.position = snap.mouse.windowSize * 0.5f;
         // Looking from +x along -x, level with the ring: camera right is
         // world +y, up is +z, "away" is -x.
-        editor.camera().setYaw(0.0f);
-        editor.camera().setPitch(0.0f);
+        editor.view().camera().setYaw(0.0f);
+        editor.view().camera().setPitch(0.0f);
     }
 
     static EditorSettings defaultSettings() {
@@ -91,15 +91,15 @@ struct EditorDriver {
 
     // Where a point is on the screen now (test set-up, not an expectation).
     glm::vec2 pixelOf(int point) const {
-        return projectToScreen(editor.camera(), editor.viewport(), editor.net().point(point))->pixel;
+        return projectToScreen(editor.view().camera(), editor.view().viewport(), editor.net().point(point))->pixel;
     }
     // World units per pixel in the plane through `point` parallel to the
     // screen: the pinhole model, 2 d tan(fov / 2) / height at depth d.
     double unitsPerPixel(const glm::vec3& point) const {
-        const OrbitCamera& c = editor.camera();
+        const OrbitCamera& c = editor.view().camera();
         const glm::vec3 forward = glm::normalize(c.target() - c.eye());
         const double depth = glm::dot(point - c.eye(), forward);
-        return 2.0 * depth * std::tan(glm::radians(double(c.fovDegrees())) / 2.0) / double(editor.viewport().height);
+        return 2.0 * depth * std::tan(glm::radians(double(c.fovDegrees())) / 2.0) / double(editor.view().viewport().height);
     }
 
     Editor editor;

@@ -90,22 +90,22 @@ TEST_CASE("pivots: the median, the active point, the world origin") {
 
 TEST_CASE("typed scale of a column by 1.5 about the median, and rotate of a row 30 degrees about Z") {
     EditorDriver d;
-    d.editor.select(1);
-    d.editor.changeSelection(SelectionCommand::column);  // 1, 5, 9, 13
+    d.editor.selector().select(1);
+    d.editor.selector().change(SelectionCommand::column);  // 1, 5, 9, 13
     const ControlNet before = d.editor.net();
     const std::vector<int> column{1, 5, 9, 13};
     const glm::dvec3 m = median(before, column);
-    REQUIRE(d.editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
+    REQUIRE(d.editor.gestures().transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
     ControlNet expected = before;
     for (int p : column) expected.setPoint(p, glm::vec3(m + 1.5 * (glm::dvec3(before.point(p)) - m)));
     requireNetNear(d.editor.net(), expected, 1e-5f);
-    REQUIRE(d.editor.history().undoCount() == 1);
+    REQUIRE(d.editor.document().history().undoCount() == 1);
 
-    d.editor.select(4);
-    d.editor.changeSelection(SelectionCommand::row);
+    d.editor.selector().select(4);
+    d.editor.selector().change(SelectionCommand::row);
     const ControlNet scaled = d.editor.net();
     const glm::dvec3 c = median(scaled, row1);
-    REQUIRE(d.editor.transformSelection(TransformKind::rotate, glm::vec3(0.0f, 0.0f, 1.0f), 30.0));
+    REQUIRE(d.editor.gestures().transformSelection(TransformKind::rotate, glm::vec3(0.0f, 0.0f, 1.0f), 30.0));
     expected = scaled;
     const double a = 30.0 * 3.14159265358979323846 / 180.0;
     for (int p : row1) {
@@ -121,9 +121,9 @@ TEST_CASE("typed scale of a column by 1.5 about the median, and rotate of a row 
 
 TEST_CASE("push moves each point along the surface normal at its Greville parameter") {
     EditorDriver d(randomNet(5, 6, 4, 3.0f));
-    d.editor.changeSelection(SelectionCommand::all);
+    d.editor.selector().change(SelectionCommand::all);
     const ControlNet before = d.editor.net();
-    REQUIRE(d.editor.transformSelection(TransformKind::push, glm::vec3(0.0f), 0.25));
+    REQUIRE(d.editor.gestures().transformSelection(TransformKind::push, glm::vec3(0.0f), 0.25));
     for (int i = 0; i < before.pointCount(); ++i) {
         // The normal by central differences of the exact surface around
         // donut-wide parameter (r - 1, c - 1).
@@ -147,11 +147,11 @@ TEST_CASE("a soft move with each falloff moves the neighbours by their weight") 
         for (ProportionalDistance distance : {ProportionalDistance::space, ProportionalDistance::net}) {
             INFO(toString(falloff) << ", " << toString(distance));
             EditorDriver d;
-            d.editor.setProportional({true, 6.0, falloff, distance});
-            d.editor.select(2);  // (6, 6, 2)
+            d.editor.gestures().setProportional({true, 6.0, falloff, distance});
+            d.editor.selector().select(2);  // (6, 6, 2)
             const ControlNet before = d.editor.net();
             const glm::vec3 move(0.5f, -0.25f, 1.0f);
-            REQUIRE(d.editor.transformSelection(TransformKind::move, move, 0.0));
+            REQUIRE(d.editor.gestures().transformSelection(TransformKind::move, move, 0.0));
             int soft = 0;
             for (int i = 0; i < 16; ++i) {
                 // Within 6 of point 2 = (6, 6, 2) lie only its tube
@@ -173,35 +173,35 @@ TEST_CASE("a soft move with each falloff moves the neighbours by their weight") 
                 requireNear(d.editor.net().point(i), before.point(i) + float(w) * move, 1e-5f);
             }
             REQUIRE(soft == 2);
-            REQUIRE(d.editor.history().undoCount() == 1);
+            REQUIRE(d.editor.document().history().undoCount() == 1);
         }
     }
 }
 
 TEST_CASE("symmetric editing moves a selection without moving any point twice") {
     EditorDriver d;
-    REQUIRE(d.editor.setSymmetric(true));
+    REQUIRE(d.editor.gestures().setSymmetric(true));
     // Row 0: 0 = (2, 2, -2), 1 = (6, 6, -2), 2 = (6, 6, 2), 3 = (2, 2, 2); 3
     // is 0's image and 2 is 1's under z -> -z. Moved up, 0 and 1 go first and
     // take every image with them (the top ones mirrored: down); 2 and 3 are
     // not moved again, which would have undone their mirrored move.
-    d.editor.select(0);
-    d.editor.changeSelection(SelectionCommand::row);
+    d.editor.selector().select(0);
+    d.editor.selector().change(SelectionCommand::row);
     REQUIRE(d.editor.selection().count() == 4);
-    REQUIRE(d.editor.transformSelection(TransformKind::move, {0.0f, 0.0f, 1.0f}, 0.0));
+    REQUIRE(d.editor.gestures().transformSelection(TransformKind::move, {0.0f, 0.0f, 1.0f}, 0.0));
     for (int i = 0; i < 16; ++i) {
         const glm::vec3 p = ControlNet::defaultDonut().point(i);
         INFO("point " << i);
         requireNear(d.editor.net().point(i), p + glm::vec3(0.0f, 0.0f, p.z < 0 ? 1.0f : -1.0f), 1e-6f);
     }
-    REQUIRE(d.editor.history().undoCount() == 1);
+    REQUIRE(d.editor.document().history().undoCount() == 1);
     // The message counts the images too: the selected row's 4, and all 16 in all.
     CHECK(d.editor.status() == "moved 4 points (16 points in all, with the symmetric images)");
 }
 
 TEST_CASE("held rotate, scale and push keys are one undo step each, undo gives the net back exactly") {
     EditorDriver d;
-    d.editor.select(4);
+    d.editor.selector().select(4);
     d.chordTap("left_alt", "r");  // row 1
     // R held for 0.5 s: 45 degrees counter-clockwise about the view axis
     // (+x, towards the viewer from this camera), about the median.
@@ -214,18 +214,18 @@ TEST_CASE("held rotate, scale and push keys are one undo step each, undo gives t
         INFO("point " << p);
         requireNear(d.editor.net().point(p), glm::vec3(m + turned), 1e-4f);
     }
-    REQUIRE(d.editor.history().undoCount() == 1);
+    REQUIRE(d.editor.document().history().undoCount() == 1);
     const ControlNet rotated = d.editor.net();
     d.hold("s", 0.5);  // a factor of 2 per second: sqrt(2)
-    REQUIRE(d.editor.history().undoCount() == 2);
+    REQUIRE(d.editor.document().history().undoCount() == 2);
     for (int p : row1) {
         const glm::dvec3 m2 = median(rotated, row1);
         requireNear(d.editor.net().point(p), glm::vec3(m2 + std::sqrt(2.0) * (glm::dvec3(rotated.point(p)) - m2)), 1e-4f);
     }
     d.hold("p", 0.25);
-    REQUIRE(d.editor.history().undoCount() == 3);
+    REQUIRE(d.editor.document().history().undoCount() == 3);
     d.tap("period");
-    REQUIRE(d.editor.pivot() == Pivot::active);
+    REQUIRE(d.editor.gestures().pivot() == Pivot::active);
     d.chordTap("left_control", "z");
     d.chordTap("left_control", "z");
     REQUIRE(d.editor.net() == rotated);
@@ -248,50 +248,50 @@ TEST_CASE("a transform key held with nothing selected says so once and changes n
     d.hold("r", 0.25);  // a new hold: said again
     CHECK(count("rotate: nothing selected (click a point, or Tab)") == 2);
     // A typed value from the panel, twice: once each.
-    CHECK_FALSE(d.editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
-    CHECK_FALSE(d.editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
+    CHECK_FALSE(d.editor.gestures().transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
+    CHECK_FALSE(d.editor.gestures().transformSelection(TransformKind::scale, glm::vec3(0.0f), 1.5));
     CHECK(count("scale: nothing selected (click a point, or Tab)") == 2);
     CHECK(d.editor.net() == ControlNet::defaultDonut());
-    CHECK_FALSE(d.editor.history().canUndo());
+    CHECK_FALSE(d.editor.document().history().canUndo());
 }
 
 TEST_CASE("a typed scale of 0 or below is refused with why, and changes nothing") {
     std::vector<std::string> said;
     const Logger log([&](LogLevel, std::string_view m) { said.emplace_back(m); }, LogLevel::info);
     EditorDriver d(ControlNet::defaultDonut(), EditorDriver::defaultSettings(), log);
-    d.editor.select(4);
+    d.editor.selector().select(4);
     for (double factor : {0.0, -1.0, std::nan("")}) {
         INFO(factor);
-        CHECK_FALSE(d.editor.transformSelection(TransformKind::scale, glm::vec3(0.0f), factor));
+        CHECK_FALSE(d.editor.gestures().transformSelection(TransformKind::scale, glm::vec3(0.0f), factor));
         REQUIRE_FALSE(said.empty());
         CHECK(said.back().find("the factor must be above 0") != std::string::npos);
     }
     CHECK(said.back() == "scale by nan refused: the factor must be above 0 (1 keeps the points)");
     CHECK(d.editor.net() == ControlNet::defaultDonut());
-    CHECK_FALSE(d.editor.history().canUndo());
+    CHECK_FALSE(d.editor.document().history().canUndo());
 }
 
 TEST_CASE("proportional editing through the bindings: O toggles, the radius follows the keys") {
     EditorDriver d;
     d.tap("o");
-    REQUIRE(d.editor.proportional().on);
-    const double radius = d.editor.proportional().radius;
+    REQUIRE(d.editor.gestures().proportional().on);
+    const double radius = d.editor.gestures().proportional().radius;
     // Alt+Page Up / Down: a step of 1.1 a press, however short (as Blender's
     // Page Up / Down); held, a step at the press, at 0.4 s, then every 0.2 s.
     d.snap.keyboard.press(key("left_alt"));
     d.step();
     d.tap("page_up");
-    CHECK(d.editor.proportional().radius == Approx(radius * 1.1).epsilon(1e-6));
+    CHECK(d.editor.gestures().proportional().radius == Approx(radius * 1.1).epsilon(1e-6));
     d.tap("page_down");
-    CHECK(d.editor.proportional().radius == Approx(radius).epsilon(1e-6));
+    CHECK(d.editor.gestures().proportional().radius == Approx(radius).epsilon(1e-6));
     d.hold("page_up", 1.0);  // steps at 0, 0.4, 0.6 and 0.8 s
     d.snap.keyboard.press(key("left_alt"), false);
     d.step();
-    CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 4.0)).epsilon(1e-6));
+    CHECK(d.editor.gestures().proportional().radius == Approx(radius * std::pow(1.1, 4.0)).epsilon(1e-6));
     d.tap("page_up");  // Alt let go: Page Up is the depth nudge (nothing selected), not the radius
-    CHECK(d.editor.proportional().radius == Approx(radius * std::pow(1.1, 4.0)).epsilon(1e-6));
+    CHECK(d.editor.gestures().proportional().radius == Approx(radius * std::pow(1.1, 4.0)).epsilon(1e-6));
     // Ctrl+Shift+wheel: a step each; the camera does not zoom meanwhile.
-    const float distance = d.editor.camera().distance();
+    const float distance = d.editor.view().camera().distance();
     d.snap.keyboard.press(key("left_control"));
     d.snap.keyboard.press(key("left_shift"));
     d.step();
@@ -301,36 +301,36 @@ TEST_CASE("proportional editing through the bindings: O toggles, the radius foll
     d.snap.keyboard.press(key("left_control"), false);
     d.snap.keyboard.press(key("left_shift"), false);
     d.step();
-    CHECK(d.editor.proportional().radius == Approx(radius * 1.1).epsilon(1e-6));
-    CHECK(d.editor.camera().distance() == distance);
+    CHECK(d.editor.gestures().proportional().radius == Approx(radius * 1.1).epsilon(1e-6));
+    CHECK(d.editor.view().camera().distance() == distance);
     d.chordTap("left_shift", "o");  // cycle_falloff
-    CHECK(d.editor.proportional().falloff == Falloff::sphere);
+    CHECK(d.editor.gestures().proportional().falloff == Falloff::sphere);
     d.tap("o");
-    REQUIRE_FALSE(d.editor.proportional().on);
+    REQUIRE_FALSE(d.editor.gestures().proportional().on);
 }
 
 TEST_CASE("refining in the editor keeps the surface and the selection, undo gives the coarse net exactly") {
     EditorDriver d;
-    d.editor.select(5);
+    d.editor.selector().select(5);
     d.tap("f5");
     REQUIRE(d.editor.net().rows() == 8);
     REQUIRE(d.editor.net() == refineNet(ControlNet::defaultDonut(), RefineDirection::rows));
-    REQUIRE(d.editor.selected() == 1 * 4 + 1);  // old row 1 is new row 1 (2k - 1)
+    REQUIRE(d.editor.selection().active() == 1 * 4 + 1);  // old row 1 is new row 1 (2k - 1)
     REQUIRE(d.editor.lastRefinementDifference().value() < 1e-6);
     d.tap("f6");
     REQUIRE(d.editor.net().cols() == 8);
-    REQUIRE(d.editor.selected() == 1 * 8 + 1);
+    REQUIRE(d.editor.selection().active() == 1 * 8 + 1);
     d.chordTap("left_control", "z");
     REQUIRE(d.editor.net().cols() == 4);
     d.chordTap("left_control", "z");
     REQUIRE(d.editor.net() == ControlNet::defaultDonut());
-    REQUIRE(d.editor.history().redoCount() == 2);
+    REQUIRE(d.editor.document().history().redoCount() == 2);
     // Past the size limit: refused with a message, nothing changes.
     EditorDriver big(wobblyTorus(4, ControlNet::maxSize));
     big.tap("f6");
     REQUIRE(big.editor.net().cols() == ControlNet::maxSize);
     REQUIRE_THAT(big.editor.status(), Catch::Contains("refine refused"));
-    REQUIRE_FALSE(big.editor.history().canUndo());
+    REQUIRE_FALSE(big.editor.document().history().canUndo());
 }
 
 TEST_CASE("soft weights in space match a brute-force nearest distance on a random net") {

@@ -163,10 +163,10 @@ TEST_CASE("xdotool: shift-click three points, box-select one more, rotate them h
     const editor::Editor layout(ControlNet::defaultDonut(), settings, quiet);
     std::vector<glm::vec2> clear;
     for (int i = 0; i < 16; ++i) {
-        const glm::vec2 inView = editor::projectToScreen(layout.camera(), layout.viewport(), layout.net().point(i))->pixel;
+        const glm::vec2 inView = editor::projectToScreen(layout.view().camera(), layout.view().viewport(), layout.net().point(i))->pixel;
         const glm::vec2 ndc(2.0f * inView.x / float(view.width) - 1.0f, 1.0f - 2.0f * inView.y / float(view.height));
         const glm::vec2 p = inView + glm::vec2(float(view.x), float(view.y));  // in the window
-        if (inView.x > 20.0f && (p.x < 620.0f || p.y > 260.0f) && p.y < 750.0f && layout.pointUnder(ndc) == i)
+        if (inView.x > 20.0f && (p.x < 620.0f || p.y > 260.0f) && p.y < 750.0f && layout.selector().pointUnder(ndc) == i)
             clear.push_back(p);
     }
     REQUIRE(clear.size() >= 4);
