@@ -44,7 +44,7 @@ struct Said {
 
 }  // namespace
 
-TEST_CASE("level policy: N stays within 2 .. the maximum; up and down stop there", "[editor][parts]") {
+TEST_CASE("level policy: N stays within 2 .. the maximum, up and down stop there", "[editor][parts]") {
     Said said;
     StatusLine status(said.log);
     LevelPolicy levels(33, 40, status);
@@ -67,7 +67,7 @@ TEST_CASE("level policy: N stays within 2 .. the maximum; up and down stop there
     CHECK(levels.level() == minTessellationLevel);
 }
 
-TEST_CASE("level policy: a net too fine lowers N and says so; allowed again, N goes back towards the N chosen",
+TEST_CASE("level policy: a net too fine lowers N and says so, allowed again, N goes back towards the N chosen",
           "[editor][parts]") {
     Said said;
     StatusLine status(said.log);
@@ -100,7 +100,7 @@ TEST_CASE("level policy: a level the GPU refused gives way to the one it kept", 
     CHECK(levels.level() == 33);
 }
 
-TEST_CASE("document: one undo step per edit; the net revision on every change, the edit revision per step",
+TEST_CASE("document: one undo step per edit, the net revision on every change, the edit revision per step",
           "[editor][parts]") {
     EditorDocument doc(ControlNet::defaultDonut(), "a.json");
     const ControlNet start = doc.net();
@@ -132,7 +132,7 @@ TEST_CASE("document: one undo step per edit; the net revision on every change, t
     CHECK(doc.net() == moved);
 }
 
-TEST_CASE("document: a load's undo gives back where the net was saved; a failed save stays unsaved", "[editor][parts]") {
+TEST_CASE("document: a load's undo gives back where the net was saved, a failed save stays unsaved", "[editor][parts]") {
     EditorDocument doc(ControlNet::defaultDonut(), "old.json");
     ControlNet other = ControlNet::defaultDonut();
     other.setPoint(0, other.point(0) * 2.0f);
@@ -147,7 +147,7 @@ TEST_CASE("document: a load's undo gives back where the net was saved; a failed 
     CHECK(doc.unsavedChanges());
 }
 
-TEST_CASE("view: framed, every control point is in view; a new shape frames again only an unmoved camera",
+TEST_CASE("view: framed, every control point is in view, a new shape frames again only an unmoved camera",
           "[editor][parts]") {
     const EditorDocument doc(ControlNet::defaultDonut(), "net.json");
     EditorView view(doc, CameraSettings{}, Viewport{800, 600});
