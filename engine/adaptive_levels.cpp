@@ -107,13 +107,6 @@ double LocalCurvature::squareBound(int a, int b) const {
     return m.uu + 2.0 * m.uv + m.vv;
 }
 
-double LocalCurvature::largestSquareBound() const {
-    double worst = 0.0;
-    for (int a = 0; a < localCells; ++a)
-        for (int b = 0; b < localCells; ++b) worst = std::max(worst, squareBound(a, b));
-    return worst;
-}
-
 PatchCurvature LocalCurvature::largestTerms() const {
     PatchCurvature largest;
     for (const PatchCurvature& m : cells)
@@ -133,10 +126,6 @@ int AdaptiveLevels::sideLevel(int patch, int side) const {
 
 int AdaptiveLevels::alongSide(int patch, int side) const {
     return (side <= 1 ? interiorV : interiorU)[std::size_t(patch)];
-}
-
-int AdaptiveLevels::acrossSide(int patch, int side) const {
-    return (side <= 1 ? interiorU : interiorV)[std::size_t(patch)];
 }
 
 int AdaptiveLevels::minLevel() const {

@@ -35,7 +35,6 @@ struct LocalCurvature {
     // Muu + 2 Muv + Mvv of square (a, b): h^2 / 8 of it bounds a grid cell of
     // side h over that square.
     double squareBound(int a, int b) const;
-    double largestSquareBound() const;  // over the patch
     // Each of Muu, Muv, Mvv at its largest over the squares: one bound for
     // a face that touches any of them (the terms apart, each its own square).
     PatchCurvature largestTerms() const;
@@ -69,9 +68,8 @@ struct AdaptiveLevels {
     int patchIndex(int r, int c) const { return ((r % rows + rows) % rows) * cols + ((c % cols + cols) % cols); }
     // The four sides of patch (r, c): u = 0, u = 1, v = 0, v = 1.
     int sideLevel(int patch, int side) const;
-    // The interior level along side s (v for sides 0, 1; u for sides 2, 3), and across it.
+    // The interior level along side s (v for sides 0, 1; u for sides 2, 3).
     int alongSide(int patch, int side) const;
-    int acrossSide(int patch, int side) const;
     int minLevel() const;
     int maxLevel() const;
 };

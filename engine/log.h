@@ -20,7 +20,6 @@ public:
     explicit Logger(Sink sink, LogLevel threshold = LogLevel::info)
         : sink_(std::move(sink)), threshold_(threshold) {}
 
-    void setThreshold(LogLevel level) { threshold_ = level; }
     LogLevel threshold() const { return threshold_; }
 
     void log(LogLevel level, std::string_view message) const {
