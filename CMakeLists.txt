@@ -59,6 +59,7 @@ endforeach()
 add_subdirectory(engine)
 add_subdirectory(input)
 add_subdirectory(passes)
+add_subdirectory(render)
 if(DONUT_WITH_VTK)
   find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral
                FiltersModeling FiltersPoints IOXML IOPLY)

@@ -1,7 +1,7 @@
 # The `donut` executable: the editor and the command-line commands.
 add_library(donut_cli STATIC cli_common.cpp mesh_writers.cpp export_command.cpp render_command.cpp)
 target_include_directories(donut_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(donut_cli PUBLIC donut_passes donut_scene CLI11::CLI11 PRIVATE donut_warnings)
+target_link_libraries(donut_cli PUBLIC donut_passes donut_render CLI11::CLI11 PRIVATE donut_warnings)
 # With VTK: `donut check` and .vtp / .ply export (reference/).
 if(TARGET donut_reference)
   target_sources(donut_cli PRIVATE check_command.cpp)

@@ -6,7 +6,7 @@
 #include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
-#include "editor/scene/scene_renderer.h"
+#include "render/scene_renderer.h"
 #include "engine/surface_mesh.h"
 #include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"

@@ -5,7 +5,7 @@
 #include "adaptive_benchmarks.h"
 #include "bench_session.h"
 
-#include "editor/scene/scene_renderer.h"
+#include "render/scene_renderer.h"
 #include "engine/bump_image.h"
 #include "engine/net_revision.h"
 #include "engine/orbit_camera.h"

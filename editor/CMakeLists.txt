@@ -1,7 +1,8 @@
 # The interactive editor. donut_editor is the pure core (document, commands,
 # picking, symmetry, undo, autosave; driven by the input layer's actions, no
-# GL, no devices); donut_scene draws the donut (shared with `donut render`);
-# donut_editor_app is the window / headless loop with the overlay and ImGui.
+# GL, no devices); donut_editor_app is the window / headless loop with the
+# overlay and ImGui, drawing through the render layer (render/: donut_render,
+# shared with `donut render`).
 # donut_editor_input (input/) is the editor's vocabulary: its actions and its
 # built-in bindings.
 add_subdirectory(input)
@@ -9,15 +10,11 @@ add_subdirectory(input)
 add_library(donut_editor STATIC
   core/autosave.cpp core/display_settings.cpp core/edit_history.cpp core/editor.cpp core/editor_input.cpp
   core/frame_stats.cpp core/picking.cpp core/symmetry.cpp core/selection.cpp core/proportional.cpp core/transform.cpp
-  core/gesture.cpp core/view_geometry.cpp core/window_layout.cpp core/point_size.cpp core/layer_plan.cpp core/ui_mouse_mask.cpp
-  core/hud_pace.cpp core/editor_document.cpp core/editor_view.cpp core/level_policy.cpp core/pick_cache.cpp
+  core/gesture.cpp core/view_geometry.cpp core/window_layout.cpp core/point_size.cpp
+  core/editor_document.cpp core/editor_view.cpp core/level_policy.cpp core/pick_cache.cpp
   core/selection_controller.cpp core/gesture_controller.cpp)
 target_include_directories(donut_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_editor PUBLIC donut_engine donut_editor_input PRIVATE fmt::fmt donut_warnings)
-
-add_library(donut_scene STATIC scene/scene_renderer.cpp)
-target_include_directories(donut_scene PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(donut_scene PUBLIC donut_passes PRIVATE donut_warnings)
 
 # Debian's libimgui-dev (1.86) ships imgui with its GLFW and OpenGL 3 backends.
 find_package(PkgConfig REQUIRED)
@@ -28,4 +25,4 @@ target_link_libraries(donut_imgui INTERFACE PkgConfig::IMGUI glfw ${CMAKE_DL_LIB
 target_include_directories(donut_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIRS})
 
 add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_panel_editing.cpp app/editor_renderer.cpp app/editor_session.cpp app/ui_layer.cpp)
-target_link_libraries(donut_editor_app PUBLIC donut_editor donut_scene donut_input_glfw PRIVATE donut_imgui fmt::fmt donut_warnings)
+target_link_libraries(donut_editor_app PUBLIC donut_editor donut_render donut_input_glfw PRIVATE donut_imgui fmt::fmt donut_warnings)

@@ -4,7 +4,7 @@
 // evaluation by the wall clock around the dispatch and a glFinish, only when
 // it ran (llvmpipe's GL_TIME_ELAPSED does not see compute work).
 #include "editor/core/editor.h"
-#include "editor/scene/scene_renderer.h"
+#include "render/scene_renderer.h"
 
 #include "passes/overlay_pass.h"
 

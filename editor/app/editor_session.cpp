@@ -6,10 +6,10 @@
 #include "editor/core/autosave.h"
 #include "editor/core/editor_input.h"
 #include "editor/core/frame_stats.h"
-#include "editor/core/hud_pace.h"
-#include "editor/core/ui_mouse_mask.h"
+#include "render/hud_pace.h"
+#include "render/ui_mouse_mask.h"
 #include "editor/core/window_layout.h"
-#include "editor/core/window_present.h"
+#include "render/window_present.h"
 
 #include "engine/error.h"
 #include "engine/image.h"
@@ -409,7 +409,7 @@ private:
         std::optional<OffscreenTarget> multisampled;  // when the draw tuning multisamples (passes/device_tuning.h)
         const auto readBack = [&] { return readFramebuffer(width, height); };
         // The HUD's numbers: 4 times a second while input moves the picture,
-        // at once otherwise (editor/core/hud_pace.h).
+        // at once otherwise (render/hud_pace.h).
         const auto refreshHud = [&](bool pictureMoving) {
             const HudPace::Refresh refresh = hudPace.next(glfwGetTime(), pictureMoving, hud.idle);
             if (refresh.frameTime) {

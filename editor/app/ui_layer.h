@@ -1,10 +1,10 @@
 #pragma once
 // ImGui's panel and HUD through a CachedLayer: each ImGui window is rendered
 // again only when its draw data changed (a hash of its vertices, indices and
-// commands; editor/core/layer_plan.h decides what else must be redrawn with
+// commands; render/layer_plan.h decides what else must be redrawn with
 // it), and the layer is shown over every frame inside the boxes its windows
 // cover: copied where it is opaque (the docked panel), blended elsewhere.
-#include "editor/core/layer_plan.h"
+#include "render/layer_plan.h"
 #include "passes/cached_layer.h"
 
 #include <vector>
@@ -25,7 +25,7 @@ public:
     // the layer's windows leave no pixel translucent (the docked panel, its
     // background at alpha 1), `view`: where the scene is drawn; framebuffer
     // pixels, y down; `opaque` may be empty. The opaque part is copied when
-    // `copyPanel` (editor/core/window_present.h) or when it changed. Returns
+    // `copyPanel` (render/window_present.h) or when it changed. Returns
     // whether the layer changed pixels outside the view: then the whole
     // window is to be presented.
     bool draw(ImDrawData* data, int width, int height, const PixelBox& opaque, const PixelBox& view, bool copyPanel);

@@ -19,7 +19,7 @@ struct FrameRecord {
     bool afterIdle = false;
     std::uint64_t netRevision = 0;  // Editor::netRevision() shown: which frames showed an edit
     // Only the view was presented: the panel on screen was left as it was
-    // (editor/core/window_present.h).
+    // (render/window_present.h).
     bool viewOnly = false;
     bool adaptive = false;  // drawn in adaptive mode (the levels above are then the grid's, not drawn)
 };

@@ -5,14 +5,11 @@
 // y down from the top row (as OrbitCamera's pixels). No GL, no ImGui: the
 // session applies it (glViewport, the pointer's area, the panel's window)
 // and tests compute where things land with it.
+#include "render/pixel_box.h"
+
 namespace donut::editor {
 
-struct PixelBox {
-    int x = 0, y = 0;  // top left
-    int width = 0, height = 0;
-    bool empty() const { return width <= 0 || height <= 0; }
-    bool operator==(const PixelBox&) const = default;
-};
+using donut::PixelBox;
 
 struct WindowLayout {
     PixelBox panel;  // empty when the panel is hidden

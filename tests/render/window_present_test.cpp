@@ -1,9 +1,9 @@
-// Which part of the window a frame presents (editor/core/window_present.h).
-#include "editor/core/window_present.h"
+// Which part of the window a frame presents (render/window_present.h).
+#include "render/window_present.h"
 
 #include <catch2/catch.hpp>
 
-using namespace donut::editor;
+using namespace donut;
 
 namespace {
 

@@ -11,7 +11,7 @@
 // resize, an uncovered window or a new layout. A frame read back (a
 // screenshot) has the panel copied into it, since it is read from the frame,
 // not from the screen, but is still presented as any other. No GL, no GLFW.
-namespace donut::editor {
+namespace donut {
 
 class WindowPresent {
 public:
@@ -44,4 +44,4 @@ private:
     int wholeFramesToCome_ = wholeFramesAfterInvalidate;
 };
 
-}  // namespace donut::editor
+}  // namespace donut

@@ -1,9 +1,9 @@
-// Which mouse input the docked panel takes from the editor (editor/core/ui_mouse_mask.h).
-#include "editor/core/ui_mouse_mask.h"
+// Which mouse input the docked panel takes from the editor (render/ui_mouse_mask.h).
+#include "render/ui_mouse_mask.h"
 
 #include <catch2/catch.hpp>
 
-using donut::editor::UiMouseMask;
+using donut::UiMouseMask;
 using donut::input::MouseState;
 
 namespace {

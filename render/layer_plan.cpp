@@ -1,8 +1,8 @@
-#include "editor/core/layer_plan.h"
+#include "render/layer_plan.h"
 
 #include <algorithm>
 
-namespace donut::editor {
+namespace donut {
 
 bool overlaps(const PixelBox& a, const PixelBox& b) {
     return !a.empty() && !b.empty() && a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height &&
@@ -82,4 +82,4 @@ bool changesOutside(const LayerPlan& plan, const PixelBox& inside) {
                        [&](const PixelBox& area) { return !subtract(area, inside).empty(); });
 }
 
-}  // namespace donut::editor
+}  // namespace donut

@@ -1,6 +1,6 @@
-#include "editor/core/ui_mouse_mask.h"
+#include "render/ui_mouse_mask.h"
 
-namespace donut::editor {
+namespace donut {
 
 void UiMouseMask::apply(input::MouseState& mouse, bool uiWantsMouse) {
     const glm::vec2 p = mouse.position;
@@ -16,4 +16,4 @@ void UiMouseMask::apply(input::MouseState& mouse, bool uiWantsMouse) {
     if (panel) mouse.scroll = glm::vec2(0.0f);
 }
 
-}  // namespace donut::editor
+}  // namespace donut

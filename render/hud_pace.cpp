@@ -1,8 +1,8 @@
-#include "editor/core/hud_pace.h"
+#include "render/hud_pace.h"
 
 #include <algorithm>
 
-namespace donut::editor {
+namespace donut {
 
 bool inputMovesPicture(bool replaying, bool timedInputHeld, const input::MouseState& mouse) {
     return replaying || timedInputHeld || std::any_of(mouse.buttons.begin(), mouse.buttons.end(), [](bool down) { return down; });
@@ -14,4 +14,4 @@ HudPace::Refresh HudPace::next(double now, bool pictureMoving, bool lastBeforeId
     return {due, due || !pictureMoving};
 }
 
-}  // namespace donut::editor
+}  // namespace donut

@@ -12,7 +12,7 @@
 
 #include <array>
 
-namespace donut::editor {
+namespace donut {
 
 class UiMouseMask {
 public:
@@ -25,4 +25,4 @@ private:
     std::array<bool, input::kMouseButtonCount> panel_{};  // held, and the panel's
 };
 
-}  // namespace donut::editor
+}  // namespace donut

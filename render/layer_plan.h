@@ -1,18 +1,18 @@
 #pragma once
-// Which windows of a cached UI layer (editor/app/ui_layer.h) to render again
+// Which windows of a cached UI layer (the editor's UiLayer, editor/app/ui_layer.h) to render again
 // when some changed: only those, after clearing the area each covered before
 // and covers now, as long as no window that stayed the same overlaps that
 // area (it would have to be drawn again, in order); otherwise all of them.
 // On a software rasteriser the panel's thousands of glyph triangles cost
 // about 3 ms, and the HUD beside it changes on most frames of an edit (the
 // point's coordinates, the evaluation time). No GL, no ImGui: boxes are in
-// framebuffer pixels, y down, as editor/core/window_layout.h's.
-#include "editor/core/window_layout.h"
+// framebuffer pixels, y down (render/pixel_box.h).
+#include "render/pixel_box.h"
 
 #include <cstdint>
 #include <vector>
 
-namespace donut::editor {
+namespace donut {
 
 struct LayerWindow {
     std::uint64_t content = 0;  // a hash of what it draws
@@ -31,7 +31,7 @@ struct LayerPlan {
 LayerPlan planLayerRedraw(const std::vector<LayerWindow>& cached, const std::vector<LayerWindow>& now);
 // Whether the plan changes any pixel outside `inside` (a plan of everything
 // may change any pixel): the session then presents the whole window, not
-// only its view (editor/core/window_present.h).
+// only its view (render/window_present.h).
 bool changesOutside(const LayerPlan& plan, const PixelBox& inside);
 
 bool overlaps(const PixelBox& a, const PixelBox& b);
@@ -44,4 +44,4 @@ std::vector<PixelBox> subtract(const PixelBox& box, const PixelBox& hole);
 // them overlap (a tooltip over the HUD) is blended into the frame once.
 std::vector<PixelBox> coverOnce(const std::vector<PixelBox>& boxes, const PixelBox& hole);
 
-}  // namespace donut::editor
+}  // namespace donut

@@ -1,9 +1,9 @@
-#include "editor/core/hud_pace.h"
+#include "render/hud_pace.h"
 
 #include <catch2/catch.hpp>
 
-using donut::editor::HudPace;
-using donut::editor::inputMovesPicture;
+using donut::HudPace;
+using donut::inputMovesPicture;
 using donut::input::MouseState;
 
 TEST_CASE("HUD pace: a held mouse button, a held timed input or a replay moves the picture, a free pointer does not",

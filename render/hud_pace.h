@@ -1,5 +1,5 @@
 #pragma once
-// When the HUD takes its numbers (editor_session's refreshHud). The HUD's
+// When the HUD takes its numbers (the editor's window front end, editor/app/window_front_end.cpp). The HUD's
 // window is rendered again whenever a number on it changes (UiLayer: about
 // 1 ms a frame on llvmpipe), and while input moves the picture frame after
 // frame most of them change on every frame. So then the numbers that follow
@@ -11,7 +11,7 @@
 
 #include <optional>
 
-namespace donut::editor {
+namespace donut {
 
 // The picture moves with the input frame after frame: a replay, a held key
 // or stick (InputSystem::continuous: time moves it), or a mouse button held
@@ -33,4 +33,4 @@ private:
     std::optional<double> frameTimeTaken_;
 };
 
-}  // namespace donut::editor
+}  // namespace donut

@@ -1,12 +1,12 @@
-// Which windows of the cached UI layer are rendered again (editor/core/layer_plan.h).
-#include "editor/core/layer_plan.h"
+// Which windows of the cached UI layer are rendered again (render/layer_plan.h).
+#include "render/layer_plan.h"
 
 #include <catch2/catch.hpp>
 
 #include <random>
 #include <vector>
 
-using namespace donut::editor;
+using namespace donut;
 
 namespace {
 

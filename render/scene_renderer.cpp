@@ -1,4 +1,4 @@
-#include "editor/scene/scene_renderer.h"
+#include "render/scene_renderer.h"
 
 #include "engine/surface_mesh.h"
 
