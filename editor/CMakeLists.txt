@@ -1,8 +1,8 @@
 # The interactive editor. donut_editor is the pure core (document, commands,
 # picking, symmetry, undo, autosave; driven by the input layer's actions, no
-# GL, no devices); donut_editor_app is the window / headless loop with the
-# overlay and ImGui, drawing through the render layer (render/: donut_render,
-# shared with `donut render`).
+# GL, no devices); donut_editor_app is the session (input source, frame
+# loop, window and headless front ends) with the overlay and ImGui, drawing
+# through the render layer (render/: donut_render, shared with `donut render`).
 # donut_editor_input (input/) is the editor's vocabulary: its actions and its
 # built-in bindings.
 add_subdirectory(input)
@@ -24,5 +24,7 @@ target_link_libraries(donut_imgui INTERFACE PkgConfig::IMGUI glfw ${CMAKE_DL_LIB
 # SYSTEM: warnings in ImGui's headers are not ours.
 target_include_directories(donut_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIRS})
 
-add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_panel_editing.cpp app/editor_renderer.cpp app/editor_session.cpp app/ui_layer.cpp)
+add_library(donut_editor_app STATIC app/editor_panel.cpp app/editor_panel_editing.cpp app/editor_renderer.cpp app/ui_layer.cpp
+  app/editor_session.cpp app/session_input.cpp app/frame_loop.cpp app/frame_pacer.cpp app/frame_timer.cpp
+  app/stop_signals.cpp app/imgui_scope.cpp app/window_front_end.cpp app/headless_front_end.cpp)
 target_link_libraries(donut_editor_app PUBLIC donut_editor donut_render donut_input_glfw PRIVATE donut_imgui fmt::fmt donut_warnings)

@@ -7,6 +7,9 @@ donut_add_tests(editor_tests KIND pure SOURCES
   editor_selection_test.cpp editor_transform_test.cpp editor_parts_test.cpp picking_symmetry_scale_test.cpp window_layout_test.cpp
   LIBS donut_editor nlohmann_json::nlohmann_json)
 
+# The session's parts with logic (editor/app/): pure, no GL, no window.
+donut_add_tests(editor_session_tests KIND pure SOURCES session_parts_test.cpp LIBS donut_editor_app donut_imgui)
+
 donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp editor_editing_replay_gl_test.cpp editor_session_gl_test.cpp
   editor_xdotool_gl_test.cpp editor_soak_gl_test.cpp LIBS donut_editor nlohmann_json::nlohmann_json)
 add_dependencies(editor_gl_tests donut)
