@@ -12,7 +12,7 @@ project(donut_examples LANGUAGES CXX)
 if(NOT TARGET donut::engine)
   set(CMAKE_CXX_STANDARD 20)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  find_package(donut 0.2 CONFIG REQUIRED COMPONENTS gl)
+  find_package(donut 0.3 CONFIG REQUIRED COMPONENTS gl)
 endif()
 
 add_executable(donut-example-cpu cpu_surface.cpp)

@@ -66,7 +66,7 @@ struct DrawTuning {
     int groupPatchesAbove = 256;
     // A window frame whose docked panel is already on screen presents its
     // view alone, where the window can (WindowContext::canPresentRegion;
-    // editor/core/window_present.h).
+    // render/window_present.h).
     bool presentViewOnly = false;
     std::string reason;  // one line for the log
 };

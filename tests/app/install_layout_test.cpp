@@ -29,7 +29,7 @@ TEST_CASE("install layout: --version prints the package version", "[install]") {
     INFO(run.output);
     CHECK(run.exitCode == 0);
     CHECK_THAT(run.output, Catch::StartsWith("donut " + packageVersion()));
-    CHECK(packageVersion().rfind("0.2.", 0) == 0);
+    CHECK(packageVersion().rfind("0.3.", 0) == 0);  // 0.3: the input API reads actions by ActionId (issue 34)
 }
 
 TEST_CASE("install layout: a copy of the binary renders with the data in its prefix's share/donut", "[install]") {
