@@ -60,6 +60,7 @@ add_subdirectory(engine)
 add_subdirectory(input)
 add_subdirectory(passes)
 add_subdirectory(render)
+add_subdirectory(testing)  # tests, benchmarks and fuzzers only; never installed
 if(DONUT_WITH_VTK)
   find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral
                FiltersModeling FiltersPoints IOXML IOPLY)

@@ -3,7 +3,7 @@
 #include "bench_session.h"
 #include "engine/adaptive_mesh.h"
 #include "engine/cpu_evaluator.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>

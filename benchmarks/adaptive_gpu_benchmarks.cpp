@@ -10,7 +10,7 @@
 #include "engine/net_revision.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_mesh.h"
 #include "passes/adaptive_pass.h"
 #include "passes/device_tuning.h"

@@ -1,6 +1,6 @@
 #include "bench_nets.h"
 
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 
 namespace donut::bench {
 

@@ -2,7 +2,7 @@
 // The nets the benchmark evaluates (randomNet, wobblyTorus and the error
 // measures come from engine/). No GL.
 #include "engine/control_net.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_error.h"
 
 #include <cstddef>

@@ -23,7 +23,7 @@ donut_private_warnings(donut_base)
 add_library(donut_engine STATIC
   image.cpp png_reader.cpp control_net.cpp cpu_evaluator.cpp data_dirs.cpp net_file.cpp
   surface_mesh.cpp tessellation_limits.cpp parallel_cpu_evaluator.cpp edit_region.cpp robust_normal.cpp
-  bump_gradient.cpp draw_level.cpp sample_nets.cpp surface_error.cpp bump_image.cpp orbit_camera.cpp reference_render.cpp
+  bump_gradient.cpp draw_level.cpp surface_error.cpp bump_image.cpp orbit_camera.cpp
   render_config.cpp scene_style.cpp shading.cpp surface_raycast.cpp progress.cpp version.cpp net_revision.cpp
   adaptive_levels.cpp adaptive_topology.cpp adaptive_mesh.cpp adaptive_sampling.cpp adaptive_screen.cpp net_refine.cpp
   texture_seam.cpp pbr_material.cpp normal_map.cpp gltf_writer.cpp mtl_writer.cpp stl_writer.cpp)

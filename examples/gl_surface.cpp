@@ -1,7 +1,7 @@
 // donut-example-gl: the GPU evaluator of donut::gl checked against the CPU one.
 //   donut-example-gl [--net NET.json] [--level N] [--shader-dir DIR]
-// Opens a headless EGL context, evaluates a net (default: a 12 x 16 wobbly
-// torus, whose points are not round numbers) with the compute pass, reads the surface buffers back and compares them with CpuEvaluator's.
+// Opens a headless EGL context, evaluates a net (default: the seed's donut
+// refined both ways, an 8 x 8 net whose points are not round numbers) with the compute pass, reads the surface buffers back and compares them with CpuEvaluator's.
 // Exits 1 when they, or the GPU's and the exact (double) formula's, differ by
 // more than 1e-5 of the net's extent.
 #include <donut/engine/control_net.h>
@@ -9,7 +9,7 @@
 #include <donut/engine/error.h>
 #include <donut/engine/log.h>
 #include <donut/engine/net_file.h>
-#include <donut/engine/sample_nets.h>
+#include <donut/engine/net_refine.h>
 #include <donut/engine/surface_error.h>
 #include <donut/passes/context/gl_context.h>
 #include <donut/passes/evaluate_pass.h>
@@ -42,7 +42,12 @@ int main(int argc, char** argv) {
         const auto context = donut::createHeadlessContext({}, log);
         std::printf("%s (%s)\n", context->info().renderer.c_str(), context->info().platform.c_str());
 
-        const donut::ControlNet net = netPath.empty() ? donut::wobblyTorus(12, 16) : donut::loadNet(netPath);
+        using donut::RefineDirection;
+        const donut::ControlNet net =
+            netPath.empty()
+                ? donut::refineNet(donut::refineNet(donut::ControlNet::defaultDonut(), RefineDirection::rows),
+                                   RefineDirection::cols)
+                : donut::loadNet(netPath);
         donut::EvaluatePass gpu({shaderDir(explicitShaderDir)});
         gpu.evaluate(net, level);
         donut::CpuEvaluator cpu;

@@ -17,7 +17,7 @@ donut_add_fuzzer(fuzz_bump_png SOURCES fuzz_bump_png.cpp LIBS donut_engine)
 # Past the parsers: evaluation, mesh and writers; the editor core.
 donut_add_fuzzer(fuzz_surface SOURCES fuzz_surface.cpp LIBS donut_engine)
 if(TARGET donut_editor)
-  donut_add_fuzzer(fuzz_editor SOURCES fuzz_editor.cpp LIBS donut_editor)
+  donut_add_fuzzer(fuzz_editor SOURCES fuzz_editor.cpp LIBS donut_editor donut_testing)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_bindings.cpp)
   donut_add_fuzzer(fuzz_bindings SOURCES fuzz_bindings.cpp LIBS donut_editor_input)

@@ -11,7 +11,7 @@
 #include "fuzz_common.h"
 
 #include "editor/core/editor.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 
 #include <cstring>
 

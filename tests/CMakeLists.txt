@@ -6,7 +6,7 @@
 # three.js in Chromium; tests/interop/) are prefixed "interop." and labelled
 # `interop`: `ctest -L interop`.
 add_library(donut_test_main STATIC support/test_main.cpp)
-target_link_libraries(donut_test_main PUBLIC Catch2::Catch2 donut_engine)
+target_link_libraries(donut_test_main PUBLIC Catch2::Catch2 donut_engine donut_testing)
 target_include_directories(donut_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_compile_definitions(donut_test_main PUBLIC
   DONUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DONUT_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")

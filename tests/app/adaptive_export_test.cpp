@@ -4,7 +4,7 @@
 // and within D of the reference between the chooser's samples, is checked
 // where the reference is (tests/reference/check_command_test.cpp).
 #include "engine/net_file.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "run_donut.h"
 #include "obj_reader.h"
 #include "watertight.h"

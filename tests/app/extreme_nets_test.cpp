@@ -4,7 +4,7 @@
 // number that is not finite.
 #include "engine/image.h"
 #include "engine/net_file.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "run_donut.h"
 #include "support/scratch_dir.h"
 

@@ -3,7 +3,7 @@
 // never holds more than its step and byte limits.
 #include "editor_test_support.h"
 
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 
 #include <catch2/catch.hpp>
 

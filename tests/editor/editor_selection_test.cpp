@@ -5,7 +5,7 @@
 #include "editor/core/picking.h"
 #include "editor/core/selection.h"
 
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_raycast.h"
 
 #include <glm/ext/matrix_projection.hpp>

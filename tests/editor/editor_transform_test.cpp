@@ -8,7 +8,7 @@
 
 #include "engine/cpu_evaluator.h"
 #include "engine/net_refine.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 
 #include <glm/geometric.hpp>
 

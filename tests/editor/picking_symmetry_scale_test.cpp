@@ -5,7 +5,7 @@
 #include "editor/core/symmetry.h"
 
 #include "engine/net_refine.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_raycast.h"
 
 #include <catch2/catch.hpp>

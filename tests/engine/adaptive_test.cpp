@@ -7,7 +7,7 @@
 #include "engine/orbit_camera.h"
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "support/screen_level_rule.h"
 #include "engine/worst_error.h"
 #include "support/screen_deviation.h"

@@ -1,7 +1,7 @@
 #include "engine/basis.h"
 #include "engine/control_net.h"
 #include "engine/cpu_evaluator.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

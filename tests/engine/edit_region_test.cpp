@@ -1,6 +1,6 @@
 #include "engine/edit_region.h"
 #include "engine/cpu_evaluator.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_error.h"
 
 #include <catch2/catch.hpp>

@@ -4,7 +4,7 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
 #include "engine/net_refine.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/worst_error.h"
 
 #include <catch2/catch.hpp>

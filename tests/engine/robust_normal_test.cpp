@@ -1,7 +1,7 @@
 #include "engine/control_net.h"
 #include "engine/cpu_evaluator.h"
 #include "engine/robust_normal.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/shading.h"
 #include "engine/surface_mesh.h"
 #include "engine/worst_error.h"

@@ -5,7 +5,7 @@
 #include "engine/adaptive_mesh.h"
 #include "engine/adaptive_screen.h"
 #include "engine/net_revision.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/worst_error.h"
 #include "image_compare.h"
 #include "passes/adaptive_pass.h"

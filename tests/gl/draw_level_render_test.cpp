@@ -1,7 +1,7 @@
 // The draw's level of detail (engine/draw_level.h) on the GPU: a coarser
 // drawn grid looks like the exact one, and never opens a crack.
 #include "engine/net_refine.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "image_compare.h"
 #include "render_scene.h"
 #include "support/scratch_dir.h"

@@ -2,7 +2,7 @@
 // the patches that use them: the result must be bit for bit what a full pass
 // over the new net writes.
 #include "engine/edit_region.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_error.h"
 #include "gl_fixture.h"
 #include "passes/evaluate_pass.h"

@@ -1,7 +1,7 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/error.h"
 #include "engine/net_revision.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_error.h"
 #include "gl_fixture.h"
 #include "passes/evaluate_pass.h"

@@ -1,7 +1,7 @@
 // Singular points and extreme scales on the GPU: the fragment shader's normal
 // rule (shaders/robust_normal.glsl) leaves no black, NaN or non-unit normal
 // pixel, bump on or off, for nets at the ends of the accepted range.
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "render_scene.h"
 
 #include <glm/geometric.hpp>

@@ -1,4 +1,4 @@
-#include "engine/reference_render.h"
+#include "testing/reference_render.h"
 #include "render_scene.h"
 #include "engine/worst_error.h"
 

@@ -9,7 +9,7 @@
 #include "engine/cpu_evaluator.h"
 #include "engine/image.h"
 #include "engine/net_file.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_mesh.h"
 
 #include <catch2/catch.hpp>

@@ -5,7 +5,7 @@
 #include "app/run_donut.h"
 
 #include "engine/net_file.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/worst_error.h"
 #include "reference/adaptive_check.h"
 #include "reference/bspline_reference.h"

@@ -6,7 +6,7 @@
 #include "reference/poly_data.h"
 #include "reference/surface_diagnosis.h"
 
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_mesh.h"
 
 #include <catch2/catch.hpp>

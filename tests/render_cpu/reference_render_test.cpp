@@ -1,4 +1,4 @@
-#include "engine/reference_render.h"
+#include "testing/reference_render.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>

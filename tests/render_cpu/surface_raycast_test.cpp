@@ -1,5 +1,5 @@
 #include "engine/cpu_evaluator.h"
-#include "engine/sample_nets.h"
+#include "testing/sample_nets.h"
 #include "engine/surface_raycast.h"
 
 #include <catch2/catch.hpp>

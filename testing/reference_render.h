@@ -8,11 +8,11 @@
 // (formula (4); with bump off or no texture: normalize(t_u x t_v)), colour
 // phong() with V = normalize(-P_eye). The normal is signed outward
 // (netOrientation), as the renderer does for nets whose t_u x t_v points in.
-#include "bump_image.h"
-#include "orbit_camera.h"
-#include "render_config.h"
-#include "shading.h"
-#include "surface_raycast.h"
+#include "engine/bump_image.h"
+#include "engine/orbit_camera.h"
+#include "engine/render_config.h"
+#include "engine/shading.h"
+#include "engine/surface_raycast.h"
 
 #include <cstdint>
 #include <optional>
