@@ -3,7 +3,7 @@
 // --deflection the adaptive mesh (reference/adaptive_check.h).
 #include "app/cli_common.h"
 #include "app/commands.h"
-#include "engine/progress.h"
+#include "app/progress.h"
 #include "passes/evaluate_pass.h"
 #include "reference/adaptive_check.h"
 #include "reference/check_report.h"

@@ -1,6 +1,6 @@
 #include "app/cli_common.h"
 
-#include "engine/data_dirs.h"
+#include "app/data_dirs.h"
 #include "engine/error.h"
 #include "engine/net_file.h"
 

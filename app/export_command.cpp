@@ -7,7 +7,7 @@
 #include "engine/error.h"
 #include "engine/image.h"
 #include "engine/normal_map.h"
-#include "engine/progress.h"
+#include "app/progress.h"
 #include "engine/render_config.h"
 #include "engine/surface_mesh.h"
 #include "engine/texture_seam.h"

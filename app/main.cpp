@@ -2,7 +2,7 @@
 #include "app/commands.h"
 #include "app/editor_command.h"
 #include "engine/error.h"
-#include "engine/version.h"
+#include "app/version.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

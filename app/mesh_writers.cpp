@@ -7,7 +7,7 @@
 #include "engine/pbr_material.h"
 #include "engine/stl_writer.h"
 #include "engine/texture_seam.h"
-#include "engine/version.h"
+#include "app/version.h"
 
 #include <fmt/format.h>
 

@@ -4,7 +4,7 @@ add_library(donut_bench_evaluators STATIC
   agreement.cpp bench_nets.cpp cpu_evaluators.cpp evaluator_registry.cpp gpu_evaluators.cpp osd_evaluators.cpp
   storage_kernel_evaluator.cpp store_roof.cpp)
 target_include_directories(donut_bench_evaluators PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(donut_bench_evaluators PUBLIC donut_passes donut_engine donut_testing PRIVATE fmt::fmt donut_warnings)
+target_link_libraries(donut_bench_evaluators PUBLIC donut_passes donut_engine donut_testing donut_program_support PRIVATE fmt::fmt donut_warnings)
 if(TARGET donut_reference)
   target_link_libraries(donut_bench_evaluators PRIVATE donut_reference)
   target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_WITH_REFERENCE)

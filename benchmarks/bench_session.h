@@ -2,7 +2,7 @@
 // What every donut-bench benchmark shares: the context, one evaluator of
 // each kind (programs compile once), the store roofs measured so far, the
 // sizes already checked against the exact formula.
-#include "engine/data_dirs.h"
+#include "app/data_dirs.h"
 #include "engine/tessellation_limits.h"
 #include "full_frame.h"
 #include "passes/context/gl_context.h"

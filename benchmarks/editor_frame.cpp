@@ -5,7 +5,7 @@
 #include "editor/app/editor_renderer.h"
 #include "editor/core/editor.h"
 #include "engine/bump_image.h"
-#include "engine/data_dirs.h"
+#include "app/data_dirs.h"
 #include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
 

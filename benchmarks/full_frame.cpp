@@ -1,6 +1,6 @@
 #include "full_frame.h"
 
-#include "engine/data_dirs.h"
+#include "app/data_dirs.h"
 #include "engine/orbit_camera.h"
 #include "engine/render_config.h"
 #include "engine/surface_mesh.h"

@@ -1,13 +1,5 @@
 # The engine core: control net, B-spline maths, files, meshes, CPU evaluators.
 # No GL. Installed as donut::engine (cmake/DonutPackage.cmake).
-find_package(Git QUIET)
-set(DONUT_GIT_DESCRIBE "")
-if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
-  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                  OUTPUT_VARIABLE DONUT_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-configure_file(donut_version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/donut_version.h @ONLY)
-
 # The base layer, under everything else: donut::Error (error.h, header only),
 # the Logger (log.h) and whole-file reads and atomic writes (atomic_file.h:
 # readFile, writeFileAtomically). Installed as donut::base; donut::input
@@ -21,16 +13,15 @@ target_link_libraries(donut_base PRIVATE fmt::fmt)
 donut_private_warnings(donut_base)
 
 add_library(donut_engine STATIC
-  image.cpp png_reader.cpp control_net.cpp cpu_evaluator.cpp data_dirs.cpp net_file.cpp
+  image.cpp png_reader.cpp control_net.cpp cpu_evaluator.cpp net_file.cpp
   surface_mesh.cpp tessellation_limits.cpp parallel_cpu_evaluator.cpp edit_region.cpp robust_normal.cpp
   bump_gradient.cpp draw_level.cpp surface_error.cpp bump_image.cpp orbit_camera.cpp
-  render_config.cpp scene_style.cpp shading.cpp surface_raycast.cpp progress.cpp version.cpp net_revision.cpp
+  render_config.cpp scene_style.cpp shading.cpp surface_raycast.cpp net_revision.cpp
   adaptive_levels.cpp adaptive_topology.cpp adaptive_mesh.cpp adaptive_sampling.cpp adaptive_screen.cpp net_refine.cpp
   texture_seam.cpp pbr_material.cpp normal_map.cpp gltf_writer.cpp mtl_writer.cpp stl_writer.cpp)
 add_library(donut::engine ALIAS donut_engine)
 set_target_properties(donut_engine PROPERTIES EXPORT_NAME engine)
 donut_public_includes(donut_engine)
-target_include_directories(donut_engine PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(donut_engine PUBLIC donut_base glm::glm fmt::fmt
                       PRIVATE nlohmann_json::nlohmann_json donut_stb donut_spng)
 donut_private_warnings(donut_engine)

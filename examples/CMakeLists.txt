@@ -17,6 +17,8 @@ endif()
 
 add_executable(donut-example-cpu cpu_surface.cpp)
 target_link_libraries(donut-example-cpu PRIVATE donut::engine)
+# The package's version, as find_package found it (the library has no version call: that is the programs').
+target_compile_definitions(donut-example-cpu PRIVATE DONUT_EXAMPLE_PACKAGE_VERSION="${donut_VERSION}")
 
 add_executable(donut-example-gl gl_surface.cpp)
 target_link_libraries(donut-example-gl PRIVATE donut::gl)

@@ -8,7 +8,6 @@
 #include <donut/engine/error.h>
 #include <donut/engine/net_file.h>
 #include <donut/engine/surface_mesh.h>
-#include <donut/engine/version.h>
 
 #include <glm/geometric.hpp>
 
@@ -58,7 +57,7 @@ int main(int argc, char** argv) {
         donut::CpuEvaluator evaluator;
         evaluator.evaluate(net, args.level);
         const donut::SurfaceMesh mesh = donut::buildSurfaceMesh(evaluator.samples());
-        std::printf("donut %s: %zu vertices, %zu quads at level %d\n", donut::versionString().c_str(),
+        std::printf("donut %s: %zu vertices, %zu quads at level %d\n", DONUT_EXAMPLE_PACKAGE_VERSION,
                     mesh.positions.size(), mesh.quads.size(), args.level);
         std::printf("area %.6f\nvolume %.6f\n", surfaceArea(mesh), donut::enclosedVolume(mesh));
         if (!args.objPath.empty()) {

@@ -1,6 +1,6 @@
 // The binary finds its data next to itself (engine/data_dirs.h), as an
 // installed and moved prefix needs: bin/donut beside share/donut/.
-#include "engine/version.h"
+#include "app/version.h"
 #include "run_donut.h"
 #include "support/scratch_dir.h"
 

@@ -1,4 +1,4 @@
-#include "engine/data_dirs.h"
+#include "app/data_dirs.h"
 #include "engine/error.h"
 
 #include <catch2/catch.hpp>
@@ -14,7 +14,7 @@ TEST_CASE("data dirs: the variable overrides the lookup", "[data_dirs]") {
 }
 
 TEST_CASE("data dirs: the executable's path is known", "[data_dirs]") {
-    CHECK(executablePath().filename() == "engine_tests");
+    CHECK(executablePath().filename() == "app_format_tests");
 }
 
 TEST_CASE("data dirs: none next to the executable is an error naming both places and the variable", "[data_dirs]") {

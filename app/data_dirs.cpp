@@ -1,4 +1,4 @@
-#include "engine/data_dirs.h"
+#include "app/data_dirs.h"
 
 #include "engine/error.h"
 

@@ -1,4 +1,4 @@
-#include "engine/progress.h"
+#include "app/progress.h"
 
 #include <catch2/catch.hpp>
 

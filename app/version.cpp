@@ -1,4 +1,4 @@
-#include "engine/version.h"
+#include "app/version.h"
 
 #include "donut_version.h"
 
