@@ -164,27 +164,19 @@ double uniformPatchDeviation(const ControlNet& net, int p, LevelRequest levels, 
         for (int j = 0; j <= spanV; ++j) corners.push_back(vertex(i, j));
     const auto corner = [&](int i, int j) { return corners[std::size_t(i) * std::size_t(levels.v) + std::size_t(j)]; };
     WorstError worst;
-    const std::array<std::array<int, 2>, 4> at{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
     for (int i = 0; i < spanU; ++i)
-        for (int j = 0; j < spanV; ++j)
-            for (const auto& t : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
-                for (int wa = 0; wa <= K; ++wa)
-                    for (int wb = 0; wa + wb <= K; ++wb) {
-                        const int wc = K - wa - wb;
-                        const auto& A = at[std::size_t(t[0])];
-                        const auto& B = at[std::size_t(t[1])];
-                        const auto& C = at[std::size_t(t[2])];
-                        const int x = wa * A[0] + wb * B[0] + wc * C[0], y = wa * A[1] + wb * B[1] + wc * C[1];
-                        const glm::dvec3 mesh = (double(wa) * corner(i + A[0], j + A[1]) +
-                                                 double(wb) * corner(i + B[0], j + B[1]) +
-                                                 double(wc) * corner(i + C[0], j + C[1])) / double(K);
-                        const double d = glm::length(mesh - exactAt(K * i + x, K * j + y));
-                        ++out.samples;
-                        worst.add(d);
-                        if (isWorseError(d, out.worst))
-                            out.worst = d, out.patch = patch, out.u = double(K * i + x) / (K * spanU),
-                            out.v = double(K * j + y) / (K * spanV);
-                    }
+        for (int j = 0; j < spanV; ++j) {
+            const std::array<glm::dvec3, 4> cell{corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)};
+            forEachCellSample(K, [&](const CellSample& s) {
+                const int a = K * i + s.x, b = K * j + s.y;
+                const double d = glm::length(cellSamplePoint(cell, s, K) - exactAt(a, b));
+                ++out.samples;
+                worst.add(d);
+                if (isWorseError(d, out.worst))
+                    out.worst = d, out.patch = patch, out.u = double(a) / (K * spanU), out.v = double(b) / (K * spanV);
+                return true;
+            });
+        }
     return worst.value();
 }
 

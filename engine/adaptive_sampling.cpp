@@ -58,25 +58,12 @@ bool UniformGridTest::cellMeets(int i, int j, double tolerance) {
             exact(x, y) = bv[0] * row[0] + bv[1] * row[1] + bv[2] * row[2] + bv[3] * row[3];
         }
     // The corners as the mesh stores them: rounded to float.
-    const std::array<std::array<int, 2>, 4> corner{{{0, 0}, {K, 0}, {K, K}, {0, K}}};
-    std::array<glm::dvec3, 4> p;
-    for (std::size_t k = 0; k < 4; ++k) p[k] = glm::dvec3(glm::vec3(exact(corner[k][0], corner[k][1])));
-    for (const auto& t : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}}) {
-        const auto& a = corner[std::size_t(t[0])];
-        const auto& b = corner[std::size_t(t[1])];
-        const auto& c = corner[std::size_t(t[2])];
-        for (int wa = 0; wa <= K; ++wa)
-            for (int wb = 0; wa + wb <= K; ++wb) {
-                const int wc = K - wa - wb;
-                const int x = (wa * a[0] + wb * b[0] + wc * c[0]) / K, y = (wa * a[1] + wb * b[1] + wc * c[1]) / K;
-                const glm::dvec3 mesh =
-                    (double(wa) * p[std::size_t(t[0])] + double(wb) * p[std::size_t(t[1])] +
-                     double(wc) * p[std::size_t(t[2])]) / double(K);
-                const glm::dvec3 d = mesh - exact(x, y);
-                if (glm::dot(d, d) > limit) return false;
-            }
-    }
-    return true;
+    const std::array<glm::dvec3, 4> p{glm::dvec3(glm::vec3(exact(0, 0))), glm::dvec3(glm::vec3(exact(K, 0))),
+                                      glm::dvec3(glm::vec3(exact(K, K))), glm::dvec3(glm::vec3(exact(0, K)))};
+    return forEachCellSample(K, [&](const CellSample& s) {
+        const glm::dvec3 d = cellSamplePoint(p, s, K) - exact(s.x, s.y);
+        return glm::dot(d, d) <= limit;
+    });
 }
 
 namespace {

@@ -23,6 +23,41 @@ namespace donut {
 // those samplers use is one of these.
 inline constexpr int sampledDensity = 12;
 
+// The samples of one grid cell, the cell on both diagonals (a reader may
+// split a quad either way): each triangle's corners (indices into the cell's
+// corners (0, 0), (1, 0), (1, 1), (0, 1)), the weights (wa, wb, wc) of its
+// barycentric point, summing to `density`, and that point's place (x, y) on
+// the cell's lattice of density x density steps. The mesh point is
+// (wa p[t0] + wb p[t1] + wc p[t2]) / density; `visit` returns false to stop,
+// and then so does this. The one walk of UniformGridTest and of
+// measureUniformDeviation.
+struct CellSample {
+    std::array<int, 3> corners;
+    std::array<int, 3> weights;
+    int x, y;
+};
+template <class Visit>
+bool forEachCellSample(int density, Visit&& visit) {
+    static constexpr std::array<std::array<int, 2>, 4> at{{{0, 0}, {1, 0}, {1, 1}, {0, 1}}};
+    for (const auto& t : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
+        for (int wa = 0; wa <= density; ++wa)
+            for (int wb = 0; wa + wb <= density; ++wb) {
+                const int wc = density - wa - wb;
+                const auto& a = at[std::size_t(t[0])];
+                const auto& b = at[std::size_t(t[1])];
+                const auto& c = at[std::size_t(t[2])];
+                if (!visit(CellSample{t, {wa, wb, wc}, wa * a[0] + wb * b[0] + wc * c[0], wa * a[1] + wb * b[1] + wc * c[1]}))
+                    return false;
+            }
+    return true;
+}
+
+// The cell's mesh point of sample `s` from its corners `p` (as the mesh stores them).
+inline glm::dvec3 cellSamplePoint(const std::array<glm::dvec3, 4>& p, const CellSample& s, int density) {
+    return (double(s.weights[0]) * p[std::size_t(s.corners[0])] + double(s.weights[1]) * p[std::size_t(s.corners[1])] +
+            double(s.weights[2]) * p[std::size_t(s.corners[2])]) / double(density);
+}
+
 // Whether one patch's uniform nu x nv grid (vertices rounded to float, as
 // the mesh stores them; each cell on both diagonals) has every sample at
 // `density` within a tolerance of the exact surface (formula (1)). Every

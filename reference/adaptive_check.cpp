@@ -40,12 +40,12 @@ Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
         forEachPatchFace(t.levels, t.offsets, p, [&](const AdaptiveFace& f) {
             const auto corner = [&](int k) { return glm::dvec3(t.mesh.positions[f.index[std::size_t(k)]]); };
             // A triangle as it is; a quad on both diagonals, since a reader may split it either way.
-            const std::vector<std::array<int, 3>> triangles =
-                f.corners == 3 ? std::vector<std::array<int, 3>>{{0, 1, 2}}
-                               : std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}};
-            for (const auto& [a, b, c] : triangles)
+            static constexpr std::array<std::array<int, 3>, 4> triangles{{{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}}};
+            for (std::size_t k = 0; k < (f.corners == 3 ? 1u : 4u); ++k) {
+                const auto& [a, b, c] = triangles[k];
                 sampleTriangle({corner(a), corner(b), corner(c)},
                                {f.uv[std::size_t(a)], f.uv[std::size_t(b)], f.uv[std::size_t(c)]}, patch, patchWorst);
+            }
         });
         out.perPatch[std::size_t(p)] = patchWorst.value();
     }
