@@ -79,9 +79,7 @@ ControlNet loadNetOrDefault(const CommonOptions& options) {
     if (!preset && !std::filesystem::exists(options.netPath, error))
         throw Error(fmt::format("--net '{}': no such file, and no preset of that name ({})", options.netPath,
                                 presetNames()));
-    ControlNet net = preset ? std::move(*preset) : loadNet(options.netPath);
-    requireSeedKind(net, options.netPath);
-    return net;
+    return preset ? std::move(*preset) : loadNet(options.netPath);
 }
 
 std::string resolveShaderDir(const CommonOptions& options) {

@@ -35,6 +35,8 @@ CLI::Validator finiteNumber(const std::string& what);
 void addDeflectionOption(CLI::App& command, CLI::Option* tessellation, double& deflection);
 void addGlOptions(CLI::App& command, CommonOptions& options);
 
+// The --net preset or file, else the seed's donut; any kind of net (each
+// consumer refuses a kind it cannot evaluate yet, naming itself).
 ControlNet loadNetOrDefault(const CommonOptions& options);
 std::string resolveShaderDir(const CommonOptions& options);
 // An explicit path, else $DONUT_CONFIG_DIR/name, else the installed config/name.

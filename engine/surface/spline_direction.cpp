@@ -98,6 +98,17 @@ std::vector<int> nonEmptySpans(const SplineDirection& direction, int points) {
     return spans;
 }
 
+std::vector<double> patchDomainFractions(const SplineDirection& direction, int points) {
+    const std::vector<double> t = breakpoints(direction, points);
+    const std::vector<int> spans = nonEmptySpans(direction, points);
+    const double length = t.back() - t.front();
+    std::vector<double> fractions;
+    fractions.reserve(spans.size() + 1);
+    for (int s : spans) fractions.push_back((t[std::size_t(s)] - t.front()) / length);
+    fractions.push_back(1.0);
+    return fractions;
+}
+
 namespace {
 
 using Poly = std::array<double, 4>;  // coefficients of 1, t, t^2, t^3

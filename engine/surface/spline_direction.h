@@ -51,6 +51,13 @@ bool uniformlySpaced(const SplineDirection& direction, int points);
 // The spans of non-zero length, in order: the patches of this direction.
 std::vector<int> nonEmptySpans(const SplineDirection& direction, int points);
 
+// Where the patches of the direction lie in its knot domain [t_0, t_S], as
+// fractions of it: patch p (the p-th non-empty span) covers fractions
+// [f[p], f[p+1]]; f has one more entry than there are patches, f.front() = 0,
+// f.back() = 1. Texture coordinates follow the knot domain with it (a patch of
+// twice the knot length gets twice the texture); uniform knots give p / patches.
+std::vector<double> patchDomainFractions(const SplineDirection& direction, int points);
+
 // The four cubic B-splines that are non-zero on span s, as polynomials in the
 // span's local parameter t in [0, 1] (t = (x - t_s) / (t_{s+1} - t_s)):
 // N_k(t) = sum_m power[k][m] t^m, k = 0..3 for points s .. s+3. Derived by

@@ -105,3 +105,14 @@ TEST_CASE("control net: weights are checked, all 1 is the non-rational net, a re
     net.setWeight(5, 1.0f);
     CHECK_FALSE(net.rational());  // back to all 1
 }
+
+TEST_CASE("spline direction: patches lie in the knot domain by their knot lengths") {
+    // Clamped, 6 points: 3 spans over 0, 1, 1, 4 (the middle one empty) -> two patches, of lengths 1 and 3.
+    const std::vector<double> f = patchDomainFractions({Closure::clamped, {0, 1, 1, 4}}, 6);
+    REQUIRE(f.size() == 3);
+    CHECK(f[0] == 0.0);
+    CHECK(f[1] == 0.25);
+    CHECK(f[2] == 1.0);
+    // Uniform periodic, 4 points: 4 equal patches.
+    CHECK(patchDomainFractions({Closure::periodic, {}}, 4) == std::vector<double>{0.0, 0.25, 0.5, 0.75, 1.0});
+}
