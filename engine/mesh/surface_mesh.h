@@ -25,6 +25,9 @@ struct SurfaceMesh {
     std::vector<std::array<std::uint32_t, 4>> quads;      // 0-based
     std::vector<std::array<std::uint32_t, 3>> triangles;  // 0-based; the adaptive mesh's transition strips
     float orientation = 1.0f;  // +1 when t_u x t_v points outward, else -1
+    // The grid vertex each vertex stands at, where that is not its own index
+    // (net_mesh.h: crease copies, welded seams); empty: vertex i is grid vertex i.
+    std::vector<std::uint32_t> gridVertex;
 };
 
 // +1 if t_u x t_v points out of the closed surface (positive enclosed volume

@@ -17,7 +17,7 @@ float wrap(double x) {
 
 class SeamSplitter {
 public:
-    SeamSplitter(const std::vector<glm::vec2>& wrapped, TextureSeam& seam) : seam_(seam) {
+    SeamSplitter(const std::vector<glm::vec2>& wrapped, TextureWrap wrap, TextureSeam& seam) : seam_(seam), wrap_(wrap) {
         seam_.meshVertices = wrapped.size();
         seam_.texCoords = wrapped;
     }
@@ -29,7 +29,7 @@ public:
             low = glm::min(low, seam_.texCoords[v]);
             high = glm::max(high, seam_.texCoords[v]);
         }
-        const bool acrossS = high.x - low.x > 0.5f, acrossT = high.y - low.y > 0.5f;
+        const bool acrossS = wrap_.s && high.x - low.x > 0.5f, acrossT = wrap_.t && high.y - low.y > 0.5f;
         std::array<std::uint32_t, K> out = face;
         if (!acrossS && !acrossT) return out;
         for (std::uint32_t& v : out) {
@@ -53,14 +53,15 @@ private:
     }
 
     TextureSeam& seam_;
+    TextureWrap wrap_;
     std::unordered_map<std::uint64_t, std::uint32_t> repeats_;
 };
 
 }  // namespace
 
-TextureSeam splitTextureSeam(const SurfaceMesh& mesh, const std::vector<glm::vec2>& wrapped) {
+TextureSeam splitTextureSeam(const SurfaceMesh& mesh, const std::vector<glm::vec2>& wrapped, TextureWrap wrap) {
     TextureSeam seam;
-    SeamSplitter splitter(wrapped, seam);
+    SeamSplitter splitter(wrapped, wrap, seam);
     seam.quads.reserve(mesh.quads.size());
     for (const auto& q : mesh.quads) seam.quads.push_back(splitter.corners(q));
     seam.triangles.reserve(mesh.triangles.size());

@@ -35,10 +35,18 @@ struct TextureSeam {
     }
 };
 
+// Which texture directions go around a closed surface and so have a seam; an
+// open (clamped) direction runs from 0 to 1 and has none.
+struct TextureWrap {
+    bool s = true;
+    bool t = true;
+};
+
 // `wrapped` is each mesh vertex's (s, t) in [0, 1). A face whose corners span
 // more than a half in s (or t) crosses the seam: its corners below the half
 // take s + 1 (t + 1), one repeated vertex per (vertex, shift) for all faces.
-TextureSeam splitTextureSeam(const SurfaceMesh& mesh, const std::vector<glm::vec2>& wrapped);
+// A direction `wrap` leaves open is never split.
+TextureSeam splitTextureSeam(const SurfaceMesh& mesh, const std::vector<glm::vec2>& wrapped, TextureWrap wrap = {});
 
 // (s, t) in [0, 1) of the uniform grid's vertices (buildSurfaceMesh's order).
 std::vector<glm::vec2> gridTexCoords(const SurfaceGrid& grid);
