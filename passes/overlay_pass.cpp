@@ -12,18 +12,22 @@ namespace donut {
 
 namespace {
 
-std::vector<std::uint32_t> netEdges(const ControlNet& net) {
+}  // namespace
+
+std::vector<std::uint32_t> OverlayPass::netEdges(const ControlNet& net) {
+    // A clamped direction's last row (column) does not join its first.
+    const bool openRows = net.uDirection().closure == Closure::clamped;
+    const bool openCols = net.vDirection().closure == Closure::clamped;
     std::vector<std::uint32_t> indices;
     indices.reserve(std::size_t(net.pointCount()) * 4);
     for (int r = 0; r < net.rows(); ++r)
         for (int c = 0; c < net.cols(); ++c) {
             const auto here = std::uint32_t(net.index(r, c));
-            indices.insert(indices.end(), {here, std::uint32_t(net.index(r + 1, c)), here, std::uint32_t(net.index(r, c + 1))});
+            if (!openRows || r + 1 < net.rows()) indices.insert(indices.end(), {here, std::uint32_t(net.index(r + 1, c))});
+            if (!openCols || c + 1 < net.cols()) indices.insert(indices.end(), {here, std::uint32_t(net.index(r, c + 1))});
         }
     return indices;
 }
-
-}  // namespace
 
 std::array<gl::ProgramDesc, 2> OverlayPass::programDescs(const OverlayPassDesc& desc) {
     return {gl::ProgramDesc{"overlay lines", desc.shaderDir,
@@ -46,7 +50,9 @@ bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
         points_ = gl::Buffer({"overlay control points", bytes, points.data(), GL_DYNAMIC_DRAW});
     else
         points_.update(0, bytes, points.data());
-    if (!edges_ || rows_ != net.rows() || cols_ != net.cols()) {
+    const bool openRows = net.uDirection().closure == Closure::clamped;
+    const bool openCols = net.vDirection().closure == Closure::clamped;
+    if (!edges_ || rows_ != net.rows() || cols_ != net.cols() || openRows_ != openRows || openCols_ != openCols) {
         const auto edges = netEdges(net);
         edges_ = gl::Buffer({"overlay net edges", edges.size() * sizeof(std::uint32_t), edges.data(), GL_STATIC_DRAW});
         edgeIndexCount_ = GLsizei(edges.size());
@@ -58,6 +64,8 @@ bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
     pointCount_ = GLsizei(points.size());
     rows_ = net.rows();
     cols_ = net.cols();
+    openRows_ = openRows;
+    openCols_ = openCols;
     uploadedRevision_ = revision;
     return true;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The control net overlay: every control point as a round sprite and every
-// net edge (r, c)-(r+1, c), (r, c)-(r, c+1) as a line, with the selected and
+// net edge (r, c)-(r+1, c), (r, c)-(r, c+1) as a line (wrapping around in a
+// periodic direction only: a clamped one's last row is an edge), with the selected and
 // hovered points highlighted, the rest of the selection in its own colour
 // and the points a soft edit moves shaded by weight. Drawn after the surface: the depth test hides
 // what the surface covers; x-ray draws the hidden part too, dimmed.
@@ -51,6 +52,9 @@ public:
     // (overlay_marks in bindings.h); uploaded only when they changed. Empty: all plain.
     void setMarks(const std::vector<float>& marks);
     void draw(const OverlayDrawParams& params) const;
+    // The net's edges as point index pairs (GL_LINES), what setNet uploads.
+    static std::vector<std::uint32_t> netEdges(const ControlNet& net);
+    GLsizei edgeIndexCount() const { return edgeIndexCount_; }
 
 private:
     void drawAll(const OverlayDrawParams& params, bool hiddenPass) const;
@@ -64,6 +68,7 @@ private:
     std::vector<float> uploadedMarks_;
     GLsizei pointCount_ = 0, edgeIndexCount_ = 0;
     int rows_ = 0, cols_ = 0;          // of the uploaded net
+    bool openRows_ = false, openCols_ = false;
     std::uint64_t uploadedRevision_ = 0;
 };
 

@@ -4,6 +4,7 @@
 #include "engine/scene/bump_gradient.h"
 #include "engine/scene/draw_level.h"
 #include "engine/scene/shading.h"
+#include "engine/surface/spline_direction.h"
 #include "passes/adaptive_pass.h"
 #include "passes/device_tuning.h"
 #include "shaders/bindings.h"
@@ -29,8 +30,8 @@ struct SurfaceBlock {
     glm::vec4 lightDirection;
     glm::vec4 ambientTerm, diffuseTerm, specularTerm;  // PhongTerms (engine/scene/shading.h); w: shininess
     glm::vec4 flatColour;
-    glm::vec4 shape;  // orientation, bump strength
-    glm::ivec4 draw;  // drawn level, patches an instance
+    glm::vec4 shape;  // orientation, bump strength, open (two-sided)
+    glm::ivec4 draw;  // drawn level, patches an instance, knot-domain texture coordinates
 };
 static_assert(sizeof(SurfaceBlock) == 2 * 64 + 7 * 16, "SurfaceBlock must match surface_block.glsl");
 
@@ -57,7 +58,8 @@ const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, SurfaceShad
     if (!slot) {
         gl::Program linked(programDesc(shaderDir_, adaptive, mode));
         const GLint grid = linked.uniform("uGrid");
-        slot = ProgramState{std::move(linked), grid};
+        const GLint open = linked.uniform("uGridOpen");  // -1 where unused (the adaptive mesh): glUniform ignores it
+        slot = ProgramState{std::move(linked), grid, open};
     }
     return *slot;
 }
@@ -82,6 +84,34 @@ void SurfacePass::setBumpMap(const HeightField* field) {
                                  slopes.values.data(), GL_LINEAR, GL_REPEAT});
 }
 
+void SurfacePass::setDomain(const ControlNet& net) {
+    const auto fractions = [](const SplineDirection& direction, int points) {
+        std::vector<float> f;
+        if (uniformlySpaced(direction, points)) return f;
+        for (const double x : patchDomainFractions(direction, points)) f.push_back(float(x));
+        return f;
+    };
+    std::vector<float> u = fractions(net.uDirection(), net.rows()), v = fractions(net.vDirection(), net.cols());
+    // One direction evenly spaced and the other not: both are read from the buffer.
+    if (u.empty() != v.empty()) {
+        if (u.empty())
+            for (int p = 0; p <= net.patchRows(); ++p) u.push_back(float(p) / float(net.patchRows()));
+        else
+            for (int p = 0; p <= net.patchCols(); ++p) v.push_back(float(p) / float(net.patchCols()));
+    }
+    if (domain_ && u == domainU_ && v == domainV_) return;
+    domainU_ = std::move(u);
+    domainV_ = std::move(v);
+    uploadDomain();
+}
+
+void SurfacePass::uploadDomain() {
+    std::vector<float> both = domainU_;
+    both.insert(both.end(), domainV_.begin(), domainV_.end());
+    if (both.empty()) both.assign(4, 0.0f);  // bound but never read (uDraw.z == 0)
+    domain_ = gl::Buffer({"surface knot domain (patch fractions)", both.size() * sizeof(float), both.data(), GL_STATIC_DRAW});
+}
+
 void SurfacePass::ensureGridIndices(int level, int patches) {
     if (level == indexedLevel_ && patches == indexedPatches_) return;
     // One level x level grid per patch of the instance, vertex id
@@ -103,7 +133,8 @@ void SurfacePass::ensureGridIndices(int level, int patches) {
     indexedPatches_ = patches;
 }
 
-void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patchesPerInstance) const {
+void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patchesPerInstance, bool open,
+                         bool knotDomain) const {
     const float bumpStrength = p.style.bump && bumpSlopes_ ? p.style.bumpStrength : 0.0f;
     const PhongTerms terms = phongTerms(p.style.light, p.style.material);
     const SurfaceBlock block{p.view,
@@ -113,8 +144,8 @@ void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patches
                              glm::vec4(terms.diffuse, 0.0f),
                              glm::vec4(terms.specular, terms.shininess),
                              glm::vec4(p.wireColour, 1.0f),
-                             glm::vec4(p.orientation, bumpStrength, 0.0f, 0.0f),
-                             glm::ivec4(drawnLevel, patchesPerInstance, 0, 0)};
+                             glm::vec4(p.orientation, bumpStrength, open ? 1.0f : 0.0f, 0.0f),
+                             glm::ivec4(drawnLevel, patchesPerInstance, knotDomain ? 1 : 0, 0)};
     block_.update(0, sizeof(block), &block);
     block_.bindBase(GL_UNIFORM_BUFFER, BINDING_SURFACE_BLOCK);
     // Without a bump map the shader samples nothing (uShape.y == 0), but the
@@ -127,17 +158,20 @@ void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patches
     }
 }
 
-void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const SurfaceDrawParams& params,
-                                  GLenum outwardFace, const std::function<void()>& drawCall) {
+void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const glm::ivec2& open,
+                                  const SurfaceDrawParams& params, GLenum outwardFace,
+                                  const std::function<void()>& drawCall) {
     const auto use = [&](SurfaceShading mode) {
         const ProgramState& state = program(adaptive, mode);
         state.program.use();
         glUniform3i(state.gridLocation, grid.x, grid.y, grid.z);
+        glUniform2i(state.openLocation, open.x, open.y);
     };
     glBindVertexArray(vertexArray_.id());
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
-    if (params.cullBackFaces && params.style.fill) {
+    // An open surface shows both of its sides.
+    if (params.cullBackFaces && params.style.fill && open == glm::ivec2(0)) {
         glEnable(GL_CULL_FACE);
         glCullFace(outwardFace == GL_FRONT ? GL_BACK : GL_FRONT);
     }
@@ -166,12 +200,19 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
     const int patches = grid.rows * grid.cols;
     const int perInstance = patchesPerInstance(patches, drawnLevel, maxPatchesPerInstance_, groupPatchesAbove_, maxGridIndices);
     ensureGridIndices(drawnLevel, perInstance);
-    upload(params, drawnLevel, perInstance);
+    const bool knotDomain = !domainU_.empty();
+    if (knotDomain && (int(domainU_.size()) != grid.rows + 1 || int(domainV_.size()) != grid.cols + 1))
+        throw Error(fmt::format("the knot domain set for {} x {} patches does not fit the {} x {} patches drawn",
+                                domainU_.size() - 1, domainV_.size() - 1, grid.rows, grid.cols));
+    upload(params, drawnLevel, perInstance, !grid.closed(), knotDomain);
     surface.bindStorage();
+    if (!domain_) uploadDomain();
+    domain_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_SURFACE_DOMAIN);
     const GLsizei instances = GLsizei(patches / perInstance);
     // Triangles are wound so that t_u x t_v is their front; the orientation
     // says whether that is the outside.
-    drawFillAndWire(false, {grid.rows, grid.cols, grid.level}, params, params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
+    drawFillAndWire(false, {grid.rows, grid.cols, grid.level}, {grid.openRing ? 1 : 0, grid.openTube ? 1 : 0}, params,
+                    params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
     });
@@ -179,9 +220,9 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
 
 void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params) {
     if (mesh.empty()) return;
-    upload(params, 0, 1);
+    upload(params, 0, 1, false, false);
     // adaptive_index.comp winds every triangle outward.
-    drawFillAndWire(true, {mesh.rows(), mesh.cols(), 0}, params, GL_FRONT, [&] {
+    drawFillAndWire(true, {mesh.rows(), mesh.cols(), 0}, {0, 0}, params, GL_FRONT, [&] {
         mesh.bindForDraw();
         glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr);
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);

@@ -3,11 +3,14 @@
 // glDrawElementsInstanced with one instance per patch, vertices pulled from
 // the SurfaceBuffers an evaluator wrote, shaded with the seed's bump-mapped Phong.
 // The drawn grid is the evaluated N x N one, or a sub-grid of it
-// (engine/scene/draw_level.h). Or the adaptive mesh an AdaptivePass computed, by
+// (engine/scene/draw_level.h). An open grid (a clamped direction) is drawn
+// without wrapping, both sides lit (the one that faces the eye), nothing
+// culled. Texture coordinates follow the knot domain (setDomain). Or the adaptive mesh an AdaptivePass computed, by
 // its indirect command, shaded the same (surface.frag serves both). The
 // pass's state goes to the GPU as one uniform block.
 #include "engine/scene/bump_image.h"
 #include "engine/scene/scene_style.h"
+#include "engine/surface/control_net.h"
 #include "engine/surface/surface_grid.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"
@@ -15,6 +18,7 @@
 #include "passes/surface_buffers.h"
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -53,6 +57,13 @@ class SurfacePass {
 public:
     explicit SurfacePass(const SurfacePassDesc& desc);
 
+    // Where the patches of `net` lie in its knot domain, for the texture
+    // coordinates of the grids drawn next (engine/surface/spline_direction.h's
+    // patchDomainFractions); evenly spaced knots keep the seed's formula. The
+    // grid drawn must then have the net's patch rows and columns. Uploads only
+    // what changed.
+    void setDomain(const ControlNet& net);
+
     // nullptr (or an empty field) draws without bump. Takes the slopes once
     // (engine/scene/bump_gradient.h): the shader samples those.
     void setBumpMap(const HeightField* field);
@@ -75,21 +86,25 @@ public:
     }
 
 private:
+    // domainU_ then domainV_ into domain_ (a few zeros when both are empty).
+    void uploadDomain();
     // The grid's indices at `level` for `patches` patches an instance.
     void ensureGridIndices(int level, int patches);
     struct ProgramState {
         gl::Program program;
         GLint gridLocation = -1;
+        GLint openLocation = -1;  // uGridOpen (surface_grid.glsl)
     };
     // The surface's program for a mesh and a mode, linked on first use.
     const ProgramState& program(bool adaptive, SurfaceShading mode);
     // The state block and the bump texture, shared by every program.
-    void upload(const SurfaceDrawParams& params, int drawnLevel, int patchesPerInstance) const;
+    // `open`: the grid has an open direction; `knotDomain`: the domain buffer is read.
+    void upload(const SurfaceDrawParams& params, int drawnLevel, int patchesPerInstance, bool open, bool knotDomain) const;
     // The fill, then the wire, each by `drawCall`; `outwardFace` (GL_FRONT or
     // GL_BACK) faces out of the donut, and the other is culled from the fill.
-    // `grid`: uGrid, (rows, cols, N).
-    void drawFillAndWire(bool adaptive, const glm::ivec3& grid, const SurfaceDrawParams& params, GLenum outwardFace,
-                         const std::function<void()>& drawCall);
+    // `grid`: uGrid, (rows, cols, N); `open`: uGridOpen, and nothing is culled.
+    void drawFillAndWire(bool adaptive, const glm::ivec3& grid, const glm::ivec2& open, const SurfaceDrawParams& params,
+                         GLenum outwardFace, const std::function<void()>& drawCall);
 
     std::string shaderDir_;
     std::array<std::optional<ProgramState>, SURFACE_MODE_COUNT> gridPrograms_, adaptivePrograms_;
@@ -101,6 +116,9 @@ private:
     int indexedLevel_ = 0, indexedPatches_ = 0;
     GLsizei indexCount_ = 0;
     gl::Texture2D bumpSlopes_;
+    // setDomain's fractions, u then v; empty: evenly spaced (the seed's formula).
+    std::vector<float> domainU_, domainV_;
+    gl::Buffer domain_;
 };
 
 }  // namespace donut

@@ -76,6 +76,7 @@ DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, 
     if (editing && !style.exact) lastDraw_ = withinTriangleBudget(lastDraw_, net.patchCount(), editTriangleBudget_);
     params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
     const EvaluatePass& drawn = drawnPass();
+    surface_.setDomain(net);  // texture coordinates along its knots (uploads only a change)
     surface_.draw(drawn.buffers(), drawn.grid(), params);
     return lastDraw_;
 }

@@ -27,7 +27,9 @@ vec3 bumpedNormal(vec3 N, vec3 regular, vec3 normal, vec3 unitU, vec3 unitV, flo
 // (dT/du, dT/dv): the central differences of formula (4), one texel either
 // side in s and t, sampled from the slope texture made once when the bump
 // image loads (engine/scene/bump_gradient.h: one fetch instead of four, the same
-// values), by the chain rule ds/du = 1/rows, dt/dv = 1/cols, times the strength.
-vec2 bumpGradient(sampler2D slopes, vec2 st, ivec2 netSize, float strength) {
-    return strength * texture(slopes, st).rg / vec2(netSize);
+// values), by the chain rule ds/du = 1/rows, dt/dv = 1/cols (for knots of
+// their own, the patch's share of the domain: `density` is its inverse), times
+// the strength.
+vec2 bumpGradient(sampler2D slopes, vec2 st, vec2 density, float strength) {
+    return strength * texture(slopes, st).rg / density;
 }

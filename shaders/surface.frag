@@ -35,11 +35,17 @@ vec2 texCoord() {
 int patchIndex() { return int(trianglePatches[gl_PrimitiveID]); }
 #else
 flat in int vPatch;
+flat in vec2 vTexDensity;
 vec2 texCoord() { return vTexCoord; }
 int patchIndex() { return vPatch; }
 #endif
 
 uniform ivec3 uGrid;  // (rows, cols, N) as in surface_grid.glsl
+#ifdef ADAPTIVE_MESH
+vec2 texDensity() { return vec2(uGrid.xy); }
+#else
+vec2 texDensity() { return vTexDensity; }  // surface.vert: patches per unit of s and t
+#endif
 layout(binding = TEXTURE_UNIT_BUMP) uniform sampler2D uBumpSlopes;
 
 out vec4 fragColour;
@@ -57,7 +63,9 @@ void main() {
     fragColour = vec4(uFlatColour.xyz, 1.0);
 #else
     vec2 st = texCoord();  // before any branch: it takes derivatives
-    float orientation = uShape.x;
+    // An open surface has no inside: each side is lit where it faces the eye
+    // (t_u x t_v is the front of the triangles, surface.vert), as CAD viewers do.
+    float orientation = uShape.z != 0.0 ? (gl_FrontFacing ? 1.0 : -1.0) : uShape.x;
     vec3 unitU = unitOrZero(vTangentU), unitV = unitOrZero(vTangentV);
     vec3 regular = orientation * unitCrossDirection(unitU, unitV);
     // Where t_u x t_v has no direction: the plane of this triangle (which
@@ -65,7 +73,7 @@ void main() {
     vec3 plane = unitOrZero(cross(dFdx(vEyePosition), dFdy(vEyePosition)));
     vec3 normal = regular != vec3(0.0) ? regular : plane != vec3(0.0) ? plane : vec3(0.0, 0.0, 1.0);
     if (uShape.y != 0.0) {
-        vec2 gradient = bumpGradient(uBumpSlopes, st, uGrid.xy, uShape.y);
+        vec2 gradient = bumpGradient(uBumpSlopes, st, texDensity(), uShape.y);
         normal = bumpedNormal(orientation * cross(vTangentU, vTangentV), regular, normal, unitU, unitV, gradient.x,
                               gradient.y);
     }

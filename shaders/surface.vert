@@ -8,6 +8,8 @@
 // drawn grid may be a sub-grid of the evaluated one (engine/scene/draw_level.h):
 // drawn vertex k is evaluated vertex round(k (N - 1) / (drawn - 1)), the same
 // for every patch, corners included, so seam vertices are still shared.
+// In an open (clamped) direction nothing wraps: the last patch's last vertex
+// is the grid's extra row (column), surface_grid.glsl.
 #include "bindings.h"
 #include "shading.glsl"
 #include "surface_grid.glsl"
@@ -16,12 +18,19 @@
 layout(std430, binding = BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) readonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) readonly buffer TangentsV { vec4 tangentsV[]; };
+// Where each patch starts in the knot domain, as fractions of it
+// (engine/surface/spline_direction.h's patchDomainFractions): rows + 1 for u,
+// then cols + 1 for v. Read only when uDraw.z != 0 (knots not evenly spaced).
+layout(std430, binding = BINDING_SURFACE_DOMAIN) readonly buffer SurfaceDomain { float domainFractions[]; };
 
 out vec3 vEyePosition;
 out vec3 vTangentU;
 out vec3 vTangentV;
 out vec2 vTexCoord;
 flat out int vPatch;
+// Patches per unit of texture coordinate (ds/du = 1 / x in the patch's own
+// parameter): the bump's chain rule, surface.frag.
+flat out vec2 vTexDensity;
 
 void main() {
     int drawn = uDraw.x, span = gridSpan();
@@ -41,9 +50,18 @@ void main() {
     vTangentV = linear * tangentsV[index].xyz;
     vEyePosition = eye.xyz;
     // The bump texture wraps the whole donut once: s around the ring, t
-    // around the tube.
-    vTexCoord = vec2((float(patchRow) + float(i) / float(span)) / float(uGrid.x),
-                     (float(patchCol) + float(j) / float(span)) / float(uGrid.y));
+    // around the tube; each patch gets its share of the knot domain.
+    if (uDraw.z != 0) {
+        vec2 first = vec2(domainFractions[patchRow], domainFractions[uGrid.x + 1 + patchCol]);
+        vec2 last = vec2(domainFractions[patchRow + 1], domainFractions[uGrid.x + 2 + patchCol]);
+        vTexCoord = first + vec2(float(i), float(j)) / float(span) * (last - first);
+        vTexDensity = 1.0 / (last - first);
+    } else {
+        // Evenly spaced knots: the seed's formula, bit for bit.
+        vTexCoord = vec2((float(patchRow) + float(i) / float(span)) / float(uGrid.x),
+                         (float(patchCol) + float(j) / float(span)) / float(uGrid.y));
+        vTexDensity = vec2(uGrid.xy);
+    }
     vPatch = patchId;
     gl_Position = uProjection * eye;
 }

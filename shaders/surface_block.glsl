@@ -12,8 +12,10 @@ layout(std140, binding = BINDING_SURFACE_BLOCK) uniform SurfaceBlock {
     vec4 uDiffuseTerm;
     vec4 uSpecularTerm;     // w: shininess
     vec4 uFlatColour;       // the wireframe
-    vec4 uShape;            // x: +1 when t_u x t_v points out of the donut, else -1; y: bump strength (0: none)
-    ivec4 uDraw;            // x: drawn level (vertices per drawn patch edge, engine/scene/draw_level.h); y: patches an instance
+    vec4 uShape;            // x: +1 when t_u x t_v points out of the donut, else -1; y: bump strength (0: none);
+                            // z: 1 for an open surface, lit on the side that faces the eye
+    ivec4 uDraw;            // x: drawn level (vertices per drawn patch edge, engine/scene/draw_level.h); y: patches an instance;
+                            // z: 1 when texture coordinates follow knots of their own (surface.vert's domainFractions)
 };
 
 PhongTerms blockPhongTerms() {

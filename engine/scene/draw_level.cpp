@@ -1,5 +1,7 @@
 #include "engine/scene/draw_level.h"
 
+#include "engine/surface/nurbs_grid.h"
+
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -11,8 +13,36 @@
 
 namespace donut {
 
+namespace {
+
+constexpr float infinite = std::numeric_limits<float>::infinity();
+
+// The longest edge between neighbouring corners of `corners` (the grid at
+// level 2: one vertex per patch corner), wrapping only where it is closed.
+float longestCornerEdgePixels(const SurfaceSamples& corners, const glm::mat4& viewProjection, int width, int height) {
+    const SurfaceGrid& g = corners.grid;
+    std::vector<glm::vec2> pixels(g.vertexCount());
+    for (std::size_t k = 0; k < pixels.size(); ++k) {
+        const glm::vec4 clip = viewProjection * glm::vec4(glm::vec3(corners.positions[k]), 1.0f);
+        if (!(clip.w > 1e-6f)) return infinite;
+        pixels[k] = glm::vec2(clip.x / clip.w * 0.5f * float(width), clip.y / clip.w * 0.5f * float(height));
+    }
+    float longest = 0.0f;
+    for (int a = 0; a < g.ringCount(); ++a)
+        for (int b = 0; b < g.tubeCount(); ++b) {
+            const glm::vec2 here = pixels[g.globalIndex(a, b)];
+            if (g.holds(a + 1, b)) longest = std::max(longest, glm::length(pixels[g.globalIndex(a + 1, b)] - here));
+            if (g.holds(a, b + 1)) longest = std::max(longest, glm::length(pixels[g.globalIndex(a, b + 1)] - here));
+        }
+    return std::isfinite(longest) ? longest * chordToArc : infinite;
+}
+
+}  // namespace
+
 float longestPatchEdgePixels(const ControlNet& net, const glm::mat4& viewProjection, int width, int height) {
-    constexpr float infinite = std::numeric_limits<float>::infinity();
+    // Any other kind of net: its patch corners, evaluated exactly.
+    if (!net.uniformPeriodic() || net.rational())
+        return longestCornerEdgePixels(evaluateNetGrid(net, 2), viewProjection, width, height);
     const int rows = net.rows(), cols = net.cols();
     // Corner (r, c) of the surface: patch (r, c) at u = v = 0, the (1, 4, 1) / 6
     // tensor weights of the uniform cubic B-spline over points r..r+2, c..c+2.

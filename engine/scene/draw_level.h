@@ -31,6 +31,8 @@ struct DrawLevel {
 // chord between neighbouring patch corners (the surface at u, v in {0, 1}:
 // (P0 + 4 P1 + P2) / 6 each way), times chordToArc for the curve's bulge.
 // Infinite when a corner lies at or behind the eye (no projection bounds it).
+// Nets of another kind than the seed's: their patch corners evaluated
+// exactly (engine/surface/nurbs_grid.h at level 2), no wrap where clamped.
 float longestPatchEdgePixels(const ControlNet& net, const glm::mat4& viewProjection, int width, int height);
 
 // A patch edge that turns by 90 degrees (the default donut's) is 1.11 times
