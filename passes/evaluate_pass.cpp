@@ -1,11 +1,14 @@
 #include "passes/evaluate_pass.h"
 
 #include "engine/base/error.h"
+#include "engine/surface/nurbs_grid.h"
+#include "engine/surface/spline_direction.h"
 #include "passes/device_tuning.h"
 #include "passes/gpu_limits.h"
 #include "shaders/bindings.h"
 
 #include <fmt/format.h>
+#include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -44,6 +47,11 @@ int uniformCapacityOfContext() {
     return std::min(maxUniformCapacity, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) / int(sizeof(glm::vec4)));
 }
 
+// The NurbsBases block of evaluate_nurbs.comp: a span basis per patch row and
+// column of the largest net, and the columns' spans.
+constexpr int nurbsPatchCapacity = ControlNet::maxSize;
+constexpr std::size_t nurbsBasesBytes = 2 * nurbsPatchCapacity * sizeof(glm::mat4) + nurbsPatchCapacity * sizeof(GLint);
+
 // A band of R patch rows of C columns has at most R (C + 1) / 2 runs, and
 // R (C + 3) < the point capacity (bandLayout): half of it always holds them.
 int runCapacityFor(int uniformCapacity) { return uniformCapacity / 2; }
@@ -58,8 +66,28 @@ gl::ProgramDesc EvaluatePass::programDesc(const EvaluatePassDesc& desc) {
     return {"evaluate: evaluate.comp", desc.shaderDir, {{GL_COMPUTE_SHADER, "evaluate.comp", defines}}};
 }
 
+gl::ProgramDesc EvaluatePass::nurbsProgramDesc(const EvaluatePassDesc& desc) {
+    const int capacity = uniformCapacityOfContext();
+    const std::string defines = fmt::format(
+        "#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}\n#define EVALUATE_RUN_CAPACITY {}\n"
+        "#define NURBS_PATCH_CAPACITY {}",
+        rowGroupSizeOf(desc), capacity, runCapacityFor(capacity), nurbsPatchCapacity);
+    return {"evaluate: evaluate_nurbs.comp", desc.shaderDir, {{GL_COMPUTE_SHADER, "evaluate_nurbs.comp", defines}}};
+}
+
+const gl::Program& EvaluatePass::nurbsProgram() {
+    if (!nurbsProgram_) {
+        if (glInteger(GL_MAX_UNIFORM_BLOCK_SIZE) < GLint(nurbsBasesBytes))
+            throw Error(fmt::format("GPU evaluation of NURBS nets needs a uniform block of {} bytes; this GPU allows {}",
+                                    nurbsBasesBytes, glInteger(GL_MAX_UNIFORM_BLOCK_SIZE)));
+        nurbsProgram_ = gl::Program(nurbsProgramDesc(desc_));
+    }
+    return *nurbsProgram_;
+}
+
 EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
-    : rowGroupSize_(rowGroupSizeOf(desc)),
+    : desc_(desc),
+      rowGroupSize_(rowGroupSizeOf(desc)),
       partialUpdates_(desc.partialUpdates),
       targetWorkgroups_(desc.targetWorkgroups > 0 ? desc.targetWorkgroups : evaluateTuning().targetWorkgroups),
       uniformCapacity_(uniformCapacityOfContext()),
@@ -67,6 +95,39 @@ EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
       runCapacity_(runCapacityFor(uniformCapacity_)) {
     program_ = gl::Program(programDesc(desc));
     limits_ = queryGpuLimits(desc.memoryBudgetBytes);
+}
+
+namespace {
+
+glm::vec4 homogeneous(const ControlNet& net, int i) {
+    const float w = net.weight(i);
+    return glm::vec4(net.point(i) * w, w);
+}
+
+// The power-basis matrix as evaluate_nurbs.comp reads a mat4: column m holds
+// the coefficients of t^m, so basis * (1, t, t^2, t^3) is the four values.
+glm::mat4 basisMatrix(const SpanBasis& basis) {
+    glm::mat4 m(0.0f);
+    for (int k = 0; k < 4; ++k)
+        for (int p = 0; p < 4; ++p) m[p][k] = float(basis.power[std::size_t(k)][std::size_t(p)]);
+    return m;
+}
+
+}  // namespace
+
+void EvaluatePass::uploadBases(const ControlNet& net) {
+    std::vector<std::byte> block(nurbsBasesBytes);
+    auto* rowBases = reinterpret_cast<glm::mat4*>(block.data());
+    auto* colBases = rowBases + nurbsPatchCapacity;
+    auto* colSpans = reinterpret_cast<GLint*>(colBases + nurbsPatchCapacity);
+    for (int r = 0; r < net.patchRows(); ++r)
+        rowBases[r] = basisMatrix(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r)));
+    for (int c = 0; c < net.patchCols(); ++c) {
+        colBases[c] = basisMatrix(spanBasis(net.vDirection(), net.cols(), net.patchColSpan(c)));
+        colSpans[c] = net.patchColSpan(c);
+    }
+    if (bases_) bases_.update(0, block.size(), block.data());
+    else bases_ = gl::Buffer({"nurbs span bases", block.size(), block.data(), GL_DYNAMIC_DRAW});
 }
 
 EvaluatePass::BandLayout EvaluatePass::bandLayout(int cols) const {
@@ -87,9 +148,12 @@ void EvaluatePass::uploadBands(const ControlNet& net) {
     // Rows 0 .. rows+2 (the last 3 wrap to the first), then room for the last
     // band's whole uniform block.
     std::vector<glm::vec4> padded(std::size_t((net.rows() + 3) * layout.rowStride + layout.capacity), glm::vec4(0.0f));
+    // The seed's points as (P, 1); any other net's homogeneous: (w P, w).
+    const bool general = !net.uniformPeriodic();
     for (int r = 0; r < net.rows() + 3; ++r)
         for (int c = 0; c < net.cols() + 3; ++c)
-            padded[std::size_t(r * layout.rowStride + c)] = glm::vec4(net.at(r, c), 1.0f);
+            padded[std::size_t(r * layout.rowStride + c)] =
+                general ? homogeneous(net, net.index(r, c)) : glm::vec4(net.at(r, c), 1.0f);
     const std::size_t bytes = padded.size() * sizeof(glm::vec4);
     const bool sameSize = pointBands_ && pointBands_.size() == bytes;
     if (sameSize) pointBands_.update(0, bytes, padded.data());
@@ -101,10 +165,16 @@ std::optional<EvaluatePass::PartialEdit> EvaluatePass::partialEdit(const Control
     if (!partialUpdates_ || !evaluated_ || !uploadedNet_ || uploadedNet_->rows() != net.rows() ||
         uploadedNet_->cols() != net.cols())
         return std::nullopt;
+    // New knots or closures are another grid and other bases; a net that
+    // changes kernel (a first weight) is another point format: full passes.
+    const bool general = !net.uniformPeriodic();
+    if (general != general_ || uploadedNet_->uDirection() != net.uDirection() ||
+        uploadedNet_->vDirection() != net.vDirection())
+        return std::nullopt;
     PartialEdit edit;
     edit.moved = movedPoints(*uploadedNet_, net, std::size_t(net.pointCount()));
     if (edit.moved.empty()) return std::nullopt;
-    edit.runs = patchRunsToEvaluate(net.rows(), net.cols(), edit.moved);
+    edit.runs = general ? patchRunsToEvaluate(net, edit.moved) : patchRunsToEvaluate(net.rows(), net.cols(), edit.moved);
     return edit;
 }
 
@@ -116,16 +186,23 @@ void EvaluatePass::uploadMovedPoints(const ControlNet& net, const std::vector<in
     // A point of the first 3 rows or columns is also in the padding after
     // the last (uploadBands): up to 4 copies.
     for (int i : moved) {
-        const glm::vec4 point(net.point(i), 1.0f);
+        const glm::vec4 point = general_ ? homogeneous(net, i) : glm::vec4(net.point(i), 1.0f);
         const int row = i / net.cols(), col = i % net.cols();
         for (int r = row; r < net.rows() + 3; r += net.rows())
             for (int c = col; c < net.cols() + 3; c += net.cols())
                 pointBands_.update(std::size_t(r * bands_.rowStride + c) * sizeof(glm::vec4), sizeof(point), &point);
-        uploadedNet_->setPoint(i, net.point(i));
+        if (!general_) uploadedNet_->setPoint(i, net.point(i));
     }
+    // Weights set one by one could pass through a spread the net refuses.
+    if (general_) uploadedNet_ = net;
 }
 
 void EvaluatePass::uploadNet(const ControlNet& net) {
+    general_ = !net.uniformPeriodic();
+    if (general_) {
+        nurbsProgram();  // throws before anything changes when it cannot be built
+        uploadBases(net);
+    }
     uploadBands(net);
     uploadedNet_ = net;
 }
@@ -136,7 +213,9 @@ void EvaluatePass::allocate(const SurfaceGrid& grid) {
 }
 
 bool EvaluatePass::upToDate(const ControlNet& net, int level, std::uint64_t revision) const {
-    const bool sameGrid = grid_.rows == net.rows() && grid_.cols == net.cols() && grid_.level == level;
+    const bool sameGrid = grid_.rows == net.patchRows() && grid_.cols == net.patchCols() && grid_.level == level &&
+                          grid_.openRing == (net.uDirection().closure == Closure::clamped) &&
+                          grid_.openTube == (net.vDirection().closure == Closure::clamped);
     return revision != 0 && revision == evaluatedRevision_ && evaluated_ && sameGrid;
 }
 
@@ -148,12 +227,12 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level, std::uint64_t revi
 }
 
 bool EvaluatePass::evaluate(const ControlNet& net, int level) {
-    requireSeedKind(net, "GPU evaluation");
     evaluatedRevision_ = 0;  // the net is compared; a caller with a revision sets it again
-    if (auto problem = checkTessellationLevel(level, net.rows(), net.cols(), limits_); !problem.empty())
+    if (auto problem = checkTessellationLevel(level, net.patchRows(), net.patchCols(), limits_); !problem.empty())
         throw Error(problem);
-    const SurfaceGrid grid{net.rows(), net.cols(), level};
-    const bool gridChanged = grid.rows != grid_.rows || grid.cols != grid_.cols || grid.level != grid_.level;
+    const SurfaceGrid grid = netGrid(net, level);  // the seed's: {rows, cols, level}, closed
+    const bool gridChanged = grid.rows != grid_.rows || grid.cols != grid_.cols || grid.level != grid_.level ||
+                             grid.openRing != grid_.openRing || grid.openTube != grid_.openTube;
     const bool netChanged = !uploadedNet_ || !(*uploadedNet_ == net);
     if (evaluated_ && !gridChanged && !netChanged) return false;
     if (!gridChanged) {
@@ -177,7 +256,7 @@ struct DispatchBlock {
     GLint bandFirstRow;
     GLint bandRowStride;
     GLint rowsPerGroup;
-    glm::ivec2 unused;  // the block is 32 bytes either way (std140 rounds it up)
+    glm::ivec2 open;  // evaluate_nurbs.comp's (openRing, openTube); evaluate.comp's unused
 };
 static_assert(sizeof(DispatchBlock) == 32, "std140 layout of evaluate.comp's EvaluateDispatch");
 
@@ -186,9 +265,12 @@ static_assert(sizeof(DispatchBlock) == 32, "std140 layout of evaluate.comp's Eva
 std::vector<EvaluatePass::BandDispatch> EvaluatePass::bandDispatches(const std::vector<PatchRun>& runs) const {
     std::vector<BandDispatch> dispatches;
     for (const PatchRun& run : runs) {  // ordered by row
-        const int firstRow = run.row / bands_.rowsPerBand * bands_.rowsPerBand;
-        if (dispatches.empty() || dispatches.back().firstRow != firstRow) dispatches.push_back({firstRow, 1, {}});
-        dispatches.back().runs.push_back({run.row - firstRow, run.firstCol, run.endCol});
+        // Bands hold point rows: patch row r starts at its span's (the seed's: r).
+        const int pointRow = general_ ? uploadedNet_->patchRowSpan(run.row) : run.row;
+        const int firstRow = pointRow / bands_.rowsPerBand * bands_.rowsPerBand;
+        if (dispatches.empty() || dispatches.back().firstRow != firstRow) dispatches.push_back({firstRow, 1, {}, {}});
+        dispatches.back().runs.push_back({pointRow - firstRow, run.firstCol, run.endCol});
+        dispatches.back().patchRows.push_back(run.row);
     }
     const std::size_t alignment = std::size_t(uniformAlignment_);  // in ivec4s
     std::size_t runsOffset = 0;
@@ -209,10 +291,10 @@ void EvaluatePass::uploadDispatchBlocks(const std::vector<BandDispatch>& dispatc
     for (std::size_t i = 0; i < dispatches.size(); ++i) {
         const BandDispatch& d = dispatches[i];
         const DispatchBlock block{{grid_.rows, grid_.cols, grid_.level}, d.firstRow, bands_.rowStride, d.rowsPerGroup,
-                                  {0, 0}};
+                                  {grid_.openRing ? 1 : 0, grid_.openTube ? 1 : 0}};
         std::memcpy(blocks.data() + i * stride, &block, sizeof(block));
         for (std::size_t k = 0; k < d.runs.size(); ++k)
-            runs[d.runsOffset + k] = glm::ivec4(d.runs[k].row, d.runs[k].firstCol, d.runs[k].endCol, 0);
+            runs[d.runsOffset + k] = glm::ivec4(d.runs[k].row, d.runs[k].firstCol, d.runs[k].endCol, d.patchRows[k]);
     }
     // Each dispatch binds a whole EvaluateRuns block at its offset: room for the last one's.
     const std::size_t runBufferBytes = (dispatches.back().runsOffset + std::size_t(runCapacity_)) * sizeof(glm::ivec4);
@@ -240,8 +322,11 @@ void EvaluatePass::dispatchRuns(const std::vector<PatchRun>& runs) {
     uploadDispatchBlocks(dispatches);
     // Everything the kernel reads and writes is bound here, every time:
     // nothing is assumed about what other passes left bound (docs/hardening.md).
-    program_.use();
+    (general_ ? *nurbsProgram_ : program_).use();
     outputs_.bindStorage();
+    if (general_) glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_NURBS_BASES, bases_.id(), 0, GLsizeiptr(nurbsBasesBytes));
+    // An open direction's last patch row writes one ring row more.
+    const int ringRows = grid_.span() + (grid_.openRing ? 1 : 0);
     const auto blockBytes = GLsizeiptr(std::size_t(bands_.capacity) * sizeof(glm::vec4));
     for (std::size_t i = 0; i < dispatches.size(); ++i) {
         const BandDispatch& d = dispatches[i];
@@ -252,7 +337,7 @@ void EvaluatePass::dispatchRuns(const std::vector<PatchRun>& runs) {
         glBindBufferRange(GL_UNIFORM_BUFFER, BINDING_EVALUATE_RUNS, dispatchRuns_.id(),
                           GLintptr(d.runsOffset * sizeof(glm::ivec4)),
                           GLsizeiptr(std::size_t(runCapacity_) * sizeof(glm::ivec4)));
-        glDispatchCompute(groupsFor(grid_.span(), d.rowsPerGroup), GLuint(d.runs.size()), 1);
+        glDispatchCompute(groupsFor(ringRows, d.rowsPerGroup), GLuint(d.runs.size()), 1);
     }
     // Later passes read the arrays as storage buffers (vertex fetch) or copy them back.
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -5,7 +5,10 @@
 // When some control points moved since the last call (a drag, a nudge, a
 // transform of a selection of any size), the production kernel re-evaluates
 // only the patches that use them (engine/surface/edit_region.h), bit for bit what a
-// full pass writes there.
+// full pass writes there. Any net ControlNet accepts: the seed's kind
+// (uniform, periodic, non-rational) by shaders/evaluate.comp, every other by
+// shaders/evaluate_nurbs.comp (homogeneous points, per-patch span bases, the
+// quotient rule), into netGrid()'s layout (open where clamped).
 #include "engine/surface/control_net.h"
 #include "engine/surface/edit_region.h"
 #include "engine/surface/surface_samples.h"
@@ -47,6 +50,8 @@ public:
     explicit EvaluatePass(const EvaluatePassDesc& desc);
     // The program it builds on the current context (program_test compiles it).
     static gl::ProgramDesc programDesc(const EvaluatePassDesc& desc);
+    // The general kernel's, built on the first net that is not the seed's kind.
+    static gl::ProgramDesc nurbsProgramDesc(const EvaluatePassDesc& desc);
 
     // Uploads what changed and dispatches when the net or the level differ
     // from the last call; returns whether it dispatched. Throws donut::Error
@@ -71,6 +76,7 @@ public:
     const SurfaceBuffers& buffers() const { return outputs_; }
 
     int maxLevel(int rows, int cols) const { return maxTessellationLevel(rows, cols, limits_); }
+    int maxLevel(const ControlNet& net) const { return maxLevel(net.patchRows(), net.patchCols()); }
 
 private:
     // Where the rowPerWorkgroup kernel finds the net: rows pre-wrapped and
@@ -88,6 +94,8 @@ private:
     BandLayout bandLayout(int cols) const;
     void uploadNet(const ControlNet& net);
     void uploadBands(const ControlNet& net);
+    void uploadBases(const ControlNet& net);
+    const gl::Program& nurbsProgram();
     // Empty when there is nothing to re-evaluate in part: no net yet, another size, or partial updates off.
     std::optional<PartialEdit> partialEdit(const ControlNet& net) const;
     void uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved);
@@ -96,8 +104,9 @@ private:
     // band's first), one workgroup row per run; they start at runsOffset
     // (ivec4s, aligned) in dispatchRuns_.
     struct BandDispatch {
-        int firstRow = 0, rowsPerGroup = 1;
-        std::vector<PatchRun> runs;
+        int firstRow = 0, rowsPerGroup = 1;  // firstRow: a point row
+        std::vector<PatchRun> runs;          // row: its span less firstRow
+        std::vector<int> patchRows;          // each run's patch row
         std::size_t runsOffset = 0;
     };
     void dispatchRuns(const std::vector<PatchRun>& runs);
@@ -107,10 +116,14 @@ private:
     void uploadDispatchBlocks(const std::vector<BandDispatch>& dispatches);
     std::size_t dispatchBlockStride() const;
 
+    EvaluatePassDesc desc_;
     int rowGroupSize_;
     bool partialUpdates_;
     int targetWorkgroups_;
     gl::Program program_;
+    std::optional<gl::Program> nurbsProgram_;
+    bool general_ = false;  // the uploaded net goes to evaluate_nurbs.comp
+    gl::Buffer bases_;      // its NurbsBases block
     GpuLimits limits_;
     int uniformCapacity_ = 0;    // vec4 slots the kernel's uniform block declares
     int uniformAlignment_ = 1;   // GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT in vec4 slots

@@ -25,11 +25,12 @@
 #define BINDING_ADAPTIVE_TRIANGLE_PATCHES 12 /* adaptive_index.comp: each triangle's patch (surface.frag's patch view) */
 
 /* Uniform blocks */
-#define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, the benchmarks' vertex-shader evaluator */
+#define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, evaluate_nurbs.comp, the benchmarks' vertex-shader evaluator */
 #define BINDING_SURFACE_BLOCK 1      /* surface.vert / .frag: the surface pass's state (surface_block.glsl) */
 #define BINDING_EVALUATE_DISPATCH 2  /* evaluate.comp: one dispatch's grid and band */
 #define BINDING_EVALUATE_RUNS 4      /* evaluate.comp: one dispatch's runs of patches */
 #define BINDING_ADAPTIVE_PARAMS 3    /* adaptive_*.comp: adaptive_params.glsl */
+#define BINDING_NURBS_BASES 5        /* evaluate_nurbs.comp: each patch row's and column's span basis */
 
 /* Transform feedback buffers (the benchmarks' vertex-shader evaluator) */
 #define XFB_BUFFER_POSITIONS 0

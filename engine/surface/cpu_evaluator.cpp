@@ -2,6 +2,7 @@
 
 #include "engine/base/error.h"
 #include "engine/surface/basis.h"
+#include "engine/surface/nurbs_grid.h"
 
 #include <fmt/format.h>
 
@@ -39,8 +40,12 @@ SurfacePoint evaluateGridVertex(const ControlNet& net, const SurfaceGrid& grid, 
 }
 
 void CpuEvaluator::evaluate(const ControlNet& net, int level) {
-    requireSeedKind(net, "CPU evaluation");
     if (level < 2) throw Error(fmt::format("tessellation level {} is below the minimum 2", level));
+    // Every other kind: the exact NURBS evaluation into the same layout.
+    if (!net.uniformPeriodic()) {
+        samples_ = evaluateNetGrid(net, level);
+        return;
+    }
     const SurfaceGrid grid{net.rows(), net.cols(), level};
     samples_.resize(grid);
     const int span = grid.span();

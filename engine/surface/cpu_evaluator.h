@@ -28,7 +28,9 @@ SurfacePoint evaluateGridVertex(const ControlNet& net, const SurfaceGrid& grid, 
 
 class CpuEvaluator {
 public:
-    // Evaluates every vertex of the net's grid at `level` (see SurfaceGrid).
+    // Evaluates every vertex of the net's grid at `level` (see SurfaceGrid):
+    // the seed's kind by its own tables, any other net by evaluateNetGrid
+    // (engine/surface/nurbs_grid.h, exact, open where clamped).
     void evaluate(const ControlNet& net, int level);
     const SurfaceSamples& samples() const { return samples_; }
 

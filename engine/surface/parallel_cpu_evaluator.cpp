@@ -2,6 +2,8 @@
 
 #include "engine/base/error.h"
 #include "engine/surface/basis.h"
+#include "engine/surface/nurbs_grid.h"
+#include "engine/surface/spline_direction.h"
 
 #include <fmt/format.h>
 #include <glm/vec3.hpp>
@@ -69,18 +71,91 @@ void evaluateRings(const ControlNet& net, const SurfaceGrid& grid, const BasisTa
     }
 }
 
+// Any net but the seed's kind: in float, from the span bases (rounded to
+// float, one table per patch row and column), homogeneous points (w P, w) and
+// the quotient rule; the grid is netGrid()'s (open where clamped).
+struct NurbsTables {
+    // lines[p][k]: patch p's basis at local k / span, k = 0 .. span (span: an open end).
+    std::vector<BasisTables> rows, cols;
+    std::vector<glm::vec4> points;  // homogeneous, row-major
+};
+
+BasisTables spanTables(const SpanBasis& basis, int span) {
+    BasisTables tables;
+    for (int k = 0; k <= span; ++k) {
+        const SpanWeights w = evaluateSpanBasis(basis, double(k) / span);
+        std::array<float, 4> value{}, derivative{};
+        for (std::size_t m = 0; m < 4; ++m) {
+            value[m] = float(w.value[m]);
+            derivative[m] = float(w.first[m]);
+        }
+        tables.value.push_back(value);
+        tables.derivative.push_back(derivative);
+    }
+    return tables;
+}
+
+NurbsTables nurbsTables(const ControlNet& net, int span) {
+    NurbsTables t;
+    for (int r = 0; r < net.patchRows(); ++r)
+        t.rows.push_back(spanTables(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r)), span));
+    for (int c = 0; c < net.patchCols(); ++c)
+        t.cols.push_back(spanTables(spanBasis(net.vDirection(), net.cols(), net.patchColSpan(c)), span));
+    for (int i = 0; i < net.pointCount(); ++i) t.points.push_back(glm::vec4(net.point(i) * net.weight(i), net.weight(i)));
+    return t;
+}
+
+void evaluateNurbsRings(const ControlNet& net, const SurfaceGrid& grid, const NurbsTables& t, int firstRing,
+                        int endRing, SurfaceSamples& out) {
+    const int span = grid.span();
+    for (int ring = firstRing; ring < endRing; ++ring) {
+        const int r = std::min(ring / span, grid.rows - 1), k = ring - r * span;  // the owning patch row
+        const auto& bu = t.rows[std::size_t(r)].value[std::size_t(k)];
+        const auto& du = t.rows[std::size_t(r)].derivative[std::size_t(k)];
+        const std::size_t rowStart = std::size_t(ring) * std::size_t(grid.tubeCount());
+        for (int c = 0; c < grid.cols; ++c) {
+            glm::vec4 row[4], rowDu[4];
+            for (int j = 0; j < 4; ++j) {
+                const auto p = [&](int i) -> const glm::vec4& {
+                    return t.points[std::size_t(net.index(net.patchRowSpan(r) + i, net.patchColSpan(c) + j))];
+                };
+                row[j] = bu[0] * p(0) + bu[1] * p(1) + bu[2] * p(2) + bu[3] * p(3);
+                rowDu[j] = du[0] * p(0) + du[1] * p(1) + du[2] * p(2) + du[3] * p(3);
+            }
+            const int columns = span + (grid.openTube && c == grid.cols - 1 ? 1 : 0);
+            for (int m = 0; m < columns; ++m) {
+                const auto& bv = t.cols[std::size_t(c)].value[std::size_t(m)];
+                const auto& dv = t.cols[std::size_t(c)].derivative[std::size_t(m)];
+                const glm::vec4 a = bv[0] * row[0] + bv[1] * row[1] + bv[2] * row[2] + bv[3] * row[3];
+                const glm::vec4 au = bv[0] * rowDu[0] + bv[1] * rowDu[1] + bv[2] * rowDu[2] + bv[3] * rowDu[3];
+                const glm::vec4 av = dv[0] * row[0] + dv[1] * row[1] + dv[2] * row[2] + dv[3] * row[3];
+                const glm::vec3 position = glm::vec3(a) / a.w;
+                const std::size_t i = rowStart + std::size_t(c) * std::size_t(span) + std::size_t(m);
+                out.positions[i] = glm::vec4(position, 1.0f);
+                out.tangentsU[i] = glm::vec4((glm::vec3(au) - au.w * position) / a.w, 0.0f);
+                out.tangentsV[i] = glm::vec4((glm::vec3(av) - av.w * position) / a.w, 0.0f);
+            }
+        }
+    }
+}
+
 }  // namespace
 
 ParallelCpuEvaluator::ParallelCpuEvaluator(const ParallelCpuEvaluatorDesc& desc)
     : threads_(desc.threads > 0 ? desc.threads : std::max(1, int(std::thread::hardware_concurrency()))) {}
 
 void ParallelCpuEvaluator::evaluate(const ControlNet& net, int level) {
-    requireSeedKind(net, "CPU evaluation");
     if (level < 2) throw Error(fmt::format("tessellation level {} is below the minimum 2", level));
-    const SurfaceGrid grid{net.rows(), net.cols(), level};
+    const SurfaceGrid grid = netGrid(net, level);  // the seed's: {rows, cols, level}, closed
     if (samples_.positions.size() != grid.vertexCount()) samples_.resize(grid);
     samples_.grid = grid;
-    const BasisTables tables = basisTables(grid.span());
+    const bool general = !net.uniformPeriodic();
+    const BasisTables tables = general ? BasisTables{} : basisTables(grid.span());
+    const NurbsTables nurbs = general ? nurbsTables(net, grid.span()) : NurbsTables{};
+    const auto evaluate = [&](int first, int end) {
+        if (general) evaluateNurbsRings(net, grid, nurbs, first, end, samples_);
+        else evaluateRings(net, grid, tables, first, end, samples_);
+    };
 
     // Contiguous blocks of ring rows: each thread writes its own rows only.
     // Starting a thread costs about as much as evaluating tens of thousands
@@ -92,8 +167,8 @@ void ParallelCpuEvaluator::evaluate(const ControlNet& net, int level) {
     std::vector<std::jthread> pool;
     pool.reserve(std::size_t(workers));
     for (int w = 1; w < workers; ++w)
-        pool.emplace_back([&, w] { evaluateRings(net, grid, tables, rings * w / workers, rings * (w + 1) / workers, samples_); });
-    evaluateRings(net, grid, tables, 0, rings / workers, samples_);
+        pool.emplace_back([&, w] { evaluate(rings * w / workers, rings * (w + 1) / workers); });
+    evaluate(0, rings / workers);
 }
 
 }  // namespace donut

@@ -3,6 +3,8 @@
 // as CpuEvaluator, with the ring rows split across threads and each patch
 // row of vertices written as one contiguous run (no periodic index per
 // vertex). Same call shape and outputs as CpuEvaluator and the GPU pass.
+// Nets of any other kind than the seed's: the same in float with each patch's
+// span basis, homogeneous points and the quotient rule, in netGrid()'s layout.
 #include "engine/surface/control_net.h"
 #include "engine/surface/surface_samples.h"
 

@@ -67,6 +67,7 @@ TEST_CASE("shaders: every shader in shaders/ compiles and links, in each way a p
     // tuning and a GPU's (their scan sizes differ), and the device's.
     std::vector<gl::ProgramDesc> programs = SurfacePass::programDescs(dir);
     programs.push_back(EvaluatePass::programDesc({dir}));
+    programs.push_back(EvaluatePass::nurbsProgramDesc({dir}));
     for (const AdaptiveTuning& tuning :
          {adaptiveTuning(), adaptiveTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)"),
           adaptiveTuningFor("NVIDIA Corporation", "NVIDIA H100")})

@@ -1,0 +1,120 @@
+#version 430 core
+// The general evaluation kernel: any net that is not the seed's kind
+// (clamped directions, non-uniform knots, weights). Same work shape as
+// evaluate.comp: one workgroup per uRowsPerGroup ring rows of one run of
+// patches along a patch row; its invocations stride along the row.
+// Differences, and why:
+// - Points are homogeneous (w P, w) and the sums are 4-vectors; position and
+//   tangents come from the quotient rule (S = A / w, S_u = (A_u - w_u S) / w),
+//   as engine/surface/nurbs_evaluator.cpp does in double.
+// - Each patch row and column has its own span basis, a 4 x 4 power-basis
+//   matrix (engine/surface/spline_direction.h's spanBasis, in float) in the
+//   NurbsBases block: the same address for every invocation of a workgroup,
+//   so a uniform block serves; the inner loop stays a 4 x 4 contraction.
+// - Patch column c uses point columns span(c) .. span(c)+3 and a repeated
+//   knot skips spans: the window of contracted columns slides forward until
+//   it ends at span(c)+3, at one place in the code, so a partial run computes
+//   each column as the full pass does, bit for bit.
+// - A clamped direction's grid is open (engine/surface/surface_grid.h): one
+//   more vertex row (column), written by the last patch at local parameter 1.
+#include "bindings.h"
+
+#ifndef EVALUATE_ROW_GROUP_SIZE
+#define EVALUATE_ROW_GROUP_SIZE 8
+#endif
+#ifndef CONTROL_POINT_CAPACITY
+#define CONTROL_POINT_CAPACITY 4096
+#endif
+#ifndef EVALUATE_RUN_CAPACITY
+#define EVALUATE_RUN_CAPACITY 2048
+#endif
+#ifndef NURBS_PATCH_CAPACITY
+#define NURBS_PATCH_CAPACITY 256
+#endif
+
+layout(local_size_x = EVALUATE_ROW_GROUP_SIZE) in;
+
+// Blocks, not plain uniforms: zink inlines plain uniforms that feed loop
+// bounds into the compiled shader (docs/hardening.md). The same layout as
+// evaluate.comp's; uOpen is (openRing, openTube).
+layout(std140, binding = BINDING_EVALUATE_DISPATCH) uniform EvaluateDispatch {
+    ivec3 uGrid;            // (patch rows, patch cols, level N)
+    int uBandFirstRow;      // point row of the band's first row of points
+    int uBandRowStride;     // points per padded row
+    int uRowsPerGroup;      // ring rows each workgroup evaluates
+    ivec2 uOpen;
+};
+
+// (patch row inside the band's point rows: its span less uBandFirstRow,
+// first patch column, end patch column, patch row).
+layout(std140, binding = BINDING_EVALUATE_RUNS) uniform EvaluateRuns { ivec4 uRuns[EVALUATE_RUN_CAPACITY]; };
+
+layout(std140, binding = BINDING_CONTROL_POINT_BAND) uniform ControlPointBand { vec4 bandPoints[CONTROL_POINT_CAPACITY]; };
+
+// Row r's basis: N_k(t) = sum_m rowBases[r][m][k] t^m (column m of the mat4
+// holds the coefficients of t^m), likewise for columns; colSpans[c / 4][c % 4]
+// is patch column c's span.
+layout(std140, binding = BINDING_NURBS_BASES) uniform NurbsBases {
+    mat4 rowBases[NURBS_PATCH_CAPACITY];
+    mat4 colBases[NURBS_PATCH_CAPACITY];
+    ivec4 colSpans[NURBS_PATCH_CAPACITY / 4];
+};
+
+layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 positions[]; };
+layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
+layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
+
+vec4 basisValue(mat4 m, float t) { return m * vec4(1.0, t, t * t, t * t * t); }
+vec4 basisDerivative(mat4 m, float t) { return m * vec4(0.0, 1.0, 2.0 * t, 3.0 * t * t); }
+
+vec4 contractColumn(int firstPoint, int m, vec4 w) {
+    return w.x * bandPoints[firstPoint + m] + w.y * bandPoints[firstPoint + uBandRowStride + m] +
+           w.z * bandPoints[firstPoint + 2 * uBandRowStride + m] + w.w * bandPoints[firstPoint + 3 * uBandRowStride + m];
+}
+
+int colSpan(int c) { return colSpans[c / 4][c % 4]; }
+
+void main() {
+    int span = uGrid.z - 1;
+    int tubeCount = uGrid.y * span + uOpen.y;
+    ivec4 run = uRuns[gl_WorkGroupID.y];
+    int patchRow = run.w;
+    int firstPoint = run.x * uBandRowStride;
+    // The last patch row of an open direction also writes the closing row.
+    int rowsInPatch = span + (uOpen.x != 0 && patchRow == uGrid.x - 1 ? 1 : 0);
+    int firstRow = int(gl_WorkGroupID.x) * uRowsPerGroup;
+    int endRow = min(firstRow + uRowsPerGroup, rowsInPatch);
+    mat4 rowBasis = rowBases[patchRow];
+
+    for (int rowInPatch = firstRow; rowInPatch < endRow; ++rowInPatch) {
+        float u = float(rowInPatch) / float(span);
+        vec4 bu = basisValue(rowBasis, u), du = basisDerivative(rowBasis, u);
+        vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
+        vec4 d0 = vec4(0.0), d1 = vec4(0.0), d2 = vec4(0.0), d3 = vec4(0.0);
+        int nextColumn = colSpan(run.y);  // the window q0..q3 ends before it
+        int rowStart = (patchRow * span + rowInPatch) * tubeCount;
+        for (int patchCol = run.y; patchCol < run.z; ++patchCol) {
+            int windowEnd = colSpan(patchCol) + 4;
+            for (; nextColumn < windowEnd; ++nextColumn) {
+                q0 = q1; q1 = q2; q2 = q3;
+                d0 = d1; d1 = d2; d2 = d3;
+                q3 = contractColumn(firstPoint, nextColumn, bu);
+                d3 = contractColumn(firstPoint, nextColumn, du);
+            }
+            mat4 colBasis = colBases[patchCol];
+            int columns = span + (uOpen.y != 0 && patchCol == uGrid.y - 1 ? 1 : 0);
+            int segment = rowStart + patchCol * span;
+            for (int k = int(gl_LocalInvocationID.x); k < columns; k += EVALUATE_ROW_GROUP_SIZE) {
+                float v = float(k) / float(span);  // exactly 1 at an open end
+                vec4 bv = basisValue(colBasis, v), dv = basisDerivative(colBasis, v);
+                vec4 a = bv.x * q0 + bv.y * q1 + bv.z * q2 + bv.w * q3;
+                vec4 au = bv.x * d0 + bv.y * d1 + bv.z * d2 + bv.w * d3;
+                vec4 av = dv.x * q0 + dv.y * q1 + dv.z * q2 + dv.w * q3;
+                vec3 position = a.xyz / a.w;
+                positions[segment + k] = vec4(position, 1.0);
+                tangentsU[segment + k] = vec4((au.xyz - au.w * position) / a.w, 0.0);
+                tangentsV[segment + k] = vec4((av.xyz - av.w * position) / a.w, 0.0);
+            }
+        }
+    }
+}
