@@ -7,6 +7,7 @@
 #include "engine/io/image.h"
 #include "engine/io/normal_map.h"
 #include "engine/mesh/adaptive_mesh.h"
+#include "engine/mesh/net_mesh.h"
 #include "engine/mesh/surface_mesh.h"
 #include "engine/mesh/texture_seam.h"
 #include "engine/scene/bump_gradient.h"
@@ -78,7 +79,7 @@ LookSources loadLookSources(const ExportOptions& o, const Logger& log) {
 // config/render.json and, with the bump on, the normal map baked at its
 // strength (normal_map.h).
 MeshLook prepareLook(const ExportOptions& o, const LookSources& sources, const ControlNet& net, float orientation,
-                     std::vector<glm::vec2> texCoords) {
+                     std::vector<glm::vec2> texCoords, const Logger& log) {
     MeshLook look;
     look.objMaterial = !o.noMaterial;
     look.stlMillimetresPerUnit = o.scale.value_or(1.0);
@@ -87,7 +88,13 @@ MeshLook prepareLook(const ExportOptions& o, const LookSources& sources, const C
     look.material = sources.config.material;
     look.camera = gltfCamera(net, sources.config.camera);
     look.bumpStrength = sources.config.bump.strength;
+    look.wrap = netTextureWrap(net);
     if (sources.bump.empty()) return look;
+    // The baker evaluates the seed's uniform periodic patches (normal_map.h).
+    if (!net.uniformPeriodic()) {
+        log.info("no normal map: it is baked for nets of the seed's kind only (docs/formats.md)");
+        return look;
+    }
     const Image normalMap = bakeNormalMap(net, bumpSlopes(sources.bump), look.bumpStrength, orientation);
     look.normalMapPng = encodePng(normalMap, "the normal map");
     look.bumpPng = sources.bumpBytes;
@@ -112,7 +119,7 @@ int runAdaptiveExport(const ExportOptions& options, const LookSources& sources, 
     const AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
     const AdaptiveTessellation& t = choice.tessellation;
     const MeshLook look =
-        prepareLook(options, sources, net, t.mesh.orientation, adaptiveTexCoords(t.vertices, net.rows(), net.cols()));
+        prepareLook(options, sources, net, t.mesh.orientation, adaptiveTexCoords(t.vertices, net.rows(), net.cols()), log);
     const WrittenMesh written = writeMeshFile(options.out, t.mesh, look);
     log.info(fmt::format("wrote {} ({} vertices{}, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
                          describeWritten(written), written.vertices, describeSeam(written), t.triangleCount(),
@@ -139,6 +146,16 @@ GpuSurface evaluateOnGpu(const ControlNet& net, const ExportOptions& options, co
     return surface;
 }
 
+// STL is for solids (printing): an open surface is written as it is, with a
+// warning naming the open direction.
+void warnIfNotSolid(const std::string& out, const ControlNet& net, const Logger& log) {
+    if (meshFormatOf(out).extension != ".stl" || closedSurface(net)) return;
+    log.warning(fmt::format("'{}' is not a closed solid: the surface is open in {}, so the STL has {} boundary "
+                            "loop{} (written as it is)",
+                            out, openDirections(net), expectedBoundaryLoops(net),
+                            expectedBoundaryLoops(net) == 1 ? "" : "s"));
+}
+
 int runExport(const ExportOptions& options, const Logger& log) {
     checkExportOptions(options);
     const ControlNet net = loadNetOrDefault(options.common);
@@ -152,15 +169,17 @@ int runExport(const ExportOptions& options, const Logger& log) {
     {
         GpuSurface surface = evaluateOnGpu(net, options, log);
         progress.update(0.1, "building the mesh");
-        mesh = buildSurfaceMesh(surface.samples,
-                                meshFormatStoresTangents(options.out) ? MeshTangents::kept : MeshTangents::dropped);
+        mesh = buildNetMesh(net, surface.samples,
+                            meshFormatStoresTangents(options.out) ? MeshTangents::kept : MeshTangents::dropped);
         grid = surface.samples.grid;
         renderer = std::move(surface.renderer);
     }
     const bool look = meshFormatHasLook(options.out, !options.noMaterial);
     if (look) progress.update(0.15, "baking the normal map");
     const MeshLook meshLook =
-        prepareLook(options, sources, net, mesh.orientation, look ? gridTexCoords(grid) : std::vector<glm::vec2>{});
+        prepareLook(options, sources, net, mesh.orientation, look ? netTexCoords(net, grid, mesh) : std::vector<glm::vec2>{},
+                    log);
+    warnIfNotSolid(options.out, net, log);
     // Writing takes most of the time: 20% .. 100%.
     progress.update(0.2, "writing");
     const WrittenMesh written = writeMeshFile(options.out, mesh, meshLook,

@@ -203,7 +203,7 @@ WrittenMesh writeMeshFile(const std::string& path, const SurfaceMesh& mesh, cons
         if (look.texCoords.size() != mesh.positions.size())
             throw Error(fmt::format("cannot write '{}': {} texture coordinates for {} vertices", path,
                                     look.texCoords.size(), mesh.positions.size()));
-        seam = splitTextureSeam(mesh, look.texCoords);
+        seam = splitTextureSeam(mesh, look.texCoords, look.wrap);
         written.seamRepeats = seam->repeats();
     }
     format.write({path, mesh, look, seam ? &*seam : nullptr, onProgress}, written);

@@ -5,6 +5,7 @@
 // bake a look, docs/formats.md's table, checked by a test) comes from the rows.
 #include "engine/io/gltf_writer.h"
 #include "engine/mesh/surface_mesh.h"
+#include "engine/mesh/texture_seam.h"
 #include "engine/scene/shading.h"
 
 #include <glm/vec2.hpp>
@@ -16,16 +17,13 @@
 #include <string_view>
 #include <vector>
 
-namespace donut {
-struct TextureSeam;
-}
-
 namespace donut::app {
 
 // What the formats with texture coordinates and a material need beyond the
 // mesh: glTF always, OBJ unless `objMaterial` is off.
 struct MeshLook {
     std::vector<glm::vec2> texCoords;  // each mesh vertex's (s, t) in [0, 1) (texture_seam.h)
+    TextureWrap wrap;                  // the directions with a texture seam (not an open one's)
     Material material;                 // the seed's Phong gold
     std::string normalMapPng;          // the baked normal map's PNG; empty: bump off
     std::string bumpPng;               // the bump texture's PNG file (OBJ's map_Bump); empty: bump off

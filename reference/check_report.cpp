@@ -1,8 +1,11 @@
 #include "reference/check_report.h"
 
+#include "reference/nurbs_checks.h"
 #include "reference/poly_data.h"
 
+#include "engine/mesh/net_mesh.h"
 #include "engine/mesh/surface_mesh.h"
+#include "engine/surface/net_presets.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -20,8 +23,46 @@ std::vector<std::string> Report::failedChecks() const {
     return failed;
 }
 
+namespace {
+
+// Any other kind than the seed's: judged by the NURBS reference (nurbs_checks.h).
+Report buildNurbsReport(const ControlNet& net, int level, const SampleSource& source, Tolerances tolerances,
+                        const ReportProgress& onStep) {
+    const auto step = [&onStep](double fraction, std::string_view name) {
+        if (onStep) onStep(fraction, name);
+    };
+    tolerances.normalDegrees = std::max(tolerances.normalDegrees, nurbsNormalDegrees);
+    Report report;
+    report.rows = net.rows();
+    report.cols = net.cols();
+    report.level = level;
+    report.extent = net.extent();
+    step(0.0, "evaluating");
+    const SurfaceSamples samples = source(net, level);
+    step(0.1, "pointwise errors");
+    report.checks = checkNurbsPointwise(net, samples, tolerances);
+    step(0.3, "mesh topology");
+    const SurfaceMesh mesh = buildNetMesh(net, samples);
+    auto poly = toPolyData(mesh);
+    auto merged = mergedPoints(poly);
+    const bool closed = closedSurface(net);
+    report.checks.push_back(closed ? checkClosedManifold(poly) : checkBoundaryLoops(merged, expectedBoundaryLoops(net)));
+    step(0.4, "orientation");
+    report.checks.push_back(checkOrientation(merged, closed));
+    step(0.5, "Hausdorff distance");
+    report.checks.push_back(checkNurbsHausdorff(net, poly, level, tolerances));
+    if (net == *presetNet("torus")) report.checks.push_back(checkTorusDistance(mesh, 4.0, 2.0, report.extent));
+    report.convergence.check = {"convergence", true,
+                                "not checked: the exact area and volume are the seed's kind of net's only", {}};
+    report.checks.push_back(report.convergence.check);
+    return report;
+}
+
+}  // namespace
+
 Report buildReport(const ControlNet& net, int level, const SampleSource& source, const Tolerances& tolerances,
                    const ReportProgress& onStep) {
+    if (!net.uniformPeriodic()) return buildNurbsReport(net, level, source, tolerances, onStep);
     // Rough shares of the time at N = 129 on the default net, for the progress line.
     const auto step = [&onStep](double fraction, std::string_view name) {
         if (onStep) onStep(fraction, name);
@@ -60,6 +101,7 @@ std::string formatTable(const Report& report) {
         line(fmt::format("{:<20} {:<6} {}", c.name, c.passed ? "pass" : "FAIL", c.summary));
     for (const auto& diagnosis : formatDiagnosis(report.diagnosis)) line(diagnosis);
     const Convergence& conv = report.convergence;
+    if (conv.rows.empty()) return fmt::to_string(out);
     line("");
     line(fmt::format("convergence of area and volume (vtkMassProperties) to the exact area {:.10g} and volume {:.10g}",
                      conv.exact.area, conv.exact.volume));

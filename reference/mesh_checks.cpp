@@ -202,7 +202,7 @@ CheckResult checkClosedManifold(vtkPolyData* mesh) {
              {"dropped_faces", double(dropped)}}};
 }
 
-CheckResult checkOrientation(vtkPolyData* mesh) {
+CheckResult checkOrientation(vtkPolyData* mesh, bool closed) {
     vtkDataArray* analytic = mesh->GetPointData()->GetNormals();
     if (analytic == nullptr || analytic->GetNumberOfTuples() != mesh->GetNumberOfPoints())
         return {"mesh.orientation", false, "the mesh has no per-point Normals", {}};
@@ -217,7 +217,7 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
     normals->ComputeCellNormalsOn();
     normals->SplittingOff();  // keeps the point ids
     normals->ConsistencyOn();
-    normals->AutoOrientNormalsOn();
+    normals->SetAutoOrientNormals(closed);
     normals->Update();
     vtkPolyData* oriented = normals->GetOutput();
     vtkDataArray* pointNormals = oriented->GetPointData()->GetNormals();
@@ -245,9 +245,9 @@ CheckResult checkOrientation(vtkPolyData* mesh) {
     }
     return {"mesh.orientation",
             inwardPoints == 0 && flippedFaces == 0,
-            fmt::format("{} vertex normals and {} faces disagree with the outward orientation; max angle of the "
+            fmt::format("{} vertex normals and {} faces disagree with the {} orientation; max angle of the "
                         "vertex normals to VTK's {:.3g} deg",
-                        inwardPoints, flippedFaces, maxAngle),
+                        inwardPoints, flippedFaces, closed ? "outward" : "first face's (consistent)", maxAngle),
             {{"inward_vertex_normals", double(inwardPoints)},
              {"inward_faces", double(flippedFaces)},
              {"max_angle_to_vtk_normals_degrees", maxAngle}},

@@ -69,8 +69,10 @@ MeshTopology meshTopology(vtkPolyData* mesh);
 CheckResult checkClosedManifold(vtkPolyData* mesh);
 
 // mesh.orientation: vtkPolyDataNormals, auto-oriented outward, agrees with the
-// mesh's "Normals" point data and with every face's winding.
-CheckResult checkOrientation(vtkPolyData* mesh);
+// mesh's "Normals" point data and with every face's winding. An open mesh
+// (`closed` false) has no outside: VTK makes its faces consistent with the
+// first one's, and every face and vertex normal must agree with that.
+CheckResult checkOrientation(vtkPolyData* mesh, bool closed = true);
 
 // mesh.hausdorff: the distance between the mesh and a much finer reference
 // tessellation is no larger than that of the exact-vertex tessellation at the

@@ -2,7 +2,7 @@
 if(TARGET donut_reference)
   donut_add_tests(reference_tests KIND pure
     SOURCES bspline_reference_test.cpp nurbs_engine_test.cpp knot_insertion_test.cpp mesh_checks_test.cpp surface_diagnosis_test.cpp vtk_export_test.cpp
-            nurbs_reference_test.cpp nurbs_grid_test.cpp net_mesh_test.cpp cpu_nurbs_evaluators_test.cpp
+            nurbs_reference_test.cpp nurbs_grid_test.cpp net_mesh_test.cpp nurbs_checks_test.cpp cpu_nurbs_evaluators_test.cpp
             nurbs_presets_test.cpp
             curvature_test.cpp
     LIBS donut_reference VTK::IOXML VTK::IOPLY nlohmann_json::nlohmann_json)

@@ -1,0 +1,280 @@
+#include "reference/nurbs_checks.h"
+
+#include "reference/poly_data.h"
+
+#include "engine/base/worst_error.h"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include <vtkCellArray.h>
+#include <vtkCleanPolyData.h>
+#include <vtkFeatureEdges.h>
+#include <vtkHausdorffDistancePointSetFilter.h>
+#include <vtkPoints.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <numeric>
+
+namespace donut::reference {
+
+namespace {
+
+// The non-empty spans of a direction and their lengths, from the reference's own breakpoints.
+struct Spans {
+    std::vector<int> index;
+    std::vector<double> length;
+};
+Spans nonEmptySpans(const NurbsDirection& d, int points) {
+    const std::vector<double> t = nurbsBreakpoints(d, points);
+    Spans spans;
+    for (std::size_t s = 0; s + 1 < t.size(); ++s)
+        if (t[s + 1] > t[s]) {
+            spans.index.push_back(int(s));
+            spans.length.push_back(t[s + 1] - t[s]);
+        }
+    return spans;
+}
+
+// The patch owning grid line `line` (the last one of an open direction at local 1).
+std::pair<int, double> owner(int line, int patches, int span) {
+    const int patch = std::min(line / span, patches - 1);
+    return {patch, double(line - patch * span) / double(span)};
+}
+
+double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
+    const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
+    if (!std::isfinite(c)) return 180.0;
+    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+}
+
+std::vector<CheckResult> layoutRefused(const std::string& why) {
+    return {{"pointwise.position", false, why, {}},
+            {"pointwise.tangent", false, why, {}},
+            {"pointwise.normal", false, why, {}}};
+}
+
+}  // namespace
+
+NurbsNet toNurbsNet(const ControlNet& net) {
+    NurbsNet r;
+    r.rows = net.rows();
+    r.cols = net.cols();
+    for (const auto& p : net.points()) r.points.emplace_back(p);
+    for (const float w : net.weights()) r.weights.push_back(double(w));
+    r.u = {net.uDirection().closure == Closure::periodic, net.uDirection().knots};
+    r.v = {net.vDirection().closure == Closure::periodic, net.vDirection().knots};
+    return r;
+}
+
+std::vector<CheckResult> checkNurbsPointwise(const ControlNet& net, const SurfaceSamples& samples,
+                                             const Tolerances& tolerances) {
+    const NurbsNet ref = toNurbsNet(net);
+    const Spans u = nonEmptySpans(ref.u, ref.rows), v = nonEmptySpans(ref.v, ref.cols);
+    const SurfaceGrid& g = samples.grid;
+    if (g.rows != int(u.index.size()) || g.cols != int(v.index.size()) || g.level < 2 ||
+        g.openRing != !ref.u.periodic || g.openTube != !ref.v.periodic || samples.positions.size() != g.vertexCount() ||
+        samples.tangentsU.size() != g.vertexCount() || samples.tangentsV.size() != g.vertexCount())
+        return layoutRefused(fmt::format("the samples ({} x {} patches, level {}, {} positions) do not match the net's "
+                                         "{} x {} non-empty spans",
+                                         g.rows, g.cols, g.level, samples.positions.size(), u.index.size(),
+                                         v.index.size()));
+    const double extent = net.extent();
+    double maxPosition = 0.0, sumSquares = 0.0, maxTangent = 0.0, maxAngle = 0.0, largestCross = 0.0;
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> normals;  // (sampled, exact) cross products
+    for (int a = 0; a < g.ringCount(); ++a) {
+        const auto [r, lu] = owner(a, g.rows, g.span());
+        for (int b = 0; b < g.tubeCount(); ++b) {
+            const auto [c, lv] = owner(b, g.cols, g.span());
+            const NurbsPoint p = evaluateNurbsSpan(ref, u.index[std::size_t(r)], v.index[std::size_t(c)], lu, lv);
+            const glm::dvec3 du = p.du * u.length[std::size_t(r)], dv = p.dv * v.length[std::size_t(c)];
+            const std::size_t i = g.globalIndex(a, b);
+            const glm::dvec3 sp(samples.positions[i]), su(samples.tangentsU[i]), sv(samples.tangentsV[i]);
+            const double e = glm::length(sp - p.position) / extent;
+            maxPosition = worseError(maxPosition, e);
+            sumSquares += e * e;
+            maxTangent = worseError(maxTangent, worseError(glm::length(su - du), glm::length(sv - dv)) / extent);
+            normals.emplace_back(glm::cross(su, sv), glm::cross(du, dv));
+            largestCross = std::max(largestCross, glm::length(normals.back().second));
+        }
+    }
+    int skipped = 0;
+    for (const auto& [sampled, exact] : normals) {
+        if (glm::length(exact) < singularRelativeCross * largestCross) {
+            ++skipped;
+            continue;
+        }
+        maxAngle = worseError(maxAngle, angleDegrees(sampled, exact));
+    }
+    const double rms = std::sqrt(sumSquares / double(g.vertexCount()));
+    return {{"pointwise.position",
+             maxPosition <= tolerances.position,
+             fmt::format("max position error {:.3g} (rms {:.3g}) of the net's extent {:.4g}, limit {:.3g} (NURBS "
+                         "reference)",
+                         maxPosition, rms, extent, tolerances.position),
+             {{"max_relative_error", maxPosition},
+              {"rms_relative_error", std::isfinite(rms) ? rms : std::numeric_limits<double>::infinity()},
+              {"limit", tolerances.position},
+              {"vertices", double(g.vertexCount())}}},
+            {"pointwise.tangent",
+             maxTangent <= tolerances.tangent,
+             fmt::format("max tangent error {:.3g} of the extent, limit {:.3g} (local parameters)", maxTangent,
+                         tolerances.tangent),
+             {{"max_relative_error", maxTangent}, {"limit", tolerances.tangent}}},
+            {"pointwise.normal",
+             maxAngle <= tolerances.normalDegrees,
+             fmt::format("max normal angle {:.3g} deg, limit {:.3g} deg ({} singular points not compared)", maxAngle,
+                         tolerances.normalDegrees, skipped),
+             {{"max_angle_degrees", maxAngle},
+              {"limit_degrees", tolerances.normalDegrees},
+              {"singular_points", double(skipped)}}}};
+}
+
+vtkSmartPointer<vtkPolyData> mergedPoints(vtkPolyData* mesh) {
+    auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
+    clean->SetInputData(mesh);
+    clean->PointMergingOn();
+    clean->SetTolerance(0.0);
+    clean->ConvertPolysToLinesOff();
+    clean->ConvertLinesToPointsOff();
+    clean->ConvertStripsToPolysOff();
+    clean->Update();
+    return clean->GetOutput();
+}
+
+namespace {
+
+// Connected pieces of the boundary edges (vtkFeatureEdges merges their points).
+int countLoops(vtkPolyData* merged) {
+    auto edges = vtkSmartPointer<vtkFeatureEdges>::New();
+    edges->SetInputData(merged);
+    edges->FeatureEdgesOff();
+    edges->ManifoldEdgesOff();
+    edges->NonManifoldEdgesOff();
+    edges->BoundaryEdgesOn();
+    edges->Update();
+    vtkPolyData* lines = edges->GetOutput();
+    std::vector<vtkIdType> parent(std::size_t(lines->GetNumberOfPoints()));
+    std::iota(parent.begin(), parent.end(), vtkIdType(0));
+    const auto root = [&parent](vtkIdType x) {
+        while (parent[std::size_t(x)] != x) x = parent[std::size_t(x)] = parent[std::size_t(parent[std::size_t(x)])];
+        return x;
+    };
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    vtkCellArray* cells = lines->GetLines();
+    std::vector<bool> used(parent.size(), false);
+    for (cells->InitTraversal(); cells->GetNextCell(ids);)
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k) {
+            used[std::size_t(ids->GetId(k))] = true;
+            parent[std::size_t(root(ids->GetId(k)))] = root(ids->GetId(0));
+        }
+    int loops = 0;
+    for (std::size_t p = 0; p < parent.size(); ++p)
+        if (used[p] && root(vtkIdType(p)) == vtkIdType(p)) ++loops;
+    return loops;
+}
+
+}  // namespace
+
+CheckResult checkBoundaryLoops(vtkPolyData* merged, int expectedLoops) {
+    const MeshTopology t = meshTopology(merged);
+    const int loops = countLoops(merged);
+    // A disc (one rim) has Euler characteristic 1, a cylinder (two end loops) 0.
+    const long long expectedEuler = expectedLoops == 1 ? 1 : 0;
+    const bool passed = merged->GetNumberOfPolys() > 0 && loops == expectedLoops && t.nonManifoldEdges == 0 &&
+                        t.euler == expectedEuler;
+    return {"mesh.boundary",
+            passed,
+            fmt::format("{} boundary loops ({} edges), expected {} (a direction open: 2, both: 1); {} non-manifold "
+                        "edges, Euler characteristic {} (expected {})",
+                        loops, t.boundaryEdges, expectedLoops, t.nonManifoldEdges, t.euler, expectedEuler),
+            {{"boundary_loops", double(loops)},
+             {"expected_boundary_loops", double(expectedLoops)},
+             {"boundary_edges", double(t.boundaryEdges)},
+             {"non_manifold_edges", double(t.nonManifoldEdges)},
+             {"euler_characteristic", double(t.euler)}}};
+}
+
+vtkSmartPointer<vtkPolyData> tessellateNurbs(const ControlNet& net, int level) {
+    const NurbsNet ref = toNurbsNet(net);
+    const Spans u = nonEmptySpans(ref.u, ref.rows), v = nonEmptySpans(ref.v, ref.cols);
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataTypeToDouble();
+    auto quads = vtkSmartPointer<vtkCellArray>::New();
+    const int n = level;
+    for (const int su : u.index)
+        for (const int sv : v.index) {
+            const vtkIdType first = points->GetNumberOfPoints();
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j) {
+                    const glm::dvec3 p = evaluateNurbsSpan(ref, su, sv, double(i) / (n - 1), double(j) / (n - 1)).position;
+                    points->InsertNextPoint(p.x, p.y, p.z);
+                }
+            for (int i = 0; i + 1 < n; ++i)
+                for (int j = 0; j + 1 < n; ++j) {
+                    const vtkIdType k = first + vtkIdType(i * n + j);
+                    const vtkIdType ids[4] = {k, k + n, k + n + 1, k + 1};
+                    quads->InsertNextCell(4, ids);
+                }
+        }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    poly->SetPolys(quads);
+    return poly;
+}
+
+namespace {
+
+double hausdorff(vtkPolyData* a, vtkPolyData* b) {
+    auto filter = vtkSmartPointer<vtkHausdorffDistancePointSetFilter>::New();
+    filter->SetInputData(0, a);
+    filter->SetInputData(1, b);
+    filter->SetTargetDistanceMethodToPointToCell();
+    filter->Update();
+    return filter->GetHausdorffDistance();
+}
+
+}  // namespace
+
+CheckResult checkNurbsHausdorff(const ControlNet& net, vtkPolyData* mesh, int level, const Tolerances& tolerances) {
+    constexpr double budget = 400000.0;
+    const int affordable = int(std::sqrt(budget / double(net.patchCount())));
+    const int fine = std::max(std::min(4 * (level - 1), affordable), level - 1) + 1;
+    auto finer = triangulated(tessellateNurbs(net, fine));
+    const double extent = net.extent();
+    const double distance = hausdorff(triangulated(mesh), finer) / extent;
+    const double baseline = hausdorff(triangulated(tessellateNurbs(net, level)), finer) / extent;
+    const double limit = tolerances.hausdorffRatio * baseline + tolerances.hausdorffSlack;
+    return {"mesh.hausdorff",
+            distance <= limit,
+            fmt::format("Hausdorff distance to the level-{} NURBS reference {:.3g} of the extent; the exact-vertex "
+                        "tessellation's is {:.3g}, limit {:.3g}",
+                        fine, distance, baseline, limit),
+            {{"relative_distance", distance},
+             {"reference_relative_distance", baseline},
+             {"limit", limit},
+             {"fine_level", double(fine)}}};
+}
+
+CheckResult checkTorusDistance(const SurfaceMesh& mesh, double majorRadius, double minorRadius, double extent) {
+    double worst = 0.0;
+    std::size_t at = 0;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+        const double d = torusDistance(glm::dvec3(mesh.positions[i]), majorRadius, minorRadius) / extent;
+        if (!(d <= worst)) {
+            worst = worseError(worst, d);
+            at = i;
+        }
+    }
+    return {"torus.distance",
+            worst <= torusDistanceLimit,
+            fmt::format("max distance {:.3g} of the extent from the analytic torus R = {:g}, r = {:g} (vertex {}), "
+                        "limit {:.3g}",
+                        worst, majorRadius, minorRadius, at, torusDistanceLimit),
+            {{"max_relative_distance", worst}, {"limit", torusDistanceLimit}}};
+}
+
+}  // namespace donut::reference
