@@ -2,6 +2,7 @@
 
 #include "reference/bspline_reference.h"
 #include "reference/check_report.h"
+#include "reference/nurbs_reference.h"
 #include "reference/poly_data.h"
 
 #include "engine/base/worst_error.h"
@@ -10,14 +11,47 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <utility>
+
 namespace donut::reference {
 
+namespace {
+
+// The engine's net as the NURBS reference reads it (its own types, its own checks).
+NurbsNet asNurbsNet(const ControlNet& net) {
+    NurbsNet r;
+    r.rows = net.rows();
+    r.cols = net.cols();
+    for (const auto& p : net.points()) r.points.emplace_back(p);
+    for (const float w : net.weights()) r.weights.push_back(double(w));
+    r.u = {net.uDirection().closure == Closure::periodic, net.uDirection().knots};
+    r.v = {net.vDirection().closure == Closure::periodic, net.vDirection().knots};
+    validateNurbsNet(r);
+    return r;
+}
+
+}  // namespace
+
 ExactSurface referenceSurface(const ControlNet& net) {
-    return [&net](PatchId patch, double u, double v) { return evaluatePosition(net, patch, u, v); };
+    if (net.uniformPeriodic())
+        return [&net](PatchId patch, double u, double v) { return evaluatePosition(net, patch, u, v); };
+    // Patch (r, c) is span (patchRowSpan(r), patchColSpan(c)), at the same local parameters (a barycentric
+    // sample's may round a few 1e-18 outside [0, 1]).
+    const auto nurbs = std::make_shared<const NurbsNet>(asNurbsNet(net));
+    return [&net, nurbs](PatchId patch, double u, double v) {
+        return evaluateNurbsSpan(*nurbs, net.patchRowSpan(patch.row), net.patchColSpan(patch.col),
+                                 std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0))
+            .position;
+    };
 }
 
 Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
     constexpr int n = checkSampleDensity;
+    const ExactSurface exact = referenceSurface(net);
     Deviation out;
     out.perPatch.assign(std::size_t(t.levels.patchCount()), 0.0);
     const auto sampleTriangle = [&](const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec2, 3>& uv,
@@ -28,7 +62,7 @@ Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
                 if (i == n || j == n || k == n) continue;  // a corner: a vertex, which every sampler sees
                 const double a = double(i) / n, b = double(j) / n, c = double(k) / n;
                 const glm::dvec2 at = a * uv[0] + b * uv[1] + c * uv[2];
-                const double d = glm::length(a * p[0] + b * p[1] + c * p[2] - evaluatePosition(net, patch, at.x, at.y));
+                const double d = glm::length(a * p[0] + b * p[1] + c * p[2] - exact(patch, at.x, at.y));
                 ++out.samples;
                 patchWorst.add(d);
                 if (isWorseError(d, out.worst)) out.worst = d, out.patch = patch, out.u = at.x, out.v = at.y;
@@ -50,6 +84,119 @@ Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
         out.perPatch[std::size_t(p)] = patchWorst.value();
     }
     return out;
+}
+
+namespace {
+
+// Each undirected edge of the mesh's faces: how often it is wound each way (first < second).
+struct EdgeUse {
+    int forward = 0, backward = 0;
+};
+std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeUse> edgeUses(const SurfaceMesh& mesh) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeUse> edges;
+    const auto add = [&](std::uint32_t a, std::uint32_t b) {
+        EdgeUse& use = edges[{std::min(a, b), std::max(a, b)}];
+        ++(a < b ? use.forward : use.backward);
+    };
+    for (const auto& q : mesh.quads)
+        for (std::size_t k = 0; k < 4; ++k) add(q[k], q[(k + 1) % 4]);
+    for (const auto& f : mesh.triangles)
+        for (std::size_t k = 0; k < 3; ++k) add(f[k], f[(k + 1) % 3]);
+    return edges;
+}
+
+// Components of the graph of boundary edges (union-find): the boundary loops.
+std::size_t loopCount(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+    std::map<std::uint32_t, std::uint32_t> parent;
+    const auto find = [&](std::uint32_t x) {
+        while (parent.at(x) != x) x = parent[x] = parent.at(parent.at(x));
+        return x;
+    };
+    for (const auto& [a, b] : edges) parent.try_emplace(a, a), parent.try_emplace(b, b);
+    for (const auto& [a, b] : edges) parent[find(a)] = find(b);
+    std::size_t roots = 0;
+    for (const auto& [x, up] : parent) roots += x == up ? 1u : 0u;
+    return roots;
+}
+
+// Whether vertex (patch, u, v) lies on the domain's boundary: an open direction's first or last parameter.
+bool onDomainBoundary(const AdaptiveLevels& levels, const AdaptiveVertex& v) {
+    const int r = v.patch / levels.cols, c = v.patch % levels.cols;
+    return (levels.openU && ((r == 0 && v.u == 0.0) || (r == levels.rows - 1 && v.u == 1.0))) ||
+           (levels.openV && ((c == 0 && v.v == 0.0) || (c == levels.cols - 1 && v.v == 1.0)));
+}
+
+}  // namespace
+
+CheckResult checkOpenBoundary(const ControlNet& net, const AdaptiveTessellation& t) {
+    const auto edges = edgeUses(t.mesh);
+    std::size_t overused = 0, sameWay = 0;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
+    for (const auto& [edge, use] : edges) {
+        if (use.forward + use.backward > 2) ++overused;
+        if (use.forward > 1 || use.backward > 1) ++sameWay;
+        if (use.forward + use.backward == 1) boundary.push_back(edge);
+    }
+    const long long faces = static_cast<long long>(t.mesh.quads.size() + t.mesh.triangles.size());
+    const long long euler = static_cast<long long>(t.mesh.positions.size()) - static_cast<long long>(edges.size()) + faces;
+    const std::size_t loops = loopCount(boundary);
+    const bool disc = t.levels.openU && t.levels.openV;
+    const long long wantEuler = disc ? 1 : 0;
+    const std::size_t wantLoops = disc ? 1 : 2;
+    // Every boundary vertex at a boundary parameter, and there within 1e-6 of the extent of the reference.
+    const ExactSurface exact = referenceSurface(net);
+    std::size_t offDomain = 0;
+    double offCurve = 0.0;
+    std::vector<std::size_t> failed;
+    for (const auto& [a, b] : boundary)
+        for (const std::uint32_t i : {a, b}) {
+            const AdaptiveVertex& v = t.vertices[i];
+            if (!onDomainBoundary(t.levels, v)) {
+                ++offDomain;
+                failed.push_back(i);
+                continue;
+            }
+            const PatchId patch{v.patch / t.levels.cols, v.patch % t.levels.cols};
+            offCurve = worseError(offCurve, glm::length(glm::dvec3(t.mesh.positions[i]) - exact(patch, v.u, v.v)));
+        }
+    const double relative = offCurve / net.extent();
+    const bool passed = overused == 0 && sameWay == 0 && euler == wantEuler && loops == wantLoops && offDomain == 0 &&
+                        relative <= 1e-6;
+    return {"mesh.boundary",
+            passed,
+            fmt::format("{} boundary loops (expected {}), V - E + F = {} (expected {}), {} edges in more than two "
+                        "faces, {} wound twice the same way, {} boundary edges, {} vertices off the domain's "
+                        "boundary, the rest within {:.3g} of the extent of the boundary curve",
+                        loops, wantLoops, euler, wantEuler, overused, sameWay, boundary.size(), offDomain, relative),
+            {{"boundary_loops", double(loops)},
+             {"euler", double(euler)},
+             {"boundary_edges", double(boundary.size())},
+             {"boundary_distance_relative", relative}},
+            failed};
+}
+
+CheckResult checkOpenOrientation(const AdaptiveTessellation& t) {
+    const SurfaceMesh& mesh = t.mesh;
+    std::vector<glm::dvec3> around(mesh.positions.size(), glm::dvec3(0.0));
+    const auto at = [&](std::uint32_t i) { return glm::dvec3(mesh.positions[i]); };
+    for (const auto& q : mesh.quads) {
+        const glm::dvec3 n = glm::cross(at(q[2]) - at(q[0]), at(q[3]) - at(q[1]));
+        for (const std::uint32_t i : q) around[i] += n;
+    }
+    for (const auto& f : mesh.triangles) {
+        const glm::dvec3 n = glm::cross(at(f[1]) - at(f[0]), at(f[2]) - at(f[0]));
+        for (const std::uint32_t i : f) around[i] += n;
+    }
+    std::vector<std::size_t> against;
+    for (std::size_t i = 0; i < around.size(); ++i)
+        if (!(glm::dot(around[i], glm::dvec3(mesh.normals[i])) > 0.0)) against.push_back(i);  // NaN counts
+    return {"mesh.orientation",
+            against.empty(),
+            fmt::format("{} of {} vertex normals against the winding of the faces around them (open surface: its "
+                        "front is t_u x t_v)",
+                        against.size(), around.size()),
+            {{"against", double(against.size())}},
+            against};
 }
 
 bool AdaptiveReport::passed() const {
@@ -95,6 +242,11 @@ AdaptiveReport buildAdaptiveReport(const ControlNet& net, double tolerance) {
     report.uniformGrid = coarsestUniformGrid(net, tolerance, exact, report.uniformLevel);
     report.uniformGridTriangles = triangles(report.uniformGrid);
     report.checks.push_back(deviationCheck(report));
+    if (t.levels.openU || t.levels.openV) {
+        report.checks.push_back(checkOpenBoundary(net, t));
+        report.checks.push_back(checkOpenOrientation(t));
+        return report;
+    }
     const auto polyData = toPolyData(t.mesh);
     report.checks.push_back(checkClosedManifold(polyData));
     report.checks.push_back(checkOrientation(polyData));

@@ -1,9 +1,12 @@
 #pragma once
 // `donut check --deflection D`: the adaptive mesh for tolerance D against the
-// independent Cox-de Boor reference (bspline_reference.h): the deviation of
-// sampled points from the surface, closed and manifold, oriented outward;
-// with the level range, the triangle count and that of the coarsest uniform
-// level meeting the same D (docs/adaptive.md).
+// independent Cox-de Boor reference (bspline_reference.h for the seed's kind,
+// nurbs_reference.h for any other net): the deviation of sampled points from
+// the surface; closed and manifold, oriented outward, where the net is closed
+// both ways; where a direction is open, the boundary loops it makes (a tube
+// 2, a sheet 1), every boundary vertex on the boundary curve, and one
+// consistent winding; with the level range, the triangle count and that of
+// the coarsest uniform level meeting the same D (docs/adaptive.md).
 #include "reference/mesh_checks.h"
 
 #include "engine/mesh/adaptive_mesh.h"
@@ -14,8 +17,20 @@
 
 namespace donut::reference {
 
-// Exact surface points from the reference, for the engine's samplers.
+// Exact surface points from the reference, for the engine's samplers: the
+// seed's Cox-de Boor for the seed's kind, else the NURBS reference on the
+// patch's span at the same local parameters.
 ExactSurface referenceSurface(const ControlNet& net);
+
+// Open nets (a direction clamped): the mesh's boundary as its edges say.
+// mesh.boundary: every edge used by one or two faces, never twice the same
+// way (one consistent winding), V - E + F and the boundary loops those of an
+// annulus (open one way: 0 and 2) or a disc (both: 1 and 1), and every
+// vertex of a boundary edge at a parameter on the domain's boundary, within
+// 1e-6 of the extent of the reference's point there. mesh.orientation: every
+// vertex normal within 90 degrees of the winding of the faces around it.
+CheckResult checkOpenBoundary(const ControlNet& net, const AdaptiveTessellation& tessellation);
+CheckResult checkOpenOrientation(const AdaptiveTessellation& tessellation);
 
 struct AdaptiveReport {
     int rows = 0, cols = 0;

@@ -1,5 +1,6 @@
 #include "engine/adaptive/adaptive_levels.h"
 
+#include "engine/adaptive/span_curvature.h"
 #include "engine/base/error.h"
 #include "engine/surface/basis.h"
 
@@ -27,6 +28,7 @@ double secondDifference(const glm::dvec3& a, const glm::dvec3& b, const glm::dve
 }  // namespace
 
 PatchCurvature patchCurvature(const ControlNet& net, PatchId patch) {
+    if (!net.uniformPeriodic()) return spanPatchCurvature(net, patch);  // any knots, ends, weights
     PatchCurvature m;
     for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 2; ++b) {
@@ -74,6 +76,7 @@ ThirdDerivatives thirdDerivatives(const ControlNet& net, PatchId patch) {
 }  // namespace
 
 LocalCurvature localCurvature(const ControlNet& net, PatchId patch) {
+    if (!net.uniformPeriodic()) return spanLocalCurvature(net, patch);
     LocalCurvature out;
     out.patch = patchCurvature(net, patch);
     const ThirdDerivatives t = thirdDerivatives(net, patch);
@@ -118,9 +121,9 @@ int AdaptiveLevels::sideLevel(int patch, int side) const {
     const int r = patch / cols, c = patch % cols;
     switch (side) {
         case 0: return edgeU[std::size_t(patch)];
-        case 1: return edgeU[std::size_t(patchIndex(r + 1, c))];
+        case 1: return openU && r + 1 == rows ? closingU[std::size_t(c)] : edgeU[std::size_t(patchIndex(r + 1, c))];
         case 2: return edgeV[std::size_t(patch)];
-        default: return edgeV[std::size_t(patchIndex(r, c + 1))];
+        default: return openV && c + 1 == cols ? closingV[std::size_t(r)] : edgeV[std::size_t(patchIndex(r, c + 1))];
     }
 }
 
@@ -130,38 +133,55 @@ int AdaptiveLevels::alongSide(int patch, int side) const {
 
 int AdaptiveLevels::minLevel() const {
     int level = interiorU.empty() ? 0 : interiorU.front();
-    for (const auto* values : {&interiorU, &interiorV, &edgeU, &edgeV})
+    for (const auto* values : {&interiorU, &interiorV, &edgeU, &edgeV, &closingU, &closingV})
         for (const int n : *values) level = std::min(level, n);
     return level;
 }
 
 int AdaptiveLevels::maxLevel() const {
     int level = 0;
-    for (const auto* values : {&interiorU, &interiorV, &edgeU, &edgeV})
+    for (const auto* values : {&interiorU, &interiorV, &edgeU, &edgeV, &closingU, &closingV})
         for (const int n : *values) level = std::max(level, n);
     return level;
 }
 
 AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelRequest>& requested) {
+    return levelsFromRequests(rows, cols, requested, false, false);
+}
+
+AdaptiveLevels levelsFromRequests(const ControlNet& net, const std::vector<LevelRequest>& requested) {
+    return levelsFromRequests(net.patchRows(), net.patchCols(), requested,
+                              net.uDirection().closure == Closure::clamped, net.vDirection().closure == Closure::clamped);
+}
+
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelRequest>& requested, bool openU,
+                                  bool openV) {
     if (rows < 1 || cols < 1 || requested.size() != std::size_t(rows) * std::size_t(cols))
         throw Error(fmt::format("adaptive levels: {} requests for a {} x {} net", requested.size(), rows, cols));
     for (std::size_t p = 0; p < requested.size(); ++p)
         if (requested[p].u < 2 || requested[p].v < 2)
             throw Error(fmt::format("adaptive levels: patch {} requests levels {} x {} (minimum 2)", p,
                                     requested[p].u, requested[p].v));
-    AdaptiveLevels levels{rows, cols, {}, {}, {}, {}};
+    AdaptiveLevels levels{rows, cols, {}, {}, {}, {}, openU, openV, {}, {}};
     const std::size_t count = requested.size();
     levels.interiorU.resize(count);
     levels.interiorV.resize(count);
     levels.edgeU.resize(count);
     levels.edgeV.resize(count);
+    const auto at = [&](int r, int c) { return requested[std::size_t(levels.patchIndex(r, c))]; };
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const std::size_t p = std::size_t(levels.patchIndex(r, c));
             // The edge u = 0 runs along v: the finer of the two patches' v levels; v = 0 likewise in u.
-            levels.edgeU[p] = std::max(requested[p].v, requested[std::size_t(levels.patchIndex(r - 1, c))].v);
-            levels.edgeV[p] = std::max(requested[p].u, requested[std::size_t(levels.patchIndex(r, c - 1))].u);
+            // An open direction's first edge is a boundary: the patch's own.
+            levels.edgeU[p] = openU && r == 0 ? requested[p].v : std::max(requested[p].v, at(r - 1, c).v);
+            levels.edgeV[p] = openV && c == 0 ? requested[p].u : std::max(requested[p].u, at(r, c - 1).u);
         }
+    // The last patch's far edge of an open direction: a boundary, the patch's own.
+    if (openU)
+        for (int c = 0; c < cols; ++c) levels.closingU.push_back(at(rows - 1, c).v);
+    if (openV)
+        for (int r = 0; r < rows; ++r) levels.closingV.push_back(at(r, cols - 1).u);
     // The interior is the request: a request of 2 is one cell that way, a band
     // whatever its ends (adaptive_topology.h).
     for (int p = 0; p < levels.patchCount(); ++p) {

@@ -53,16 +53,24 @@ struct LevelRequest {
     bool operator==(const LevelRequest& other) const { return u == other.u && v == other.v; }
 };
 
-// Per-patch levels and the shared edges' levels. Patch p = r * cols + c.
+// Per-patch levels and the shared edges' levels. Patch p = r * cols + c
+// (rows x cols = the net's patchRows() x patchCols(), its non-empty spans).
 // interiorU[p] x interiorV[p] is the patch's own grid. edgeU[p] is the level
 // of the edge u = 0 of patch (r, c) (it runs along v), shared with patch
 // (r - 1, c) (its u = 1 edge); edgeV[p] that of v = 0 (along u), shared with
 // (r, c - 1). Each shared edge is the finer of its two patches' requests in
 // its own direction; the interior is the patch's request (2 one way: one
 // cell that way, adaptive_topology.h's band; one quad when all four sides are 2).
+//
+// An open (clamped) direction does not wrap: in u the edges u = 0 of row 0
+// are the boundary, the patch's own request, and the edges u = 1 of the last
+// row, with no patch after them, have levels of their own, closingU[c]
+// (likewise v = 0 of col 0 and closingV[r] for v = 1 of the last col).
 struct AdaptiveLevels {
     int rows = 0, cols = 0;
     std::vector<int> interiorU, interiorV, edgeU, edgeV;
+    bool openU = false, openV = false;
+    std::vector<int> closingU, closingV;  // cols and rows entries, when open
 
     int patchCount() const { return rows * cols; }
     int patchIndex(int r, int c) const { return ((r % rows + rows) % rows) * cols + ((c % cols + cols) % cols); }
@@ -74,8 +82,13 @@ struct AdaptiveLevels {
     int maxLevel() const;
 };
 
-// Edges and interiors from requested per-patch levels (each >= 2).
+// Edges and interiors from requested per-patch levels (each >= 2), closed both ways.
 AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelRequest>& requested);
+// The same with either direction open (not wrapping: boundaries at its ends).
+AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<LevelRequest>& requested, bool openU,
+                                  bool openV);
+// The net's patches, open where the net is clamped.
+AdaptiveLevels levelsFromRequests(const ControlNet& net, const std::vector<LevelRequest>& requested);
 // The same level in both directions.
 AdaptiveLevels levelsFromRequests(int rows, int cols, const std::vector<int>& requested);
 

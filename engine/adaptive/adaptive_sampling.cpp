@@ -17,22 +17,37 @@ namespace donut {
 
 UniformGridTest::UniformGridTest(const ControlNet& net, int patch, int density) : density_(density) {
     const PatchId id = net.patch(patch);
+    exact_.resize(std::size_t(density + 1) * std::size_t(density + 1));
+    if (!net.uniformPeriodic()) {
+        span_.emplace(net, id);
+        return;
+    }
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 4; ++j) c_[std::size_t(i)][std::size_t(j)] = glm::dvec3(net.at(id.row + i, id.col + j));
-    exact_.resize(std::size_t(density + 1) * std::size_t(density + 1));
 }
 
 bool UniformGridTest::meets(LevelRequest n, double tolerance) {
     const int K = density_;
     const int su = n.u - 1, sv = n.v - 1;
-    rows_.resize(std::size_t(K * su + 1));
-    for (int a = 0; a <= K * su; ++a) {
-        const auto bu = cubicBSplineBasis(double(a) / double(K * su));
-        for (std::size_t j = 0; j < 4; ++j)
-            rows_[std::size_t(a)][j] = bu[0] * c_[0][j] + bu[1] * c_[1][j] + bu[2] * c_[2][j] + bu[3] * c_[3][j];
+    if (span_) {
+        spanRows_.resize(std::size_t(K * su + 1));
+        for (int a = 0; a <= K * su; ++a) {
+            const auto bu = span_->basisU(double(a) / double(K * su));
+            for (std::size_t j = 0; j < 4; ++j)
+                spanRows_[std::size_t(a)][j] = bu[0] * span_->point(0, j) + bu[1] * span_->point(1, j) +
+                                               bu[2] * span_->point(2, j) + bu[3] * span_->point(3, j);
+        }
+    } else {
+        rows_.resize(std::size_t(K * su + 1));
+        for (int a = 0; a <= K * su; ++a) {
+            const auto bu = cubicBSplineBasis(double(a) / double(K * su));
+            for (std::size_t j = 0; j < 4; ++j)
+                rows_[std::size_t(a)][j] = bu[0] * c_[0][j] + bu[1] * c_[1][j] + bu[2] * c_[2][j] + bu[3] * c_[3][j];
+        }
     }
     cols_.resize(std::size_t(K * sv + 1));
-    for (int b = 0; b <= K * sv; ++b) cols_[std::size_t(b)] = cubicBSplineBasis(double(b) / double(K * sv));
+    for (int b = 0; b <= K * sv; ++b)
+        cols_[std::size_t(b)] = span_ ? span_->basisV(double(b) / double(K * sv)) : cubicBSplineBasis(double(b) / double(K * sv));
     const int i0 = std::min(su - 1, int(failU_ * su)), j0 = std::min(sv - 1, int(failV_ * sv));
     for (int di = 0; di < su; ++di)
         for (int dj = 0; dj < sv; ++dj) {
@@ -53,8 +68,13 @@ bool UniformGridTest::cellMeets(int i, int j, double tolerance) {
     };
     for (int x = 0; x <= K; ++x)
         for (int y = 0; y <= K; ++y) {
-            const auto& row = rows_[std::size_t(K * i + x)];
             const auto& bv = cols_[std::size_t(K * j + y)];
+            if (span_) {
+                const auto& row = spanRows_[std::size_t(K * i + x)];
+                exact(x, y) = span_->project(bv[0] * row[0] + bv[1] * row[1] + bv[2] * row[2] + bv[3] * row[3]);
+                continue;
+            }
+            const auto& row = rows_[std::size_t(K * i + x)];
             exact(x, y) = bv[0] * row[0] + bv[1] * row[1] + bv[2] * row[2] + bv[3] * row[3];
         }
     // The corners as the mesh stores them: rounded to float.

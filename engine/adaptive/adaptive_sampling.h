@@ -8,11 +8,13 @@
 // chooseAdaptive): its transition strips and shared edges are not the
 // uniform grid's. No GL in here.
 #include "engine/adaptive/adaptive_levels.h"
+#include "engine/adaptive/span_surface.h"
 
 #include <glm/vec3.hpp>
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace donut {
@@ -63,7 +65,8 @@ inline glm::dvec3 cellSamplePoint(const std::array<glm::dvec3, 4>& p, const Cell
 // `density` within a tolerance of the exact surface (formula (1)). Every
 // sample of a cell is a point of the lattice of density x density steps per
 // cell, so each is evaluated once per cell, from the control points
-// contracted with B(u) per lattice row.
+// contracted with B(u) per lattice row (any net: its span bases and
+// homogeneous points, span_surface.h).
 class UniformGridTest {
 public:
     UniformGridTest(const ControlNet& net, int patch, int density);
@@ -74,8 +77,10 @@ private:
     bool cellMeets(int i, int j, double tolerance);
 
     int density_;
-    std::array<std::array<glm::dvec3, 4>, 4> c_{};
+    std::array<std::array<glm::dvec3, 4>, 4> c_{};  // the seed's kind
+    std::optional<SpanSurface> span_;               // any other
     std::vector<std::array<glm::dvec3, 4>> rows_;
+    std::vector<std::array<glm::dvec4, 4>> spanRows_;
     std::vector<std::array<double, 4>> cols_;
     std::vector<glm::dvec3> exact_;  // one cell's lattice points
     double failU_ = 0.5, failV_ = 0.5;

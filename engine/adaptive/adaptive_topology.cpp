@@ -1,6 +1,8 @@
 #include "engine/adaptive/adaptive_topology.h"
 
 #include <cstdint>
+#include <tuple>
+#include <utility>
 
 namespace donut {
 
@@ -24,6 +26,44 @@ PatchBlocks blocksOf(const AdaptiveLevels& levels, const std::vector<std::uint32
     return b;
 }
 
+// The corners of the patches are nodes (r, c), r = 0 .. rows, c = 0 .. cols;
+// a closed direction's last node is its first. Node (r, c) is patch (r, c)'s
+// corner (0, 0) where that patch exists; an open direction's far nodes, and
+// the edges between them, are the closing blocks after the patches': one per
+// col for u = 1 of the last row, one per row for v = 1 of the last col, then
+// the far corner when both are open (adaptive_topology.h).
+std::size_t closingUBlock(const AdaptiveLevels& levels, int c) {
+    return std::size_t(levels.patchCount()) + std::size_t(c);
+}
+std::size_t closingVBlock(const AdaptiveLevels& levels, int r) {
+    return std::size_t(levels.patchCount()) + std::size_t(levels.openU ? levels.cols : 0) + std::size_t(r);
+}
+std::size_t farCornerBlock(const AdaptiveLevels& levels) { return closingVBlock(levels, levels.rows); }
+
+// A node's row and col within range: wrapped where closed, as they are where open.
+std::pair<int, int> node(const AdaptiveLevels& levels, int r, int c) {
+    if (!levels.openU) r = (r % levels.rows + levels.rows) % levels.rows;
+    if (!levels.openV) c = (c % levels.cols + levels.cols) % levels.cols;
+    return {r, c};
+}
+
+std::uint32_t nodeCorner(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, int r, int c) {
+    std::tie(r, c) = node(levels, r, c);
+    if (r < levels.rows && c < levels.cols) return offsets[std::size_t(levels.patchIndex(r, c))];
+    if (r == levels.rows && c == levels.cols) return offsets[farCornerBlock(levels)];
+    return offsets[r == levels.rows ? closingUBlock(levels, c) : closingVBlock(levels, r)];
+}
+
+// The first inner vertex of the edge from node (r, c) along v (to (r, c + 1)) or along u (to (r + 1, c)).
+std::uint32_t edgeInner(const AdaptiveLevels& levels, const std::vector<std::uint32_t>& offsets, bool alongV, int r,
+                        int c) {
+    std::tie(r, c) = node(levels, r, c);
+    if (alongV && r == levels.rows) return offsets[closingUBlock(levels, c)] + 1;
+    if (!alongV && c == levels.cols) return offsets[closingVBlock(levels, r)] + 1;
+    const PatchBlocks b = blocksOf(levels, offsets, levels.patchIndex(r, c));
+    return alongV ? b.edgeU : b.edgeV;
+}
+
 // One patch's vertex indices and parameters, read through its four sides.
 class PatchView {
 public:
@@ -38,16 +78,14 @@ public:
     // Vertex k (0 .. m - 1) of side s, running with increasing u or v.
     std::uint32_t sideVertex(int s, int k) const {
         const int m = side(s);
-        // The side's owner and its corners: sides 1 and 3 belong to the next patch.
+        // The side starts at a node: sides 1 and 3 at the next patch's (or a closing block's).
         const int ownerRow = s == 1 ? row_ + 1 : row_, ownerCol = s == 3 ? col_ + 1 : col_;
         const bool alongV = s <= 1;
-        const int owner = levels_.patchIndex(ownerRow, ownerCol);
-        if (k == 0) return offsets_[std::size_t(owner)];
+        if (k == 0) return nodeCorner(levels_, offsets_, ownerRow, ownerCol);
         if (k == m - 1)
-            return offsets_[std::size_t(alongV ? levels_.patchIndex(ownerRow, ownerCol + 1)
-                                               : levels_.patchIndex(ownerRow + 1, ownerCol))];
-        const PatchBlocks b = blocksOf(levels_, offsets_, owner);
-        return (alongV ? b.edgeU : b.edgeV) + std::uint32_t(k - 1);
+            return alongV ? nodeCorner(levels_, offsets_, ownerRow, ownerCol + 1)
+                          : nodeCorner(levels_, offsets_, ownerRow + 1, ownerCol);
+        return edgeInner(levels_, offsets_, alongV, ownerRow, ownerCol) + std::uint32_t(k - 1);
     }
     std::uint32_t interiorVertex(int i, int j) const {
         return blocksOf(levels_, offsets_, patch_).interior + std::uint32_t(i - 1) * std::uint32_t(nv_ - 2) +
@@ -184,6 +222,13 @@ std::vector<std::uint32_t> adaptiveVertexOffsets(const AdaptiveLevels& levels) {
         offsets[i + 1] = offsets[i] + 1u + std::uint32_t(levels.edgeU[i] - 2) + std::uint32_t(levels.edgeV[i] - 2) +
                          interiorCount(levels.interiorU[i], levels.interiorV[i]);
     }
+    // The closing blocks of open directions: a node and its edge's inner vertices each, then the far corner.
+    const auto block = [&](std::uint32_t count) { offsets.push_back(offsets.back() + count); };
+    if (levels.openU)
+        for (const int m : levels.closingU) block(std::uint32_t(m - 1));
+    if (levels.openV)
+        for (const int m : levels.closingV) block(std::uint32_t(m - 1));
+    if (levels.openU && levels.openV) block(1u);
     return offsets;
 }
 
@@ -201,6 +246,21 @@ std::vector<AdaptiveVertex> adaptiveVertices(const AdaptiveLevels& levels, const
                 vertices[b.interior + std::uint32_t(i - 1) * std::uint32_t(nv - 2) + std::uint32_t(j - 1)] = {
                     p, fraction(i, nu - 1), fraction(j, nv - 1)};
     }
+    // The closing blocks, evaluated by the last patch at local parameter 1.
+    if (levels.openU)
+        for (int c = 0; c < levels.cols; ++c) {
+            const std::uint32_t at = offsets[closingUBlock(levels, c)];
+            const int p = levels.patchIndex(levels.rows - 1, c), m = levels.closingU[std::size_t(c)];
+            for (int k = 0; k < m - 1; ++k) vertices[at + std::uint32_t(k)] = {p, 1.0, fraction(k, m - 1)};
+        }
+    if (levels.openV)
+        for (int r = 0; r < levels.rows; ++r) {
+            const std::uint32_t at = offsets[closingVBlock(levels, r)];
+            const int p = levels.patchIndex(r, levels.cols - 1), m = levels.closingV[std::size_t(r)];
+            for (int k = 0; k < m - 1; ++k) vertices[at + std::uint32_t(k)] = {p, fraction(k, m - 1), 1.0};
+        }
+    if (levels.openU && levels.openV)
+        vertices[offsets[farCornerBlock(levels)]] = {levels.patchCount() - 1, 1.0, 1.0};
     return vertices;
 }
 

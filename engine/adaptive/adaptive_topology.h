@@ -14,6 +14,16 @@
 // edge exists once, evaluated by one patch from one parameter, so both sides
 // use it bit for bit.
 //
+// An open (clamped) direction does not wrap (AdaptiveLevels::openU, openV):
+// its first patches' u = 0 (v = 0) sides are the boundary, and after all
+// patches come closing blocks, each a corner and its edge's inner vertices,
+// evaluated by the last patch at local parameter 1: for open u, per col c
+// (1, 0) and (1, k / (closingU[c] - 1)) of patch (rows - 1, c); for open v,
+// per row r (0, 1) and (k / (closingV[r] - 1), 1) of patch (r, cols - 1);
+// open both ways, last the far corner (1, 1) of the last patch. No face joins
+// an open direction's ends. Closed nets have no closing block (the GPU
+// pass's layout).
+//
 // Triangulation of a patch: the interior grid's (nu - 3)(nv - 3) quads, and
 // on each side a transition strip from the side's edge vertices to the first
 // interior row along it, merged in order of the segments' midpoints (ties broken
@@ -52,7 +62,9 @@ struct AdaptiveFace {
     std::array<glm::dvec2, 4> uv{};
 };
 
-// The packed layout's vertex counts and offsets (size patchCount() + 1).
+// The packed layout's offsets: patch p's block starts at [p], then each
+// closing block's; back() is the vertex count (size patchCount() + 1 when
+// closed).
 std::vector<std::uint32_t> adaptiveVertexOffsets(const AdaptiveLevels& levels);
 
 // Every vertex of the packed layout with its evaluating (patch, u, v).

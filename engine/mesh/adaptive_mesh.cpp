@@ -4,6 +4,7 @@
 #include "engine/base/worst_error.h"
 #include "engine/surface/basis.h"
 #include "engine/surface/cpu_evaluator.h"
+#include "engine/surface/nurbs_evaluator.h"
 #include "engine/surface/robust_normal.h"
 
 #include <fmt/format.h>
@@ -11,11 +12,17 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <utility>
 
 namespace donut {
 
 namespace {
+
+std::string describeOpen(bool openU, bool openV) {
+    if (openU && openV) return "open both ways";
+    return openU ? "open in u" : openV ? "open in v" : "closed";
+}
 
 // Samples one triangle (positions a, b, c at parameters ta, tb, tc) into `out`.
 void sampleTriangle(const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec2, 3>& t, PatchId patch,
@@ -66,9 +73,35 @@ std::vector<glm::vec3> adaptiveNormals(const SurfaceMesh& mesh) {
     return normals;
 }
 
+// Any other kind than the seed's: its span bases and homogeneous points, the last patch's kept.
+ExactSurface spanSurface(const ControlNet& net) {
+    struct Patch {
+        PatchId id{-1, -1};
+        std::optional<SpanSurface> surface;
+    };
+    return [&net, last = Patch{}](PatchId patch, double u, double v) mutable {
+        if (patch.row != last.id.row || patch.col != last.id.col) last.id = patch, last.surface.emplace(net, patch);
+        return last.surface->position(u, v);
+    };
+}
+
+// A mesh vertex: the seed's evaluator for the seed's kind (its bits as before), else the NURBS one.
+SurfacePoint evaluateVertex(const ControlNet& net, const std::optional<NetBases>& bases, PatchId patch, double u,
+                            double v) {
+    if (!bases) return evaluateSurface(net, patch, u, v);
+    const NurbsSample s = evaluateNurbs(net, *bases, patch, u, v);
+    return {s.position, s.du, s.dv};
+}
+
+std::optional<NetBases> basesUnlessSeed(const ControlNet& net) {
+    if (net.uniformPeriodic()) return std::nullopt;
+    return NetBases(net);
+}
+
 }  // namespace
 
 ExactSurface engineSurface(const ControlNet& net) {
+    if (!net.uniformPeriodic()) return spanSurface(net);
     // Formula (1) alone: the samples need no tangents. The samplers go patch by patch, so the last
     // patch's control points are kept (each copy of the function its own).
     struct Patch {
@@ -94,16 +127,20 @@ ExactSurface engineSurface(const ControlNet& net) {
 }
 
 AdaptiveTessellation tessellateAdaptive(const ControlNet& net, const AdaptiveLevels& levels) {
-    if (levels.rows != net.rows() || levels.cols != net.cols())
-        throw Error(fmt::format("adaptive levels for a {} x {} net used on a {} x {} net", levels.rows, levels.cols,
-                                net.rows(), net.cols()));
+    const bool openU = net.uDirection().closure == Closure::clamped, openV = net.vDirection().closure == Closure::clamped;
+    if (levels.rows != net.patchRows() || levels.cols != net.patchCols() || levels.openU != openU ||
+        levels.openV != openV)
+        throw Error(fmt::format("adaptive levels for {} x {} patches ({}) used on a net of {} x {} ({})", levels.rows,
+                                levels.cols, describeOpen(levels.openU, levels.openV), net.patchRows(),
+                                net.patchCols(), describeOpen(openU, openV)));
     AdaptiveTessellation out;
     out.levels = levels;
     out.offsets = adaptiveVertexOffsets(levels);
     out.vertices = adaptiveVertices(levels, out.offsets);
     SurfaceMesh& mesh = out.mesh;
+    const std::optional<NetBases> bases = basesUnlessSeed(net);
     for (const AdaptiveVertex& vertex : out.vertices) {
-        const SurfacePoint s = evaluateSurface(net, net.patch(vertex.patch), vertex.u, vertex.v);
+        const SurfacePoint s = evaluateVertex(net, bases, net.patch(vertex.patch), vertex.u, vertex.v);
         mesh.positions.emplace_back(s.position);
         mesh.tangentsU.emplace_back(s.tangentU);
         mesh.tangentsV.emplace_back(s.tangentV);
@@ -114,7 +151,8 @@ AdaptiveTessellation tessellateAdaptive(const ControlNet& net, const AdaptiveLev
             else mesh.triangles.push_back({f.index[0], f.index[1], f.index[2]});
         });
     // Faces run counter-clockwise in (u, v), i.e. about t_u x t_v: flip all when that points inward.
-    mesh.orientation = enclosedVolume(mesh) >= 0.0 ? 1.0f : -1.0f;
+    // An open surface has no inside: its front is t_u x t_v (as buildSurfaceMesh's).
+    mesh.orientation = openU || openV || enclosedVolume(mesh) >= 0.0 ? 1.0f : -1.0f;
     if (mesh.orientation < 0) {
         for (auto& q : mesh.quads) std::swap(q[1], q[3]);
         for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
@@ -155,8 +193,9 @@ double uniformPatchDeviation(const ControlNet& net, int p, LevelRequest levels, 
         for (int b = 0; b <= K * spanV; ++b) lattice.push_back(exact(patch, double(a) / (K * spanU), double(b) / (K * spanV)));
     const auto exactAt = [&](int a, int b) -> const glm::dvec3& { return lattice[std::size_t(a) * latticeV + std::size_t(b)]; };
     // The mesh's vertices: the surface at the cell corners, rounded to float as the mesh stores them.
+    const std::optional<NetBases> bases = basesUnlessSeed(net);
     const auto vertex = [&](int i, int j) {
-        return glm::dvec3(glm::vec3(evaluateSurface(net, patch, double(i) / spanU, double(j) / spanV).position));
+        return glm::dvec3(glm::vec3(evaluateVertex(net, bases, patch, double(i) / spanU, double(j) / spanV).position));
     };
     std::vector<glm::dvec3> corners;
     corners.reserve(std::size_t(levels.u) * std::size_t(levels.v));
@@ -218,18 +257,17 @@ std::string sampledGuarantee(double tolerance) {
 }
 
 AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel, const ExactSurface& exact) {
-    requireSeedKind(net, "adaptive meshing");
     const ExactSurface truth = exact ? exact : engineSurface(net);
     const std::vector<LevelRequest> bounded = boundedRequests(net, tolerance, maxLevel);
     AdaptiveChoice choice;
-    choice.boundedTriangles = adaptiveTriangleCount(levelsFromRequests(net.rows(), net.cols(), bounded));
+    choice.boundedTriangles = adaptiveTriangleCount(levelsFromRequests(net, bounded));
     std::vector<LevelRequest> requested;
     for (int p = 0; p < net.patchCount(); ++p) {
         const LevelRequest n = loweredRequest(net, p, bounded[std::size_t(p)], tolerance);
         requested.push_back({std::min(n.u, maxLevel), std::min(n.v, maxLevel)});
     }
     for (;;) {
-        choice.tessellation = tessellateAdaptive(net, levelsFromRequests(net.rows(), net.cols(), requested));
+        choice.tessellation = tessellateAdaptive(net, levelsFromRequests(net, requested));
         choice.deviation = measureDeviation(choice.tessellation, truth, sampledDensity);
         bool raised = false;
         for (std::size_t p = 0; p < requested.size(); ++p)
