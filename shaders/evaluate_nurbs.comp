@@ -10,7 +10,9 @@
 // - Each patch row and column has its own span basis, a 4 x 4 power-basis
 //   matrix (engine/surface/spline_direction.h's spanBasis, in float) in the
 //   NurbsBases block: the same address for every invocation of a workgroup,
-//   so a uniform block serves; the inner loop stays a 4 x 4 contraction.
+//   so a uniform block serves; the inner loop stays a 4 x 4 contraction,
+//   done once per (ring row, patch) into v's power basis, so each vertex is
+//   three cubic Horner sums (cheaper than the seed's basis and sums).
 // - Patch column c uses point columns span(c) .. span(c)+3 and a repeated
 //   knot skips spans: the window of contracted columns slides forward until
 //   it ends at span(c)+3, at one place in the code, so a partial run computes
@@ -64,6 +66,7 @@ layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 po
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
 
+// The four basis values (derivatives) of a span at t, from its power-basis matrix.
 vec4 basisValue(mat4 m, float t) { return m * vec4(1.0, t, t * t, t * t * t); }
 vec4 basisDerivative(mat4 m, float t) { return m * vec4(0.0, 1.0, 2.0 * t, 3.0 * t * t); }
 
@@ -101,15 +104,21 @@ void main() {
                 q3 = contractColumn(firstPoint, nextColumn, bu);
                 d3 = contractColumn(firstPoint, nextColumn, du);
             }
+            // The row's four contracted columns in the power basis of v:
+            // A(v) = c0 + v c1 + v^2 c2 + v^3 c3 (c_m = sum_k colBasis[m][k] q_k),
+            // so each vertex is three Horner sums instead of a basis and three 4-term sums.
             mat4 colBasis = colBases[patchCol];
+            mat4 q = mat4(q0, q1, q2, q3), d = mat4(d0, d1, d2, d3);
+            vec4 c0 = q * colBasis[0], c1 = q * colBasis[1], c2 = q * colBasis[2], c3 = q * colBasis[3];
+            vec4 e0 = d * colBasis[0], e1 = d * colBasis[1], e2 = d * colBasis[2], e3 = d * colBasis[3];
+            vec4 c2Twice = 2.0 * c2, c3Thrice = 3.0 * c3;
             int columns = span + (uOpen.y != 0 && patchCol == uGrid.y - 1 ? 1 : 0);
             int segment = rowStart + patchCol * span;
             for (int k = int(gl_LocalInvocationID.x); k < columns; k += EVALUATE_ROW_GROUP_SIZE) {
                 float v = float(k) / float(span);  // exactly 1 at an open end
-                vec4 bv = basisValue(colBasis, v), dv = basisDerivative(colBasis, v);
-                vec4 a = bv.x * q0 + bv.y * q1 + bv.z * q2 + bv.w * q3;
-                vec4 au = bv.x * d0 + bv.y * d1 + bv.z * d2 + bv.w * d3;
-                vec4 av = dv.x * q0 + dv.y * q1 + dv.z * q2 + dv.w * q3;
+                vec4 a = c0 + v * (c1 + v * (c2 + v * c3));
+                vec4 au = e0 + v * (e1 + v * (e2 + v * e3));
+                vec4 av = c1 + v * (c2Twice + v * c3Thrice);
                 vec3 position = a.xyz / a.w;
                 positions[segment + k] = vec4(position, 1.0);
                 tangentsU[segment + k] = vec4((au.xyz - au.w * position) / a.w, 0.0);
