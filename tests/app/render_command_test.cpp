@@ -48,6 +48,33 @@ TEST_CASE("render command: writes a PNG of the requested size showing the donut"
     CHECK(g > b);
 }
 
+TEST_CASE("render command: --net draws each preset whole in the frame", "[render][nets]") {
+    const auto dir = test::scratchDir("render_presets");
+    // Framed from the surface's bounds (a sphere about them): the whole
+    // surface in view, so nothing touches the border, and a fair part of the
+    // picture covered, the flat sheet and the roof seen from 35 degrees
+    // above included.
+    for (const char* name : {"torus", "tube", "sheet", "crease"}) {
+        INFO(name);
+        const auto out = (dir / (std::string(name) + ".png")).string();
+        const auto run = test::runDonut("render --net " + std::string(name) + " --out " + out + " --size 160x90 --tess 9");
+        INFO(run.output);
+        REQUIRE(run.exitCode == 0);
+        const Image image = readPng(out);
+        const auto* bg = image.pixel(0, 0);
+        int border = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const auto* p = image.pixel(x, y);
+                const bool edge = x == 0 || y == 0 || x + 1 == image.width || y + 1 == image.height;
+                border += edge && (p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2]);
+            }
+        CHECK(border == 0);
+        CHECK(coverage(image) > 0.1);
+        CHECK(coverage(image) < 0.8);
+    }
+}
+
 TEST_CASE("render command: an unusable bump file warns and renders without bump", "[render][bump]") {
     const auto dir = test::scratchDir("render_bad_bump");
     std::ofstream(dir / "not_an_image.png") << "hello";
