@@ -13,7 +13,7 @@ if(TARGET donut_reference)
   endif()
   # `donut check`, the real binary.
   if(TARGET donut)
-    donut_add_tests(reference_cli_tests KIND gl SOURCES check_command_test.cpp
+    donut_add_tests(reference_cli_tests KIND gl SOURCES check_command_test.cpp nurbs_cli_test.cpp
                       LIBS donut_reference nlohmann_json::nlohmann_json)
     target_compile_definitions(reference_cli_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
     add_dependencies(reference_cli_tests donut)
