@@ -212,6 +212,11 @@ void EvaluatePass::allocate(const SurfaceGrid& grid) {
     grid_ = grid;
 }
 
+int EvaluatePass::maxLevel(const ControlNet& net) const {
+    return maxTessellationLevel(net.patchRows(), net.patchCols(), limits_, net.uDirection().closure == Closure::clamped,
+                                net.vDirection().closure == Closure::clamped);
+}
+
 bool EvaluatePass::upToDate(const ControlNet& net, int level, std::uint64_t revision) const {
     const bool sameGrid = grid_.rows == net.patchRows() && grid_.cols == net.patchCols() && grid_.level == level &&
                           grid_.openRing == (net.uDirection().closure == Closure::clamped) &&
@@ -228,7 +233,10 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level, std::uint64_t revi
 
 bool EvaluatePass::evaluate(const ControlNet& net, int level) {
     evaluatedRevision_ = 0;  // the net is compared; a caller with a revision sets it again
-    if (auto problem = checkTessellationLevel(level, net.patchRows(), net.patchCols(), limits_); !problem.empty())
+    if (auto problem = checkTessellationLevel(level, net.patchRows(), net.patchCols(), limits_,
+                                              net.uDirection().closure == Closure::clamped,
+                                              net.vDirection().closure == Closure::clamped);
+        !problem.empty())
         throw Error(problem);
     const SurfaceGrid grid = netGrid(net, level);  // the seed's: {rows, cols, level}, closed
     const bool gridChanged = grid.rows != grid_.rows || grid.cols != grid_.cols || grid.level != grid_.level ||

@@ -76,7 +76,8 @@ public:
     const SurfaceBuffers& buffers() const { return outputs_; }
 
     int maxLevel(int rows, int cols) const { return maxTessellationLevel(rows, cols, limits_); }
-    int maxLevel(const ControlNet& net) const { return maxLevel(net.patchRows(), net.patchCols()); }
+    // The same for a net of any kind: its patches, and the closing rows of clamped directions.
+    int maxLevel(const ControlNet& net) const;
 
 private:
     // Where the rowPerWorkgroup kernel finds the net: rows pre-wrapped and

@@ -16,11 +16,14 @@ inline constexpr int minTessellationLevel = 2;
 // N when none is given: the editor's, --tess's.
 inline constexpr int defaultTessellationLevel = 33;
 
-// Highest N for a rows x cols net (never below 2 unless the net cannot fit at all).
-int maxTessellationLevel(int rows, int cols, const GpuLimits& limits);
+// Highest N for a rows x cols net of patches (never below 2 unless the net
+// cannot fit at all). An open (clamped) direction has one more vertex row
+// (surface_grid.h), counted when openRing / openTube say so.
+int maxTessellationLevel(int rows, int cols, const GpuLimits& limits, bool openRing = false, bool openTube = false);
 
 // Empty when N is allowed, else the reason (naming N, the maximum and the
 // limit that sets it).
-std::string checkTessellationLevel(int level, int rows, int cols, const GpuLimits& limits);
+std::string checkTessellationLevel(int level, int rows, int cols, const GpuLimits& limits, bool openRing = false,
+                                   bool openTube = false);
 
 }  // namespace donut
