@@ -19,7 +19,7 @@ else()
   target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_OPENSUBDIV_MISSING="${DONUT_OPENSUBDIV_MISSING}")
 endif()
 
-add_executable(donut-bench bench_main.cpp bench_session.cpp tuning_sweep.cpp editor_frame.cpp edit_benchmarks.cpp
+add_executable(donut-bench bench_main.cpp bench_session.cpp tuning_sweep.cpp editor_frame.cpp edit_benchmarks.cpp nurbs_benchmarks.cpp
   adaptive_benchmarks.cpp adaptive_gpu_benchmarks.cpp)
 target_link_libraries(donut-bench PRIVATE donut_bench_evaluators donut_editor_app benchmark::benchmark fmt::fmt donut_warnings)
 set_target_properties(donut-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

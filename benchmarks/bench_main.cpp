@@ -11,6 +11,7 @@
 #include "benchmarks/bench_session.h"
 #include "benchmarks/edit_benchmarks.h"
 #include "benchmarks/editor_frame.h"
+#include "benchmarks/nurbs_benchmarks.h"
 #include "benchmarks/osd_evaluators.h"
 #include "benchmarks/tuning_sweep.h"
 #include "engine/base/error.h"
@@ -124,6 +125,7 @@ void registerBenchmarks() {
                     ->UseManualTime()
                     ->Unit(benchmark::kMillisecond);
         }
+    registerNurbsBenchmarks(levels, netSides);
     // The donut only, N <= 257: llvmpipe rasterises a 513 frame in tens of seconds.
     for (int level : levels)
         if (level <= 257)
