@@ -218,11 +218,11 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
     });
 }
 
-void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params) {
+void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params, bool open) {
     if (mesh.empty()) return;
-    upload(params, 0, 1, false, false);
+    upload(params, 0, 1, open, false);
     // adaptive_index.comp winds every triangle outward.
-    drawFillAndWire(true, {mesh.rows(), mesh.cols(), 0}, {0, 0}, params, GL_FRONT, [&] {
+    drawFillAndWire(true, {mesh.rows(), mesh.cols(), 0}, {open ? 1 : 0, 0}, params, GL_FRONT, [&] {
         mesh.bindForDraw();
         glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr);
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);

@@ -70,8 +70,10 @@ public:
 
     // Draws into the bound framebuffer with depth test on.
     void draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, const SurfaceDrawParams& params);
-    // The adaptive mesh (its triangles are wound outward; drawnLevel is not used).
-    void drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params);
+    // The adaptive mesh (its triangles are wound outward, or t_u x t_v on an
+    // open surface; drawnLevel is not used). `open`: the net has a clamped
+    // direction, lit on both sides and not culled, as an open grid is.
+    void drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params, bool open = false);
 
     // The program the pass builds for a mesh and a mode (surface.frag's
     // SURFACE_MODE, shaders/shading_modes.h), and every one of them: what

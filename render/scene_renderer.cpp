@@ -89,7 +89,8 @@ bool SceneRenderer::drawAdaptive(const ControlNet& net, std::uint64_t revision, 
     const ScreenView screen{params.view, params.projection, height, pixels, camera.nearPlane()};
     const bool evaluated = !adaptive_->upToDate(net, revision, screen) &&
                            timed([&] { return adaptive_->evaluate(net, revision, screen, orientation); });
-    surface_.drawAdaptive(*adaptive_, params);
+    const bool open = net.uDirection().closure == Closure::clamped || net.vDirection().closure == Closure::clamped;
+    surface_.drawAdaptive(*adaptive_, params, open);
     return evaluated;
 }
 
