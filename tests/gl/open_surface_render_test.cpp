@@ -11,6 +11,7 @@
 #include "passes/overlay_pass.h"
 #include "passes/surface_pass.h"
 #include "tests/gl/gl_fixture.h"
+#include "tests/gl/image_compare.h"
 
 #include <glm/geometric.hpp>
 
@@ -71,11 +72,12 @@ struct OpenScene {
         p.orientation = 1.0f;  // an open surface's front is t_u x t_v
         return p;
     }
-    Image render(const SurfaceDrawParams& p) {
+    Image render(const SurfaceDrawParams& p) { return render(grid.buffers, grid.samples.grid, p); }
+    Image render(const SurfaceBuffers& buffers, const SurfaceGrid& g, const SurfaceDrawParams& p) {
         target.bind();
         glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        surface.draw(grid.buffers, grid.samples.grid, p);
+        surface.draw(buffers, g, p);
         return target.read();
     }
     // The pixel (top row first) a world point lands on.
@@ -98,6 +100,25 @@ int coveredAround(const Image& image, glm::ivec2 at) {
 }
 
 }  // namespace
+
+TEST_CASE("render: open nets drawn coarser than their grid have no cracks", "[render][open][draw_level]") {
+    test::GlErrorGuard guard;
+    // The drawn sub-grid (engine/scene/draw_level.h) keeps each patch's
+    // corners, the open direction's closing row included: no gap opens
+    // between patches or at the far end.
+    // (The tube's quarter arcs need 4 segments to stay within a pixel of
+    // their chords: 2 (1 - cos 11.25 deg) = 0.04 of its 8 units.)
+    for (const auto& [name, levels] : {std::pair{"sheet", std::vector{2, 4, 7}}, {"crease", {2, 4, 7}}, {"tube", {5, 9}}}) {
+        OpenScene scene(preset(name), 30.0f, 45.0f);
+        const Image exact = scene.render(scene.params());
+        for (const int drawn : levels) {
+            INFO(name << " drawn at " << drawn);
+            SurfaceDrawParams coarse = scene.params();
+            coarse.drawnLevel = drawn;
+            CHECK(test::cracks(exact, scene.render(coarse)) == 0);
+        }
+    }
+}
 
 TEST_CASE("render: an open tube drawn from its CPU grid has no cell joining its two ends", "[render][open]") {
     test::GlErrorGuard guard;
