@@ -198,11 +198,12 @@ void EvaluatePass::uploadMovedPoints(const ControlNet& net, const std::vector<in
 }
 
 void EvaluatePass::uploadNet(const ControlNet& net) {
-    general_ = !net.uniformPeriodic();
-    if (general_) {
+    const bool general = !net.uniformPeriodic();
+    if (general) {
         nurbsProgram();  // throws before anything changes when it cannot be built
         uploadBases(net);
     }
+    general_ = general;
     uploadBands(net);
     uploadedNet_ = net;
 }

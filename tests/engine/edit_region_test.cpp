@@ -171,3 +171,60 @@ TEST_CASE("edit region: bitwise comparison counts vertices that differ in any bi
     other.grid.level = 5;
     CHECK(bitwiseDifferentVertices(a, other) == std::numeric_limits<std::size_t>::max());
 }
+
+TEST_CASE("edit region: the runs of any kind of net are exactly the patches whose points moved", "[edit]") {
+    // The definition: ControlNet::connectivity() names each patch's 16 points
+    // from its spans (clamped directions never wrap).
+    std::mt19937 rng(36);
+    unsigned seed = 1;
+    for (const NurbsKind kind : allNurbsKinds())
+        for (int trial = 0; trial < 3; ++trial) {
+            const ControlNet net = randomNurbsNet(kind, seed++);
+            std::vector<int> points;
+            for (int k = 0; k <= trial; ++k) points.push_back(int(rng() % unsigned(net.pointCount())));
+            INFO(net.rows() << " x " << net.cols() << " net, " << net.patchRows() << " x " << net.patchCols()
+                            << " patches, " << points.size() << " points");
+            const auto runs = patchRunsUsing(net, points);
+            const auto expected = patchesNaming(net, points);
+            CHECK(coverCount(net.patchRows(), net.patchCols(), runs) == expected);
+            CHECK(patchCount(runs) == sum(expected));
+        }
+}
+
+TEST_CASE("edit region: a corner point of a clamped net is used by one patch, of a periodic one by 16", "[edit]") {
+    std::vector<glm::vec3> points;
+    for (int i = 0; i < 10 * 10; ++i) points.emplace_back(float(i % 10), float(i / 10), float((i * 7) % 5));
+    const ControlNet clamped(10, 10, points, {Closure::clamped, {}}, {Closure::clamped, {}});
+    const ControlNet periodic(10, 10, points, {}, {}, std::vector<float>(100, 2.0f));
+    // Clamped: 7 x 7 patches; point (0, 0) only in patch (0, 0); point (5, 5)
+    // in patch rows and columns 2 .. 5.
+    CHECK(patchRunsUsing(clamped, {0}) == std::vector<PatchRun>{{0, 0, 1}});
+    CHECK(patchRunsUsing(clamped, {55}) ==
+          std::vector<PatchRun>{{2, 2, 6}, {3, 2, 6}, {4, 2, 6}, {5, 2, 6}});
+    // Periodic: 10 x 10 patches; point (0, 0) in rows and columns 7, 8, 9, 0.
+    CHECK(patchCount(patchRunsUsing(periodic, {0})) == 16);
+    CHECK(patchRunsUsing(periodic, {0}).front() == PatchRun{0, 0, 1});
+    // A triple knot: 11 rows, breakpoints 0 1 2 3 3 3 4 5 6, spans 3 and 4
+    // empty, patch rows = spans 0 1 2 5 6 7. Point row 5 is in spans 2 .. 5,
+    // of which 2 and 5 are patches (rows 2 and 3); point row 3 in spans 0 .. 3:
+    // patch rows 0, 1, 2.
+    std::vector<glm::vec3> more = points;
+    for (int i = 0; i < 10; ++i) more.emplace_back(float(i), 10.0f, 0.0f);
+    const ControlNet crease(11, 10, more, {Closure::clamped, {0, 1, 2, 3, 3, 3, 4, 5, 6}}, {Closure::clamped, {}});
+    REQUIRE(crease.patchRows() == 6);
+    CHECK(patchRunsUsing(crease, {50}) == std::vector<PatchRun>{{2, 0, 1}, {3, 0, 1}});
+    CHECK(patchRunsUsing(crease, {30}) == std::vector<PatchRun>{{0, 0, 1}, {1, 0, 1}, {2, 0, 1}});
+}
+
+TEST_CASE("edit region: a new weight is a moved point", "[edit]") {
+    ControlNet net = randomNet(6, 6, 4);
+    const ControlNet before = net;
+    net.setWeight(7, 3.0f);
+    CHECK(movedPoints(before, net, 36) == std::vector<int>{7});
+    const ControlNet weighted = net;
+    net.setWeight(7, 1.0f);  // back to non-rational
+    CHECK(movedPoints(weighted, net, 36) == std::vector<int>{7});
+    net.setWeight(12, 2.0f);
+    net.setWeight(13, 2.0f);
+    CHECK(movedPoints(before, net, 36) == std::vector<int>{12, 13});
+}
