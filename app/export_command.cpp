@@ -119,7 +119,7 @@ int runAdaptiveExport(const ExportOptions& options, const LookSources& sources, 
     const AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
     const AdaptiveTessellation& t = choice.tessellation;
     const MeshLook look =
-        prepareLook(options, sources, net, t.mesh.orientation, adaptiveTexCoords(t.vertices, net.rows(), net.cols()), log);
+        prepareLook(options, sources, net, t.mesh.orientation, adaptiveNetTexCoords(net, t), log);
     const WrittenMesh written = writeMeshFile(options.out, t.mesh, look);
     log.info(fmt::format("wrote {} ({} vertices{}, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
                          describeWritten(written), written.vertices, describeSeam(written), t.triangleCount(),

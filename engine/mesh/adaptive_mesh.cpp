@@ -2,6 +2,8 @@
 
 #include "engine/base/error.h"
 #include "engine/base/worst_error.h"
+#include "engine/mesh/net_mesh.h"
+#include "engine/mesh/texture_seam.h"
 #include "engine/surface/basis.h"
 #include "engine/surface/cpu_evaluator.h"
 #include "engine/surface/nurbs_evaluator.h"
@@ -12,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <utility>
 
@@ -21,7 +24,7 @@ namespace {
 
 std::string describeOpen(bool openU, bool openV) {
     if (openU && openV) return "open both ways";
-    return openU ? "open in u" : openV ? "open in v" : "closed";
+    return openU ? "open in u" : openV ? "open in v" : "closed both ways";
 }
 
 // Samples one triangle (positions a, b, c at parameters ta, tb, tc) into `out`.
@@ -126,13 +129,42 @@ ExactSurface engineSurface(const ControlNet& net) {
     };
 }
 
+AdaptiveLevels adaptiveNetLevels(const ControlNet& net, const std::vector<LevelRequest>& requested) {
+    return levelsFromRequests(net.patchRows(), net.patchCols(), requested,
+                              net.uDirection().closure == Closure::clamped && !weldedU(net),
+                              net.vDirection().closure == Closure::clamped && !weldedV(net));
+}
+
+std::vector<glm::vec2> adaptiveNetTexCoords(const ControlNet& net, const AdaptiveTessellation& t) {
+    if (net.uniformPeriodic()) return adaptiveTexCoords(t.vertices, net.rows(), net.cols());
+    const std::vector<double> fu = patchDomainFractions(net.uDirection(), net.rows());
+    const std::vector<double> fv = patchDomainFractions(net.vDirection(), net.cols());
+    const auto coordinate = [](const std::vector<double>& f, int patch, double local, bool open) {
+        const double x = f[std::size_t(patch)] + (f[std::size_t(patch) + 1] - f[std::size_t(patch)]) * local;
+        if (open) return float(x);
+        const double wrapped = x - std::floor(x);
+        return wrapped < 1.0 ? float(wrapped) : 0.0f;
+    };
+    std::vector<glm::vec2> st;
+    st.reserve(t.vertices.size());
+    for (const AdaptiveVertex& v : t.vertices) {
+        const PatchId patch = net.patch(v.patch);
+        st.emplace_back(coordinate(fu, patch.row, v.u, t.levels.openU), coordinate(fv, patch.col, v.v, t.levels.openV));
+    }
+    return st;
+}
+
 AdaptiveTessellation tessellateAdaptive(const ControlNet& net, const AdaptiveLevels& levels) {
-    const bool openU = net.uDirection().closure == Closure::clamped, openV = net.vDirection().closure == Closure::clamped;
-    if (levels.rows != net.patchRows() || levels.cols != net.patchCols() || levels.openU != openU ||
-        levels.openV != openV)
+    const bool clampedU = net.uDirection().closure == Closure::clamped;
+    const bool clampedV = net.vDirection().closure == Closure::clamped;
+    // Open exactly where clamped, or closed where welded.
+    const bool fitsU = levels.openU == clampedU || (!levels.openU && weldedU(net));
+    const bool fitsV = levels.openV == clampedV || (!levels.openV && weldedV(net));
+    if (levels.rows != net.patchRows() || levels.cols != net.patchCols() || !fitsU || !fitsV)
         throw Error(fmt::format("adaptive levels for {} x {} patches ({}) used on a net of {} x {} ({})", levels.rows,
                                 levels.cols, describeOpen(levels.openU, levels.openV), net.patchRows(),
-                                net.patchCols(), describeOpen(openU, openV)));
+                                net.patchCols(), describeOpen(clampedU, clampedV)));
+    const bool openU = levels.openU, openV = levels.openV;
     AdaptiveTessellation out;
     out.levels = levels;
     out.offsets = adaptiveVertexOffsets(levels);
@@ -260,14 +292,14 @@ AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLe
     const ExactSurface truth = exact ? exact : engineSurface(net);
     const std::vector<LevelRequest> bounded = boundedRequests(net, tolerance, maxLevel);
     AdaptiveChoice choice;
-    choice.boundedTriangles = adaptiveTriangleCount(levelsFromRequests(net, bounded));
+    choice.boundedTriangles = adaptiveTriangleCount(adaptiveNetLevels(net, bounded));
     std::vector<LevelRequest> requested;
     for (int p = 0; p < net.patchCount(); ++p) {
         const LevelRequest n = loweredRequest(net, p, bounded[std::size_t(p)], tolerance);
         requested.push_back({std::min(n.u, maxLevel), std::min(n.v, maxLevel)});
     }
     for (;;) {
-        choice.tessellation = tessellateAdaptive(net, levelsFromRequests(net, requested));
+        choice.tessellation = tessellateAdaptive(net, adaptiveNetLevels(net, requested));
         choice.deviation = measureDeviation(choice.tessellation, truth, sampledDensity);
         bool raised = false;
         for (std::size_t p = 0; p < requested.size(); ++p)

@@ -8,6 +8,8 @@
 #include "engine/adaptive/adaptive_topology.h"
 #include "engine/mesh/surface_mesh.h"
 
+#include <glm/vec2.hpp>
+
 #include <glm/vec3.hpp>
 
 #include <cstddef>
@@ -31,10 +33,23 @@ struct AdaptiveTessellation {
     std::size_t triangleCount() const { return 2 * mesh.quads.size() + mesh.triangles.size(); }
 };
 
+// The net's levels for these requests: open where a direction is clamped,
+// except a welded one (net_mesh.h: its first and last rows of points and
+// weights the same), which is closed: its ends share one edge of vertices,
+// evaluated at the first patch's parameter 0 (watertight).
+AdaptiveLevels adaptiveNetLevels(const ControlNet& net, const std::vector<LevelRequest>& requested);
+
 // Every vertex evaluated once (in double, rounded to float), faces wound
-// outward, normals by robust_normal.h's rule (at a singular vertex the
-// direction of the faces around it).
+// outward (an open surface: about t_u x t_v, its front), normals by
+// robust_normal.h's rule (at a singular vertex the direction of the faces
+// around it). `levels` are open where the net is clamped, or closed where it
+// is welded.
 AdaptiveTessellation tessellateAdaptive(const ControlNet& net, const AdaptiveLevels& levels);
+
+// (s, t) of each vertex along the knot domain (patchDomainFractions): in
+// [0, 1) around a closed direction, [0, 1] along an open one (netTexCoords's
+// rule, net_mesh.h). The seed's kind gives adaptiveTexCoords exactly.
+std::vector<glm::vec2> adaptiveNetTexCoords(const ControlNet& net, const AdaptiveTessellation& tessellation);
 
 // The largest distance from a sampled point of a face to the exact surface at
 // the same parameter (an upper bound of its distance to the surface). Each

@@ -9,6 +9,7 @@
 #include "engine/mesh/adaptive_mesh.h"
 #include "engine/surface/control_net.h"
 #include "engine/surface/net_presets.h"
+#include "engine/surface/spline_direction.h"
 #include "reference/adaptive_check.h"
 #include "reference/nurbs_reference.h"
 #include "testing/sample_nets.h"
@@ -19,6 +20,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <random>
 #include <string>
@@ -116,8 +118,8 @@ bool onDomainBoundary(const ControlNet& net, const AdaptiveVertex& v) {
            (openV(net) && ((patch.col == 0 && v.v == 0.0) || (patch.col == net.patchCols() - 1 && v.v == 1.0)));
 }
 
-// The whole judgement of one chosen mesh.
-void checkChosenMesh(const ControlNet& net, double tolerance) {
+// The whole judgement of one chosen mesh, with the boundary loops the surface has.
+void checkChosenMesh(const ControlNet& net, double tolerance, std::size_t loops) {
     INFO(describe(net) << ", tolerance " << tolerance);
     const AdaptiveChoice choice = chooseAdaptive(net, tolerance);
     const AdaptiveTessellation& t = choice.tessellation;
@@ -132,9 +134,9 @@ void checkChosenMesh(const ControlNet& net, double tolerance) {
     const Topology top = topologyOf(t.mesh);
     CHECK(top.overused == 0);
     CHECK(top.sameWay == 0);
-    CHECK(top.loops == expectedLoops(net));
-    CHECK(top.euler == (openU(net) && openV(net) ? 1 : 0));  // a disc, else a torus or an annulus
-    if (expectedLoops(net) == 0) CHECK(top.boundaryEdges == 0);
+    CHECK(top.loops == loops);
+    CHECK(top.euler == (loops == 1 ? 1 : 0));  // a disc, else a torus or an annulus
+    if (loops == 0) CHECK(top.boundaryEdges == 0);
     // Each open end has as many boundary edges as its patches' boundary levels give.
     std::size_t expectedBoundaryEdges = 0;
     const AdaptiveLevels& l = t.levels;
@@ -169,7 +171,7 @@ TEST_CASE("nurbs adaptive: every preset's chosen mesh meets the tolerance agains
     for (const char* name : {"torus", "tube", "sheet", "crease"}) {
         const ControlNet net = *presetNet(name);
         INFO(name);
-        checkChosenMesh(net, 1e-3 * net.extent());
+        checkChosenMesh(net, 1e-3 * net.extent(), expectedLoops(net));
     }
 }
 
@@ -179,7 +181,7 @@ TEST_CASE("nurbs adaptive: random nets of all 16 kinds meet the tolerance agains
     for (const NurbsKind& kind : allNurbsKinds()) {
         const ControlNet net = randomNurbsNet(kind, ++seed);
         INFO("seed " << seed << ", uniform " << kind.uniform);
-        checkChosenMesh(net, 2e-3 * net.extent());
+        checkChosenMesh(net, 2e-3 * net.extent(), expectedLoops(net));
     }
 }
 
@@ -286,4 +288,57 @@ TEST_CASE("nurbs adaptive: donut check's open-surface checks fail on a hole, a f
             break;
         }
     CHECK_FALSE(reference::checkOpenBoundary(net, moved).passed);
+}
+
+namespace {
+
+// `net` with its last row (u) of points and weights made the first's: a clamped direction closed by welding.
+ControlNet weldRows(const ControlNet& net) {
+    std::vector<glm::vec3> points = net.points();
+    std::vector<float> weights = net.weights();
+    const int last = net.rows() - 1;
+    for (int c = 0; c < net.cols(); ++c) {
+        points[std::size_t(net.index(last, c))] = points[std::size_t(net.index(0, c))];
+        if (!weights.empty()) weights[std::size_t(net.index(last, c))] = weights[std::size_t(net.index(0, c))];
+    }
+    return ControlNet(net.rows(), net.cols(), points, net.uDirection(), net.vDirection(), weights);
+}
+
+}  // namespace
+
+TEST_CASE("nurbs adaptive: a welded clamped direction is closed: its ends share one row of vertices") {
+    unsigned seed = 3800;
+    for (const bool rational : {false, true})
+        for (const Closure v : {Closure::periodic, Closure::clamped}) {
+            const ControlNet net = weldRows(randomNurbsNet({Closure::clamped, v, false, rational}, ++seed));
+            // Welded in u: none where v is periodic (a torus), 2 where it is clamped (a tube).
+            checkChosenMesh(net, 2e-3 * net.extent(), v == Closure::periodic ? 0u : 2u);
+        }
+}
+
+TEST_CASE("nurbs adaptive: texture coordinates follow the knot domain, 0 to 1 along an open direction") {
+    for (const char* name : {"torus", "tube", "sheet", "crease"}) {
+        const ControlNet net = *presetNet(name);
+        INFO(name);
+        const AdaptiveTessellation t = chooseAdaptive(net, 2e-3 * net.extent()).tessellation;
+        const std::vector<glm::vec2> st = adaptiveNetTexCoords(net, t);
+        REQUIRE(st.size() == t.vertices.size());
+        // The global parameter's place in [t_0, t_S], from the breakpoints here.
+        const auto fraction = [](const SplineDirection& d, int points, int span, double local) {
+            const std::vector<double> b = breakpoints(d, points);
+            const double x = b[std::size_t(span)] + local * (b[std::size_t(span) + 1] - b[std::size_t(span)]);
+            return (x - b.front()) / (b.back() - b.front());
+        };
+        double worst = 0.0;
+        for (std::size_t i = 0; i < st.size(); ++i) {
+            const AdaptiveVertex& v = t.vertices[i];
+            const PatchId patch = net.patch(v.patch);
+            double s = fraction(net.uDirection(), net.rows(), net.patchRowSpan(patch.row), v.u);
+            double tt = fraction(net.vDirection(), net.cols(), net.patchColSpan(patch.col), v.v);
+            if (!openU(net) && s >= 1.0) s -= 1.0;  // around a closed direction: [0, 1)
+            if (!openV(net) && tt >= 1.0) tt -= 1.0;
+            worst = std::max({worst, std::abs(double(st[i].x) - s), std::abs(double(st[i].y) - tt)});
+        }
+        CHECK(worst <= 1e-6);
+    }
 }
