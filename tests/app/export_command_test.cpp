@@ -108,9 +108,6 @@ TEST_CASE("export: bad arguments give one clear line, exit non-zero and write no
         {"export --out /nonexistent-dir/x.obj", "cannot write '/nonexistent-dir/x.obj'"},
         {"export --out " + out + " --net " + (dir / "missing.json").string(),
          "no such file, and no preset of that name (donut, torus, tube, sheet, crease)"},
-        // Presets of other kinds than the seed's are known, and refused with the reason until they can be drawn.
-        {"export --out " + out + " --net torus", "torus: its knots in u (along the rows) are not uniformly spaced"},
-        {"export --out " + out + " --net sheet", "sheet: it is clamped in u"},
         {"export --out " + out + " --net " + (dir / "bad.json").string(), "expected rows x cols = 4 x 4 = 16 points, got 1"},
         {"export", "--out is required"},
     };
