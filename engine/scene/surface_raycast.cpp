@@ -1,5 +1,7 @@
 #include "engine/scene/surface_raycast.h"
 
+#include "engine/surface/nurbs_grid.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 
@@ -55,17 +57,24 @@ bool rayTriangle(const Ray& ray, const glm::dvec3& p0, const glm::dvec3& p1, con
 }  // namespace
 
 SurfaceRaycaster::SurfaceRaycaster(const ControlNet& net, int level) : net_(net) {
-    CpuEvaluator evaluator;
-    evaluator.evaluate(net, level);
-    grid_ = evaluator.samples().grid;
-    positions_.reserve(grid_.vertexCount());
-    for (const auto& p : evaluator.samples().positions) positions_.emplace_back(p);
-    for (int ring0 = 0; ring0 < grid_.ringCount(); ring0 += tileCells)
-        for (int tube0 = 0; tube0 < grid_.tubeCount(); tube0 += tileCells) {
+    if (net.uniformPeriodic()) {
+        CpuEvaluator evaluator;
+        evaluator.evaluate(net, level);
+        grid_ = evaluator.samples().grid;
+        for (const auto& p : evaluator.samples().positions) positions_.emplace_back(p);
+    } else {
+        bases_ = std::make_shared<const NetBases>(net);
+        const SurfaceSamples samples = evaluateNetGrid(net, level);
+        grid_ = samples.grid;
+        for (const auto& p : samples.positions) positions_.emplace_back(p);
+    }
+    // Cells, not vertices: an open direction has one vertex row more than cells.
+    for (int ring0 = 0; ring0 < grid_.ringCells(); ring0 += tileCells)
+        for (int tube0 = 0; tube0 < grid_.tubeCells(); tube0 += tileCells) {
             Tile tile{glm::dvec3(std::numeric_limits<double>::max()), glm::dvec3(-std::numeric_limits<double>::max()),
                       ring0, tube0};
-            for (int a = ring0; a <= std::min(ring0 + tileCells, grid_.ringCount()); ++a)
-                for (int b = tube0; b <= std::min(tube0 + tileCells, grid_.tubeCount()); ++b) {
+            for (int a = ring0; a <= std::min(ring0 + tileCells, grid_.ringCells()); ++a)
+                for (int b = tube0; b <= std::min(tube0 + tileCells, grid_.tubeCells()); ++b) {
                     const glm::dvec3& p = positions_[grid_.globalIndex(a, b)];
                     tile.lo = glm::min(tile.lo, p);
                     tile.hi = glm::max(tile.hi, p);
@@ -114,8 +123,8 @@ void SurfaceRaycaster::hitTile(const Ray& ray, int tileIndex, Nearest& nearest) 
         if (t < nearest.distance || (t == nearest.distance && earlier)) nearest = {t, tileIndex, cell, s, tt};
     };
     int cell = 0;
-    for (int a = tile.ring0; a < std::min(tile.ring0 + tileCells, grid_.ringCount()); ++a)
-        for (int b = tile.tube0; b < std::min(tile.tube0 + tileCells, grid_.tubeCount()); ++b, cell += 2) {
+    for (int a = tile.ring0; a < std::min(tile.ring0 + tileCells, grid_.ringCells()); ++a)
+        for (int b = tile.tube0; b < std::min(tile.tube0 + tileCells, grid_.tubeCells()); ++b, cell += 2) {
             const glm::dvec3& p00 = positions_[grid_.globalIndex(a, b)];
             const glm::dvec3& p10 = positions_[grid_.globalIndex(a + 1, b)];
             const glm::dvec3& p11 = positions_[grid_.globalIndex(a + 1, b + 1)];
@@ -167,11 +176,13 @@ bool SurfaceRaycaster::refine(const Ray& ray, SurfaceHit& hit) const {
     // s = row + u, t = col + v donut-wide, so a step may cross a seam.
     double s = hit.patch.row + hit.u, t = hit.patch.col + hit.v, lambda = hit.distance;
     const double tolerance = 1e-12 * std::max(net_.extent(), 1.0);
+    const int rows = grid_.rows, cols = grid_.cols;  // patches (the net's rows and cols for the seed's kind)
     for (int iteration = 0; iteration < 12; ++iteration) {
-        s = std::fmod(std::fmod(s, net_.rows()) + net_.rows(), net_.rows());
-        t = std::fmod(std::fmod(t, net_.cols()) + net_.cols(), net_.cols());
-        const PatchId patch{std::min(int(s), net_.rows() - 1), std::min(int(t), net_.cols() - 1)};
-        const SurfacePoint sp = evaluateSurface(net_, patch, s - patch.row, t - patch.col);
+        // Periodic: wrap over the seam; open: stop at the boundary.
+        s = grid_.openRing ? std::clamp(s, 0.0, double(rows)) : std::fmod(std::fmod(s, rows) + rows, rows);
+        t = grid_.openTube ? std::clamp(t, 0.0, double(cols)) : std::fmod(std::fmod(t, cols) + cols, cols);
+        const PatchId patch{std::min(int(s), rows - 1), std::min(int(t), cols - 1)};
+        const SurfacePoint sp = surfaceAt(patch, s - patch.row, t - patch.col);
         const glm::dvec3 F = sp.position - ray.origin - lambda * ray.direction;
         if (glm::length(F) < tolerance) {
             hit = {lambda, sp.position, patch, s - patch.row, t - patch.col, sp.tangentU, sp.tangentV, true};
@@ -187,6 +198,16 @@ bool SurfaceRaycaster::refine(const Ray& ray, SurfaceHit& hit) const {
     return false;
 }
 
+SurfacePoint SurfaceRaycaster::surfaceAt(PatchId patch, double u, double v) const {
+    if (!bases_) return evaluateSurface(net_, patch, u, v);
+    const NurbsSample n = evaluateNurbs(net_, *bases_, patch, u, v);
+    SurfacePoint sp;
+    sp.position = n.position;
+    sp.tangentU = n.du;
+    sp.tangentV = n.dv;
+    return sp;
+}
+
 std::optional<SurfaceHit> SurfaceRaycaster::cast(const Ray& ray) const { return refined(ray, meshHit(ray, true)); }
 
 std::optional<SurfaceHit> SurfaceRaycaster::castExhaustive(const Ray& ray) const {
@@ -199,7 +220,7 @@ std::optional<SurfaceHit> SurfaceRaycaster::refined(const Ray& ray, std::optiona
     // Newton starts within a cell of the answer; if it wanders off (grazing
     // rays) keep the mesh hit with its exact surface data.
     if (refine(ray, refined) && std::abs(refined.distance - hit->distance) < 0.05 * net_.extent()) return refined;
-    const SurfacePoint sp = evaluateSurface(net_, hit->patch, hit->u, hit->v);
+    const SurfacePoint sp = surfaceAt(hit->patch, hit->u, hit->v);
     hit->position = sp.position;
     hit->tangentU = sp.tangentU;
     hit->tangentV = sp.tangentV;

@@ -3,13 +3,17 @@
 // tessellation (level N per patch edge) gives a start (patch, u, v), then
 // Newton's method on p(u, v) = origin + lambda * direction with the exact
 // evaluateSurface() refines it, crossing patch seams as needed. Used for
-// picking and as the reference for the renderer's tests.
+// picking and as the reference for the renderer's tests. Any kind of net:
+// the seed's through the CPU evaluator, the others through the exact NURBS
+// path (nurbs_grid.h, nurbs_evaluator.h), stopping at open boundaries.
 #include "engine/scene/orbit_camera.h"
 #include "engine/surface/control_net.h"
 #include "engine/surface/cpu_evaluator.h"
+#include "engine/surface/nurbs_evaluator.h"
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -59,8 +63,11 @@ private:
     std::optional<SurfaceHit> meshHit(const Ray& ray, bool useTree) const;
     std::optional<SurfaceHit> refined(const Ray& ray, std::optional<SurfaceHit> hit) const;
     bool refine(const Ray& ray, SurfaceHit& hit) const;
+    // The exact surface at a patch's local parameters.
+    SurfacePoint surfaceAt(PatchId patch, double u, double v) const;
 
     ControlNet net_;
+    std::shared_ptr<const NetBases> bases_;  // nets other than the seed's kind
     SurfaceGrid grid_;
     std::vector<glm::dvec3> positions_;
     std::vector<Tile> tiles_;

@@ -5,6 +5,7 @@ if(TARGET donut_reference)
             nurbs_reference_test.cpp nurbs_grid_test.cpp net_mesh_test.cpp nurbs_checks_test.cpp cpu_nurbs_evaluators_test.cpp
             nurbs_presets_test.cpp
             curvature_test.cpp
+            net_refine_nurbs_test.cpp
             nurbs_adaptive_test.cpp
     LIBS donut_reference VTK::IOXML VTK::IOPLY nlohmann_json::nlohmann_json)
   # The GPU compute pass against the reference (headless EGL).

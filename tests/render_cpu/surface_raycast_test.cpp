@@ -1,5 +1,7 @@
 #include "engine/scene/surface_raycast.h"
 #include "engine/surface/cpu_evaluator.h"
+#include "engine/surface/net_presets.h"
+#include "engine/surface/nurbs_evaluator.h"
 #include "testing/sample_nets.h"
 
 #include <catch2/catch.hpp>
@@ -133,4 +135,34 @@ TEST_CASE("raycast: the hierarchy finds exactly the hit of testing every tile, o
             CHECK(hits > 30);  // both hits and misses were compared
             CHECK(hits < 300);
         }
+}
+
+// Nets of other kinds (issue 36): the exact NURBS path, open where clamped.
+TEST_CASE("raycast: the tube preset is hit on its exact circle and missed past its open ends", "[raycast][nurbs]") {
+    const SurfaceRaycaster caster(*presetNet("tube"));  // radius 2 about +z, z from -4 to 4
+    const auto hit = caster.cast({{20.0, 0.0, 1.0}, {-1.0, 0.0, 0.0}});
+    REQUIRE(hit);
+    CHECK(hit->refined);
+    CHECK(glm::length(hit->position - glm::dvec3(2.0, 0.0, 1.0)) < 1e-6);
+    CHECK(hit->distance == Approx(18.0).epsilon(1e-7));
+    // Above the open end, and down the axis through both open ends: nothing.
+    CHECK_FALSE(caster.cast({{20.0, 0.0, 4.5}, {-1.0, 0.0, 0.0}}));
+    CHECK_FALSE(caster.cast({{0.0, 0.0, 20.0}, {0.0, 0.0, -1.0}}));
+}
+
+TEST_CASE("raycast: the sheet preset is hit on the dome from below, not on a cell joining its open edges",
+          "[raycast][nurbs]") {
+    const ControlNet sheet = *presetNet("sheet");  // z = 2 - x^2 / 18 - y^2 / 36 at the points; edges at z <= 0
+    const SurfaceRaycaster caster(sheet);
+    for (const glm::dvec2 xy : {glm::dvec2(0.0, 0.0), glm::dvec2(1.5, -2.0), glm::dvec2(-4.0, 3.0)}) {
+        INFO(xy.x << ", " << xy.y);
+        const auto hit = caster.cast({{xy.x, xy.y, -20.0}, {0.0, 0.0, 1.0}});
+        REQUIRE(hit);
+        CHECK(hit->refined);
+        // On the ray, and on the exact surface at the parameters it names.
+        CHECK(glm::length(glm::dvec2(hit->position) - xy) < 1e-9);
+        const glm::dvec3 exact = evaluateNurbs(sheet, hit->patch, hit->u, hit->v).position;
+        CHECK(glm::length(exact - hit->position) < 1e-9);
+        CHECK(hit->position.z > 0.5);  // the dome, above every edge
+    }
 }
