@@ -38,7 +38,6 @@ std::optional<ControlNet> Autosave::restorable(const ControlNet& opened, const L
     if (path_.empty() || !std::filesystem::exists(path_, error)) return std::nullopt;
     try {
         ControlNet saved = loadNet(path_);
-        requireSeedKind(saved, path_);
         if (saved == opened) return std::nullopt;
         return saved;
     } catch (const Error& e) {

@@ -2,6 +2,8 @@
 
 #include "engine/base/error.h"
 #include "engine/io/net_file.h"
+#include "engine/surface/knot_insertion.h"
+#include "engine/surface/net_presets.h"
 
 #include <fmt/format.h>
 
@@ -70,6 +72,18 @@ void Editor::resetNet() {
     status_.say(LogLevel::info, "reset to the default donut");
 }
 
+bool Editor::newNet(const std::string& preset) {
+    std::optional<ControlNet> net = presetNet(preset);
+    if (!net) {
+        status_.say(LogLevel::warning, fmt::format("new: no preset named {} (presets: {})", preset, presetNames()));
+        return false;
+    }
+    const int rows = net->rows(), cols = net->cols();
+    replaceNet(std::move(*net), "new " + preset);
+    status_.say(LogLevel::info, fmt::format("new {} ({} x {} points)", preset, rows, cols));
+    return true;
+}
+
 bool Editor::save() { return saveAs(document_.savePath()); }
 
 bool Editor::saveAs(const std::string& path) {
@@ -88,7 +102,6 @@ bool Editor::load(const std::string& path) {
     finishEdits();
     try {
         ControlNet loaded = loadNet(path);
-        requireSeedKind(loaded, path);
         // Undone, the load gives back where the net was saved too (the file just loaded is not the old net's).
         replaceNet(std::move(loaded), "load " + path, document_.savePath());
     } catch (const Error& e) {
@@ -100,21 +113,62 @@ bool Editor::load(const std::string& path) {
     return true;
 }
 
+void Editor::takeRefined(TrackedNet refined, RefineDirection direction, const std::string& label) {
+    const double difference = refinementDifference(net(), refined.net, direction) / std::max(net().extent(), 1e-30);
+    Selection kept = trackedSelection(selection(), direction, refined);
+    replaceNet(std::move(refined.net), label);
+    selector_.replace(std::move(kept));
+    refineDifference_ = difference;
+}
+
 bool Editor::refine(RefineDirection direction) {
     finishEdits();
     if (auto why = refinementRefusal(net(), direction); !why.empty()) {
         status_.say(LogLevel::warning, "refine refused: " + why);
         return false;
     }
-    ControlNet fine = refineNet(net(), direction);
-    const double difference = refinementDifference(net(), fine, direction) / std::max(net().extent(), 1e-30);
     const int before = direction == RefineDirection::rows ? net().rows() : net().cols();
-    Selection kept = refinedSelection(selection(), direction);
-    replaceNet(std::move(fine), fmt::format("refine {}", toString(direction)));
-    selector_.replace(std::move(kept));
-    refineDifference_ = difference;
+    TrackedNet fine = refineNetTracked(net(), direction);
+    const int after = direction == RefineDirection::rows ? fine.net.rows() : fine.net.cols();
+    takeRefined(std::move(fine), direction, fmt::format("refine {}", toString(direction)));
     status_.say(LogLevel::info, fmt::format("refined {}: {} -> {}; the surface moved at most {:.2g} of its extent (sampled)",
-                                            toString(direction), before, 2 * before, difference));
+                                            toString(direction), before, after, *refineDifference_));
+    return true;
+}
+
+bool Editor::insertKnot(RefineDirection direction, std::optional<glm::vec2> pointer) {
+    finishEdits();
+    const bool rows = direction == RefineDirection::rows;
+    const char* name = rows ? "u" : "v";
+    double parameter = 0.0;
+    std::string where;
+    if (const auto hit = pointer ? selector_.surfaceUnder(*pointer) : std::nullopt) {
+        parameter = globalParameter(net(), direction, rows ? hit->patch.row : hit->patch.col, rows ? hit->u : hit->v);
+        where = "under the pointer";
+    } else if (const auto active = selection().active()) {
+        const int k = rows ? *active / net().cols() : *active % net().cols();
+        const SplineDirection& d = rows ? net().uDirection() : net().vDirection();
+        const std::vector<double> t = breakpoints(d, rows ? net().rows() : net().cols());
+        const double greville =
+            (extendedKnot(t, d.closure, k - 2) + extendedKnot(t, d.closure, k - 1) + extendedKnot(t, d.closure, k)) / 3.0;
+        const int patch = patchAtParameter(net(), direction, greville).first;
+        parameter = globalParameter(net(), direction, patch, 0.5);
+        where = fmt::format("mid-span of point {}", *active);
+    } else {
+        status_.say(LogLevel::info, fmt::format("insert knot in {}: point at the surface or pick a point first", name));
+        return false;
+    }
+    if (auto why = knotInsertionRefusal(net(), direction, parameter); !why.empty()) {
+        status_.say(LogLevel::warning, fmt::format("insert knot in {} refused: {}", name, why));
+        return false;
+    }
+    const int before = rows ? net().rows() : net().cols();
+    takeRefined(insertKnotTracked(net(), direction, parameter), direction,
+                fmt::format("insert knot {} = {:g}", name, parameter));
+    status_.say(LogLevel::info, fmt::format("inserted knot {} = {:g} ({}): {} -> {} {}; the surface moved at most {:.2g} "
+                                            "of its extent (sampled)",
+                                            name, parameter, where, before, before + 1, toString(direction),
+                                            *refineDifference_));
     return true;
 }
 

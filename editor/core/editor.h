@@ -71,6 +71,8 @@ public:
     void undo();
     void redo();
     void resetNet();  // back to the seed's donut, as an undoable step
+    // The panel's "New": the preset of that name (net_presets.h) as an undoable step; false for no such preset.
+    bool newNet(const std::string& preset);
     bool save();      // to document().savePath()
     bool saveAs(const std::string& path);
     // A bad file is refused with a message and the current net kept.
@@ -78,8 +80,14 @@ public:
     // Replaces the net (restore from autosave) as one undo step; `savePathBefore`:
     // the step also changed the save path (a load), and undo restores it.
     void replaceNet(ControlNet net, const std::string& label, std::optional<std::string> savePathBefore = std::nullopt);
-    // Exact refinement (engine/surface/net_refine.h): one undo step.
+    // Exact refinement, "refine all" (engine/surface/net_refine.h): every
+    // span of the direction halved, one undo step.
     bool refine(RefineDirection direction);
+    // One knot (Rhino's InsertKnot) in u (rows) or v (cols): at the parameter
+    // under `pointer` (normalised device coordinates) when it is on the
+    // surface, else at the middle of the span of the active point (the one
+    // holding its Greville abscissa); one undo step, surface unchanged.
+    bool insertKnot(RefineDirection direction, std::optional<glm::vec2> pointer);
     // The largest sampled surface difference of the last refinement, relative to the extent.
     std::optional<double> lastRefinementDifference() const { return refineDifference_; }
 
@@ -93,6 +101,8 @@ public:
 private:
     void finishEdits();  // ends a grab, nudge or box in progress, keeping what moved
     void netReplaced();  // after undo / redo / reset / load: checks selection and symmetry
+    // A refined net in place of the current one, the selection following it.
+    void takeRefined(TrackedNet refined, RefineDirection direction, const std::string& label);
 
     RenderConfig config_;  // the defaults that the reset buttons return to
     StatusLine status_;

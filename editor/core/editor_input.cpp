@@ -57,12 +57,15 @@ void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) 
     // Held keys, a stick or a trigger: one undo step until they let go.
     const input::ActionState& move = input.state(a::kMove);
     const input::ActionState &rotate = input.state(a::kRotate), &scale = input.state(a::kScale), &push = input.state(a::kPush);
+    const input::ActionState& weight = input.state(a::kWeight);
     if (!gestures.grabbing()) {
         if (active(move) || active(depth)) gestures.nudge({move.vector.x, move.vector.y, depth.axis}, fine);
         gestures.holdTransform(TransformKind::rotate, rotate.axis);
         gestures.holdTransform(TransformKind::scale, scale.axis);
         gestures.holdTransform(TransformKind::push, push.axis);
-        if (!active(move) && !active(depth) && !active(rotate) && !active(scale) && !active(push)) gestures.endNudge();
+        gestures.holdWeight(weight.axis);
+        if (!active(move) && !active(depth) && !active(rotate) && !active(scale) && !active(push) && !active(weight))
+            gestures.endNudge();
     }
     // Steps when it fires: the wheel's, or one a key press and its repeats (Blender's Page Up / Down).
     if (const input::ActionState& radius = input.state(a::kProportionalRadius); radius.triggered)
@@ -72,6 +75,9 @@ void EditorInput::applyEditing(const input::InputSystem& input, Editor& editor) 
     if (input.triggered(a::kCycleFalloff)) gestures.cycleFalloff();
     if (input.triggered(a::kRefineRows)) editor.refine(RefineDirection::rows);
     if (input.triggered(a::kRefineColumns)) editor.refine(RefineDirection::cols);
+    const std::optional<glm::vec2> at = pointer.posePresent ? std::optional(pointer.pose.screen) : std::nullopt;
+    if (input.triggered(a::kInsertKnotU)) editor.insertKnot(RefineDirection::rows, at);
+    if (input.triggered(a::kInsertKnotV)) editor.insertKnot(RefineDirection::cols, at);
 
     // No hover while a drag or held gesture moves the net every frame: each
     // frame's pick would rebuild the occluder (a tessellation of the net).

@@ -33,8 +33,98 @@ void GestureController::finish() {
     endNudge();
 }
 
+namespace {
+
+// `before` with the weights of `points` (and their symmetric images) times
+// e^amount; throws donut::Error (the net rule's reason) for weights it refuses.
+ControlNet weighted(const ControlNet& before, const std::vector<int>& points, double amount, const NetSymmetry* symmetry) {
+    std::vector<float> weights(std::size_t(before.pointCount()));
+    for (int i = 0; i < before.pointCount(); ++i) weights[std::size_t(i)] = before.weight(i);
+    const double factor = std::exp(amount);
+    for (int p : points) {
+        const float w = float(double(before.weight(p)) * factor);
+        for (int image : symmetry ? symmetry->imagesOf(p) : std::vector<int>{p}) weights[std::size_t(image)] = w;
+    }
+    return ControlNet(before.rows(), before.cols(), before.points(), before.uDirection(), before.vDirection(),
+                      std::move(weights));
+}
+
+}  // namespace
+
+bool GestureController::beginWeight(std::vector<int> points, const std::string& label) {
+    if (weight_) return true;
+    finishGesture();
+    if (points.empty()) {
+        if (!saidNothingSelected_) status_.say(LogLevel::info, "weight: nothing selected (click a point, or Tab)");
+        saidNothingSelected_ = true;
+        return false;
+    }
+    weight_ = WeightEdit{net(), std::move(points), 0.0, label, {}};
+    return true;
+}
+
+bool GestureController::advanceWeight(double amount) {
+    try {
+        document_.update(weighted(weight_->before, weight_->points, amount, symmetry()));
+    } catch (const Error& e) {
+        const std::string refusal = fmt::format("weight refused: {}", e.what());
+        if (refusal != weight_->refusal) status_.say(LogLevel::warning, refusal);  // once, not every frame it is held
+        weight_->refusal = refusal;
+        return false;
+    }
+    weight_->amount = amount;
+    return true;
+}
+
+void GestureController::finishWeight() {
+    if (!weight_) return;
+    WeightEdit edit = std::move(*weight_);
+    weight_.reset();
+    if (edit.amount == 0.0) return;
+    document_.commit(std::move(edit.before), edit.label);
+    const int shown = selected().active().value_or(edit.points.front());
+    const std::string stopped = edit.refusal.empty() ? "" : "; stopped, " + edit.refusal;
+    status_.say(LogLevel::info, fmt::format("{}: weights x{:.4g}, point {} now weighs {:.4g}{}", edit.label,
+                                            std::exp(edit.amount), shown, net().weight(shown), stopped));
+}
+
+void GestureController::holdWeight(float logAmount) {
+    if (grab_ || logAmount == 0.0f) return;
+    const bool starting = !weight_;
+    if (!beginWeight(selected().points(), fmt::format("weight {}", pointsLabel()))) return;
+    if (advanceWeight(weight_->amount + double(logAmount)) && starting)
+        status_.say(LogLevel::info, fmt::format("weighting {} (release the keys to finish)", pointsLabel()));
+}
+
+bool GestureController::scaleWeights(double factor) {
+    finishEdits_();
+    if (!(factor > 0.0 && std::isfinite(factor))) {
+        status_.say(LogLevel::warning,
+                    fmt::format("weight x{:g} refused: the factor must be a finite number above 0 (1 keeps them)", factor));
+        return false;
+    }
+    if (!beginWeight(selected().points(), fmt::format("weight {}", pointsLabel()))) return false;
+    const bool done = advanceWeight(std::log(factor));
+    finishWeight();
+    return done;
+}
+
+bool GestureController::setPointWeight(int point, double weight) {
+    finishEdits_();
+    if (point < 0 || point >= net().pointCount()) return false;
+    if (!(weight > 0.0 && std::isfinite(weight))) {
+        status_.say(LogLevel::warning, fmt::format("weight {:g} refused: a weight must be a finite number above 0", weight));
+        return false;
+    }
+    if (!beginWeight({point}, fmt::format("set weight of point {}", point))) return false;
+    const bool done = advanceWeight(std::log(weight / double(net().weight(point))));
+    finishWeight();
+    return done;
+}
+
 bool GestureController::beginGesture(TransformKind kind, const char* verb) {
     if (gesture_ && gesture_->kind() == kind) return true;
+    finishWeight();
     finishGesture();
     if (selected().empty()) {
         // Once per held key or typed value, not once per update.
@@ -135,6 +225,7 @@ void GestureController::holdStep(TransformKind kind, const glm::dvec3& delta, do
 
 void GestureController::endNudge() {
     saidNothingSelected_ = false;
+    finishWeight();
     if (!grab_) finishGesture();
 }
 

@@ -51,9 +51,21 @@ public:
     // point's surface normal (+: out).
     void holdTransform(TransformKind kind, float amount);
     void endNudge();
-    bool nudging() const { return gesture_.has_value() && !grab_; }
+    bool nudging() const { return (gesture_.has_value() && !grab_) || weight_.has_value(); }
     // Ends a grab or held edit in progress, keeping what moved.
     void finish();
+
+    // --- weights: the selected points' weights (and their symmetric images')
+    // times e^amount, multiplicative like Rhino's weight editing; a result
+    // the net rule refuses (a weight not above 0, a spread past
+    // ControlNet::maxWeightSpread) stops the edit with a message, the net as
+    // it was before that step. Held: calls until endNudge() are one undo step.
+    void holdWeight(float logAmount);
+    // Typed: the selection's weights times `factor` (> 0), one undo step.
+    bool scaleWeights(double factor);
+    // Typed: point's weight set to `weight` (> 0, finite), one undo step.
+    bool setPointWeight(int point, double weight);
+    bool weighting() const { return weight_.has_value(); }
 
     // Typed values (the panel): each one undo step.
     bool transformSelection(TransformKind kind, const glm::vec3& vector, double amount);
@@ -91,6 +103,16 @@ private:
     // The net for `transform`; false (a message, the net as it was) when refused.
     bool advanceGesture(const Transform& transform);
     void finishGesture();
+    // The weight edit: one over `points` from the net now, its step, its end.
+    struct WeightEdit {
+        ControlNet before;
+        std::vector<int> points;
+        double amount = 0.0;  // the log of the factor applied so far
+        std::string label, refusal;
+    };
+    bool beginWeight(std::vector<int> points, const std::string& label);
+    bool advanceWeight(double amount);
+    void finishWeight();
     // One step of a held gesture (a move's delta, or the others' amount).
     void holdStep(TransformKind kind, const glm::dvec3& delta, double amount);
     // A whole gesture in one step (typed values): one undo step.
@@ -114,6 +136,7 @@ private:
     double loggedRadius_ = proportional_.radius;  // the radius the log last gave
     AxisLock axisLock_ = AxisLock::none;
     std::optional<NetSymmetry> symmetry_;
+    std::optional<WeightEdit> weight_;
 };
 
 }  // namespace donut::editor

@@ -102,6 +102,19 @@ std::vector<double> spaceDistances(const ControlNet& net, const std::vector<int>
     return result;
 }
 
+// A point's neighbours along the net's edges: none past the ends of a clamped direction.
+std::vector<int> netNeighbours(const ControlNet& net, int p) {
+    const int r = p / net.cols(), c = p % net.cols();
+    const bool openRows = net.uDirection().closure == Closure::clamped;
+    const bool openCols = net.vDirection().closure == Closure::clamped;
+    std::vector<int> result;
+    if (!openRows || r > 0) result.push_back(net.index(r - 1, c));
+    if (!openRows || r + 1 < net.rows()) result.push_back(net.index(r + 1, c));
+    if (!openCols || c > 0) result.push_back(net.index(r, c - 1));
+    if (!openCols || c + 1 < net.cols()) result.push_back(net.index(r, c + 1));
+    return result;
+}
+
 // Dijkstra from every selected point through the net's edges, stopping at the radius.
 std::vector<double> netDistances(const ControlNet& net, const std::vector<int>& selected, double radius) {
     std::vector<double> result(std::size_t(net.pointCount()), std::numeric_limits<double>::infinity());
@@ -115,8 +128,7 @@ std::vector<double> netDistances(const ControlNet& net, const std::vector<int>& 
         const auto [d, p] = queue.top();
         queue.pop();
         if (d > result[std::size_t(p)] || d >= radius) continue;
-        const int r = p / net.cols(), c = p % net.cols();
-        for (int q : {net.index(r - 1, c), net.index(r + 1, c), net.index(r, c - 1), net.index(r, c + 1)}) {
+        for (int q : netNeighbours(net, p)) {
             const double through = d + distance(net, p, q);
             if (through < result[std::size_t(q)]) {
                 result[std::size_t(q)] = through;

@@ -2,7 +2,14 @@
 
 namespace donut::editor {
 
-Selection::Selection(int rows, int cols) { resize(rows, cols); }
+Selection::Selection(int rows, int cols, bool wrapRows, bool wrapCols) : wrapRows_(wrapRows), wrapCols_(wrapCols) {
+    resize(rows, cols);
+}
+
+Selection Selection::of(const ControlNet& net) {
+    return Selection(net.rows(), net.cols(), net.uDirection().closure == Closure::periodic,
+                     net.vDirection().closure == Closure::periodic);
+}
 
 void Selection::resize(int rows, int cols) {
     rows_ = rows;
@@ -79,8 +86,17 @@ void Selection::invert() {
 
 std::vector<int> Selection::neighbours(int point) const {
     const int r = point / cols_, c = point % cols_;
-    const auto at = [this](int row, int col) { return ((row + rows_) % rows_) * cols_ + (col + cols_) % cols_; };
-    return {at(r - 1, c), at(r + 1, c), at(r, c - 1), at(r, c + 1)};
+    std::vector<int> result;
+    const auto add = [&](int row, int col) {
+        // An open direction ends at its boundary rows: no neighbour past them.
+        if ((!wrapRows_ && (row < 0 || row >= rows_)) || (!wrapCols_ && (col < 0 || col >= cols_))) return;
+        result.push_back(((row + rows_) % rows_) * cols_ + (col + cols_) % cols_);
+    };
+    add(r - 1, c);
+    add(r + 1, c);
+    add(r, c - 1);
+    add(r, c + 1);
+    return result;
 }
 
 void Selection::more() {
@@ -119,6 +135,21 @@ Selection refinedSelection(const Selection& selection, RefineDirection direction
     refined.set(points, true);
     if (selection.active()) refined.makeActive(mapped(*selection.active()));
     return refined;
+}
+
+Selection trackedSelection(const Selection& selection, RefineDirection direction, const TrackedNet& refined) {
+    const bool rows = direction == RefineDirection::rows;
+    Selection result = Selection::of(refined.net);
+    const auto mapped = [&](int p) {
+        const int r = p / selection.cols(), c = p % selection.cols();
+        const int nr = rows ? refined.newIndex[std::size_t(r)] : r, nc = rows ? c : refined.newIndex[std::size_t(c)];
+        return nr * result.cols() + nc;
+    };
+    std::vector<int> points = selection.points();
+    for (int& p : points) p = mapped(p);
+    result.set(points, true);
+    if (selection.active()) result.makeActive(mapped(*selection.active()));
+    return result;
 }
 
 const char* toString(SelectionCommand command) {

@@ -1,9 +1,10 @@
 #pragma once
-// The selection of control points: one active point plus a set, on a periodic
+// The selection of control points: one active point plus a set, on a
 // rows x cols net (point r * cols + c). Rows run around the tube (fixed r),
 // columns around the ring (fixed c); a point's net neighbours are (r +- 1, c)
-// and (r, c +- 1), both mod the net's size. The active point, when there is
-// one, is always in the set. No GL in here.
+// and (r, c +- 1), mod the net's size in a periodic direction and stopping
+// at the ends of a clamped (open) one. The active point, when there is one,
+// is always in the set. No GL in here.
 #include "engine/surface/net_refine.h"
 
 #include <cstdint>
@@ -15,12 +16,19 @@ namespace donut::editor {
 class Selection {
 public:
     Selection() = default;
-    Selection(int rows, int cols);
+    // `wrapRows`: the rows index wraps (u periodic); `wrapCols` the same for v.
+    Selection(int rows, int cols, bool wrapRows = true, bool wrapCols = true);
+    // The size and closures of `net`.
+    static Selection of(const ControlNet& net);
 
     int rows() const { return rows_; }
     int cols() const { return cols_; }
+    bool wrapRows() const { return wrapRows_; }
+    bool wrapCols() const { return wrapCols_; }
     // A net of another size: everything is deselected.
     void resize(int rows, int cols);
+    // The net's closures changed (same size): the set is kept.
+    void setWrap(bool wrapRows, bool wrapCols) { wrapRows_ = wrapRows, wrapCols_ = wrapCols; }
 
     std::optional<int> active() const { return active_; }
     bool contains(int point) const { return point >= 0 && point < int(member_.size()) && member_[std::size_t(point)]; }
@@ -57,6 +65,7 @@ private:
     std::vector<int> neighbours(int point) const;
 
     int rows_ = 0, cols_ = 0;
+    bool wrapRows_ = true, wrapCols_ = true;
     std::vector<std::uint8_t> member_;
     int count_ = 0;
     std::optional<int> active_;
@@ -65,6 +74,9 @@ private:
 // The same points on the net refined along `direction` (engine/surface/net_refine.h:
 // old point k along it is new point 2k - 1).
 Selection refinedSelection(const Selection& selection, RefineDirection direction);
+// The same points on `refined.net` (refineNetTracked, insertKnotTracked):
+// old row / column k along `direction` is new refined.newIndex[k].
+Selection trackedSelection(const Selection& selection, RefineDirection direction, const TrackedNet& refined);
 
 // The selection actions that need no pointer.
 enum class SelectionCommand { row, column, all, none, invert, more, less };

@@ -8,7 +8,7 @@ SelectionController::SelectionController(const EditorDocument& document, const E
                                          const DisplaySettings& display, StatusLine& status, float pickRadiusPixels,
                                          std::function<void()> finishEdits)
     : document_(document), view_(view), display_(display), status_(status), pickRadius_(pickRadiusPixels),
-      finishEdits_(std::move(finishEdits)), selection_(document.net().rows(), document.net().cols()),
+      finishEdits_(std::move(finishEdits)), selection_(Selection::of(document.net())),
       cache_(document, view) {}
 
 void SelectionController::select(std::optional<int> point) {
@@ -18,6 +18,11 @@ void SelectionController::select(std::optional<int> point) {
 }
 
 std::optional<int> SelectionController::pointUnder(glm::vec2 screen) const { return cache_.pointUnder(query(screen)); }
+
+std::optional<SurfaceHit> SelectionController::surfaceUnder(glm::vec2 screen) const {
+    const SurfaceRaycaster* surface = cache_.occluder();
+    return surface ? surface->cast(view_.pointerRay(screen)) : std::nullopt;
+}
 
 void SelectionController::hoverAt(std::optional<glm::vec2> screen) {
     cache_.hoverAt(screen ? std::optional(query(*screen)) : std::nullopt);
@@ -63,6 +68,8 @@ void SelectionController::finishBox(bool remove) {
 void SelectionController::netReplaced() {
     const ControlNet& net = document_.net();
     if (selection_.rows() != net.rows() || selection_.cols() != net.cols()) selection_.resize(net.rows(), net.cols());
+    const Selection shape = Selection::of(net);
+    selection_.setWrap(shape.wrapRows(), shape.wrapCols());
     cache_.clearHover();
 }
 

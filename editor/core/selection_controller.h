@@ -30,6 +30,8 @@ public:
     void selectPrevious() { select(selection_.stepped(-1)); }
     // The point under a screen position (normalised device coordinates).
     std::optional<int> pointUnder(glm::vec2 screen) const;
+    // Where the ray through a screen position meets the surface (patch, local u, v), if it does.
+    std::optional<SurfaceHit> surfaceUnder(glm::vec2 screen) const;
     void hoverAt(std::optional<glm::vec2> screen);  // empty: no pointer
     // Selects the point under the pointer, or clears the selection.
     bool pickAt(glm::vec2 screen);

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 namespace donut::editor {
 
@@ -93,7 +94,26 @@ std::vector<SymmetryMap> donutSymmetryGroup() {
     return group;
 }
 
-NetSymmetry::NetSymmetry(const ControlNet& net) {
+std::string symmetryRefusal(const ControlNet& net) {
+    for (const auto& [d, name, count] : {std::tuple{&net.uDirection(), "u (along the rows)", net.rows()},
+                                         std::tuple{&net.vDirection(), "v (along the cols)", net.cols()}}) {
+        if (d->closure == Closure::clamped)
+            return fmt::format("the net is clamped in {}: a mirror of its open ends is not one of its parametrisation",
+                               name);
+        if (!uniformlySpaced(*d, count))
+            return fmt::format("the knots in {} are not evenly spaced: a mirror would not map the spans onto themselves",
+                               name);
+    }
+    return {};
+}
+
+NetSymmetry::NetSymmetry(const ControlNet& net) : refusal_(symmetryRefusal(net)) {
+    if (!refusal_.empty()) {
+        maps_.push_back(donutSymmetryGroup().front());  // the identity alone
+        maps_.back().imageOf.resize(std::size_t(net.pointCount()));
+        for (int i = 0; i < net.pointCount(); ++i) maps_.back().imageOf[std::size_t(i)] = i;
+        return;
+    }
     const float tolerance = float(1e-5 * std::max(net.extent(), 1e-6));
     const PointLookup lookup(net, tolerance);
     for (SymmetryMap map : donutSymmetryGroup()) {
@@ -101,14 +121,18 @@ NetSymmetry::NetSymmetry(const ControlNet& net) {
         bool matches = true;
         for (int i = 0; i < net.pointCount() && matches; ++i) {
             const auto image = lookup.find(map.linear * net.point(i));
-            matches = image.has_value();
+            // Weights are carried with the points, so an image must have the same one.
+            matches = image.has_value() && net.weight(*image) == net.weight(i);
             if (matches) map.imageOf[std::size_t(i)] = *image;
         }
         if (matches) maps_.push_back(std::move(map));
     }
+    if (trivial() && net.rational() && !NetSymmetry(ControlNet(net.rows(), net.cols(), net.points())).trivial())
+        refusal_ = "its weights are not symmetric (a point and its mirror image weigh differently)";
 }
 
 std::string NetSymmetry::describe() const {
+    if (trivial() && !refusal_.empty()) return refusal_;
     if (trivial()) return "the net has none of the donut's symmetries (x, y, z mirrors, 90-degree turn about z)";
     if (maps_.size() == 16) return "all 16 of the donut's symmetries (x, y, z mirrors and 90-degree turns about z)";
     std::string names;

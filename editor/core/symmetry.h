@@ -4,7 +4,12 @@
 // maps). A net is matched against each map by position (within a tolerance
 // relative to its size); the maps the net actually has form a subgroup, and
 // only those are used, so a net with fewer symmetries is edited with the ones
-// it keeps. No GL in here.
+// it keeps. A map that swaps points is a symmetry of the surface only when
+// it maps the net's parametrisation onto itself: that holds for the seed's
+// layout (periodic both ways, uniform knots), with equal weights on each
+// point and its images. Nets of other kinds (a clamped direction, uneven
+// knots) get no maps (symmetryRefusal says why); a rational net keeps the
+// maps under which its weights are unchanged. No GL in here.
 #include "engine/surface/control_net.h"
 
 #include <glm/mat3x3.hpp>
@@ -47,7 +52,13 @@ public:
 
 private:
     std::vector<SymmetryMap> maps_;
+    std::string refusal_;  // symmetryRefusal, or why the weights rule it out
 };
+
+// Why `net`'s kind rules out symmetric editing: "it is clamped in u (open
+// ends: a mirror would not map its parameters onto themselves)", ... ("" when
+// the kind allows it; the points and weights decide then).
+std::string symmetryRefusal(const ControlNet& net);
 
 // The 16 maps of the group, identity first, without image tables.
 std::vector<SymmetryMap> donutSymmetryGroup();

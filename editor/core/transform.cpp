@@ -1,6 +1,8 @@
 #include "editor/core/transform.h"
 
 #include "engine/surface/cpu_evaluator.h"
+#include "engine/surface/net_refine.h"
+#include "engine/surface/nurbs_evaluator.h"
 #include "engine/surface/robust_normal.h"
 
 #include <glm/geometric.hpp>
@@ -106,6 +108,17 @@ glm::dvec3 transformed(const Transform& t, const glm::dvec3& point, const glm::d
 
 glm::dvec3 grevilleNormal(const ControlNet& net, int point) {
     const int r = point / net.cols(), c = point % net.cols();
+    if (!net.uniformPeriodic()) {
+        // Any net: the surface at the point's Greville abscissae (t_{k-2} + t_{k-1} + t_k) / 3.
+        const auto abscissa = [](const SplineDirection& d, int points, int k) {
+            const std::vector<double> t = breakpoints(d, points);
+            return (extendedKnot(t, d.closure, k - 2) + extendedKnot(t, d.closure, k - 1) + extendedKnot(t, d.closure, k)) / 3.0;
+        };
+        const auto [row, u] = patchAtParameter(net, RefineDirection::rows, abscissa(net.uDirection(), net.rows(), r));
+        const auto [col, v] = patchAtParameter(net, RefineDirection::cols, abscissa(net.vDirection(), net.cols(), c));
+        const NurbsSample s = evaluateNurbs(net, {row, col}, u, v);
+        return glm::dvec3(crossDirection(glm::vec3(s.du), glm::vec3(s.dv)));
+    }
     const PatchId patch{(r - 1 + net.rows()) % net.rows(), (c - 1 + net.cols()) % net.cols()};
     const SurfacePoint s = evaluateSurface(net, patch, 0.0, 0.0);
     return glm::dvec3(crossDirection(glm::vec3(s.tangentU), glm::vec3(s.tangentV)));

@@ -42,12 +42,15 @@ inline constexpr std::array kEditorActionRows = [] {
         EditorActionRow{"rotate", axis, "rotate the selection about the pivot"},
         EditorActionRow{"scale", axis, "scale the selection about the pivot"},
         EditorActionRow{"push", axis, "push the selection along the surface normal"},
+        EditorActionRow{"weight", axis, "scale the selected points' weights"},
         EditorActionRow{"cycle_pivot", button, "pivot: median / active point / world origin"},
         EditorActionRow{"toggle_proportional", button, "toggle proportional (soft) editing"},
         EditorActionRow{"proportional_radius", axis, "proportional editing radius"},
         EditorActionRow{"cycle_falloff", button, "proportional falloff: next curve"},
         EditorActionRow{"refine_rows", button, "refine: double the rows (surface unchanged)"},
         EditorActionRow{"refine_columns", button, "refine: double the columns (surface unchanged)"},
+        EditorActionRow{"insert_knot_u", button, "insert a knot in u at the pointer or the active point (a row)"},
+        EditorActionRow{"insert_knot_v", button, "insert a knot in v at the pointer or the active point (a column)"},
         EditorActionRow{"axis_lock_x", button, "lock moves to the X axis"},
         EditorActionRow{"axis_lock_y", button, "lock moves to the Y axis"},
         EditorActionRow{"axis_lock_z", button, "lock moves to the Z axis"},
@@ -109,12 +112,15 @@ inline constexpr auto kDepth = editorAction("depth");               // axis: mov
 inline constexpr auto kRotate = editorAction("rotate");             // axis: degrees this update about the pivot (+: counter-clockwise)
 inline constexpr auto kScale = editorAction("scale");               // axis: log of the factor this update, about the pivot
 inline constexpr auto kPush = editorAction("push");                 // axis: units this update along the surface normal (+: out)
+inline constexpr auto kWeight = editorAction("weight");             // axis: log of the weights' factor this update
 inline constexpr auto kCyclePivot = editorAction("cycle_pivot");    // button: median -> active point -> world origin
 inline constexpr auto kToggleProportional = editorAction("toggle_proportional");
 inline constexpr auto kProportionalRadius = editorAction("proportional_radius");  // axis, read when it fires: steps (+: larger, x1.1 each)
 inline constexpr auto kCycleFalloff = editorAction("cycle_falloff");  // button: smooth -> sphere -> root -> sharp -> linear -> constant
 inline constexpr auto kRefineRows = editorAction("refine_rows");    // button: double the rows, surface unchanged
 inline constexpr auto kRefineColumns = editorAction("refine_columns");  // button: double the columns
+inline constexpr auto kInsertKnotU = editorAction("insert_knot_u");  // button: one knot in u under the pointer (else mid-span of the active point)
+inline constexpr auto kInsertKnotV = editorAction("insert_knot_v");  // button: one knot in v
 inline constexpr auto kAxisLockX = editorAction("axis_lock_x");     // button: constrain moves to world X (again: free)
 inline constexpr auto kAxisLockY = editorAction("axis_lock_y");
 inline constexpr auto kAxisLockZ = editorAction("axis_lock_z");
