@@ -1,6 +1,7 @@
 #include "editor/app/editor_panel.h"
 
 #include "editor/input/editor_actions.h"
+#include "engine/surface/net_presets.h"
 #include "input/legend.h"
 
 #include <fmt/format.h>
@@ -77,6 +78,7 @@ void EditorPanel::ShownPoint::follow(const Editor& editor, int followed, bool ho
     const double now = ImGui::GetTime();
     if (hold || (point == followed && moving && now - at < 0.25)) return;
     position = editor.net().point(followed);
+    weight = editor.net().weight(followed);
     point = followed;
     at = now;
 }
@@ -145,7 +147,11 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
         if (selected) {
             hudPoint_.follow(editor, *selected);
             const glm::vec3 p = hudPoint_.position;
-            ImGui::Text("point %d (%.3f, %.3f, %.3f)", *selected, p.x, p.y, p.z);
+            // The weight once it can differ from 1: a rational net, or one being weighted.
+            if (editor.net().rational() || editor.gestures().weighting())
+                ImGui::Text("point %d (%.3f, %.3f, %.3f) weight %.4g", *selected, p.x, p.y, p.z, hudPoint_.weight);
+            else
+                ImGui::Text("point %d (%.3f, %.3f, %.3f)", *selected, p.x, p.y, p.z);
         } else {
             ImGui::TextUnformatted("no point selected");
         }
@@ -227,6 +233,8 @@ void EditorPanel::drawSelection(Editor& editor) {
         ImGui::Text("point %d (row %d, col %d)", *selected, *selected / editor.net().cols(), *selected % editor.net().cols());
         if (ImGui::InputFloat3("position", glm::value_ptr(typed_.position), "%.3f", ImGuiInputTextFlags_EnterReturnsTrue))
             editor.gestures().setPointPosition(*selected, typed_.position);
+        if (ImGui::InputFloat("weight", &typed_.weight, 0.0f, 0.0f, "%.4g", ImGuiInputTextFlags_EnterReturnsTrue))
+            editor.gestures().setPointWeight(*selected, double(typed_.weight));
     } else {
         ImGui::TextUnformatted("click a point, or Tab");
     }
@@ -255,6 +263,20 @@ void EditorPanel::drawFile(Editor& editor, const input::InputSystem& input) {
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Reset net")) editor.resetNet();
+    // "New": a preset by name (engine/surface/net_presets.h), one undo step.
+    const auto& presets = netPresets();
+    preset_ = std::clamp(preset_, 0, int(presets.size()) - 1);
+    ImGui::SetNextItemWidth(widthBeforeLabel(140.0f, "New"));
+    if (ImGui::BeginCombo("##preset", std::string(presets[std::size_t(preset_)].name).c_str())) {
+        for (int k = 0; k < int(presets.size()); ++k) {
+            const std::string name(presets[std::size_t(k)].name);
+            if (ImGui::Selectable(name.c_str(), k == preset_)) preset_ = k;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", std::string(presets[std::size_t(k)].summary).c_str());
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("New")) editor.newNet(std::string(presets[std::size_t(preset_)].name));
     // The save path changed (a load, its undo or redo, a save elsewhere): the field shows it.
     if (editor.document().savePath() != fieldSavePath_) copyInto(savePath_, fieldSavePath_ = editor.document().savePath());
     // Enter in a field does what its button does (and gives the keyboard back).

@@ -73,6 +73,7 @@ private:
     // HUD a frame on a software rasteriser); else every frame.
     struct ShownPoint {
         glm::vec3 position{0.0f};
+        float weight = 1.0f;
         std::optional<int> point;
         double at = -1.0;  // ImGui's clock when it last followed the point
         // Follows `point` now unless a gesture moves it and the last refresh is recent.
@@ -86,7 +87,9 @@ private:
         int axis = 0;  // 0: view, 1..3: X, Y, Z
         float factor = 1.5f;
         float push = 0.1f;
+        float weightFactor = 2.0f;
     } typedTransform_;
+    int preset_ = 0;  // the "New" choice, an index of netPresets()
 };
 
 }  // namespace donut::editor

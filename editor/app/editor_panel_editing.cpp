@@ -75,12 +75,22 @@ void EditorPanel::drawEditing(Editor& editor) {
     sameLineIfFits(buttonWidth("Push by"));
     if (ImGui::Button("Push by")) editor.gestures().transformSelection(TransformKind::push, glm::vec3(0.0f), double(t.push));
 
+    sameLineIfFits(80.0f);
+    ImGui::SetNextItemWidth(80.0f);
+    ImGui::InputFloat("##weight", &t.weightFactor, 0.0f, 0.0f, "%.3f");
+    sameLineIfFits(buttonWidth("Weight by"));
+    if (ImGui::Button("Weight by")) editor.gestures().scaleWeights(double(t.weightFactor));
+
     proportionalControls(editor);
     if (ImGui::Button("Refine rows")) editor.refine(RefineDirection::rows);
     sameLineIfFits(buttonWidth("Refine columns"));
     if (ImGui::Button("Refine columns")) editor.refine(RefineDirection::cols);
     sameLineIfFits(ImGui::CalcTextSize("256 x 256").x);
     ImGui::Text("%d x %d", editor.net().rows(), editor.net().cols());
+    // One knot at the active point's span (the keys take the pointer's parameter first).
+    if (ImGui::Button("Insert knot u")) editor.insertKnot(RefineDirection::rows, std::nullopt);
+    sameLineIfFits(buttonWidth("Insert knot v"));
+    if (ImGui::Button("Insert knot v")) editor.insertKnot(RefineDirection::cols, std::nullopt);
 }
 
 }  // namespace donut::editor
