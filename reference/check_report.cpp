@@ -49,6 +49,7 @@ Report buildNurbsReport(const ControlNet& net, int level, const SampleSource& so
     report.checks.push_back(closed ? checkClosedManifold(poly) : checkBoundaryLoops(merged, expectedBoundaryLoops(net)));
     step(0.4, "orientation");
     report.checks.push_back(checkOrientation(merged, closed));
+    report.checks.push_back(checkMeshNormals(net, mesh, level, tolerances));
     step(0.5, "Hausdorff distance");
     report.checks.push_back(checkNurbsHausdorff(net, poly, level, tolerances));
     if (net == *presetNet("torus")) report.checks.push_back(checkTorusDistance(mesh, 4.0, 2.0, report.extent));

@@ -133,6 +133,49 @@ std::vector<CheckResult> checkNurbsPointwise(const ControlNet& net, const Surfac
               {"singular_points", double(skipped)}}}};
 }
 
+CheckResult checkMeshNormals(const ControlNet& net, const SurfaceMesh& mesh, int level, const Tolerances& tolerances) {
+    const NurbsNet ref = toNurbsNet(net);
+    const Spans u = nonEmptySpans(ref.u, ref.rows), v = nonEmptySpans(ref.v, ref.cols);
+    const int span = level - 1, uCells = int(u.index.size()) * span, vCells = int(v.index.size()) * span;
+    if (mesh.quads.size() != std::size_t(uCells) * std::size_t(vCells) || mesh.normals.size() != mesh.positions.size())
+        return {"mesh.normals", false,
+                fmt::format("the mesh has {} quads, the net's grid {} x {} cells", mesh.quads.size(), uCells, vCells),
+                {}};
+    // Corner k of a quad as (da, db) in its cell, by the winding buildSurfaceMesh documents.
+    const int front[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, back[4][2] = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+    const auto& corners = mesh.orientation > 0 ? front : back;
+    const double extent = net.extent();
+    double worstAngle = 0.0, worstPosition = 0.0;
+    std::vector<std::size_t> off;
+    for (std::size_t f = 0; f < mesh.quads.size(); ++f) {
+        const int a = int(f / std::size_t(vCells)), b = int(f % std::size_t(vCells)), r = a / span, c = b / span;
+        for (int k = 0; k < 4; ++k) {
+            const NurbsPoint p = evaluateNurbsSpan(ref, u.index[std::size_t(r)], v.index[std::size_t(c)],
+                                                   double(a - r * span + corners[k][0]) / span,
+                                                   double(b - c * span + corners[k][1]) / span);
+            const std::uint32_t vertex = mesh.quads[f][std::size_t(k)];
+            worstPosition =
+                worseError(worstPosition, glm::length(glm::dvec3(mesh.positions[vertex]) - p.position) / extent);
+            const glm::dvec3 cross = glm::cross(p.du, p.dv);
+            if (!(glm::length(cross) >= singularRelativeCross * glm::length(p.du) * glm::length(p.dv))) continue;
+            const double angle = angleDegrees(glm::dvec3(mesh.normals[vertex]), cross * double(mesh.orientation));
+            if (!(angle <= tolerances.normalDegrees)) off.push_back(vertex);
+            worstAngle = worseError(worstAngle, angle);
+        }
+    }
+    std::sort(off.begin(), off.end());
+    off.erase(std::unique(off.begin(), off.end()), off.end());
+    return {"mesh.normals",
+            worstAngle <= tolerances.normalDegrees && worstPosition <= tolerances.position,
+            fmt::format("every face corner against its own patch: max normal angle {:.3g} deg (limit {:.3g}), max "
+                        "position error {:.3g} of the extent (limit {:.3g}); {} vertices off",
+                        worstAngle, tolerances.normalDegrees, worstPosition, tolerances.position, off.size()),
+            {{"max_angle_degrees", worstAngle},
+             {"max_relative_position_error", worstPosition},
+             {"limit_degrees", tolerances.normalDegrees}},
+            std::move(off)};
+}
+
 vtkSmartPointer<vtkPolyData> mergedPoints(vtkPolyData* mesh) {
     auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
     clean->SetInputData(mesh);

@@ -39,6 +39,12 @@ NurbsNet toNurbsNet(const ControlNet& net);
 std::vector<CheckResult> checkNurbsPointwise(const ControlNet& net, const SurfaceSamples& samples,
                                              const Tolerances& tolerances);
 
+// mesh.normals: every face corner of the mesh (buildNetMesh's, quads cell by
+// cell) against the reference on that face's own patch: its position, and its
+// normal within tolerances.normalDegrees (at a crease each side by its patch;
+// at a welded seam both ends' patches).
+CheckResult checkMeshNormals(const ControlNet& net, const SurfaceMesh& mesh, int level, const Tolerances& tolerances);
+
 // The mesh with coincident points merged (vtkCleanPolyData, tolerance 0):
 // crease copies join their neighbours, as in a printed or welded part.
 vtkSmartPointer<vtkPolyData> mergedPoints(vtkPolyData* mesh);

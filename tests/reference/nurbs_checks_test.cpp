@@ -47,9 +47,10 @@ TEST_CASE("nurbs checks: every preset's report passes, with the checks its kind 
         const std::vector<std::string> expected =
             std::string(name) == "torus"
                 ? std::vector<std::string>{"pointwise.position", "pointwise.tangent", "pointwise.normal", "mesh.closed",
-                                           "mesh.orientation", "mesh.hausdorff", "torus.distance", "convergence"}
+                                           "mesh.orientation", "mesh.normals", "mesh.hausdorff", "torus.distance", "convergence"}
                 : std::vector<std::string>{"pointwise.position", "pointwise.tangent", "pointwise.normal",
-                                           "mesh.boundary", "mesh.orientation", "mesh.hausdorff", "convergence"};
+                                           "mesh.boundary", "mesh.orientation", "mesh.normals", "mesh.hausdorff",
+                                           "convergence"};
         CHECK(names(report) == expected);
         if (std::string(name) != "torus") {
             // Loops counted from the directions: a tube 2, a sheet (and the creased sheet) 1.
@@ -132,4 +133,20 @@ TEST_CASE("nurbs checks: a missing face fails mesh.boundary, a flipped one mesh.
     // A tube counted as a sheet fails too: the expected count comes from the directions.
     const ControlNet tube = *presetNet("tube");
     CHECK_FALSE(checkBoundaryLoops(mergedPoints(toPolyData(buildNetMesh(tube, evaluateNetGrid(tube, 5)))), 1).passed);
+}
+
+TEST_CASE("nurbs checks: the crease meshed without its split fails mesh.normals on the ridge", "[checks][nurbs][broken]") {
+    const ControlNet crease = *presetNet("crease");
+    const SurfaceSamples samples = evaluateNetGrid(crease, 5);
+    const SurfaceMesh split = buildNetMesh(crease, samples);
+    CHECK(checkMeshNormals(crease, split, 5, {}).passed);  // even to the seed's 0.05 deg
+    Tolerances half;
+    half.normalDegrees = nurbsNormalDegrees;
+    CHECK(checkMeshNormals(crease, split, 5, half).passed);
+    // The seed's mesh builder knows no creases: one normal for both sides of the ridge.
+    SurfaceMesh shared = buildSurfaceMesh(samples);
+    const CheckResult broken = checkMeshNormals(crease, shared, 5, half);
+    CHECK_FALSE(broken.passed);
+    CHECK(broken.figure("max_angle_degrees") > 30.0);
+    CHECK(broken.vertices.size() == std::size_t(netGrid(crease, 5).tubeCount()));  // the ridge's vertex row
 }
