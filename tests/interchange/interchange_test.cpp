@@ -13,10 +13,13 @@
 #include "engine/io/obj_writer.h"
 #include "engine/io/stl_writer.h"
 #include "engine/mesh/adaptive_mesh.h"
+#include "engine/mesh/net_mesh.h"
 #include "engine/mesh/texture_seam.h"
 #include "engine/scene/bump_gradient.h"
 #include "engine/scene/pbr_material.h"
 #include "engine/surface/cpu_evaluator.h"
+#include "engine/surface/net_presets.h"
+#include "engine/surface/nurbs_grid.h"
 
 #include <catch2/catch.hpp>
 #include <glm/common.hpp>
@@ -389,4 +392,49 @@ TEST_CASE("atomic files: all appear together, or none changes", "[interchange]")
     std::size_t files = 0;
     for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
     CHECK(files == 2);  // no temporary or kept file left
+}
+
+TEST_CASE("glTF: an open net (the crease) has no texture seam: every vertex once, s and t in [0, 1] reaching both ends",
+          "[interchange]") {
+    const ControlNet crease = *presetNet("crease");
+    const SurfaceSamples samples = evaluateNetGrid(crease, 5);
+    const SurfaceMesh mesh = buildNetMesh(crease, samples);
+    const TextureSeam seam = splitTextureSeam(mesh, netTexCoords(crease, samples.grid, mesh), netTextureWrap(crease));
+    const std::string bytes = collect([&](const ByteSink& w) { writeGlb({mesh, seam, pbrFromPhong(Material{}), "", "t"}, w); });
+    const test::Gltf gltf = test::parseGlb(bytes);
+    const auto uv = gltf.accessor<float>(gltf.attribute("TEXCOORD_0"));
+    const auto normals = gltf.accessor<float>(gltf.attribute("NORMAL"));
+    const auto indices = gltf.accessor<std::uint32_t>(gltf.json["meshes"][0]["primitives"][0]["indices"].get<int>());
+    // 4 x 2 patches of 4 x 4 cells: 17 x 9 grid vertices and the ridge's 9 copies, none repeated for a seam.
+    REQUIRE(uv.size() == 2 * (17 * 9 + 9));
+    CHECK(indices.size() == 6 * std::size_t(16 * 8));
+    glm::vec2 low(1.0f), high(0.0f);
+    for (std::size_t w = 0; w < uv.size() / 2; ++w) {
+        low = glm::min(low, glm::vec2(uv[2 * w], uv[2 * w + 1]));
+        high = glm::max(high, glm::vec2(uv[2 * w], uv[2 * w + 1]));
+    }
+    CHECK(low == glm::vec2(0.0f));
+    CHECK(high == glm::vec2(1.0f));
+    // No triangle stretches across the texture: each spans one cell, 1/16 by 1/8.
+    for (std::size_t k = 0; k < indices.size(); k += 3) {
+        const std::array<std::uint32_t, 3> t = {indices[k], indices[k + 1], indices[k + 2]};
+        std::vector<glm::vec2> st;
+        for (const std::uint32_t v : t) st.emplace_back(uv[2 * v], uv[2 * v + 1]);
+        const glm::vec2 span = faceSpan(st, std::array<std::uint32_t, 3>{0, 1, 2});
+        CHECK(span.x <= 1.0f / 16 + 1e-6f);
+        CHECK(span.y <= 1.0f / 8 + 1e-6f);
+    }
+    // The ridge's two sides: the same position, normals about 79 degrees apart (+Y up in the file).
+    const auto positions = gltf.accessor<float>(gltf.attribute("POSITION"));
+    std::map<std::array<float, 3>, std::vector<glm::dvec3>> byPosition;
+    for (std::size_t w = 0; w < positions.size() / 3; ++w)
+        byPosition[{positions[3 * w], positions[3 * w + 1], positions[3 * w + 2]}].emplace_back(
+            normals[3 * w], normals[3 * w + 1], normals[3 * w + 2]);
+    int ridge = 0;
+    for (const auto& [p, ns] : byPosition)
+        if (ns.size() == 2) {
+            ++ridge;
+            CHECK(std::acos(glm::dot(ns[0], ns[1])) * 180.0 / pi == Approx(79.0).margin(2.0));
+        }
+    CHECK(ridge == 9);
 }

@@ -163,3 +163,18 @@ TEST_CASE("net mesh: texture coordinates follow the knot domain, with no seam al
     const SurfaceMesh seedMesh = buildNetMesh(donut, evaluateNetGrid(donut, 9));
     CHECK(netTexCoords(donut, seedGrid, seedMesh) == gridTexCoords(seedGrid));
 }
+
+TEST_CASE("net mesh: nets of the seed's kind take today's mesh, unchanged") {
+    for (const ControlNet& net : {ControlNet::defaultDonut(), randomNet(5, 7, 17)}) {
+        const SurfaceSamples samples = evaluateNetGrid(net, 9);
+        const SurfaceMesh today = buildSurfaceMesh(samples), mesh = buildNetMesh(net, samples);
+        CHECK(mesh.positions == today.positions);
+        CHECK(mesh.normals == today.normals);
+        CHECK(mesh.tangentsU == today.tangentsU);
+        CHECK(mesh.quads == today.quads);
+        CHECK(mesh.orientation == today.orientation);
+        CHECK(mesh.gridVertex.empty());
+        CHECK(netTextureWrap(net).s);
+        CHECK(netTextureWrap(net).t);
+    }
+}
