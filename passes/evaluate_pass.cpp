@@ -104,12 +104,21 @@ glm::vec4 homogeneous(const ControlNet& net, int i) {
     return glm::vec4(net.point(i) * w, w);
 }
 
-// The power-basis matrix as evaluate_nurbs.comp reads a mat4: column m holds
-// the coefficients of t^m, so basis * (1, t, t^2, t^3) is the four values.
+// The span basis as evaluate_nurbs.comp reads a mat4: column m is the
+// cubic's Bezier point m in terms of the four B-spline coefficients,
+// C[m][k] = sum_p T[m][p] power[k][p] with T the power-to-Bezier rows
+// (b_0 = a_0, b_1 = a_0 + a_1/3, b_2 = a_0 + 2a_1/3 + a_2/3, b_3 = a_0 + ... + a_3),
+// in double, then rounded. Non-negative: Bezier points of a span are convex
+// combinations of its B-spline coefficients.
 glm::mat4 basisMatrix(const SpanBasis& basis) {
+    constexpr double toBezier[4][4] = {{1, 0, 0, 0}, {1, 1.0 / 3, 0, 0}, {1, 2.0 / 3, 1.0 / 3, 0}, {1, 1, 1, 1}};
     glm::mat4 m(0.0f);
-    for (int k = 0; k < 4; ++k)
-        for (int p = 0; p < 4; ++p) m[p][k] = float(basis.power[std::size_t(k)][std::size_t(p)]);
+    for (int bezier = 0; bezier < 4; ++bezier)
+        for (int k = 0; k < 4; ++k) {
+            double sum = 0.0;
+            for (int p = 0; p < 4; ++p) sum += toBezier[bezier][p] * basis.power[std::size_t(k)][std::size_t(p)];
+            m[bezier][k] = float(sum);
+        }
     return m;
 }
 

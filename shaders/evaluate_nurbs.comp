@@ -7,12 +7,17 @@
 // - Points are homogeneous (w P, w) and the sums are 4-vectors; position and
 //   tangents come from the quotient rule (S = A / w, S_u = (A_u - w_u S) / w),
 //   as engine/surface/nurbs_evaluator.cpp does in double.
-// - Each patch row and column has its own span basis, a 4 x 4 power-basis
-//   matrix (engine/surface/spline_direction.h's spanBasis, in float) in the
-//   NurbsBases block: the same address for every invocation of a workgroup,
-//   so a uniform block serves; the inner loop stays a 4 x 4 contraction,
-//   done once per (ring row, patch) into v's power basis, so each vertex is
-//   three cubic Horner sums (cheaper than the seed's basis and sums).
+// - Each patch row and column has its own span basis, as the 4 x 4 matrix
+//   that turns the span's four B-spline coefficients into its cubic's Bezier
+//   points (from spline_direction.h's spanBasis, in float) in the NurbsBases
+//   block: the same address for every invocation of a workgroup, so a
+//   uniform block serves. Each (ring row, patch) turns its four contracted
+//   columns into Bezier points once, so a vertex is three 4-term sums with
+//   the Bernstein basis (cheaper than the span basis itself). Bezier form,
+//   not the power basis: the conversion's coefficients and the Bernstein
+//   values are non-negative, so homogeneous sums of weights 1e4 apart keep
+//   float's relative precision (a power-basis Horner sum lost 100x of it at
+//   the weight spread's limit, docs/nets.md).
 // - Patch column c uses point columns span(c) .. span(c)+3 and a repeated
 //   knot skips spans: the window of contracted columns slides forward until
 //   it ends at span(c)+3, at one place in the code, so a partial run computes
@@ -53,8 +58,9 @@ layout(std140, binding = BINDING_EVALUATE_RUNS) uniform EvaluateRuns { ivec4 uRu
 
 layout(std140, binding = BINDING_CONTROL_POINT_BAND) uniform ControlPointBand { vec4 bandPoints[CONTROL_POINT_CAPACITY]; };
 
-// Row r's basis: N_k(t) = sum_m rowBases[r][m][k] t^m (column m of the mat4
-// holds the coefficients of t^m), likewise for columns; colSpans[c / 4][c % 4]
+// Row r's basis: N_k(t) = sum_m rowBases[r][m][k] B_m(t), B_m the cubic
+// Bernstein polynomials (column m of the mat4: Bezier point m in terms of the
+// four B-spline coefficients), likewise for columns; colSpans[c / 4][c % 4]
 // is patch column c's span.
 layout(std140, binding = BINDING_NURBS_BASES) uniform NurbsBases {
     mat4 rowBases[NURBS_PATCH_CAPACITY];
@@ -66,9 +72,15 @@ layout(std430, binding = BINDING_POSITIONS) writeonly buffer Positions { vec4 po
 layout(std430, binding = BINDING_TANGENTS_U) writeonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) writeonly buffer TangentsV { vec4 tangentsV[]; };
 
-// The four basis values (derivatives) of a span at t, from its power-basis matrix.
-vec4 basisValue(mat4 m, float t) { return m * vec4(1.0, t, t * t, t * t * t); }
-vec4 basisDerivative(mat4 m, float t) { return m * vec4(0.0, 1.0, 2.0 * t, 3.0 * t * t); }
+// The cubic Bernstein polynomials at t and their derivatives.
+vec4 bernstein(float t) {
+    float s = 1.0 - t;
+    return vec4(s * s * s, 3.0 * t * s * s, 3.0 * t * t * s, t * t * t);
+}
+vec4 bernsteinDerivative(float t) {
+    float s = 1.0 - t;
+    return vec4(-3.0 * s * s, 3.0 * s * (s - 2.0 * t), 3.0 * t * (2.0 * s - t), 3.0 * t * t);
+}
 
 vec4 contractColumn(int firstPoint, int m, vec4 w) {
     return w.x * bandPoints[firstPoint + m] + w.y * bandPoints[firstPoint + uBandRowStride + m] +
@@ -91,7 +103,7 @@ void main() {
 
     for (int rowInPatch = firstRow; rowInPatch < endRow; ++rowInPatch) {
         float u = float(rowInPatch) / float(span);
-        vec4 bu = basisValue(rowBasis, u), du = basisDerivative(rowBasis, u);
+        vec4 bu = rowBasis * bernstein(u), du = rowBasis * bernsteinDerivative(u);
         vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
         vec4 d0 = vec4(0.0), d1 = vec4(0.0), d2 = vec4(0.0), d3 = vec4(0.0);
         int nextColumn = colSpan(run.y);  // the window q0..q3 ends before it
@@ -104,21 +116,15 @@ void main() {
                 q3 = contractColumn(firstPoint, nextColumn, bu);
                 d3 = contractColumn(firstPoint, nextColumn, du);
             }
-            // The row's four contracted columns in the power basis of v:
-            // A(v) = c0 + v c1 + v^2 c2 + v^3 c3 (c_m = sum_k colBasis[m][k] q_k),
-            // so each vertex is three Horner sums instead of a basis and three 4-term sums.
+            // The row's curve over this patch as Bezier points: column m of q * colBasis.
             mat4 colBasis = colBases[patchCol];
-            mat4 q = mat4(q0, q1, q2, q3), d = mat4(d0, d1, d2, d3);
-            vec4 c0 = q * colBasis[0], c1 = q * colBasis[1], c2 = q * colBasis[2], c3 = q * colBasis[3];
-            vec4 e0 = d * colBasis[0], e1 = d * colBasis[1], e2 = d * colBasis[2], e3 = d * colBasis[3];
-            vec4 c2Twice = 2.0 * c2, c3Thrice = 3.0 * c3;
+            mat4 bezier = mat4(q0, q1, q2, q3) * colBasis, bezierU = mat4(d0, d1, d2, d3) * colBasis;
             int columns = span + (uOpen.y != 0 && patchCol == uGrid.y - 1 ? 1 : 0);
             int segment = rowStart + patchCol * span;
             for (int k = int(gl_LocalInvocationID.x); k < columns; k += EVALUATE_ROW_GROUP_SIZE) {
                 float v = float(k) / float(span);  // exactly 1 at an open end
-                vec4 a = c0 + v * (c1 + v * (c2 + v * c3));
-                vec4 au = e0 + v * (e1 + v * (e2 + v * e3));
-                vec4 av = c1 + v * (c2Twice + v * c3Thrice);
+                vec4 bv = bernstein(v);
+                vec4 a = bezier * bv, au = bezierU * bv, av = bezier * bernsteinDerivative(v);
                 vec3 position = a.xyz / a.w;
                 positions[segment + k] = vec4(position, 1.0);
                 tangentsU[segment + k] = vec4((au.xyz - au.w * position) / a.w, 0.0);

@@ -200,3 +200,22 @@ TEST_CASE("evaluate pass: new knots, a new closure or the seed's first weight ar
     CHECK_FALSE(pass.grid().openRing);
     CHECK(test::againstReference(closed, pass.readBack()).position <= 1e-5);
 }
+
+TEST_CASE("evaluate pass: weights spread to the limit keep normals within half a degree", "[evaluate][nurbs]") {
+    // docs/nets.md derives the spread of 1e4 from float evaluation: check the
+    // kernel's own arithmetic (power basis, Horner, quotient rule) meets it.
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    std::mt19937 rng(1e4);
+    std::uniform_real_distribution<float> exponent(-3.99f, 0.0f);
+    for (const ControlNet& base : {*presetNet("torus"), *presetNet("sheet"), *presetNet("tube")}) {
+        std::vector<float> weights;
+        for (int i = 0; i < base.pointCount(); ++i) weights.push_back(std::pow(10.0f, exponent(rng)));
+        const ControlNet net(base.rows(), base.cols(), base.points(), base.uDirection(), base.vDirection(), weights);
+        INFO(test::describe(net));
+        pass.evaluate(net, 17);
+        const test::Agreement worst = test::againstReference(net, pass.readBack());
+        CHECK(worst.position <= 1e-5);
+        CHECK(worst.normalDegrees <= 0.5);
+    }
+}
