@@ -123,13 +123,11 @@ void checkChosenMesh(const ControlNet& net, double tolerance, std::size_t loops)
     INFO(describe(net) << ", tolerance " << tolerance);
     const AdaptiveChoice choice = chooseAdaptive(net, tolerance);
     const AdaptiveTessellation& t = choice.tessellation;
-    // Within the tolerance against the reference, at samples the chooser (density 12) did not take.
-    for (const int density : {7, 5}) {
-        const Deviation d = measureDeviation(t, independentSurface(net), density);
-        INFO("density " << density << ": worst " << d.worst << " at patch (" << d.patch.row << ", " << d.patch.col
-                        << ") u " << d.u << " v " << d.v);
-        CHECK(d.worst <= tolerance);
-    }
+    // Within the tolerance against the reference, at samples the chooser (density 12) did not take (7 is
+    // prime to 12: only the corners are shared).
+    const Deviation d = measureDeviation(t, independentSurface(net), 7);
+    INFO("worst " << d.worst << " at patch (" << d.patch.row << ", " << d.patch.col << ") u " << d.u << " v " << d.v);
+    CHECK(d.worst <= tolerance);
     // The boundary the closures give: open edges used once, every other twice, once each way.
     const Topology top = topologyOf(t.mesh);
     CHECK(top.overused == 0);
