@@ -29,6 +29,9 @@ std::optional<ShadedSample> ReferenceRenderer::shadePixel(const OrbitCamera& cam
         slope = bumpGradient(*bump_, st, net_.rows(), net_.cols(), config_.bump.strength);
     }
     ShadedSample sample{*hit, orientation_ * bumpedNormal(tu, tv, slope.x, slope.y), {}};
+    // An open surface is lit on the side that faces the eye (surface.frag).
+    const bool open = net_.uDirection().closure == Closure::clamped || net_.vDirection().closure == Closure::clamped;
+    if (open && glm::dot(sample.normalEye, -P) < 0.0f) sample.normalEye = -sample.normalEye;
     sample.colour = phong(phongTerms_, sample.normalEye, glm::normalize(-P));
     return sample;
 }

@@ -7,7 +7,8 @@
 // texture coordinate bumpTexCoord, slopes bumpGradient, normal bumpedNormal
 // (formula (4); with bump off or no texture: normalize(t_u x t_v)), colour
 // phong() with V = normalize(-P_eye). The normal is signed outward
-// (netOrientation), as the renderer does for nets whose t_u x t_v points in.
+// (netOrientation), as the renderer does for nets whose t_u x t_v points in;
+// an open surface's (a clamped direction) is turned to face the eye.
 #include "engine/scene/bump_image.h"
 #include "engine/scene/orbit_camera.h"
 #include "engine/scene/render_config.h"

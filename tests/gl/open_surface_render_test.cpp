@@ -2,14 +2,17 @@
 // the knots, both sides of an open surface lit, the overlay's edges. The
 // surface pass draws the CPU's exact grid (evaluateNetGrid) uploaded into the
 // buffers the compute pass writes, so these check the draw apart from the
-// GPU evaluation; the judges are hand-derived counts and the nets' geometry.
+// GPU evaluation; the judges are the CPU reference renderer (an exact ray
+// cast), hand-derived knot fractions and counts, and the nets' geometry.
+#include "engine/base/worst_error.h"
 #include "engine/scene/orbit_camera.h"
-#include "engine/scene/render_config.h"
 #include "engine/surface/net_presets.h"
 #include "engine/surface/nurbs_grid.h"
+#include "passes/evaluate_pass.h"
 #include "passes/offscreen_target.h"
 #include "passes/overlay_pass.h"
 #include "passes/surface_pass.h"
+#include "testing/reference_render.h"
 #include "tests/gl/gl_fixture.h"
 #include "tests/gl/image_compare.h"
 
@@ -88,6 +91,16 @@ struct OpenScene {
     }
 };
 
+glm::vec3 pixelColour(const Image& image, glm::ivec2 at) {
+    const auto* p = image.pixel(at.x, at.y);
+    return glm::vec3(p[0], p[1], p[2]) / 255.0f;
+}
+
+float maxChannelDifference(glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 d = glm::abs(a - b);
+    return std::max(d.x, std::max(d.y, d.z));
+}
+
 // Surface pixels in the 5 x 5 box about `at`.
 int coveredAround(const Image& image, glm::ivec2 at) {
     int covered = 0;
@@ -99,7 +112,82 @@ int coveredAround(const Image& image, glm::ivec2 at) {
     return covered;
 }
 
+// Pixels on a lattice whose ray, and the rays two pixels away, hit the same
+// sheet of the exact surface (no silhouette), with the reference's shade.
+std::vector<std::pair<glm::ivec2, ShadedSample>> interiorPixels(const OpenScene& scene, const ReferenceRenderer& reference,
+                                                                int step) {
+    std::vector<std::pair<glm::ivec2, ShadedSample>> samples;
+    const auto shade = [&](int x, int y) { return reference.shadePixel(scene.camera, {x + 0.5f, y + 0.5f}, width, height); };
+    for (int y = step / 2; y < height; y += step)
+        for (int x = step / 2; x < width; x += step) {
+            const auto sample = shade(x, y);
+            if (!sample || !sample->hit.refined) continue;
+            bool interior = true;
+            for (auto [dx, dy] : {std::pair{2, 0}, {-2, 0}, {0, 2}, {0, -2}}) {
+                const auto near = shade(x + dx, y + dy);
+                interior = interior && near && std::abs(near->hit.distance - sample->hit.distance) < 0.05 * scene.net.extent();
+            }
+            if (interior) samples.push_back({{x, y}, *sample});
+        }
+    return samples;
+}
+
+// The worst channel difference between the pass's picture (of the CPU grid,
+// unless given) and the exact shading, at interior pixels (at least `fewest`).
+double worstAgainstReference(OpenScene& scene, std::size_t fewest, const Image* drawn = nullptr) {
+    const Image image = drawn != nullptr ? *drawn : scene.render(scene.params());
+    RenderConfig unbumped = scene.config;
+    unbumped.bump.enabled = false;
+    const ReferenceRenderer reference(scene.net, unbumped, nullptr);
+    const auto samples = interiorPixels(scene, reference, 5);
+    REQUIRE(samples.size() >= fewest);
+    const double worst = worstError(samples, [&](const auto& s) {
+        return maxChannelDifference(glm::clamp(s.second.colour, 0.0f, 1.0f), pixelColour(image, s.first));
+    });
+    INFO(samples.size() << " pixels, worst channel difference " << worst * 255.0 << "/255");
+    return worst;
+}
+
 }  // namespace
+
+TEST_CASE("render: the open sheet drawn from its CPU grid matches the CPU reference from above and below", "[render][open]") {
+    test::GlErrorGuard guard;
+    for (const float pitch : {35.0f, -35.0f}) {
+        INFO("pitch " << pitch);
+        OpenScene scene(preset("sheet"), 30.0f, pitch);
+        // The pass shades the N = 24 grid's interpolated tangents, the
+        // reference the exact surface, each side lit where it faces the eye
+        // (from below, the side t_u x t_v points away from). 4/255 covers the
+        // tessellation and 8-bit rounding; a side lit from behind is black
+        // but for the ambient term, off by 100/255 and more.
+        CHECK(worstAgainstReference(scene, 150) <= 4.0 / 255.0);
+    }
+}
+
+TEST_CASE("render: the crease and the open tube drawn from their CPU grids match the CPU reference", "[render][open]") {
+    test::GlErrorGuard guard;
+    // The crease: C0 along its triple knot (a patch edge: no cell crosses
+    // it). The tube seen from above its opening: the inside shows too.
+    for (const auto& [name, pitch] : {std::pair{"crease", 35.0f}, {"tube", 60.0f}}) {
+        INFO(name);
+        OpenScene scene(preset(name), 30.0f, pitch);
+        CHECK(worstAgainstReference(scene, 150) <= 4.0 / 255.0);
+    }
+}
+
+TEST_CASE("render: open nets evaluated by the compute pass match the CPU reference", "[render][open]") {
+    test::GlErrorGuard guard;
+    // The whole chain, as `donut render --net` runs it: the compute pass's
+    // open grid (its layout) drawn by the surface pass.
+    EvaluatePass evaluate{{test::shaderDir()}};
+    for (const char* name : {"sheet", "crease", "tube"}) {
+        INFO(name);
+        OpenScene scene(preset(name), 30.0f, 45.0f);
+        evaluate.evaluate(scene.net, 24);
+        const Image image = scene.render(evaluate.buffers(), evaluate.grid(), scene.params());
+        CHECK(worstAgainstReference(scene, 150, &image) <= 4.0 / 255.0);
+    }
+}
 
 TEST_CASE("render: open nets drawn coarser than their grid have no cracks", "[render][open][draw_level]") {
     test::GlErrorGuard guard;
@@ -146,6 +234,42 @@ TEST_CASE("render: an open tube drawn from its CPU grid has no cell joining its 
         CHECK(coveredAround(image, scene.pixelOf(side * 0.7f * right)) == 25);  // the waist itself
         CHECK(coveredAround(image, scene.pixelOf(side * 2.8f * right + glm::vec3(0, 0, 3.8f))) == 25);  // near an end
     }
+}
+
+TEST_CASE("render: texture coordinates on the open sheet follow its knots", "[render][open][bump]") {
+    test::GlErrorGuard guard;
+    // The sheet's u breakpoints are 0, 1, 3, 4: its three patch rows cover
+    // the fractions [0, 1/4], [1/4, 3/4], [3/4, 1] of the knot domain, by
+    // hand. A height that slopes in s < 1/4 only then bumps the first patch
+    // row alone; spread evenly (1/3 a patch) it would bump a third of the
+    // middle one too.
+    OpenScene scene(preset("sheet"), 30.0f, 50.0f);
+    HeightField ramp{bumpWidth, bumpHeight, std::vector<float>(std::size_t(bumpWidth) * bumpHeight)};
+    for (int y = 0; y < bumpHeight; ++y)
+        for (int x = 0; x < bumpWidth; ++x) {
+            const double s = (x + 0.5) / bumpWidth;
+            ramp.values[std::size_t(y) * bumpWidth + std::size_t(x)] = float(std::clamp((0.25 - s) / 0.2, 0.0, 1.0));
+        }
+    const Image off = scene.render(scene.params(SurfaceShading::normals));
+    scene.surface.setBumpMap(&ramp);
+    const Image on = scene.render(scene.params(SurfaceShading::normals, true, 2.0f));
+    RenderConfig unbumped = scene.config;
+    unbumped.bump.enabled = false;
+    const ReferenceRenderer reference(scene.net, unbumped, nullptr);
+    const double fraction[4] = {0.0, 0.25, 0.75, 1.0};
+    int slopedDiffer = 0, sloped = 0, flatDiffer = 0, flat = 0;
+    for (const auto& [at, sample] : interiorPixels(scene, reference, 4)) {
+        const int row = sample.hit.patch.row;
+        const double s = fraction[row] + sample.hit.u * (fraction[row + 1] - fraction[row]);
+        const bool differs = maxChannelDifference(pixelColour(on, at), pixelColour(off, at)) > 2.0f / 255.0f;
+        if (s > 0.07 && s < 0.23) ++sloped, slopedDiffer += differs;
+        if (s > 0.27 && s < 0.97) ++flat, flatDiffer += differs;
+    }
+    INFO(slopedDiffer << "/" << sloped << " sloped pixels differ, " << flatDiffer << "/" << flat << " flat pixels differ");
+    REQUIRE(sloped > 20);
+    REQUIRE(flat > 20);
+    CHECK(slopedDiffer == sloped);
+    CHECK(flatDiffer == 0);
 }
 
 TEST_CASE("render: the overlay joins a clamped direction's last row to nothing", "[render][open][overlay]") {
