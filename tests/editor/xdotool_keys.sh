@@ -171,7 +171,7 @@ case $scenario in
     # The Save field is the panel's first text field (no point selected, so
     # the control point section is one row short).
     type_into_save_field() {
-      xdotool mousemove --window "$window" --sync 120 633 click 1
+      xdotool mousemove --window "$window" --sync 120 702 click 1
       wait_for "keyboard: panel" "$1"
       xdotool key ctrl+a
       xdotool type --delay 5 "$2"
