@@ -175,12 +175,13 @@ TEST_CASE("render: the crease and the open tube drawn from their CPU grids match
     }
 }
 
-TEST_CASE("render: open nets evaluated by the compute pass match the CPU reference", "[render][open]") {
+TEST_CASE("render: the presets evaluated by the compute pass match the CPU reference", "[render][open]") {
     test::GlErrorGuard guard;
     // The whole chain, as `donut render --net` runs it: the compute pass's
-    // open grid (its layout) drawn by the surface pass.
+    // open grids (their layout) drawn by the surface pass, and the exact
+    // torus, closed (its inside culled, t_u x t_v outward) with knots of its own.
     EvaluatePass evaluate{{test::shaderDir()}};
-    for (const char* name : {"sheet", "crease", "tube"}) {
+    for (const char* name : {"sheet", "crease", "tube", "torus"}) {
         INFO(name);
         OpenScene scene(preset(name), 30.0f, 45.0f);
         evaluate.evaluate(scene.net, 24);
