@@ -44,7 +44,8 @@ bool OverlayPass::setNet(const ControlNet& net, std::uint64_t revision) {
     if (revision != 0 && revision == uploadedRevision_) return false;
     std::vector<glm::vec4> points;
     points.reserve(net.points().size());
-    for (const auto& p : net.points()) points.emplace_back(p, 1.0f);
+    // w: the point's weight (overlay.vert sizes the point by it).
+    for (int i = 0; i < net.pointCount(); ++i) points.emplace_back(net.point(i), net.weight(i));
     const std::size_t bytes = points.size() * sizeof(glm::vec4);
     if (!points_ || points_.size() != bytes)
         points_ = gl::Buffer({"overlay control points", bytes, points.data(), GL_DYNAMIC_DRAW});

@@ -3,8 +3,10 @@
 // net edge (r, c)-(r+1, c), (r, c)-(r, c+1) as a line (wrapping around in a
 // periodic direction only: a clamped one's last row is an edge), with the selected and
 // hovered points highlighted, the rest of the selection in its own colour
-// and the points a soft edit moves shaded by weight. Drawn after the surface: the depth test hides
-// what the surface covers; x-ray draws the hidden part too, dimmed.
+// and the points a soft edit moves shaded by weight; a rational net's points
+// are sized by their own weight (1 + 0.25 log2 w, within 0.5 .. 2). Drawn
+// after the surface: the depth test hides what the surface covers; x-ray
+// draws the hidden part too, dimmed.
 #include "engine/surface/control_net.h"
 #include "passes/gl/buffer.h"
 #include "passes/gl/program.h"

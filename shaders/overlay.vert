@@ -4,7 +4,7 @@
 // buffer of point index pairs, so gl_VertexID is the point there too.
 #include "bindings.h"
 
-layout(std430, binding = BINDING_OVERLAY_POINTS) readonly buffer OverlayPoints { vec4 overlayPoints[]; };
+layout(std430, binding = BINDING_OVERLAY_POINTS) readonly buffer OverlayPoints { vec4 overlayPoints[]; };  // w: weight
 layout(std430, binding = BINDING_OVERLAY_MARKS) readonly buffer OverlayMarks { float overlayMarks[]; };
 
 uniform mat4 uViewProjection;
@@ -34,8 +34,12 @@ void main() {
     // 0 plain (or soft), 1 hovered, 2 active, 3 in the selection
     int role = gl_VertexID == uSelected ? 2 : (gl_VertexID == uHovered ? 1 : (mark > 1.5 ? 3 : 0));
     float weight = mark > 1.5 ? 0.0 : mark;  // a soft edit's weight, 0 plain
-    // Points grow when hovered or selected.
-    gl_PointSize = uPointSize * (role == 2 ? 1.6 : (role == 1 || role == 3 ? 1.35 : 1.0 + 0.25 * weight));
+    // Points grow when hovered or selected, and with their weight w (of a
+    // rational net): 1 + 0.25 log2 w, from half size (w <= 1/4) to twice
+    // (w >= 16), so heavy and light points tell apart; w = 1 is the plain size.
+    float w = overlayPoints[gl_VertexID].w;
+    float heavy = w == 1.0 ? 1.0 : clamp(1.0 + 0.25 * log2(w), 0.5, 2.0);  // exactly the plain size at 1
+    gl_PointSize = heavy * uPointSize * (role == 2 ? 1.6 : (role == 1 || role == 3 ? 1.35 : 1.0 + 0.25 * weight));
     vec3 colour = role == 2 ? uSelectedColour
                 : role == 3 ? uSetColour
                 : role == 1 ? uHoverColour

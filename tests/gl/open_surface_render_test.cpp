@@ -295,3 +295,51 @@ TEST_CASE("render: the overlay joins a clamped direction's last row to nothing",
         CHECK(std::abs(a / 6 - b / 6) + std::abs(a % 6 - b % 6) == 1);
     }
 }
+
+TEST_CASE("render: the overlay sizes a rational net's points by their weight", "[render][overlay]") {
+    test::GlErrorGuard guard;
+    // The seed's net with point 5 four times as heavy and point 10 a quarter:
+    // sprites of 1 + 0.25 log2 w = 1.5 and 0.5 times the 9 pixels, so
+    // (disc areas) 2.25 and 0.25 times the plain point's pixels.
+    const ControlNet plain = ControlNet::defaultDonut();
+    std::vector<float> weights(16, 1.0f);
+    weights[5] = 4.0f;
+    weights[10] = 0.25f;
+    const ControlNet rational(4, 4, plain.points(), plain.uDirection(), plain.vDirection(), weights);
+    const OrbitCamera camera = OrbitCamera::framing({glm::vec3(0.0f), 9.0f}, 30.0f, 35.0f, 40.0f, float(width) / height);
+    OverlayDrawParams params;
+    params.view = camera.view();
+    params.projection = camera.projection(float(width) / float(height));
+    params.lineColour = glm::vec3(0.0f);  // lines as the background: points alone
+    OverlayPass overlay({test::shaderDir()});
+    OffscreenTarget target({"overlay weights test", width, height, 1});
+    const auto draw = [&](const ControlNet& net) {
+        overlay.setNet(net, 0);
+        target.bind();
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        overlay.draw(params);
+        return target.read();
+    };
+    const Image before = draw(plain), after = draw(rational);
+    // Pixels of the sprite about a point's projection (its 21 x 21 box).
+    const auto spritePixels = [&](const Image& image, int point) {
+        const glm::vec4 clip = params.projection * params.view * glm::vec4(plain.point(point), 1.0f);
+        const glm::ivec2 at(int((clip.x / clip.w + 1.0f) * 0.5f * width), int((1.0f - clip.y / clip.w) * 0.5f * height));
+        int count = 0;
+        for (int y = at.y - 10; y <= at.y + 10; ++y)
+            for (int x = at.x - 10; x <= at.x + 10; ++x) {
+                const auto* p = image.pixel(std::clamp(x, 0, width - 1), std::clamp(y, 0, height - 1));
+                count += (p[0] | p[1] | p[2]) != 0;
+            }
+        return count;
+    };
+    const double heavy = double(spritePixels(after, 5)) / spritePixels(before, 5);
+    const double light = double(spritePixels(after, 10)) / spritePixels(before, 10);
+    INFO("plain " << spritePixels(before, 5) << " px; heavy x" << heavy << ", light x" << light);
+    CHECK(heavy > 1.9);
+    CHECK(heavy < 2.6);
+    CHECK(light > 0.15);
+    CHECK(light < 0.4);
+    CHECK(spritePixels(after, 0) == spritePixels(before, 0));  // weight 1: as before
+}
