@@ -380,3 +380,33 @@ TEST_CASE("nurbs editor: a knot insertion or refinement past the largest net is 
     CHECK(said.any("insert knot in v: point at the surface or pick a point first"));
 }
 
+
+TEST_CASE("nurbs editor: proportional editing along the net does not cross the open ends of a clamped direction") {
+    // 8 rows on 330 degrees of a circle of radius 4, clamped: the two end rows
+    // (column 0 at radius 4.5) are 2 * 4.5 sin 15 = 2.33 apart in space but 7
+    // edges apart along the net (each 2 * 4.5 sin(330 / 14) = 3.6); 4 columns a
+    // small periodic circle around each row.
+    std::vector<glm::vec3> points;
+    for (int r = 0; r < 8; ++r) {
+        const double a = glm::radians(330.0 * r / 7.0);
+        for (int c = 0; c < 4; ++c) {
+            const double b = glm::radians(90.0 * c), radius = 4.0 + 0.5 * std::cos(b);
+            points.emplace_back(float(radius * std::cos(a)), float(radius * std::sin(a)), float(0.5 * std::sin(b)));
+        }
+    }
+    const ControlNet arc(8, 4, std::move(points), {Closure::clamped, {}}, {Closure::periodic, {}});
+    REQUIRE(glm::length(arc.point(0) - arc.point(7 * 4)) < 2.4f);
+    EditorDriver d(arc);
+    ProportionalSettings soft;
+    soft.on = true;
+    soft.radius = 3.0;  // would reach row 7 through the gap (2.33); along the net row 1 is already 3.6 away
+    soft.distance = ProportionalDistance::net;
+    d.editor.gestures().setProportional(soft);
+    d.editor.selector().select(0);
+    for (const WeightedPoint& w : d.editor.gestures().softWeights()) {
+        INFO("point " << w.point);
+        CHECK(w.point / 4 != 7);
+    }
+    REQUIRE(d.editor.gestures().transformSelection(TransformKind::move, {0.0f, 0.0f, 1.0f}, 0.0));
+    for (int c = 0; c < 4; ++c) CHECK(d.editor.net().point(7 * 4 + c) == arc.point(7 * 4 + c));
+}
