@@ -79,7 +79,7 @@ LookSources loadLookSources(const ExportOptions& o, const Logger& log) {
 // config/render.json and, with the bump on, the normal map baked at its
 // strength (normal_map.h).
 MeshLook prepareLook(const ExportOptions& o, const LookSources& sources, const ControlNet& net, float orientation,
-                     std::vector<glm::vec2> texCoords, const Logger& log) {
+                     std::vector<glm::vec2> texCoords) {
     MeshLook look;
     look.objMaterial = !o.noMaterial;
     look.stlMillimetresPerUnit = o.scale.value_or(1.0);
@@ -90,11 +90,6 @@ MeshLook prepareLook(const ExportOptions& o, const LookSources& sources, const C
     look.bumpStrength = sources.config.bump.strength;
     look.wrap = netTextureWrap(net);
     if (sources.bump.empty()) return look;
-    // The baker evaluates the seed's uniform periodic patches (normal_map.h).
-    if (!net.uniformPeriodic()) {
-        log.info("no normal map: it is baked for nets of the seed's kind only (docs/formats.md)");
-        return look;
-    }
     const Image normalMap = bakeNormalMap(net, bumpSlopes(sources.bump), look.bumpStrength, orientation);
     look.normalMapPng = encodePng(normalMap, "the normal map");
     look.bumpPng = sources.bumpBytes;
@@ -119,7 +114,7 @@ int runAdaptiveExport(const ExportOptions& options, const LookSources& sources, 
     const AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
     const AdaptiveTessellation& t = choice.tessellation;
     const MeshLook look =
-        prepareLook(options, sources, net, t.mesh.orientation, adaptiveNetTexCoords(net, t), log);
+        prepareLook(options, sources, net, t.mesh.orientation, adaptiveNetTexCoords(net, t));
     const WrittenMesh written = writeMeshFile(options.out, t.mesh, look);
     log.info(fmt::format("wrote {} ({} vertices{}, {} triangles, levels {} .. {}, sampled deviation {:.3g} <= {:.3g})",
                          describeWritten(written), written.vertices, describeSeam(written), t.triangleCount(),
@@ -177,8 +172,7 @@ int runExport(const ExportOptions& options, const Logger& log) {
     const bool look = meshFormatHasLook(options.out, !options.noMaterial);
     if (look) progress.update(0.15, "baking the normal map");
     const MeshLook meshLook =
-        prepareLook(options, sources, net, mesh.orientation, look ? netTexCoords(net, grid, mesh) : std::vector<glm::vec2>{},
-                    log);
+        prepareLook(options, sources, net, mesh.orientation, look ? netTexCoords(net, grid, mesh) : std::vector<glm::vec2>{});
     warnIfNotSolid(options.out, net, log);
     // Writing takes most of the time: 20% .. 100%.
     progress.update(0.2, "writing");

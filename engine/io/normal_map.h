@@ -10,6 +10,13 @@
 // bump texture does, and its normal maps have +Y up). A texel stores the
 // bumped normal n' as (n'.T, n'.B, n'.N) * 0.5 + 0.5, from the exact surface
 // at the texel's centre: the map of a texel does not depend on the mesh.
+//
+// Any kind of net: texel (s, t) is the point of the knot domain the export's
+// texture coordinates give it (patchDomainFractions: patch p covers
+// [f[p], f[p+1]] of s), evaluated exactly (nurbs_evaluator.h: local
+// derivatives, so T and B follow the file's tangents), and the bump's chain
+// rule is ds/du = f[p+1] - f[p], as surface.vert and surface.frag have it.
+// The seed's kind keeps its own path (s = (r + u) / rows), byte for byte.
 #include "engine/io/image.h"
 #include "engine/scene/bump_gradient.h"
 #include "engine/surface/control_net.h"
