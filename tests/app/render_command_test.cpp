@@ -52,12 +52,16 @@ TEST_CASE("render command: --net draws each preset whole in the frame", "[render
     const auto dir = test::scratchDir("render_presets");
     // Framed from the surface's bounds (a sphere about them): the whole
     // surface in view, so nothing touches the border, and a fair part of the
-    // picture covered, the flat sheet and the roof seen from 35 degrees
-    // above included.
-    for (const char* name : {"torus", "tube", "sheet", "crease"}) {
+    // picture covered, the dome, the roof and a flat net (one Bezier patch
+    // in the plane z = 0, 6 x 6) seen from 35 degrees above included.
+    const auto flat = dir / "flat.json";
+    std::ofstream(flat) << R"({"rows": 4, "cols": 4, "u": {"closure": "clamped"}, "v": {"closure": "clamped"},
+        "points": [[0,0,0],[0,2,0],[0,4,0],[0,6,0],[2,0,0],[2,2,0],[2,4,0],[2,6,0],
+                   [4,0,0],[4,2,0],[4,4,0],[4,6,0],[6,0,0],[6,2,0],[6,4,0],[6,6,0]]})";
+    for (const std::string& name : std::vector<std::string>{"torus", "tube", "sheet", "crease", flat.string()}) {
         INFO(name);
-        const auto out = (dir / (std::string(name) + ".png")).string();
-        const auto run = test::runDonut("render --net " + std::string(name) + " --out " + out + " --size 160x90 --tess 9");
+        const auto out = (dir / (std::filesystem::path(name).stem().string() + ".png")).string();
+        const auto run = test::runDonut("render --net " + name + " --out " + out + " --size 160x90 --tess 9");
         INFO(run.output);
         REQUIRE(run.exitCode == 0);
         const Image image = readPng(out);
