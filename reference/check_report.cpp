@@ -46,7 +46,9 @@ Report buildNurbsReport(const ControlNet& net, int level, const SampleSource& so
     auto poly = toPolyData(mesh);
     auto merged = mergedPoints(poly);
     const bool closed = closedSurface(net);
-    report.checks.push_back(closed ? checkClosedManifold(poly) : checkBoundaryLoops(merged, expectedBoundaryLoops(net)));
+    const int euler = expectedEulerCharacteristic(net);
+    report.checks.push_back(closed ? checkClosedManifold(poly, euler)
+                                   : checkBoundaryLoops(merged, expectedBoundaryLoops(net), euler));
     step(0.4, "orientation");
     report.checks.push_back(checkOrientation(merged, closed));
     report.checks.push_back(checkMeshNormals(net, mesh, level, tolerances));

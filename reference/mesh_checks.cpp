@@ -173,7 +173,7 @@ MeshTopology meshTopology(vtkPolyData* mesh) {
             mesh->GetNumberOfPoints() - countUniqueEdges(mesh) + mesh->GetNumberOfPolys()};
 }
 
-CheckResult checkClosedManifold(vtkPolyData* mesh) {
+CheckResult checkClosedManifold(vtkPolyData* mesh, long long expectedEuler) {
     auto clean = vtkSmartPointer<vtkCleanPolyData>::New();
     clean->SetInputData(mesh);
     clean->PointMergingOn();
@@ -189,12 +189,13 @@ CheckResult checkClosedManifold(vtkPolyData* mesh) {
     const vtkIdType faces = cleaned->GetNumberOfPolys();
     const vtkIdType merged = mesh->GetNumberOfPoints() - cleaned->GetNumberOfPoints();
     const vtkIdType dropped = mesh->GetNumberOfPolys() - faces;
-    const bool passed = faces > 0 && boundary == 0 && nonManifold == 0 && euler == 0;
+    const bool passed = faces > 0 && boundary == 0 && nonManifold == 0 && euler == expectedEuler;
     return {"mesh.closed",
             passed,
-            fmt::format("{} boundary and {} non-manifold edges, Euler characteristic {} (torus: 0); cleaning merged {} "
+            fmt::format("{} boundary and {} non-manifold edges, Euler characteristic {} ({}); cleaning merged {} "
                         "points and dropped {} faces",
-                        boundary, nonManifold, euler, merged, dropped),
+                        boundary, nonManifold, euler, expectedEuler == 0 ? "torus: 0" : fmt::format("expected {}", expectedEuler),
+                        merged, dropped),
             {{"boundary_edges", double(boundary)},
              {"non_manifold_edges", double(nonManifold)},
              {"euler_characteristic", double(euler)},

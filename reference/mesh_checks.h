@@ -66,7 +66,8 @@ MeshTopology meshTopology(vtkPolyData* mesh);
 
 // mesh.closed: after vtkCleanPolyData, vtkFeatureEdges finds no boundary and no
 // non-manifold edges, and the Euler characteristic is that of a torus (0).
-CheckResult checkClosedManifold(vtkPolyData* mesh);
+// `expectedEuler` 2 for a sphere (a net with poles, reference/nurbs_checks.h).
+CheckResult checkClosedManifold(vtkPolyData* mesh, long long expectedEuler = 0);
 
 // mesh.orientation: vtkPolyDataNormals, auto-oriented outward, agrees with the
 // mesh's "Normals" point data and with every face's winding. An open mesh

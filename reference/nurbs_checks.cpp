@@ -157,7 +157,8 @@ CheckResult checkMeshNormals(const ControlNet& net, const SurfaceMesh& mesh, int
             worstPosition =
                 worseError(worstPosition, glm::length(glm::dvec3(mesh.positions[vertex]) - p.position) / extent);
             const glm::dvec3 cross = glm::cross(p.du, p.dv);
-            if (!(glm::length(cross) >= singularRelativeCross * glm::length(p.du) * glm::length(p.dv))) continue;
+            // Singular (a pole, a collapsed edge: t_u or t_v zero, or parallel): no normal to compare.
+            if (!(glm::length(cross) > singularRelativeCross * glm::length(p.du) * glm::length(p.dv))) continue;
             const double angle = angleDegrees(glm::dvec3(mesh.normals[vertex]), cross * double(mesh.orientation));
             if (!(angle <= tolerances.normalDegrees)) off.push_back(vertex);
             worstAngle = worseError(worstAngle, angle);
@@ -222,17 +223,15 @@ int countLoops(vtkPolyData* merged) {
 
 }  // namespace
 
-CheckResult checkBoundaryLoops(vtkPolyData* merged, int expectedLoops) {
+CheckResult checkBoundaryLoops(vtkPolyData* merged, int expectedLoops, long long expectedEuler) {
     const MeshTopology t = meshTopology(merged);
     const int loops = countLoops(merged);
-    // A disc (one rim) has Euler characteristic 1, a cylinder (two end loops) 0.
-    const long long expectedEuler = expectedLoops == 1 ? 1 : 0;
     const bool passed = merged->GetNumberOfPolys() > 0 && loops == expectedLoops && t.nonManifoldEdges == 0 &&
                         t.euler == expectedEuler;
     return {"mesh.boundary",
             passed,
-            fmt::format("{} boundary loops ({} edges), expected {} (a direction open: 2, both: 1); {} non-manifold "
-                        "edges, Euler characteristic {} (expected {})",
+            fmt::format("{} boundary loops ({} edges), expected {} (a direction open: its ends but poles, both: 1); {} "
+                        "non-manifold edges, Euler characteristic {} (expected {})",
                         loops, t.boundaryEdges, expectedLoops, t.nonManifoldEdges, t.euler, expectedEuler),
             {{"boundary_loops", double(loops)},
              {"expected_boundary_loops", double(expectedLoops)},

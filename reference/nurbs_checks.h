@@ -50,7 +50,7 @@ CheckResult checkMeshNormals(const ControlNet& net, const SurfaceMesh& mesh, int
 vtkSmartPointer<vtkPolyData> mergedPoints(vtkPolyData* mesh);
 
 // mesh.boundary, of a merged mesh.
-CheckResult checkBoundaryLoops(vtkPolyData* merged, int expectedLoops);
+CheckResult checkBoundaryLoops(vtkPolyData* merged, int expectedLoops, long long expectedEuler);
 
 // Every patch at `level` by the reference, quads patch by patch (points on
 // patch edges repeated).

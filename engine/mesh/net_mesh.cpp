@@ -30,16 +30,30 @@ bool linesCoincide(const ControlNet& net, bool alongU) {
     return true;
 }
 
+// Point row (along u) or column (along v) `line` is one point repeated: a
+// pole (by value: an exact sphere's pole has +0 and -0 in it).
+bool collapsedLine(const ControlNet& net, bool alongU, int line) {
+    const int across = alongU ? net.cols() : net.rows();
+    const glm::vec3 first = alongU ? net.at(line, 0) : net.at(0, line);
+    for (int k = 1; k < across; ++k)
+        if ((alongU ? net.at(line, k) : net.at(k, line)) != first) return false;
+    return true;
+}
+
 // One direction of the grid, as the mesh sees it.
 struct GridLines {
     int patches = 0, span = 0, cells = 0;
     bool periodic = true, welded = false;
+    bool poleFirst = false, poleLast = false;  // an open end collapsed to one point
     std::vector<bool> creaseBefore;  // per patch: the knot before it has multiplicity 3
 
     // A raw line index (cells + 1 wraps, or is welded) as a stored one.
     int stored(int line) const { return periodic ? line % cells : (welded && line == cells ? 0 : line); }
     bool creaseAt(int storedLine) const {
         return storedLine % span == 0 && storedLine / span < patches && creaseBefore[std::size_t(storedLine / span)];
+    }
+    bool poleAt(int storedLine) const {
+        return (poleFirst && storedLine == 0) || (poleLast && !periodic && storedLine == cells);
     }
     // The patch owning a stored line and the local parameter there.
     std::pair<int, double> owner(int line) const {
@@ -56,6 +70,11 @@ GridLines gridLines(const ControlNet& net, const SurfaceGrid& grid, bool alongU)
     lines.cells = alongU ? grid.ringCells() : grid.tubeCells();
     lines.periodic = d.closure == Closure::periodic;
     lines.welded = alongU ? weldedU(net) : weldedV(net);
+    if (!lines.periodic && !lines.welded) {
+        const int points = alongU ? net.rows() : net.cols();
+        lines.poleFirst = collapsedLine(net, alongU, 0);
+        lines.poleLast = collapsedLine(net, alongU, points - 1);
+    }
     const int spans = spanCount(d.closure, alongU ? net.rows() : net.cols());
     const auto span = [&](int p) { return alongU ? net.patchRowSpan(p) : net.patchColSpan(p); };
     lines.creaseBefore.assign(std::size_t(lines.patches), false);
@@ -83,11 +102,20 @@ public:
             for (int b = 0; b < g_.tubeCells(); ++b)
                 mesh_.quads.push_back({corner(a, b, a, b), corner(a, b, a + 1, b), corner(a, b, a + 1, b + 1),
                                        corner(a, b, a, b + 1)});
-        if ((u_.periodic || u_.welded) && (v_.periodic || v_.welded) && enclosedVolume(mesh_) < 0.0) faceInward();
+        if (closedSurface(net_) && enclosedVolume(mesh_) < 0.0) faceInward();
         return std::move(mesh_);
     }
 
 private:
+    // The grid vertex that stands for (a, b): itself, the first row's for a
+    // welded end, a pole's first for every vertex of a pole.
+    std::size_t representative(int a, int b) const {
+        int sa = u_.stored(a), sb = v_.stored(b);
+        if (v_.poleAt(sb)) sa = 0;
+        if (u_.poleAt(sa)) sb = 0;
+        return g_.globalIndex(sa, sb);
+    }
+
     // Every grid vertex but a welded end's, numbered in grid order; a welded
     // end's normal is added to the vertex it becomes.
     void addGridVertices() {
@@ -96,7 +124,7 @@ private:
         std::vector<glm::vec3> sums;
         for (int a = 0; a < g_.ringCount(); ++a)
             for (int b = 0; b < g_.tubeCount(); ++b) {
-                const std::size_t i = g_.globalIndex(a, b), kept = g_.globalIndex(u_.stored(a), v_.stored(b));
+                const std::size_t i = g_.globalIndex(a, b), kept = representative(a, b);
                 if (kept != i) continue;
                 base_[i] = std::uint32_t(mesh_.positions.size());
                 mesh_.positions.emplace_back(s_.positions[i]);
@@ -109,7 +137,7 @@ private:
             }
         for (int a = 0; a < g_.ringCount(); ++a)
             for (int b = 0; b < g_.tubeCount(); ++b) {
-                const std::size_t i = g_.globalIndex(a, b), kept = g_.globalIndex(u_.stored(a), v_.stored(b));
+                const std::size_t i = g_.globalIndex(a, b), kept = representative(a, b);
                 if (kept == i) continue;
                 base_[i] = base_[kept];
                 sums[base_[kept]] += normals[i];
@@ -126,7 +154,7 @@ private:
         const int sa = u_.stored(a), sb = v_.stored(b);
         const bool sideU = a == ca + 1 && u_.creaseAt(sa), sideV = b == cb + 1 && v_.creaseAt(sb);
         const std::size_t i = g_.globalIndex(sa, sb);
-        if (!sideU && !sideV) return base_[i];
+        if ((!sideU && !sideV) || u_.poleAt(sa) || v_.poleAt(sb)) return base_[i];
         const std::uint64_t key = (std::uint64_t(i) << 2) | (sideU ? 1u : 0u) | (sideV ? 2u : 0u);
         const auto found = creaseCopies_.find(key);
         if (found != creaseCopies_.end()) return found->second;
@@ -204,23 +232,48 @@ bool weldedV(const ControlNet& net) {
     return net.vDirection().closure == Closure::clamped && linesCoincide(net, false);
 }
 
-bool closedSurface(const ControlNet& net) {
-    return (net.uDirection().closure == Closure::periodic || weldedU(net)) &&
-           (net.vDirection().closure == Closure::periodic || weldedV(net));
+namespace {
+
+// Which directions are open, and when only one is, how many of its two ends
+// are not poles (0 to 2; 0 when both or neither are open).
+struct OpenEnds {
+    bool openU = false, openV = false;
+    int ends = 0;
+};
+OpenEnds openEnds(const ControlNet& net) {
+    OpenEnds o;
+    o.openU = net.uDirection().closure == Closure::clamped && !weldedU(net);
+    o.openV = net.vDirection().closure == Closure::clamped && !weldedV(net);
+    if (o.openU != o.openV) {
+        const bool alongU = o.openU;
+        const int last = (alongU ? net.rows() : net.cols()) - 1;
+        o.ends = (collapsedLine(net, alongU, 0) ? 0 : 1) + (collapsedLine(net, alongU, last) ? 0 : 1);
+    }
+    return o;
 }
 
+}  // namespace
+
+bool closedSurface(const ControlNet& net) { return expectedBoundaryLoops(net) == 0; }
+
 int expectedBoundaryLoops(const ControlNet& net) {
-    const bool openU = net.uDirection().closure == Closure::clamped && !weldedU(net);
-    const bool openV = net.vDirection().closure == Closure::clamped && !weldedV(net);
-    return openU && openV ? 1 : openU || openV ? 2 : 0;
+    const OpenEnds o = openEnds(net);
+    return o.openU && o.openV ? 1 : o.openU || o.openV ? o.ends : 0;
+}
+
+int expectedEulerCharacteristic(const ControlNet& net) {
+    const OpenEnds o = openEnds(net);
+    if (o.openU && o.openV) return 1;       // a disc
+    if (o.openU || o.openV) return 2 - o.ends;  // a sphere, a disc, a cylinder
+    return 0;                               // a torus
 }
 
 std::string openDirections(const ControlNet& net) {
-    const bool openU = net.uDirection().closure == Closure::clamped && !weldedU(net);
-    const bool openV = net.vDirection().closure == Closure::clamped && !weldedV(net);
-    if (openU && openV) return "u and v (clamped both ways)";
-    if (openU) return "u (along the rows, clamped)";
-    if (openV) return "v (along the cols, clamped)";
+    const OpenEnds o = openEnds(net);
+    if (o.openU && o.openV) return "u and v (clamped both ways)";
+    if (o.ends == 0) return {};
+    if (o.openU) return "u (along the rows, clamped)";
+    if (o.openV) return "v (along the cols, clamped)";
     return {};
 }
 

@@ -12,6 +12,9 @@
 //   points and weights coincide bit for bit is closed: its last vertex row is
 //   dropped and the faces there use the first row (one vertex, watertight),
 //   whose normal is the normalised sum of both ends'.
+// - Poles: an open end whose points are all equal (a sphere's) is one vertex,
+//   with the normalised sum of its row's normals; the faces around it are
+//   quads with two equal corners.
 // - Orientation: a closed mesh (periodic or welded both ways) faces out, as
 //   today; an open one faces t_u x t_v, the net's own front.
 // Nets of the seed's kind take buildSurfaceMesh unchanged.
@@ -35,12 +38,15 @@ inline constexpr double creaseDegrees = 0.1;
 bool weldedU(const ControlNet& net);
 bool weldedV(const ControlNet& net);
 
-// Whether the surface has no boundary: each direction periodic or welded.
-bool closedSurface(const ControlNet& net);
-
-// The boundary loops the surface has: 0 closed, 2 when one direction is open
-// (a tube's two end circles), 1 when both are (a sheet's rim).
+// The boundary loops the surface has: 0 when both directions are periodic or
+// welded (a torus); when one is open, its ends that are not poles (an end
+// row of points all equal): a tube's two end circles, a bowl's one rim, none
+// for a sphere; 1 when both are open (a sheet's rim).
 int expectedBoundaryLoops(const ControlNet& net);
+// The surface has no boundary: expectedBoundaryLoops() is 0.
+bool closedSurface(const ControlNet& net);
+// V - E + F of its mesh: 0 torus or tube, 1 disc (sheet, bowl), 2 sphere.
+int expectedEulerCharacteristic(const ControlNet& net);
 
 // Which directions are open, for a message: "u (along the rows)", "u and v", "".
 std::string openDirections(const ControlNet& net);

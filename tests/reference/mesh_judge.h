@@ -10,6 +10,7 @@
 #include "tests/reference/nurbs_test_support.h"
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include <algorithm>
 #include <array>
@@ -22,6 +23,20 @@
 #include <vector>
 
 namespace donut::test {
+
+// A ball about +z, 8 points around (periodic) by 5 from the south pole to
+// the north (clamped): columns 0 and 4 are one point each, the poles. With
+// `bowl` the north column is a rim of radius 1.5 (where t_v = 0: the last
+// two columns are equal) instead.
+inline ControlNet ballNet(bool bowl) {
+    const std::array<glm::vec2, 5> profile = {{{0, -2}, {1.5f, -2}, {2.5f, 0}, {1.5f, 2}, {bowl ? 1.5f : 0.0f, 2}}};
+    std::vector<glm::vec3> points;
+    for (int r = 0; r < 8; ++r) {
+        const float angle = float(r) * 2.0f * 3.14159265f / 8.0f;
+        for (const glm::vec2& p : profile) points.emplace_back(p.x * std::cos(angle), p.x * std::sin(angle), p.y);
+    }
+    return ControlNet(8, 5, points, {Closure::periodic, {}}, {Closure::clamped, {}});
+}
 
 struct MeshVerdict {
     bool layout = false;            // as many faces as the grid has cells, four corners each
@@ -91,6 +106,7 @@ inline MeshVerdict judgeGridMesh(const ControlNet& net, int level, const std::ve
         for (const auto& q : faces)
             for (std::size_t k = 0; k < 4; ++k) {
                 const std::size_t from = q[k], to = q[(k + 1) % 4];
+                if ((merge ? merged[from] == merged[to] : from == to)) continue;  // a pole's quad: one edge has no length
                 ++directed[merge ? std::pair{merged[from], merged[to]} : std::pair{from, to}];
             }
         return directed;

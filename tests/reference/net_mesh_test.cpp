@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <tuple>
 
 using namespace donut;
 
@@ -176,5 +177,34 @@ TEST_CASE("net mesh: nets of the seed's kind take today's mesh, unchanged") {
         CHECK(mesh.gridVertex.empty());
         CHECK(netTextureWrap(net).s);
         CHECK(netTextureWrap(net).t);
+    }
+}
+
+
+TEST_CASE("net mesh: an open end whose points are one (a pole) is one vertex: a ball is closed, a bowl has one rim") {
+    const ControlNet sphere = test::ballNet(false), bowl = test::ballNet(true);
+    CHECK(expectedBoundaryLoops(sphere) == 0);
+    CHECK(closedSurface(sphere));
+    CHECK(expectedEulerCharacteristic(sphere) == 2);
+    CHECK(openDirections(sphere).empty());
+    CHECK(expectedBoundaryLoops(bowl) == 1);
+    CHECK(expectedEulerCharacteristic(bowl) == 1);
+    const SurfaceGrid grid = netGrid(sphere, 5);
+    const SurfaceMesh mesh = buildNetMesh(sphere, evaluateNetGrid(sphere, 5));
+    // Each pole's ring of grid vertices is one vertex.
+    CHECK(mesh.positions.size() == grid.vertexCount() - 2 * std::size_t(grid.ringCount() - 1));
+    for (const auto& [net, name, loops] : {std::tuple{sphere, "ball", 0}, std::tuple{bowl, "bowl", 1}}) {
+        INFO(name);
+        const test::MeshVerdict v = writeReadAndJudge(net, 5, name);
+        CHECK(v.layout);
+        CHECK(v.worstPosition <= 1e-5);
+        CHECK(v.worstNormalDegrees <= 0.5);
+        CHECK(v.manifold);
+        CHECK(v.consistent);
+        CHECK(v.boundaryLoops == loops);
+        if (loops == 0) {
+            CHECK(v.indexBoundaryEdges == 0);  // watertight by index, the poles too
+            CHECK(v.volume > 0.0);
+        }
     }
 }

@@ -115,11 +115,11 @@ TEST_CASE("nurbs checks: a turned tangent fails pointwise.tangent and pointwise.
 TEST_CASE("nurbs checks: a missing face fails mesh.boundary, a flipped one mesh.orientation", "[checks][nurbs][broken]") {
     const ControlNet sheet = *presetNet("sheet");
     const SurfaceMesh mesh = buildNetMesh(sheet, evaluateNetGrid(sheet, 5));
-    CHECK(checkBoundaryLoops(mergedPoints(toPolyData(mesh)), 1).passed);
+    CHECK(checkBoundaryLoops(mergedPoints(toPolyData(mesh)), 1, 1).passed);
     SurfaceMesh holed = mesh;
     const int side = 3 * 4;  // 3 x 3 patches of 4 x 4 cells
     holed.quads.erase(holed.quads.begin() + std::ptrdiff_t(side * side / 2 + side / 2));  // an interior face
-    const CheckResult loops = checkBoundaryLoops(mergedPoints(toPolyData(holed)), 1);
+    const CheckResult loops = checkBoundaryLoops(mergedPoints(toPolyData(holed)), 1, 1);
     CHECK_FALSE(loops.passed);
     CHECK(loops.figure("boundary_loops") == 2);
     SurfaceMesh flipped = mesh;
@@ -132,7 +132,7 @@ TEST_CASE("nurbs checks: a missing face fails mesh.boundary, a flipped one mesh.
     CHECK_FALSE(checkOrientation(mergedPoints(toPolyData(inward)), false).passed);
     // A tube counted as a sheet fails too: the expected count comes from the directions.
     const ControlNet tube = *presetNet("tube");
-    CHECK_FALSE(checkBoundaryLoops(mergedPoints(toPolyData(buildNetMesh(tube, evaluateNetGrid(tube, 5)))), 1).passed);
+    CHECK_FALSE(checkBoundaryLoops(mergedPoints(toPolyData(buildNetMesh(tube, evaluateNetGrid(tube, 5)))), 1, 1).passed);
 }
 
 TEST_CASE("nurbs checks: the crease meshed without its split fails mesh.normals on the ridge", "[checks][nurbs][broken]") {

@@ -152,3 +152,28 @@ TEST_CASE("donut export of an open net's glTF has no texture seam", "[cli][expor
     // Around the tube (periodic, 4 patches of 8 cells) the seam repeats one column of 17 vertices.
     CHECK(tube.output.find("17 repeated along the texture seam") != std::string::npos);
 }
+
+TEST_CASE("donut check and export of a ball (two poles) and a bowl (one): closed with Euler characteristic 2, one rim",
+          "[cli][check][export][nurbs]") {
+    const auto dir = test::scratchDir("nurbs_poles");
+    for (const bool bowl : {false, true}) {
+        const ControlNet net = test::ballNet(bowl);
+        const auto path = dir / (bowl ? "bowl.json" : "ball.json");
+        saveNet(path.string(), net);
+        const test::RunResult run = test::runDonutStdout("check --tess 9 --json --net " + path.string());
+        INFO(path << "\n" << run.output << run.errors);
+        CHECK(run.exitCode == 0);
+        const auto report = nlohmann::json::parse(run.output);
+        if (bowl) {
+            CHECK(checkNamed(report, "mesh.boundary")["figures"]["boundary_loops"] == 1);
+        } else {
+            CHECK(checkNamed(report, "mesh.closed")["figures"]["euler_characteristic"] == 2);
+            CHECK(checkNamed(report, "mesh.closed")["passed"] == true);
+        }
+        const auto stl = dir / (bowl ? "bowl.stl" : "ball.stl");
+        const test::RunResult exported = test::runDonut("export --quiet --tess 5 --net " + path.string() + " --out " + stl.string());
+        CHECK(exported.exitCode == 0);
+        CHECK((exported.output.find("not a closed solid") != std::string::npos) == bowl);
+        requireJudged(net, exportAndJudge(net, path.string(), 5, dir / (bowl ? "bowl.obj" : "ball.obj")));
+    }
+}
