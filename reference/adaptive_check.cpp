@@ -88,13 +88,16 @@ Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
 
 namespace {
 
-// Each undirected edge of the mesh's faces: how often it is wound each way (first < second).
+// Each undirected edge of the mesh's faces, a crease's copies as the vertex they copy (one point): how
+// often it is wound each way (first < second).
 struct EdgeUse {
     int forward = 0, backward = 0;
 };
-std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeUse> edgeUses(const SurfaceMesh& mesh) {
+std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeUse> edgeUses(const AdaptiveTessellation& t) {
     std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeUse> edges;
+    const SurfaceMesh& mesh = t.mesh;
     const auto add = [&](std::uint32_t a, std::uint32_t b) {
+        a = t.layoutVertex(a), b = t.layoutVertex(b);
         EdgeUse& use = edges[{std::min(a, b), std::max(a, b)}];
         ++(a < b ? use.forward : use.backward);
     };
@@ -129,7 +132,7 @@ bool onDomainBoundary(const AdaptiveLevels& levels, const AdaptiveVertex& v) {
 }  // namespace
 
 CheckResult checkOpenBoundary(const ControlNet& net, const AdaptiveTessellation& t) {
-    const auto edges = edgeUses(t.mesh);
+    const auto edges = edgeUses(t);
     std::size_t overused = 0, sameWay = 0;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> boundary;
     for (const auto& [edge, use] : edges) {
@@ -138,7 +141,8 @@ CheckResult checkOpenBoundary(const ControlNet& net, const AdaptiveTessellation&
         if (use.forward + use.backward == 1) boundary.push_back(edge);
     }
     const long long faces = static_cast<long long>(t.mesh.quads.size() + t.mesh.triangles.size());
-    const long long euler = static_cast<long long>(t.mesh.positions.size()) - static_cast<long long>(edges.size()) + faces;
+    const long long points = static_cast<long long>(t.mesh.positions.size() - t.creaseCopyOf.size());
+    const long long euler = points - static_cast<long long>(edges.size()) + faces;
     const std::size_t loops = loopCount(boundary);
     const bool disc = t.levels.openU && t.levels.openV;
     const long long wantEuler = disc ? 1 : 0;

@@ -15,7 +15,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 namespace donut {
@@ -128,6 +130,70 @@ ExactSurface engineSurface(const ControlNet& net) {
         return sum;
     };
 }
+
+namespace {
+
+// Per patch row (u) or col (v): whether the knot where it starts has multiplicity 3 (a crease; two empty
+// spans before it, counted across the seam of a periodic direction).
+std::vector<bool> creaseBefore(const ControlNet& net, bool alongU) {
+    const int patches = alongU ? net.patchRows() : net.patchCols();
+    const SplineDirection& d = alongU ? net.uDirection() : net.vDirection();
+    const int spans = spanCount(d.closure, alongU ? net.rows() : net.cols());
+    const auto span = [&](int k) { return alongU ? net.patchRowSpan(k) : net.patchColSpan(k); };
+    std::vector<bool> crease(std::size_t(patches), false);
+    for (int k = 0; k < patches; ++k) {
+        if (k == 0 && d.closure == Closure::clamped) continue;
+        const int before = k > 0 ? span(k - 1) : span(patches - 1) - spans;
+        crease[std::size_t(k)] = span(k) - before >= maxKnotMultiplicity;
+    }
+    return crease;
+}
+
+// Where a crease turns the normal (more than creaseDegrees, net_mesh.h's rule), the faces of the patch on
+// the far side of it from a vertex's owner get a vertex of their own: the same position bit for bit, with
+// that patch's tangents and normal (appended, with its (patch, u, v)). One copy per vertex and side.
+void splitCreases(const ControlNet& net, const NetBases& bases, AdaptiveTessellation& out) {
+    const std::vector<bool> creaseU = creaseBefore(net, true), creaseV = creaseBefore(net, false);
+    if (std::find(creaseU.begin(), creaseU.end(), true) == creaseU.end() &&
+        std::find(creaseV.begin(), creaseV.end(), true) == creaseV.end())
+        return;
+    SurfaceMesh& mesh = out.mesh;
+    const double sameNormal = std::cos(creaseDegrees * 3.14159265358979323846 / 180.0);
+    std::map<std::tuple<std::uint32_t, bool, bool>, std::uint32_t> copies;
+    std::size_t quad = 0, triangle = 0;
+    const std::size_t owned = out.vertices.size();
+    for (int p = 0; p < out.levels.patchCount(); ++p) {
+        const PatchId face = net.patch(p);
+        forEachPatchFace(out.levels, out.offsets, p, [&](const AdaptiveFace& f) {
+            std::uint32_t* corners = f.corners == 4 ? mesh.quads[quad++].data() : mesh.triangles[triangle++].data();
+            for (int k = 0; k < f.corners; ++k) {
+                const std::uint32_t i = f.index[std::size_t(k)];
+                if (i >= owned) continue;
+                const PatchId owner = net.patch(out.vertices[i].patch);
+                const bool acrossU = owner.row != face.row && creaseU[std::size_t(owner.row)];
+                const bool acrossV = owner.col != face.col && creaseV[std::size_t(owner.col)];
+                if (!acrossU && !acrossV) continue;
+                const glm::dvec2 uv = f.uv[std::size_t(k)];
+                const NurbsSample s = evaluateNurbs(net, bases, face, uv.x, uv.y);
+                const glm::vec3 normal =
+                    mesh.orientation * robustNormal(glm::vec3(s.du), glm::vec3(s.dv), mesh.orientation * mesh.normals[i]);
+                if (double(glm::dot(normal, mesh.normals[i])) >= sameNormal) continue;
+                const auto [at, fresh] = copies.try_emplace({i, acrossU, acrossV}, std::uint32_t(mesh.positions.size()));
+                if (fresh) {
+                    out.creaseCopyOf.push_back(i);
+                    mesh.positions.push_back(mesh.positions[i]);
+                    mesh.tangentsU.emplace_back(s.du);
+                    mesh.tangentsV.emplace_back(s.dv);
+                    mesh.normals.push_back(normal);
+                    out.vertices.push_back({p, uv.x, uv.y});
+                }
+                std::replace(corners, corners + f.corners, i, at->second);
+            }
+        });
+    }
+}
+
+}  // namespace
 
 AdaptiveLevels adaptiveNetLevels(const ControlNet& net, const std::vector<LevelRequest>& requested) {
     return levelsFromRequests(net.patchRows(), net.patchCols(), requested,
@@ -312,7 +378,10 @@ AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLe
                 ++choice.raisedBySampling;
                 raised = true;
             }
-        if (!raised) return choice;
+        if (!raised) {
+            if (!net.uniformPeriodic()) splitCreases(net, NetBases(net), choice.tessellation);
+            return choice;
+        }
     }
 }
 

@@ -29,8 +29,15 @@ struct AdaptiveTessellation {
     std::vector<std::uint32_t> offsets;    // packed layout, adaptive_topology.h
     std::vector<AdaptiveVertex> vertices;  // (patch, u, v) of each mesh vertex
     SurfaceMesh mesh;                      // closed, wound and normalled outward as buildSurfaceMesh's
+    // Vertices offsets.back() on (chooseAdaptive's only) are copies at creases, with the far side's
+    // normal: creaseCopyOf[k] is the vertex that offsets.back() + k copies, at its position bit for bit.
+    std::vector<std::uint32_t> creaseCopyOf;
 
     std::size_t triangleCount() const { return 2 * mesh.quads.size() + mesh.triangles.size(); }
+    // The vertex of the packed layout that mesh vertex i is (itself, or the one a crease copy copies).
+    std::uint32_t layoutVertex(std::uint32_t i) const {
+        return i < offsets.back() ? i : creaseCopyOf[i - offsets.back()];
+    }
 };
 
 // The net's levels for these requests: open where a direction is clamped,
@@ -42,7 +49,7 @@ AdaptiveLevels adaptiveNetLevels(const ControlNet& net, const std::vector<LevelR
 // Every vertex evaluated once (in double, rounded to float), faces wound
 // outward (an open surface: about t_u x t_v, its front), normals by
 // robust_normal.h's rule (at a singular vertex the direction of the faces
-// around it). `levels` are open where the net is clamped, or closed where it
+// around it). The vertices are the packed layout's, no more (the GPU's). `levels` are open where the net is clamped, or closed where it
 // is welded.
 AdaptiveTessellation tessellateAdaptive(const ControlNet& net, const AdaptiveLevels& levels);
 
@@ -86,8 +93,12 @@ std::string sampledGuarantee(double tolerance);
 // it (adaptive_sampling.h), and the whole mesh sampled at sampledDensity: a
 // patch whose samples exceed it (a transition strip, a shared edge a
 // neighbour's lowering made coarser, float rounding) is raised in both
-// directions until none does. Throws donut::Error for a tolerance that is
-// not positive, or one that needs a level above maxLevel.
+// directions until none does. Then, where a triple knot (a crease) turns
+// the normal by more than creaseDegrees (net_mesh.h), the faces on the far
+// side of it from a vertex's owner get a copy of the vertex, at the same
+// position bit for bit, with their own patch's tangents and normal
+// (creaseCopyOf). Throws donut::Error for a tolerance that is not positive,
+// or one that needs a level above maxLevel.
 AdaptiveChoice chooseAdaptive(const ControlNet& net, double tolerance, int maxLevel = maxAdaptiveLevel,
                               const ExactSurface& exact = {});
 

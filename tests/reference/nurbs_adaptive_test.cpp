@@ -60,10 +60,13 @@ struct Topology {
     std::vector<std::uint32_t> boundaryVertices;
 };
 
-// Counted here from the faces, apart from adaptive_check's: each undirected edge's uses each way.
-Topology topologyOf(const SurfaceMesh& mesh) {
+// Counted here from the faces, apart from adaptive_check's: each undirected edge's uses each way (a crease's
+// copies of a vertex as the vertex: one point).
+Topology topologyOf(const AdaptiveTessellation& tessellation) {
+    const SurfaceMesh& mesh = tessellation.mesh;
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> uses;
     const auto add = [&](std::uint32_t a, std::uint32_t b) {
+        a = tessellation.layoutVertex(a), b = tessellation.layoutVertex(b);
         auto& use = uses[{std::min(a, b), std::max(a, b)}];
         ++(a < b ? use.first : use.second);
     };
@@ -88,7 +91,8 @@ Topology topologyOf(const SurfaceMesh& mesh) {
         parent[find(edge.first)] = find(edge.second);
     }
     for (const auto& [x, up] : parent) t.loops += x == up ? 1u : 0u;
-    t.euler = static_cast<long long>(mesh.positions.size()) - static_cast<long long>(t.edges) +
+    t.euler = static_cast<long long>(mesh.positions.size() - tessellation.creaseCopyOf.size()) -
+              static_cast<long long>(t.edges) +
               static_cast<long long>(mesh.quads.size() + mesh.triangles.size());
     return t;
 }
@@ -118,6 +122,48 @@ bool onDomainBoundary(const ControlNet& net, const AdaptiveVertex& v) {
            (openV(net) && ((patch.col == 0 && v.v == 0.0) || (patch.col == net.patchCols() - 1 && v.v == 1.0)));
 }
 
+// The packed layout's vertices, then the crease copies, each at its vertex's position bit for bit.
+void checkCreaseCopies(const AdaptiveTessellation& t) {
+    const std::uint32_t layout = adaptiveVertexOffsets(t.levels).back();
+    REQUIRE(t.mesh.positions.size() == std::size_t(layout) + t.creaseCopyOf.size());
+    REQUIRE(t.vertices.size() == t.mesh.positions.size());
+    for (std::size_t k = 0; k < t.creaseCopyOf.size(); ++k) {
+        REQUIRE(t.creaseCopyOf[k] < layout);
+        CHECK(t.mesh.positions[layout + k] == t.mesh.positions[t.creaseCopyOf[k]]);
+    }
+}
+
+// The worst angle, in degrees, between a face corner's vertex normal and the reference's normal of the
+// face's own patch at the corner (du x dv, oriented as the mesh), where that normal is defined.
+double worstCornerNormalDegrees(const ControlNet& net, const AdaptiveTessellation& t) {
+    const reference::NurbsNet ref = test::asReference(net);
+    double worst = 0.0;
+    // The mesh's faces are forEachPatchFace's, in order, with crease copies in place of some corners.
+    std::size_t quad = 0, triangle = 0;
+    for (int p = 0; p < t.levels.patchCount(); ++p) {
+        const PatchId patch = net.patch(p);
+        forEachPatchFace(t.levels, t.offsets, p, [&](const AdaptiveFace& f) {
+            const std::uint32_t* corners = f.corners == 4 ? t.mesh.quads[quad++].data() : t.mesh.triangles[triangle++].data();
+            for (int k = 0; k < f.corners; ++k) {
+                const std::uint32_t original = f.index[std::size_t(k)];
+                // The mesh's corner standing for it: itself or its crease copy.
+                std::uint32_t drawn = original;
+                for (int c = 0; c < f.corners; ++c)
+                    if (t.layoutVertex(corners[c]) == original) drawn = corners[c];
+                const glm::dvec2 uv = f.uv[std::size_t(k)];
+                const reference::NurbsPoint s = reference::evaluateNurbsSpan(
+                    ref, net.patchRowSpan(patch.row), net.patchColSpan(patch.col), uv.x, uv.y);
+                const glm::dvec3 cross = glm::cross(s.du, s.dv);
+                if (!(glm::length(cross) > 1e-6 * glm::length(s.du) * glm::length(s.dv))) continue;
+                const glm::dvec3 exact = double(t.mesh.orientation) * glm::normalize(cross);
+                const double cosine = std::clamp(glm::dot(exact, glm::dvec3(t.mesh.normals[drawn])), -1.0, 1.0);
+                worst = std::max(worst, std::acos(cosine) * 180.0 / 3.14159265358979323846);
+            }
+        });
+    }
+    return worst;
+}
+
 // The whole judgement of one chosen mesh, with the boundary loops the surface has.
 void checkChosenMesh(const ControlNet& net, double tolerance, std::size_t loops) {
     INFO(describe(net) << ", tolerance " << tolerance);
@@ -129,7 +175,7 @@ void checkChosenMesh(const ControlNet& net, double tolerance, std::size_t loops)
     INFO("worst " << d.worst << " at patch (" << d.patch.row << ", " << d.patch.col << ") u " << d.u << " v " << d.v);
     CHECK(d.worst <= tolerance);
     // The boundary the closures give: open edges used once, every other twice, once each way.
-    const Topology top = topologyOf(t.mesh);
+    const Topology top = topologyOf(t);
     CHECK(top.overused == 0);
     CHECK(top.sameWay == 0);
     CHECK(top.loops == loops);
@@ -159,7 +205,7 @@ void checkChosenMesh(const ControlNet& net, double tolerance, std::size_t loops)
     // No crack: every face corner on the surface of its own patch.
     CHECK(worstCornerOffSurface(net, t) <= 1e-6);
     CHECK(t.triangleCount() == adaptiveTriangleCount(t.levels));
-    CHECK(t.mesh.positions.size() == adaptiveVertexOffsets(t.levels).back());
+    checkCreaseCopies(t);
 }
 
 }  // namespace
@@ -193,7 +239,7 @@ TEST_CASE("nurbs adaptive: random levels on open nets give one boundary per open
         std::vector<LevelRequest> requested;
         for (int p = 0; p < net.patchCount(); ++p) requested.push_back({level(rng), level(rng)});
         const AdaptiveTessellation t = tessellateAdaptive(net, levelsFromRequests(net, requested));
-        const Topology top = topologyOf(t.mesh);
+        const Topology top = topologyOf(t);
         CHECK(top.overused == 0);
         CHECK(top.sameWay == 0);
         CHECK(top.loops == expectedLoops(net));
@@ -338,5 +384,17 @@ TEST_CASE("nurbs adaptive: texture coordinates follow the knot domain, 0 to 1 al
             worst = std::max({worst, std::abs(double(st[i].x) - s), std::abs(double(st[i].y) - tt)});
         }
         CHECK(worst <= 1e-6);
+    }
+}
+
+TEST_CASE("nurbs adaptive: vertex normals are the reference's on each side of a crease, within 0.5 degrees") {
+    for (const char* name : {"torus", "tube", "sheet", "crease"}) {
+        const ControlNet net = *presetNet(name);
+        INFO(name);
+        const AdaptiveTessellation t = chooseAdaptive(net, 2e-3 * net.extent()).tessellation;
+        checkCreaseCopies(t);
+        CHECK(worstCornerNormalDegrees(net, t) <= 0.5);
+        // Only the crease is split (the torus's triple knots are smooth).
+        CHECK((t.creaseCopyOf.empty()) == (std::string(name) != "crease"));
     }
 }
