@@ -398,3 +398,39 @@ TEST_CASE("nurbs adaptive: vertex normals are the reference's on each side of a 
         CHECK((t.creaseCopyOf.empty()) == (std::string(name) != "crease"));
     }
 }
+
+TEST_CASE("nurbs adaptive: measureUniformDeviation of any net is the uniform grid's deviation worked out here") {
+    for (const char* name : {"torus", "sheet", "crease"}) {
+        const ControlNet net = *presetNet(name);
+        const ExactSurface exact = independentSurface(net);
+        constexpr int level = 5, density = 7;
+        // Each patch's level x level grid of reference points (rounded to float, as a mesh stores them), each
+        // cell on both diagonals, sampled at (i, j, k) / density against the reference.
+        double worst = 0.0;
+        for (int p = 0; p < net.patchCount(); ++p) {
+            const PatchId patch = net.patch(p);
+            const auto corner = [&](int i, int j) {
+                return glm::dvec3(glm::vec3(exact(patch, double(i) / (level - 1), double(j) / (level - 1))));
+            };
+            for (int i = 0; i + 1 < level; ++i)
+                for (int j = 0; j + 1 < level; ++j) {
+                    const std::array<glm::dvec3, 4> c{corner(i, j), corner(i + 1, j), corner(i + 1, j + 1), corner(i, j + 1)};
+                    const std::array<glm::dvec2, 4> uv{glm::dvec2(i, j), glm::dvec2(i + 1, j), glm::dvec2(i + 1, j + 1),
+                                                       glm::dvec2(i, j + 1)};
+                    for (const auto& [a, b, e] : {std::array{0, 1, 2}, std::array{0, 2, 3}, std::array{0, 1, 3}, std::array{1, 2, 3}})
+                        for (int x = 0; x <= density; ++x)
+                            for (int y = 0; x + y <= density; ++y) {
+                                const double wa = double(x) / density, wb = double(y) / density, we = 1.0 - wa - wb;
+                                const glm::dvec3 point = wa * c[std::size_t(a)] + wb * c[std::size_t(b)] + we * c[std::size_t(e)];
+                                const glm::dvec2 at = (wa * uv[std::size_t(a)] + wb * uv[std::size_t(b)] + we * uv[std::size_t(e)]) /
+                                                      double(level - 1);
+                                worst = std::max(worst, glm::length(point - exact(patch, at.x, at.y)));
+                            }
+                }
+        }
+        const Deviation engine = measureUniformDeviation(net, level, exact, density);
+        INFO(name << ": here " << worst << ", measureUniformDeviation " << engine.worst);
+        CHECK(worst > 1e-4 * net.extent());  // a real deviation, not rounding
+        CHECK(std::abs(engine.worst - worst) <= 1e-6 * net.extent());
+    }
+}
