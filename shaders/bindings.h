@@ -23,6 +23,9 @@
 #define BINDING_ADAPTIVE_CELLS 14    /* adaptive_curvature.comp: per sub-square centre, ball and neighbours' bound */
 #define BINDING_ADAPTIVE_REQUESTS 15 /* adaptive_levels.comp: each patch's levels (n_u, n_v), before the edges' */
 #define BINDING_ADAPTIVE_TRIANGLE_PATCHES 12 /* adaptive_index.comp: each triangle's patch (surface.frag's patch view) */
+#define BINDING_ANALYSIS_POINTS 18 /* analysis_evaluate.comp: the net's homogeneous points, rows padded with 3 wrapped */
+#define BINDING_ANALYSIS_BASES 19  /* analysis_evaluate.comp: each patch row's then column's span basis (Bezier form) and span */
+#define BINDING_SURFACE_CURVATURE 20 /* analysis_evaluate.comp writes, surface.vert reads: per vertex (K, H, k1, 1 where singular) */
 
 /* Uniform blocks */
 #define BINDING_CONTROL_POINT_BAND 0 /* evaluate.comp, evaluate_nurbs.comp, the benchmarks' vertex-shader evaluator */
@@ -31,6 +34,8 @@
 #define BINDING_EVALUATE_RUNS 4      /* evaluate.comp: one dispatch's runs of patches */
 #define BINDING_ADAPTIVE_PARAMS 3    /* adaptive_*.comp: adaptive_params.glsl */
 #define BINDING_NURBS_BASES 5        /* evaluate_nurbs.comp: each patch row's and column's span basis */
+#define BINDING_ANALYSIS_DISPATCH 6   /* analysis_evaluate.comp: the grid and the padded rows' stride */
+#define BINDING_ANALYSIS_BLOCK 7      /* surface.frag's analysis modes: analysis.glsl's parameters */
 
 /* Transform feedback buffers (the benchmarks' vertex-shader evaluator) */
 #define XFB_BUFFER_POSITIONS 0

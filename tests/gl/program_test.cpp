@@ -1,5 +1,6 @@
 #include "engine/base/error.h"
 #include "passes/adaptive_pass.h"
+#include "passes/analysis_pass.h"
 #include "passes/cached_layer.h"
 #include "passes/device_tuning.h"
 #include "passes/evaluate_pass.h"
@@ -68,6 +69,7 @@ TEST_CASE("shaders: every shader in shaders/ compiles and links, in each way a p
     std::vector<gl::ProgramDesc> programs = SurfacePass::programDescs(dir);
     programs.push_back(EvaluatePass::programDesc({dir}));
     programs.push_back(EvaluatePass::nurbsProgramDesc({dir}));
+    programs.push_back(AnalysisPass::programDesc(dir));
     for (const AdaptiveTuning& tuning :
          {adaptiveTuning(), adaptiveTuningFor("Mesa", "llvmpipe (LLVM 15.0.6, 256 bits)"),
           adaptiveTuningFor("NVIDIA Corporation", "NVIDIA H100")})
