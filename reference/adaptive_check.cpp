@@ -2,6 +2,7 @@
 
 #include "reference/bspline_reference.h"
 #include "reference/check_report.h"
+#include "reference/nurbs_checks.h"
 #include "reference/nurbs_reference.h"
 #include "reference/poly_data.h"
 
@@ -19,29 +20,13 @@
 
 namespace donut::reference {
 
-namespace {
-
-// The engine's net as the NURBS reference reads it (its own types, its own checks).
-NurbsNet asNurbsNet(const ControlNet& net) {
-    NurbsNet r;
-    r.rows = net.rows();
-    r.cols = net.cols();
-    for (const auto& p : net.points()) r.points.emplace_back(p);
-    for (const float w : net.weights()) r.weights.push_back(double(w));
-    r.u = {net.uDirection().closure == Closure::periodic, net.uDirection().knots};
-    r.v = {net.vDirection().closure == Closure::periodic, net.vDirection().knots};
-    validateNurbsNet(r);
-    return r;
-}
-
-}  // namespace
-
 ExactSurface referenceSurface(const ControlNet& net) {
     if (net.uniformPeriodic())
         return [&net](PatchId patch, double u, double v) { return evaluatePosition(net, patch, u, v); };
     // Patch (r, c) is span (patchRowSpan(r), patchColSpan(c)), at the same local parameters (a barycentric
     // sample's may round a few 1e-18 outside [0, 1]).
-    const auto nurbs = std::make_shared<const NurbsNet>(asNurbsNet(net));
+    const auto nurbs = std::make_shared<const NurbsNet>(toNurbsNet(net));
+    validateNurbsNet(*nurbs);  // the reference's own checks
     return [&net, nurbs](PatchId patch, double u, double v) {
         return evaluateNurbsSpan(*nurbs, net.patchRowSpan(patch.row), net.patchColSpan(patch.col),
                                  std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0))

@@ -1,20 +1,13 @@
 #pragma once
 // The engine's nets as the independent reference's (reference/nurbs_reference.h).
 #include "engine/surface/control_net.h"
+#include "reference/nurbs_checks.h"
 #include "reference/nurbs_reference.h"
 
 namespace donut::test {
 
-inline reference::NurbsNet asReference(const ControlNet& net) {
-    reference::NurbsNet r;
-    r.rows = net.rows();
-    r.cols = net.cols();
-    for (const auto& p : net.points()) r.points.emplace_back(p);
-    for (const float w : net.weights()) r.weights.push_back(double(w));
-    r.u = {net.uDirection().closure == Closure::periodic, net.uDirection().knots};
-    r.v = {net.vDirection().closure == Closure::periodic, net.vDirection().knots};
-    return r;
-}
+// The engine's net as the reference reads it (plain data: the reference's own conversion).
+inline reference::NurbsNet asReference(const ControlNet& net) { return reference::toNurbsNet(net); }
 
 // The length of span `span` of a direction (its breakpoints' difference):
 // the factor between the engine's local derivatives and the reference's global ones.
