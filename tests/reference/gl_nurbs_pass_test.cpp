@@ -88,16 +88,8 @@ TEST_CASE("evaluate pass: an open direction ends on its boundary curve, and patc
     EvaluatePass pass({test::shaderDir()});
     const ControlNet sheet = *presetNet("sheet");
     pass.evaluate(sheet, 9);
-    const SurfaceSamples s = pass.readBack();
-    const SurfaceGrid& g = s.grid;
     // Clamped both ways: the corners are the corner points.
-    const auto corner = [&](int a, int b) { return glm::vec3(s.positions[g.globalIndex(a, b)]); };
-    const float tolerance = 1e-5f * float(sheet.extent());
-    CHECK(glm::length(corner(0, 0) - sheet.at(0, 0)) <= tolerance);
-    CHECK(glm::length(corner(g.ringCount() - 1, 0) - sheet.at(sheet.rows() - 1, 0)) <= tolerance);
-    CHECK(glm::length(corner(0, g.tubeCount() - 1) - sheet.at(0, sheet.cols() - 1)) <= tolerance);
-    CHECK(glm::length(corner(g.ringCount() - 1, g.tubeCount() - 1) - sheet.at(sheet.rows() - 1, sheet.cols() - 1)) <=
-          tolerance);
+    test::checkCornersInterpolated(sheet, pass.readBack());
     // The tube is open along, closed around: ringCount has the closing row,
     // tubeCount none (its seam column is column 0, shared).
     const ControlNet tube = *presetNet("tube");

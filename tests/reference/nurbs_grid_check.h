@@ -23,6 +23,18 @@
 
 namespace donut::test {
 
+// A net clamped both ways: the grid's four corners are its four corner points (in float, within 1e-5 of its extent).
+inline void checkCornersInterpolated(const ControlNet& net, const SurfaceSamples& samples) {
+    const SurfaceGrid& g = samples.grid;
+    const auto corner = [&](int a, int b) { return glm::vec3(samples.positions[g.globalIndex(a, b)]); };
+    const float tolerance = 1e-5f * float(net.extent());
+    CHECK(glm::length(corner(0, 0) - net.at(0, 0)) <= tolerance);
+    CHECK(glm::length(corner(g.ringCount() - 1, 0) - net.at(net.rows() - 1, 0)) <= tolerance);
+    CHECK(glm::length(corner(0, g.tubeCount() - 1) - net.at(0, net.cols() - 1)) <= tolerance);
+    CHECK(glm::length(corner(g.ringCount() - 1, g.tubeCount() - 1) - net.at(net.rows() - 1, net.cols() - 1)) <=
+          tolerance);
+}
+
 inline std::string describe(const ControlNet& net) {
     return fmt::format("{} x {} net, u {}, v {}, {}uniform, {}rational", net.rows(), net.cols(),
                        net.uDirection().closure == Closure::clamped ? "clamped" : "periodic",

@@ -6,6 +6,7 @@
 #include "engine/surface/nurbs_grid.h"
 #include "reference/nurbs_reference.h"
 #include "testing/sample_nets.h"
+#include "tests/reference/nurbs_grid_check.h"
 #include "tests/reference/nurbs_test_support.h"
 
 #include <catch2/catch.hpp>
@@ -111,14 +112,6 @@ TEST_CASE("nurbs grid: every kind of net meshes onto the reference surface, with
 
 TEST_CASE("nurbs grid: a clamped direction's mesh ends exactly on its boundary curve") {
     const ControlNet sheet = randomNurbsNet({Closure::clamped, Closure::clamped, false, true}, 77);
-    const SurfaceSamples samples = evaluateNetGrid(sheet, 9);
-    const SurfaceGrid& g = samples.grid;
     // Corners of a clamped-both-ways net are its corner points (in float).
-    const auto corner = [&](int a, int b) { return glm::vec3(samples.positions[g.globalIndex(a, b)]); };
-    const float tolerance = 1e-5f * float(sheet.extent());
-    CHECK(glm::length(corner(0, 0) - sheet.at(0, 0)) <= tolerance);
-    CHECK(glm::length(corner(g.ringCount() - 1, 0) - sheet.at(sheet.rows() - 1, 0)) <= tolerance);
-    CHECK(glm::length(corner(0, g.tubeCount() - 1) - sheet.at(0, sheet.cols() - 1)) <= tolerance);
-    CHECK(glm::length(corner(g.ringCount() - 1, g.tubeCount() - 1) - sheet.at(sheet.rows() - 1, sheet.cols() - 1)) <=
-          tolerance);
+    test::checkCornersInterpolated(sheet, evaluateNetGrid(sheet, 9));
 }
