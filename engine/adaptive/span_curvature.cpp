@@ -72,18 +72,26 @@ public:
         return out;
     }
 
-    // The exact second derivatives of the homogeneous xyz at (u, v) (non-rational: of the patch).
-    PatchCurvature secondAt(double u, double v) const {
+    // The lengths of the exact second derivatives of the patch at (u, v) (the quotient rule where rational).
+    PatchCurvature secondAt(double u, double v, bool rational) const {
         const SpanWeights su = evaluateSpanBasis(u_, u), sv = evaluateSpanBasis(v_, v);
-        glm::dvec3 uu(0.0), uv(0.0), vv(0.0);
+        glm::dvec4 a(0.0), au(0.0), av(0.0), auu(0.0), auv(0.0), avv(0.0);
         for (std::size_t i = 0; i < 4; ++i)
             for (std::size_t j = 0; j < 4; ++j) {
-                const glm::dvec3 p(h_[i][j]);
-                uu += su.second[i] * sv.value[j] * p;
-                uv += su.first[i] * sv.first[j] * p;
-                vv += su.value[i] * sv.second[j] * p;
+                const glm::dvec4& p = h_[i][j];
+                a += su.value[i] * sv.value[j] * p;
+                au += su.first[i] * sv.value[j] * p;
+                av += su.value[i] * sv.first[j] * p;
+                auu += su.second[i] * sv.value[j] * p;
+                auv += su.first[i] * sv.first[j] * p;
+                avv += su.value[i] * sv.second[j] * p;
             }
-        return {glm::length(uu), glm::length(uv), glm::length(vv)};
+        if (!rational) return {glm::length(glm::dvec3(auu)), glm::length(glm::dvec3(auv)), glm::length(glm::dvec3(avv))};
+        const double w = a.w;
+        const glm::dvec3 s = glm::dvec3(a) / w, su1 = (glm::dvec3(au) - au.w * s) / w, sv1 = (glm::dvec3(av) - av.w * s) / w;
+        return {glm::length((glm::dvec3(auu) - 2.0 * au.w * su1 - auu.w * s) / w),
+                glm::length((glm::dvec3(auv) - au.w * sv1 - av.w * su1 - auv.w * s) / w),
+                glm::length((glm::dvec3(avv) - 2.0 * av.w * sv1 - avv.w * s) / w)};
     }
 
     double reach() const { return reach_; }  // the largest |P - centroid|: S - centroid is within it
@@ -96,17 +104,33 @@ private:
     double reach_ = 0.0, wMin_ = std::numeric_limits<double>::infinity();
 };
 
-// S = A / W, from A = W S differentiated: A_u = W_u S + W S_u, A_uu = W_uu S + 2 W_u S_u + W S_uu,
-// A_uv = W_uv S + W_u S_v + W_v S_u + W S_uv; each term bounded by its hull, W from below.
-PatchCurvature rationalBound(const SpanPatch& patch) {
+// Bounds of |S| and its derivatives to third order for S = A / W, from A = W S differentiated:
+// A_u = W_u S + W S_u, A_uu = W_uu S + 2 W_u S_u + W S_uu, A_uv = W_uv S + W_u S_v + W_v S_u + W S_uv,
+// A_uuu = W_uuu S + 3 W_uu S_u + 3 W_u S_uu + W S_uuu,
+// A_uuv = W_uuv S + W_uu S_v + 2 W_uv S_u + 2 W_u S_uv + W_v S_uu + W S_uuv (and the same with u, v
+// swapped); each term bounded by its hull, W from below.
+struct RationalBounds {
+    PatchCurvature second;
+    double uuu = 0.0, uuv = 0.0, uvv = 0.0, vvv = 0.0;
+};
+RationalBounds rationalBounds(const SpanPatch& patch) {
     const double w = std::max(patch.hull(0, 0).wMin, patch.smallestWeight());
     const double s = patch.reach();
     const Hull u = patch.hull(1, 0), v = patch.hull(0, 1);
     const Hull uu = patch.hull(2, 0), uv = patch.hull(1, 1), vv = patch.hull(0, 2);
     const double su = (u.xyz + u.w * s) / w, sv = (v.xyz + v.w * s) / w;
-    return {(uu.xyz + 2.0 * u.w * su + uu.w * s) / w, (uv.xyz + u.w * sv + v.w * su + uv.w * s) / w,
-            (vv.xyz + 2.0 * v.w * sv + vv.w * s) / w};
+    RationalBounds b;
+    b.second = {(uu.xyz + 2.0 * u.w * su + uu.w * s) / w, (uv.xyz + u.w * sv + v.w * su + uv.w * s) / w,
+                (vv.xyz + 2.0 * v.w * sv + vv.w * s) / w};
+    const double suu = b.second.uu, suv = b.second.uv, svv = b.second.vv;
+    const Hull uuu = patch.hull(3, 0), uuv = patch.hull(2, 1), uvv = patch.hull(1, 2), vvv = patch.hull(0, 3);
+    b.uuu = (uuu.xyz + uuu.w * s + 3.0 * uu.w * su + 3.0 * u.w * suu) / w;
+    b.vvv = (vvv.xyz + vvv.w * s + 3.0 * vv.w * sv + 3.0 * v.w * svv) / w;
+    b.uuv = (uuv.xyz + uuv.w * s + uu.w * sv + 2.0 * uv.w * su + 2.0 * u.w * suv + v.w * suu) / w;
+    b.uvv = (uvv.xyz + uvv.w * s + vv.w * su + 2.0 * uv.w * sv + 2.0 * v.w * suv + u.w * svv) / w;
+    return b;
 }
+PatchCurvature rationalBound(const SpanPatch& patch) { return rationalBounds(patch).second; }
 
 }  // namespace
 
@@ -121,18 +145,18 @@ LocalCurvature spanLocalCurvature(const ControlNet& net, PatchId id) {
     LocalCurvature out;
     out.patch = net.rational() ? rationalBound(patch)
                                : PatchCurvature{patch.hull(2, 0).xyz, patch.hull(1, 1).xyz, patch.hull(0, 2).xyz};
-    if (net.rational()) {  // no local bound of the quotient's third derivatives: every square takes the patch's
-        out.cells.assign(std::size_t(localCells * localCells), out.patch);
-        return out;
-    }
     // Each square: the exact second derivatives at its centre plus half its side times the third
-    // derivatives' hulls (as adaptive_levels.cpp does for the seed), never above the patch's bound.
-    const double uuu = patch.hull(3, 0).xyz, uuv = patch.hull(2, 1).xyz, uvv = patch.hull(1, 2).xyz,
-                 vvv = patch.hull(0, 3).xyz;
+    // derivatives' bounds (as adaptive_levels.cpp does for the seed), never above the patch's bound.
+    double uuu = patch.hull(3, 0).xyz, uuv = patch.hull(2, 1).xyz, uvv = patch.hull(1, 2).xyz,
+           vvv = patch.hull(0, 3).xyz;
+    if (net.rational()) {
+        const RationalBounds b = rationalBounds(patch);
+        uuu = b.uuu, uuv = b.uuv, uvv = b.uvv, vvv = b.vvv;
+    }
     const double half = 0.5 / localCells;
     for (int a = 0; a < localCells; ++a)
         for (int b = 0; b < localCells; ++b) {
-            const PatchCurvature at = patch.secondAt((a + 0.5) / localCells, (b + 0.5) / localCells);
+            const PatchCurvature at = patch.secondAt((a + 0.5) / localCells, (b + 0.5) / localCells, net.rational());
             out.cells.push_back({std::min(out.patch.uu, at.uu + half * (uuu + uuv)),
                                  std::min(out.patch.uv, at.uv + half * (uuv + uvv)),
                                  std::min(out.patch.vv, at.vv + half * (uvv + vvv))});

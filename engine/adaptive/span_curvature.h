@@ -13,7 +13,9 @@
 //   W from below, and the quotient rule's terms
 //   (S_uu = (A_uu - 2 W_u S_u - W_uu S) / W, ...) bound S's, with S measured
 //   from the points' centroid (S lies in their hull). Sound for the whole
-//   patch; the local squares take the patch's bound.
+//   patch. The local squares take the exact quotient's second derivatives
+//   at their centres plus half their side times the third derivatives'
+//   bounds, from A = W S differentiated three times (Leibniz) the same way.
 // The seed's kind keeps adaptive_levels.cpp's second differences.
 #include "engine/adaptive/adaptive_levels.h"
 
