@@ -13,6 +13,9 @@
 
 #include <fmt/format.h>
 
+#include <glm/geometric.hpp>
+
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -36,7 +39,64 @@ struct RenderOptions {
     bool exact = false;
     std::string configPath;
     std::optional<float> adaptivePixels;  // the adaptive mesh, levels from this screen tolerance
+    // The analysis modes' parameters (docs/analysis.md), as typed.
+    int zebraStripes = AnalysisStyle{}.zebraStripes;
+    std::string zebraDirection = "vertical";
+    double zebraWidth = AnalysisStyle{}.zebraWidth;
+    int isophoteBands = AnalysisStyle{}.isophoteBands;
+    std::string isophoteLight = "0,0,1";
+    std::string pull = "0,0,1";
+    std::string range;  // empty: automatic
 };
+
+// "X,Y,Z": three finite numbers, not all zero; as a unit vector.
+glm::vec3 parseDirection(const std::string& option, const std::string& text) {
+    static const std::regex number(R"(\s*([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)\s*)");
+    static const std::regex pattern(R"(^\s*([^,]+),([^,]+),([^,]+)$)");
+    std::smatch m;
+    glm::dvec3 v(0.0);
+    bool ok = std::regex_match(text, m, pattern);
+    for (int i = 0; ok && i < 3; ++i) {
+        const std::string part = m[i + 1].str();
+        ok = std::regex_match(part, number);
+        if (ok) v[i] = std::stod(part);
+    }
+    if (!ok || !std::isfinite(glm::length(v)) || glm::length(v) == 0.0)
+        throw Error(fmt::format("{} '{}': expected a direction X,Y,Z of finite numbers, not all 0", option, text));
+    return glm::vec3(glm::normalize(v));
+}
+
+// "LO,HI": finite, LO < HI.
+AnalysisRange parseRange(const std::string& text) {
+    static const std::regex pattern(R"(^\s*([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)\s*,\s*([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)\s*$)");
+    std::smatch m;
+    if (std::regex_match(text, m, pattern)) {
+        const double low = std::stod(m[1].str()), high = std::stod(m[4].str());
+        if (std::isfinite(low) && std::isfinite(high) && low < high) return {low, high};
+    }
+    throw Error(fmt::format("--range '{}': expected LOW,HIGH, two finite numbers with LOW < HIGH", text));
+}
+
+AnalysisStyle parseAnalysis(const RenderOptions& o) {
+    AnalysisStyle a;
+    if (o.zebraStripes < 2 || o.zebraStripes > 512 || o.zebraStripes % 2 != 0)
+        throw Error(fmt::format("--zebra-stripes {}: expected an even number from 2 to 512 (light and dark alternate around the view)",
+                                o.zebraStripes));
+    a.zebraStripes = o.zebraStripes;
+    if (o.zebraDirection != "vertical" && o.zebraDirection != "horizontal")
+        throw Error(fmt::format("--zebra-direction '{}': expected vertical or horizontal", o.zebraDirection));
+    a.zebraDirection = o.zebraDirection == "vertical" ? ZebraDirection::vertical : ZebraDirection::horizontal;
+    if (!(o.zebraWidth > 0.0 && o.zebraWidth < 1.0))
+        throw Error(fmt::format("--zebra-width {}: expected the dark share of a stripe pair, between 0 and 1", o.zebraWidth));
+    a.zebraWidth = o.zebraWidth;
+    if (o.isophoteBands < 2 || o.isophoteBands > 512)
+        throw Error(fmt::format("--isophote-bands {}: expected 2 to 512", o.isophoteBands));
+    a.isophoteBands = o.isophoteBands;
+    a.isophoteLight = parseDirection("--isophote-light", o.isophoteLight);
+    a.pullDirection = parseDirection("--pull", o.pull);
+    if (!o.range.empty()) a.range = parseRange(o.range);
+    return a;
+}
 
 // `--adaptive PX`: the adaptive mesh (docs/adaptive.md) at the levels the
 // GPU chooses for PX pixels from this camera, shaded as the grid is.
@@ -69,6 +129,9 @@ int runRender(const RenderOptions& o, const Logger& log) {
     int width = 0, height = 0;
     parseSize(o.size, width, height);
     const SurfaceShading shading = parseShading(o.shading);
+    const AnalysisStyle analysis = parseAnalysis(o);
+    if (o.adaptivePixels && analysisMode(shading))
+        throw Error(fmt::format("--shading {} draws the uniform grid: leave out --adaptive", o.shading));
     const ControlNet net = loadNetOrDefault(o.common);
     const RenderConfig config = loadRenderConfig(resolveConfigPath(o.configPath, "render.json"), log);
     const HeightField bump = o.noBump ? HeightField{} : loadBumpOrWarn(o.bumpPath, log);
@@ -98,11 +161,12 @@ int runRender(const RenderOptions& o, const Logger& log) {
     style.light = config.light;
     style.material = config.material;
     style.shading = shading;
-    style.bump = config.bump.enabled && !bump.empty();
+    style.bump = config.bump.enabled && !bump.empty() && !analysisMode(shading);  // analysis judges the surface itself
     style.bumpStrength = config.bump.strength;
     style.fill = !o.wireOnly;
     style.wireframe = o.wire || o.wireOnly;
     style.exact = o.exact;
+    style.analysis = analysis;
 
     target.bind();
     clearFrame(config.background);
@@ -144,6 +208,19 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
                      "Draw the adaptive mesh, per-patch levels keeping it within PX pixels of the surface (e.g. 0.5)")
         ->check(positiveNumber("number of pixels"))
         ->excludes(tessellation);
+    command->add_option("--zebra-stripes", o->zebraStripes, "zebra: stripes around the view, light and dark (even)")
+        ->capture_default_str();
+    command->add_option("--zebra-direction", o->zebraDirection, "zebra: stripes vertical or horizontal in the view")
+        ->capture_default_str();
+    command->add_option("--zebra-width", o->zebraWidth, "zebra: the dark share of each stripe pair (0 .. 1)")
+        ->capture_default_str();
+    command->add_option("--isophote-bands", o->isophoteBands, "isophotes: bands of n.l over -1 .. 1")->capture_default_str();
+    command->add_option("--isophote-light", o->isophoteLight, "isophotes: direction toward the light X,Y,Z in the view (x right, y up, z to the eye)")
+        ->capture_default_str();
+    command->add_option("--pull", o->pull, "draft: the pull direction X,Y,Z in the net's space")->capture_default_str();
+    command->add_option("--range", o->range,
+                        "gaussian, mean, min_curvature, max_curvature (1/L^2, 1/L) and draft (degrees): the colour map's LOW,HIGH "
+                        "(default: from the surface, symmetric about 0; draft -90,90)");
     addGlOptions(*command, o->common);
     command->callback([o, &chosen] { chosen = [o](const Logger& log) { return runRender(*o, log); }; });
 }

@@ -6,9 +6,12 @@
 #include "engine/scene/shading.h"
 #include "engine/surface/spline_direction.h"
 #include "passes/adaptive_pass.h"
+#include "passes/analysis_pass.h"
 #include "passes/device_tuning.h"
 #include "shaders/bindings.h"
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/vec4.hpp>
 
 #include <fmt/format.h>
@@ -35,14 +38,23 @@ struct SurfaceBlock {
 };
 static_assert(sizeof(SurfaceBlock) == 2 * 64 + 7 * 16, "SurfaceBlock must match surface_block.glsl");
 
+// shaders/analysis.glsl's AnalysisBlock, std140 (vec4s only).
+struct AnalysisBlock {
+    glm::vec4 range;    // low, high
+    glm::vec4 stripes;  // zebra stripes, dark share, isophote bands
+    glm::vec4 zebraAxis, zebraReference, isophoteLight, pullDirection;  // eye space
+};
+
 }  // namespace
 
 gl::ProgramDesc SurfacePass::programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode) {
     std::string defines = fmt::format("#define SURFACE_MODE {}", int(mode));
     if (adaptive) defines += "\n#define ADAPTIVE_MESH";
+    // Only the analysis modes' vertices fetch the curvature.
+    const std::string vertexDefines = !adaptive && analysisMode(mode) ? "#define SURFACE_ANALYSIS" : "";
     return {fmt::format("surface{}: {}", adaptive ? " (adaptive mesh)" : "", surfaceShadingModes[std::size_t(mode)].label),
             shaderDir,
-            {{GL_VERTEX_SHADER, adaptive ? "adaptive_surface.vert" : "surface.vert", ""},
+            {{GL_VERTEX_SHADER, adaptive ? "adaptive_surface.vert" : "surface.vert", vertexDefines},
              {GL_FRAGMENT_SHADER, "surface.frag", defines}}};
 }
 
@@ -135,7 +147,8 @@ void SurfacePass::ensureGridIndices(int level, int patches) {
 
 void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patchesPerInstance, bool open,
                          bool knotDomain) const {
-    const float bumpStrength = p.style.bump && bumpSlopes_ ? p.style.bumpStrength : 0.0f;
+    // The analysis modes judge the surface itself: no bump.
+    const float bumpStrength = p.style.bump && bumpSlopes_ && !analysisMode(p.style.shading) ? p.style.bumpStrength : 0.0f;
     const PhongTerms terms = phongTerms(p.style.light, p.style.material);
     const SurfaceBlock block{p.view,
                              p.projection,
@@ -156,6 +169,24 @@ void SurfacePass::upload(const SurfaceDrawParams& p, int drawnLevel, int patches
         glActiveTexture(GL_TEXTURE0 + TEXTURE_UNIT_BUMP);
         glBindTexture(GL_TEXTURE_2D, 0);
     }
+}
+
+void SurfacePass::uploadAnalysis(const SurfaceDrawParams& p) {
+    const AnalysisStyle& a = p.style.analysis;
+    const glm::mat3 linear(p.view);  // rigid: directions keep their length
+    const auto eye = [&](glm::vec3 world) { return glm::vec4(glm::normalize(linear * world), 0.0f); };
+    const AnalysisBlock block{glm::vec4(float(p.analysisRange.low), float(p.analysisRange.high), 0.0f, 0.0f),
+                              glm::vec4(float(a.zebraStripes), float(a.zebraWidth), float(a.isophoteBands), 0.0f),
+                              glm::vec4(glm::vec3(zebraAxis(a.zebraDirection)), 0.0f),
+                              glm::vec4(glm::vec3(zebraReference()), 0.0f),
+                              glm::vec4(glm::normalize(a.isophoteLight), 0.0f),
+                              eye(a.pullDirection)};
+    if (!analysisBlock_)
+        analysisBlock_ = gl::Buffer({"surface analysis state (AnalysisBlock)", sizeof(block), &block, GL_DYNAMIC_DRAW});
+    else
+        analysisBlock_.update(0, sizeof(block), &block);
+    analysisBlock_.bindBase(GL_UNIFORM_BUFFER, BINDING_ANALYSIS_BLOCK);
+    p.analysis->bindForDraw();
 }
 
 void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const glm::ivec2& open,
@@ -205,6 +236,14 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
         throw Error(fmt::format("the knot domain set for {} x {} patches does not fit the {} x {} patches drawn",
                                 domainU_.size() - 1, domainV_.size() - 1, grid.rows, grid.cols));
     upload(params, drawnLevel, perInstance, !grid.closed(), knotDomain);
+    if (params.style.fill && analysisMode(params.style.shading)) {
+        const bool fits = params.analysis != nullptr && params.analysis->grid().vertexCount() == grid.vertexCount() &&
+                          params.analysis->grid().level == grid.level;
+        if (!fits)
+            throw Error(fmt::format("the {} view needs the analysis pass evaluated on the grid drawn (N = {})",
+                                    surfaceShadingModes[std::size_t(params.style.shading)].name, grid.level));
+        uploadAnalysis(params);
+    }
     surface.bindStorage();
     if (!domain_) uploadDomain();
     domain_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_SURFACE_DOMAIN);
@@ -219,6 +258,9 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
 }
 
 void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams& params, bool open) {
+    if (params.style.fill && analysisMode(params.style.shading))
+        throw Error(fmt::format("the {} view draws the uniform grid, not the adaptive mesh",
+                                surfaceShadingModes[std::size_t(params.style.shading)].name));
     if (mesh.empty()) return;
     upload(params, 0, 1, open, false);
     // adaptive_index.comp winds every triangle outward.

@@ -30,6 +30,7 @@
 namespace donut {
 
 class AdaptivePass;
+class AnalysisPass;
 
 // The style (its level-of-detail choice, `exact`, is the caller's: SceneRenderer)
 // and what the draw needs beyond it.
@@ -43,6 +44,11 @@ struct SurfaceDrawParams {
     // The surface is closed: its inside never shows, so the fill skips the
     // triangles facing away (about half). Wire alone keeps them (see-through).
     bool cullBackFaces = true;
+    // The analysis modes (docs/analysis.md) read the per-vertex curvature of
+    // this pass, evaluated on the grid drawn, and map values over this range
+    // (the typed one or automaticRange: SceneRenderer resolves it).
+    const AnalysisPass* analysis = nullptr;
+    AnalysisRange analysisRange;
 };
 
 struct SurfacePassDesc {
@@ -102,6 +108,8 @@ private:
     // The state block and the bump texture, shared by every program.
     // `open`: the grid has an open direction; `knotDomain`: the domain buffer is read.
     void upload(const SurfaceDrawParams& params, int drawnLevel, int patchesPerInstance, bool open, bool knotDomain) const;
+    // The analysis modes' AnalysisBlock (analysis.glsl) and the curvature buffer.
+    void uploadAnalysis(const SurfaceDrawParams& params);
     // The fill, then the wire, each by `drawCall`; `outwardFace` (GL_FRONT or
     // GL_BACK) faces out of the donut, and the other is culled from the fill.
     // `grid`: uGrid, (rows, cols, N); `open`: uGridOpen, and nothing is culled.
@@ -113,6 +121,7 @@ private:
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
     gl::Buffer block_;
+    gl::Buffer analysisBlock_;  // created on the first analysis draw
     int maxPatchesPerInstance_ = 1;
     int groupPatchesAbove_ = 0;
     int indexedLevel_ = 0, indexedPatches_ = 0;

@@ -76,16 +76,38 @@ DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, 
     if (editing && !style.exact) lastDraw_ = withinTriangleBudget(lastDraw_, net.patchCount(), editTriangleBudget_);
     params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
     const EvaluatePass& drawn = drawnPass();
+    prepareAnalysis(net, style, params);
     surface_.setDomain(net);  // texture coordinates along its knots (uploads only a change)
     surface_.draw(drawn.buffers(), drawn.grid(), params);
     return lastDraw_;
+}
+
+void SceneRenderer::prepareAnalysis(const ControlNet& net, const SceneStyle& style, SurfaceDrawParams& params) {
+    lastAnalysisRange_.reset();
+    if (!style.fill || !analysisMode(style.shading)) return;
+    if (!analysis_) analysis_ = std::make_unique<AnalysisPass>(shaderDir_);
+    if (analysis_->evaluate(net, drawnPass().grid().level)) automaticRanges_ = {};
+    params.analysis = analysis_.get();
+    if (!colourMapMode(style.shading)) return;
+    std::optional<AnalysisRange>& automatic = automaticRanges_[std::size_t(style.shading)];
+    // Draft needs no values (its range is the angles' own): no read-back.
+    if (!style.analysis.range && !automatic)
+        automatic = automaticRange(style.shading,
+                                   style.shading == SurfaceShading::draft ? std::vector<glm::vec4>{} : analysis_->readBack(),
+                                   orientation_);
+    params.analysisRange = style.analysis.range.value_or(*automatic);
+    lastAnalysisRange_ = params.analysisRange;
 }
 
 bool SceneRenderer::drawAdaptive(const ControlNet& net, std::uint64_t revision, const OrbitCamera& camera, int width,
                                  int height, const SceneStyle& style, float pixels) {
     if (!adaptive_) adaptive_ = std::make_unique<AdaptivePass>(AdaptivePassDesc{shaderDir_});
     const float orientation = orientationFor(net, revision);
-    SurfaceDrawParams params = drawParams(camera, width, height, style);
+    // The analysis modes read the uniform grid's curvature (`render` refuses
+    // --adaptive with them); the adaptive mesh is drawn in Phong instead.
+    SceneStyle adaptiveStyle = style;
+    if (analysisMode(style.shading)) adaptiveStyle.shading = SurfaceShading::shaded;
+    SurfaceDrawParams params = drawParams(camera, width, height, adaptiveStyle);
     const ScreenView screen{params.view, params.projection, height, pixels, camera.nearPlane()};
     const bool evaluated = !adaptive_->upToDate(net, revision, screen) &&
                            timed([&] { return adaptive_->evaluate(net, revision, screen, orientation); });

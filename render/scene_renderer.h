@@ -9,11 +9,13 @@
 #include "engine/surface/control_net.h"
 #include "engine/surface/net_revision.h"
 #include "passes/adaptive_pass.h"
+#include "passes/analysis_pass.h"
 #include "passes/evaluate_pass.h"
 #include "passes/surface_pass.h"
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -62,7 +64,8 @@ public:
     // chooses for `pixels` pixels from this camera, evaluated only when the
     // net's revision, the camera, the viewport height or the tolerance
     // changed (then timed as evaluate() is), drawn GPU-driven in `style`
-    // (its `exact` has no meaning here). Needs no evaluate() first. Returns
+    // (its `exact` has no meaning here; an analysis mode is drawn in Phong:
+    // analysis reads the uniform grid). Needs no evaluate() first. Returns
     // whether it evaluated; throws donut::Error for a tolerance that is not
     // positive.
     bool drawAdaptive(const ControlNet& net, std::uint64_t revision, const OrbitCamera& camera, int width, int height,
@@ -78,6 +81,10 @@ public:
     }
     // The level of detail N asks for (a preview draws its whole grid).
     const DrawLevel& lastDraw() const { return lastDraw_; }
+    // The colour range the last draw in a colour-mapped analysis mode used
+    // (typed, or from the surface: automaticRange), for a legend; none after
+    // other modes.
+    std::optional<AnalysisRange> lastAnalysisRange() const { return lastAnalysisRange_; }
 
 private:
     const EvaluatePass& drawnPass() const { return previewing_ ? preview_ : evaluate_; }
@@ -88,6 +95,9 @@ private:
     // when it returns true, the wall clock to its end (glFinish) becomes evaluationMs_.
     template <class Dispatch>
     bool timed(Dispatch&& dispatch);
+    // In an analysis mode: the curvature of the drawn grid (evaluated when the
+    // net or the grid changed) and the colour range, into params.
+    void prepareAnalysis(const ControlNet& net, const SceneStyle& style, SurfaceDrawParams& params);
 
     std::string shaderDir_;
 
@@ -95,6 +105,10 @@ private:
     EvaluatePass preview_;
     SurfacePass surface_;
     std::unique_ptr<AdaptivePass> adaptive_;  // created on first use
+    std::unique_ptr<AnalysisPass> analysis_;  // created when an analysis mode is first drawn
+    // The automatic range of the last analysis evaluation, per mode (none: not formed yet).
+    std::array<std::optional<AnalysisRange>, SURFACE_MODE_COUNT> automaticRanges_;
+    std::optional<AnalysisRange> lastAnalysisRange_;
     int level_ = 0;  // N
     bool previewing_ = false;
     float drawEdgePixels_;

@@ -14,6 +14,14 @@
 #ifndef SURFACE_MODE
 #define SURFACE_MODE MODE_SHADED
 #endif
+#if SURFACE_MODE >= MODE_FIRST_ANALYSIS
+#include "analysis.glsl"
+#ifdef ADAPTIVE_MESH
+const vec4 vCurvature = vec4(0.0);  // analysis draws the grid only (SceneRenderer::drawAdaptive refuses)
+#else
+in vec4 vCurvature;  // surface.vert: the vertices' (K, H, k1, singular), interpolated
+#endif
+#endif
 
 in vec3 vEyePosition;
 in vec3 vTangentU;
@@ -81,6 +89,33 @@ void main() {
     fragColour = vec4(normal * 0.5 + 0.5, 1.0);
 #elif SURFACE_MODE == MODE_PATCH_ID
     fragColour = vec4(patchColour(patchIndex()) * (0.35 + 0.65 * max(normal.z, 0.0)), 1.0);
+#elif SURFACE_MODE >= MODE_FIRST_ANALYSIS
+    // Unlit, so a colour reads as the legend says (no bump: SurfacePass turns it off).
+#if SURFACE_MODE == MODE_ZEBRA
+    vec3 colour = zebraLight(normal, normalize(vEyePosition)) ? vec3(0.95) : vec3(0.05);
+#elif SURFACE_MODE == MODE_ISOPHOTES
+    vec3 colour = isophoteLight(normal) ? vec3(0.95) : vec3(0.05);
+#elif SURFACE_MODE == MODE_DRAFT
+    // The outward normal (uShape.x turns t_u x t_v outward), whichever side faces the eye.
+    vec3 colour = analysisColour(draftDegrees(uShape.x * unitCrossDirection(unitU, unitV)));
+#elif SURFACE_MODE == MODE_GAUSSIAN
+    vec3 colour = analysisColour(vCurvature.x);
+#else
+    // The pass's values are for n = t_u x t_v; turned outward, H and the
+    // principal curvatures change sign and k1, k2 swap (curvature.h).
+    float o = uShape.x, h = o * vCurvature.y, k1 = vCurvature.z, k2 = 2.0 * vCurvature.y - k1;
+#if SURFACE_MODE == MODE_MEAN
+    vec3 colour = analysisColour(h);
+#elif SURFACE_MODE == MODE_MIN_CURVATURE
+    vec3 colour = analysisColour(o > 0.0 ? k2 : -k1);
+#else
+    vec3 colour = analysisColour(o > 0.0 ? k1 : -k2);
+#endif
+#endif
+    // Singular points (t_u x t_v = 0) have no normal and no curvature: grey,
+    // over the half of each triangle nearer a singular vertex.
+    bool singular = vCurvature.w > 0.5 || regular == vec3(0.0);
+    fragColour = vec4(singular ? analysisSingularGrey : colour, 1.0);
 #else
     fragColour = vec4(phong(blockPhongTerms(), normal, normalize(-vEyePosition)), 1.0);
 #endif

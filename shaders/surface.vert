@@ -22,6 +22,12 @@ layout(std430, binding = BINDING_TANGENTS_V) readonly buffer TangentsV { vec4 ta
 // (engine/surface/spline_direction.h's patchDomainFractions): rows + 1 for u,
 // then cols + 1 for v. Read only when uDraw.z != 0 (knots not evenly spaced).
 layout(std430, binding = BINDING_SURFACE_DOMAIN) readonly buffer SurfaceDomain { float domainFractions[]; };
+#ifdef SURFACE_ANALYSIS
+// The analysis modes (SurfacePass defines it): per vertex (K, H, k1, 1 where
+// singular) from passes/analysis_pass.h, interpolated across each triangle.
+layout(std430, binding = BINDING_SURFACE_CURVATURE) readonly buffer SurfaceCurvature { vec4 curvature[]; };
+out vec4 vCurvature;
+#endif
 
 out vec3 vEyePosition;
 out vec3 vTangentU;
@@ -63,5 +69,8 @@ void main() {
         vTexDensity = vec2(uGrid.xy);
     }
     vPatch = patchId;
+#ifdef SURFACE_ANALYSIS
+    vCurvature = curvature[index];
+#endif
     gl_Position = uProjection * eye;
 }

@@ -4,6 +4,7 @@
 // level of detail and SurfacePass draws (SurfaceDrawParams carries it with
 // the matrices). Plain data, no GL.
 #include "engine/scene/shading.h"
+#include "engine/scene/surface_analysis.h"
 #include "shaders/shading_modes.h"
 
 #include <array>
@@ -50,6 +51,8 @@ struct SceneStyle {
     Material material;
     // Draw every evaluated vertex, not the level of detail (engine/scene/draw_level.h).
     bool exact = false;
+    // The analysis modes' parameters (docs/analysis.md); unused by the others.
+    AnalysisStyle analysis;
 };
 
 }  // namespace donut

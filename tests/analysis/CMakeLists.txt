@@ -1,5 +1,5 @@
 # Surface analysis (issue 37, docs/analysis.md): the GPU's curvature against
 # engine/surface/curvature.h on the CPU.
 if(TARGET donut_passes)
-  donut_add_tests(analysis_gl_tests KIND gl SOURCES analysis_pass_test.cpp LIBS donut_passes)
+  donut_add_tests(analysis_gl_tests KIND gl SOURCES analysis_pass_test.cpp analysis_render_test.cpp LIBS donut_passes)
 endif()

@@ -146,7 +146,7 @@ TEST_CASE("analysis pass: the exact torus has K = cos v / (r (R + r cos v)) and 
     CHECK(worstH <= 1e-4);
 }
 
-TEST_CASE("analysis pass: K and H are unchanged by a rigid motion; scaling by s gives K / s^2 and H / s",
+TEST_CASE("analysis pass: K and H are unchanged by a rigid motion, and scaling by s gives K / s^2 and H / s",
           "[analysis]") {
     test::headlessContext();
     test::GlErrorGuard guard;

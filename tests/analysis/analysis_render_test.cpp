@@ -1,0 +1,178 @@
+// The analysis modes drawn by the surface pass against the CPU: at sampled
+// interior pixels, the reference renderer's exact hit (testing/reference_render.h:
+// ray cast, Newton-refined, no bump) judged by engine/scene/surface_analysis.h
+// and engine/surface/curvature.h with evaluateNurbs at the hit's (patch, u, v).
+#include "engine/scene/surface_analysis.h"
+#include "engine/surface/curvature.h"
+#include "engine/surface/net_presets.h"
+#include "engine/surface/nurbs_evaluator.h"
+#include "passes/analysis_pass.h"
+#include "testing/reference_render.h"
+#include "tests/gl/render_scene.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace donut;
+
+namespace {
+
+struct Sampled {
+    glm::ivec2 pixel;
+    ShadedSample sample;
+};
+
+// Pixels every `step` whose reference hits, and whose neighbours 2 pixels
+// away hit too (no silhouette pixel, where a pixel's centre and the
+// rasterised triangle may disagree).
+std::vector<Sampled> interiorSamples(const test::RenderScene& scene, const ReferenceRenderer& reference, int step) {
+    std::vector<Sampled> out;
+    const auto shade = [&](int x, int y) {
+        return reference.shadePixel(scene.camera, {x + 0.5f, y + 0.5f}, scene.width, scene.height);
+    };
+    for (int y = step / 2; y < scene.height; y += step)
+        for (int x = step / 2; x < scene.width; x += step) {
+            const auto s = shade(x, y);
+            if (!s || !s->hit.refined) continue;
+            bool interior = true;
+            for (auto [dx, dy] : {std::pair{2, 0}, {-2, 0}, {0, 2}, {0, -2}}) interior = interior && shade(x + dx, y + dy);
+            if (interior) out.push_back({{x, y}, *s});
+        }
+    return out;
+}
+
+glm::vec3 pixelColour(const Image& image, glm::ivec2 p) {
+    const std::uint8_t* c = image.pixel(p.x, p.y);
+    return glm::vec3(c[0], c[1], c[2]) / 255.0f;
+}
+
+struct AnalysisScene {
+    test::RenderScene scene;
+    AnalysisPass analysis{test::shaderDir()};
+    explicit AnalysisScene(ControlNet net) {
+        scene.net = std::move(net);
+        scene.level = 33;
+        scene.camera = OrbitCamera::framing(surfaceBounds(scene.net), 30.0f, 35.0f, 40.0f, 200.0f / 150.0f);
+    }
+    Image render(SurfaceShading mode, const AnalysisStyle& style, AnalysisRange range) {
+        SurfaceDrawParams p = scene.params(false);
+        p.style.shading = mode;
+        p.style.analysis = style;
+        p.analysis = &analysis;
+        p.analysisRange = range;
+        analysis.evaluate(scene.net, scene.level);
+        return scene.render(p);
+    }
+};
+
+}  // namespace
+
+TEST_CASE("analysis render: zebra and isophote stripes are light where the exact normal says", "[analysis]") {
+    test::headlessContext();
+    test::GlErrorGuard guard;
+    AnalysisScene s(ControlNet::defaultDonut());
+    const ReferenceRenderer reference(s.scene.net, s.scene.config, nullptr);
+    const std::vector<Sampled> samples = interiorSamples(s.scene, reference, 3);
+    REQUIRE(samples.size() > 300);
+    AnalysisStyle style;
+    for (const SurfaceShading mode : {SurfaceShading::zebra, SurfaceShading::isophotes}) {
+        for (const ZebraDirection direction : {ZebraDirection::vertical, ZebraDirection::horizontal}) {
+            style.zebraDirection = direction;
+            const Image image = s.render(mode, style, {});
+            const glm::mat4 view = s.scene.camera.view();
+            int judged = 0, wrong = 0;
+            for (const Sampled& x : samples) {
+                const glm::dvec3 n = glm::normalize(glm::dvec3(x.sample.normalEye));
+                const glm::dvec3 eye = glm::dvec3(view * glm::vec4(glm::vec3(x.sample.hit.position), 1.0f));
+                const auto light = [&](glm::dvec3 normal) {
+                    return mode == SurfaceShading::zebra
+                               ? zebraLight(normal, glm::normalize(eye), zebraAxis(direction), zebraReference(),
+                                            style.zebraStripes, style.zebraWidth)
+                               : isophoteLight(normal, glm::dvec3(style.isophoteLight), style.isophoteBands);
+                };
+                // Away from a stripe's edge: the normal tilted by 1 degree
+                // either way keeps the stripe (the grid's interpolated normal
+                // is within a fraction of that of the exact one at N = 33).
+                bool steady = true;
+                for (const glm::dvec3 tilt : {glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0)})
+                    steady = steady && light(glm::normalize(n + 0.0175 * tilt)) == light(n);
+                if (!steady) continue;
+                ++judged;
+                const bool drawnLight = pixelColour(image, x.pixel).x > 0.5f;
+                if (drawnLight != light(n)) ++wrong;
+            }
+            INFO(surfaceShadingModes[std::size_t(mode)].name << ", direction " << int(direction) << ": " << wrong
+                                                             << " of " << judged << " judged pixels wrong");
+            CHECK(judged > int(samples.size()) / 2);
+            CHECK(wrong == 0);
+        }
+    }
+}
+
+TEST_CASE("analysis render: the curvature and draft colours are the colour map of the exact values", "[analysis]") {
+    test::headlessContext();
+    test::GlErrorGuard guard;
+    for (const ControlNet& net : {ControlNet::defaultDonut(), exactTorus(3.0, 1.0), *presetNet("sheet")}) {
+        AnalysisScene s(net);
+        const ReferenceRenderer reference(s.scene.net, s.scene.config, nullptr);
+        const std::vector<Sampled> samples = interiorSamples(s.scene, reference, 4);
+        REQUIRE(samples.size() > 100);
+        const NetBases bases(s.scene.net);
+        const float orientation = netOrientation(s.scene.net);
+        for (const SurfaceShading mode : {SurfaceShading::gaussian, SurfaceShading::mean, SurfaceShading::minCurvature,
+                                          SurfaceShading::maxCurvature, SurfaceShading::draft}) {
+            AnalysisStyle style;
+            style.pullDirection = glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f));
+            s.analysis.evaluate(s.scene.net, s.scene.level);
+            const AnalysisRange range = automaticRange(mode, s.analysis.readBack(), orientation);
+            const Image image = s.render(mode, style, range);
+            double worst = 0.0, sum = 0.0;
+            for (const Sampled& x : samples) {
+                const SurfaceHit& hit = x.sample.hit;
+                const SurfaceCurvature c = surfaceCurvature(evaluateNurbs(s.scene.net, bases, hit.patch, hit.u, hit.v));
+                const glm::dvec3 outward = double(orientation) * glm::normalize(glm::cross(hit.tangentU, hit.tangentV));
+                const double value =
+                    mode == SurfaceShading::draft
+                        ? draftAngleDegrees(outward, glm::dvec3(style.pullDirection))
+                        : curvatureValue(mode, glm::vec4(float(c.gaussian), float(c.mean), float(c.k1), 0.0f), orientation);
+                const glm::vec3 expected = analysisColour(value, range);
+                const glm::vec3 drawn = pixelColour(image, x.pixel);
+                const double error = double(glm::length(drawn - expected) / std::sqrt(3.0f));
+                worst = std::max(worst, error);
+                sum += error;
+            }
+            const double mean = sum / double(samples.size());
+            INFO(net.rows() << " x " << net.cols() << " net, " << surfaceShadingModes[std::size_t(mode)].name
+                            << ": worst " << worst * 255 << "/255, mean " << mean * 255 << "/255");
+            // Curvature is interpolated linearly between the grid's exact
+            // vertex values (N = 33) and the map's channels climb 255 over a
+            // sixth of the range, so 1/255 is 0.07% of the range; draft is per
+            // pixel from the interpolated tangents. Measured: worst 0.6/255,
+            // mean 0.17/255; the bounds leave room for another rasteriser.
+            CHECK(worst <= 4.0 / 255);
+            CHECK(mean <= 1.0 / 255);
+        }
+    }
+}
+
+TEST_CASE("analysis render: a singular point is neutral grey, never noise", "[analysis]") {
+    test::headlessContext();
+    test::GlErrorGuard guard;
+    // A pinched donut: one ring row of points collapsed to one point, so its
+    // patches' edge has t_v = 0 (the pole of a ball).
+    ControlNet net = ControlNet::defaultDonut();
+    const glm::vec3 pole = net.at(0, 0);
+    for (int c = 0; c < net.cols(); ++c) net.setPoint(net.index(0, c), pole);
+    AnalysisScene s(net);
+    s.analysis.evaluate(net, s.scene.level);
+    const std::vector<glm::vec4> curvature = s.analysis.readBack();
+    int singular = 0;
+    for (const glm::vec4& c : curvature) {
+        CHECK((std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)));
+        singular += c.w != 0.0f ? 1 : 0;
+    }
+    CHECK(singular > 0);
+}
