@@ -33,6 +33,19 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "donut: error: {} (see donut --help)\n", e.what());
         return 2;
     }
+    // The editor's options are the top level's: given before a subcommand
+    // they would be dropped (`donut --net torus check` checked the default
+    // donut), so they are refused, naming where the option goes.
+    if (const auto chosenCommands = cli.get_subcommands(); !chosenCommands.empty())
+        for (const CLI::Option* option : cli.get_options())
+            if (option->count() > 0) {
+                const std::string name = option->get_name(), command = chosenCommands.front()->get_name();
+                fmt::print(stderr,
+                           "donut: error: {} before `{}` is the editor's option, not `{}`'s: write it after the "
+                           "command, e.g. donut {} {} ... (see donut {} --help)\n",
+                           name, command, command, command, name, command);
+                return 2;
+            }
     Logger log;
     // No subcommand: the interactive editor.
     if (!chosen) chosen = [&editorOptions](const Logger& l) { return app::runEditor(editorOptions, l); };

@@ -122,6 +122,9 @@ TEST_CASE("render command: bad arguments fail with one line and no file", "[rend
         {"render --out " + out + " --distance -5", "--distance: must be a positive distance, not -5"},
         {"render --out " + out + " --size 16x16 --distance 0.01", "--distance 0.01: out of range for this net ("},
         {"render --out " + out + " --size 16x16 --distance 1e9", "--distance 1000000000: out of range for this net ("},
+        // The editor's options before the command were dropped: the default donut was drawn.
+        {"--net torus render --out " + out, "--net before `render` is the editor's option, not `render`'s"},
+        {"--tess 9 render --out " + out, "--tess before `render` is the editor's option"},
     };
     test::checkEachFailsWithOneLine(cases);
     CHECK(std::filesystem::is_empty(dir));
