@@ -140,6 +140,32 @@ double highFrequencyEnergy(const Image& image, const std::vector<bool>& inside) 
     return count ? sum / double(count) : 0.0;
 }
 
+// The correlation of two pictures' fine detail (luma less its 3 x 3 box blur,
+// as highFrequencyEnergy) over the pixels of `inside`: 1 when the same
+// bumps shade the same pixels the same way, about 0 when they are unrelated.
+double detailCorrelation(const Image& a, const Image& b, const std::vector<bool>& inside) {
+    const auto detail = [](const Image& image, int x, int y) {
+        const auto luma = [&image](int px, int py) {
+            const std::uint8_t* p = image.pixel(px, py);
+            return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+        };
+        double blur = 0.0;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) blur += luma(x + dx, y + dy);
+        return luma(x, y) - blur / 9.0;
+    };
+    double ab = 0.0, aa = 0.0, bb = 0.0;
+    for (int y = 1; y < a.height - 1; ++y)
+        for (int x = 1; x < a.width - 1; ++x) {
+            if (!inside[std::size_t(y) * std::size_t(a.width) + std::size_t(x)]) continue;
+            const double p = detail(a, x, y), q = detail(b, x, y);
+            ab += p * q;
+            aa += p * p;
+            bb += q * q;
+        }
+    return ab / std::sqrt(std::max(aa * bb, 1e-300));
+}
+
 }  // namespace
 
 TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with no error and no warning", "[interop]") {
@@ -333,4 +359,59 @@ TEST_CASE("three.js: Chromium draws the .glb from its camera, at its aspect, wit
                                   << bumped / std::max(smooth, 1e-12));
     CHECK(smooth > 0.0);
     CHECK(bumped >= 20.0 * smooth);
+}
+
+TEST_CASE("three.js: the exact torus and the sheet, exported as .glb, show the bumps of donut render --net where it "
+          "shows them (their normal maps)", "[interop]") {
+    requireTools();
+    const auto dir = test::scratchDir("interop_threejs_nurbs");
+    const int width = 640, height = 360;
+    const std::string size = fmt::format("{}x{}", width, height);
+    for (const std::string name : {"torus", "sheet"}) {
+        const fs::path glb = dir / (name + ".glb"), ours = dir / (name + "_render.png");
+        exportTo(glb, "--tess 17 --net " + name);
+        requireValidGltf({glb});
+        const auto render = test::runDonut(fmt::format("render --net {} --tess 17 --exact --samples 1 --size {} --out '{}'",
+                                                       name, size, ours.string()));
+        INFO(render.output);
+        REQUIRE(render.exitCode == 0);
+        const auto three = test::runCommand(fmt::format("node '{}/threejs_render.mjs' '{}' '{}' {}", interopDir,
+                                                        glb.string(), (dir / name).string(), size));
+        INFO(three.output);
+        REQUIRE(three.exitCode == 0);
+        const Image donut = readPng(ours.string());
+        const Image silhouette = readPng((dir / (name + "_silhouette.png")).string());
+        const Image picture = readPng((dir / (name + "_picture.png")).string());
+        const Image flat = readPng((dir / (name + "_flat.png")).string());
+        for (const Image* image : {&donut, &silhouette, &picture, &flat}) {
+            REQUIRE(image->width == width);
+            REQUIRE(image->height == height);
+        }
+        const std::uint8_t background[3] = {31, 31, 36}, black[3] = {0, 0, 0};
+        const auto a = coverage(donut, background), b = coverage(silhouette, black);
+        std::size_t both = 0, either = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            both += a[i] && b[i];
+            either += a[i] || b[i];
+        }
+        const double iou = double(both) / double(std::max<std::size_t>(either, 1));
+        // The same camera (the file's is donut's framing of the net): the same surface on the same pixels.
+        const auto deep = eroded(b, width, height, 2);
+        const double bumped = highFrequencyEnergy(picture, deep), smooth = highFrequencyEnergy(flat, deep);
+        // Both light the bumps with a headlight, so where the map puts each
+        // sprinkle where donut render does, its lit and shaded sides fall on
+        // the same pixels and the two pictures' fine detail correlates,
+        // though the lighting models differ (Phong, metallic-roughness in a
+        // room). Measured: torus 0.148, sheet 0.113; three.js's view without
+        // the map -0.001 and -0.009; a map with its bumps a quarter of t away
+        // 0.000 and -0.002. Required: 0.06, and below 0.03 without the map.
+        const double withMap = detailCorrelation(donut, picture, deep), without = detailCorrelation(donut, flat, deep);
+        INFO(name << ": silhouette IoU " << iou << ", high-frequency energy " << bumped << " with the map, " << smooth
+                  << " without; detail correlation with donut render " << withMap << " (without the map " << without << ")");
+        CHECK(either > a.size() / 20);
+        CHECK(iou >= 0.99);
+        CHECK(bumped >= 20.0 * smooth);
+        CHECK(withMap >= 0.06);
+        CHECK(std::abs(without) < 0.03);
+    }
 }
