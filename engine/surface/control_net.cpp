@@ -37,6 +37,14 @@ double boundingDiagonal(const std::vector<glm::vec3>& points) {
 
 namespace {
 
+// The power of two s with s * (largest weight) in [1, 2) (1 for no weights): exact in float.
+float homogeneousScale(const std::vector<float>& weights) {
+    if (weights.empty()) return 1.0f;
+    int exponent = 0;
+    std::frexp(*std::max_element(weights.begin(), weights.end()), &exponent);  // largest = m 2^e, m in [0.5, 1)
+    return std::ldexp(1.0f, 1 - exponent);
+}
+
 // Why the net's points span too little to make a surface ("" when they do not).
 std::string checkExtent(const std::vector<glm::vec3>& points) {
     const double extent = boundingDiagonal(points);
@@ -114,6 +122,7 @@ ControlNet::ControlNet(int rows, int cols, std::vector<glm::vec3> points, Spline
         throw Error("control net: " + problem);
     // All weights 1 is the non-rational net: one representation of it.
     if (std::all_of(weights_.begin(), weights_.end(), [](float w) { return w == 1.0f; })) weights_.clear();
+    weightScale_ = homogeneousScale(weights_);
     patchRowSpans_ = nonEmptySpans(u_, rows_);
     patchColSpans_ = nonEmptySpans(v_, cols_);
 }
@@ -191,6 +200,7 @@ void ControlNet::setWeight(int i, float weight) {
         throw Error(fmt::format("weight of {} cannot be {:g}: {}", describePoint(i, cols_), weight, why));
     if (std::all_of(changed.begin(), changed.end(), [](float w) { return w == 1.0f; })) changed.clear();
     weights_ = std::move(changed);
+    weightScale_ = homogeneousScale(weights_);
 }
 
 std::vector<std::int32_t> ControlNet::connectivity() const {

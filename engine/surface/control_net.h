@@ -10,6 +10,7 @@
 #include "engine/surface/spline_direction.h"
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <cstdint>
 #include <string>
@@ -58,6 +59,17 @@ public:
     const std::vector<float>& weights() const { return weights_; }
     float weight(int i) const { return weights_.empty() ? 1.0f : weights_.at(std::size_t(i)); }
     bool rational() const { return !weights_.empty(); }
+    // The point as the float evaluators sum it: (s w P, s w), where s is the
+    // power of two that brings the largest weight into [1, 2). A weight's
+    // scale is free (the surface is a quotient), and a power of two scales
+    // every float sum exactly, so the surface is the same to the bit; s keeps
+    // s w P within the coordinates' bound, where w P alone would overflow
+    // float (a weight of 1e34 on a point at 1e6). Non-rational nets: (P, 1).
+    float weightScale() const { return weightScale_; }  // s
+    glm::vec4 homogeneousPoint(int i) const {
+        const float w = weight(i) * weightScale_;
+        return glm::vec4(point(i) * w, w);
+    }
     // The seed's kind: periodic and uniformly spaced both ways, non-rational.
     // Today's fast paths (the fixed basis of basis.h) serve exactly these.
     bool uniformPeriodic() const;
@@ -97,6 +109,7 @@ private:
     SplineDirection u_;
     SplineDirection v_;
     std::vector<float> weights_;
+    float weightScale_ = 1.0f;  // homogeneousPoint's s, derived from weights_
     std::vector<int> patchRowSpans_;  // derived from u_ and rows_
     std::vector<int> patchColSpans_;
 };

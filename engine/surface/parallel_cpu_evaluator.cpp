@@ -101,7 +101,7 @@ NurbsTables nurbsTables(const ControlNet& net, int span) {
         t.rows.push_back(spanTables(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r)), span));
     for (int c = 0; c < net.patchCols(); ++c)
         t.cols.push_back(spanTables(spanBasis(net.vDirection(), net.cols(), net.patchColSpan(c)), span));
-    for (int i = 0; i < net.pointCount(); ++i) t.points.push_back(glm::vec4(net.point(i) * net.weight(i), net.weight(i)));
+    for (int i = 0; i < net.pointCount(); ++i) t.points.push_back(net.homogeneousPoint(i));
     return t;
 }
 

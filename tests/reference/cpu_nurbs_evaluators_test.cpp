@@ -40,3 +40,20 @@ TEST_CASE("cpu evaluators: the float evaluator splits big NURBS grids over threa
     CHECK(worst.position <= 1e-5);
     CHECK(worst.normalDegrees <= 0.5);
 }
+
+TEST_CASE("cpu evaluators: heavy weights on far points evaluate as the same surface (the weights' power-of-two scale)") {
+    // Each weight and coordinate is a float, but w P (1e34 x 6e6) is not:
+    // the evaluators scale the weights by a power of two first
+    // (ControlNet::homogeneousPoint).
+    const ControlNet heavy = test::scaledNet(*presetNet("torus"), 1e6f, 1e34f);
+    const ControlNet light = test::scaledNet(*presetNet("torus"), 1e6f, 1.0f);
+    CHECK(heavy.weightScale() * heavy.weight(0) >= 1.0f);
+    CHECK(heavy.weightScale() * heavy.weight(0) < 2.0f);
+    CHECK(heavy.homogeneousPoint(0).w / light.homogeneousPoint(0).w == heavy.weightScale() * 1e34f);
+    ParallelCpuEvaluator parallel({2});
+    parallel.evaluate(heavy, 9);
+    const test::Agreement worst = test::againstReference(heavy, parallel.samples());
+    CHECK(worst.position <= 1e-5);
+    CHECK(worst.normalDegrees <= 0.5);
+    CHECK(worst.tangent <= 1e-4);
+}

@@ -23,6 +23,17 @@
 
 namespace donut::test {
 
+// `net` with every point times `pointFactor` and every weight times
+// `weightFactor`: the same surface, scaled. At 1e6 and 1e34 (a rational net)
+// w P is beyond float's range, though every coordinate and weight is in it.
+inline ControlNet scaledNet(const ControlNet& net, float pointFactor, float weightFactor) {
+    std::vector<glm::vec3> points = net.points();
+    for (glm::vec3& p : points) p *= pointFactor;
+    std::vector<float> weights = net.weights();
+    for (float& w : weights) w *= weightFactor;
+    return ControlNet(net.rows(), net.cols(), points, net.uDirection(), net.vDirection(), weights);
+}
+
 // A net clamped both ways: the grid's four corners are its four corner points (in float, within 1e-5 of its extent).
 inline void checkCornersInterpolated(const ControlNet& net, const SurfaceSamples& samples) {
     const SurfaceGrid& g = samples.grid;
