@@ -9,6 +9,7 @@
 #include "engine/surface/net_revision.h"
 #include "passes/device_tuning.h"
 #include "passes/offscreen_target.h"
+#include "render/analysis_legend.h"
 #include "render/scene_renderer.h"
 
 #include <fmt/format.h>
@@ -47,6 +48,7 @@ struct RenderOptions {
     std::string isophoteLight = "0,0,1";
     std::string pull = "0,0,1";
     std::string range;  // empty: automatic
+    bool noLegend = false;
 };
 
 // "X,Y,Z": three finite numbers, not all zero; as a unit vector.
@@ -172,8 +174,9 @@ int runRender(const RenderOptions& o, const Logger& log) {
     clearFrame(config.background);
     const std::string drawn = o.adaptivePixels ? drawAdaptive(scene, net, camera, width, height, style, *o.adaptivePixels)
                                                : describeDrawLevel(scene.draw(net, camera, width, height, style));
-    const Image image = target.read();
+    Image image = target.read();
     failOnGlProblems(*context);
+    if (const auto range = scene.lastAnalysisRange(); range && !o.noLegend) drawAnalysisLegend(image, shading, *range);
     writePng(o.out, image);
     log.info(fmt::format("wrote {} ({} x {}, {}, {}, {} samples per pixel, on {})", o.out, width, height, drawn,
                          style.bump ? "bump on" : "bump off", samples, context->info().renderer));
@@ -221,6 +224,7 @@ void addRenderCommand(CLI::App& cli, CommandAction& chosen) {
     command->add_option("--range", o->range,
                         "gaussian, mean, min_curvature, max_curvature (1/L^2, 1/L) and draft (degrees): the colour map's LOW,HIGH "
                         "(default: from the surface, symmetric about 0; draft -90,90)");
+    command->add_flag("--no-legend", o->noLegend, "Leave out the colour legend of the colour-mapped analysis modes");
     addGlOptions(*command, o->common);
     command->callback([o, &chosen] { chosen = [o](const Logger& log) { return runRender(*o, log); }; });
 }

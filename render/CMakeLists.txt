@@ -6,6 +6,6 @@
 # which mouse input the panel takes (ui_mouse_mask). It knows no editor
 # document: the policies are pure (no GL, no ImGui), the scene renderer
 # draws through passes/.
-add_library(donut_render STATIC scene_renderer.cpp layer_plan.cpp hud_pace.cpp ui_mouse_mask.cpp)
+add_library(donut_render STATIC scene_renderer.cpp layer_plan.cpp hud_pace.cpp ui_mouse_mask.cpp analysis_legend.cpp)
 target_include_directories(donut_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_render PUBLIC donut_passes donut_input PRIVATE donut_warnings)

@@ -3,3 +3,4 @@
 if(TARGET donut_passes)
   donut_add_tests(analysis_gl_tests KIND gl SOURCES analysis_pass_test.cpp analysis_render_test.cpp LIBS donut_passes)
 endif()
+donut_add_tests(analysis_tests KIND pure SOURCES analysis_style_test.cpp LIBS donut_render)
