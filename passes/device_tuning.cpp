@@ -15,19 +15,22 @@ int rowsPerWorkgroup(std::int64_t rows, int targetWorkgroups, int maxRows) {
 EvaluateTuning evaluateTuningFor(std::string_view vendor, std::string_view renderer) {
     const auto has = [](std::string_view text, std::string_view word) { return text.find(word) != text.npos; };
     if (has(renderer, "llvmpipe"))
-        return {8, 64, "llvmpipe",
+        return {8, 64, 4, "llvmpipe",
                 "8 invocations are one 256-bit (AVX2) step of llvmpipe's SIMD loop; about 64 workgroups, because "
                 "each costs a start-up on the CPU (one ring row per workgroup ran at half the speed at N = 17..33) "
-                "and 64 are plenty for its threads (measured, docs/benchmarks.md)"};
+                "and 64 are plenty for its threads; the general kernel evaluates 4 ring rows at once, 2 invocations "
+                "along each, so each lane's per-patch set-up serves 4 rows (256 patches at N = 33: 1.56x -> 1.1x "
+                "the seed kernel's time; 8 rows, a lane a row storing a row apart from the next: 1.56x at N = 129) "
+                "(measured, docs/benchmarks.md)"};
     if (has(vendor, "NVIDIA"))
-        return {32, 4096, "NVIDIA",
+        return {32, 4096, 1, "NVIDIA",
                 "32 invocations are one warp, so a workgroup's neighbouring vec4 stores coalesce; 4096 workgroups "
                 "(one ring row each at most sizes) to fill every SM; not yet measured on NVIDIA (scripts/bench-gpu "
                 "runs the tuning/ sweep)"};
     if (has(vendor, "AMD") || has(vendor, "ATI") || has(renderer, "Radeon"))
-        return {64, 4096, "AMD", "64 invocations are one GCN wavefront (RDNA runs it as two wave32); 4096 workgroups "
-                                 "to fill the compute units; not measured"};
-    return {32, 4096, "other GPU", "32 invocations, the most common subgroup width; 4096 workgroups; not measured"};
+        return {64, 4096, 1, "AMD", "64 invocations are one GCN wavefront (RDNA runs it as two wave32); 4096 "
+                                    "workgroups to fill the compute units; not measured"};
+    return {32, 4096, 1, "other GPU", "32 invocations, the most common subgroup width; 4096 workgroups; not measured"};
 }
 
 int adaptivePatchLanes(std::int64_t patches, int groupSize, int targetWorkgroups) {

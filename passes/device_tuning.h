@@ -15,6 +15,9 @@ namespace donut {
 struct EvaluateTuning {
     int rowGroupSize = 32;        // invocations per workgroup (EVALUATE_ROW_GROUP_SIZE; the adaptive kernels' too)
     int targetWorkgroups = 4096;  // workgroups per dispatch to aim for: sets the ring rows per workgroup
+    // Ring rows the general kernel's workgroup evaluates at once (NURBS_ROWS_PER_STEP,
+    // shaders/evaluate_nurbs.comp), rowGroupSize / this invocations along each.
+    int nurbsRowsPerStep = 1;
     std::string device;           // the rule that chose these
     std::string reason;           // why, in one line
 };

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
+#include <numeric>
 
 namespace donut {
 
@@ -30,6 +31,8 @@ GLint glInteger(GLenum name) {
     return value;
 }
 
+int roundUp(int value, int step) { return (value + step - 1) / step * step; }
+
 GLuint groupsFor(std::int64_t invocations, std::int64_t groupSize) {
     return GLuint((invocations + groupSize - 1) / groupSize);
 }
@@ -40,6 +43,12 @@ namespace {
 
 int rowGroupSizeOf(const EvaluatePassDesc& desc) {
     return desc.rowGroupSize > 0 ? desc.rowGroupSize : evaluateTuning().rowGroupSize;
+}
+
+// Ring rows evaluate_nurbs.comp's workgroup takes at once: a divisor of its size.
+int nurbsRowsPerStepOf(const EvaluatePassDesc& desc) {
+    const int asked = desc.nurbsRowsPerStep > 0 ? desc.nurbsRowsPerStep : evaluateTuning().nurbsRowsPerStep;
+    return std::gcd(asked, rowGroupSizeOf(desc));
 }
 
 // Control points a uniform block holds on this context (at most maxUniformCapacity).
@@ -70,8 +79,8 @@ gl::ProgramDesc EvaluatePass::nurbsProgramDesc(const EvaluatePassDesc& desc) {
     const int capacity = uniformCapacityOfContext();
     const std::string defines = fmt::format(
         "#define EVALUATE_ROW_GROUP_SIZE {}\n#define CONTROL_POINT_CAPACITY {}\n#define EVALUATE_RUN_CAPACITY {}\n"
-        "#define NURBS_PATCH_CAPACITY {}",
-        rowGroupSizeOf(desc), capacity, runCapacityFor(capacity), nurbsPatchCapacity);
+        "#define NURBS_PATCH_CAPACITY {}\n#define NURBS_ROWS_PER_STEP {}",
+        rowGroupSizeOf(desc), capacity, runCapacityFor(capacity), nurbsPatchCapacity, nurbsRowsPerStepOf(desc));
     return {"evaluate: evaluate_nurbs.comp", desc.shaderDir, {{GL_COMPUTE_SHADER, "evaluate_nurbs.comp", defines}}};
 }
 
@@ -90,6 +99,7 @@ EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
       rowGroupSize_(rowGroupSizeOf(desc)),
       partialUpdates_(desc.partialUpdates),
       targetWorkgroups_(desc.targetWorkgroups > 0 ? desc.targetWorkgroups : evaluateTuning().targetWorkgroups),
+      nurbsRowsPerStep_(nurbsRowsPerStepOf(desc)),
       uniformCapacity_(uniformCapacityOfContext()),
       uniformAlignment_(std::max(1, glInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT) / int(sizeof(glm::vec4)))),
       runCapacity_(runCapacityFor(uniformCapacity_)) {
@@ -296,6 +306,8 @@ std::vector<EvaluatePass::BandDispatch> EvaluatePass::bandDispatches(const std::
         // Enough ring rows per workgroup that one band makes about targetWorkgroups_.
         const std::int64_t ringRows = std::int64_t(grid_.span()) * std::int64_t(d.runs.size());
         d.rowsPerGroup = rowsPerWorkgroup(ringRows, targetWorkgroups_, grid_.span());
+        // The general kernel's steps of rows: whole ones where the patch has the rows.
+        if (general_) d.rowsPerGroup = std::min(roundUp(d.rowsPerGroup, nurbsRowsPerStep_), grid_.span());
         d.runsOffset = runsOffset;
         runsOffset += (d.runs.size() + alignment - 1) / alignment * alignment;
     }

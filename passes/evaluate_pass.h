@@ -32,6 +32,9 @@ struct EvaluatePassDesc {
     std::int64_t memoryBudgetBytes = GpuLimits{}.memoryBudgetBytes;
     int rowGroupSize = 0;  // invocations per workgroup; 0: chosen for the driver
     int targetWorkgroups = 0;  // workgroups per dispatch to aim for; 0: chosen for the driver
+    // Ring rows the general kernel's workgroup evaluates at once; 0: chosen
+    // for the driver. Made to divide the workgroup size.
+    int nurbsRowsPerStep = 0;
     // Re-evaluate only the patches around moved points; false: every change
     // is a full pass (a reference for tests).
     bool partialUpdates = true;
@@ -121,6 +124,7 @@ private:
     int rowGroupSize_;
     bool partialUpdates_;
     int targetWorkgroups_;
+    int nurbsRowsPerStep_;
     gl::Program program_;
     std::optional<gl::Program> nurbsProgram_;
     bool general_ = false;  // the uploaded net goes to evaluate_nurbs.comp

@@ -2,7 +2,7 @@
 // The general evaluation kernel: any net that is not the seed's kind
 // (clamped directions, non-uniform knots, weights). Same work shape as
 // evaluate.comp: one workgroup per uRowsPerGroup ring rows of one run of
-// patches along a patch row; its invocations stride along the row.
+// patches along a patch row; its invocations stride along the rows.
 // Differences, and why:
 // - Points are homogeneous (w P, w) and the sums are 4-vectors; position and
 //   tangents come from the quotient rule (S = A / w, S_u = (A_u - w_u S) / w),
@@ -18,6 +18,18 @@
 //   values are non-negative, so homogeneous sums of weights 1e4 apart keep
 //   float's relative precision (a power-basis Horner sum lost 100x of it at
 //   the weight spread's limit, docs/nets.md).
+// - The conversion skips the matrix's structural zeros: by the blossom, a
+//   span's Bezier points 1 and 2 lie on its middle leg (coefficients 1, 2
+//   only), point 0 uses coefficients 0..2 and point 3 uses 1..3, whatever the
+//   knots (10 of 16 terms).
+// - A workgroup's invocations evaluate NURBS_ROWS_PER_STEP ring rows at once,
+//   G / NURBS_ROWS_PER_STEP invocations striding along each (G =
+//   EVALUATE_ROW_GROUP_SIZE): the (ring row, patch) set-up (contraction and
+//   conversion, the same instructions in every invocation) then serves that
+//   many rows in one go. On llvmpipe, whose SIMD lanes each do that set-up,
+//   it was most of the time at N = 33 with one row a step (docs/benchmarks.md).
+//   Every vertex is the same arithmetic whichever invocation computes it, so a
+//   partial run still writes the full pass's bits.
 // - Patch column c uses point columns span(c) .. span(c)+3 and a repeated
 //   knot skips spans: the window of contracted columns slides forward until
 //   it ends at span(c)+3, at one place in the code, so a partial run computes
@@ -37,6 +49,9 @@
 #endif
 #ifndef NURBS_PATCH_CAPACITY
 #define NURBS_PATCH_CAPACITY 256
+#endif
+#ifndef NURBS_ROWS_PER_STEP
+#define NURBS_ROWS_PER_STEP 1  // divides EVALUATE_ROW_GROUP_SIZE
 #endif
 
 layout(local_size_x = EVALUATE_ROW_GROUP_SIZE) in;
@@ -89,7 +104,17 @@ vec4 contractColumn(int firstPoint, int m, vec4 w) {
 
 int colSpan(int c) { return colSpans[c / 4][c % 4]; }
 
+// The row's curve over a patch as Bezier points from its four contracted
+// columns q (the structural zeros of the patch column's basis skipped).
+mat4 toBezier(mat4 c, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
+    return mat4(c[0].x * q0 + c[0].y * q1 + c[0].z * q2, c[1].y * q1 + c[1].z * q2, c[2].y * q1 + c[2].z * q2,
+                c[3].y * q1 + c[3].z * q2 + c[3].w * q3);
+}
+
 void main() {
+    const int lanesPerRow = EVALUATE_ROW_GROUP_SIZE / NURBS_ROWS_PER_STEP;
+    int rowLane = int(gl_LocalInvocationID.x) / lanesPerRow;
+    int columnLane = int(gl_LocalInvocationID.x) % lanesPerRow;
     int span = uGrid.z - 1;
     int tubeCount = uGrid.y * span + uOpen.y;
     ivec4 run = uRuns[gl_WorkGroupID.y];
@@ -101,7 +126,10 @@ void main() {
     int endRow = min(firstRow + uRowsPerGroup, rowsInPatch);
     mat4 rowBasis = rowBases[patchRow];
 
-    for (int rowInPatch = firstRow; rowInPatch < endRow; ++rowInPatch) {
+    for (int stepRow = firstRow; stepRow < endRow; stepRow += NURBS_ROWS_PER_STEP) {
+        // An invocation past the group's last row does the set-up and writes nothing.
+        int rowInPatch = stepRow + rowLane;
+        bool rowInGroup = rowInPatch < endRow;
         float u = float(rowInPatch) / float(span);
         vec4 bu = rowBasis * bernstein(u), du = rowBasis * bernsteinDerivative(u);
         vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
@@ -116,12 +144,11 @@ void main() {
                 q3 = contractColumn(firstPoint, nextColumn, bu);
                 d3 = contractColumn(firstPoint, nextColumn, du);
             }
-            // The row's curve over this patch as Bezier points: column m of q * colBasis.
             mat4 colBasis = colBases[patchCol];
-            mat4 bezier = mat4(q0, q1, q2, q3) * colBasis, bezierU = mat4(d0, d1, d2, d3) * colBasis;
-            int columns = span + (uOpen.y != 0 && patchCol == uGrid.y - 1 ? 1 : 0);
+            mat4 bezier = toBezier(colBasis, q0, q1, q2, q3), bezierU = toBezier(colBasis, d0, d1, d2, d3);
+            int columns = rowInGroup ? span + (uOpen.y != 0 && patchCol == uGrid.y - 1 ? 1 : 0) : 0;
             int segment = rowStart + patchCol * span;
-            for (int k = int(gl_LocalInvocationID.x); k < columns; k += EVALUATE_ROW_GROUP_SIZE) {
+            for (int k = columnLane; k < columns; k += lanesPerRow) {
                 float v = float(k) / float(span);  // exactly 1 at an open end
                 vec4 bv = bernstein(v);
                 vec4 a = bezier * bv, au = bezierU * bv, av = bezier * bernsteinDerivative(v);

@@ -9,6 +9,7 @@ TEST_CASE("device tuning: llvmpipe gets one AVX2 step per workgroup and few work
     CHECK(t.device == "llvmpipe");
     CHECK(t.rowGroupSize == 8);
     CHECK(t.targetWorkgroups == 64);
+    CHECK(t.nurbsRowsPerStep == 4);  // two invocations along each of 4 rows
     CHECK(!t.reason.empty());
 }
 
@@ -17,6 +18,7 @@ TEST_CASE("device tuning: NVIDIA gets a warp per workgroup, AMD a wavefront, oth
     CHECK(nvidia.device == "NVIDIA");
     CHECK(nvidia.rowGroupSize == 32);
     CHECK(nvidia.targetWorkgroups == 4096);
+    CHECK(nvidia.nurbsRowsPerStep == 1);  // a warp along one row: coalesced stores
     const EvaluateTuning amd = evaluateTuningFor("AMD", "AMD Radeon RX 7900 XTX (radeonsi, navi31, LLVM 15.0.7)");
     CHECK(amd.device == "AMD");
     CHECK(amd.rowGroupSize == 64);

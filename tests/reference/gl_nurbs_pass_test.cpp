@@ -67,6 +67,32 @@ TEST_CASE("evaluate pass: every preset and random nets of every kind match the r
         }
 }
 
+TEST_CASE("evaluate pass: the general kernel's rows per step and workgroup shape change no bit of its read-back",
+          "[evaluate][nurbs]") {
+    // Each vertex is the same arithmetic whichever invocation computes it, so
+    // the driver's choice (the test above judges it against the reference)
+    // and the others, a GPU's one row a step among them, write the same bits:
+    // rows per group not a multiple of the step, and the open closing row, included.
+    test::GlErrorGuard guard;
+    EvaluatePass chosen({test::shaderDir()});
+    struct Shape {
+        int rowsPerStep, groupSize, targetWorkgroups;
+    };
+    for (const Shape shape : {Shape{1, 8, 64}, Shape{2, 8, 64}, Shape{8, 8, 7}, Shape{4, 32, 4096}, Shape{3, 8, 64}}) {
+        EvaluatePass other({.shaderDir = test::shaderDir(), .rowGroupSize = shape.groupSize,
+                            .targetWorkgroups = shape.targetWorkgroups, .nurbsRowsPerStep = shape.rowsPerStep});
+        for (const ControlNet& net : test::netsOfEveryKind())
+            for (int level : {2, 5, 17}) {
+                if (net.uniformPeriodic()) continue;  // the seed's kernel
+                INFO(test::describe(net) << ", N = " << level << ", " << shape.rowsPerStep << " rows a step, groups of "
+                                         << shape.groupSize << ", " << shape.targetWorkgroups << " workgroups");
+                chosen.evaluate(net, level);
+                other.evaluate(net, level);
+                CHECK(bitwiseDifferentVertices(other.readBack(), chosen.readBack()) == 0);
+            }
+    }
+}
+
 TEST_CASE("evaluate pass: a NURBS net's read-back is the exact CPU grid to float rounding", "[evaluate][nurbs]") {
     test::GlErrorGuard guard;
     EvaluatePass pass({test::shaderDir()});
