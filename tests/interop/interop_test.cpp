@@ -10,16 +10,20 @@
 #include "engine/mesh/surface_mesh.h"
 #include "engine/scene/bump_image.h"
 #include "engine/surface/cpu_evaluator.h"
+#include "engine/surface/net_presets.h"
 #include "testing/sample_nets.h"
 
 #include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 using namespace donut;
 
@@ -35,8 +39,14 @@ void requireTools() {
     REQUIRE(fs::exists(interopDir + "/node_modules/three"));
 }
 
+// The exports are written by DONUT_INTEROP_EXPORTER when it names a binary (a
+// donut linked with a fault, for a mutation check that rebuilds nothing in
+// the tree), else by the build's donut; `render` is always the build's.
 void exportTo(const fs::path& file, const std::string& options) {
-    const auto run = test::runDonut(fmt::format("export --quiet --out '{}' {}", file.string(), options));
+    const char* exporter = std::getenv("DONUT_INTEROP_EXPORTER");
+    const std::string arguments = fmt::format("export --quiet --out '{}' {}", file.string(), options);
+    const auto run = exporter && *exporter ? test::runCommand(std::string(exporter) + " " + arguments)
+                                           : test::runDonut(arguments);
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
 }
@@ -59,14 +69,27 @@ void requireValidGltf(const std::vector<fs::path>& files) {
 // The volume of the level-N mesh of the default donut as `donut check`
 // reports it (its convergence table, vtkMassProperties), checked against the
 // engine's own enclosedVolume() on the way.
-double checkVolume(int level) {
-    const auto run = test::runDonutStdout(fmt::format("check --json --tess {}", level));
+// The level-N row's volume and the exact volume of `donut check --net NAME`'s
+// convergence table.
+struct CheckedVolume {
+    double mesh = 0.0, exact = 0.0;
+};
+
+CheckedVolume checkedVolume(const std::string& net, int level) {
+    const auto run = test::runDonutStdout(fmt::format("check --json --net {} --tess {}", net, level));
     INFO(run.output << run.errors);
     REQUIRE(run.exitCode == 0);
-    double volume = 0.0;
+    CheckedVolume volume;
     const auto report = nlohmann::json::parse(run.output);
     for (const auto& row : report["convergence"]["rows"])
-        if (row["level"] == level) volume = row["volume"].get<double>();
+        if (row["level"] == level) volume.mesh = row["volume"].get<double>();
+    volume.exact = report["convergence"]["exact_volume"].get<double>();
+    REQUIRE(volume.mesh > 0.0);
+    return volume;
+}
+
+double checkVolume(int level) {
+    const double volume = checkedVolume("donut", level).mesh;
     CpuEvaluator cpu;
     cpu.evaluate(ControlNet::defaultDonut(), level);
     REQUIRE(volume == Approx(enclosedVolume(buildSurfaceMesh(cpu.samples()))).epsilon(1e-6));
@@ -183,6 +206,12 @@ TEST_CASE("validator: every glTF export passes the Khronos glTF-Validator with n
     saveNet((dir / "pinched.json").string(), scaledNet(pinchedTorus(8, 6), 1e17));
     exports.push_back({"collapsed.glb", "--tess 9 --net '" + (dir / "collapsed.json").string() + "'"});
     exports.push_back({"pinched.gltf", "--tess 5 --net '" + (dir / "pinched.json").string() + "'"});
+    // Every preset (issue 36): open, creased, rational; uniform and adaptive.
+    for (const NetPreset& preset : netPresets()) {
+        const std::string name(preset.name);
+        exports.push_back({name + "_preset.glb", "--tess 9 --net " + name});
+        exports.push_back({name + "_adaptive.gltf", "--deflection 0.05 --net " + name});
+    }
     std::vector<fs::path> files;
     for (const auto& [name, options] : exports) {
         files.push_back(dir / name);
@@ -257,6 +286,152 @@ TEST_CASE("blender: each format imports closed and manifold, with the volume, UV
     // The glTF's (s, t) and the OBJ's (s, 1 - t) are the same UVs in Blender.
     CHECK_THAT(run.output, Catch::Contains("donut.obj and " + (dir / "donut.glb").string()) &&
                                !Catch::Contains(": differ"));
+}
+
+// The boundary loops Blender found, as blender_import.py dumps them.
+using Loops = std::vector<std::vector<glm::dvec3>>;
+
+Loops readLoops(const fs::path& file) {
+    std::ifstream in(file);
+    REQUIRE(in);
+    Loops loops;
+    for (const auto& loop : nlohmann::json::parse(in)) {
+        loops.emplace_back();
+        for (const auto& p : loop) loops.back().emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    }
+    return loops;
+}
+
+// The worst distance of the loops' vertices from the curve `offCurve`
+// measures, and whether every corner is one of them (within `tolerance`).
+double worstOff(const Loops& loops, const std::function<double(const glm::dvec3&)>& offCurve) {
+    double worst = 0.0;
+    for (const auto& loop : loops)
+        for (const glm::dvec3& p : loop) worst = std::max(worst, offCurve(p));
+    return worst;
+}
+
+bool visits(const Loops& loops, const glm::dvec3& corner, double tolerance) {
+    for (const auto& loop : loops)
+        for (const glm::dvec3& p : loop)
+            if (glm::length(p - corner) <= tolerance) return true;
+    return false;
+}
+
+TEST_CASE("blender: the tube, the sheet, the crease and the exact torus import as .glb and .obj with their open "
+          "boundaries on the boundary curves, one winding, and UVs of the knot domain", "[interop]") {
+    const auto dir = test::scratchDir("interop_blender_nurbs");
+    const int level = 9, k = level - 1;  // k segments per patch
+    // The presets' patches (net_presets.h): the torus 4 x 4 (four quarter
+    // arcs each way, periodic), the tube 4 around (periodic) x 2 along
+    // (clamped, 5 points), the sheet 3 x 3 (clamped, 6 points each way), the
+    // crease 4 across (9 points, the triple knot empties two spans) x 2
+    // along. A periodic direction has 4k vertices (its glTF one more: the
+    // seam's s = 1), a clamped one 1 more than its segments; the crease
+    // writes the ridge's row of 2k + 1 vertices twice (their two normals).
+    const double torusR = 4.0, torusr = 2.0;
+    const CheckedVolume torusVolume = checkedVolume("torus", level);
+    // The exact torus's volume is 2 pi^2 R r^2, whatever donut check says
+    // (to 1e-8: the net keeps its weights in float).
+    REQUIRE(torusVolume.exact == Approx(2.0 * M_PI * M_PI * torusR * torusr * torusr).epsilon(1e-6));
+    // Its level-9 mesh is inscribed: 32 chords around each circle keep
+    // sin(h) / h, h = 2 pi / 32, of each way's extent, about 1 - 2 h^2 / 6 =
+    // 0.987 of the volume (found 311.76 of 315.83).
+    REQUIRE(torusVolume.mesh < torusVolume.exact);
+    REQUIRE(torusVolume.mesh == Approx(torusVolume.exact).epsilon(0.02));
+    struct Case {
+        std::string net, ext;
+        int vertices, merged, loops;
+        std::vector<int> loopEdges;
+        nlohmann::json front, uvAffine;
+    };
+    // UVs in Blender are (s, 1 - t) for both formats. Along a clamped
+    // direction whose points sit at the knots' Greville abscissae, the
+    // position is linear in the knot parameter, so the texture coordinate
+    // of the knot domain is an affine function of it: the sheet's
+    // s = (x + 6) / 12, t = (y + 6) / 12, the crease's t = (y + 4) / 8, s as
+    // the sheet's, the tube's t = (z + 4) / 8 (an even spread of the
+    // sheet's uneven knots would put s = 1/3, not 1/4, at x = -3).
+    const auto affine = [](int uv, int coord, double a, double b) {
+        return nlohmann::json{{"uv", uv}, {"coord", coord}, {"a", a}, {"b", b}};
+    };
+    const nlohmann::json up = {{"direction", {0, 0, 1}}}, outward = {{"from_axis", "z"}};
+    const nlohmann::json sheetUv = {affine(0, 0, 0.5, 1.0 / 12), affine(1, 1, 0.5, -1.0 / 12)};
+    const nlohmann::json creaseUv = {affine(0, 0, 0.5, 1.0 / 12), affine(1, 1, 0.5, -1.0 / 8)};
+    const nlohmann::json tubeUv = {affine(1, 2, 0.5, -1.0 / 8)};
+    const int tubeAlong = 2 * k + 1, crease = (4 * k + 1) * (2 * k + 1);
+    const std::vector<Case> cases = {
+        {"torus", "glb", (4 * k + 1) * (4 * k + 1), 8 * k + 1, 0, {}, nullptr, nullptr},
+        {"torus", "obj", 4 * k * 4 * k, 0, 0, {}, nullptr, nullptr},
+        {"tube", "glb", (4 * k + 1) * tubeAlong, tubeAlong, 2, {4 * k, 4 * k}, outward, tubeUv},
+        {"tube", "obj", 4 * k * tubeAlong, 0, 2, {4 * k, 4 * k}, outward, tubeUv},
+        {"sheet", "glb", (3 * k + 1) * (3 * k + 1), 0, 1, {12 * k}, up, sheetUv},
+        {"sheet", "obj", (3 * k + 1) * (3 * k + 1), 0, 1, {12 * k}, up, sheetUv},
+        {"crease", "glb", crease + 2 * k + 1, 2 * k + 1, 1, {12 * k}, up, creaseUv},
+        {"crease", "obj", crease + 2 * k + 1, 2 * k + 1, 1, {12 * k}, up, creaseUv},
+    };
+    nlohmann::json specs = nlohmann::json::array();
+    std::vector<fs::path> gltf;
+    for (const Case& c : cases) {
+        const fs::path file = dir / (c.net + "." + c.ext);
+        exportTo(file, fmt::format("--tess {} --net {}", level, c.net));
+        if (c.ext == "glb") gltf.push_back(file);
+        nlohmann::json spec = {{"path", file.string()}, {"vertices", c.vertices}, {"uv", true}, {"material", true},
+                               {"merge_seam", true}, {"merged", c.merged}, {"boundary_loops", c.loops},
+                               {"loop_edges", c.loopEdges}, {"uv_group", c.net},
+                               {"volume", c.net == "torus" ? nlohmann::json(torusVolume.mesh) : nlohmann::json()},
+                               {"dump_boundary", (dir / (c.net + "_" + c.ext + "_loops.json")).string()}};
+        if (!c.front.is_null()) spec["front"] = c.front;
+        if (!c.uvAffine.is_null()) spec["uv_affine"] = c.uvAffine;
+        specs.push_back(spec);
+    }
+    requireValidGltf(gltf);
+    const fs::path specFile = dir / "spec.json";
+    std::ofstream(specFile) << specs.dump(1);
+    const auto run = test::runCommand(fmt::format("blender -b --factory-startup --python-exit-code 1 --python '{}/blender_import.py' -- '{}'",
+                                                  interopDir, specFile.string()));
+    INFO(run.output);
+    CHECK(run.exitCode == 0);
+    for (const Case& c : cases) {
+        const std::string path = (dir / (c.net + "." + c.ext)).string();
+        const auto at = run.output.find(path + ": {");
+        REQUIRE(at != std::string::npos);
+        const std::string report = run.output.substr(at, run.output.find('\n', at) - at);
+        INFO(report);
+        CHECK(report.substr(report.size() - 4) == ": ok");
+        if (!c.uvAffine.is_null()) CHECK_THAT(report, Catch::Contains(R"("uv_affine_worst": )"));
+    }
+    CHECK_THAT(run.output, !Catch::Contains(": differ"));
+
+    // The loops lie on the boundary curves, known in closed form: the tube's
+    // ends are the circles of radius 2 at z = -4 and 4 (exact rational
+    // circles), the sheet's and the crease's the edges of their rectangles
+    // (x and y are linear in the knots, so the ends are x = +-6, y = +-6 or
+    // +-4), passing through the four corner points. Within 1e-5 of the
+    // extent (issue 36's tolerance).
+    for (const std::string ext : {"glb", "obj"}) {
+        INFO(ext);
+        const Loops tube = readLoops(dir / ("tube_" + ext + "_loops.json"));
+        REQUIRE(tube.size() == 2);
+        for (const auto& loop : tube) {
+            const double end = loop.front().z < 0.0 ? -4.0 : 4.0;
+            CHECK(worstOff({loop}, [end](const glm::dvec3& p) {
+                      return std::max(std::abs(p.z - end), std::abs(std::hypot(p.x, p.y) - 2.0));
+                  }) <= 8e-5);
+        }
+        CHECK(tube[0].front().z * tube[1].front().z < 0.0);  // one loop at each end
+        for (const auto& [net, halfY] : {std::pair{std::string("sheet"), 6.0}, std::pair{std::string("crease"), 4.0}}) {
+            INFO(net);
+            const Loops loops = readLoops(dir / (net + "_" + ext + "_loops.json"));
+            REQUIRE(loops.size() == 1);
+            CHECK(worstOff(loops, [halfY](const glm::dvec3& p) {
+                      return std::abs(std::max(std::abs(p.x) / 6.0, std::abs(p.y) / halfY) - 1.0) * 6.0;
+                  }) <= 12e-5);
+            const ControlNet control = *presetNet(net);
+            for (const int r : {0, control.rows() - 1})
+                for (const int c : {0, control.cols() - 1}) CHECK(visits(loops, glm::dvec3(control.at(r, c)), 12e-5));
+        }
+    }
 }
 
 TEST_CASE("three.js: Chromium draws the .glb from its camera, at its aspect, with the silhouette of donut render, "
@@ -367,18 +542,27 @@ TEST_CASE("three.js: the exact torus and the sheet, exported as .glb, show the b
     const auto dir = test::scratchDir("interop_threejs_nurbs");
     const int width = 640, height = 360;
     const std::string size = fmt::format("{}x{}", width, height);
-    for (const std::string name : {"torus", "sheet"}) {
-        const fs::path glb = dir / (name + ".glb"), ours = dir / (name + "_render.png");
-        exportTo(glb, "--tess 17 --net " + name);
-        requireValidGltf({glb});
+    // (The tube is not here: three.js culls its inside, the export not being
+    // double-sided, and its bumps' detail correlates -0.12 with donut
+    // render's, unexplained; see docs/formats.md.)
+    const std::vector<std::string> nets = {"torus", "sheet"};
+    std::vector<fs::path> files;
+    std::string models;  // FILE PREFIX pairs: one browser draws them all
+    for (const std::string& name : nets) {
+        files.push_back(dir / (name + ".glb"));
+        exportTo(files.back(), "--tess 17 --net " + name);
+        models += fmt::format(" '{}' '{}'", files.back().string(), (dir / name).string());
         const auto render = test::runDonut(fmt::format("render --net {} --tess 17 --exact --samples 1 --size {} --out '{}'",
-                                                       name, size, ours.string()));
+                                                       name, size, (dir / (name + "_render.png")).string()));
         INFO(render.output);
         REQUIRE(render.exitCode == 0);
-        const auto three = test::runCommand(fmt::format("node '{}/threejs_render.mjs' '{}' '{}' {}", interopDir,
-                                                        glb.string(), (dir / name).string(), size));
-        INFO(three.output);
-        REQUIRE(three.exitCode == 0);
+    }
+    requireValidGltf(files);
+    const auto three = test::runCommand(fmt::format("node '{}/threejs_render.mjs'{} {}", interopDir, models, size));
+    INFO(three.output);
+    REQUIRE(three.exitCode == 0);
+    for (const std::string& name : nets) {
+        const fs::path ours = dir / (name + "_render.png");
         const Image donut = readPng(ours.string());
         const Image silhouette = readPng((dir / (name + "_silhouette.png")).string());
         const Image picture = readPng((dir / (name + "_picture.png")).string());

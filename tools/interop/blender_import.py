@@ -19,13 +19,30 @@
 # normal map's, all its W x H pixels there, and their mean per channel that
 # of the PNG within 0.05 (of 255). Prints one line per file (and per pair
 # compared) and exits 1 on any failure.
+# Open surfaces (issue 36: tube, sheet, crease) and creased ones are judged
+# by what a CAD user checks, with optional spec fields:
+# "boundary_loops": how many boundary edge loops (default 0: closed), each a
+# simple cycle (every boundary vertex on exactly 2 boundary edges), with
+# "loop_edges" the sorted edge counts expected; "merged": how many vertices
+# Merge by Distance must remove (the glTF seam, a crease's copies), no more;
+# "volume": null where there is no inside (then not measured); "front":
+# {"direction": [x, y, z]} or {"from_axis": "z"}: every face's normal has a
+# positive dot product with it (or with its centre's offset from that axis);
+# "uv_affine": [{"uv": k, "coord": c, "a": a, "b": b}, ...]: at every face
+# corner UV component k is a + b * (the vertex's coordinate c) within 1e-4
+# (a parametrization known in closed form, e.g. the sheet's knot domain);
+# "dump_boundary": a file to write the loops' vertex positions to, as
+# [[[x, y, z], ...], ...] in loop order, for the test to judge. Edges with two
+# faces must join them with the same winding (Blender's is_contiguous).
 # DONUT_BLENDER_FAULT=a,b (for the tests' mutation checks) damages what was
 # imported before it is checked, so the checks must fail: "unlink-normal-image"
 # removes the link into the Normal Map's Color, "blank-normal-image" binds a
 # new black image of the right size instead, "small-normal-image" scales the
 # image to half its size (its mean kept), "missing-normal-image" points
 # the image at a file that is not there (nothing loaded), "uv-out-of-range"
-# moves one UV by +1.5 in u, "uv-nan" makes one UV NaN.
+# moves one UV by +1.5 in u, "uv-nan" makes one UV NaN, "open-face" deletes
+# one face (a hole: one more boundary loop), "flip-face" reverses one face's
+# winding.
 import json
 import math
 import os
@@ -40,6 +57,7 @@ if "bool" not in vars(numpy):  # (hasattr would warn)
 
 import bmesh
 import bpy
+import mathutils
 
 
 def clear_scene():
@@ -154,6 +172,67 @@ def inject_faults(mesh):
 faults = set(filter(None, os.environ.get("DONUT_BLENDER_FAULT", "").split(",")))
 
 
+def inject_topology_faults(bm):
+    bm.faces.ensure_lookup_table()
+    inside = [f for f in bm.faces if not any(e.is_boundary for v in f.verts for e in v.link_edges)]
+    middle = inside[len(inside) // 2]  # a face clear of the boundary: a hole of its own
+    if "open-face" in faults:
+        bmesh.ops.delete(bm, geom=[middle], context="FACES_ONLY")
+    elif "flip-face" in faults:
+        bmesh.ops.reverse_faces(bm, faces=[middle])
+
+
+# The boundary edges as loops of vertices (each a list of BMVerts in order),
+# or a problem when they are not simple cycles.
+def boundary_loops(bm):
+    edges = [e for e in bm.edges if e.is_boundary]
+    around = {}
+    for e in edges:
+        for v in e.verts:
+            around.setdefault(v.index, []).append(e)
+    pinched = sum(1 for es in around.values() if len(es) != 2)
+    if pinched:
+        return None, f"{pinched} boundary vertices not on exactly 2 boundary edges"
+    seen, loops = set(), []
+    for start in edges:
+        if start.index in seen:
+            continue
+        loop, edge, vertex = [], start, start.verts[0]
+        while edge.index not in seen:
+            seen.add(edge.index)
+            loop.append(vertex)
+            vertex = edge.other_vert(vertex)
+            edge = next(e for e in around[vertex.index] if e is not edge)
+        loops.append(loop)
+    return loops, None
+
+
+# Faces whose normal does not point to the spec's front.
+def faces_not_in_front(bm, front):
+    wrong = 0
+    for f in bm.faces:
+        if "direction" in front:
+            toward = mathutils.Vector(front["direction"])
+        else:
+            axis = "xyz".index(front["from_axis"])
+            toward = f.calc_center_median().copy()
+            toward[axis] = 0.0
+        wrong += f.normal.dot(toward) <= 0.0
+    return wrong
+
+
+# The face corners whose UV is not the spec's affine function of the position.
+def uv_affine_problems(bm, rules):
+    layer = bm.loops.layers.uv.active
+    worst = 0.0
+    for f in bm.faces:
+        for corner in f.loops:
+            for r in rules:
+                expected = r["a"] + r["b"] * corner.vert.co[r["coord"]]
+                worst = max(worst, abs(corner[layer].uv[r["uv"]] - expected))
+    return worst
+
+
 # The UVs each vertex has in its faces, by vertex index: a vertex off the
 # seam has one, a seam vertex (OBJ) more.
 def vertex_uvs(mesh):
@@ -186,6 +265,32 @@ def check_uv_groups():
 uv_groups = {}
 
 
+# Boundary loops as the spec expects, no non-manifold edge, one winding.
+def topology_problems(bm, spec, found):
+    problems = []
+    found["boundary"] = sum(1 for e in bm.edges if e.is_boundary)
+    found["non_manifold"] = sum(1 for e in bm.edges if not e.is_manifold and not e.is_boundary)
+    found["inconsistent_winding"] = sum(1 for e in bm.edges if e.is_manifold and not e.is_contiguous)
+    loops, pinched = boundary_loops(bm)
+    if pinched:
+        problems.append(pinched)
+        loops = []
+    found["loop_edges"] = sorted(len(loop) for loop in loops)
+    if len(loops) != spec.get("boundary_loops", 0):
+        problems.append(f"{len(loops)} boundary loops ({found['boundary']} boundary edges), "
+                        f"expected {spec.get('boundary_loops', 0)}")
+    elif "loop_edges" in spec and found["loop_edges"] != spec["loop_edges"]:
+        problems.append(f"boundary loops of {found['loop_edges']} edges, expected {spec['loop_edges']}")
+    if found["non_manifold"]:
+        problems.append(f"{found['non_manifold']} non-manifold edges")
+    if found["inconsistent_winding"]:
+        problems.append(f"{found['inconsistent_winding']} edges between faces of opposite winding")
+    if spec.get("dump_boundary"):
+        with open(spec["dump_boundary"], "w") as out:
+            json.dump([[list(v.co) for v in loop] for loop in loops], out)
+    return problems
+
+
 def check(spec):
     clear_scene()
     obj = import_file(spec["path"])
@@ -210,22 +315,31 @@ def check(spec):
         uv_groups.setdefault(spec["uv_group"], []).append((spec["path"], vertex_uvs(mesh)))
     bm = bmesh.new()
     bm.from_mesh(mesh)
+    inject_topology_faults(bm)
     if spec.get("merge_seam"):
         before = len(bm.verts)
         bmesh.ops.remove_doubles(bm, verts=bm.verts, dist=1e-6)
         found["merged"] = before - len(bm.verts)
-    found["boundary"] = sum(1 for e in bm.edges if e.is_boundary)
-    found["non_manifold"] = sum(1 for e in bm.edges if not e.is_manifold)
-    found["volume"] = bm.calc_volume(signed=True)
+        if "merged" in spec and found["merged"] != spec["merged"]:
+            problems.append(f"Merge by Distance removed {found['merged']} vertices, expected {spec['merged']}")
+    bm.verts.index_update()
+    bm.edges.index_update()
+    problems += topology_problems(bm, spec, found)
+    if "front" in spec:
+        found["faces_not_in_front"] = faces_not_in_front(bm, spec["front"])
+        if found["faces_not_in_front"]:
+            problems.append(f"{found['faces_not_in_front']} faces face away from {spec['front']}")
+    if "uv_affine" in spec and bm.loops.layers.uv.active is not None:
+        found["uv_affine_worst"] = uv_affine_problems(bm, spec["uv_affine"])
+        if not found["uv_affine_worst"] <= 1e-4:
+            problems.append(f"UVs off {spec['uv_affine']} by up to {found['uv_affine_worst']:.3g}")
+    if spec["volume"] is not None:
+        found["volume"] = bm.calc_volume(signed=True)
+        relative = abs(found["volume"] - spec["volume"]) / abs(spec["volume"])
+        found["volume_error"] = relative
+        if not relative <= 1e-4:
+            problems.append(f"volume {found['volume']:.8g}, expected {spec['volume']:.8g} (relative error {relative:.3g})")
     bm.free()
-    if found["boundary"]:
-        problems.append(f"{found['boundary']} boundary edges")
-    if found["non_manifold"]:
-        problems.append(f"{found['non_manifold']} non-manifold edges")
-    relative = abs(found["volume"] - spec["volume"]) / abs(spec["volume"])
-    found["volume_error"] = relative
-    if not relative <= 1e-4:
-        problems.append(f"volume {found['volume']:.8g}, expected {spec['volume']:.8g} (relative error {relative:.3g})")
     print(f"blender {bpy.app.version_string}: {spec['path']}: {json.dumps(found)}"
           + (f" (faults injected: {', '.join(sorted(faults))})" if faults else "")
           + (": " + "; ".join(problems) if problems else ": ok"), flush=True)

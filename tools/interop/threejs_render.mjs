@@ -1,16 +1,18 @@
-// Renders a .glb with three.js in headless Chromium (WebGL on SwiftShader)
-// and writes what the page posts back: PREFIX_picture.png (the shaded view),
-// PREFIX_flat.png (the same without the normal map) and
+// Renders .glb files with three.js in headless Chromium (WebGL on
+// SwiftShader), all in one browser (its start is most of the time), and
+// writes what the page posts back for each: PREFIX_picture.png (the shaded
+// view), PREFIX_flat.png (the same without the normal map) and
 // PREFIX_silhouette.png (white where the donut covers a pixel's centre).
-//   node tools/interop/threejs_render.mjs FILE.glb PREFIX WIDTHxHEIGHT [CHROMIUM]
+//   node tools/interop/threejs_render.mjs FILE.glb PREFIX [FILE.glb PREFIX ...] WIDTHxHEIGHT [CHROMIUM]
 // A small HTTP server on 127.0.0.1 serves the page, three.js (node_modules)
 // and the model; the run ends when the page has posted the pictures, or
 // fails with the page's error. Exit 0 on success, 1 on the page's failure or
-// when the picture is not the camera's: the page must project with the
+// when a picture is not its file's camera's: the page must project with the
 // aspect ratio the file's camera has (not one of its own), and the viewport
-// WIDTHxHEIGHT must have that aspect within half a pixel of width.
+// WIDTHxHEIGHT must have that aspect within half a pixel of width. One line
+// per file.
 // DONUT_THREEJS_FAULT=a,b (for the tests' mutation checks) injects faults:
-// "aspect=X" serves the .glb with its camera's aspectRatio replaced by X (a
+// "aspect=X" serves each .glb with its camera's aspectRatio replaced by X (a
 // wrong export); the others go to the page (threejs_page.html lists them).
 import {spawn} from 'node:child_process';
 import fs from 'node:fs';
@@ -20,9 +22,11 @@ import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-const [glb, prefix, size, chromiumPath = 'chromium'] = process.argv.slice(2);
-if (!glb || !prefix || !/^\d+x\d+$/.test(size ?? '')) {
-  console.error('usage: node threejs_render.mjs FILE.glb PREFIX WIDTHxHEIGHT [CHROMIUM]');
+const args = process.argv.slice(2);
+const sizeAt = args.findIndex((a) => /^\d+x\d+$/.test(a));
+const [size, chromiumPath = 'chromium'] = args.slice(sizeAt);
+if (sizeAt < 2 || sizeAt % 2 !== 0) {
+  console.error('usage: node threejs_render.mjs FILE.glb PREFIX [FILE.glb PREFIX ...] WIDTHxHEIGHT [CHROMIUM]');
   process.exit(2);
 }
 const [width, height] = size.split('x').map(Number);
@@ -31,7 +35,7 @@ const aspectFault = faults.find((f) => f.startsWith('aspect='));
 const pageFaults = faults.filter((f) => f !== aspectFault);
 
 // A .glb: a 12-byte header, a JSON chunk (padded with spaces), a BIN chunk.
-function glbJson(bytes) {
+function glbJson(bytes, glb) {
   if (bytes.readUInt32LE(0) !== 0x46546c67 || bytes.readUInt32LE(16) !== 0x4e4f534a) throw new Error(`${glb} is not a .glb`);
   return JSON.parse(bytes.subarray(20, 20 + bytes.readUInt32LE(12)).toString());
 }
@@ -47,16 +51,20 @@ function withJson(bytes, json) {
   header.writeUInt32LE(0x4e4f534a, 16);
   return Buffer.concat([header, text, rest]);
 }
-let model = fs.readFileSync(glb);
-if (aspectFault) {
-  const json = glbJson(model);
-  json.cameras[0].perspective.aspectRatio = Number(aspectFault.slice('aspect='.length));
-  model = withJson(model, json);
+function loadModel(glb, prefix) {
+  let bytes = fs.readFileSync(glb);
+  if (aspectFault) {
+    const json = glbJson(bytes, glb);
+    json.cameras[0].perspective.aspectRatio = Number(aspectFault.slice('aspect='.length));
+    bytes = withJson(bytes, json);
+  }
+  return {glb, prefix, bytes, fileAspect: glbJson(bytes, glb).cameras?.[0]?.perspective?.aspectRatio};
 }
-const fileAspect = glbJson(model).cameras?.[0]?.perspective?.aspectRatio;
+const models = [];
+for (let i = 0; i < sizeAt; i += 2) models.push(loadModel(args[i], args[i + 1]));
 
 // The page's report: the camera must be the file's, the viewport its shape.
-function aspectProblems(report) {
+function aspectProblems(report, fileAspect) {
   const problems = [];
   if (!(fileAspect > 0)) problems.push(`the file's camera has no aspectRatio (${fileAspect})`);
   else {
@@ -103,25 +111,34 @@ const server = http.createServer(async (req, res) => {
   if (req.method === 'POST') {
     const data = await body(req);
     res.writeHead(200).end();
-    if (url.pathname.startsWith('/result/')) {
-      fs.writeFileSync(`${prefix}_${path.basename(url.pathname)}.png`, data);
+    const result = url.pathname.match(/^\/result\/(\d+)\/(\w+)$/);
+    if (result && models[Number(result[1])]) {
+      fs.writeFileSync(`${models[Number(result[1])].prefix}_${result[2]}.png`, data);
     } else if (url.pathname === '/done') {
       if (process.env.DONUT_THREEJS_LOG) console.log(log);
       const report = JSON.parse(data.toString());
-      const problems = aspectProblems(report);
       const faultNote = faults.length ? ` (faults injected: ${faults.join(', ')})` : '';
-      if (problems.length) finish(1, `three.js: ${problems.join('; ')}${faultNote}`);
-      else
-        finish(0, `three.js r${threeRevision()} in Chromium (${report.renderer}): camera aspect ${report.cameraAspect} ` +
-                  `(the file's ${fileAspect}), ${report.materials} material(s), ${report.normalMaps} with a normal map` +
-                  `${faultNote}: wrote ${prefix}_picture.png, ${prefix}_flat.png, ${prefix}_silhouette.png`);
+      let failed = report.models.length !== models.length;
+      const lines = models.map((model, i) => {
+        const drawn = report.models[i] ?? {};
+        const problems = aspectProblems(drawn, model.fileAspect);
+        failed = failed || problems.length > 0;
+        return problems.length
+          ? `three.js: ${model.glb}: ${problems.join('; ')}${faultNote}`
+          : `three.js r${threeRevision()} in Chromium (${report.renderer}): ${model.glb}: camera aspect ` +
+            `${drawn.cameraAspect} (the file's ${model.fileAspect}), ${drawn.materials} material(s), ` +
+            `${drawn.normalMaps} with a normal map${faultNote}: wrote ${model.prefix}_picture.png, ` +
+            `${model.prefix}_flat.png, ${model.prefix}_silhouette.png`;
+      });
+      finish(failed ? 1 : 0, lines.join('\n'));
     } else {
       finish(1, `the page failed: ${data.toString()}`);
     }
     return;
   }
   if (url.pathname === '/index.html') serveFile(res, path.join(here, 'threejs_page.html'));
-  else if (url.pathname === '/model.glb') res.writeHead(200, {'Content-Type': types['.glb']}).end(model);
+  else if (/^\/model\/\d+\.glb$/.test(url.pathname) && models[Number(url.pathname.slice(7, -4))])
+    res.writeHead(200, {'Content-Type': types['.glb']}).end(models[Number(url.pathname.slice(7, -4))].bytes);
   else if (url.pathname.startsWith('/three/')) {
     const file = path.normalize(path.join(here, 'node_modules', url.pathname));
     if (!file.startsWith(path.join(here, 'node_modules', 'three'))) res.writeHead(403).end();
@@ -145,7 +162,8 @@ server.listen(0, '127.0.0.1', () => {
     '--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
     '--enable-webgl', '--ignore-gpu-blocklist', '--no-first-run', '--disable-extensions',
     `--user-data-dir=${profile}`, `--window-size=${width},${height}`,
-    `http://127.0.0.1:${port}/index.html?width=${width}&height=${height}&fault=${encodeURIComponent(pageFaults.join(','))}`,
+    `http://127.0.0.1:${port}/index.html?width=${width}&height=${height}&models=${models.length}` +
+      `&fault=${encodeURIComponent(pageFaults.join(','))}`,
   ], {stdio: ['ignore', 'ignore', 'pipe'], detached: true});
 
   browser.stderr.on('data', (d) => { log += d; });
