@@ -6,8 +6,9 @@
 # (the normal map as the test read it from the exported PNG: its size and
 # its mean 8-bit value per channel).
 # For each: the vertex count as written, 0 boundary and 0 non-manifold edges
-# (glTF: after merging the seam's repeated vertices by distance, as
-# "Merge by Distance" does), a UV layer and a material where written, and
+# unless the spec expects boundary loops (below), after merging the glTF's
+# seam vertices by distance where "merge_seam" (as "Merge by Distance" does),
+# a UV layer and a material where written, and
 # the signed volume within 1e-4 relative of the expected one; files of one
 # uv_group must give their common vertices the same UVs.
 # Where a UV layer is written, its coordinates must be finite and lie in
