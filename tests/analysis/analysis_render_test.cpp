@@ -13,6 +13,9 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
+#include <map>
+#include <optional>
 #include <cmath>
 #include <vector>
 
@@ -175,4 +178,93 @@ TEST_CASE("analysis render: a singular point is neutral grey, never noise", "[an
         singular += c.w != 0.0f ? 1 : 0;
     }
     CHECK(singular > 0);
+}
+
+namespace {
+
+// For zebra pictures: at each seam between two patches (the patches from the
+// reference's exact hits), how often the two pixels either side of it differ
+// (light against dark), against how often pixels as far apart beside it,
+// within one patch, do (the same stripes, a few pixels further in).
+struct SeamStripes {
+    double worstRatio = 0.0;  // of a seam's across-rate over its beside-rate (+ 0.02: a seam no stripe crosses)
+    int seams = 0;            // seams with at least minPairs pairs
+};
+
+SeamStripes seamStripes(AnalysisScene& s, const AnalysisStyle& style, int minPairs) {
+    const Image image = s.render(SurfaceShading::zebra, style, {});
+    const ReferenceRenderer reference(s.scene.net, s.scene.config, nullptr);
+    const int w = s.scene.width, h = s.scene.height;
+    std::vector<std::optional<PatchId>> patch(std::size_t(w * h));
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (const auto hit = reference.shadePixel(s.scene.camera, {x + 0.5f, y + 0.5f}, w, h); hit && hit->hit.refined)
+                patch[std::size_t(y * w + x)] = hit->hit.patch;
+    const auto patchAt = [&](glm::ivec2 p) -> std::optional<PatchId> {
+        if (p.x < 0 || p.y < 0 || p.x >= w || p.y >= h) return std::nullopt;
+        return patch[std::size_t(p.y * w + p.x)];
+    };
+    const auto same = [](const std::optional<PatchId>& a, const std::optional<PatchId>& b) {
+        return a && b && a->row == b->row && a->col == b->col;
+    };
+    const auto light = [&](glm::ivec2 p) { return pixelColour(image, p).x > 0.5f; };
+    struct Counts {
+        int across = 0, acrossDiffer = 0, beside = 0, besideDiffer = 0;
+    };
+    std::map<std::array<int, 4>, Counts> seams;  // by (patch a, patch b)
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (const glm::ivec2 d : {glm::ivec2(1, 0), glm::ivec2(0, 1)}) {
+                const glm::ivec2 p(x, y), q = p + d;
+                const auto a = patchAt(p), b = patchAt(q);
+                if (!a || !b || same(a, b)) continue;
+                const std::array<int, 4> key = std::min(std::array<int, 4>{a->row, a->col, b->row, b->col},
+                                                        std::array<int, 4>{b->row, b->col, a->row, a->col});
+                // Pixels 3 apart: across the seam (p - d, q + d), so that a
+                // jump the draw spreads over the last cell before it still
+                // falls between them, and beside it, within one patch.
+                if (!same(patchAt(p - d), a) || !same(patchAt(q + d), b)) continue;
+                Counts& c = seams[key];
+                ++c.across;
+                c.acrossDiffer += light(p - d) != light(q + d) ? 1 : 0;
+                for (const auto& [inner, outer] : {std::pair{p - 4 * d, p - d}, std::pair{q + d, q + 4 * d}})
+                    if (same(patchAt(inner), patchAt(outer)) && same(patchAt(inner + d), patchAt(outer))) {
+                        ++c.beside;
+                        c.besideDiffer += light(inner) != light(outer) ? 1 : 0;
+                    }
+            }
+    SeamStripes out;
+    for (const auto& [key, c] : seams)
+        if (c.across >= minPairs && c.beside >= minPairs) {
+            ++out.seams;
+            const double across = double(c.acrossDiffer) / c.across, beside = double(c.besideDiffer) / c.beside;
+            out.worstRatio = std::max(out.worstRatio, across / (beside + 0.02));
+        }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("analysis render: zebra stripes run on across the seams of a C2 net and break at the crease's triple knot",
+          "[analysis]") {
+    test::headlessContext();
+    test::GlErrorGuard guard;
+    AnalysisStyle style;
+    style.zebraStripes = 16;
+    for (const ControlNet& net : {ControlNet::defaultDonut(), *presetNet("sheet")}) {
+        AnalysisScene s(net);
+        const SeamStripes c2 = seamStripes(s, style, 20);
+        INFO(net.rows() << " x " << net.cols() << " net: worst across / beside " << c2.worstRatio << " of " << c2.seams
+                        << " seams");
+        CHECK(c2.seams >= 4);
+        // C2 across a seam: the normal runs on, so the pixels either side of
+        // it differ about as often as neighbours beside it do.
+        CHECK(c2.worstRatio <= 2.5);  // measured 1.8 (donut), 0.9 (sheet)
+    }
+    AnalysisScene crease(*presetNet("crease"));
+    crease.scene.camera = OrbitCamera::framing(surfaceBounds(crease.scene.net), 20.0f, 70.0f, 40.0f, 200.0f / 150.0f);
+    const SeamStripes broken = seamStripes(crease, style, 20);
+    INFO("crease: worst across / beside " << broken.worstRatio << " of " << broken.seams << " seams");
+    // The ridge turns the normal by 79 degrees: the reflected stripes jump there.
+    CHECK(broken.worstRatio >= 5.0);  // measured 13.6
 }

@@ -7,11 +7,14 @@ if(TARGET donut_editor_input AND EXISTS ${PROJECT_SOURCE_DIR}/input/bindings_fil
   list(APPEND fuzz_regression_libs donut_editor_input)
   list(APPEND fuzz_regression_defs DONUT_FUZZ_WITH_INPUT=1)
 endif()
-# The targets past the parsers run here as plain functions (their invariants
-# abort on failure) over their seeds and regressions.
-set(fuzz_regression_sources fuzz_regressions_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/fuzz_surface.cpp)
+# The targets past the parsers, and fuzz_net, run here as plain functions
+# (their invariants abort on failure) over their seeds and regressions.
+set(fuzz_regression_sources fuzz_regressions_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/fuzz_surface.cpp
+  ${PROJECT_SOURCE_DIR}/fuzz/fuzz_net.cpp)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/fuzz/fuzz_surface.cpp PROPERTIES
   COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=fuzzSurfaceInput)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/fuzz/fuzz_net.cpp PROPERTIES
+  COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=fuzzNetInput)
 if(TARGET donut_editor)
   list(APPEND fuzz_regression_sources ${PROJECT_SOURCE_DIR}/fuzz/fuzz_editor.cpp)
   list(APPEND fuzz_regression_libs donut_editor)

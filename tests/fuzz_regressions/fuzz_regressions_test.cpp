@@ -25,6 +25,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace donut;
@@ -61,8 +62,79 @@ void replayAll(const std::string& target, const std::function<void(std::string_v
 
 }  // namespace
 
+extern "C" int fuzzNetInput(const std::uint8_t* data, std::size_t size);
+
 TEST_CASE("fuzz regressions: net files are read or refused with a message", "[fuzz]") {
     replayAll("net", [](std::string_view text, const std::string& name) { parseNet(text, name); });
+    // fuzz_net's invariants too (the acceptance rule as docs/nets.md states
+    // it, the round trip): they abort on failure.
+    replayAll("net", [](std::string_view text, const std::string&) {
+        fuzzNetInput(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
+    });
+}
+
+// The hand-made seeds of the NURBS fields (issue 36): each bad_* one breaks
+// the rule of docs/nets.md in one place, which the refusal names; the others
+// are nets the rule accepts.
+TEST_CASE("fuzz regressions: the NURBS seeds are refused where they break the rule and the others are read", "[fuzz]") {
+    using Catch::Contains;
+    const std::string dir = std::string(DONUT_FUZZ_CORPUS_DIR) + "/net/";
+    const std::vector<std::pair<std::string, std::string>> refused = {
+        {"bad_knots_multiplicity4.json", "u.knots[1]: knot 1 (knots[1]) has multiplicity 4"},
+        {"bad_knots_seam_multiplicity.json", "u.knots[0]: knot 0 (knots[0]) has multiplicity 4, counted across the seam"},
+        {"bad_knots_decreasing.json", "v.knots[2]: knots[2] = 1 is below knots[1] = 2"},
+        {"bad_clamped_end_repeat.json", "u.knots[1]: knots[1] repeats the end knot 0"},
+        {"bad_knots_empty_domain.json", "u.knots: all knots are 2: the domain is empty"},
+        {"bad_knot_count_periodic.json", "v.knots: has 6 knots; a periodic direction of 4 points has 4 spans, so it needs 5"},
+        {"bad_knot_count.json", "u.knots: has 3 knots; a clamped direction of 4 points has 1 spans, so it needs 2"},
+        {"bad_knot_beyond_bound.json", "u.knots[1]: knots[1] = 2e+12 is beyond +-1e+12"},
+        {"bad_knot_nan.json", "malformed JSON"},
+        {"bad_knot_string.json", "u.knots[2]: expected a number, got \"2\""},
+        {"bad_knots_object.json", "u.knots: expected an array of numbers, got object"},
+        {"bad_direction_array.json", "v: expected an object"},
+        {"bad_closure.json", "u.closure: expected \"periodic\" or \"clamped\", got \"open\""},
+        {"bad_weight_zero.json", "weights[5] (row 1, col 1): w = 0 is not positive"},
+        {"bad_weight_negative.json", "weights[9] (row 2, col 1): w = -2 is not positive"},
+        {"bad_weight_nan.json", "malformed JSON"},
+        {"bad_weight_infinity.json", "malformed JSON"},
+        {"bad_weight_beyond_float.json", "weights[5] (row 1, col 1): w = 1e+39 is beyond the largest float"},
+        {"bad_weight_below_float.json", "weights[5] (row 1, col 1): w = 1e-50 is below the smallest positive float"},
+        {"bad_weight_spread_float_rounding.json", "weights: the weights span"},
+        {"bad_weights_spread.json", "weights: the weights span 1"},
+        {"bad_weights_count.json", "weights: expected one per point, rows x cols = 4 x 4 = 16, got 15"},
+        {"bad_weights_object.json", "weights: expected an array of rows x cols = 16 numbers, got object"},
+        {"bad_weight_string.json", "weights[5] (row 1, col 1): expected a number, got \"2\""},
+    };
+    for (const auto& [file, why] : refused) {
+        INFO(file);
+        CHECK_THROWS_WITH(parseNet(readFile(dir + file), file), Contains(file + ": ") && Contains(why));
+    }
+    struct Accepted {
+        std::string file;
+        Closure u, v;
+        std::size_t uKnots, vKnots;
+        bool rational;
+    };
+    const auto P = Closure::periodic, C = Closure::clamped;
+    const std::vector<Accepted> accepted = {
+        {"mix_clamped_u_periodic_v_triple_rational.json", C, P, 5, 7, true},
+        {"mix_periodic_u_clamped_v_uneven.json", P, C, 7, 5, false},
+        {"seam_multiplicity_3.json", P, P, 6, 6, false},
+        {"clamped_both_triple_rational.json", C, C, 6, 5, true},
+        {"spread_at_bound.json", P, P, 0, 0, true},
+        {"weights_all_one.json", C, P, 0, 0, false},  // all 1: the non-rational net
+        {"knots_at_bound.json", C, P, 2, 6, false},
+        {"closure_only_periodic.json", P, P, 0, 0, false},
+    };
+    for (const Accepted& a : accepted) {
+        INFO(a.file);
+        const ControlNet net = parseNet(readFile(dir + a.file), a.file);
+        CHECK(net.uDirection().closure == a.u);
+        CHECK(net.vDirection().closure == a.v);
+        CHECK(net.uDirection().knots.size() == a.uKnots);
+        CHECK(net.vDirection().knots.size() == a.vKnots);
+        CHECK(net.rational() == a.rational);
+    }
 }
 
 TEST_CASE("fuzz regressions: render configs are read or refused with a message", "[fuzz]") {
@@ -125,6 +197,7 @@ TEST_CASE("fuzz regressions: pseudo-random editing sequences with selections, tr
         fuzzEditorInput(bytes.data(), bytes.size());
     }
 }
+
 #endif
 
 #if DONUT_FUZZ_WITH_INPUT
