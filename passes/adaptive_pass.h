@@ -21,6 +21,15 @@
 // (adaptive_topology.h); with the screen's, they are sized once per net
 // shape for the level cap (engine/adaptive/adaptive_screen.h), so nothing is read
 // back to draw.
+// Nets of any other kind than the seed's (clamped, non-uniform, rational):
+// the same plan as the engine's (adaptive_topology.h: the patches are the
+// non-empty spans, an open direction's closing blocks after them, a welded
+// one closed), built by the scan, evaluate and index kernels compiled with
+// ADAPTIVE_GENERAL_NET (span bases in Bezier form, homogeneous points, the
+// closing blocks as entries past the patches: adaptive_layout.glsl). Their
+// screen levels are chosen on the CPU per camera (the hull's nearest depth
+// and widest angle for the whole patch, the span bounds' search of
+// tightestBoundedRequest: sound, coarser than the seed's squares) and uploaded.
 #include "engine/adaptive/adaptive_levels.h"
 #include "engine/adaptive/adaptive_screen.h"
 #include "engine/surface/control_net.h"
@@ -67,8 +76,10 @@ public:
     // The programs it builds with `tuning`, in the order of its kernels (program_test compiles them).
     static std::vector<gl::ProgramDesc> programDescs(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning);
 
-    // Evaluates `net` at `levels`; `orientation` is netOrientation(net) (the
-    // triangles are wound outward). Throws donut::Error for levels of another net.
+    // Evaluates `net` at `levels` (adaptiveNetLevels' shape: open where the
+    // net is clamped, closed where periodic or welded); `orientation` is
+    // netOrientation(net) (the triangles are wound outward). Throws
+    // donut::Error for levels of another net.
     void evaluate(const ControlNet& net, const AdaptiveLevels& levels, float orientation);
 
     // Evaluates `net` at levels the GPU chooses for `screen` (at most
@@ -89,11 +100,11 @@ public:
     // Read back from the scan's totals (waits for the GPU) the first time
     // after an evaluation.
     AdaptiveStats stats() const;
-    int rows() const { return rows_; }
+    int rows() const { return rows_; }  // patch rows and cols (the net's non-empty spans)
     int cols() const { return cols_; }
 
     // The storage buffers (BINDING_POSITIONS, _TANGENTS_U, _TANGENTS_V,
-    // _ADAPTIVE_TRIANGLE_PATCHES), the element and the indirect buffers, for
+    // _ADAPTIVE_TRIANGLE_PATCHES, _ADAPTIVE_OPEN), the element and the indirect buffers, for
     // glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr).
     void bindForDraw() const;
     bool empty() const { return rows_ == 0; }
@@ -106,22 +117,30 @@ public:
     std::vector<std::uint32_t> readIndices() const { return indices_.read<std::uint32_t>(); }
     std::vector<std::uint32_t> readTrianglePatches() const { return trianglePatches_.read<std::uint32_t>(); }
     std::vector<std::uint32_t> readCommand() const { return command_.read<std::uint32_t>(); }
-    std::vector<glm::ivec4> readLevels() const { return levels_.read<glm::ivec4>(); }  // (interiorU, edgeU, edgeV, interiorV)
+    // (interiorU, edgeU, edgeV, interiorV) per patch; on other nets than the seed's then the closing
+    // blocks' (closingU[c] in .y, closingV[r] in .z; adaptive_layout.glsl).
+    std::vector<glm::ivec4> readLevels() const { return levels_.read<glm::ivec4>(); }
 
 private:
     void reserve(std::size_t vertices, std::size_t triangles);
     void setNet(const ControlNet& net);
+    void uploadLevels(const AdaptiveLevels& levels);
+    // The general kernels (scan, evaluate, index), built on the first net that needs them.
+    void buildGeneralPrograms();
+    bool evaluateGeneralForScreen(const ControlNet& net, std::uint64_t revision, const ScreenView& screen,
+                                  float orientation);
     void build();  // scan, evaluate, index (buffers and parameters bound)
     // Writes and binds the kernels' AdaptiveParams block (screen: the levels
     // kernel's view and tolerance; none when the levels come from the CPU).
     void bindParams(const ScreenView* screen, float orientation) const;
     void setChanged(bool changed) const;
+    void setOpen(glm::ivec2 open);  // open_, and the draw's copy of it
     // The bound program over every patch, patchLanes() invocations each (adaptive_packing.glsl).
     AdaptivePass(const AdaptivePassDesc& desc, const AdaptiveTuning& tuning, const std::vector<gl::ProgramDesc>& programs);
-    void dispatchPatches(const gl::Program& program) const;
+    void dispatchPatches(const gl::Program& program, int entries) const;
     void bindStorage() const;  // every buffer at its binding (shaders/bindings.h)
     bool sameNet(const ControlNet& net, std::uint64_t revision) const {
-        return revision_ == revision && rows_ == net.rows() && cols_ == net.cols();
+        return revision_ == revision && rows_ == net.patchRows() && cols_ == net.patchCols();
     }
 
     std::int64_t memoryBudgetBytes_;
@@ -129,9 +148,18 @@ private:
     int targetWorkgroups_;
     int patchLanes_;  // the desc's, or 0: the device's rule
     gl::Program curvature_, levelsFromScreen_, edges_, scan_, evaluate_, index_;
+    std::vector<gl::ProgramDesc> generalDescs_;
+    std::optional<gl::Program> generalScan_, generalEvaluate_, generalIndex_;
+    glm::ivec2 open_{0};     // of the levels evaluated (general nets)
+    gl::Buffer openBuffer_;  // open_, for adaptive_surface.vert's texture coordinates
+    gl::Buffer lines_;  // the general kernels' span bases, point offsets and domains (adaptive_evaluate.comp)
     gl::Buffer points_, curvatureBounds_, cells_, requests_, levels_, offsets_, indices_, trianglePatches_, command_, stats_, changed_, params_;
     SurfaceBuffers vertices_;
     int rows_ = 0, cols_ = 0;
+    bool general_ = false;  // the net is not of the seed's kind
+    int entries_ = 0;       // patches, then closing blocks
+    std::vector<LocalCurvature> spanBounds_;  // general nets' per patch, for the screen's levels
+    std::optional<AdaptiveLevels> screenLevels_;  // the last the CPU chose for the screen (general nets)
     std::size_t vertexCapacity_ = 0, triangleCapacity_ = 0;
     std::optional<std::uint64_t> revision_;  // of the net in points_ and curvatureBounds_
     std::optional<ScreenView> screen_;   // of the levels, when the GPU chose them

@@ -71,8 +71,78 @@ void evaluatePatch(int p, int r, int c, int lane, int lanes) {
     }
 }
 
+#ifdef ADAPTIVE_GENERAL_NET
+// Any net (points homogeneous: (w P, w)): each patch row's and column's span
+// basis as the matrix turning its four B-spline coefficients into its
+// cubic's Bezier points (evaluate_nurbs.comp's form, the same arithmetic:
+// non-negative sums keep float's precision under weights), the offsets of
+// its four point rows (times the points per row) or columns, and where it
+// lies in the knot domain (the first fraction and the width: the texture
+// coordinates, engine/mesh/adaptive_mesh.h's adaptiveNetTexCoords).
+struct PatchLine {
+    mat4 basis;
+    ivec4 points;
+    vec4 domain;
+};
+layout(std430, binding = BINDING_ADAPTIVE_NURBS) readonly buffer NurbsLines { PatchLine lines[]; };  // rows, then cols
+
+vec4 bernstein(float t) {
+    float s = 1.0 - t;
+    return vec4(s * s * s, 3.0 * t * s * s, 3.0 * t * t * s, t * t * t);
+}
+vec4 bernsteinDerivative(float t) {
+    float s = 1.0 - t;
+    return vec4(-3.0 * s * s, 3.0 * s * (s - 2.0 * t), 3.0 * t * (2.0 * s - t), 3.0 * t * t);
+}
+
+// Along the knot domain: [0, 1) around a closed direction (1 wraps to 0), [0, 1] along an open one.
+float domainCoordinate(vec4 domain, float local, int open) {
+    float x = domain.x + domain.y * local;
+    float wrapped = x - floor(x);
+    return open != 0 ? x : (wrapped < 1.0 ? wrapped : 0.0);
+}
+
+// Vertices lane, lane + lanes, ... of entry q (a patch or a closing block,
+// adaptive_layout.glsl). A closing block's node lies past the last patch
+// row or col: that patch evaluates it at local parameter 1.
+void evaluateEntry(int q, int lane, int lanes) {
+    uint first = offsets[q].x, count = offsets[q].z;
+    ivec4 own = levels[q];
+    ivec2 node = entryNode(q);
+    int r = min(node.x, uGrid.x - 1), c = min(node.y, uGrid.y - 1);
+    vec2 shift = vec2(node.x > r ? 1.0 : 0.0, node.y > c ? 1.0 : 0.0);
+    PatchLine row = lines[r], col = lines[uGrid.x + c];
+    vec4 control[16];
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) control[i * 4 + j] = points[row.points[i] + col.points[j]];
+    for (uint k = uint(lane); k < count; k += uint(lanes)) {
+        vec2 uv = ownedParameter(own, int(k)) + shift;
+        vec4 bu = row.basis * bernstein(uv.x), du = row.basis * bernsteinDerivative(uv.x);
+        mat4 along = mat4(0.0), alongU = mat4(0.0);  // column j: the points of column j contracted in u
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 4; ++i) {
+                along[j] += bu[i] * control[i * 4 + j];
+                alongU[j] += du[i] * control[i * 4 + j];
+            }
+        mat4 bezier = along * col.basis, bezierU = alongU * col.basis;
+        vec4 bv = bernstein(uv.y);
+        vec4 a = bezier * bv, au = bezierU * bv, av = bezier * bernsteinDerivative(uv.y);
+        vec3 position = a.xyz / a.w;
+        positions[first + k] = vec4(position, 1.0);
+        tangentsU[first + k] = vec4((au.xyz - au.w * position) / a.w, domainCoordinate(row.domain, uv.x, uOpen.x));
+        tangentsV[first + k] = vec4((av.xyz - av.w * position) / a.w, domainCoordinate(col.domain, uv.y, uOpen.y));
+    }
+}
+
+void main() {
+    if (changed == 0u) return;  // the levels and the net are as last time
+    PatchSlot slot = patchSlot();  // over entryCount() entries (AdaptivePass::dispatchPatches)
+    if (slot.p < entryCount()) evaluateEntry(slot.p, slot.lane, uPatchLanes);
+}
+#else
 void main() {
     if (changed == 0u) return;  // the levels and the net are as last time (adaptive_levels.comp)
     PatchSlot slot = patchSlot();
     if (slot.valid) evaluatePatch(slot.p, slot.r, slot.c, slot.lane, uPatchLanes);
 }
+#endif

@@ -11,4 +11,5 @@ layout(std140, binding = BINDING_ADAPTIVE_PARAMS) uniform AdaptiveParams {
     float uNearPlane;
     float uCornerCosine;      // engine/adaptive/adaptive_screen.h's cornerCosine
     int uPatchLanes;          // adaptive_packing.glsl: invocations per patch
+    ivec2 uOpen;              // ADAPTIVE_GENERAL_NET: (u, v) open, closing blocks after the patches (adaptive_layout.glsl)
 };

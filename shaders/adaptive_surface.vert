@@ -10,6 +10,7 @@
 layout(std430, binding = BINDING_POSITIONS) readonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = BINDING_TANGENTS_U) readonly buffer TangentsU { vec4 tangentsU[]; };
 layout(std430, binding = BINDING_TANGENTS_V) readonly buffer TangentsV { vec4 tangentsV[]; };
+layout(std430, binding = BINDING_ADAPTIVE_OPEN) readonly buffer Open { ivec2 open; };  // AdaptivePass::bindForDraw
 
 out vec3 vEyePosition;
 out vec3 vTangentU;
@@ -25,6 +26,10 @@ void main() {
     vTangentV = linear * tv.xyz;
     vEyePosition = eye.xyz;
     vTexCoord = vec2(tu.w, tv.w);
-    vTexCoordShifted = fract(vTexCoord + 0.5);
+    // Along an open direction the coordinate runs 0 .. 1 and never wraps: the shifted one is the plain one
+    // plus a half, unwrapped, so either choice of surface.frag samples the same texel (wrapped, a band of
+    // one cell across half the domain ties and takes the mirrored one pixel by pixel).
+    vec2 shifted = vTexCoord + 0.5;
+    vTexCoordShifted = mix(fract(shifted), shifted, bvec2(open));
     gl_Position = uProjection * eye;
 }

@@ -22,7 +22,9 @@
 #define BINDING_ADAPTIVE_CHANGED 13 /* 1 when the levels (or the net) changed: else scan, evaluate and index keep what they wrote */
 #define BINDING_ADAPTIVE_CELLS 14    /* adaptive_curvature.comp: per sub-square centre, ball and neighbours' bound */
 #define BINDING_ADAPTIVE_REQUESTS 15 /* adaptive_levels.comp: each patch's levels (n_u, n_v), before the edges' */
+#define BINDING_ADAPTIVE_NURBS 17 /* adaptive_evaluate.comp (ADAPTIVE_GENERAL_NET): each patch row's and column's span basis, point rows or columns, knot domain */
 #define BINDING_ADAPTIVE_TRIANGLE_PATCHES 12 /* adaptive_index.comp: each triangle's patch (surface.frag's patch view) */
+#define BINDING_ADAPTIVE_OPEN 21 /* adaptive_surface.vert: (u, v) 1 where the mesh is open that way (its texture coordinate does not wrap) */
 #define BINDING_ANALYSIS_POINTS 18 /* analysis_evaluate.comp: the net's homogeneous points, rows padded with 3 wrapped */
 #define BINDING_ANALYSIS_BASES 19  /* analysis_evaluate.comp: each patch row's then column's span basis (Bezier form) and span */
 #define BINDING_SURFACE_CURVATURE 20 /* analysis_evaluate.comp writes, surface.vert reads: per vertex (K, H, k1, 1 where singular) */

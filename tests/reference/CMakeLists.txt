@@ -10,7 +10,7 @@ if(TARGET donut_reference)
     LIBS donut_reference VTK::IOXML VTK::IOPLY nlohmann_json::nlohmann_json)
   # The GPU compute pass against the reference (headless EGL).
   if(TARGET donut_passes)
-    donut_add_tests(reference_gl_tests KIND gl SOURCES gl_reference_test.cpp gl_nurbs_pass_test.cpp LIBS donut_reference donut_passes)
+    donut_add_tests(reference_gl_tests KIND gl SOURCES gl_reference_test.cpp gl_nurbs_pass_test.cpp gl_nurbs_adaptive_pass_test.cpp LIBS donut_reference donut_passes)
   endif()
   # `donut check`, the real binary.
   if(TARGET donut)

@@ -1,0 +1,348 @@
+// The GPU adaptive pass (passes/adaptive_pass.h) on nets of every kind
+// (issue 36 item 5): at the engine's levels its vertex and triangle counts,
+// level range, triangles and texture coordinates are the engine's plan
+// (engine/adaptive/adaptive_topology.h, engine/mesh/adaptive_mesh.h), its
+// positions within float rounding of the engine's double tessellation and of
+// the independent reference (reference/nurbs_reference.h); the mesh's edges,
+// counted here from its triangles, close up except on the boundary the
+// closures give (no crack, no face joining an open direction's ends); and
+// the levels it chooses for the screen keep the exact surface within the
+// pixel tolerance; drawn, it is shaded as the grid is.
+#include "engine/adaptive/adaptive_screen.h"
+#include "engine/io/bump_file.h"
+#include "engine/mesh/adaptive_mesh.h"
+#include "engine/mesh/surface_mesh.h"
+#include "engine/scene/orbit_camera.h"
+#include "engine/surface/net_presets.h"
+#include "engine/surface/net_revision.h"
+#include "passes/adaptive_pass.h"
+#include "reference/nurbs_reference.h"
+#include "testing/sample_nets.h"
+#include "tests/gl/gl_fixture.h"
+#include "tests/gl/image_compare.h"
+#include "tests/gl/render_scene.h"
+#include "tests/reference/nurbs_grid_check.h"
+#include "tests/reference/nurbs_test_support.h"
+#include "tests/support/scratch_dir.h"
+#include "tests/support/screen_deviation.h"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <utility>
+
+using namespace donut;
+
+namespace {
+
+// `net` with its last row (u) of points and weights made the first's: a clamped direction closed by welding.
+ControlNet weldRows(const ControlNet& net) {
+    std::vector<glm::vec3> points = net.points();
+    std::vector<float> weights = net.weights();
+    const int last = net.rows() - 1;
+    for (int c = 0; c < net.cols(); ++c) {
+        points[std::size_t(net.index(last, c))] = points[std::size_t(net.index(0, c))];
+        if (!weights.empty()) weights[std::size_t(net.index(last, c))] = weights[std::size_t(net.index(0, c))];
+    }
+    return ControlNet(net.rows(), net.cols(), points, net.uDirection(), net.vDirection(), weights);
+}
+
+// A random net of this kind welded in u, with at least two patch rows (with one, the engine's plan
+// joins the patch's u = 0 and u = 1 sides, the same vertices: not judged here).
+ControlNet weldedNet(NurbsKind kind, unsigned seed) {
+    while (randomNurbsNet(kind, seed).patchRows() < 2) ++seed;
+    return weldRows(randomNurbsNet(kind, seed));
+}
+
+// The presets, two random nets of each of the 16 kinds, and welded ones (a closed and a tube).
+std::vector<ControlNet> nets() {
+    std::vector<ControlNet> all = test::netsOfEveryKind();
+    all.push_back(weldedNet({Closure::clamped, Closure::periodic, false, true}, 71));
+    all.push_back(weldedNet({Closure::clamped, Closure::clamped, true, false}, 72));
+    return all;
+}
+
+// For the screen (its judge samples every face on the CPU): the presets, one random net of each kind
+// and the welded ones.
+std::vector<ControlNet> screenNets() {
+    std::vector<ControlNet> all;
+    for (const NetPreset& preset : netPresets()) all.push_back(preset.build());
+    unsigned seed = 3650;
+    for (const NurbsKind kind : allNurbsKinds()) all.push_back(randomNurbsNet(kind, seed++));
+    all.push_back(weldedNet({Closure::clamped, Closure::periodic, false, true}, 71));
+    all.push_back(weldedNet({Closure::clamped, Closure::clamped, true, false}, 72));
+    return all;
+}
+
+// Random requests, each direction its own: 2 .. 3 gives many bands one cell deep.
+AdaptiveLevels randomLevels(const ControlNet& net, unsigned seed, int low, int high) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> level(low, high);
+    std::vector<LevelRequest> requested;
+    for (int p = 0; p < net.patchCount(); ++p) {
+        const int u = level(rng);
+        requested.push_back({u, level(rng)});
+    }
+    return adaptiveNetLevels(net, requested);
+}
+
+// The engine's triangles as the pass writes them: quads split (a, b, c), (a, c, d), wound by `flip`.
+std::vector<std::uint32_t> engineIndices(const AdaptiveTessellation& cpu) {
+    std::vector<std::uint32_t> expected;
+    const bool flip = cpu.mesh.orientation < 0;
+    for (int p = 0; p < cpu.levels.patchCount(); ++p)
+        forEachPatchFace(cpu.levels, cpu.offsets, p, [&](const AdaptiveFace& f) {
+            const auto& i = f.index;
+            const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+                expected.insert(expected.end(), {a, flip ? c : b, flip ? b : c});
+            };
+            if (f.corners == 4) add(i[0], i[1], i[2]), add(i[0], i[2], i[3]);
+            else add(i[0], i[1], i[2]);
+        });
+    return expected;
+}
+
+// The boundary's edges, counted by hand from the levels: a closed direction has none; an open u
+// has its first row's sides u = 0 (edgeU of row 0) and the closing sides (closingU), each m - 1
+// segments; likewise v.
+std::size_t expectedBoundaryEdges(const AdaptiveLevels& levels) {
+    std::size_t edges = 0;
+    if (levels.openU)
+        for (int c = 0; c < levels.cols; ++c)
+            edges += std::size_t(levels.edgeU[std::size_t(c)] - 1 + levels.closingU[std::size_t(c)] - 1);
+    if (levels.openV)
+        for (int r = 0; r < levels.rows; ++r)
+            edges += std::size_t(levels.edgeV[std::size_t(r * levels.cols)] - 1 + levels.closingV[std::size_t(r)] - 1);
+    return edges;
+}
+
+struct EdgeUse {
+    std::size_t boundary = 0, overused = 0, sameWay = 0, outOfRange = 0, degenerate = 0;
+};
+
+// From the GPU's triangles alone: each undirected edge's uses each way.
+EdgeUse edgeUse(const std::vector<std::uint32_t>& indices, std::size_t vertices) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::pair<int, int>> uses;
+    EdgeUse out;
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        const std::uint32_t a = indices[t], b = indices[t + 1], c = indices[t + 2];
+        out.outOfRange += a >= vertices || b >= vertices || c >= vertices;
+        out.degenerate += a == b || b == c || a == c;
+        for (const auto& [x, y] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+            auto& use = uses[{std::min(x, y), std::max(x, y)}];
+            ++(x < y ? use.first : use.second);
+        }
+    }
+    for (const auto& [edge, use] : uses) {
+        const int total = use.first + use.second;
+        out.boundary += total == 1;
+        out.overused += total > 2;
+        out.sameWay += use.first > 1 || use.second > 1;
+    }
+    return out;
+}
+
+// Whether every patch of `direction` covers the same share of the knot domain.
+bool evenShares(const SplineDirection& direction, int points) {
+    const std::vector<double> f = patchDomainFractions(direction, points);
+    for (std::size_t k = 1; k < f.size(); ++k)
+        if (std::abs((f[k] - f[k - 1]) - (f[1] - f[0])) > 1e-12) return false;
+    return true;
+}
+
+double worstPositionDifference(const std::vector<glm::vec4>& gpu, const std::vector<glm::vec3>& cpu) {
+    double worst = gpu.size() < cpu.size() ? INFINITY : 0.0;
+    for (std::size_t k = 0; k < cpu.size() && k < gpu.size(); ++k) {
+        const double d = glm::length(glm::dvec3(glm::vec3(gpu[k])) - glm::dvec3(cpu[k]));
+        worst = std::isnan(d) ? INFINITY : std::max(worst, d);
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("adaptive pass: nets of every kind at the engine's levels are its tessellation", "[adaptive][nurbs]") {
+    test::GlErrorGuard guard;
+    // The device's workgroups, and several patches to a workgroup of 16 at 2 invocations each.
+    const auto [groupSize, lanes] = GENERATE(std::pair{0, 0}, std::pair{16, 2});
+    AdaptivePass pass({test::shaderDir(), AdaptivePassDesc{}.memoryBudgetBytes, groupSize, lanes});
+    unsigned seed = 0;
+    for (const ControlNet& net : nets())
+        for (const auto& [low, high] : {std::pair{2, 3}, std::pair{2, 12}}) {
+            INFO(test::describe(net) << ", levels " << low << " .. " << high);
+            const AdaptiveLevels levels = randomLevels(net, ++seed, low, high);
+            const AdaptiveTessellation cpu = tessellateAdaptive(net, levels);
+            pass.evaluate(net, levels, cpu.mesh.orientation);
+            const AdaptiveStats stats = pass.stats();
+            REQUIRE(stats.vertices == cpu.mesh.positions.size());
+            REQUIRE(stats.triangles == cpu.triangleCount());
+            CHECK(stats.lowestLevel == levels.minLevel());
+            CHECK(stats.highestLevel == levels.maxLevel());
+            CHECK(pass.readCommand()[0] == 3 * cpu.triangleCount());
+
+            const std::vector<std::uint32_t> expected = engineIndices(cpu);
+            std::vector<std::uint32_t> indices = pass.readIndices();
+            REQUIRE(indices.size() >= expected.size());
+            indices.resize(expected.size());
+            std::size_t different = 0;
+            for (std::size_t k = 0; k < expected.size(); ++k) different += indices[k] != expected[k];
+            CHECK(different == 0);
+
+            // Crack-free and open where clamped, from the GPU's triangles: every interior edge used once
+            // each way, the boundary exactly the open sides (none when closed or welded).
+            const EdgeUse use = edgeUse(indices, stats.vertices);
+            CHECK(use.outOfRange == 0);
+            CHECK(use.degenerate == 0);
+            CHECK(use.overused == 0);
+            CHECK(use.sameWay == 0);
+            CHECK(use.boundary == expectedBoundaryEdges(levels));
+
+            // Positions: the engine's (double, rounded) and the reference's at each vertex's (patch, u, v).
+            const std::vector<glm::vec4> positions = pass.readPositions();
+            CHECK(worstPositionDifference(positions, cpu.mesh.positions) / net.extent() < 1e-5);
+            const reference::NurbsNet ref = test::asReference(net);
+            double worstReference = 0.0, worstNormal = 0.0, worstTexture = 0.0;
+            const std::vector<glm::vec4> tu = pass.readTangentsU(), tv = pass.readTangentsV();
+            const std::vector<glm::vec2> st = adaptiveNetTexCoords(net, cpu);
+            for (std::size_t k = 0; k < cpu.vertices.size(); ++k) {
+                const AdaptiveVertex& v = cpu.vertices[k];
+                const PatchId patch = net.patch(v.patch);
+                const reference::NurbsPoint exact =
+                    reference::evaluateNurbsSpan(ref, net.patchRowSpan(patch.row), net.patchColSpan(patch.col), v.u, v.v);
+                worstReference = std::max(worstReference, glm::length(glm::dvec3(glm::vec3(positions[k])) - exact.position));
+                // The normal t_u x t_v (the tangents are local, the reference's global: the same direction).
+                const glm::dvec3 gpuNormal = glm::cross(glm::dvec3(glm::vec3(tu[k])), glm::dvec3(glm::vec3(tv[k])));
+                const glm::dvec3 exactNormal = glm::cross(exact.du, exact.dv);
+                const double cosine = glm::dot(gpuNormal, exactNormal) / (glm::length(gpuNormal) * glm::length(exactNormal));
+                worstNormal = std::max(worstNormal, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI);
+                worstTexture = std::max({worstTexture, std::abs(double(tu[k].w) - st[k].x),
+                                         std::abs(double(tv[k].w) - st[k].y)});
+            }
+            CHECK(worstReference / net.extent() < 1e-5);
+            CHECK(worstNormal < 0.5);
+            CHECK(worstTexture < 1e-6);
+        }
+}
+
+TEST_CASE("adaptive pass: nets of every kind at chooseAdaptive's levels for 1e-3 of the extent", "[adaptive][nurbs]") {
+    test::GlErrorGuard guard;
+    AdaptivePass pass({test::shaderDir()});
+    for (const NetPreset& preset : netPresets()) {
+        const ControlNet net = preset.build();
+        INFO(preset.name);
+        // The packed plan of the levels it chose (its export's crease copies come after it: not the pass's).
+        const AdaptiveTessellation cpu = tessellateAdaptive(net, chooseAdaptive(net, 1e-3 * net.extent()).tessellation.levels);
+        pass.evaluate(net, cpu.levels, cpu.mesh.orientation);
+        REQUIRE(pass.stats().vertices == cpu.mesh.positions.size());
+        REQUIRE(pass.stats().triangles == cpu.triangleCount());
+        std::vector<std::uint32_t> indices = pass.readIndices();
+        const std::vector<std::uint32_t> expected = engineIndices(cpu);
+        REQUIRE(indices.size() >= expected.size());
+        indices.resize(expected.size());
+        CHECK(indices == expected);
+        CHECK(worstPositionDifference(pass.readPositions(), cpu.mesh.positions) / net.extent() < 1e-5);
+    }
+}
+
+TEST_CASE("adaptive pass: the levels chosen for the screen on nets of every kind keep the surface within the pixels",
+          "[adaptive][nurbs]") {
+    test::GlErrorGuard guard;
+    AdaptivePass pass({test::shaderDir()});
+    const int width = 200, height = 150;
+    for (const ControlNet& net : screenNets()) {
+        const OrbitCamera camera = OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, float(width) / height);
+        std::size_t coarser = 0;  // the triangles at 4 px
+        int coarserLevel = 0;
+        for (const float pixels : {4.0f, 2.0f}) {
+            INFO(test::describe(net) << ", " << pixels << " px");
+            const ScreenView screen{camera.view(), camera.projection(float(width) / height), height, pixels,
+                                    camera.nearPlane()};
+            const std::uint64_t revision = nextNetRevision();
+            REQUIRE(pass.evaluate(net, revision, screen, netOrientation(net)));
+            CHECK(pass.upToDate(net, revision, screen));
+            CHECK_FALSE(pass.evaluate(net, revision, screen, netOrientation(net)));
+            // The levels the pass used, read back: patches, then the closing blocks (adaptive_layout.glsl).
+            const auto gpu = pass.readLevels();
+            AdaptiveLevels chosen = adaptiveNetLevels(net, std::vector<LevelRequest>(std::size_t(net.patchCount())));
+            for (int p = 0; p < net.patchCount(); ++p) {
+                const glm::ivec4 l = gpu[std::size_t(p)];
+                chosen.interiorU[std::size_t(p)] = l.x, chosen.edgeU[std::size_t(p)] = l.y;
+                chosen.edgeV[std::size_t(p)] = l.z, chosen.interiorV[std::size_t(p)] = l.w;
+            }
+            std::size_t at = std::size_t(net.patchCount());
+            if (chosen.openU)
+                for (int& m : chosen.closingU) m = gpu[at++].y;
+            if (chosen.openV)
+                for (int& m : chosen.closingV) m = gpu[at++].z;
+            CHECK(pass.stats().vertices == adaptiveVertexOffsets(chosen).back());
+            CHECK(pass.stats().triangles == adaptiveTriangleCount(chosen));
+            CHECK(chosen.maxLevel() <= pass.levelCap(net.patchCount()));
+            // Judged by the exact surface on screen, not by the bound that chose them.
+            const test::ScreenDeviation onScreen = test::screenDeviation(net, chosen, screen, float(width) / height, 4);
+            CHECK(onScreen.worst <= double(pixels));
+            // A finer tolerance asks for more triangles (as many where 4 px took one quad a patch).
+            if (pixels == 4.0f) {
+                coarser = pass.stats().triangles;
+                coarserLevel = chosen.maxLevel();
+            } else if (coarserLevel > 2) {
+                CHECK(pass.stats().triangles > coarser);
+            } else {
+                CHECK(pass.stats().triangles >= coarser);
+            }
+        }
+    }
+}
+
+TEST_CASE("adaptive pass: the presets at one level everywhere are shaded as their grid is", "[adaptive][nurbs]") {
+    test::GlErrorGuard guard;
+    test::RenderScene scene;
+    scene.width = 400;
+    scene.height = 300;
+    scene.target = OffscreenTarget({"adaptive shading of any net", 400, 300, 1});
+    const HeightField bump = loadBumpImage(test::sourcePath("assets/bump.png").string());
+    scene.surface.setBumpMap(&bump);
+    AdaptivePass pass({test::shaderDir()});
+    scene.level = 17;  // the grid's vertices; only the strips along each patch's sides are triangulated otherwise
+    for (const char* name : {"tube", "torus", "sheet", "crease"}) {
+        scene.net = *presetNet(name);
+        scene.camera = OrbitCamera::framing(surfaceBounds(scene.net), 30.0f, 35.0f, 40.0f, 400.0f / 300.0f);
+        scene.surface.setDomain(scene.net);
+        // The tube is straight along v: one cell that way draws the grid's surface, in bands across half
+        // the domain each (where a wrapped shifted texture coordinate would tie with the plain one).
+        const int alongV = std::string(name) == "tube" ? 2 : scene.level;
+        const std::vector<LevelRequest> everywhere(std::size_t(scene.net.patchCount()), {scene.level, alongV});
+        pass.evaluate(scene.net, adaptiveNetLevels(scene.net, everywhere), netOrientation(scene.net));
+        const bool open =
+            scene.net.uDirection().closure == Closure::clamped || scene.net.vDirection().closure == Closure::clamped;
+        // The adaptive mesh's bump takes each patch's share of the domain as even (surface.frag's
+        // texDensity, docs/adaptive.md): judged bumped only where it is (not the sheet's knots 0, 1, 3, 4).
+        const bool even = evenShares(scene.net.uDirection(), scene.net.rows()) &&
+                          evenShares(scene.net.vDirection(), scene.net.cols());
+        for (const bool bumped : {false, true}) {
+            if (bumped && !even) continue;
+            const SurfaceDrawParams params = scene.params(bumped, 0.15f);
+            const Image grid = scene.render(params);
+            scene.target.bind();
+            glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            scene.surface.drawAdaptive(pass, params, open);
+            const Image adaptive = scene.target.read();
+            const test::Comparison c = test::compare(grid, adaptive, 24);
+            const auto dir = test::scratchDir(fmt::format("adaptive_shading_{}_{}", name, bumped ? "bumped" : "smooth"));
+            writePng((dir / "grid.png").string(), grid);
+            writePng((dir / "adaptive.png").string(), adaptive);
+            writePng((dir / "diff.png").string(), c.diff);
+            INFO(name << (bumped ? ", bumped" : ", smooth") << ": max " << c.maxDifference << "/255, mean "
+                      << c.meanDifference << ", " << c.fractionOver * 100.0 << "% of pixels over 24");
+            // Measured mean <= 0.008 and at most 1 pixel over 24 (a silhouette pixel of the smooth tube:
+            // its long thin triangles rasterise otherwise); the tube's bump sampled mirrored pixel by pixel
+            // (the shifted coordinate wrapped along its open direction) gave mean 0.42, 0.8% over 24.
+            CHECK(c.meanDifference < 0.1);
+            CHECK(c.fractionOver < 1e-4);
+        }
+    }
+}
