@@ -12,8 +12,9 @@
 //   points (from spline_direction.h's spanBasis, in float) in the NurbsBases
 //   block: the same address for every invocation of a workgroup, so a
 //   uniform block serves. Each (ring row, patch) turns its four contracted
-//   columns into Bezier points once, so a vertex is three 4-term sums with
-//   the Bernstein basis (cheaper than the span basis itself). Bezier form,
+//   columns into Bezier points once, so a vertex is two 4-term sums with
+//   the Bernstein basis and a 3-term one with the hodograph's (cheaper than
+//   the span basis itself). Bezier form,
 //   not the power basis: the conversion's coefficients and the Bernstein
 //   values are non-negative, so homogeneous sums of weights 1e4 apart keep
 //   float's relative precision (a power-basis Horner sum lost 100x of it at
@@ -96,6 +97,11 @@ vec4 bernsteinDerivative(float t) {
     float s = 1.0 - t;
     return vec4(-3.0 * s * s, 3.0 * s * (s - 2.0 * t), 3.0 * t * (2.0 * s - t), 3.0 * t * t);
 }
+// The quadratic ones, for the hodograph: d/dt sum B_m b_m = sum_j B2_j(t) 3 (b_{j+1} - b_j).
+vec3 bernsteinQuadratic(float t) {
+    float s = 1.0 - t;
+    return vec3(s * s, 2.0 * t * s, t * t);
+}
 
 vec4 contractColumn(int firstPoint, int m, vec4 w) {
     return w.x * bandPoints[firstPoint + m] + w.y * bandPoints[firstPoint + uBandRowStride + m] +
@@ -146,12 +152,15 @@ void main() {
             }
             mat4 colBasis = colBases[patchCol];
             mat4 bezier = toBezier(colBasis, q0, q1, q2, q3), bezierU = toBezier(colBasis, d0, d1, d2, d3);
+            // Its v-derivative's (hodograph's) three points: per vertex 3 terms, not 4.
+            mat3x4 hodograph =
+                3.0 * mat3x4(bezier[1] - bezier[0], bezier[2] - bezier[1], bezier[3] - bezier[2]);
             int columns = rowInGroup ? span + (uOpen.y != 0 && patchCol == uGrid.y - 1 ? 1 : 0) : 0;
             int segment = rowStart + patchCol * span;
             for (int k = columnLane; k < columns; k += lanesPerRow) {
                 float v = float(k) / float(span);  // exactly 1 at an open end
                 vec4 bv = bernstein(v);
-                vec4 a = bezier * bv, au = bezierU * bv, av = bezier * bernsteinDerivative(v);
+                vec4 a = bezier * bv, au = bezierU * bv, av = hodograph * bernsteinQuadratic(v);
                 vec3 position = a.xyz / a.w;
                 positions[segment + k] = vec4(position, 1.0);
                 tangentsU[segment + k] = vec4((au.xyz - au.w * position) / a.w, 0.0);
