@@ -73,7 +73,8 @@ public:
     // Of the last adaptive evaluation (reads the GPU's totals back once per evaluation).
     AdaptiveStats adaptiveStats() const { return adaptive_ ? adaptive_->stats() : AdaptiveStats{}; }
 
-    int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net.rows(), net.cols()); }
+    // The highest N the compute pass takes for this net (its patches, and the closing rows where clamped).
+    int maxLevel(const ControlNet& net) const { return evaluate_.maxLevel(net); }
     std::size_t vertexCount() const { return drawnPass().grid().vertexCount(); }  // evaluated
     // Of the last draw, before back faces are culled.
     std::size_t triangleCount() const {

@@ -6,9 +6,12 @@
 
 #include "editor/app/editor_renderer.h"
 #include "editor/core/editor.h"
+#include "engine/surface/net_presets.h"
+#include "passes/evaluate_pass.h"
 #include "passes/offscreen_target.h"
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 using namespace donut;
 
@@ -98,4 +101,20 @@ TEST_CASE("editor renderer: an unchanged net revision evaluates nothing and a ne
     frame.renderer.draw(second);
     const test::Comparison c = test::compare(before, frame.target.read(), 24);
     CHECK(c.fractionOver > 0.001);
+}
+
+TEST_CASE("editor renderer: the N slider of an open net ends where the compute pass refuses", "[editor]") {
+    test::GlErrorGuard guard;
+    editor::EditorSettings settings;
+    settings.viewport = {width, height};
+    // 6 x 6 points, clamped both ways: 3 x 3 patches and a closing row and column (not a 6 x 6 periodic net's).
+    editor::Editor editor(*presetNet("sheet"), settings, test::glLog().logger);
+    Frame frame(editor);
+    frame.draw();  // learns the GPU's maximum N
+    const int max = editor.levels().maxLevel();
+    EvaluatePass pass({test::shaderDir()});
+    // The next level is refused before anything is allocated, naming the maximum (evaluating at max itself
+    // would take the whole storage block).
+    CHECK_THROWS_WITH(pass.evaluate(editor.net(), max + 1),
+                      Catch::Contains(fmt::format("is above the maximum {} for a 3 x 3 net", max)));
 }
