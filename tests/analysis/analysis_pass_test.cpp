@@ -5,6 +5,7 @@
 // scaling by s.
 #include "engine/surface/curvature.h"
 #include "engine/surface/net_presets.h"
+#include "engine/surface/net_refine.h"
 #include "engine/surface/nurbs_evaluator.h"
 #include "engine/surface/nurbs_grid.h"
 #include "passes/analysis_pass.h"
@@ -178,5 +179,46 @@ TEST_CASE("analysis pass: K and H are unchanged by a rigid motion, and scaling b
         CHECK(rigidH <= 1e-4);
         CHECK(scaleK <= 1e-4);
         CHECK(scaleH <= 1e-4);
+    }
+}
+
+TEST_CASE("analysis pass: refining every span (knot insertion) leaves every vertex's K and H as they were",
+          "[analysis]") {
+    test::headlessContext();
+    test::GlErrorGuard guard;
+    AnalysisPass pass(test::shaderDir());
+    std::vector<ControlNet> nets{ControlNet::defaultDonut(), exactTorus(3.0, 1.0), *presetNet("sheet"),
+                                 *presetNet("crease"), randomNurbsNet({Closure::clamped, Closure::periodic, false, true}, 3790)};
+    for (const ControlNet& net : nets) {
+        // Every span halved both ways: the old grid at N = 17 and the new at
+        // N = 9 are the same surface points, vertex for vertex (old patch r's
+        // vertex i is new patch 2r's i, or 2r + 1's i - 8).
+        const ControlNet fine = refineNet(refineNet(net, RefineDirection::rows), RefineDirection::cols);
+        REQUIRE(fine.patchCount() == 4 * net.patchCount());
+        pass.evaluate(net, 17);
+        const std::vector<glm::vec4> before = pass.readBack();
+        pass.evaluate(fine, 9);
+        const std::vector<glm::vec4> after = pass.readBack();
+        REQUIRE(after.size() == before.size());
+        double largestK = 0.0, largestH = 0.0, largestK1 = 0.0;
+        for (const glm::vec4& c : before) {
+            largestK = std::max(largestK, double(std::abs(c.x)));
+            largestH = std::max(largestH, double(std::abs(c.y)));
+            largestK1 = std::max({largestK1, double(std::abs(c.z)), double(std::abs(2.0f * c.y - c.z))});
+        }
+        largestK = std::max(largestK, largestK1 * largestK1);  // K = 0 surfaces (the crease's sides): k^2's scale
+        double worstK = 0.0, worstH = 0.0;
+        int singularChanged = 0;
+        for (std::size_t i = 0; i < before.size(); ++i) {
+            singularChanged += before[i].w != after[i].w ? 1 : 0;
+            if (before[i].w != 0.0f || after[i].w != 0.0f) continue;
+            worstK = std::max(worstK, double(std::abs(after[i].x - before[i].x)) / largestK);
+            worstH = std::max(worstH, double(std::abs(after[i].y - before[i].y)) / largestH);
+        }
+        INFO(net.rows() << " x " << net.cols() << " net: K " << worstK << ", H " << worstH);
+        CHECK(singularChanged == 0);
+        // The new points are rounded to float: the same 1e-4 as against the CPU.
+        CHECK(worstK <= 1e-4);
+        CHECK(worstH <= 1e-4);
     }
 }
