@@ -55,8 +55,8 @@ Report buildNurbsReport(const ControlNet& net, int level, const SampleSource& so
     step(0.5, "Hausdorff distance");
     report.checks.push_back(checkNurbsHausdorff(net, poly, level, tolerances));
     if (net == *presetNet("torus")) report.checks.push_back(checkTorusDistance(mesh, 4.0, 2.0, report.extent));
-    report.convergence.check = {"convergence", true,
-                                "not checked: the exact area and volume are the seed's kind of net's only", {}};
+    step(0.7, "convergence");
+    report.convergence = checkNurbsConvergence(net, source, tolerances);
     report.checks.push_back(report.convergence.check);
     return report;
 }
@@ -106,16 +106,23 @@ std::string formatTable(const Report& report) {
     const Convergence& conv = report.convergence;
     if (conv.rows.empty()) return fmt::to_string(out);
     line("");
-    line(fmt::format("convergence of area and volume (vtkMassProperties) to the exact area {:.10g} and volume {:.10g}",
-                     conv.exact.area, conv.exact.volume));
+    if (conv.closed)
+        line(fmt::format("convergence of area and volume (vtkMassProperties) to the exact area {:.10g} and volume {:.10g}",
+                         conv.exact.area, conv.exact.volume));
+    else
+        line(fmt::format("convergence of the area (vtkMassProperties) to the exact area {:.10g} (an open surface: no "
+                         "volume)",
+                         conv.exact.area));
     line(fmt::format("{:>5} {:>16} {:>11} {:>7} {:>16} {:>11} {:>7}", "N", "area", "rel.error", "order", "volume",
                      "rel.error", "order"));
     for (const auto& r : conv.rows) {
         const auto order = [&](double o) {
             return &r == &conv.rows.front() ? std::string("-") : fmt::format("{:.3f}", o);
         };
-        line(fmt::format("{:>5} {:>16.10g} {:>11.3e} {:>7} {:>16.10g} {:>11.3e} {:>7}", r.level, r.area, r.areaError,
-                         order(r.areaOrder), r.volume, r.volumeError, order(r.volumeOrder)));
+        const std::string volume = conv.closed ? fmt::format(" {:>16.10g} {:>11.3e} {:>7}", r.volume, r.volumeError,
+                                                             order(r.volumeOrder))
+                                               : fmt::format(" {:>16} {:>11} {:>7}", "-", "-", "-");
+        line(fmt::format("{:>5} {:>16.10g} {:>11.3e} {:>7}{}", r.level, r.area, r.areaError, order(r.areaOrder), volume));
     }
     return fmt::to_string(out);
 }

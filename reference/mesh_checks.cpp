@@ -319,23 +319,26 @@ std::vector<int> convergenceLevels(const ControlNet& net) {
     return levels;
 }
 
-Convergence checkConvergence(const ControlNet& net, const SampleSource& source, const Tolerances& tolerances,
-                             std::vector<int> levels) {
+Convergence convergenceOf(const ControlNet& net, const SurfaceIntegrals& exact, bool closed, const MeshAtLevel& meshAt,
+                          const Tolerances& tolerances, std::vector<int> levels) {
     if (levels.empty()) levels = convergenceLevels(net);
     std::sort(levels.begin(), levels.end());
     Convergence out;
-    out.exact = integrate(net);
+    out.exact = exact;
+    out.closed = closed;
     const double extent = net.extent();
     for (const int level : levels) {
         auto mass = vtkSmartPointer<vtkMassProperties>::New();
-        mass->SetInputData(triangulated(toPolyData(buildSurfaceMesh(source(net, level)))));
+        mass->SetInputData(triangulated(meshAt(level)));
         mass->Update();
         ConvergenceRow row;
         row.level = level;
         row.area = mass->GetSurfaceArea();
-        row.volume = std::abs(mass->GetVolume());
         row.areaError = relativeError(row.area, out.exact.area, extent * extent);
-        row.volumeError = relativeError(row.volume, out.exact.volume, extent * extent * extent);
+        if (closed) {
+            row.volume = std::abs(mass->GetVolume());
+            row.volumeError = relativeError(row.volume, out.exact.volume, extent * extent * extent);
+        }
         if (!out.rows.empty()) {
             const ConvergenceRow& previous = out.rows.back();
             const double refinement = std::log(double(level - 1) / double(previous.level - 1));
@@ -356,17 +359,28 @@ Convergence checkConvergence(const ControlNet& net, const SampleSource& source, 
     // Judged on the finest pair, where the leading h^2 term dominates; an error
     // already at rounding level cannot show an order and passes.
     const ConvergenceRow& last = out.rows.back();
+    const int previousLevel = out.rows[out.rows.size() - 2].level;
     const auto ok = [&](double order, double error) {
         return (order >= tolerances.minOrder && order <= tolerances.maxOrder) || error < 1e-7;
     };
-    check.passed = ok(last.areaOrder, last.areaError) && ok(last.volumeOrder, last.volumeError);
-    check.summary = fmt::format("observed order {:.3f} (area) and {:.3f} (volume) from level {} to {}, expected {}..{}",
-                                last.areaOrder, last.volumeOrder, out.rows[out.rows.size() - 2].level, last.level,
-                                tolerances.minOrder, tolerances.maxOrder);
+    check.passed = ok(last.areaOrder, last.areaError) && (!closed || ok(last.volumeOrder, last.volumeError));
+    check.summary =
+        closed ? fmt::format("observed order {:.3f} (area) and {:.3f} (volume) from level {} to {}, expected {}..{}",
+                             last.areaOrder, last.volumeOrder, previousLevel, last.level, tolerances.minOrder,
+                             tolerances.maxOrder)
+               : fmt::format("observed order {:.3f} (area; an open surface encloses no volume) from level {} to {}, "
+                             "expected {}..{}",
+                             last.areaOrder, previousLevel, last.level, tolerances.minOrder, tolerances.maxOrder);
     check.figures = {{"area_order", last.areaOrder},        {"volume_order", last.volumeOrder},
                      {"finest_area_error", last.areaError}, {"finest_volume_error", last.volumeError},
                      {"exact_area", out.exact.area},        {"exact_volume", out.exact.volume}};
     return out;
+}
+
+Convergence checkConvergence(const ControlNet& net, const SampleSource& source, const Tolerances& tolerances,
+                             std::vector<int> levels) {
+    const auto meshAt = [&](int level) { return toPolyData(buildSurfaceMesh(source(net, level))); };
+    return convergenceOf(net, integrate(net), true, meshAt, tolerances, std::move(levels));
 }
 
 }  // namespace donut::reference

@@ -91,6 +91,7 @@ struct Convergence {
     CheckResult check;
     SurfaceIntegrals exact;
     std::vector<ConvergenceRow> rows;
+    bool closed = true;  // false: an open surface, whose volume is 0 and not compared
 };
 
 // The levels used when none are given: 3, 5, 9, 17, 33 (spans doubling),
@@ -98,5 +99,13 @@ struct Convergence {
 std::vector<int> convergenceLevels(const ControlNet& net);
 Convergence checkConvergence(const ControlNet& net, const SampleSource& source, const Tolerances& tolerances = {},
                              std::vector<int> levels = {});
+
+// The shared table and check: vtkMassProperties of meshAt(level) against
+// `exact` at each level, the observed order between levels; passes when the
+// finest pair's order is within the tolerances (or the error below 1e-7).
+// `closed` false: only the area is compared (an open surface has no volume).
+using MeshAtLevel = std::function<vtkSmartPointer<vtkPolyData>(int level)>;
+Convergence convergenceOf(const ControlNet& net, const SurfaceIntegrals& exact, bool closed, const MeshAtLevel& meshAt,
+                          const Tolerances& tolerances, std::vector<int> levels = {});
 
 }  // namespace donut::reference

@@ -3,6 +3,7 @@
 #include "reference/poly_data.h"
 
 #include "engine/base/worst_error.h"
+#include "engine/mesh/net_mesh.h"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -317,6 +318,57 @@ CheckResult checkTorusDistance(const SurfaceMesh& mesh, double majorRadius, doub
                         "limit {:.3g}",
                         worst, majorRadius, minorRadius, at, torusDistanceLimit),
             {{"max_relative_distance", worst}, {"limit", torusDistanceLimit}}};
+}
+
+// Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n from the Chebyshev guesses).
+std::vector<std::pair<double, double>> gaussLegendre(int n) {
+    std::vector<std::pair<double, double>> out;
+    for (int i = 0; i < n; ++i) {
+        double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5)), derivative = 0.0;
+        for (int iteration = 0; iteration < 100; ++iteration) {
+            double p0 = 1.0, p1 = x;
+            for (int k = 2; k <= n; ++k) {
+                const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+                p0 = p1;
+                p1 = p2;
+            }
+            derivative = n * (x * p1 - p0) / (x * x - 1.0);
+            const double step = p1 / derivative;
+            x -= step;
+            if (std::abs(step) < 1e-16) break;
+        }
+        out.emplace_back(0.5 * (1.0 - x), 1.0 / ((1.0 - x * x) * derivative * derivative));
+    }
+    return out;
+}
+
+SurfaceIntegrals integrateNurbs(const NurbsNet& net, int nodesPerSpan) {
+    const Spans u = nonEmptySpans(net.u, net.rows), v = nonEmptySpans(net.v, net.cols);
+    const auto nodes = gaussLegendre(nodesPerSpan);
+    double area = 0.0, volume = 0.0;
+    for (std::size_t r = 0; r < u.index.size(); ++r)
+        for (std::size_t c = 0; c < v.index.size(); ++c)
+            for (const auto& [x, wx] : nodes)
+                for (const auto& [y, wy] : nodes) {
+                    const NurbsPoint p = evaluateNurbsSpan(net, u.index[r], v.index[c], x, y);
+                    // Global derivatives times the spans' lengths: the local parameters' measure.
+                    const glm::dvec3 n = glm::cross(p.du, p.dv) * (u.length[r] * v.length[c]);
+                    area += wx * wy * glm::length(n);
+                    volume += wx * wy * glm::dot(p.position, n) / 3.0;  // divergence theorem
+                }
+    return {area, std::abs(volume), volume >= 0.0 ? 1.0 : -1.0};
+}
+
+SurfaceIntegrals integrateNurbs(const ControlNet& net) {
+    SurfaceIntegrals out = integrateNurbs(toNurbsNet(net));
+    if (!closedSurface(net)) out.volume = 0.0;
+    return out;
+}
+
+Convergence checkNurbsConvergence(const ControlNet& net, const SampleSource& source, const Tolerances& tolerances,
+                                  std::vector<int> levels) {
+    const auto meshAt = [&](int level) { return toPolyData(buildNetMesh(net, source(net, level))); };
+    return convergenceOf(net, integrateNurbs(net), closedSurface(net), meshAt, tolerances, std::move(levels));
 }
 
 }  // namespace donut::reference

@@ -59,6 +59,23 @@ vtkSmartPointer<vtkPolyData> tessellateNurbs(const ControlNet& net, int level);
 // mesh.hausdorff against tessellateNurbs at a finer level, as checkHausdorff.
 CheckResult checkNurbsHausdorff(const ControlNet& net, vtkPolyData* mesh, int level, const Tolerances& tolerances);
 
+// The area of the surface and, for a closed one, the volume it encloses (0
+// for an open one), by Gauss-Legendre quadrature of the reference over every
+// non-empty span (16 x 16 nodes a span; the exact torus is within 1e-12).
+SurfaceIntegrals integrateNurbs(const ControlNet& net);
+// The same of a reference net, the volume |(1/3) sum p . (t_u x t_v) dA| as
+// if it were closed; `nodesPerSpan` each way.
+SurfaceIntegrals integrateNurbs(const NurbsNet& net, int nodesPerSpan = 16);
+// The n Gauss-Legendre nodes and weights on [0, 1] (exact to degree 2n - 1),
+// the one quadrature of these checks (reference/curvature_checks.h too).
+std::vector<std::pair<double, double>> gaussLegendre(int n);
+
+// convergence: checkConvergence's table and rule (convergenceOf) with
+// integrateNurbs's values and buildNetMesh's meshes; an open surface's
+// volume is not compared.
+Convergence checkNurbsConvergence(const ControlNet& net, const SampleSource& source, const Tolerances& tolerances = {},
+                                  std::vector<int> levels = {});
+
 // torus.distance: the largest torusDistance of a mesh vertex over the extent.
 CheckResult checkTorusDistance(const SurfaceMesh& mesh, double majorRadius, double minorRadius, double extent);
 

@@ -7,6 +7,7 @@ if(TARGET donut_reference)
             curvature_test.cpp
             net_refine_nurbs_test.cpp
             nurbs_adaptive_test.cpp
+            nurbs_convergence_test.cpp
     LIBS donut_reference VTK::IOXML VTK::IOPLY nlohmann_json::nlohmann_json)
   # The GPU compute pass against the reference (headless EGL).
   if(TARGET donut_passes)

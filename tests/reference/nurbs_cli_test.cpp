@@ -62,6 +62,19 @@ void requireJudged(const ControlNet& net, const test::MeshVerdict& v) {
     }
 }
 
+// The convergence row measured an order (not "not checked"): the area's, and
+// the volume's where the surface is closed, near 2 over the five levels.
+void requireSecondOrder(const nlohmann::json& report, bool closed) {
+    const auto& convergence = checkNamed(report, "convergence");
+    INFO(convergence["summary"]);
+    CHECK(convergence["passed"] == true);
+    REQUIRE(report["convergence"]["rows"].size() == 5);
+    REQUIRE(convergence["figures"].contains("area_order"));
+    CHECK(convergence["figures"]["area_order"].get<double>() == Approx(2.0).margin(0.25));
+    if (closed) CHECK(convergence["figures"]["volume_order"].get<double>() == Approx(2.0).margin(0.25));
+    else CHECK(report["convergence"]["exact_volume"] == 0.0);
+}
+
 }  // namespace
 
 TEST_CASE("donut check --net torus reports the distance to the analytic torus, within 1e-6 of the extent",
@@ -75,6 +88,7 @@ TEST_CASE("donut check --net torus reports the distance to the analytic torus, w
     CHECK(torus["passed"] == true);
     CHECK(torus["figures"]["max_relative_distance"].get<double>() <= 1e-6);
     CHECK(checkNamed(report, "mesh.closed")["passed"] == true);
+    requireSecondOrder(report, true);
     const test::RunResult table = test::runDonut("check --tess 5 --net torus");
     CHECK(table.output.find("torus.distance       pass") != std::string::npos);
 }
@@ -89,6 +103,7 @@ TEST_CASE("donut check --net sheet expects one boundary loop, --net tube two", "
         const auto& boundary = checkNamed(report, "mesh.boundary");
         CHECK(boundary["figures"]["boundary_loops"] == loops);
         CHECK(checkNamed(report, "pointwise.normal")["figures"]["max_angle_degrees"].get<double>() <= 0.5);
+        requireSecondOrder(report, false);
     }
 }
 
@@ -166,9 +181,11 @@ TEST_CASE("donut check and export of a ball (two poles) and a bowl (one): closed
         const auto report = nlohmann::json::parse(run.output);
         if (bowl) {
             CHECK(checkNamed(report, "mesh.boundary")["figures"]["boundary_loops"] == 1);
+            requireSecondOrder(report, false);
         } else {
             CHECK(checkNamed(report, "mesh.closed")["figures"]["euler_characteristic"] == 2);
             CHECK(checkNamed(report, "mesh.closed")["passed"] == true);
+            requireSecondOrder(report, true);
         }
         const auto stl = dir / (bowl ? "bowl.stl" : "ball.stl");
         const test::RunResult exported = test::runDonut("export --quiet --tess 5 --net " + path.string() + " --out " + stl.string());
