@@ -101,4 +101,62 @@ inline std::optional<ControlNet> netFromBytes(ByteReader& in, int maxSide = Cont
     }
 }
 
+// A direction of `points` points from bytes: periodic or clamped; uniform,
+// or knots from steps that are mostly positive, sometimes 0 (a repeated knot,
+// up to runs the rule refuses), sometimes tiny, and now and then negative (a
+// decreasing knot: refused).
+inline SplineDirection directionFromBytes(ByteReader& in, int points) {
+    SplineDirection d;
+    const std::uint8_t how = in.byte();
+    d.closure = how & 1 ? Closure::clamped : Closure::periodic;
+    if ((how >> 1) % 4 == 0) return d;
+    const int spans = d.closure == Closure::periodic ? points : points - 3;
+    double t = how & 0x10 ? double(int(in.byte()) - 128) : 0.0;
+    d.knots.push_back(t);
+    for (int s = 0; s < spans; ++s) {
+        const std::uint8_t step = in.byte();
+        switch (step % 8) {
+            case 0: case 1: break;                          // repeated
+            case 2: t += 1e-9 * (1.0 + std::abs(t)); break; // barely apart
+            case 3: t -= float(step >> 3) / 8.0f; break;    // decreasing: refused
+            default: t += 0.25 + double(step >> 3) / 4.0; break;
+        }
+        d.knots.push_back(t);
+    }
+    return d;
+}
+
+// One weight per point from bytes, or none: log-uniform within a spread of
+// 10^(byte / 50) (up to 10^5.1, past the rule's 1e4), a few heavy points, or
+// now and then a raw float (0, negative, NaN: refused).
+inline std::vector<float> weightsFromBytes(ByteReader& in, int count) {
+    const std::uint8_t how = in.byte();
+    if (how % 3 == 0) return {};
+    const double spread = std::pow(10.0, double(in.byte()) / 50.0);
+    std::vector<float> weights(std::size_t(count), 1.0f);
+    for (float& w : weights) {
+        const std::uint8_t b = in.byte();
+        if (how % 3 == 1) w = float(std::pow(spread, -double(b) / 255.0));
+        else if (b >= 250) w = in.rawFloat();
+        else if (b >= 200) w = float(spread);
+    }
+    return weights;
+}
+
+// A net of any kind: netFromBytes's points with directions and weights from
+// bytes; when the rule refuses those, the points alone (the seed's kind).
+inline std::optional<ControlNet> nurbsNetFromBytes(ByteReader& in, int maxSide = ControlNet::maxSize,
+                                                   int maxPoints = 8192) {
+    std::optional<ControlNet> plain = netFromBytes(in, maxSide, maxPoints);
+    if (!plain) return plain;
+    SplineDirection u = directionFromBytes(in, plain->rows());
+    SplineDirection v = directionFromBytes(in, plain->cols());
+    std::vector<float> weights = weightsFromBytes(in, plain->pointCount());
+    try {
+        return ControlNet(plain->rows(), plain->cols(), plain->points(), std::move(u), std::move(v), std::move(weights));
+    } catch (const Error&) {
+        return plain;
+    }
+}
+
 }  // namespace donut::fuzz

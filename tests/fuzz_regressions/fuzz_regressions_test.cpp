@@ -198,6 +198,22 @@ TEST_CASE("fuzz regressions: pseudo-random editing sequences with selections, tr
     }
 }
 
+TEST_CASE("fuzz regressions: pseudo-random editing sequences with weights and knots and New and load on every kind", "[fuzz]") {
+    // The first byte picks the starting net by its value mod 8: 4 a preset, 5 a
+    // random NURBS net, 6 a net of any kind from bytes. Then a quarter of the
+    // bytes are 24 or 25: where act() reads one as its command it takes the
+    // issue-36 ones (weights, insert knot, refine all, New, load), each judged
+    // as one step. The invariants abort on failure.
+    // 12 runs: each costs about 0.3 s under the sanitizers (the occluder
+    // and refinement budgets of fuzz_editor.cpp).
+    std::mt19937 random(36);
+    for (int run = 0; run < 12; ++run) {
+        std::vector<std::uint8_t> bytes(600);
+        for (std::size_t k = 0; k < bytes.size(); ++k) bytes[k] = std::uint8_t(k % 4 == 1 ? 24 + random() % 2 : random());
+        bytes[0] = std::uint8_t(4 + run % 3);
+        fuzzEditorInput(bytes.data(), bytes.size());
+    }
+}
 #endif
 
 #if DONUT_FUZZ_WITH_INPUT
