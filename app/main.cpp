@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <cstdlib>
+
 int main(int argc, char** argv) {
     using namespace donut;
     CLI::App cli{"donut: a bi-cubic B-spline donut editor (OpenGL 4.3 compute)", "donut"};
@@ -38,7 +40,8 @@ int main(int argc, char** argv) {
     // donut), so they are refused, naming where the option goes.
     if (const auto chosenCommands = cli.get_subcommands(); !chosenCommands.empty())
         for (const CLI::Option* option : cli.get_options())
-            if (option->count() > 0) {
+            // (One set by its environment variable, DONUT_GL_DEBUG, sets the subcommand's too.)
+            if (option->count() > 0 && !(option->get_envname().size() && std::getenv(option->get_envname().c_str()))) {
                 const std::string name = option->get_name(), command = chosenCommands.front()->get_name();
                 fmt::print(stderr,
                            "donut: error: {} before `{}` is the editor's option, not `{}`'s: write it after the "
