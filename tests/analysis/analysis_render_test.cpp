@@ -8,6 +8,7 @@
 #include "engine/surface/nurbs_evaluator.h"
 #include "passes/analysis_pass.h"
 #include "testing/reference_render.h"
+#include "testing/sample_nets.h"
 #include "tests/gl/render_scene.h"
 
 #include <glm/geometric.hpp>
@@ -164,11 +165,9 @@ TEST_CASE("analysis render: the curvature and draft colours are the colour map o
 TEST_CASE("analysis render: a singular point is neutral grey, never noise", "[analysis]") {
     test::headlessContext();
     test::GlErrorGuard guard;
-    // A pinched donut: one ring row of points collapsed to one point, so its
-    // patches' edge has t_v = 0 (the pole of a ball).
-    ControlNet net = ControlNet::defaultDonut();
-    const glm::vec3 pole = net.at(0, 0);
-    for (int c = 0; c < net.cols(); ++c) net.setPoint(net.index(0, c), pole);
+    // The tube pinched to a point (three rows of tube radius 0): the ring row
+    // there is the centre circle, with t_v = 0 all along it.
+    const ControlNet net = pinchedTorus(8, 6);
     AnalysisScene s(net);
     s.analysis.evaluate(net, s.scene.level);
     const std::vector<glm::vec4> curvature = s.analysis.readBack();
@@ -178,6 +177,44 @@ TEST_CASE("analysis render: a singular point is neutral grey, never noise", "[an
         singular += c.w != 0.0f ? 1 : 0;
     }
     CHECK(singular > 0);
+    // In the picture every surface pixel is the neutral grey or a colour of
+    // the map (full saturation and value: one channel 255, one 0), never
+    // noise; the grey shows, and the plain donut has none.
+    const auto greyAndStray = [&](AnalysisScene& scene) {
+        scene.analysis.evaluate(scene.scene.net, scene.scene.level);
+        const AnalysisRange range = automaticRange(SurfaceShading::gaussian, scene.analysis.readBack());
+        const Image image = scene.render(SurfaceShading::gaussian, AnalysisStyle{}, range);
+        std::pair<int, int> counts{0, 0};
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const std::uint8_t* p = image.pixel(x, y);
+                const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+                if (hi == 0) continue;  // the background (cleared to black)
+                const bool grey = hi - lo <= 1 && std::abs(hi - 128) <= 1;
+                const bool mapped = hi >= 254 && lo <= 1;
+                counts.first += grey ? 1 : 0;
+                counts.second += grey || mapped ? 0 : 1;
+            }
+        return counts;
+    };
+    CHECK(greyAndStray(s).second == 0);
+    // A ball's poles (8 points around, 5 from pole to pole, clamped: the end
+    // columns one point each, t_u = 0 there) have area around them: grey.
+    std::vector<glm::vec3> points;
+    const std::array<glm::vec2, 5> profile{{{0, -2}, {1.5f, -2}, {2.5f, 0}, {1.5f, 2}, {0, 2}}};
+    for (int r = 0; r < 8; ++r)
+        for (const glm::vec2& q : profile)
+            points.emplace_back(q.x * std::cos(float(r) * 0.785398f), q.x * std::sin(float(r) * 0.785398f), q.y);
+    AnalysisScene ball(ControlNet(8, 5, points, {Closure::periodic, {}}, {Closure::clamped, {}}));
+    ball.scene.level = 9;
+    ball.scene.camera = OrbitCamera::framing(surfaceBounds(ball.scene.net), 30.0f, 70.0f, 40.0f, 200.0f / 150.0f);
+    const auto [grey, stray] = greyAndStray(ball);
+    CHECK(grey > 0);
+    CHECK(stray == 0);
+    AnalysisScene plain(ControlNet::defaultDonut());
+    const auto [plainGrey, plainStray] = greyAndStray(plain);
+    CHECK(plainGrey == 0);
+    CHECK(plainStray == 0);
 }
 
 namespace {
