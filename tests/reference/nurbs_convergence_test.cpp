@@ -117,6 +117,8 @@ TEST_CASE("integrateNurbs: an open cylinder has area 2 pi r L, a sphere 4 pi r^2
     const SurfaceIntegrals cylinder = integrateNurbs(revolve(line, {false, {0.0, 0.25, 2.0, 2.5}}));
     CAPTURE(cylinder.area);
     CHECK(relative(cylinder.area, 2.0 * pi * r * (top - bottom)) < 1e-12);
+    // The tube preset, radius 2 and length 8, in float.
+    CHECK(relative(integrateNurbs(*presetNet("tube")).area, 2.0 * pi * 2.0 * 8.0) < 1e-7);
 
     // The meridian from the south pole to the north: two quarter arcs.
     std::vector<WeightedPoint> meridian = arcs(-1, 2);
