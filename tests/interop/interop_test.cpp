@@ -536,16 +536,13 @@ TEST_CASE("three.js: Chromium draws the .glb from its camera, at its aspect, wit
     CHECK(bumped >= 20.0 * smooth);
 }
 
-TEST_CASE("three.js: the exact torus and the sheet, exported as .glb, show the bumps of donut render --net where it "
-          "shows them (their normal maps)", "[interop]") {
+TEST_CASE("three.js: the exact torus, the tube and the sheet, exported as .glb, show the bumps of donut render --net "
+          "where it shows them (their normal maps)", "[interop]") {
     requireTools();
     const auto dir = test::scratchDir("interop_threejs_nurbs");
     const int width = 640, height = 360;
     const std::string size = fmt::format("{}x{}", width, height);
-    // (The tube is not here: three.js culls its inside, the export not being
-    // double-sided, and its bumps' detail correlates -0.12 with donut
-    // render's, unexplained; see docs/formats.md.)
-    const std::vector<std::string> nets = {"torus", "sheet"};
+    const std::vector<std::string> nets = {"torus", "tube", "sheet"};
     std::vector<fs::path> files;
     std::string models;  // FILE PREFIX pairs: one browser draws them all
     for (const std::string& name : nets) {
@@ -558,7 +555,11 @@ TEST_CASE("three.js: the exact torus and the sheet, exported as .glb, show the b
         REQUIRE(render.exitCode == 0);
     }
     requireValidGltf(files);
-    const auto three = test::runCommand(fmt::format("node '{}/threejs_render.mjs'{} {}", interopDir, models, size));
+    // The headlight alone, as donut render lights: the room's reflections
+    // would lead a metal's bumps where the surface faces the eye (the tube:
+    // with the room its detail correlates -0.12 with donut render's).
+    const auto three = test::runCommand(fmt::format("node '{}/threejs_render.mjs' --headlight-only{} {}", interopDir,
+                                                    models, size));
     INFO(three.output);
     REQUIRE(three.exitCode == 0);
     for (const std::string& name : nets) {
@@ -585,17 +586,17 @@ TEST_CASE("three.js: the exact torus and the sheet, exported as .glb, show the b
         // Both light the bumps with a headlight, so where the map puts each
         // sprinkle where donut render does, its lit and shaded sides fall on
         // the same pixels and the two pictures' fine detail correlates,
-        // though the lighting models differ (Phong, metallic-roughness in a
-        // room). Measured: torus 0.148, sheet 0.113; three.js's view without
-        // the map -0.001 and -0.009; a map with its bumps a quarter of t away
-        // 0.000 and -0.002. Required: 0.06, and below 0.03 without the map.
+        // though the lighting models differ (Phong, metallic-roughness).
+        // Measured: torus 0.249, tube 0.211, sheet 0.319; three.js's view
+        // without the map -0.009, -0.027, -0.007. Required: 0.12, and below
+        // 0.06 in magnitude without the map.
         const double withMap = detailCorrelation(donut, picture, deep), without = detailCorrelation(donut, flat, deep);
         INFO(name << ": silhouette IoU " << iou << ", high-frequency energy " << bumped << " with the map, " << smooth
                   << " without; detail correlation with donut render " << withMap << " (without the map " << without << ")");
         CHECK(either > a.size() / 20);
         CHECK(iou >= 0.99);
         CHECK(bumped >= 20.0 * smooth);
-        CHECK(withMap >= 0.06);
-        CHECK(std::abs(without) < 0.03);
+        CHECK(withMap >= 0.12);
+        CHECK(std::abs(without) < 0.06);
     }
 }

@@ -3,7 +3,7 @@
 // writes what the page posts back for each: PREFIX_picture.png (the shaded
 // view), PREFIX_flat.png (the same without the normal map) and
 // PREFIX_silhouette.png (white where the donut covers a pixel's centre).
-//   node tools/interop/threejs_render.mjs FILE.glb PREFIX [FILE.glb PREFIX ...] WIDTHxHEIGHT [CHROMIUM]
+//   node tools/interop/threejs_render.mjs [--headlight-only] FILE.glb PREFIX [FILE.glb PREFIX ...] WIDTHxHEIGHT [CHROMIUM]
 // A small HTTP server on 127.0.0.1 serves the page, three.js (node_modules)
 // and the model; the run ends when the page has posted the pictures, or
 // fails with the page's error. Exit 0 on success, 1 on the page's failure or
@@ -22,11 +22,12 @@ import path from 'node:path';
 import {fileURLToPath} from 'node:url';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
-const args = process.argv.slice(2);
+const headlightOnly = process.argv[2] === '--headlight-only';  // no room: the page's ?room=0
+const args = process.argv.slice(headlightOnly ? 3 : 2);
 const sizeAt = args.findIndex((a) => /^\d+x\d+$/.test(a));
 const [size, chromiumPath = 'chromium'] = args.slice(sizeAt);
 if (sizeAt < 2 || sizeAt % 2 !== 0) {
-  console.error('usage: node threejs_render.mjs FILE.glb PREFIX [FILE.glb PREFIX ...] WIDTHxHEIGHT [CHROMIUM]');
+  console.error('usage: node threejs_render.mjs [--headlight-only] FILE.glb PREFIX [FILE.glb PREFIX ...] WIDTHxHEIGHT [CHROMIUM]');
   process.exit(2);
 }
 const [width, height] = size.split('x').map(Number);
@@ -163,6 +164,7 @@ server.listen(0, '127.0.0.1', () => {
     '--enable-webgl', '--ignore-gpu-blocklist', '--no-first-run', '--disable-extensions',
     `--user-data-dir=${profile}`, `--window-size=${width},${height}`,
     `http://127.0.0.1:${port}/index.html?width=${width}&height=${height}&models=${models.length}` +
+      `&room=${headlightOnly ? 0 : 1}` +
       `&fault=${encodeURIComponent(pageFaults.join(','))}`,
   ], {stdio: ['ignore', 'ignore', 'pipe'], detached: true});
 
