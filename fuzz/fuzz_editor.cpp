@@ -31,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <system_error>
 
 namespace {
 
@@ -153,10 +154,18 @@ std::string fileToLoad(fuzz::ByteReader& in) {
     }
 }
 
+// One file per process, removed at exit.
+struct LoadFile {
+    std::string path;
+    ~LoadFile() {
+        std::error_code ignored;
+        std::filesystem::remove(path, ignored);
+    }
+};
 const std::string& loadPath() {
-    static const std::string path =
-        (std::filesystem::temp_directory_path() / ("donut_fuzz_editor_" + std::to_string(getpid()) + ".json")).string();
-    return path;
+    static const LoadFile file{
+        (std::filesystem::temp_directory_path() / ("donut_fuzz_editor_" + std::to_string(getpid()) + ".json")).string()};
+    return file.path;
 }
 
 // Loads `text` from a file: what was there before is kept on a refusal, the
