@@ -9,6 +9,14 @@ if(TARGET donut_reference)
             nurbs_adaptive_test.cpp
             nurbs_convergence_test.cpp
     LIBS donut_reference VTK::IOXML VTK::IOPLY nlohmann_json::nlohmann_json)
+  # `donut check --curvature` (reference/curvature_checks.h), and K, H in the exports.
+  donut_add_tests(curvature_check_tests KIND pure SOURCES curvature_check_test.cpp LIBS donut_reference)
+  if(TARGET donut)
+    donut_add_tests(curvature_check_gl_tests KIND gl SOURCES gl_curvature_check_test.cpp
+                      LIBS donut_reference donut_passes nlohmann_json::nlohmann_json VTK::IOXML fmt::fmt)
+    target_compile_definitions(curvature_check_gl_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
+    add_dependencies(curvature_check_gl_tests donut)
+  endif()
   # The GPU compute pass against the reference (headless EGL).
   if(TARGET donut_passes)
     donut_add_tests(reference_gl_tests KIND gl SOURCES gl_reference_test.cpp gl_nurbs_pass_test.cpp gl_nurbs_adaptive_pass_test.cpp LIBS donut_reference donut_passes)
