@@ -255,11 +255,8 @@ void AdaptivePass::setNet(const ControlNet& net) {
     if (general) buildGeneralPrograms();  // first: a kernel that fails to build leaves the pass as it was
     std::vector<glm::vec4> points;
     points.reserve(net.points().size());
-    // The general kernels sum homogeneous points (w P, w); the seed's takes P.
-    for (int i = 0; i < int(net.points().size()); ++i) {
-        const float w = general ? net.weight(i) : 1.0f;
-        points.emplace_back(net.points()[std::size_t(i)] * w, w);
-    }
+    // The general kernels sum homogeneous points (s w P, s w: ControlNet::homogeneousPoint); the seed's takes (P, 1).
+    for (int i = 0; i < net.pointCount(); ++i) points.push_back(general ? net.homogeneousPoint(i) : glm::vec4(net.point(i), 1.0f));
     const std::size_t bytes = points.size() * sizeof(glm::vec4);
     if (points_.size() == bytes) points_.update(0, bytes, points.data());
     else points_ = storage("adaptive control points", bytes, points.data());

@@ -49,15 +49,12 @@ AnalysisPass::AnalysisPass(const std::string& shaderDir) : program_(programDesc(
 
 void AnalysisPass::upload(const ControlNet& net) {
     // Rows and columns padded with 3 wrapped points (a periodic span's last
-    // points are the first ones again); homogeneous (w P, w).
+    // points are the first ones again); homogeneous (s w P, s w: ControlNet::homogeneousPoint).
     rowStride_ = net.cols() + 3;
     std::vector<glm::vec4> points;
     points.reserve(std::size_t((net.rows() + 3) * rowStride_));
     for (int r = 0; r < net.rows() + 3; ++r)
-        for (int c = 0; c < rowStride_; ++c) {
-            const int i = net.index(r, c);
-            points.emplace_back(net.point(i) * net.weight(i), net.weight(i));
-        }
+        for (int c = 0; c < rowStride_; ++c) points.push_back(net.homogeneousPoint(net.index(r, c)));
     std::vector<SpanBasisBezier> bases;
     for (int r = 0; r < net.patchRows(); ++r)
         bases.push_back({bezierForm(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r))),

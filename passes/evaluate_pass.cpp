@@ -109,11 +109,6 @@ EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
 
 namespace {
 
-glm::vec4 homogeneous(const ControlNet& net, int i) {
-    const float w = net.weight(i);
-    return glm::vec4(net.point(i) * w, w);
-}
-
 // The span basis as evaluate_nurbs.comp reads a mat4: column m is the
 // cubic's Bezier point m in terms of the four B-spline coefficients,
 // C[m][k] = sum_p T[m][p] power[k][p] with T the power-to-Bezier rows
@@ -172,7 +167,7 @@ void EvaluatePass::uploadBands(const ControlNet& net) {
     for (int r = 0; r < net.rows() + 3; ++r)
         for (int c = 0; c < net.cols() + 3; ++c)
             padded[std::size_t(r * layout.rowStride + c)] =
-                general ? homogeneous(net, net.index(r, c)) : glm::vec4(net.at(r, c), 1.0f);
+                general ? net.homogeneousPoint(net.index(r, c)) : glm::vec4(net.at(r, c), 1.0f);
     const std::size_t bytes = padded.size() * sizeof(glm::vec4);
     const bool sameSize = pointBands_ && pointBands_.size() == bytes;
     if (sameSize) pointBands_.update(0, bytes, padded.data());
@@ -187,8 +182,10 @@ std::optional<EvaluatePass::PartialEdit> EvaluatePass::partialEdit(const Control
     // New knots or closures are another grid and other bases; a net that
     // changes kernel (a first weight) is another point format: full passes.
     const bool general = !net.uniformPeriodic();
+    // A weight that moves the largest weight past a power of two rescales
+    // every homogeneous point (ControlNet::homogeneousPoint): a full pass.
     if (general != general_ || uploadedNet_->uDirection() != net.uDirection() ||
-        uploadedNet_->vDirection() != net.vDirection())
+        uploadedNet_->vDirection() != net.vDirection() || uploadedNet_->weightScale() != net.weightScale())
         return std::nullopt;
     PartialEdit edit;
     edit.moved = movedPoints(*uploadedNet_, net, std::size_t(net.pointCount()));
@@ -205,7 +202,7 @@ void EvaluatePass::uploadMovedPoints(const ControlNet& net, const std::vector<in
     // A point of the first 3 rows or columns is also in the padding after
     // the last (uploadBands): up to 4 copies.
     for (int i : moved) {
-        const glm::vec4 point = general_ ? homogeneous(net, i) : glm::vec4(net.point(i), 1.0f);
+        const glm::vec4 point = general_ ? net.homogeneousPoint(i) : glm::vec4(net.point(i), 1.0f);
         const int row = i / net.cols(), col = i % net.cols();
         for (int r = row; r < net.rows() + 3; r += net.rows())
             for (int c = col; c < net.cols() + 3; c += net.cols())

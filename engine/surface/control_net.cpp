@@ -37,11 +37,17 @@ double boundingDiagonal(const std::vector<glm::vec3>& points) {
 
 namespace {
 
-// The power of two s with s * (largest weight) in [1, 2) (1 for no weights): exact in float.
+// homogeneousPoint's s: 1 while the largest weight is within [2^-50, 2^60]
+// (every sum of s w P stays finite and normal for coordinates within the
+// rule's bounds: docs/nets.md), else the power of two that brings it into
+// [1, 2). 1 for most nets, so their float sums are the plain (w P, w), and
+// an edit changes s (a full re-evaluation) only across those extremes.
 float homogeneousScale(const std::vector<float>& weights) {
     if (weights.empty()) return 1.0f;
+    const float largest = *std::max_element(weights.begin(), weights.end());
+    if (largest >= std::ldexp(1.0f, -50) && largest <= std::ldexp(1.0f, 60)) return 1.0f;
     int exponent = 0;
-    std::frexp(*std::max_element(weights.begin(), weights.end()), &exponent);  // largest = m 2^e, m in [0.5, 1)
+    std::frexp(largest, &exponent);  // largest = m 2^e, m in [0.5, 1)
     return std::ldexp(1.0f, 1 - exponent);
 }
 

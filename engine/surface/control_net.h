@@ -59,12 +59,13 @@ public:
     const std::vector<float>& weights() const { return weights_; }
     float weight(int i) const { return weights_.empty() ? 1.0f : weights_.at(std::size_t(i)); }
     bool rational() const { return !weights_.empty(); }
-    // The point as the float evaluators sum it: (s w P, s w), where s is the
-    // power of two that brings the largest weight into [1, 2). A weight's
-    // scale is free (the surface is a quotient), and a power of two scales
-    // every float sum exactly, so the surface is the same to the bit; s keeps
-    // s w P within the coordinates' bound, where w P alone would overflow
-    // float (a weight of 1e34 on a point at 1e6). Non-rational nets: (P, 1).
+    // The point as the float evaluators sum it: (s w P, s w), where s is 1
+    // unless the largest weight lies outside [2^-50, 2^60], then the power
+    // of two that brings it into [1, 2). A weight's scale is free (the
+    // surface is a quotient), and a power of two scales every float sum
+    // exactly, so the surface is the same to the bit; s keeps s w P finite
+    // where w P alone would overflow float (a weight of 1e34 on a point at
+    // 1e6) or fall into subnormals. Non-rational nets: (P, 1).
     float weightScale() const { return weightScale_; }  // s
     glm::vec4 homogeneousPoint(int i) const {
         const float w = weight(i) * weightScale_;

@@ -3,6 +3,7 @@
 // parameters from the breakpoints), the grid layout of open directions, and
 // partial re-evaluation after moving a point or changing a weight, bit for
 // bit what a full pass writes.
+#include "engine/base/worst_error.h"
 #include "engine/surface/edit_region.h"
 #include "engine/surface/net_presets.h"
 #include "engine/surface/nurbs_grid.h"
@@ -103,7 +104,7 @@ TEST_CASE("evaluate pass: a NURBS net's read-back is the exact CPU grid to float
         REQUIRE(gpu.positions.size() == cpu.positions.size());
         double worst = 0.0;
         for (std::size_t i = 0; i < gpu.positions.size(); ++i)
-            worst = std::max(worst, double(glm::length(glm::vec3(gpu.positions[i]) - glm::vec3(cpu.positions[i]))));
+            worst = worseError(worst, double(glm::length(glm::vec3(gpu.positions[i]) - glm::vec3(cpu.positions[i]))));
         CHECK(worst <= 1e-5 * net.extent());
     }
 }
@@ -236,4 +237,28 @@ TEST_CASE("evaluate pass: weights spread to the limit keep normals within half a
         CHECK(worst.position <= 1e-5);
         CHECK(worst.normalDegrees <= 0.5);
     }
+}
+
+TEST_CASE("evaluate pass: heavy weights on far points evaluate as the same surface, and an edit that rescales them is "
+          "a full pass", "[evaluate][nurbs][partial]") {
+    // Each weight and coordinate is a float, but w P (1e34 x 6e6) is not:
+    // the pass sums (s w P, s w) with s a power of two (ControlNet::homogeneousPoint).
+    test::GlErrorGuard guard;
+    EvaluatePass pass({test::shaderDir()});
+    EvaluatePass full = fullOnlyPass();
+    ControlNet heavy = test::scaledNet(*presetNet("torus"), 1e6f, 1e34f);
+    REQUIRE(pass.evaluate(heavy, 9));
+    const test::Agreement worst = test::againstReference(heavy, pass.readBack());
+    CHECK(worst.position <= 1e-5);
+    CHECK(worst.normalDegrees <= 0.5);
+    CHECK(worst.tangent <= 1e-4);
+    // Heavier still, past the next power of two: every homogeneous point changes, not one.
+    const float before = heavy.weightScale();
+    heavy.setWeight(0, heavy.weight(0) * 4.0f);
+    REQUIRE(heavy.weightScale() != before);
+    REQUIRE(pass.evaluate(heavy, 9));
+    CHECK(pass.lastDispatchedPatches() == heavy.patchCount());
+    full.evaluate(heavy, 9);
+    CHECK(bitwiseDifferentVertices(pass.readBack(), full.readBack()) == 0);
+    CHECK(test::againstReference(heavy, pass.readBack()).position <= 1e-5);
 }
