@@ -5,6 +5,7 @@
 // all-NaN buffer would score 0 and pass `error < tolerance`; here it scores
 // NaN, and every `error <= tolerance` reads false.
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 namespace donut {
@@ -17,6 +18,13 @@ inline bool isWorseError(double candidate, double current) {
 
 // The worse of two errors: NaN when either is.
 inline double worseError(double a, double b) { return isWorseError(b, a) ? b : a; }
+
+// The worst of several errors (0 for none): NaN when any is.
+inline double worseErrors(std::initializer_list<double> errors) {
+    double worst = 0.0;
+    for (const double e : errors) worst = worseError(worst, e);
+    return worst;
+}
 
 // The worst of errors added one at a time (0 when none was).
 class WorstError {

@@ -156,7 +156,7 @@ TEST_CASE("normal map: the exact torus's unbumped map is its analytic outward no
                                                   {(x + 0.5) / bumpWidth, (y + 0.5) / bumpHeight});
             const glm::dvec3 centre = 4.0 * glm::normalize(glm::dvec3(e.position.x, e.position.y, 0.0));
             const glm::dvec3 outward = glm::normalize(e.position - centre);
-            worstDegrees = std::max(worstDegrees, std::acos(std::clamp(glm::dot(outward, e.normal), -1.0, 1.0)) * 180 / pi);
+            worstDegrees = worseError(worstDegrees, std::acos(std::clamp(glm::dot(outward, e.normal), -1.0, 1.0)) * 180 / pi);
         }
     INFO("worst " << worstDegrees << " deg");
     CHECK(worstDegrees < 1e-4);  // the preset's points and weights are floats
@@ -204,7 +204,7 @@ TEST_CASE("normal map: a viewer's bumped normal from the .glb's normal, tangent,
             const ExpectedTexel e = expectedTexel(net, ref, field, strength, mesh.orientation,
                                                   {(x + 0.5) / map.width, (y + 0.5) / map.height});
             const glm::dvec3 expected(e.bumped.x, e.bumped.z, -e.bumped.y);  // glTF's +Y up
-            worstDegrees = std::max(worstDegrees, std::acos(std::clamp(glm::dot(seen, expected), -1.0, 1.0)) * 180 / pi);
+            worstDegrees = worseError(worstDegrees, std::acos(std::clamp(glm::dot(seen, expected), -1.0, 1.0)) * 180 / pi);
             tilted += e.inFrame.z < 0.999;
         }
         // The texel's quantisation (2/255 rad, 0.45 deg) and the vertex's frame

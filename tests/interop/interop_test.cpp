@@ -2,6 +2,7 @@
 // glTF-Validator, Blender 3.4 and three.js in headless Chromium. Each runs
 // the real `donut` binary, then the tool, and checks what the tool reports
 // against figures computed here from the grid's size and the engine.
+#include "engine/base/worst_error.h"
 #include "tests/app/run_donut.h"
 #include "tests/support/scratch_dir.h"
 
@@ -307,7 +308,7 @@ Loops readLoops(const fs::path& file) {
 double worstOff(const Loops& loops, const std::function<double(const glm::dvec3&)>& offCurve) {
     double worst = 0.0;
     for (const auto& loop : loops)
-        for (const glm::dvec3& p : loop) worst = std::max(worst, offCurve(p));
+        for (const glm::dvec3& p : loop) worst = worseError(worst, offCurve(p));
     return worst;
 }
 

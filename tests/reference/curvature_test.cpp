@@ -5,6 +5,7 @@
 // global-parameter derivatives, and a general change of parameters worked
 // out here), Euler's theorem for the principal directions, collapsed rows,
 // and the CAD tools' draft convention on hand-made normals.
+#include "engine/base/worst_error.h"
 #include "engine/surface/control_net.h"
 #include "engine/surface/curvature.h"
 #include "engine/surface/net_presets.h"
@@ -215,13 +216,13 @@ TEST_CASE("curvature: the exact torus has the analytic curvatures, directions an
             const double draft = std::abs(thetaDeg) <= 90.0 ? thetaDeg : (thetaDeg > 0 ? 180.0 : -180.0) - thetaDeg;
             const double eDraft = std::abs(draftAngleDegrees(c.normal, {0, 0, 1}) - draft);
             CHECK(eDraft <= 1e-4);
-            worstK = std::max(worstK, eK);
-            worstH = std::max(worstH, eH);
-            worstK1 = std::max(worstK1, e1);
-            worstK2 = std::max(worstK2, e2);
-            worstDirection = std::max(worstDirection, eD);
-            worstNormal = std::max(worstNormal, eN);
-            worstDraft = std::max(worstDraft, eDraft);
+            worstK = worseError(worstK, eK);
+            worstH = worseError(worstH, eH);
+            worstK1 = worseError(worstK1, e1);
+            worstK2 = worseError(worstK2, e2);
+            worstDirection = worseError(worstDirection, eD);
+            worstNormal = worseError(worstNormal, eN);
+            worstDraft = worseError(worstDraft, eDraft);
             ++samples;
         };
         for (int p = 0; p < net.patchCount(); ++p) {
@@ -264,9 +265,9 @@ TEST_CASE("curvature: the exact sphere is umbilic with H = -1/a, its poles singu
             CHECK(glm::length(c.direction1 - glm::normalize(s.du)) <= 1e-12);
             CHECK(glm::length(c.direction2 - glm::cross(c.normal, c.direction1)) <= 1e-12);
             CHECK(glm::length(c.normal - s.position / glm::length(s.position)) <= 1e-6);
-            worstK = std::max(worstK, eK);
-            worstH = std::max(worstH, eH);
-            worstGap = std::max(worstGap, (c.k1 - c.k2) / (std::abs(c.k1) + std::abs(c.k2)));
+            worstK = worseError(worstK, eK);
+            worstH = worseError(worstH, eH);
+            worstGap = worseError(worstGap, (c.k1 - c.k2) / (std::abs(c.k1) + std::abs(c.k2)));
         });
         CHECK(poles == 2 * net.patchRows() * 9);
         std::printf("curvature: sphere a %g: %d singular (the poles), worst relative K %.2e H %.2e, "
@@ -292,8 +293,8 @@ TEST_CASE("curvature: the tube is a cylinder, K = 0 and H = -1/(2 radius), the s
         CHECK(std::abs(std::abs(c.direction1.z) - 1.0) <= 1e-6);
         const glm::dvec3 radial = glm::normalize(glm::dvec3(s.position.x, s.position.y, 0.0));
         CHECK(glm::length(c.normal - radial) <= 1e-6);
-        worstK = std::max(worstK, std::abs(c.gaussian));
-        worstH = std::max(worstH, std::abs(c.mean + 0.25) / 0.25);
+        worstK = worseError(worstK, std::abs(c.gaussian));
+        worstH = worseError(worstH, std::abs(c.mean + 0.25) / 0.25);
     });
     std::printf("curvature: tube: worst |K| %.2e, relative H %.2e\n", worstK, worstH);
 
@@ -402,7 +403,7 @@ TEST_CASE("curvature: a rigid motion leaves K and H alone, scaling by s gives K 
                             REQUIRE_FALSE(t.singular);
                             const double e = differences(t, a, 2.0);
                             CHECK(e <= 1e-12);
-                            worstExact = std::max(worstExact, e);
+                            worstExact = worseError(worstExact, e);
                         }
                         // Only where the net is not folded (the tangents at
                         // least 0.1 radian from parallel): rounding near a
@@ -424,9 +425,9 @@ TEST_CASE("curvature: a rigid motion leaves K and H alone, scaling by s gives K 
                         CHECK(eRigid <= 1e-3);
                         CHECK(eScaled <= 1e-3);
                         CHECK(glm::length(b.normal - rotate(a.normal, axis, angle)) <= 1e-4);
-                        worstDouble = std::max(worstDouble, eDouble);
-                        worstRigid = std::max(worstRigid, eRigid);
-                        worstScaled = std::max(worstScaled, eScaled);
+                        worstDouble = worseError(worstDouble, eDouble);
+                        worstRigid = worseError(worstRigid, eRigid);
+                        worstScaled = worseError(worstScaled, eScaled);
                     }
         }
     std::printf("curvature: %d random nets, %d samples, worst relative K/H/k1/k2 (against max(|value|, the "
@@ -467,7 +468,7 @@ TEST_CASE("curvature: K and H are the same from local and global derivatives and
                              relative(b.k1, a.k1, floorH), relative(b.k2, a.k2, floorH),
                              glm::length(b.normal - a.normal)});
                         CHECK(e <= 1e-8);
-                        worstGlobal = std::max(worstGlobal, e);
+                        worstGlobal = worseError(worstGlobal, e);
 
                         // A general change of parameters: K unchanged; H and
                         // k1,2 too, or negated and swapped where det J < 0.
@@ -480,7 +481,7 @@ TEST_CASE("curvature: K and H are the same from local and global derivatives and
                              relative(d.k1, -a.k2, floorH), relative(d.k2, -a.k1, floorH),
                              glm::length(c.normal - a.normal), glm::length(d.normal + a.normal)});
                         CHECK(r <= 1e-8);
-                        worstReparam = std::max(worstReparam, r);
+                        worstReparam = worseError(worstReparam, r);
 
                         // Euler: the normal curvature along direction1 is k1,
                         // along direction2 k2, along any tangent between;
@@ -495,7 +496,7 @@ TEST_CASE("curvature: K and H are the same from local and global derivatives and
                                                    std::abs(normalCurvature(global, d2) - a.k2)) /
                                           gapFloor;
                         CHECK(eu <= 1e-8);
-                        worstEuler = std::max(worstEuler, eu);
+                        worstEuler = worseError(worstEuler, eu);
                         for (int k = 0; k < 6; ++k) {
                             const double phi = k * pi / 6.0 + 0.1;
                             const double kn = normalCurvature(global, std::cos(phi) * d1 + std::sin(phi) * d2);

@@ -1,6 +1,7 @@
 // Knot insertion (engine/surface/knot_insertion.h) leaves the surface as it
 // was: judged by the independent reference evaluator at the same global
 // parameters, before and after, on random nets of every kind.
+#include "engine/base/worst_error.h"
 #include "engine/base/error.h"
 #include "engine/surface/knot_insertion.h"
 #include "engine/surface/net_refine.h"
@@ -29,7 +30,7 @@ double surfaceDistance(const ControlNet& a, const ControlNet& b) {
         for (int j = 0; j <= 16; ++j) {
             const double u = tu.front() + (tu.back() - tu.front()) * i / 16.0;
             const double v = tv.front() + (tv.back() - tv.front()) * j / 16.0;
-            worst = std::max(worst, glm::length(reference::evaluateNurbs(ra, u, v).position -
+            worst = worseError(worst, glm::length(reference::evaluateNurbs(ra, u, v).position -
                                                 reference::evaluateNurbs(rb, u, v).position));
         }
     return worst;

@@ -4,6 +4,7 @@
 // mesh within the tolerance at samples the chooser did not use, the boundary
 // loops the closures give, no crack along patch edges, boundaries and creases,
 // and the curvature bounds above the reference's second derivatives.
+#include "engine/base/worst_error.h"
 #include "engine/adaptive/adaptive_levels.h"
 #include "engine/adaptive/adaptive_topology.h"
 #include "engine/mesh/adaptive_mesh.h"
@@ -108,7 +109,7 @@ double worstCornerOffSurface(const ControlNet& net, const AdaptiveTessellation& 
             for (int k = 0; k < f.corners; ++k) {
                 const glm::dvec2 uv = f.uv[std::size_t(k)];
                 const glm::dvec3 vertex(t.mesh.positions[f.index[std::size_t(k)]]);
-                worst = std::max(worst, glm::length(vertex - exact(patch, uv.x, uv.y)));
+                worst = worseError(worst, glm::length(vertex - exact(patch, uv.x, uv.y)));
             }
         });
     }
@@ -157,7 +158,7 @@ double worstCornerNormalDegrees(const ControlNet& net, const AdaptiveTessellatio
                 if (!(glm::length(cross) > 1e-6 * glm::length(s.du) * glm::length(s.dv))) continue;
                 const glm::dvec3 exact = double(t.mesh.orientation) * glm::normalize(cross);
                 const double cosine = std::clamp(glm::dot(exact, glm::dvec3(t.mesh.normals[drawn])), -1.0, 1.0);
-                worst = std::max(worst, std::acos(cosine) * 180.0 / 3.14159265358979323846);
+                worst = worseError(worst, std::acos(cosine) * 180.0 / 3.14159265358979323846);
             }
         });
     }
@@ -198,7 +199,7 @@ void checkChosenMesh(const ControlNet& net, double tolerance, std::size_t loops)
     for (const std::uint32_t i : top.boundaryVertices) {
         const AdaptiveVertex& v = t.vertices[i];
         if (!onDomainBoundary(net, v)) ++offDomain;
-        offCurve = std::max(offCurve, glm::length(glm::dvec3(t.mesh.positions[i]) - exact(net.patch(v.patch), v.u, v.v)));
+        offCurve = worseError(offCurve, glm::length(glm::dvec3(t.mesh.positions[i]) - exact(net.patch(v.patch), v.u, v.v)));
     }
     CHECK(offDomain == 0);
     CHECK(offCurve / net.extent() <= 1e-6);
@@ -284,11 +285,11 @@ TEST_CASE("nurbs adaptive: the curvature bounds hold the reference's second deri
                             for (int b = std::max(0, (j - 1) / 2); b <= std::min(localCells - 1, j / 2); ++b) {
                                 const PatchCurvature& m = local.cells[std::size_t(a * localCells + b)];
                                 for (const auto& [value, bound] : {std::pair{uu, m.uu}, {uv, m.uv}, {vv, m.vv}})
-                                    worstRatio = std::max(worstRatio, value / std::max(bound, 1e-300));
+                                    worstRatio = worseError(worstRatio, value / std::max(bound, 1e-300));
                             }
                         for (const auto& [value, bound] :
                              {std::pair{uu, local.patch.uu}, {uv, local.patch.uv}, {vv, local.patch.vv}})
-                            worstRatio = std::max(worstRatio, value / std::max(bound, 1e-300));
+                            worstRatio = worseError(worstRatio, value / std::max(bound, 1e-300));
                     }
             }
             CHECK(worstRatio <= 1.0 + 1e-9);
@@ -381,7 +382,7 @@ TEST_CASE("nurbs adaptive: texture coordinates follow the knot domain, 0 to 1 al
             double tt = fraction(net.vDirection(), net.cols(), net.patchColSpan(patch.col), v.v);
             if (!openU(net) && s >= 1.0) s -= 1.0;  // around a closed direction: [0, 1)
             if (!openV(net) && tt >= 1.0) tt -= 1.0;
-            worst = std::max({worst, std::abs(double(st[i].x) - s), std::abs(double(st[i].y) - tt)});
+            worst = worseErrors({worst, std::abs(double(st[i].x) - s), std::abs(double(st[i].y) - tt)});
         }
         CHECK(worst <= 1e-6);
     }
@@ -424,7 +425,7 @@ TEST_CASE("nurbs adaptive: measureUniformDeviation of any net is the uniform gri
                                 const glm::dvec3 point = wa * c[std::size_t(a)] + wb * c[std::size_t(b)] + we * c[std::size_t(e)];
                                 const glm::dvec2 at = (wa * uv[std::size_t(a)] + wb * uv[std::size_t(b)] + we * uv[std::size_t(e)]) /
                                                       double(level - 1);
-                                worst = std::max(worst, glm::length(point - exact(patch, at.x, at.y)));
+                                worst = worseError(worst, glm::length(point - exact(patch, at.x, at.y)));
                             }
                 }
         }

@@ -3,6 +3,7 @@
 // layout) against the independent reference (reference/nurbs_reference.h):
 // each grid vertex mapped to its global parameters through the breakpoints.
 // Shared by the GPU pass's and the CPU evaluators' tests.
+#include "engine/base/worst_error.h"
 #include "engine/surface/control_net.h"
 #include "engine/surface/net_presets.h"
 #include "engine/surface/nurbs_grid.h"
@@ -98,18 +99,19 @@ inline Agreement againstReference(const ControlNet& net, const SurfaceSamples& s
                                                 ? reference::evaluateNurbsSpan(ref, u.span, v.span, u.local, v.local)
                                                 : reference::evaluateNurbs(ref, u.global, v.global);
             const std::size_t i = g.globalIndex(a, b);
-            worst.position = std::max(worst.position,
-                                      glm::length(glm::dvec3(glm::vec3(s.positions[i])) - p.position) / net.extent());
+            worst.position = worseError(worst.position,
+                                        glm::length(glm::dvec3(glm::vec3(s.positions[i])) - p.position) / net.extent());
             // The pass's tangents are local: the global ones times the span's length.
             const glm::dvec3 tu = p.du * u.spanLength, tv = p.dv * v.spanLength;
             const glm::dvec3 gu(glm::vec3(s.tangentsU[i])), gv(glm::vec3(s.tangentsV[i]));
             largestTangent = std::max({largestTangent, glm::length(tu), glm::length(tv)});
-            worstTangentError = std::max({worstTangentError, glm::length(gu - tu), glm::length(gv - tv)});
+            worstTangentError = worseError(worseError(worstTangentError, glm::length(gu - tu)), glm::length(gv - tv));
             const glm::dvec3 normal = glm::cross(tu, tv);
             if (glm::length(normal) < 1e-6 * glm::length(tu) * glm::length(tv)) continue;  // singular
             const double cosine = glm::dot(glm::normalize(normal), glm::normalize(glm::cross(gu, gv)));
+            // (std::clamp keeps a NaN: a NaN normal is the worst error, not none.)
             worst.normalDegrees =
-                std::max(worst.normalDegrees, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi);
+                worseError(worst.normalDegrees, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi);
         }
     }
     worst.tangent = worstTangentError / largestTangent;

@@ -2,6 +2,7 @@
 // own: the analytic torus and cylinder, the clamped ends and corners worked
 // out here, the crease's tangents, and the independent evaluator of
 // reference/nurbs_reference.h for every preset.
+#include "engine/base/worst_error.h"
 #include "engine/surface/control_net.h"
 #include "engine/surface/net_presets.h"
 #include "engine/surface/nurbs_evaluator.h"
@@ -56,7 +57,7 @@ double worstReferenceDifference(const ControlNet& net) {
         const reference::NurbsPoint p = reference::evaluateNurbsSpan(ref, su, sv, u, v);
         const double lu = test::spanLength(net.uDirection(), net.rows(), su);
         const double lv = test::spanLength(net.vDirection(), net.cols(), sv);
-        worst = std::max({worst, glm::length(s.position - p.position), glm::length(s.du - lu * p.du),
+        worst = worseErrors({worst, glm::length(s.position - p.position), glm::length(s.du - lu * p.du),
                           glm::length(s.dv - lv * p.dv)});
     });
     return worst / net.extent();
@@ -138,17 +139,17 @@ TEST_CASE("presets: torus is the analytic torus R = 4, r = 2, oriented as the do
     const reference::NurbsNet judge = reference::exactTorusReference(R, r);
     forEachGridSample(net, [&](PatchId patch, double u, double v, const NurbsSample& s) {
         const glm::dvec3 p = s.position;
-        worstDistance = std::max(worstDistance, reference::torusDistance(p, R, r));
+        worstDistance = worseError(worstDistance, reference::torusDistance(p, R, r));
         // Outward: along p minus the nearest point of the tube's centre circle.
         const glm::dvec3 centre = R * glm::normalize(glm::dvec3(p.x, p.y, 0.0));
-        worstNormal = std::max(worstNormal, angleDegrees(glm::cross(s.du, s.dv), p - centre));
+        worstNormal = worseError(worstNormal, angleDegrees(glm::cross(s.du, s.dv), p - centre));
         // Rows counter-clockwise about +z.
         leastTurn = std::min(leastTurn, glm::cross(p, s.du).z / (glm::length(p) * glm::length(s.du)));
         // The parametrization the reference's torus documents: u = 0 at +x,
         // a quarter turn per unit of u; v = 0 on the outer equator, rising.
         const double gu = spanStart(net.uDirection(), 12, net.patchRowSpan(patch.row)) + u;
         const double gv = spanStart(net.vDirection(), 12, net.patchColSpan(patch.col)) + v;
-        worstParameter = std::max(worstParameter, glm::length(p - reference::evaluateNurbs(judge, gu, gv).position));
+        worstParameter = worseError(worstParameter, glm::length(p - reference::evaluateNurbs(judge, gu, gv).position));
     });
     INFO(fmt::format("worst torus distance {:.3g} ({:.3g} of the extent), worst normal angle from outward {:.3g} deg, "
                      "worst difference from the reference torus at the same parameters {:.3g}, least turn {:.3g}",
@@ -173,10 +174,10 @@ TEST_CASE("presets: tube is an open cylinder of radius 2, interpolating its end 
     const int lastCol = net.patchCols() - 1;
     forEachGridSample(net, [&](PatchId patch, double u, double v, const NurbsSample& s) {
         const glm::dvec3 p = s.position;
-        worstRadius = std::max(worstRadius, std::abs(std::hypot(p.x, p.y) - radius));
-        worstNormal = std::max(worstNormal, angleDegrees(glm::cross(s.du, s.dv), glm::dvec3(p.x, p.y, 0.0)));
+        worstRadius = worseError(worstRadius, std::abs(std::hypot(p.x, p.y) - radius));
+        worstNormal = worseError(worstNormal, angleDegrees(glm::cross(s.du, s.dv), glm::dvec3(p.x, p.y, 0.0)));
         lowest = std::min(lowest, p.z);
-        highest = std::max(highest, p.z);
+        highest = worseError(highest, p.z);
         // The clamped ends: the end columns' own curves (their arcs are Bezier
         // segments: every u breakpoint is triple).
         const bool first = patch.col == 0 && v == 0.0, last = patch.col == lastCol && v == 1.0;
@@ -185,7 +186,7 @@ TEST_CASE("presets: tube is an open cylinder of radius 2, interpolating its end 
         const int index[4] = {net.index(s0, col), net.index(s0 + 1, col), net.index(s0 + 2, col),
                               net.index(s0 + 3, col)};
         const glm::dvec3 end = rationalBezier(net, index, u);
-        worstEnd = std::max({worstEnd, glm::length(p - end), std::abs(p.z - (first ? -half : half)),
+        worstEnd = worseErrors({worstEnd, glm::length(p - end), std::abs(p.z - (first ? -half : half)),
                              std::abs(std::hypot(end.x, end.y) - radius)});
     });
     INFO(fmt::format("worst radius error {:.3g}, worst end error {:.3g}, normal {:.3g} deg, z {:.9g} .. {:.9g}",
@@ -239,14 +240,14 @@ TEST_CASE("presets: crease is C0 along its triple knot: position continuous, tan
             // Across the crease: the left span's end against the right span's start.
             const NurbsSample left = evaluateNurbs(net, bases, {1, pc}, 1.0, v);
             const NurbsSample right = evaluateNurbs(net, bases, {2, pc}, 0.0, v);
-            worstGap = std::max(worstGap, glm::length(left.position - right.position));
+            worstGap = worseError(worstGap, glm::length(left.position - right.position));
             // On the ridge: row 4's points all have x = 0, z = 3.
-            worstRidge = std::max({worstRidge, std::abs(left.position.x), std::abs(left.position.z - 3.0)});
+            worstRidge = worseErrors({worstRidge, std::abs(left.position.x), std::abs(left.position.z - 3.0)});
             leastCrease = std::min(leastCrease, angleDegrees(left.du, right.du));
             // Across the simple knot 1 (C2): the same tangent direction.
             const NurbsSample before = evaluateNurbs(net, bases, {0, pc}, 1.0, v);
             const NurbsSample after = evaluateNurbs(net, bases, {1, pc}, 0.0, v);
-            worstSmooth = std::max(worstSmooth, angleDegrees(before.du, after.du));
+            worstSmooth = worseError(worstSmooth, angleDegrees(before.du, after.du));
         }
     INFO(fmt::format("gap {:.3g}, off the ridge {:.3g}, least crease angle {:.4g} deg, worst angle at a simple "
                      "knot {:.3g} deg",
