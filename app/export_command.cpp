@@ -7,6 +7,7 @@
 #include "engine/io/image.h"
 #include "engine/io/normal_map.h"
 #include "engine/mesh/adaptive_mesh.h"
+#include "engine/mesh/mesh_curvature.h"
 #include "engine/mesh/net_mesh.h"
 #include "engine/mesh/surface_mesh.h"
 #include "engine/mesh/texture_seam.h"
@@ -111,7 +112,8 @@ std::string describeSeam(const WrittenMesh& written) {
 // The adaptive mesh is evaluated on the CPU, in double (docs/adaptive.md).
 int runAdaptiveExport(const ExportOptions& options, const LookSources& sources, const ControlNet& net,
                       const Logger& log) {
-    const AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
+    AdaptiveChoice choice = chooseAdaptive(net, options.deflection);
+    if (meshFormatOf(options.out).curvature) addAdaptiveCurvature(choice.tessellation, net);
     const AdaptiveTessellation& t = choice.tessellation;
     const MeshLook look =
         prepareLook(options, sources, net, t.mesh.orientation, adaptiveNetTexCoords(net, t));
@@ -168,6 +170,10 @@ int runExport(const ExportOptions& options, const Logger& log) {
                             meshFormatStoresTangents(options.out) ? MeshTangents::kept : MeshTangents::dropped);
         grid = surface.samples.grid;
         renderer = std::move(surface.renderer);
+    }
+    if (meshFormatOf(options.out).curvature) {
+        progress.update(0.12, "curvature");
+        addGridCurvature(mesh, net, grid);
     }
     const bool look = meshFormatHasLook(options.out, !options.noMaterial);
     if (look) progress.update(0.15, "baking the normal map");

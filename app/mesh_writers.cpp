@@ -123,14 +123,14 @@ constexpr void (*vtpWriter)(const MeshToWrite&, WrittenMesh&) = nullptr;
 using Look = MeshLookUse;
 
 // ---- The registry: one row per format (docs/formats.md's table agrees; a test checks) ----
-//  extension, note for --out's help, tangents, look, bumpFile, scale, streams, needsVtk, writer
+//  extension, note for --out's help, tangents, look, bumpFile, scale, streams, needsVtk, curvature, writer
 constexpr std::array formats = {
-    MeshFormat{".obj", "+ .mtl and PNGs", false, Look::unlessNoMaterial, true, false, true, false, &writeObjFiles},
-    MeshFormat{".ply", "binary", true, Look::none, false, false, true, false, &writePlyFile},
-    MeshFormat{".stl", "binary", false, Look::none, false, true, true, false, &writeStlFile},
-    MeshFormat{".glb", "", true, Look::always, false, false, true, false, &writeGlbFile},
-    MeshFormat{".gltf", "+ .bin and PNG", true, Look::always, false, false, true, false, &writeGltfFiles},
-    MeshFormat{".vtp", "", true, Look::none, false, false, false, true, vtpWriter},
+    MeshFormat{".obj", "+ .mtl and PNGs", false, Look::unlessNoMaterial, true, false, true, false, false, &writeObjFiles},
+    MeshFormat{".ply", "binary", true, Look::none, false, false, true, false, true, &writePlyFile},
+    MeshFormat{".stl", "binary", false, Look::none, false, true, true, false, false, &writeStlFile},
+    MeshFormat{".glb", "", true, Look::always, false, false, true, false, false, &writeGlbFile},
+    MeshFormat{".gltf", "+ .bin and PNG", true, Look::always, false, false, true, false, false, &writeGltfFiles},
+    MeshFormat{".vtp", "", true, Look::none, false, false, false, true, true, vtpWriter},
 };
 
 std::string joined(const std::vector<std::string>& parts) {

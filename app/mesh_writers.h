@@ -64,6 +64,7 @@ struct MeshFormat {
     bool scale;                  // takes --scale (millimetres per unit)
     bool streams;                // the mesh file is streamed in pieces, with progress
     bool needsVtk;               // only in builds with VTK (reference/)
+    bool curvature;              // K and H per vertex, gaussian_curvature and mean_curvature (mesh_curvature.h)
     // Writes the files, all or none; null where this build lacks the format.
     void (*write)(const MeshToWrite& in, WrittenMesh& written);
 

@@ -96,6 +96,18 @@ ReferenceTessellation tessellate(const ControlNet& net, int level) {
     return out;
 }
 
+namespace {
+
+vtkSmartPointer<vtkFloatArray> scalarArray(const char* name, const std::vector<float>& values) {
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetName(name);
+    array->SetNumberOfValues(vtkIdType(values.size()));
+    for (std::size_t i = 0; i < values.size(); ++i) array->SetValue(vtkIdType(i), values[i]);
+    return array;
+}
+
+}  // namespace
+
 vtkSmartPointer<vtkPolyData> toPolyData(const SurfaceMesh& mesh) {
     const auto count = vtkIdType(mesh.positions.size());
     if (mesh.normals.size() != mesh.positions.size() || mesh.tangentsU.size() != mesh.positions.size() ||
@@ -132,6 +144,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(const SurfaceMesh& mesh) {
     polyData->GetPointData()->SetNormals(normals);
     polyData->GetPointData()->AddArray(tangentsU);
     polyData->GetPointData()->AddArray(tangentsV);
+    if (mesh.gaussianCurvature.size() == mesh.positions.size() && mesh.meanCurvature.size() == mesh.positions.size()) {
+        polyData->GetPointData()->AddArray(scalarArray(gaussianCurvatureArray, mesh.gaussianCurvature));
+        polyData->GetPointData()->AddArray(scalarArray(meanCurvatureArray, mesh.meanCurvature));
+    }
     return polyData;
 }
 

@@ -17,6 +17,9 @@ inline constexpr const char* tangentUArray = "TangentU";
 inline constexpr const char* tangentVArray = "TangentV";
 inline constexpr const char* patchArray = "Patch";
 inline constexpr const char* patchUVArray = "PatchUV";
+// From a SurfaceMesh that has them (mesh_curvature.h): K and H per point.
+inline constexpr const char* gaussianCurvatureArray = "gaussian_curvature";
+inline constexpr const char* meanCurvatureArray = "mean_curvature";
 
 struct ReferenceTessellation {
     SurfaceGrid grid;

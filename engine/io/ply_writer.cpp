@@ -17,6 +17,7 @@ void writePly(const SurfaceMesh& mesh, const std::function<void(std::string_view
     requireFinite(mesh);
     const std::size_t vertices = mesh.positions.size();
     const bool tangents = mesh.tangentsU.size() == vertices && mesh.tangentsV.size() == vertices;
+    const bool curvature = mesh.gaussianCurvature.size() == vertices && mesh.meanCurvature.size() == vertices;
     if (mesh.normals.size() != vertices)
         throw Error(fmt::format("the mesh has {} normals for {} vertices: refused, nothing written", mesh.normals.size(),
                                 vertices));
@@ -24,12 +25,13 @@ void writePly(const SurfaceMesh& mesh, const std::function<void(std::string_view
     fmt::format_to(std::back_inserter(out.buffer()),
                    "ply\nformat binary_little_endian 1.0\ncomment donut: bi-cubic B-spline surface\nelement vertex {}\n"
                    "property float x\nproperty float y\nproperty float z\n"
-                   "property float nx\nproperty float ny\nproperty float nz\n{}"
+                   "property float nx\nproperty float ny\nproperty float nz\n{}{}"
                    "element face {}\nproperty list uchar int vertex_indices\nend_header\n",
                    vertices,
                    tangents ? "property float tux\nproperty float tuy\nproperty float tuz\n"
                               "property float tvx\nproperty float tvy\nproperty float tvz\n"
                             : "",
+                   curvature ? "property float gaussian_curvature\nproperty float mean_curvature\n" : "",
                    mesh.quads.size() + mesh.triangles.size());
     for (std::size_t i = 0; i < vertices; ++i) {
         out.appendBytes(mesh.positions[i]);
@@ -37,6 +39,10 @@ void writePly(const SurfaceMesh& mesh, const std::function<void(std::string_view
         if (tangents) {
             out.appendBytes(mesh.tangentsU[i]);
             out.appendBytes(mesh.tangentsV[i]);
+        }
+        if (curvature) {
+            out.appendBytes(mesh.gaussianCurvature[i]);
+            out.appendBytes(mesh.meanCurvature[i]);
         }
         out.itemDone();
     }

@@ -28,6 +28,10 @@ struct SurfaceMesh {
     // The grid vertex each vertex stands at, where that is not its own index
     // (net_mesh.h: crease copies, welded seams); empty: vertex i is grid vertex i.
     std::vector<std::uint32_t> gridVertex;
+    // Per vertex K and H of the exact surface (mesh_curvature.h; 0 where
+    // singular), for the formats that carry them (.ply, .vtp); empty: none.
+    std::vector<float> gaussianCurvature;
+    std::vector<float> meanCurvature;
 };
 
 // +1 if t_u x t_v points out of the closed surface (positive enclosed volume

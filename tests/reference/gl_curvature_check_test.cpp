@@ -1,7 +1,9 @@
 // `donut check --curvature` with the real analysis pass (passes/analysis_pass.h)
 // on llvmpipe: its K and H against the independent reference's at every grid
 // vertex of the donut, the presets and random nets of several kinds; a
-// read-back with one sign flipped fails; and the command as a user runs it.
+// read-back with one sign flipped fails; the command as a user runs it; and
+// K and H in the .ply and .vtp exports, judged by the analytic torus and the
+// reference.
 #include "engine/surface/net_presets.h"
 #include "engine/surface/nurbs_grid.h"
 #include "passes/analysis_pass.h"
@@ -105,4 +107,95 @@ TEST_CASE("check --curvature: the command passes on the default donut and the to
     const test::RunResult both = test::runDonut("check --curvature --deflection 0.01");
     CHECK(both.exitCode == 2);
     CHECK_THAT(both.output, Catch::Contains("--deflection excludes --curvature"));
+}
+
+namespace {
+
+// The vertex records of a binary PLY after its header, as floats, and the header's vertex properties.
+struct PlyVertices {
+    std::vector<std::string> properties;
+    std::vector<float> values;  // properties.size() per vertex
+    std::size_t count = 0;
+};
+PlyVertices readPlyVertices(const std::string& bytes) {
+    PlyVertices ply;
+    const std::size_t end = bytes.find("end_header\n");
+    REQUIRE(end != std::string::npos);
+    std::istringstream header(bytes.substr(0, end));
+    for (std::string line; std::getline(header, line);) {
+        if (line.rfind("element vertex ", 0) == 0) ply.count = std::stoul(line.substr(15));
+        if (line.rfind("property float ", 0) == 0) ply.properties.push_back(line.substr(15));
+    }
+    ply.values.resize(ply.count * ply.properties.size());
+    std::memcpy(ply.values.data(), bytes.data() + end + 11, ply.values.size() * sizeof(float));
+    return ply;
+}
+
+std::string readAll(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+}  // namespace
+
+TEST_CASE("export: .ply carries K and H per vertex, the exact torus's analytic ones, uniform and adaptive",
+          "[curvature]") {
+    const auto dir = test::scratchDir("curvature_export_ply");
+    const double R = 4.0, r = 2.0;  // the torus preset
+    for (const char* mesh : {"--tess 9", "--deflection 0.05"}) {
+        INFO(mesh);
+        const std::string path = (dir / "t.ply").string();
+        const test::RunResult run = test::runDonut(fmt::format("export --quiet --net torus {} --out {}", mesh, path));
+        REQUIRE(run.exitCode == 0);
+        const PlyVertices ply = readPlyVertices(readAll(path));
+        const std::vector<std::string> expected = {"x",   "y",   "z",   "nx",  "ny",  "nz",  "tux", "tuy",
+                                                   "tuz", "tvx", "tvy", "tvz", "gaussian_curvature", "mean_curvature"};
+        REQUIRE(ply.properties == expected);
+        REQUIRE(ply.count > 500);
+        double worstK = 0.0, worstH = 0.0;
+        for (std::size_t i = 0; i < ply.count; ++i) {
+            const float* p = &ply.values[i * expected.size()];
+            const double rho = std::hypot(double(p[0]), double(p[1])), cosV = (rho - R) / r;
+            // Both principal curvatures negative on the outside about the outward normal (curvature.h).
+            const double k = cosV / (r * rho), h = -(R + 2.0 * r * cosV) / (2.0 * r * rho);
+            worstK = std::max(worstK, std::abs(p[12] - k) * r * (R + r));
+            worstH = std::max(worstH, std::abs(p[13] - h) * r);
+        }
+        CHECK(worstK <= 1e-5);
+        CHECK(worstH <= 1e-5);
+    }
+}
+
+TEST_CASE("export: .vtp carries K and H as point data, the reference's at every vertex", "[curvature]") {
+    const auto dir = test::scratchDir("curvature_export_vtp");
+    const ControlNet net = ControlNet::defaultDonut();
+    const int level = 9;
+    const test::RunResult run = test::runDonut(fmt::format("export --quiet --tess {} --out {}", level, (dir / "d.vtp").string()));
+    REQUIRE(run.exitCode == 0);
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName((dir / "d.vtp").string().c_str());
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    vtkDataArray* k = poly->GetPointData()->GetArray("gaussian_curvature");
+    vtkDataArray* h = poly->GetPointData()->GetArray("mean_curvature");
+    REQUIRE(k != nullptr);
+    REQUIRE(h != nullptr);
+    // The seed's mesh has one vertex per grid vertex, in grid order (surface_grid.h).
+    const SurfaceGrid g = netGrid(net, level);
+    REQUIRE(poly->GetNumberOfPoints() == vtkIdType(g.vertexCount()));
+    const reference::NurbsNet ref = reference::toNurbsNet(net);
+    double largestK = 0.0, largestH = 0.0, worstK = 0.0, worstH = 0.0;
+    for (int a = 0; a < g.ringCount(); ++a)
+        for (int b = 0; b < g.tubeCount(); ++b) {
+            const int i = int(g.globalIndex(a, b));
+            // The uniform donut's spans are its patches; the point's (u, v) is the grid line's.
+            const reference::ReferenceCurvature c = reference::referenceCurvature(
+                reference::evaluateNurbs(ref, double(a) / g.span(), double(b) / g.span()));
+            largestK = std::max(largestK, std::abs(c.gaussian));
+            largestH = std::max(largestH, std::abs(c.mean));
+            worstK = std::max(worstK, std::abs(k->GetTuple1(i) - c.gaussian));
+            worstH = std::max(worstH, std::abs(h->GetTuple1(i) - c.mean));  // t_u x t_v is outward on the donut
+        }
+    CHECK(worstK <= 1e-6 * largestK);
+    CHECK(worstH <= 1e-6 * largestH);
 }
