@@ -2,12 +2,15 @@
 // GPU: the reference's K and H judged by the analytic torus, Gauss-Bonnet by
 // the torus, the default donut and a ball (0, 0 and 4 pi), and the pointwise
 // checks fed with the engine's exact CPU curvature rounded to float (a stand-in
-// for the analysis pass) pass, and fail when those values are broken.
+// for the analysis pass) pass, and fail when those values are broken; and the
+// exports' per-vertex K and H (mesh_curvature.h) at a crease, face by face.
+#include "engine/mesh/mesh_curvature.h"
 #include "engine/mesh/net_mesh.h"
 #include "engine/surface/curvature.h"
 #include "engine/surface/net_presets.h"
 #include "engine/surface/nurbs_evaluator.h"
 #include "engine/surface/nurbs_grid.h"
+#include "engine/base/worst_error.h"
 #include "reference/curvature_checks.h"
 #include "reference/nurbs_reference.h"
 #include "testing/sample_nets.h"
@@ -222,4 +225,52 @@ TEST_CASE("curvature check: the report prints the three checks and exits by them
     };
     CHECK(reference::runCurvatureCheck(net, 5, flipped, false, broken) == 1);
     CHECK(broken.str().find("FAILED: curvature.gaussian") != std::string::npos);
+}
+
+TEST_CASE("export curvature: every face corner of the crease has the reference's K and H on its own patch") {
+    // The crease preset (u knots 0 1 2 2 2 3 4: C2 but for the triple knot at
+    // 2, where the normal jumps and the faces before it get copies of their
+    // own), its rows after the crease bent up so that the two sides' K and H
+    // differ there (the preset is symmetric: they would be equal).
+    ControlNet net = *presetNet("crease");
+    const int creaseRow = net.rows() / 2;
+    for (int r = creaseRow + 1; r < net.rows(); ++r)
+        for (int c = 0; c < net.cols(); ++c)
+            net.setPoint(net.index(r, c), net.at(r, c) + glm::vec3(0.0f, 0.0f, 0.3f * float((r - creaseRow) * (r - creaseRow))));
+    const int level = 9, span = level - 1;
+    SurfaceMesh mesh = buildNetMesh(net, evaluateNetGrid(net, level));
+    addGridCurvature(mesh, net, netGrid(net, level));
+    REQUIRE(mesh.gaussianCurvature.size() == mesh.positions.size());
+    REQUIRE(mesh.meanCurvature.size() == mesh.positions.size());
+    REQUIRE(mesh.positions.size() > netGrid(net, level).vertexCount());  // the crease's copies are there
+    const reference::NurbsNet ref = test::asReference(net);
+    const auto spans = [](const reference::NurbsDirection& d, int points) {
+        const std::vector<double> t = reference::nurbsBreakpoints(d, points);
+        std::vector<int> out;
+        for (std::size_t k = 0; k + 1 < t.size(); ++k)
+            if (t[k + 1] > t[k]) out.push_back(int(k));
+        return out;
+    };
+    const std::vector<int> u = spans(ref.u, ref.rows), v = spans(ref.v, ref.cols);
+    const int vCells = int(v.size()) * span;
+    // Corner k of a quad as (da, db) in its cell, by buildSurfaceMesh's winding.
+    const int front[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, back[4][2] = {{0, 0}, {0, 1}, {1, 1}, {1, 0}};
+    const auto& corners = mesh.orientation > 0 ? front : back;
+    double largestK = 0.0, largestH = 0.0, worstK = 0.0, worstH = 0.0;
+    for (std::size_t f = 0; f < mesh.quads.size(); ++f) {
+        const int a = int(f) / vCells, b = int(f) % vCells, r = a / span, c = b / span;
+        for (int k = 0; k < 4; ++k) {
+            const reference::ReferenceCurvature exact = reference::referenceCurvature(reference::evaluateNurbsSpan(
+                ref, u[std::size_t(r)], v[std::size_t(c)], double(a - r * span + corners[k][0]) / span,
+                double(b - c * span + corners[k][1]) / span));
+            const std::uint32_t vertex = mesh.quads[f][std::size_t(k)];
+            largestK = std::max(largestK, std::abs(exact.gaussian));
+            largestH = std::max(largestH, std::abs(exact.mean));
+            worstK = worseError(worstK, std::abs(mesh.gaussianCurvature[vertex] - exact.gaussian));
+            // H about the mesh's normals: t_u x t_v turned by its orientation.
+            worstH = worseError(worstH, std::abs(mesh.meanCurvature[vertex] - mesh.orientation * exact.mean));
+        }
+    }
+    CHECK(worstK <= 1e-6 * largestK);
+    CHECK(worstH <= 1e-6 * largestH);
 }
