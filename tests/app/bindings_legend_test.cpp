@@ -18,7 +18,7 @@ TEST_CASE("donut --bindings prints the legend of config/bindings.json", "[bindin
 }
 
 TEST_CASE("donut --bindings with a bad bindings file names the file and fails", "[bindings]") {
-    const auto dir = test::scratchDir("bindings_bad");
+    const auto dir = test::scratchDir("bindings_legend_bad");
     const auto path = (dir / "bindings.json").string();
     std::ofstream(path) << R"({"contexts": [{"name": "edit", "priority": 1, "bindings": [{"action": "no_such_action", "input": "/keyboard/key/q"}]}]})";
     const auto run = test::runDonut("--bindings --bindings-file " + path);

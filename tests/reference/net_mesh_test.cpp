@@ -27,7 +27,7 @@ namespace {
 
 test::MeshVerdict writeReadAndJudge(const ControlNet& net, int level, const std::string& name) {
     const SurfaceMesh mesh = buildNetMesh(net, evaluateNetGrid(net, level));
-    const auto path = test::scratchDir("net_mesh") / (name + ".obj");
+    const auto path = test::scratchDir("net_mesh_" + name) / (name + ".obj");  // a folder a caller: ctest runs the cases at once
     { std::ofstream(path) << formatObj(mesh); }
     const test::ObjFaces file = test::readObjFaces(path);
     return test::judgeGridMesh(net, level, file.positions, file.normals, file.faces);
