@@ -3,6 +3,7 @@
 // by engine/surface/curvature.h, and the exact torus against its analytic
 // curvatures; K and H unchanged by a rigid motion, K / s^2 and H / s under a
 // scaling by s.
+#include "engine/base/worst_error.h"
 #include "engine/surface/curvature.h"
 #include "engine/surface/net_presets.h"
 #include "engine/surface/net_refine.h"
@@ -59,11 +60,11 @@ Worst compare(const std::vector<glm::vec4>& gpu, const std::vector<SurfaceCurvat
     REQUIRE(gpu.size() == cpu.size());
     double largestK = 0.0, largestH = 0.0, largestK1 = 0.0;
     for (const SurfaceCurvature& c : cpu) {
-        largestK = std::max(largestK, std::abs(c.gaussian));
-        largestH = std::max(largestH, std::abs(c.mean));
-        largestK1 = std::max({largestK1, std::abs(c.k1), std::abs(c.k2)});
+        largestK = worseError(largestK, std::abs(c.gaussian));
+        largestH = worseError(largestH, std::abs(c.mean));
+        largestK1 = worseErrors({largestK1, std::abs(c.k1), std::abs(c.k2)});
     }
-    largestK = std::max(largestK, largestK1 * largestK1);
+    largestK = worseError(largestK, largestK1 * largestK1);
     Worst w;
     for (std::size_t i = 0; i < gpu.size(); ++i) {
         const bool gpuSingular = gpu[i].w != 0.0f;
@@ -140,8 +141,8 @@ TEST_CASE("analysis pass: the exact torus has K = cos v / (r (R + r cos v)) and 
         // Both principal curvatures negative on the outside (convex, outward normal: curvature.h).
         const double h = -(R + 2 * r * cosV) / (2 * r * rho);
         CHECK(gpu[i].w == 0.0f);
-        worstK = std::max(worstK, std::abs(double(gpu[i].x) - k) / largestK);
-        worstH = std::max(worstH, std::abs(double(gpu[i].y) - h) / largestH);
+        worstK = worseError(worstK, std::abs(double(gpu[i].x) - k) / largestK);
+        worstH = worseError(worstH, std::abs(double(gpu[i].y) - h) / largestH);
     }
     CHECK(worstK <= 1e-4);
     CHECK(worstH <= 1e-4);
@@ -165,15 +166,15 @@ TEST_CASE("analysis pass: K and H are unchanged by a rigid motion, and scaling b
         const std::vector<glm::vec4> scaled = pass.readBack();
         double largestK = 0.0, largestH = 0.0;
         for (const glm::vec4& c : base) {
-            largestK = std::max(largestK, double(std::abs(c.x)));
-            largestH = std::max(largestH, double(std::abs(c.y)));
+            largestK = worseError(largestK, double(std::abs(c.x)));
+            largestH = worseError(largestH, double(std::abs(c.y)));
         }
         double rigidK = 0.0, rigidH = 0.0, scaleK = 0.0, scaleH = 0.0;
         for (std::size_t i = 0; i < base.size(); ++i) {
-            rigidK = std::max(rigidK, double(std::abs(moved[i].x - base[i].x)) / largestK);
-            rigidH = std::max(rigidH, double(std::abs(moved[i].y - base[i].y)) / largestH);
-            scaleK = std::max(scaleK, double(std::abs(scaled[i].x * s * s - base[i].x)) / largestK);
-            scaleH = std::max(scaleH, double(std::abs(scaled[i].y * s - base[i].y)) / largestH);
+            rigidK = worseError(rigidK, double(std::abs(moved[i].x - base[i].x)) / largestK);
+            rigidH = worseError(rigidH, double(std::abs(moved[i].y - base[i].y)) / largestH);
+            scaleK = worseError(scaleK, double(std::abs(scaled[i].x * s * s - base[i].x)) / largestK);
+            scaleH = worseError(scaleH, double(std::abs(scaled[i].y * s - base[i].y)) / largestH);
         }
         CHECK(rigidK <= 1e-4);
         CHECK(rigidH <= 1e-4);
@@ -202,18 +203,18 @@ TEST_CASE("analysis pass: refining every span (knot insertion) leaves every vert
         REQUIRE(after.size() == before.size());
         double largestK = 0.0, largestH = 0.0, largestK1 = 0.0;
         for (const glm::vec4& c : before) {
-            largestK = std::max(largestK, double(std::abs(c.x)));
-            largestH = std::max(largestH, double(std::abs(c.y)));
-            largestK1 = std::max({largestK1, double(std::abs(c.z)), double(std::abs(2.0f * c.y - c.z))});
+            largestK = worseError(largestK, double(std::abs(c.x)));
+            largestH = worseError(largestH, double(std::abs(c.y)));
+            largestK1 = worseErrors({largestK1, double(std::abs(c.z)), double(std::abs(2.0f * c.y - c.z))});
         }
-        largestK = std::max(largestK, largestK1 * largestK1);  // K = 0 surfaces (the crease's sides): k^2's scale
+        largestK = worseError(largestK, largestK1 * largestK1);  // K = 0 surfaces (the crease's sides): k^2's scale
         double worstK = 0.0, worstH = 0.0;
         int singularChanged = 0;
         for (std::size_t i = 0; i < before.size(); ++i) {
             singularChanged += before[i].w != after[i].w ? 1 : 0;
             if (before[i].w != 0.0f || after[i].w != 0.0f) continue;
-            worstK = std::max(worstK, double(std::abs(after[i].x - before[i].x)) / largestK);
-            worstH = std::max(worstH, double(std::abs(after[i].y - before[i].y)) / largestH);
+            worstK = worseError(worstK, double(std::abs(after[i].x - before[i].x)) / largestK);
+            worstH = worseError(worstH, double(std::abs(after[i].y - before[i].y)) / largestH);
         }
         INFO(net.rows() << " x " << net.cols() << " net: K " << worstK << ", H " << worstH);
         CHECK(singularChanged == 0);

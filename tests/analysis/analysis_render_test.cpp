@@ -2,6 +2,7 @@
 // interior pixels, the reference renderer's exact hit (testing/reference_render.h:
 // ray cast, Newton-refined, no bump) judged by engine/scene/surface_analysis.h
 // and engine/surface/curvature.h with evaluateNurbs at the hit's (patch, u, v).
+#include "engine/base/worst_error.h"
 #include "engine/scene/surface_analysis.h"
 #include "engine/surface/curvature.h"
 #include "engine/surface/net_presets.h"
@@ -145,7 +146,7 @@ TEST_CASE("analysis render: the curvature and draft colours are the colour map o
                 const glm::vec3 expected = analysisColour(value, range);
                 const glm::vec3 drawn = pixelColour(image, x.pixel);
                 const double error = double(glm::length(drawn - expected) / std::sqrt(3.0f));
-                worst = std::max(worst, error);
+                worst = worseError(worst, error);
                 sum += error;
             }
             const double mean = sum / double(samples.size());

@@ -98,8 +98,8 @@ TEST_CASE("curvature check: the reference's K and H on the exact torus are cos v
                 const double k = cosV / (r * rho), h = -(R + 2.0 * r * cosV) / (2.0 * r * rho);
                 const reference::ReferenceCurvature c = reference::referenceCurvature(p);
                 REQUIRE_FALSE(c.singular);
-                worstK = std::max(worstK, std::abs(c.gaussian - k) * r * (R + r));
-                worstH = std::max(worstH, std::abs(c.mean - h) * r);
+                worstK = worseError(worstK, std::abs(c.gaussian - k) * r * (R + r));
+                worstH = worseError(worstH, std::abs(c.mean - h) * r);
             }
         INFO("R " << R << ", r " << r);
         CHECK(worstK <= 1e-12);
@@ -264,8 +264,8 @@ TEST_CASE("export curvature: every face corner of the crease has the reference's
                 ref, u[std::size_t(r)], v[std::size_t(c)], double(a - r * span + corners[k][0]) / span,
                 double(b - c * span + corners[k][1]) / span));
             const std::uint32_t vertex = mesh.quads[f][std::size_t(k)];
-            largestK = std::max(largestK, std::abs(exact.gaussian));
-            largestH = std::max(largestH, std::abs(exact.mean));
+            largestK = worseError(largestK, std::abs(exact.gaussian));
+            largestH = worseError(largestH, std::abs(exact.mean));
             worstK = worseError(worstK, std::abs(mesh.gaussianCurvature[vertex] - exact.gaussian));
             // H about the mesh's normals: t_u x t_v turned by its orientation.
             worstH = worseError(worstH, std::abs(mesh.meanCurvature[vertex] - mesh.orientation * exact.mean));

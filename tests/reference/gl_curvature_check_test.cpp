@@ -4,6 +4,7 @@
 // read-back with one sign flipped fails; the command as a user runs it; and
 // K and H in the .ply and .vtp exports, judged by the analytic torus and the
 // reference.
+#include "engine/base/worst_error.h"
 #include "engine/surface/net_presets.h"
 #include "engine/surface/nurbs_grid.h"
 #include "passes/analysis_pass.h"
@@ -158,8 +159,8 @@ TEST_CASE("export: .ply carries K and H per vertex, the exact torus's analytic o
             const double rho = std::hypot(double(p[0]), double(p[1])), cosV = (rho - R) / r;
             // Both principal curvatures negative on the outside about the outward normal (curvature.h).
             const double k = cosV / (r * rho), h = -(R + 2.0 * r * cosV) / (2.0 * r * rho);
-            worstK = std::max(worstK, std::abs(p[12] - k) * r * (R + r));
-            worstH = std::max(worstH, std::abs(p[13] - h) * r);
+            worstK = worseError(worstK, std::abs(p[12] - k) * r * (R + r));
+            worstH = worseError(worstH, std::abs(p[13] - h) * r);
         }
         CHECK(worstK <= 1e-5);
         CHECK(worstH <= 1e-5);
@@ -191,10 +192,10 @@ TEST_CASE("export: .vtp carries K and H as point data, the reference's at every 
             // The uniform donut's spans are its patches; the point's (u, v) is the grid line's.
             const reference::ReferenceCurvature c = reference::referenceCurvature(
                 reference::evaluateNurbs(ref, double(a) / g.span(), double(b) / g.span()));
-            largestK = std::max(largestK, std::abs(c.gaussian));
-            largestH = std::max(largestH, std::abs(c.mean));
-            worstK = std::max(worstK, std::abs(k->GetTuple1(i) - c.gaussian));
-            worstH = std::max(worstH, std::abs(h->GetTuple1(i) - c.mean));  // t_u x t_v is outward on the donut
+            largestK = worseError(largestK, std::abs(c.gaussian));
+            largestH = worseError(largestH, std::abs(c.mean));
+            worstK = worseError(worstK, std::abs(k->GetTuple1(i) - c.gaussian));
+            worstH = worseError(worstH, std::abs(h->GetTuple1(i) - c.mean));  // t_u x t_v is outward on the donut
         }
     CHECK(worstK <= 1e-6 * largestK);
     CHECK(worstH <= 1e-6 * largestH);
