@@ -90,6 +90,7 @@ MeshLook prepareLook(const ExportOptions& o, const LookSources& sources, const C
     look.camera = gltfCamera(net, sources.config.camera);
     look.bumpStrength = sources.config.bump.strength;
     look.wrap = netTextureWrap(net);
+    look.closed = closedSurface(net);
     if (sources.bump.empty()) return look;
     const Image normalMap = bakeNormalMap(net, bumpSlopes(sources.bump), look.bumpStrength, orientation);
     look.normalMapPng = encodePng(normalMap, "the normal map");

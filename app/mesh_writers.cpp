@@ -88,8 +88,8 @@ void writeStlFile(const MeshToWrite& in, WrittenMesh&) {
 }
 
 GltfScene gltfScene(const MeshToWrite& in) {
-    return {in.mesh, *in.seam, pbrFromPhong(in.look.material), in.look.normalMapPng, "donut " + versionString(),
-            in.look.camera};
+    return {in.mesh,           *in.seam,      pbrFromPhong(in.look.material), in.look.normalMapPng,
+            "donut " + versionString(), in.look.camera, in.look.wrap,        !in.look.closed};
 }
 
 void writeGlbFile(const MeshToWrite& in, WrittenMesh& written) {

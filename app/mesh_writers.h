@@ -24,6 +24,7 @@ namespace donut::app {
 struct MeshLook {
     std::vector<glm::vec2> texCoords;  // each mesh vertex's (s, t) in [0, 1) (texture_seam.h)
     TextureWrap wrap;                  // the directions with a texture seam (not an open one's)
+    bool closed = true;                // a closed surface (glTF: else its material is doubleSided)
     Material material;                 // the seed's Phong gold
     std::string normalMapPng;          // the baked normal map's PNG; empty: bump off
     std::string bumpPng;               // the bump texture's PNG file (OBJ's map_Bump); empty: bump off

@@ -111,6 +111,7 @@ json document(const GltfScene& scene, const BufferLayout& layout, const std::str
                       {{"baseColorFactor", {m.baseColor.r, m.baseColor.g, m.baseColor.b, 1.0}},
                        {"metallicFactor", m.metallic},
                        {"roughnessFactor", m.roughness}}}};
+    if (scene.doubleSided) material["doubleSided"] = true;
     json gltf = {
         {"asset", {{"version", "2.0"}, {"generator", scene.generator}}},
         {"scene", 0},
@@ -127,7 +128,11 @@ json document(const GltfScene& scene, const BufferLayout& layout, const std::str
     if (scene.camera) addCamera(gltf, *scene.camera);
     if (!scene.normalMapPng.empty()) {
         material["normalTexture"] = {{"index", 0}};
-        gltf["samplers"] = json::array({{{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}}});
+        constexpr int repeat = 10497, clampToEdge = 33071;
+        gltf["samplers"] = json::array({{{"magFilter", 9729},
+                                         {"minFilter", 9987},
+                                         {"wrapS", scene.wrap.s ? repeat : clampToEdge},
+                                         {"wrapT", scene.wrap.t ? repeat : clampToEdge}}});
         gltf["textures"] = json::array({{{"sampler", 0}, {"source", 0}}});
         json image = {{"name", "donut normal map"}, {"mimeType", "image/png"}};
         if (imageUri.empty()) {

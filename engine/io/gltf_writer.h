@@ -36,6 +36,12 @@ struct GltfScene {
     std::string normalMapPng;  // the PNG file's bytes; empty: no normal map
     std::string generator;     // asset.generator, e.g. "donut 0.2.0"
     std::optional<GltfCamera> camera = std::nullopt;  // a second node, the view donut renders
+    // The normal map's sampler repeats along a closed direction of s, t and
+    // clamps along an open one (whose texture does not wrap).
+    TextureWrap wrap{};
+    // An open surface: the material is doubleSided, so viewers that cull
+    // back faces (three.js, most engines) show its inside as donut does.
+    bool doubleSided = false;
 };
 
 // Binary glTF (.glb): the JSON chunk, then one buffer with the mesh and the

@@ -4,6 +4,7 @@
 // (tests/reference/mesh_judge.h).
 #include "tests/app/obj_reader.h"
 #include "tests/app/run_donut.h"
+#include "tests/interchange/gltf_reader.h"
 #include "tests/reference/mesh_judge.h"
 
 #include "engine/io/net_file.h"
@@ -166,6 +167,30 @@ TEST_CASE("donut export of an open net's glTF has no texture seam", "[cli][expor
     INFO(tube.output);
     // Around the tube (periodic, 4 patches of 8 cells) the seam repeats one column of 17 vertices.
     CHECK(tube.output.find("17 repeated along the texture seam") != std::string::npos);
+}
+
+TEST_CASE("donut export: an open net's glTF material is double-sided, its normal map clamped along each open "
+          "direction", "[cli][export][nurbs]") {
+    // Viewers that cull back faces (three.js) show an open surface's inside
+    // only when the material says doubleSided; a texture that does not wrap
+    // (an open direction's s or t in [0, 1]) is sampled CLAMP_TO_EDGE there.
+    constexpr int repeat = 10497, clampToEdge = 33071;
+    const auto dir = test::scratchDir("nurbs_gltf_sides");
+    for (const std::string name : {"donut", "torus", "tube", "sheet", "crease"}) {
+        const auto path = dir / (name + ".glb");
+        const test::RunResult run = test::runDonut(fmt::format("export --quiet --tess 5 --net {} --out {}", name, path.string()));
+        INFO(name << ": " << run.output);
+        REQUIRE(run.exitCode == 0);
+        std::ifstream in(path, std::ios::binary);
+        const test::Gltf gltf = test::parseGlb(std::string(std::istreambuf_iterator<char>(in), {}));
+        const ControlNet net = *presetNet(name);
+        const bool openU = net.uDirection().closure == Closure::clamped, openV = net.vDirection().closure == Closure::clamped;
+        const auto& material = gltf.json["materials"][0];
+        CHECK(material.value("doubleSided", false) == (openU || openV));
+        const auto& sampler = gltf.json["samplers"][0];
+        CHECK(sampler["wrapS"].get<int>() == (openU ? clampToEdge : repeat));
+        CHECK(sampler["wrapT"].get<int>() == (openV ? clampToEdge : repeat));
+    }
 }
 
 TEST_CASE("donut check and export of a ball (two poles) and a bowl (one): closed with Euler characteristic 2, one rim",
