@@ -17,21 +17,6 @@ struct SpanBasisBezier {
 };
 static_assert(sizeof(SpanBasisBezier) == 80, "std430 layout of analysis_evaluate.comp's SpanBasisBezier");
 
-// Column m: Bezier point m of the span's cubic in terms of its four B-spline
-// coefficients (the power-to-Bezier rows applied in double, then rounded):
-// non-negative, so float keeps its relative precision.
-glm::mat4 bezierForm(const SpanBasis& basis) {
-    constexpr double toBezier[4][4] = {{1, 0, 0, 0}, {1, 1.0 / 3, 0, 0}, {1, 2.0 / 3, 1.0 / 3, 0}, {1, 1, 1, 1}};
-    glm::mat4 m(0.0f);
-    for (int bezier = 0; bezier < 4; ++bezier)
-        for (int k = 0; k < 4; ++k) {
-            double sum = 0.0;
-            for (int p = 0; p < 4; ++p) sum += toBezier[bezier][p] * basis.power[std::size_t(k)][std::size_t(p)];
-            m[bezier][k] = float(sum);
-        }
-    return m;
-}
-
 template <class T>
 void uploadVector(gl::Buffer& buffer, const char* label, const std::vector<T>& data) {
     const std::size_t bytes = data.size() * sizeof(T);
@@ -57,10 +42,10 @@ void AnalysisPass::upload(const ControlNet& net) {
         for (int c = 0; c < rowStride_; ++c) points.push_back(net.homogeneousPoint(net.index(r, c)));
     std::vector<SpanBasisBezier> bases;
     for (int r = 0; r < net.patchRows(); ++r)
-        bases.push_back({bezierForm(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r))),
+        bases.push_back({bezierBasisMatrix(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r))),
                          glm::ivec4(net.patchRowSpan(r), 0, 0, 0)});
     for (int c = 0; c < net.patchCols(); ++c)
-        bases.push_back({bezierForm(spanBasis(net.vDirection(), net.cols(), net.patchColSpan(c))),
+        bases.push_back({bezierBasisMatrix(spanBasis(net.vDirection(), net.cols(), net.patchColSpan(c))),
                          glm::ivec4(net.patchColSpan(c), 0, 0, 0)});
     uploadVector(points_, "analysis: homogeneous points", points);
     uploadVector(bases_, "analysis: span bases", bases);

@@ -107,27 +107,6 @@ EvaluatePass::EvaluatePass(const EvaluatePassDesc& desc)
     limits_ = queryGpuLimits(desc.memoryBudgetBytes);
 }
 
-namespace {
-
-// The span basis as evaluate_nurbs.comp reads a mat4: column m is the
-// cubic's Bezier point m in terms of the four B-spline coefficients,
-// C[m][k] = sum_p T[m][p] power[k][p] with T the power-to-Bezier rows
-// (b_0 = a_0, b_1 = a_0 + a_1/3, b_2 = a_0 + 2a_1/3 + a_2/3, b_3 = a_0 + ... + a_3),
-// in double, then rounded. Non-negative: Bezier points of a span are convex
-// combinations of its B-spline coefficients.
-glm::mat4 basisMatrix(const SpanBasis& basis) {
-    constexpr double toBezier[4][4] = {{1, 0, 0, 0}, {1, 1.0 / 3, 0, 0}, {1, 2.0 / 3, 1.0 / 3, 0}, {1, 1, 1, 1}};
-    glm::mat4 m(0.0f);
-    for (int bezier = 0; bezier < 4; ++bezier)
-        for (int k = 0; k < 4; ++k) {
-            double sum = 0.0;
-            for (int p = 0; p < 4; ++p) sum += toBezier[bezier][p] * basis.power[std::size_t(k)][std::size_t(p)];
-            m[bezier][k] = float(sum);
-        }
-    return m;
-}
-
-}  // namespace
 
 void EvaluatePass::uploadBases(const ControlNet& net) {
     std::vector<std::byte> block(nurbsBasesBytes);
@@ -135,9 +114,9 @@ void EvaluatePass::uploadBases(const ControlNet& net) {
     auto* colBases = rowBases + nurbsPatchCapacity;
     auto* colSpans = reinterpret_cast<GLint*>(colBases + nurbsPatchCapacity);
     for (int r = 0; r < net.patchRows(); ++r)
-        rowBases[r] = basisMatrix(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r)));
+        rowBases[r] = bezierBasisMatrix(spanBasis(net.uDirection(), net.rows(), net.patchRowSpan(r)));
     for (int c = 0; c < net.patchCols(); ++c) {
-        colBases[c] = basisMatrix(spanBasis(net.vDirection(), net.cols(), net.patchColSpan(c)));
+        colBases[c] = bezierBasisMatrix(spanBasis(net.vDirection(), net.cols(), net.patchColSpan(c)));
         colSpans[c] = net.patchColSpan(c);
     }
     if (bases_) bases_.update(0, block.size(), block.data());

@@ -21,29 +21,6 @@ namespace donut::reference {
 
 namespace {
 
-// The non-empty spans of a direction (the engine's patches, in order) and their lengths.
-struct Spans {
-    std::vector<int> index;
-    std::vector<double> length;
-};
-Spans nonEmpty(const NurbsDirection& d, int points) {
-    const std::vector<double> t = nurbsBreakpoints(d, points);
-    Spans spans;
-    for (std::size_t s = 0; s + 1 < t.size(); ++s)
-        if (t[s + 1] > t[s]) {
-            spans.index.push_back(int(s));
-            spans.length.push_back(t[s + 1] - t[s]);
-        }
-    return spans;
-}
-
-// The patch owning grid line `line` and the local parameter there (the last
-// line of an open direction is the last patch at local 1).
-std::pair<int, double> owner(int line, int patches, int span) {
-    const int patch = std::min(line / span, patches - 1);
-    return {patch, double(line - patch * span) / double(span)};
-}
-
 double det(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) { return glm::dot(a, glm::cross(b, c)); }
 
 // The worst relative error of one quantity and where it was.
@@ -99,7 +76,7 @@ ReferenceCurvature referenceCurvature(const NurbsPoint& p) {
 
 std::vector<CheckResult> checkCurvaturePointwise(const ControlNet& net, int level, const std::vector<glm::vec4>& values) {
     const NurbsNet ref = toNurbsNet(net);
-    const Spans u = nonEmpty(ref.u, ref.rows), v = nonEmpty(ref.v, ref.cols);
+    const Spans u = nonEmptySpans(ref.u, ref.rows), v = nonEmptySpans(ref.v, ref.cols);
     const SurfaceGrid g = netGrid(net, level);
     if (values.size() != g.vertexCount() || g.rows != int(u.index.size()) || g.cols != int(v.index.size())) {
         const std::string why = fmt::format("{} values for the net's {} grid vertices at N = {}", values.size(),
@@ -115,9 +92,9 @@ std::vector<CheckResult> checkCurvaturePointwise(const ControlNet& net, int leve
     points.reserve(values.size());
     double largestK = 0.0, largestH = 0.0, largestKappa = 0.0;
     for (int a = 0; a < g.ringCount(); ++a) {
-        const auto [r, lu] = owner(a, g.rows, g.span());
+        const auto [r, lu] = gridLineOwner(a, g.rows, g.span());
         for (int b = 0; b < g.tubeCount(); ++b) {
-            const auto [c, lv] = owner(b, g.cols, g.span());
+            const auto [c, lv] = gridLineOwner(b, g.cols, g.span());
             const ReferenceCurvature k =
                 referenceCurvature(evaluateNurbsSpan(ref, u.index[std::size_t(r)], v.index[std::size_t(c)], lu, lv));
             points.push_back({k, r, c, lu, lv});
@@ -159,7 +136,7 @@ struct Sums {
     long long terms = 0;
 };
 Sums integrateK(const NurbsNet& net, int n) {
-    const Spans u = nonEmpty(net.u, net.rows), v = nonEmpty(net.v, net.cols);
+    const Spans u = nonEmptySpans(net.u, net.rows), v = nonEmptySpans(net.v, net.cols);
     const auto nodes = gaussLegendre(n);
     Sums s;
     for (std::size_t r = 0; r < u.index.size(); ++r)
@@ -216,7 +193,7 @@ struct CreaseFigures {
     double degrees = 0.0, bound = 0.0;
 };
 CreaseFigures creases(const ControlNet& net, const NurbsNet& ref, bool alongU) {
-    const Spans u = nonEmpty(ref.u, ref.rows), v = nonEmpty(ref.v, ref.cols);
+    const Spans u = nonEmptySpans(ref.u, ref.rows), v = nonEmptySpans(ref.v, ref.cols);
     const Spans& across = alongU ? v : u;
     const bool periodic = alongU ? ref.u.periodic : ref.v.periodic;
     const bool welded = alongU ? weldedU(net) : weldedV(net);

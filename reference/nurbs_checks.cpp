@@ -24,28 +24,6 @@ namespace donut::reference {
 
 namespace {
 
-// The non-empty spans of a direction and their lengths, from the reference's own breakpoints.
-struct Spans {
-    std::vector<int> index;
-    std::vector<double> length;
-};
-Spans nonEmptySpans(const NurbsDirection& d, int points) {
-    const std::vector<double> t = nurbsBreakpoints(d, points);
-    Spans spans;
-    for (std::size_t s = 0; s + 1 < t.size(); ++s)
-        if (t[s + 1] > t[s]) {
-            spans.index.push_back(int(s));
-            spans.length.push_back(t[s + 1] - t[s]);
-        }
-    return spans;
-}
-
-// The patch owning grid line `line` (the last one of an open direction at local 1).
-std::pair<int, double> owner(int line, int patches, int span) {
-    const int patch = std::min(line / span, patches - 1);
-    return {patch, double(line - patch * span) / double(span)};
-}
-
 double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
     const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
     if (!std::isfinite(c)) return 180.0;
@@ -59,6 +37,22 @@ std::vector<CheckResult> layoutRefused(const std::string& why) {
 }
 
 }  // namespace
+
+Spans nonEmptySpans(const NurbsDirection& d, int points) {
+    const std::vector<double> t = nurbsBreakpoints(d, points);
+    Spans spans;
+    for (std::size_t s = 0; s + 1 < t.size(); ++s)
+        if (t[s + 1] > t[s]) {
+            spans.index.push_back(int(s));
+            spans.length.push_back(t[s + 1] - t[s]);
+        }
+    return spans;
+}
+
+std::pair<int, double> gridLineOwner(int line, int patches, int span) {
+    const int patch = std::min(line / span, patches - 1);
+    return {patch, double(line - patch * span) / double(span)};
+}
 
 NurbsNet toNurbsNet(const ControlNet& net) {
     NurbsNet r;
@@ -87,9 +81,9 @@ std::vector<CheckResult> checkNurbsPointwise(const ControlNet& net, const Surfac
     double maxPosition = 0.0, sumSquares = 0.0, maxTangent = 0.0, maxAngle = 0.0, largestCross = 0.0;
     std::vector<std::pair<glm::dvec3, glm::dvec3>> normals;  // (sampled, exact) cross products
     for (int a = 0; a < g.ringCount(); ++a) {
-        const auto [r, lu] = owner(a, g.rows, g.span());
+        const auto [r, lu] = gridLineOwner(a, g.rows, g.span());
         for (int b = 0; b < g.tubeCount(); ++b) {
-            const auto [c, lv] = owner(b, g.cols, g.span());
+            const auto [c, lv] = gridLineOwner(b, g.cols, g.span());
             const NurbsPoint p = evaluateNurbsSpan(ref, u.index[std::size_t(r)], v.index[std::size_t(c)], lu, lv);
             const glm::dvec3 du = p.du * u.length[std::size_t(r)], dv = p.dv * v.length[std::size_t(c)];
             const std::size_t i = g.globalIndex(a, b);

@@ -23,6 +23,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <utility>
 #include <vector>
 
 namespace donut::reference {
@@ -32,6 +33,18 @@ namespace donut::reference {
 inline constexpr double nurbsNormalDegrees = 0.5;
 // torus.distance's limit, relative to the extent (issue 36).
 inline constexpr double torusDistanceLimit = 1e-6;
+
+// The non-empty spans of a direction (the engine's patches, in order) and
+// their lengths, from the reference's own breakpoints.
+struct Spans {
+    std::vector<int> index;
+    std::vector<double> length;
+};
+Spans nonEmptySpans(const NurbsDirection& d, int points);
+// The patch owning grid line `line` of a direction of `patches` patches of
+// `span` cells and the local parameter there (the last line of an open
+// direction is the last patch at local 1).
+std::pair<int, double> gridLineOwner(int line, int patches, int span);
 
 NurbsNet toNurbsNet(const ControlNet& net);
 

@@ -177,4 +177,16 @@ SpanWeights evaluateSpanBasis(const SpanBasis& basis, double t) {
     return w;
 }
 
+glm::mat4 bezierBasisMatrix(const SpanBasis& basis) {
+    constexpr double toBezier[4][4] = {{1, 0, 0, 0}, {1, 1.0 / 3, 0, 0}, {1, 2.0 / 3, 1.0 / 3, 0}, {1, 1, 1, 1}};
+    glm::mat4 m(0.0f);
+    for (int bezier = 0; bezier < 4; ++bezier)
+        for (int k = 0; k < 4; ++k) {
+            double sum = 0.0;
+            for (int p = 0; p < 4; ++p) sum += toBezier[bezier][p] * basis.power[std::size_t(k)][std::size_t(p)];
+            m[bezier][k] = float(sum);
+        }
+    return m;
+}
+
 }  // namespace donut

@@ -10,6 +10,8 @@
 // is the seed's uniform periodic B-spline. The textbook knot vector is
 // u_j = t_{j-3}, extended with period t_n - t_0 (periodic) or by repeating
 // the ends to multiplicity 4 (clamped). docs/nets.md gives the rules.
+#include <glm/mat4x4.hpp>
+
 #include <array>
 #include <string>
 #include <vector>
@@ -75,5 +77,14 @@ struct SpanWeights {
     std::array<double, 4> second{};
 };
 SpanWeights evaluateSpanBasis(const SpanBasis& basis, double t);
+
+// The span basis as the GPU kernels read it (evaluate_nurbs.comp,
+// adaptive_evaluate.comp, analysis_evaluate.comp): column m is the cubic's
+// Bezier point m in terms of the four B-spline coefficients,
+// C[m][k] = sum_p T[m][p] power[k][p] with T the power-to-Bezier rows
+// (b_0 = a_0, b_1 = a_0 + a_1/3, b_2 = a_0 + 2a_1/3 + a_2/3, b_3 = a_0 + ... + a_3),
+// in double, then rounded. Non-negative: Bezier points of a span are convex
+// combinations of its B-spline coefficients, so float keeps its relative precision.
+glm::mat4 bezierBasisMatrix(const SpanBasis& basis);
 
 }  // namespace donut
