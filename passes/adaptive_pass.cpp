@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/vec2.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -100,6 +101,19 @@ std::vector<PatchLine> patchLines(const SplineDirection& direction, int points, 
         lines.push_back(line);
     }
     return lines;
+}
+
+// Each patch's (r * cols + c) patches per unit of s and t, the inverse of the width its texture coordinates
+// take (`lines`' domain.y, rows then cols): surface.frag's bump; none where the knots are evenly spaced
+// (SurfacePass::setDomain's rule: the seed's rows, cols).
+std::vector<glm::vec2> patchDensities(const ControlNet& net, const std::vector<PatchLine>& lines) {
+    std::vector<glm::vec2> density;
+    if (uniformlySpaced(net.uDirection(), net.rows()) && uniformlySpaced(net.vDirection(), net.cols())) return density;
+    for (int r = 0; r < net.patchRows(); ++r)
+        for (int c = 0; c < net.patchCols(); ++c)
+            density.emplace_back(1.0f / lines[std::size_t(r)].domain.y,
+                                 1.0f / lines[std::size_t(net.patchRows() + c)].domain.y);
+    return density;
 }
 
 // The closures the levels must have on this net (adaptiveNetLevels'): open where clamped, unless welded.
@@ -274,6 +288,7 @@ void AdaptivePass::setNet(const ControlNet& net) {
         requests_ = storage("adaptive patch requests (n_u, n_v)", patches * sizeof(glm::ivec2));
     }
     spanBounds_.clear();
+    bool unevenShares = false;
     if (general) {
         std::vector<PatchLine> lines = patchLines(net.uDirection(), net.rows(), [&] {
             std::vector<int> spans;
@@ -287,7 +302,13 @@ void AdaptivePass::setNet(const ControlNet& net) {
         }(), 1);
         lines.insert(lines.end(), cols.begin(), cols.end());
         lines_ = storage("adaptive span bases (PatchLine)", lines.size() * sizeof(PatchLine), lines.data());
+        const std::vector<glm::vec2> density = patchDensities(net, lines);
+        if (!density.empty())
+            patchDensity_ = storage("adaptive patch densities (patches per unit of s, t)",
+                                    density.size() * sizeof(glm::vec2), density.data());
+        unevenShares = !density.empty();
     }
+    unevenShares_ = unevenShares;
     general_ = general;
     rows_ = net.patchRows();
     cols_ = net.patchCols();
@@ -441,6 +462,7 @@ void AdaptivePass::bindForDraw() const {
     vertices_.bindStorage();
     trianglePatches_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_TRIANGLE_PATCHES);
     openBuffer_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_OPEN);
+    if (unevenShares_) patchDensity_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ADAPTIVE_PATCH_DENSITY);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.id());
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, command_.id());
 }

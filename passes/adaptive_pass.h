@@ -104,10 +104,15 @@ public:
     int cols() const { return cols_; }
 
     // The storage buffers (BINDING_POSITIONS, _TANGENTS_U, _TANGENTS_V,
-    // _ADAPTIVE_TRIANGLE_PATCHES, _ADAPTIVE_OPEN), the element and the indirect buffers, for
+    // _ADAPTIVE_TRIANGLE_PATCHES, _ADAPTIVE_OPEN, _ADAPTIVE_PATCH_DENSITY where
+    // unevenShares()), the element and the indirect buffers, for
     // glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr).
     void bindForDraw() const;
     bool empty() const { return rows_ == 0; }
+    // The net's knots are not evenly spaced (SurfacePass::setDomain's rule): each patch takes its own share of
+    // the knot domain, and bindForDraw binds BINDING_ADAPTIVE_PATCH_DENSITY for surface.frag's bump
+    // (SurfacePass draws with ADAPTIVE_KNOT_SHARES); else every patch takes 1 / rows, 1 / cols.
+    bool unevenShares() const { return unevenShares_; }
 
     // Read-backs for tests (wait for the GPU). Positions and indices are
     // those of the last evaluation only up to stats().vertices / .triangles.
@@ -153,6 +158,8 @@ private:
     glm::ivec2 open_{0};     // of the levels evaluated (general nets)
     gl::Buffer openBuffer_;  // open_, for adaptive_surface.vert's texture coordinates
     gl::Buffer lines_;  // the general kernels' span bases, point offsets and domains (adaptive_evaluate.comp)
+    gl::Buffer patchDensity_;   // per patch, 1 / its share of s and t (where unevenShares_)
+    bool unevenShares_ = false;
     gl::Buffer points_, curvatureBounds_, cells_, requests_, levels_, offsets_, indices_, trianglePatches_, command_, stats_, changed_, params_;
     SurfaceBuffers vertices_;
     int rows_ = 0, cols_ = 0;

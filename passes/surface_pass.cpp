@@ -45,14 +45,21 @@ struct AnalysisBlock {
     glm::vec4 zebraAxis, zebraReference, isophoteLight, pullDirection;  // eye space
 };
 
+// The modes of the adaptive mesh whose colour takes the bump, so each patch's share of the knot domain
+// (ADAPTIVE_KNOT_SHARES); the analysis modes draw the grid only.
+bool knotSharesMatter(SurfaceShading mode) { return mode != SurfaceShading::flatColour && !analysisMode(mode); }
+
 }  // namespace
 
-gl::ProgramDesc SurfacePass::programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode) {
+gl::ProgramDesc SurfacePass::programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode,
+                                         bool knotShares) {
     std::string defines = fmt::format("#define SURFACE_MODE {}", int(mode));
     if (adaptive) defines += "\n#define ADAPTIVE_MESH";
+    if (adaptive && knotShares) defines += "\n#define ADAPTIVE_KNOT_SHARES";
     // Only the analysis modes' vertices fetch the curvature.
     const std::string vertexDefines = !adaptive && analysisMode(mode) ? "#define SURFACE_ANALYSIS" : "";
-    return {fmt::format("surface{}: {}", adaptive ? " (adaptive mesh)" : "", surfaceShadingModes[std::size_t(mode)].label),
+    const char* mesh = !adaptive ? "" : knotShares ? " (adaptive mesh, uneven knots)" : " (adaptive mesh)";
+    return {fmt::format("surface{}: {}", mesh, surfaceShadingModes[std::size_t(mode)].label),
             shaderDir,
             {{GL_VERTEX_SHADER, adaptive ? "adaptive_surface.vert" : "surface.vert", vertexDefines},
              {GL_FRAGMENT_SHADER, "surface.frag", defines}}};
@@ -62,13 +69,18 @@ std::vector<gl::ProgramDesc> SurfacePass::programDescs(const std::string& shader
     std::vector<gl::ProgramDesc> all;
     for (const bool adaptive : {false, true})
         for (const SurfaceShadingMode& m : surfaceShadingModes) all.push_back(programDesc(shaderDir, adaptive, m.mode));
+    // The adaptive mesh of uneven knots, in the modes drawAdaptive takes that read the bump.
+    for (const SurfaceShadingMode& m : surfaceShadingModes)
+        if (knotSharesMatter(m.mode)) all.push_back(programDesc(shaderDir, true, m.mode, true));
     return all;
 }
 
-const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, SurfaceShading mode) {
-    std::optional<ProgramState>& slot = (adaptive ? adaptivePrograms_ : gridPrograms_)[std::size_t(mode)];
+const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, SurfaceShading mode, bool knotShares) {
+    knotShares = adaptive && knotShares && knotSharesMatter(mode);
+    auto& programs = !adaptive ? gridPrograms_ : knotShares ? adaptiveKnotSharesPrograms_ : adaptivePrograms_;
+    std::optional<ProgramState>& slot = programs[std::size_t(mode)];
     if (!slot) {
-        gl::Program linked(programDesc(shaderDir_, adaptive, mode));
+        gl::Program linked(programDesc(shaderDir_, adaptive, mode, knotShares));
         const GLint grid = linked.uniform("uGrid");
         const GLint open = linked.uniform("uGridOpen");  // -1 where unused (the adaptive mesh): glUniform ignores it
         slot = ProgramState{std::move(linked), grid, open};
@@ -189,11 +201,11 @@ void SurfacePass::uploadAnalysis(const SurfaceDrawParams& p) {
     p.analysis->bindForDraw();
 }
 
-void SurfacePass::drawFillAndWire(bool adaptive, const glm::ivec3& grid, const glm::ivec2& open,
+void SurfacePass::drawFillAndWire(bool adaptive, bool knotShares, const glm::ivec3& grid, const glm::ivec2& open,
                                   const SurfaceDrawParams& params, GLenum outwardFace,
                                   const std::function<void()>& drawCall) {
     const auto use = [&](SurfaceShading mode) {
-        const ProgramState& state = program(adaptive, mode);
+        const ProgramState& state = program(adaptive, mode, knotShares);
         state.program.use();
         glUniform3i(state.gridLocation, grid.x, grid.y, grid.z);
         glUniform2i(state.openLocation, open.x, open.y);
@@ -250,8 +262,8 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
     const GLsizei instances = GLsizei(patches / perInstance);
     // Triangles are wound so that t_u x t_v is their front; the orientation
     // says whether that is the outside.
-    drawFillAndWire(false, {grid.rows, grid.cols, grid.level}, {grid.openRing ? 1 : 0, grid.openTube ? 1 : 0}, params,
-                    params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
+    drawFillAndWire(false, false, {grid.rows, grid.cols, grid.level}, {grid.openRing ? 1 : 0, grid.openTube ? 1 : 0},
+                    params, params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
     });
@@ -263,8 +275,8 @@ void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams
                                 surfaceShadingModes[std::size_t(params.style.shading)].name));
     if (mesh.empty()) return;
     upload(params, 0, 1, open, false);
-    // adaptive_index.comp winds every triangle outward.
-    drawFillAndWire(true, {mesh.rows(), mesh.cols(), 0}, {open ? 1 : 0, 0}, params, GL_FRONT, [&] {
+    // adaptive_index.comp winds every triangle outward. Uneven knots: each patch's share (surface.frag).
+    drawFillAndWire(true, mesh.unevenShares(), {mesh.rows(), mesh.cols(), 0}, {open ? 1 : 0, 0}, params, GL_FRONT, [&] {
         mesh.bindForDraw();
         glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr);
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);

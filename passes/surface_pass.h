@@ -83,8 +83,12 @@ public:
 
     // The program the pass builds for a mesh and a mode (surface.frag's
     // SURFACE_MODE, shaders/shading_modes.h), and every one of them: what
-    // program_test compiles.
-    static gl::ProgramDesc programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode);
+    // program_test compiles. `knotShares`: an adaptive mesh of uneven knots
+    // (AdaptivePass::unevenShares), its bump by each patch's share of the
+    // domain (ADAPTIVE_KNOT_SHARES); the seed's and even knots' programs are
+    // built without it, unchanged.
+    static gl::ProgramDesc programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode,
+                                       bool knotShares = false);
     static std::vector<gl::ProgramDesc> programDescs(const std::string& shaderDir);
 
     // Triangles of the grid drawn at `drawnLevel` (0: N), before culling.
@@ -104,7 +108,7 @@ private:
         GLint openLocation = -1;  // uGridOpen (surface_grid.glsl)
     };
     // The surface's program for a mesh and a mode, linked on first use.
-    const ProgramState& program(bool adaptive, SurfaceShading mode);
+    const ProgramState& program(bool adaptive, SurfaceShading mode, bool knotShares = false);
     // The state block and the bump texture, shared by every program.
     // `open`: the grid has an open direction; `knotDomain`: the domain buffer is read.
     void upload(const SurfaceDrawParams& params, int drawnLevel, int patchesPerInstance, bool open, bool knotDomain) const;
@@ -113,11 +117,13 @@ private:
     // The fill, then the wire, each by `drawCall`; `outwardFace` (GL_FRONT or
     // GL_BACK) faces out of the donut, and the other is culled from the fill.
     // `grid`: uGrid, (rows, cols, N); `open`: uGridOpen, and nothing is culled.
-    void drawFillAndWire(bool adaptive, const glm::ivec3& grid, const glm::ivec2& open, const SurfaceDrawParams& params,
-                         GLenum outwardFace, const std::function<void()>& drawCall);
+    // `knotShares`: the fill's program reads each patch's share (programDesc).
+    void drawFillAndWire(bool adaptive, bool knotShares, const glm::ivec3& grid, const glm::ivec2& open,
+                         const SurfaceDrawParams& params, GLenum outwardFace, const std::function<void()>& drawCall);
 
     std::string shaderDir_;
-    std::array<std::optional<ProgramState>, SURFACE_MODE_COUNT> gridPrograms_, adaptivePrograms_;
+    std::array<std::optional<ProgramState>, SURFACE_MODE_COUNT> gridPrograms_, adaptivePrograms_,
+        adaptiveKnotSharesPrograms_;  // the adaptive mesh of uneven knots (programDesc's knotShares)
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
     gl::Buffer block_;

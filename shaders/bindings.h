@@ -25,6 +25,7 @@
 #define BINDING_ADAPTIVE_NURBS 17 /* adaptive_evaluate.comp (ADAPTIVE_GENERAL_NET): each patch row's and column's span basis, point rows or columns, knot domain */
 #define BINDING_ADAPTIVE_TRIANGLE_PATCHES 12 /* adaptive_index.comp: each triangle's patch (surface.frag's patch view) */
 #define BINDING_ADAPTIVE_OPEN 21 /* adaptive_surface.vert: (u, v) 1 where the mesh is open that way (its texture coordinate does not wrap) */
+#define BINDING_ADAPTIVE_PATCH_DENSITY 22 /* surface.frag (ADAPTIVE_KNOT_SHARES): per patch, 1 / its knot-domain share in u, v */
 #define BINDING_ANALYSIS_POINTS 18 /* analysis_evaluate.comp: the net's homogeneous points, rows padded with 3 wrapped */
 #define BINDING_ANALYSIS_BASES 19  /* analysis_evaluate.comp: each patch row's then column's span basis (Bezier form) and span */
 #define BINDING_SURFACE_CURVATURE 20 /* analysis_evaluate.comp writes, surface.vert reads: per vertex (K, H, k1, 1 where singular) */

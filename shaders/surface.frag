@@ -49,7 +49,12 @@ int patchIndex() { return vPatch; }
 #endif
 
 uniform ivec3 uGrid;  // (rows, cols, N) as in surface_grid.glsl
-#ifdef ADAPTIVE_MESH
+#if defined(ADAPTIVE_MESH) && defined(ADAPTIVE_KNOT_SHARES)
+// Knots not evenly spaced (SurfacePass builds this variant for such a mesh only): the triangle's patch's
+// own patches per unit of s and t (AdaptivePass::bindForDraw), as surface.vert's vTexDensity.
+layout(std430, binding = BINDING_ADAPTIVE_PATCH_DENSITY) readonly buffer PatchDensity { vec2 patchDensity[]; };
+vec2 texDensity() { return patchDensity[patchIndex()]; }
+#elif defined(ADAPTIVE_MESH)
 vec2 texDensity() { return vec2(uGrid.xy); }
 #else
 vec2 texDensity() { return vTexDensity; }  // surface.vert: patches per unit of s and t

@@ -7,7 +7,8 @@
 // counted here from its triangles, close up except on the boundary the
 // closures give (no crack, no face joining an open direction's ends); and
 // the levels it chooses for the screen keep the exact surface within the
-// pixel tolerance; drawn, it is shaded as the grid is.
+// pixel tolerance; drawn, it is shaded as the grid is, bump included where the patches take uneven shares
+// of the knot domain.
 #include "engine/adaptive/adaptive_screen.h"
 #include "engine/io/bump_file.h"
 #include "engine/mesh/adaptive_mesh.h"
@@ -30,6 +31,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -146,12 +148,85 @@ EdgeUse edgeUse(const std::vector<std::uint32_t>& indices, std::size_t vertices)
     return out;
 }
 
-// Whether every patch of `direction` covers the same share of the knot domain.
-bool evenShares(const SplineDirection& direction, int points) {
+// The largest share of the knot domain one patch of `direction` covers.
+double widestShare(const SplineDirection& direction, int points) {
     const std::vector<double> f = patchDomainFractions(direction, points);
-    for (std::size_t k = 1; k < f.size(); ++k)
-        if (std::abs((f[k] - f[k - 1]) - (f[1] - f[0])) > 1e-12) return false;
-    return true;
+    double widest = 0.0;
+    for (std::size_t k = 1; k < f.size(); ++k) widest = std::max(widest, f[k] - f[k - 1]);
+    return widest;
+}
+
+// A random net of this kind with uneven knots whose closed directions' patches each cover less than half of
+// the domain (a wider one ties the shifted texture coordinate with the plain one: docs/adaptive.md, "Not built
+// yet"), and at least two patches each way.
+ControlNet unevenNet(Closure u, Closure v, bool rational, unsigned seed) {
+    const auto fits = [](const ControlNet& net) {
+        const auto narrow = [](const SplineDirection& d, int points) {
+            return d.closure == Closure::clamped || widestShare(d, points) < 0.5;
+        };
+        return net.patchRows() >= 2 && net.patchCols() >= 2 && narrow(net.uDirection(), net.rows()) &&
+               narrow(net.vDirection(), net.cols()) && !uniformlySpaced(net.uDirection(), net.rows()) &&
+               !uniformlySpaced(net.vDirection(), net.cols());
+    };
+    while (!fits(randomNurbsNet({u, v, false, rational}, seed))) ++seed;
+    return randomNurbsNet({u, v, false, rational}, seed);
+}
+
+// Two pictures compared only at the pixels judged (mean channel difference and share of pixels with a channel
+// off by more than `loose`, both over those pixels).
+struct MaskedComparison {
+    double meanDifference = 0, fractionOver = 0;
+    std::size_t judged = 0, surface = 0;  // surface pixels judged; surface pixels (not background in either)
+    Image diff;  // as test::compare's, blue where not judged
+};
+
+// `actual` against `expected` on the surface where the smooth pictures of the same meshes agree: no channel off
+// by more than `loose` within 2 pixels. Where they do not, the two meshes' triangles differ (the adaptive strips
+// along a patch's sides are split otherwise than the grid's cells: on a random net's folds, silhouettes and
+// self-intersections that moves pixels), whatever the bump.
+MaskedComparison compareWhereSmoothAgrees(const Image& expected, const Image& actual, const Image& smoothExpected,
+                                          const Image& smoothActual, int loose) {
+    const auto differs = [&](const Image& a, const Image& b, int x, int y) {
+        for (int k = 0; k < 3; ++k)
+            if (std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])) > loose) return true;
+        return false;
+    };
+    MaskedComparison c;
+    c.diff = Image{actual.width, actual.height, std::vector<std::uint8_t>(actual.rgba.size(), 255)};
+    long long sum = 0, over = 0;
+    for (int y = 0; y < expected.height; ++y)
+        for (int x = 0; x < expected.width; ++x) {
+            auto* out = c.diff.pixel(x, y);
+            if (test::isBlack(expected, x, y) && test::isBlack(actual, x, y)) {
+                out[0] = out[1] = out[2] = 0;
+                continue;
+            }
+            ++c.surface;
+            bool agreed = true;
+            for (int dy = -2; dy <= 2 && agreed; ++dy)
+                for (int dx = -2; dx <= 2 && agreed; ++dx) {
+                    const int px = std::clamp(x + dx, 0, expected.width - 1);
+                    const int py = std::clamp(y + dy, 0, expected.height - 1);
+                    agreed = !differs(smoothExpected, smoothActual, px, py);
+                }
+            if (!agreed) {
+                out[0] = out[1] = 0;
+                continue;
+            }
+            ++c.judged;
+            int worst = 0;
+            for (int k = 0; k < 3; ++k) {
+                const int d = std::abs(int(expected.pixel(x, y)[k]) - int(actual.pixel(x, y)[k]));
+                worst = std::max(worst, d);
+                sum += d;
+            }
+            over += worst > loose;
+            out[0] = std::uint8_t(std::min(255, worst * 8));
+            out[1] = out[2] = std::uint8_t(worst > loose ? 0 : std::min(255, worst * 8));
+        }
+    c.meanDifference = c.judged > 0 ? double(sum) / (double(c.judged) * 3) : 0.0;
+    c.fractionOver = c.judged > 0 ? double(over) / double(c.judged) : 0.0;
+    return c;
 }
 
 double worstPositionDifference(const std::vector<glm::vec4>& gpu, const std::vector<glm::vec3>& cpu) {
@@ -297,7 +372,8 @@ TEST_CASE("adaptive pass: the levels chosen for the screen on nets of every kind
     }
 }
 
-TEST_CASE("adaptive pass: the presets at one level everywhere are shaded as their grid is", "[adaptive][nurbs]") {
+TEST_CASE("adaptive pass: the presets and random nets of uneven knots at one level everywhere are shaded as their grid is",
+          "[adaptive][nurbs]") {
     test::GlErrorGuard guard;
     test::RenderScene scene;
     scene.width = 400;
@@ -307,23 +383,32 @@ TEST_CASE("adaptive pass: the presets at one level everywhere are shaded as thei
     scene.surface.setBumpMap(&bump);
     AdaptivePass pass({test::shaderDir()});
     scene.level = 17;  // the grid's vertices; only the strips along each patch's sides are triangulated otherwise
-    for (const char* name : {"tube", "torus", "sheet", "crease"}) {
-        scene.net = *presetNet(name);
+    // The presets (the sheet's knots 0, 1, 3, 4 and 0, 2, 3, 5: patches of uneven shares; the crease's triple
+    // knot) and random nets of uneven knots each way, of each closure, rational or not.
+    std::vector<std::pair<std::string, ControlNet>> nets;
+    for (const char* name : {"tube", "torus", "sheet", "crease"}) nets.emplace_back(name, *presetNet(name));
+    unsigned seed = 3700;
+    for (const Closure u : {Closure::periodic, Closure::clamped})
+        for (const Closure v : {Closure::periodic, Closure::clamped}) {
+            const auto closure = [](Closure c) { return c == Closure::clamped ? "clamped" : "periodic"; };
+            nets.emplace_back(fmt::format("random_{}_{}{}", closure(u), closure(v), u == v ? "_rational" : ""),
+                              unevenNet(u, v, u == v, seed += 100));
+        }
+    for (const auto& [name, net] : nets) {
+        INFO(name << ": " << test::describe(net));
+        scene.net = net;
         scene.camera = OrbitCamera::framing(surfaceBounds(scene.net), 30.0f, 35.0f, 40.0f, 400.0f / 300.0f);
         scene.surface.setDomain(scene.net);
         // The tube is straight along v: one cell that way draws the grid's surface, in bands across half
         // the domain each (where a wrapped shifted texture coordinate would tie with the plain one).
-        const int alongV = std::string(name) == "tube" ? 2 : scene.level;
+        const int alongV = name == "tube" ? 2 : scene.level;
         const std::vector<LevelRequest> everywhere(std::size_t(scene.net.patchCount()), {scene.level, alongV});
         pass.evaluate(scene.net, adaptiveNetLevels(scene.net, everywhere), netOrientation(scene.net));
         const bool open =
             scene.net.uDirection().closure == Closure::clamped || scene.net.vDirection().closure == Closure::clamped;
-        // The adaptive mesh's bump takes each patch's share of the domain as even (surface.frag's
-        // texDensity, docs/adaptive.md): judged bumped only where it is (not the sheet's knots 0, 1, 3, 4).
-        const bool even = evenShares(scene.net.uDirection(), scene.net.rows()) &&
-                          evenShares(scene.net.vDirection(), scene.net.cols());
+        const bool random = name.starts_with("random");
+        std::array<Image, 2> grids, adaptives;  // smooth, bumped
         for (const bool bumped : {false, true}) {
-            if (bumped && !even) continue;
             const SurfaceDrawParams params = scene.params(bumped, 0.15f);
             const Image grid = scene.render(params);
             scene.target.bind();
@@ -331,6 +416,8 @@ TEST_CASE("adaptive pass: the presets at one level everywhere are shaded as thei
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
             scene.surface.drawAdaptive(pass, params, open);
             const Image adaptive = scene.target.read();
+            grids[bumped] = grid;
+            adaptives[bumped] = adaptive;
             const test::Comparison c = test::compare(grid, adaptive, 24);
             const auto dir = test::scratchDir(fmt::format("adaptive_shading_{}_{}", name, bumped ? "bumped" : "smooth"));
             writePng((dir / "grid.png").string(), grid);
@@ -338,11 +425,24 @@ TEST_CASE("adaptive pass: the presets at one level everywhere are shaded as thei
             writePng((dir / "diff.png").string(), c.diff);
             INFO(name << (bumped ? ", bumped" : ", smooth") << ": max " << c.maxDifference << "/255, mean "
                       << c.meanDifference << ", " << c.fractionOver * 100.0 << "% of pixels over 24");
+            if (random) continue;  // judged below, where the meshes' triangles agree
             // Measured mean <= 0.008 and at most 1 pixel over 24 (a silhouette pixel of the smooth tube:
             // its long thin triangles rasterise otherwise); the tube's bump sampled mirrored pixel by pixel
-            // (the shifted coordinate wrapped along its open direction) gave mean 0.42, 0.8% over 24.
+            // (the shifted coordinate wrapped along its open direction) gave mean 0.42, 0.8% over 24; the
+            // sheet's bump with every patch an even share (1 / rows, 1 / cols) mean 0.28, 0.31% over 24.
             CHECK(c.meanDifference < 0.1);
             CHECK(c.fractionOver < 1e-4);
         }
+        if (!random) continue;
+        const MaskedComparison m = compareWhereSmoothAgrees(grids[1], adaptives[1], grids[0], adaptives[0], 24);
+        writePng((test::scratchDir(fmt::format("adaptive_shading_{}_judged", name)) / "diff.png").string(), m.diff);
+        INFO(name << ", bumped where the smooth pictures agree: " << m.judged << " pixels judged of " << m.surface
+                  << " of surface, mean " << m.meanDifference << ", " << m.fractionOver * 100.0 << "% over 24");
+        // Measured: 98 .. 99.4% of the surface judged, mean 0.07 .. 0.21, 0.05 .. 0.14% over 24 (single pixels
+        // where the bump is minified most, along the strips). With every patch an even share (1 / rows,
+        // 1 / cols: the draw before each patch's density) mean 0.71 .. 1.89, 0.24 .. 2.5% over 24.
+        CHECK(double(m.judged) >= 0.9 * double(m.surface));
+        CHECK(m.meanDifference < 0.4);
+        CHECK(m.fractionOver < 5e-3);
     }
 }
