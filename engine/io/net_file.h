@@ -19,9 +19,7 @@ namespace donut {
 
 // Throws donut::Error "<source>: <where>: <why>" (where: "u.knots[3]",
 // "weights[5] (row 1, col 1)", ...); nothing is returned on a bad file, so a
-// caller's current net is never touched. Nets of every kind are read; only
-// the evaluators refuse the kinds this version does not draw
-// (requireSeedKind).
+// caller's current net is never touched. Nets of every kind are read.
 ControlNet parseNet(std::string_view json, const std::string& sourceName);
 ControlNet loadNet(const std::string& path);
 

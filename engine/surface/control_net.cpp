@@ -133,25 +133,6 @@ ControlNet::ControlNet(int rows, int cols, std::vector<glm::vec3> points, Spline
     patchColSpans_ = nonEmptySpans(v_, cols_);
 }
 
-std::string unsupportedNetKind(const ControlNet& net) {
-    const auto direction = [&](const SplineDirection& d, int points, const char* name) -> std::string {
-        if (d.closure == Closure::clamped) return fmt::format("it is clamped in {}", name);
-        if (!uniformlySpaced(d, points)) return fmt::format("its knots in {} are not uniformly spaced", name);
-        return {};
-    };
-    if (auto why = direction(net.uDirection(), net.rows(), "u (along the rows)"); !why.empty()) return why;
-    if (auto why = direction(net.vDirection(), net.cols(), "v (along the cols)"); !why.empty()) return why;
-    if (net.rational()) return "it is rational (its weights are not all 1)";
-    return {};
-}
-
-void requireSeedKind(const ControlNet& net, const std::string& who) {
-    if (auto why = unsupportedNetKind(net); !why.empty())
-        throw Error(fmt::format("{}: {}: this version evaluates and draws only periodic, uniform, non-rational nets "
-                                "(the seed's kind; docs/nets.md)",
-                                who, why));
-}
-
 bool ControlNet::uniformPeriodic() const {
     return u_.closure == Closure::periodic && v_.closure == Closure::periodic && uniformlySpaced(u_, rows_) &&
            uniformlySpaced(v_, cols_) && !rational();

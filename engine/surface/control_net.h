@@ -125,14 +125,6 @@ std::string checkNet(int rows, int cols, const std::vector<glm::vec3>& points);
 std::string checkNetShape(int rows, int cols, const SplineDirection& u, const SplineDirection& v,
                           const std::vector<float>& weights);
 
-// The evaluators, meshes and views of this version handle the seed's kind of
-// net only (ControlNet::uniformPeriodic); the general NURBS path is being
-// built (docs/nets.md). Why `net` is not of that kind, e.g. "it is clamped in
-// u (along the rows)", or "" when it is.
-std::string unsupportedNetKind(const ControlNet& net);
-// Throws donut::Error "<who>: <unsupportedNetKind>: ..." for a net of another kind.
-void requireSeedKind(const ControlNet& net, const std::string& who);
-
 // Why `value` may not be a coordinate of a net, e.g. "is not a finite number"
 // ("" when it may).
 std::string checkCoordinate(double value);

@@ -7,9 +7,7 @@
 // Every preset follows the donut's orientation: t_u x t_v points out of a
 // closed surface (the torus, the tube's outside) and up (+z) for the sheets.
 // Each is small (at most 12 x 12 points) and accepted by the ControlNet
-// constructor. This version's evaluators and views draw only the seed's kind
-// (requireSeedKind); the others are for evaluateNurbs and the coming
-// general path.
+// constructor.
 #include "engine/surface/control_net.h"
 
 #include <optional>

@@ -218,8 +218,6 @@ TEST_CASE("net file: files of every kind are read", "[netfile]") {
         CHECK(net.patchRows() == 1);
         CHECK(net.patchCols() == 5);
         CHECK_FALSE(net.uniformPeriodic());
-        // Read and kept, but not drawn by this version.
-        CHECK_THROWS_WITH(requireSeedKind(net, "c.json"), Catch::Contains("c.json: it is clamped in u"));
     }
     SECTION("clamped in v only, with knots") {
         const ControlNet net = parseNet(netFile(4, 5, "\"v\": {\"closure\": \"clamped\", \"knots\": [0, 0.5, 2]}"), "c.json");
@@ -253,7 +251,7 @@ TEST_CASE("net file: files of every kind are read", "[netfile]") {
         CHECK(net.weight(7) == 0.001f);
         CHECK(net.weight(6) == 1.0f);
         CHECK(parseNet(netFile(4, 4, "\"weights\": " + weightList(16, 3, "10000")), "w.json").weight(3) == 10000.0f);
-        CHECK_THROWS_WITH(requireSeedKind(net, "w.json"), Catch::Contains("w.json: it is rational"));
+        CHECK_FALSE(net.uniformPeriodic());
     }
     SECTION("keys inside u and v other than closure and knots are ignored, like those outside") {
         CHECK(parseNet(netFile(4, 4, "\"u\": {\"note\": 1, \"closure\": \"clamped\"}"), "x.json").uDirection().closure ==

@@ -60,7 +60,6 @@ TEST_CASE("spline direction: spans, their emptiness and uniform spacing") {
 TEST_CASE("control net: the shape of a net of each kind") {
     const ControlNet seed = ControlNet::defaultDonut();
     CHECK(seed.uniformPeriodic());
-    CHECK(unsupportedNetKind(seed).empty());
     CHECK(seed.patchRows() == 4);
 
     const ControlNet sheet(5, 6, gridPoints(5, 6), {Closure::clamped, {}}, {Closure::clamped, {}});
@@ -68,14 +67,12 @@ TEST_CASE("control net: the shape of a net of each kind") {
     CHECK(sheet.patchCols() == 3);
     CHECK(sheet.patchCount() == 6);
     CHECK(sheet.connectivity().size() == 6 * 16);
-    CHECK_THAT(unsupportedNetKind(sheet), Contains("clamped in u"));
-    CHECK_THROWS_WITH(requireSeedKind(sheet, "sheet.json"),
-                      Contains("sheet.json: it is clamped in u") && Contains("periodic, uniform, non-rational"));
+    CHECK_FALSE(sheet.uniformPeriodic());
 
     const ControlNet crease(5, 4, gridPoints(5, 4), {Closure::periodic, {0, 1, 1, 1, 2, 3}}, {});
     CHECK(crease.patchRows() == 3);
     CHECK(crease.patchRowSpan(1) == 3);
-    CHECK_THAT(unsupportedNetKind(crease), Contains("not uniformly spaced"));
+    CHECK_FALSE(crease.uniformPeriodic());
 }
 
 TEST_CASE("control net: weights are checked, all 1 is the non-rational net, a refused weight changes nothing") {
@@ -85,7 +82,7 @@ TEST_CASE("control net: weights are checked, all 1 is the non-rational net, a re
     ControlNet net(4, 4, gridPoints(4, 4), {}, {}, weights);
     CHECK(net.rational());
     CHECK(net.weight(5) == 2.0f);
-    CHECK_THAT(unsupportedNetKind(net), Contains("rational"));
+    CHECK_FALSE(net.uniformPeriodic());
 
     weights[5] = 0.0f;
     CHECK_THROWS_WITH(ControlNet(4, 4, gridPoints(4, 4), {}, {}, weights),
