@@ -72,21 +72,6 @@ struct PatchLine {
 };
 static_assert(sizeof(PatchLine) == 96, "std430 layout of adaptive_evaluate.comp's PatchLine");
 
-// The span basis as the kernel reads a mat4: column m is the cubic's Bezier
-// point m in terms of the four B-spline coefficients (evaluate_pass.cpp's
-// form), in double, then rounded; non-negative.
-glm::mat4 bezierBasis(const SpanBasis& basis) {
-    constexpr double toBezier[4][4] = {{1, 0, 0, 0}, {1, 1.0 / 3, 0, 0}, {1, 2.0 / 3, 1.0 / 3, 0}, {1, 1, 1, 1}};
-    glm::mat4 m(0.0f);
-    for (int bezier = 0; bezier < 4; ++bezier)
-        for (int k = 0; k < 4; ++k) {
-            double sum = 0.0;
-            for (int p = 0; p < 4; ++p) sum += toBezier[bezier][p] * basis.power[std::size_t(k)][std::size_t(p)];
-            m[bezier][k] = float(sum);
-        }
-    return m;
-}
-
 // Each patch row's (or col's) line: its basis, its four point rows (times `stride`) or cols, its domain.
 std::vector<PatchLine> patchLines(const SplineDirection& direction, int points, const std::vector<int>& spans,
                                   int stride) {
@@ -94,7 +79,7 @@ std::vector<PatchLine> patchLines(const SplineDirection& direction, int points, 
     std::vector<PatchLine> lines;
     for (std::size_t k = 0; k < spans.size(); ++k) {
         PatchLine line;
-        line.basis = bezierBasis(spanBasis(direction, points, spans[k]));
+        line.basis = bezierBasisMatrix(spanBasis(direction, points, spans[k]));
         for (int i = 0; i < 4; ++i)
             line.points[i] = (direction.closure == Closure::periodic ? (spans[k] + i) % points : spans[k] + i) * stride;
         line.domain = {float(fractions[k]), float(fractions[k + 1] - fractions[k]), 0.0f, 0.0f};

@@ -9,6 +9,7 @@
 // the levels it chooses for the screen keep the exact surface within the
 // pixel tolerance; drawn, it is shaded as the grid is, bump included where the patches take uneven shares
 // of the knot domain.
+#include "engine/base/worst_error.h"
 #include "engine/adaptive/adaptive_screen.h"
 #include "engine/io/bump_file.h"
 #include "engine/mesh/adaptive_mesh.h"
@@ -217,7 +218,7 @@ MaskedComparison compareWhereSmoothAgrees(const Image& expected, const Image& ac
             int worst = 0;
             for (int k = 0; k < 3; ++k) {
                 const int d = std::abs(int(expected.pixel(x, y)[k]) - int(actual.pixel(x, y)[k]));
-                worst = std::max(worst, d);
+                worst = worseError(worst, d);
                 sum += d;
             }
             over += worst > loose;
@@ -288,13 +289,13 @@ TEST_CASE("adaptive pass: nets of every kind at the engine's levels are its tess
                 const PatchId patch = net.patch(v.patch);
                 const reference::NurbsPoint exact =
                     reference::evaluateNurbsSpan(ref, net.patchRowSpan(patch.row), net.patchColSpan(patch.col), v.u, v.v);
-                worstReference = std::max(worstReference, glm::length(glm::dvec3(glm::vec3(positions[k])) - exact.position));
+                worstReference = worseError(worstReference, glm::length(glm::dvec3(glm::vec3(positions[k])) - exact.position));
                 // The normal t_u x t_v (the tangents are local, the reference's global: the same direction).
                 const glm::dvec3 gpuNormal = glm::cross(glm::dvec3(glm::vec3(tu[k])), glm::dvec3(glm::vec3(tv[k])));
                 const glm::dvec3 exactNormal = glm::cross(exact.du, exact.dv);
                 const double cosine = glm::dot(gpuNormal, exactNormal) / (glm::length(gpuNormal) * glm::length(exactNormal));
-                worstNormal = std::max(worstNormal, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI);
-                worstTexture = std::max({worstTexture, std::abs(double(tu[k].w) - st[k].x),
+                worstNormal = worseError(worstNormal, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI);
+                worstTexture = worseErrors({worstTexture, std::abs(double(tu[k].w) - st[k].x),
                                          std::abs(double(tv[k].w) - st[k].y)});
             }
             CHECK(worstReference / net.extent() < 1e-5);
