@@ -42,23 +42,11 @@ using namespace donut;
 
 namespace {
 
-// `net` with its last row (u) of points and weights made the first's: a clamped direction closed by welding.
-ControlNet weldRows(const ControlNet& net) {
-    std::vector<glm::vec3> points = net.points();
-    std::vector<float> weights = net.weights();
-    const int last = net.rows() - 1;
-    for (int c = 0; c < net.cols(); ++c) {
-        points[std::size_t(net.index(last, c))] = points[std::size_t(net.index(0, c))];
-        if (!weights.empty()) weights[std::size_t(net.index(last, c))] = weights[std::size_t(net.index(0, c))];
-    }
-    return ControlNet(net.rows(), net.cols(), points, net.uDirection(), net.vDirection(), weights);
-}
-
 // A random net of this kind welded in u, with at least two patch rows (with one, the engine's plan
 // joins the patch's u = 0 and u = 1 sides, the same vertices: not judged here).
 ControlNet weldedNet(NurbsKind kind, unsigned seed) {
     while (randomNurbsNet(kind, seed).patchRows() < 2) ++seed;
-    return weldRows(randomNurbsNet(kind, seed));
+    return test::weldRows(randomNurbsNet(kind, seed));
 }
 
 // The presets, two random nets of each of the 16 kinds, and welded ones (a closed and a tube).

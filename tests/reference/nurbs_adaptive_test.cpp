@@ -335,27 +335,12 @@ TEST_CASE("nurbs adaptive: donut check's open-surface checks fail on a hole, a f
     CHECK_FALSE(reference::checkOpenBoundary(net, moved).passed);
 }
 
-namespace {
-
-// `net` with its last row (u) of points and weights made the first's: a clamped direction closed by welding.
-ControlNet weldRows(const ControlNet& net) {
-    std::vector<glm::vec3> points = net.points();
-    std::vector<float> weights = net.weights();
-    const int last = net.rows() - 1;
-    for (int c = 0; c < net.cols(); ++c) {
-        points[std::size_t(net.index(last, c))] = points[std::size_t(net.index(0, c))];
-        if (!weights.empty()) weights[std::size_t(net.index(last, c))] = weights[std::size_t(net.index(0, c))];
-    }
-    return ControlNet(net.rows(), net.cols(), points, net.uDirection(), net.vDirection(), weights);
-}
-
-}  // namespace
 
 TEST_CASE("nurbs adaptive: a welded clamped direction is closed: its ends share one row of vertices") {
     unsigned seed = 3800;
     for (const bool rational : {false, true})
         for (const Closure v : {Closure::periodic, Closure::clamped}) {
-            const ControlNet net = weldRows(randomNurbsNet({Closure::clamped, v, false, rational}, ++seed));
+            const ControlNet net = test::weldRows(randomNurbsNet({Closure::clamped, v, false, rational}, ++seed));
             // Welded in u: none where v is periodic (a torus), 2 where it is clamped (a tube).
             checkChosenMesh(net, 2e-3 * net.extent(), v == Closure::periodic ? 0u : 2u);
         }
