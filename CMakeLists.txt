@@ -19,6 +19,8 @@ option(DONUT_REQUIRE_BENCHMARK "Fail to configure when Google Benchmark is missi
 option(DONUT_REQUIRE_XVFB "Fail to configure when xvfb-run is missing: the windowed editor tests (scripts/test sets it)" OFF)
 option(DONUT_REQUIRE_XDOTOOL "Fail to configure when xdotool is missing: the real-window key tests (scripts/test sets it)" OFF)
 option(DONUT_REQUIRE_XLIB "Fail to configure when Xlib is missing: the test of what the window shows (scripts/test sets it)" OFF)
+option(DONUT_WITH_OCCT "Build the exact CAD exchange (STEP, IGES) and donut-bench's OpenCASCADE rows" ON)
+option(DONUT_REQUIRE_OCCT "Fail to configure when OpenCASCADE is missing (scripts/test sets it)" OFF)
 option(DONUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # Tests, donut-bench and the fuzzers are donut's own: off when donut is
 # included in another project with add_subdirectory.
@@ -74,6 +76,7 @@ if(DONUT_WITH_VTK)
     set(DONUT_WITH_VTK OFF)
   endif()
 endif()
+include(DonutOcct)  # donut::occt (OpenCASCADE's libraries) where found: cad/ and donut-bench's rows
 add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tools)
