@@ -77,6 +77,9 @@ if(DONUT_WITH_VTK)
   endif()
 endif()
 include(DonutOcct)  # donut::occt (OpenCASCADE's libraries) where found: cad/ and donut-bench's rows
+if(DONUT_HAVE_OCCT)
+  add_subdirectory(cad)  # STEP / IGES exchange (issue 38); the app links it
+endif()
 add_subdirectory(editor)
 add_subdirectory(app)
 add_subdirectory(tools)

@@ -29,7 +29,7 @@ endfunction()
 
 add_subdirectory(engine)
 
-foreach(dir IN ITEMS layers gl input reference app fuzz_regressions render_cpu faults render editor bench interchange interop analysis)
+foreach(dir IN ITEMS layers gl input reference app fuzz_regressions render_cpu faults render editor bench interchange interop analysis cad)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
