@@ -2,9 +2,12 @@
 
 #include "engine/surface/nurbs_grid.h"
 #include "engine/surface/spline_direction.h"
+#include "passes/evaluate_pass.h"
 #include "shaders/bindings.h"
 
 #include <glm/mat4x4.hpp>
+
+#include <algorithm>
 
 namespace donut {
 
@@ -52,30 +55,89 @@ void AnalysisPass::upload(const ControlNet& net) {
     net_ = net;
 }
 
-bool AnalysisPass::evaluate(const ControlNet& net, int level) {
+std::optional<std::vector<PatchRun>> AnalysisPass::partialRuns(const ControlNet& net,
+                                                               const std::vector<int>& moved) const {
+    // New knots or closures are other bases; a new weight scale changes every homogeneous point.
+    if (!net_ || !curvature_ || net_->rows() != net.rows() || net_->cols() != net.cols() ||
+        net_->uDirection() != net.uDirection() || net_->vDirection() != net.vDirection() ||
+        net_->weightScale() != net.weightScale())
+        return std::nullopt;
+    return patchRunsToEvaluate(net, moved);
+}
+
+void AnalysisPass::uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved) {
+    if (moved.size() > EvaluatePass::maxPointUploads) {
+        upload(net);  // one buffer update instead of up to 4 per point
+        return;
+    }
+    // A point of the first 3 rows or columns is also in the padding after the last: up to 4 copies.
+    for (const int i : moved) {
+        const glm::vec4 point = net.homogeneousPoint(i);
+        for (int r = i / net.cols(); r < net.rows() + 3; r += net.rows())
+            for (int c = i % net.cols(); c < rowStride_; c += net.cols())
+                points_.update(std::size_t(r * rowStride_ + c) * sizeof(glm::vec4), sizeof(point), &point);
+    }
+    net_ = net;
+}
+
+bool AnalysisPass::evaluate(const ControlNet& net, int level, std::uint64_t revision) {
     const SurfaceGrid grid = netGrid(net, level);
     const bool sameGrid = grid.rows == grid_.rows && grid.cols == grid_.cols && grid.level == grid_.level &&
-                          grid.openRing == grid_.openRing && grid.openTube == grid_.openTube;
-    if (sameGrid && net_ && *net_ == net) return false;
-    if (!net_ || !(*net_ == net)) upload(net);
-    if (!sameGrid || !curvature_) {
+                          grid.openRing == grid_.openRing && grid.openTube == grid_.openTube && bool(curvature_);
+    // Most frames change nothing: the revision says so without comparing the nets.
+    if (sameGrid && revision != 0 && revision == revision_) return false;
+    revision_ = revision;
+    const std::vector<int> moved =
+        net_ && net_->rows() == net.rows() && net_->cols() == net.cols()
+            ? movedPoints(*net_, net, std::size_t(net.pointCount()))
+            : std::vector<int>{};
+    const bool netChanged = !net_ || !moved.empty() || !(*net_ == net);
+    if (sameGrid && !netChanged) return false;
+    if (sameGrid) {
+        if (auto runs = partialRuns(net, moved)) {
+            uploadMovedPoints(net, moved);
+            dispatchRuns(*runs);
+            return true;
+        }
+    }
+    if (netChanged) upload(net);
+    if (!sameGrid) {
         curvature_ = {};  // released before the new one: the peak stays one buffer
         curvature_ = gl::Buffer({"analysis: curvature (K, H, k1, singular)", grid.vertexCount() * sizeof(glm::vec4),
                                  nullptr, GL_DYNAMIC_COPY});
         grid_ = grid;
     }
+    dispatchRuns(allPatchRuns(grid.rows, grid.cols));
+    return true;
+}
+
+void AnalysisPass::dispatchRuns(const std::vector<PatchRun>& runs) {
+    const SurfaceGrid& grid = grid_;
+    const int span = grid.span();
+    // Each run's vertices as the grid owns them: the last patch of an open
+    // direction also has the closing row (column).
+    std::vector<glm::ivec4> regions;
+    int largest = 0;
+    for (const PatchRun& run : runs) {
+        const int rows = span + (grid.openRing && run.row == grid.rows - 1 ? 1 : 0);
+        const int cols = run.patchCount() * span + (grid.openTube && run.endCol == grid.cols ? 1 : 0);
+        regions.emplace_back(run.row * span, rows, run.firstCol * span, cols);
+        largest = std::max(largest, rows * cols);
+    }
     const std::vector<glm::ivec4> block{{grid.rows, grid.cols, grid.level, rowStride_},
                                         {grid.openRing ? 1 : 0, grid.openTube ? 1 : 0, int(grid.vertexCount()), 0}};
     uploadVector(dispatch_, "analysis: dispatch (AnalysisDispatch)", block);
+    uploadVector(regions_, "analysis: regions of the dispatch (AnalysisRegions)", regions);
     // Everything the kernel reads and writes is bound here (docs/hardening.md's state rule).
     program_.use();
     dispatch_.bindBase(GL_UNIFORM_BUFFER, BINDING_ANALYSIS_DISPATCH);
     points_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ANALYSIS_POINTS);
     bases_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ANALYSIS_BASES);
+    regions_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_ANALYSIS_REGIONS);
     curvature_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_SURFACE_CURVATURE);
-    glDispatchCompute(GLuint((grid.vertexCount() + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE), 1, 1);
+    glDispatchCompute(GLuint((largest + EVALUATE_GROUP_SIZE - 1) / EVALUATE_GROUP_SIZE), GLuint(regions.size()), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    return true;
+    lastDispatchedPatches_ = patchCount(runs);
 }
 
 void AnalysisPass::bindForDraw() const { curvature_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_SURFACE_CURVATURE); }

@@ -41,6 +41,7 @@ bool SceneRenderer::evaluate(const ControlNet& net, int level, std::uint64_t rev
     // what it evaluated) for when the edit ends.
     const bool preview = previewLevel >= 2 && previewLevel < level;
     level_ = level;
+    revision_ = revision;
     previewing_ = preview;
     EvaluatePass& pass = preview ? preview_ : evaluate_;
     const int passLevel = preview ? previewLevel : level;
@@ -76,17 +77,25 @@ DrawLevel SceneRenderer::draw(const ControlNet& net, const OrbitCamera& camera, 
     if (editing && !style.exact) lastDraw_ = withinTriangleBudget(lastDraw_, net.patchCount(), editTriangleBudget_);
     params.drawnLevel = previewing_ ? 0 : lastDraw_.drawn;
     const EvaluatePass& drawn = drawnPass();
-    prepareAnalysis(net, style, params);
+    prepareAnalysis(net, style, editing, params);
     surface_.setDomain(net);  // texture coordinates along its knots (uploads only a change)
     surface_.draw(drawn.buffers(), drawn.grid(), params);
     return lastDraw_;
 }
 
-void SceneRenderer::prepareAnalysis(const ControlNet& net, const SceneStyle& style, SurfaceDrawParams& params) {
+void SceneRenderer::prepareAnalysis(const ControlNet& net, const SceneStyle& style, bool editing,
+                                    SurfaceDrawParams& params) {
     lastAnalysisRange_.reset();
     if (!style.fill || !analysisMode(style.shading)) return;
     if (!analysis_) analysis_ = std::make_unique<AnalysisPass>(shaderDir_);
-    if (analysis_->evaluate(net, drawnPass().grid().level)) automaticRanges_ = {};
+    if (analysis_->evaluate(net, drawnPass().grid().level, revision_)) automaticRangesStale_ = true;
+    // During a gesture the automatic range stays: no read-back (a wait for
+    // the GPU) every frame, and a legend that holds still while the surface
+    // moves under it. The first draw after the gesture forms it again.
+    if (automaticRangesStale_ && !editing) {
+        automaticRanges_ = {};
+        automaticRangesStale_ = false;
+    }
     params.analysis = analysis_.get();
     if (!colourMapMode(style.shading)) return;
     std::optional<AnalysisRange>& automatic = automaticRanges_[std::size_t(style.shading)];

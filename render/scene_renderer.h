@@ -84,7 +84,8 @@ public:
     const DrawLevel& lastDraw() const { return lastDraw_; }
     // The colour range the last draw in a colour-mapped analysis mode used
     // (typed, or from the surface: automaticRange), for a legend; none after
-    // other modes.
+    // other modes. The automatic one is kept while `editing` (a gesture) and
+    // formed from the surface on the first draw after it.
     std::optional<AnalysisRange> lastAnalysisRange() const { return lastAnalysisRange_; }
 
 private:
@@ -97,8 +98,9 @@ private:
     template <class Dispatch>
     bool timed(Dispatch&& dispatch);
     // In an analysis mode: the curvature of the drawn grid (evaluated when the
-    // net or the grid changed) and the colour range, into params.
-    void prepareAnalysis(const ControlNet& net, const SceneStyle& style, SurfaceDrawParams& params);
+    // net's revision or the grid changed) and the colour range, into params.
+    // While `editing` the automatic range is kept (formed again after).
+    void prepareAnalysis(const ControlNet& net, const SceneStyle& style, bool editing, SurfaceDrawParams& params);
 
     std::string shaderDir_;
 
@@ -109,8 +111,10 @@ private:
     std::unique_ptr<AnalysisPass> analysis_;  // created when an analysis mode is first drawn
     // The automatic range of the last analysis evaluation, per mode (none: not formed yet).
     std::array<std::optional<AnalysisRange>, SURFACE_MODE_COUNT> automaticRanges_;
+    bool automaticRangesStale_ = false;  // evaluated since they were formed (during a gesture)
     std::optional<AnalysisRange> lastAnalysisRange_;
     int level_ = 0;  // N
+    std::uint64_t revision_ = 0;  // of the net evaluated last
     bool previewing_ = false;
     float drawEdgePixels_;
     std::int64_t editTriangleBudget_;

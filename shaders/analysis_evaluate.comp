@@ -31,6 +31,11 @@ struct SpanBasisBezier {
     ivec4 span;
 };
 layout(std430, binding = BINDING_ANALYSIS_BASES) readonly buffer AnalysisBases { SpanBasisBezier bases[]; };
+// Workgroup row y evaluates the rectangle regions[y] of the grid: (first
+// ring row, rows, first tube column, columns), the vertices of a run of
+// patches (a full pass: one, the whole grid). Each vertex is computed alone,
+// so a partial pass writes what a full one does, bit for bit.
+layout(std430, binding = BINDING_ANALYSIS_REGIONS) readonly buffer AnalysisRegions { ivec4 regions[]; };
 layout(std430, binding = BINDING_SURFACE_CURVATURE) writeonly buffer SurfaceCurvature { vec4 curvature[]; };
 
 vec4 bernstein(float t) {
@@ -54,11 +59,14 @@ ivec2 patchAndLocal(int global, int patches, int span) {
 }
 
 void main() {
-    int vertex = int(gl_GlobalInvocationID.x);
-    if (vertex >= uGridOpen.z) return;
+    ivec4 region = regions[gl_WorkGroupID.y];
+    int local = int(gl_GlobalInvocationID.x);
+    if (local >= region.y * region.w) return;
+    int globalRing = region.x + local / region.w, globalTube = region.z + local % region.w;
+    int vertex = globalRing * gridTubeCount() + globalTube;
     int span = gridSpan();
-    ivec2 ring = patchAndLocal(vertex / gridTubeCount(), uGrid.x, span);
-    ivec2 tube = patchAndLocal(vertex % gridTubeCount(), uGrid.y, span);
+    ivec2 ring = patchAndLocal(globalRing, uGrid.x, span);
+    ivec2 tube = patchAndLocal(globalTube, uGrid.y, span);
     float u = float(ring.y) / float(span), v = float(tube.y) / float(span);
     mat4 rowBasis = bases[ring.x].bezier, colBasis = bases[uGrid.x + tube.x].bezier;
     vec4 bu = rowBasis * bernstein(u), bu1 = rowBasis * bernstein1(u), bu2 = rowBasis * bernstein2(u);

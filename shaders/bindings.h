@@ -28,6 +28,7 @@
 #define BINDING_ADAPTIVE_PATCH_DENSITY 22 /* surface.frag (ADAPTIVE_KNOT_SHARES): per patch, 1 / its knot-domain share in u, v */
 #define BINDING_ANALYSIS_POINTS 18 /* analysis_evaluate.comp: the net's homogeneous points, rows padded with 3 wrapped */
 #define BINDING_ANALYSIS_BASES 19  /* analysis_evaluate.comp: each patch row's then column's span basis (Bezier form) and span */
+#define BINDING_ANALYSIS_REGIONS 23 /* analysis_evaluate.comp: per workgroup row, the grid rectangle (first ring row, rows, first tube column, columns) it evaluates */
 #define BINDING_SURFACE_CURVATURE 20 /* analysis_evaluate.comp writes, surface.vert reads: per vertex (K, H, k1, 1 where singular) */
 
 /* Uniform blocks */
