@@ -73,9 +73,50 @@ void benchEditorFrame(benchmark::State& state, int requestedLevel) {
     state.counters["frames_per_second"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// A held move (Up held on point 0, as the window's nudge): every frame moves
+// the net, re-evaluates at the drawn level and draws in `mode`; the nudge is
+// inside the timing, as in the window's frame.
+void benchHeldMove(benchmark::State& state, int level, SurfaceShading mode) {
+    EditorFrame& f = editorFrame();
+    editor::EditorSettings settings;
+    settings.viewport = {width, height};
+    editor::Editor editor(ControlNet::defaultDonut(), settings, f.log);
+    f.renderer.prepare(editor);
+    editor.levels().setLevel(level);
+    editor.display().surface.shading = mode;
+    editor.selector().select(0);
+    f.target.bind();
+    f.renderer.prepare(editor);
+    f.renderer.draw(editor);  // compiles and allocates, the range formed at rest
+    glFinish();
+    int step = 0;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        // Up and back every 60 frames, so the net stays the donut.
+        editor.gestures().nudge({0.0f, (step++ / 60) % 2 == 0 ? 0.01f : -0.01f, 0.0f}, false);
+        f.renderer.prepare(editor);
+        f.target.bind();
+        f.renderer.draw(editor);
+        glFinish();
+        state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    editor.gestures().endNudge();
+    state.counters["N"] = level;
+    state.counters["drawn_level"] = f.renderer.lastDraw().drawn;
+    state.counters["frames_per_second"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 }  // namespace
 
 void registerEditorFrameBenchmarks() {
+    // The held move in gold and in two analysis modes (docs/analysis.md, "Speed during edits").
+    for (const SurfaceShading mode : {SurfaceShading::shaded, SurfaceShading::zebra, SurfaceShading::gaussian})
+        benchmark::RegisterBenchmark(fmt::format("frame/editor_{}x{}/patches:16/N:33/held_move/shading:{}", width, height,
+                                                 surfaceShadingModes[std::size_t(mode)].name)
+                                         .c_str(),
+                                     [mode](benchmark::State& state) { benchHeldMove(state, 33, mode); })
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
     for (int level : {9, 33, 65, 129, 257, 0}) {
         const std::string n = level > 0 ? std::to_string(level) : "max";
         benchmark::RegisterBenchmark(fmt::format("frame/editor_{}x{}/patches:16/N:{}", width, height, n).c_str(),
