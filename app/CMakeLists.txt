@@ -28,6 +28,14 @@ else()
   target_compile_definitions(donut_cli PUBLIC DONUT_WITH_REFERENCE=0)
 endif()
 
+# With OpenCASCADE: STEP / IGES export and --net (cad/, issue 38).
+if(TARGET donut_cad)
+  target_link_libraries(donut_cli PUBLIC donut_cad)
+  target_compile_definitions(donut_cli PUBLIC DONUT_WITH_OCCT=1)
+else()
+  target_compile_definitions(donut_cli PUBLIC DONUT_WITH_OCCT=0)
+endif()
+
 add_executable(donut main.cpp editor_command.cpp)
 target_link_libraries(donut PRIVATE donut_cli donut_editor_app donut_warnings)
 set_target_properties(donut PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -47,6 +47,8 @@ void checkExportOptions(const ExportOptions& o) {
             if (f.scale) scaled += std::string(scaled.empty() ? "" : ", ") + std::string(f.extension);
         throw Error(fmt::format("--scale is for {} (millimetres per unit); '{}' is not one of them", scaled, o.out));
     }
+    if (format.exact && o.deflection > 0.0)
+        throw Error(fmt::format("--deflection is for meshes; '{}' holds the exact surface, no mesh", o.out));
 }
 
 // The camera `donut render` frames the donut with at its default size.
@@ -157,6 +159,10 @@ void warnIfNotSolid(const std::string& out, const ControlNet& net, const Logger&
 int runExport(const ExportOptions& options, const Logger& log) {
     checkExportOptions(options);
     const ControlNet net = loadNetOrDefault(options.common);
+    if (meshFormatOf(options.out).exact) {  // STEP, IGES: the net itself, no GPU, no mesh
+        log.info(fmt::format("wrote {} ({})", options.out, writeNetFile(options.out, net, options.scale.value_or(1.0))));
+        return 0;
+    }
     const LookSources sources = loadLookSources(options, log);
     if (options.deflection > 0.0) return runAdaptiveExport(options, sources, net, log);
     Progress progress("export", !options.quiet);
@@ -205,7 +211,7 @@ void addExportCommand(CLI::App& cli, CommandAction& chosen) {
     addBumpOptions(*command, options->bumpPath, options->noBump, "glTF / OBJ: no normal map or bump map");
     command->add_option("--config", options->configPath, "Render settings JSON: the material and bump strength "
                                                          "(default: config/render.json)");
-    command->add_option("--scale", options->scale, "STL: millimetres per net unit (default 1)")
+    command->add_option("--scale", options->scale, "STL, STEP, IGES: millimetres per net unit (default 1)")
         ->check(positiveNumber("number of millimetres per unit"));
     addGlOptions(*command, options->common);
     command->add_flag("--quiet", options->quiet, "No progress line (shown only when stderr is a terminal)");

@@ -3,6 +3,10 @@
 #include "app/editor_command.h"
 #include "app/version.h"
 #include "engine/base/error.h"
+#include "engine/io/net_file.h"
+#if DONUT_WITH_OCCT
+#include "cad/cad_file.h"
+#endif
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -11,6 +15,9 @@
 
 int main(int argc, char** argv) {
     using namespace donut;
+#if DONUT_WITH_OCCT
+    installCadNetReader(&readCadFile);  // --net x.step and the editor's Load (loadNet)
+#endif
     CLI::App cli{"donut: a bi-cubic B-spline donut editor (OpenGL 4.3 compute)", "donut"};
     cli.require_subcommand(0, 1);
     cli.set_version_flag("--version", "donut " + versionString());

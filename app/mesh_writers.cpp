@@ -16,6 +16,10 @@
 #if DONUT_WITH_REFERENCE
 #include "reference/vtk_export.h"
 #endif
+#if DONUT_WITH_OCCT
+#include "cad/cad_file.h"
+#endif
+#include "engine/io/net_file.h"
 
 #include <algorithm>
 #include <array>
@@ -120,17 +124,35 @@ constexpr auto vtpWriter = &writeVtpFile;
 constexpr void (*vtpWriter)(const MeshToWrite&, WrittenMesh&) = nullptr;
 #endif
 
+#if DONUT_WITH_OCCT
+// The exact surface through OpenCASCADE (cad/cad_file.h): STEP or IGES by the extension.
+std::string writeCadNet(const NetToWrite& in) {
+    const CadWritten w = writeCadFile(in.path, in.net, {in.millimetresPerUnit, "donut " + versionString()});
+    const std::string face = fmt::format("one B-spline face of {} x {} poles", w.uPoles, w.vPoles);
+    if (!w.solid) return face + " in an open shell";
+    return fmt::format("{} in a closed shell and a solid of volume {:.10g} mm^3", face, w.volume);
+}
+constexpr auto cadWriter = &writeCadNet;
+#else
+constexpr std::string (*cadWriter)(const NetToWrite&) = nullptr;
+#endif
+
 using Look = MeshLookUse;
 
 // ---- The registry: one row per format (docs/formats.md's table agrees; a test checks) ----
-//  extension, note for --out's help, tangents, look, bumpFile, scale, streams, needsVtk, curvature, writer
+//  extension, note for --out's help, tangents, look, bumpFile, scale, streams, needsVtk, curvature, writer,
+//  exact, net writer
 constexpr std::array formats = {
-    MeshFormat{".obj", "+ .mtl and PNGs", false, Look::unlessNoMaterial, true, false, true, false, false, &writeObjFiles},
-    MeshFormat{".ply", "binary", true, Look::none, false, false, true, false, true, &writePlyFile},
-    MeshFormat{".stl", "binary", false, Look::none, false, true, true, false, false, &writeStlFile},
-    MeshFormat{".glb", "", true, Look::always, false, false, true, false, false, &writeGlbFile},
-    MeshFormat{".gltf", "+ .bin and PNG", true, Look::always, false, false, true, false, false, &writeGltfFiles},
-    MeshFormat{".vtp", "", true, Look::none, false, false, false, true, true, vtpWriter},
+    MeshFormat{".obj", "+ .mtl and PNGs", false, Look::unlessNoMaterial, true, false, true, false, false, &writeObjFiles, false, nullptr},
+    MeshFormat{".ply", "binary", true, Look::none, false, false, true, false, true, &writePlyFile, false, nullptr},
+    MeshFormat{".stl", "binary", false, Look::none, false, true, true, false, false, &writeStlFile, false, nullptr},
+    MeshFormat{".glb", "", true, Look::always, false, false, true, false, false, &writeGlbFile, false, nullptr},
+    MeshFormat{".gltf", "+ .bin and PNG", true, Look::always, false, false, true, false, false, &writeGltfFiles, false, nullptr},
+    MeshFormat{".vtp", "", true, Look::none, false, false, false, true, true, vtpWriter, false, nullptr},
+    MeshFormat{".step", "the exact surface, AP214", false, Look::none, false, true, false, false, false, nullptr, true, cadWriter},
+    MeshFormat{".stp", "", false, Look::none, false, true, false, false, false, nullptr, true, cadWriter},
+    MeshFormat{".iges", "the exact surface", false, Look::none, false, true, false, false, false, nullptr, true, cadWriter},
+    MeshFormat{".igs", "", false, Look::none, false, true, false, false, false, nullptr, true, cadWriter},
 };
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -153,6 +175,8 @@ const MeshFormat* findMeshFormat(const std::string& path) {
 const MeshFormat& meshFormatOf(const std::string& path) {
     if (const MeshFormat* format = findMeshFormat(path)) return *format;
     const std::string ext = lowerExtension(path);
+    for (const MeshFormat& format : formats)
+        if (format.extension == ext && format.exact) throw Error(cadMissingMessage(fmt::format("cannot write '{}'", path)));
     throw Error(fmt::format("'{}': unknown mesh format '{}' (this build writes {})", path,
                             ext.empty() ? std::string("(no extension)") : ext, supportedMeshExtensions()));
 }
@@ -167,14 +191,15 @@ std::string supportedMeshExtensions() {
 }
 
 std::string meshFormatsHelp() {
-    std::vector<std::string> everywhere, withVtk;
+    std::vector<std::string> everywhere, withVtk, withOcct;
     for (const MeshFormat& format : formats) {
         std::string entry(format.extension);
         if (!format.note.empty()) entry += fmt::format(" ({})", format.note);
-        (format.needsVtk ? withVtk : everywhere).push_back(entry);
+        (format.exact ? withOcct : format.needsVtk ? withVtk : everywhere).push_back(entry);
     }
     std::string text = joined(everywhere);
     if (!withVtk.empty()) text += fmt::format(" (plus {} with VTK)", joined(withVtk));
+    if (!withOcct.empty()) text += fmt::format(" (plus {} with OpenCASCADE)", joined(withOcct));
     return text;
 }
 
@@ -188,9 +213,16 @@ bool meshFormatHasLook(const std::string& path, bool objMaterial) {
     return format && format->carriesLook(objMaterial);
 }
 
+std::string writeNetFile(const std::string& path, const ControlNet& net, double millimetresPerUnit) {
+    const MeshFormat& format = meshFormatOf(path);
+    if (!format.writeNet) throw Error(fmt::format("'{}': a mesh format, not one of the exact surface", path));
+    return format.writeNet({path, net, millimetresPerUnit});
+}
+
 WrittenMesh writeMeshFile(const std::string& path, const SurfaceMesh& mesh, const MeshLook& look,
                           const std::function<void(double)>& onProgress) {
     const MeshFormat& format = meshFormatOf(path);
+    if (!format.write) throw Error(fmt::format("'{}': the exact surface, not a mesh: write the net (writeNetFile)", path));
     WrittenMesh written;
     written.vertices = mesh.positions.size();
     try {

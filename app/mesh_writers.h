@@ -7,6 +7,7 @@
 #include "engine/mesh/surface_mesh.h"
 #include "engine/mesh/texture_seam.h"
 #include "engine/scene/shading.h"
+#include "engine/surface/control_net.h"
 
 #include <glm/vec2.hpp>
 
@@ -52,6 +53,13 @@ struct MeshToWrite {
     const std::function<void(double)>& onProgress;
 };
 
+// What a row that writes the net itself (its exact surface, no mesh) is given.
+struct NetToWrite {
+    const std::string& path;
+    const ControlNet& net;
+    double millimetresPerUnit;  // --scale
+};
+
 // Texture coordinates and the material (they come together, in a MeshLook).
 enum class MeshLookUse { none, always, unlessNoMaterial };
 
@@ -68,8 +76,13 @@ struct MeshFormat {
     bool curvature;              // K and H per vertex, gaussian_curvature and mean_curvature (mesh_curvature.h)
     // Writes the files, all or none; null where this build lacks the format.
     void (*write)(const MeshToWrite& in, WrittenMesh& written);
+    // The exact surface, not a mesh (STEP, IGES): needs OpenCASCADE (cad/).
+    bool exact;
+    // Writes the net's file, atomically, and says in a few words what it
+    // holds; null where this build lacks the format or for a mesh format.
+    std::string (*writeNet)(const NetToWrite& in);
 
-    bool inThisBuild() const { return write != nullptr; }
+    bool inThisBuild() const { return write != nullptr || writeNet != nullptr; }
     bool carriesLook(bool objMaterial) const {
         return look == MeshLookUse::always || (look == MeshLookUse::unlessNoMaterial && objMaterial);
     }
@@ -90,6 +103,11 @@ const MeshFormat& meshFormatOf(const std::string& path);
 // mesh file calls `onProgress(fraction written)` now and then.
 WrittenMesh writeMeshFile(const std::string& path, const SurfaceMesh& mesh, const MeshLook& look = {},
                           const std::function<void(double)>& onProgress = {});
+
+// The net itself, for an exact row: writes `path` and returns what it holds,
+// e.g. "one B-spline face of 12 x 12 poles in a closed shell and a solid of
+// volume 315.827 mm^3". Throws donut::Error for a mesh format or a failure.
+std::string writeNetFile(const std::string& path, const ControlNet& net, double millimetresPerUnit = 1.0);
 
 // Throws the same error writeMeshFile would for an unknown extension, so a
 // command can refuse before doing any work.

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace donut {
@@ -82,7 +83,130 @@ TColStd_Array1OfInteger intArray(const std::vector<int>& values) {
 
 int wrap(int i, int n) { return ((i % n) + n) % n; }
 
+// Donut's breakpoints of an OCCT direction: each knot as often as its
+// multiplicity, except that a clamped end is once (donut's ends are clamped
+// already) and a periodic one is once at the start, its whole run at the end
+// (toOcctSurface's numbering). Uniform knots are donut's "no knots".
+std::vector<double> donutKnots(const TColStd_Array1OfReal& knots, const TColStd_Array1OfInteger& mults,
+                               bool periodic) {
+    const int first = knots.Lower(), last = knots.Upper();
+    std::vector<double> t{knots(first)};
+    for (int i = first + 1; i < last; ++i) t.insert(t.end(), std::size_t(mults(i)), knots(i));
+    t.insert(t.end(), std::size_t(periodic ? mults(first) : 1), knots(last));
+    for (std::size_t k = 0; k < t.size(); ++k)
+        if (t[k] != double(k)) return t;
+    return {};
+}
+
+std::string checkOcctDirection(const TColStd_Array1OfReal& knots, const TColStd_Array1OfInteger& mults,
+                               bool periodic) {
+    for (int i = knots.Lower(); i <= knots.Upper(); ++i) {
+        const bool end = i == knots.Lower() || i == knots.Upper();
+        if (end && !periodic) continue;  // OCCT clamps every open B-spline: multiplicity 4
+        if (mults(i) > maxKnotMultiplicity)
+            return fmt::format("knot {:g} has multiplicity {}: at most {} (more splits the surface)", knots(i),
+                               mults(i), maxKnotMultiplicity);
+    }
+    return {};
+}
+
+SplineDirection readDirection(const TColStd_Array1OfReal& knots, const TColStd_Array1OfInteger& mults,
+                              bool periodic, const std::string& where) {
+    if (auto why = checkOcctDirection(knots, mults, periodic); !why.empty()) throw Error(where + ": " + why);
+    return {periodic ? Closure::periodic : Closure::clamped, donutKnots(knots, mults, periodic)};
+}
+
+// One direction of an OCCT surface as donut reads it: its closure and knots,
+// and how many of its poles are the net's (the first ones).
+struct ReadDirection {
+    SplineDirection direction;
+    int points = 0;
+};
+
+// The poles of row (col) i and i + n agree, for i = 1 .. 3: the unwrapped
+// form of a periodic direction, as IGES (entity 128 has no periodic knots)
+// and some STEP writers store one.
+bool wrapsAround(const Geom_BSplineSurface& surface, bool alongU, int n) {
+    const int others = alongU ? surface.NbVPoles() : surface.NbUPoles();
+    const auto pole = [&](int i, int j) { return alongU ? surface.Pole(i, j) : surface.Pole(j, i); };
+    const auto weight = [&](int i, int j) { return alongU ? surface.Weight(i, j) : surface.Weight(j, i); };
+    for (int i = 1; i <= 3; ++i)
+        for (int j = 1; j <= others; ++j)
+            if (pole(i, j).Distance(pole(i + n, j)) > 1e-12 * std::max(1.0, pole(i, j).XYZ().Modulus()) ||
+                std::abs(weight(i, j) - weight(i + n, j)) > 1e-12 * weight(i, j))
+                return false;
+    return true;
+}
+
+// An open direction whose ends are not clamped (OCCT allows it): read as the
+// periodic direction it unwraps, or refused. Donut's t_k is the flat knot
+// u_{k+3}, its points the first n of the n + 3 poles.
+ReadDirection readUnclamped(const Geom_BSplineSurface& surface, bool alongU, const std::string& where) {
+    const TColStd_Array1OfReal& flat = alongU ? surface.UKnotSequence() : surface.VKnotSequence();
+    const int poles = alongU ? surface.NbUPoles() : surface.NbVPoles(), n = poles - 3;
+    const auto u = [&](int j) { return flat(flat.Lower() + j); };  // u_0 .. u_{poles+3}
+    const double period = u(n + 3) - u(3);
+    bool periodicKnots = n >= ControlNet::minSize;
+    for (int j = 0; periodicKnots && j + n <= poles + 3; ++j)
+        periodicKnots = std::abs(u(j + n) - u(j) - period) <= 1e-12 * std::max(1.0, std::abs(period) + std::abs(u(j)));
+    if (!periodicKnots || !wrapsAround(surface, alongU, n))
+        throw Error(fmt::format("{}: an open direction whose ends are not clamped (end knot multiplicity below 4) and "
+                                "that is no periodic one unwrapped: donut reads clamped or periodic directions",
+                                where));
+    std::vector<double> t;
+    for (int k = 0; k <= n; ++k) t.push_back(u(k + 3));
+    return {{Closure::periodic, t}, n};
+}
+
+ReadDirection readOcctDirection(const Geom_BSplineSurface& surface, bool alongU, const std::string& where) {
+    const bool periodic = alongU ? surface.IsUPeriodic() : surface.IsVPeriodic();
+    const auto& mults = alongU ? surface.UMultiplicities() : surface.VMultiplicities();
+    const int poles = alongU ? surface.NbUPoles() : surface.NbVPoles();
+    if (!periodic && (mults(mults.Lower()) != 4 || mults(mults.Upper()) != 4))
+        return readUnclamped(surface, alongU, where);
+    return {readDirection(alongU ? surface.UKnots() : surface.VKnots(), mults, periodic, where), poles};
+}
+
 }  // namespace
+
+ControlNet fromOcctSurface(const Geom_BSplineSurface& surface, const std::string& where) {
+    if (surface.UDegree() != 3 || surface.VDegree() != 3)
+        throw Error(fmt::format("{}: a B-spline surface of degree {} x {}: donut reads degree 3 (bicubic)", where,
+                                surface.UDegree(), surface.VDegree()));
+    const ReadDirection u = readOcctDirection(surface, true, where + ": u (OCCT's U)");
+    const ReadDirection v = readOcctDirection(surface, false, where + ": v (OCCT's V)");
+    const int rows = u.points, cols = v.points;
+    if (rows < ControlNet::minSize || rows > ControlNet::maxSize || cols < ControlNet::minSize ||
+        cols > ControlNet::maxSize)
+        throw Error(fmt::format("{}: {} x {} poles: a net has {} .. {} points each way", where, rows, cols,
+                                ControlNet::minSize, ControlNet::maxSize));
+    std::vector<glm::vec3> points;
+    std::vector<float> weights;
+    for (int i = 1; i <= rows; ++i)
+        for (int j = 1; j <= cols; ++j) {
+            const gp_Pnt& p = surface.Pole(i, j);
+            for (const double c : {p.X(), p.Y(), p.Z()})
+                if (auto why = checkCoordinate(c); !why.empty())
+                    throw Error(fmt::format("{}: pole ({}, {}): {:g} {}", where, i, j, c, why));
+            points.emplace_back(float(p.X()), float(p.Y()), float(p.Z()));
+            if (surface.IsURational() || surface.IsVRational()) weights.push_back(float(surface.Weight(i, j)));
+        }
+    try {
+        return ControlNet(rows, cols, std::move(points), u.direction, v.direction, std::move(weights));
+    } catch (const Error& e) {
+        throw Error(fmt::format("{}: {}", where, e.what()));
+    }
+}
+
+Handle(Geom_BSplineSurface) elevatedToCubic(const Geom_BSplineSurface& surface, const std::string& where) {
+    if (surface.UDegree() > 3 || surface.VDegree() > 3)
+        throw Error(fmt::format("{}: a B-spline surface of degree {} x {}: donut holds degree 3, and a higher degree "
+                                "is lowered only approximately (refused rather than changed)",
+                                where, surface.UDegree(), surface.VDegree()));
+    Handle(Geom_BSplineSurface) copy = Handle(Geom_BSplineSurface)::DownCast(surface.Copy());
+    copy->IncreaseDegree(3, 3);
+    return copy;
+}
 
 Handle(Geom_BSplineSurface) toOcctSurface(const ControlNet& net) {
     const OcctKnots u = occtKnots(net.uDirection(), net.rows());

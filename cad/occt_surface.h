@@ -18,4 +18,19 @@ namespace donut {
 // knots are donut's own, so a parameter means the same in both).
 Handle(Geom_BSplineSurface) toOcctSurface(const ControlNet& net);
 
+// The net of an OCCT B-spline surface of degree 3 both ways (raise lower
+// degrees first: elevatedToCubic), the inverse of toOcctSurface for the nets
+// it makes whose periodic knots do not run across the seam from t_0 (those
+// come back with the run at t_n: the same surface, its points renumbered).
+// Points and weights are rounded to float, as a net holds them. Throws
+// donut::Error "<where>: <why>" for a surface donut cannot hold (a degree
+// other than 3, a knot of multiplicity 4, too few or too many poles, a point
+// or weight the net rule refuses).
+ControlNet fromOcctSurface(const Geom_BSplineSurface& surface, const std::string& where);
+
+// A copy raised to degree 3 in each direction of a lower degree (exact:
+// Geom_BSplineSurface::IncreaseDegree); throws donut::Error "<where>: <why>"
+// for a degree over 3, which only an approximation could lower.
+Handle(Geom_BSplineSurface) elevatedToCubic(const Geom_BSplineSurface& surface, const std::string& where);
+
 }  // namespace donut

@@ -5,8 +5,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <limits>
 #include <utility>
 
@@ -219,7 +223,31 @@ ControlNet parseNet(std::string_view text, const std::string& source) {
     }
 }
 
-ControlNet loadNet(const std::string& path) { return parseNet(readFile(path), path); }
+namespace {
+std::atomic<CadNetReader> cadNetReader{nullptr};
+}  // namespace
+
+void installCadNetReader(CadNetReader reader) { cadNetReader = reader; }
+
+bool isCadNetPath(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs";
+}
+
+std::string cadMissingMessage(const std::string& what) {
+    return fmt::format("{}: STEP and IGES need OpenCASCADE, which this build of donut lacks (install "
+                       "libocct-data-exchange-dev libocct-modeling-algorithms-dev, as scripts/setup does, and build "
+                       "with DONUT_WITH_OCCT=ON)",
+                       what);
+}
+
+ControlNet loadNet(const std::string& path) {
+    if (!isCadNetPath(path)) return parseNet(readFile(path), path);
+    const CadNetReader reader = cadNetReader;
+    if (!reader) throw Error(cadMissingMessage(fmt::format("cannot read '{}'", path)));
+    return reader(path);
+}
 
 std::string formatNet(const ControlNet& net) {
     // A ControlNet cannot hold such a net; this is the saves' last line of defence.

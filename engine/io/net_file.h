@@ -21,7 +21,20 @@ namespace donut {
 // "weights[5] (row 1, col 1)", ...); nothing is returned on a bad file, so a
 // caller's current net is never touched. Nets of every kind are read.
 ControlNet parseNet(std::string_view json, const std::string& sourceName);
+// By extension: .step, .stp, .iges and .igs go to the CAD reader installed
+// below, any other name is a JSON net file.
 ControlNet loadNet(const std::string& path);
+
+// The reader of STEP and IGES nets (cad/readCadFile, through OpenCASCADE,
+// issue 38), which the engine does not link: a program built with it
+// installs it once at start-up. With none installed, loadNet refuses those
+// extensions in one line naming what to install.
+using CadNetReader = ControlNet (*)(const std::string& path);
+void installCadNetReader(CadNetReader reader);
+// Whether loadNet hands `path` to the CAD reader (its extension, any case).
+bool isCadNetPath(const std::string& path);
+// What a build without OpenCASCADE says for `what` ("reading 'x.step'").
+std::string cadMissingMessage(const std::string& what);
 
 // Writes "u", "v" and "weights" only where they are not the default, so a
 // net of the seed's kind is written exactly as before they existed. Numbers

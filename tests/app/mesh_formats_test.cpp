@@ -64,7 +64,7 @@ TEST_CASE("mesh formats: every format refuses a mesh holding a number that is no
           "[export][formats]") {
     const auto dir = test::scratchDir("mesh_formats_non_finite");
     for (const MeshFormat& format : meshFormats()) {
-        if (!format.inThisBuild()) continue;
+        if (!format.inThisBuild() || format.exact) continue;  // STEP, IGES write the net: tests/cad
         for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
             Exportable e = exportable(format, 5);
             e.mesh.positions[7].z = bad;
@@ -83,7 +83,7 @@ TEST_CASE("mesh formats: every format refuses a mesh holding a number that is no
 TEST_CASE("mesh formats: every streamed format reports its progress up to the whole file", "[export][formats]") {
     const auto dir = test::scratchDir("mesh_formats_progress");
     for (const MeshFormat& format : meshFormats()) {
-        if (!format.inThisBuild()) continue;
+        if (!format.inThisBuild() || format.exact) continue;
         const Exportable e = exportable(format, 9);
         const std::string path = (dir / fmt::format("donut{}", format.extension)).string();
         std::vector<double> progress;
@@ -105,7 +105,8 @@ TEST_CASE("mesh formats: found by extension in any case, an unknown one refused 
     std::map<std::string_view, int> seen;
     for (const MeshFormat& format : meshFormats()) {
         ++seen[format.extension];
-        CHECK(format.inThisBuild() == (!format.needsVtk || DONUT_WITH_REFERENCE));
+        CHECK(format.inThisBuild() == (format.exact ? DONUT_WITH_OCCT : !format.needsVtk || DONUT_WITH_REFERENCE));
+        CHECK((format.write == nullptr || format.writeNet == nullptr));  // a mesh or the net, not both
     }
     for (const auto& [extension, count] : seen) CHECK(count == 1);
     REQUIRE(findMeshFormat("dir.d/Donut.PLY") != nullptr);
@@ -115,12 +116,19 @@ TEST_CASE("mesh formats: found by extension in any case, an unknown one refused 
     CHECK(findMeshFormat("donut.ply.3mf") == nullptr);
     CHECK(findMeshFormat("donut") == nullptr);
 
-    const std::string built = DONUT_WITH_REFERENCE ? ".obj, .ply, .stl, .glb, .gltf, .vtp" : ".obj, .ply, .stl, .glb, .gltf";
+    const std::string built = std::string(".obj, .ply, .stl, .glb, .gltf") + (DONUT_WITH_REFERENCE ? ", .vtp" : "") +
+                              (DONUT_WITH_OCCT ? ", .step, .stp, .iges, .igs" : "");
     CHECK(supportedMeshExtensions() == built);
     CHECK_THROWS_WITH(checkMeshFormat("x.3mf"), fmt::format("'x.3mf': unknown mesh format '.3mf' (this build writes {})", built));
     CHECK_THROWS_WITH(meshFormatOf("x"), fmt::format("'x': unknown mesh format '(no extension)' (this build writes {})", built));
     CHECK(meshFormatsHelp() ==
-          ".obj (+ .mtl and PNGs), .ply (binary), .stl (binary), .glb, .gltf (+ .bin and PNG) (plus .vtp with VTK)");
+          ".obj (+ .mtl and PNGs), .ply (binary), .stl (binary), .glb, .gltf (+ .bin and PNG) (plus .vtp with VTK) "
+          "(plus .step (the exact surface, AP214), .stp, .iges (the exact surface), .igs with OpenCASCADE)");
+    if (!DONUT_WITH_OCCT)
+        CHECK_THROWS_WITH(checkMeshFormat("x.STEP"),
+                          "cannot write 'x.STEP': STEP and IGES need OpenCASCADE, which this build of donut lacks "
+                          "(install libocct-data-exchange-dev libocct-modeling-algorithms-dev, as scripts/setup does, "
+                          "and build with DONUT_WITH_OCCT=ON)");
     CHECK(meshFormatHasLook("a.obj", true));
     CHECK_FALSE(meshFormatHasLook("a.obj", false));
     CHECK(meshFormatHasLook("a.GLTF", false));
@@ -153,6 +161,7 @@ TEST_CASE("mesh formats: docs/formats.md's table has one row per format, saying 
         CHECK(cell(c, 3) == look);
         CHECK(startsWith(cell(c, 4), row->streams ? "yes" : "no"));
         CHECK((line.find("builds with VTK") != std::string::npos) == row->needsVtk);
+        CHECK((line.find("builds with OpenCASCADE") != std::string::npos) == row->exact);
     }
     for (const MeshFormat& format : meshFormats()) {
         INFO(format.extension);

@@ -10,6 +10,12 @@
   check_layers.py style <source dir>  every quoted #include in the sources
       names a file by its path from the repository root (one style: the path
       is the same wherever the header is included from).
+
+cad/ (STEP and IGES through OpenCASCADE, issue 38) is no layer of the engine:
+the app links it, and donut::engine and donut::gl never do. `rule` checks that
+no layer's compile command finds a cad/ header when OpenCASCADE is built
+(cad/ has compile commands then), and `style` that no source of engine/,
+input/ or passes/ (donut::gl) names one.
 """
 import json
 import os
@@ -98,15 +104,38 @@ def check_rule(build_dir):
                     failures.append(f"{layer} including {header} fails, but not for want of the header:\n{err}")
                 print(f"{layer:9} includes {other:9} {'builds' if rc == 0 else 'does not build'}"
                       f" ({'allowed' if allowed else 'forbidden'})")
+            failures += check_no_cad(layer, command, source_dir, tmp)
     for f in failures:
         print("FAIL:", f)
     return 1 if failures else 0
 
 
+# The optional CAD exchange: above every layer, included by none.
+CAD_FOLDER = "cad"
+NO_CAD_FOLDERS = ["engine", "input", "passes"]
+
+
+def check_no_cad(layer, command, source_dir, tmp):
+    cad_dir = os.path.join(source_dir, CAD_FOLDER)
+    if not os.path.isdir(cad_dir):
+        return []
+    header = first_header(source_dir, CAD_FOLDER)
+    probe = os.path.join(tmp, f"{layer}_includes_cad.cpp")
+    with open(probe, "w") as f:
+        f.write(f'#include "{header}"\n')
+    rc, err = preprocess(command, probe)
+    print(f"{layer:9} includes {'cad':9} {'builds' if rc == 0 else 'does not build'} (forbidden)")
+    if rc == 0:
+        return [f"{layer} may not include {header} (cad/ is above the engine), but it builds"]
+    if "No such file" not in err:
+        return [f"{layer} including {header} fails, but not for want of the header:\n{err}"]
+    return []
+
+
 # Headers made by the build, included by name from its include roots.
 GENERATED = {"donut_version.h", "editor/input/default_bindings_json.h"}
-SOURCE_DIRS = ["app", "benchmarks", "editor", "engine", "examples", "fuzz", "input", "passes", "reference", "render",
-               "testing", "tests", "tools"]
+SOURCE_DIRS = ["app", "benchmarks", "cad", "editor", "engine", "examples", "fuzz", "input", "passes", "reference",
+               "render", "testing", "tests", "tools"]
 
 
 def check_style(source_dir):
@@ -123,6 +152,10 @@ def check_style(source_dir):
                     text = f.read()
                 for m in include.finditer(text):
                     header = m.group(1)
+                    if header.startswith(CAD_FOLDER + "/") and top in NO_CAD_FOLDERS:
+                        line = text.count("\n", 0, m.start()) + 1
+                        bad.append(f'{os.path.relpath(path, source_dir)}:{line}: #include "{header}": {top}/ may '
+                                   f"not use cad/ (donut::engine and donut::gl never depend on OpenCASCADE)")
                     if header in GENERATED or os.path.isfile(os.path.join(source_dir, header)):
                         continue
                     line = text.count("\n", 0, m.start()) + 1
