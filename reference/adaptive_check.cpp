@@ -34,39 +34,41 @@ ExactSurface referenceSurface(const ControlNet& net) {
     };
 }
 
-Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
+void addTriangleDeviation(const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec2, 3>& uv,
+                          const LocateParameter& locate, const ExactSurface& exact, int patchCols, Deviation& out) {
     constexpr int n = checkSampleDensity;
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; i + j <= n; ++j) {
+            const int k = n - i - j;
+            if (i == n || j == n || k == n) continue;  // a corner: a vertex, which every sampler sees
+            const double a = double(i) / n, b = double(j) / n, c = double(k) / n;
+            const auto [patch, at] = locate(a * uv[0] + b * uv[1] + c * uv[2]);
+            const double d = glm::length(a * p[0] + b * p[1] + c * p[2] - exact(patch, at.x, at.y));
+            ++out.samples;
+            double& patchWorst = out.perPatch[std::size_t(patch.row * patchCols + patch.col)];
+            patchWorst = worseError(patchWorst, d);
+            if (isWorseError(d, out.worst)) out.worst = d, out.patch = patch, out.u = at.x, out.v = at.y;
+        }
+}
+
+Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& t) {
     const ExactSurface exact = referenceSurface(net);
     Deviation out;
     out.perPatch.assign(std::size_t(t.levels.patchCount()), 0.0);
-    const auto sampleTriangle = [&](const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec2, 3>& uv,
-                                    PatchId patch, WorstError& patchWorst) {
-        for (int i = 0; i <= n; ++i)
-            for (int j = 0; i + j <= n; ++j) {
-                const int k = n - i - j;
-                if (i == n || j == n || k == n) continue;  // a corner: a vertex, which every sampler sees
-                const double a = double(i) / n, b = double(j) / n, c = double(k) / n;
-                const glm::dvec2 at = a * uv[0] + b * uv[1] + c * uv[2];
-                const double d = glm::length(a * p[0] + b * p[1] + c * p[2] - exact(patch, at.x, at.y));
-                ++out.samples;
-                patchWorst.add(d);
-                if (isWorseError(d, out.worst)) out.worst = d, out.patch = patch, out.u = at.x, out.v = at.y;
-            }
-    };
     for (int p = 0; p < t.levels.patchCount(); ++p) {
         const PatchId patch{p / t.levels.cols, p % t.levels.cols};
-        WorstError patchWorst;
+        const LocateParameter inPatch = [patch](glm::dvec2 at) { return std::pair{patch, at}; };
         forEachPatchFace(t.levels, t.offsets, p, [&](const AdaptiveFace& f) {
             const auto corner = [&](int k) { return glm::dvec3(t.mesh.positions[f.index[std::size_t(k)]]); };
             // A triangle as it is; a quad on both diagonals, since a reader may split it either way.
             static constexpr std::array<std::array<int, 3>, 4> triangles{{{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}}};
             for (std::size_t k = 0; k < (f.corners == 3 ? 1u : 4u); ++k) {
                 const auto& [a, b, c] = triangles[k];
-                sampleTriangle({corner(a), corner(b), corner(c)},
-                               {f.uv[std::size_t(a)], f.uv[std::size_t(b)], f.uv[std::size_t(c)]}, patch, patchWorst);
+                addTriangleDeviation({corner(a), corner(b), corner(c)},
+                                     {f.uv[std::size_t(a)], f.uv[std::size_t(b)], f.uv[std::size_t(c)]}, inPatch, exact,
+                                     t.levels.cols, out);
             }
         });
-        out.perPatch[std::size_t(p)] = patchWorst.value();
     }
     return out;
 }

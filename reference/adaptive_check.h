@@ -11,9 +11,12 @@
 
 #include "engine/mesh/adaptive_mesh.h"
 
+#include <array>
+#include <functional>
 #include <numeric>
 #include <ostream>
 #include <string>
+#include <utility>
 
 namespace donut::reference {
 
@@ -63,6 +66,15 @@ static_assert(std::gcd(checkSampleDensity, sampledDensity) == 1, "the check samp
 
 // The adaptive mesh's largest deviation from the reference at the check's samples.
 Deviation checkDeviation(const ControlNet& net, const AdaptiveTessellation& tessellation);
+
+// The same samples on one triangle of any mesh (donut-bench's OpenCASCADE
+// mesh too): corners p at parameters uv of some plane, each sample's
+// parameter mapped by `locate` to its patch and local (u, v), where `exact`
+// gives the surface. Adds to out's samples, worst (and where) and perPatch
+// (sized for the net's patches, patch row * patchCols + col).
+using LocateParameter = std::function<std::pair<PatchId, glm::dvec2>(glm::dvec2)>;
+void addTriangleDeviation(const std::array<glm::dvec3, 3>& p, const std::array<glm::dvec2, 3>& uv,
+                          const LocateParameter& locate, const ExactSurface& exact, int patchCols, Deviation& out);
 
 AdaptiveReport buildAdaptiveReport(const ControlNet& net, double tolerance);
 std::string formatAdaptiveTable(const AdaptiveReport& report);
