@@ -19,9 +19,20 @@ else()
   target_compile_definitions(donut_bench_evaluators PRIVATE DONUT_BENCH_OPENSUBDIV_MISSING="${DONUT_OPENSUBDIV_MISSING}")
 endif()
 
+# OpenCASCADE's rows (cmake/DonutOcct.cmake, cad/occt_surface.h; their deviation is the reference's sampler):
+# only where both are built. One translation unit sees OCCT's heavy headers: occt_peer.cpp.
+if(TARGET donut_cad AND TARGET donut_reference)
+  target_sources(donut_bench_evaluators PRIVATE occt_peer.cpp)
+  target_link_libraries(donut_bench_evaluators PRIVATE donut_cad donut_reference)
+  target_compile_definitions(donut_bench_evaluators PUBLIC DONUT_BENCH_WITH_OCCT)
+endif()
+
 add_executable(donut-bench bench_main.cpp bench_session.cpp tuning_sweep.cpp editor_frame.cpp edit_benchmarks.cpp nurbs_benchmarks.cpp
   adaptive_benchmarks.cpp adaptive_gpu_benchmarks.cpp)
 target_link_libraries(donut-bench PRIVATE donut_bench_evaluators donut_editor_app benchmark::benchmark fmt::fmt donut_warnings)
+if(TARGET donut_cad AND TARGET donut_reference)
+  target_sources(donut-bench PRIVATE occt_benchmarks.cpp)
+endif()
 set_target_properties(donut-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The full-frame benchmark draws with the surface pass and the bump texture.

@@ -12,6 +12,9 @@
 #include "benchmarks/edit_benchmarks.h"
 #include "benchmarks/editor_frame.h"
 #include "benchmarks/nurbs_benchmarks.h"
+#ifdef DONUT_BENCH_WITH_OCCT
+#include "benchmarks/occt_benchmarks.h"
+#endif
 #include "benchmarks/osd_evaluators.h"
 #include "benchmarks/tuning_sweep.h"
 #include "engine/base/error.h"
@@ -137,6 +140,9 @@ void registerBenchmarks() {
     registerEditBenchmarks(levels, netSides);
     registerEditorFrameBenchmarks();
     registerAdaptiveBenchmarks();
+#ifdef DONUT_BENCH_WITH_OCCT
+    registerOcctBenchmarks();
+#endif
 }
 
 // Our defaults go first so that the same flags given by the user win.

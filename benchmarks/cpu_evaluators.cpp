@@ -67,6 +67,7 @@ private:
 
 class ParallelCpu final : public CpuEvaluatorBase {
 public:
+    explicit ParallelCpu(int threads) : evaluator_({threads}) {}
     void run() override { evaluator_.evaluate(*net_, level_); }
     SurfaceSamples result() override { return evaluator_.samples(); }
 
@@ -97,7 +98,9 @@ private:
 }  // namespace
 
 std::unique_ptr<SurfaceEvaluator> createEngineCpuEvaluator() { return std::make_unique<EngineCpu>(); }
-std::unique_ptr<SurfaceEvaluator> createParallelCpuEvaluator() { return std::make_unique<ParallelCpu>(); }
+std::unique_ptr<SurfaceEvaluator> createParallelCpuEvaluator(int threads) {
+    return std::make_unique<ParallelCpu>(threads);
+}
 std::unique_ptr<SurfaceEvaluator> createNaiveCpuEvaluator() { return std::make_unique<NaiveCpu>(); }
 
 std::unique_ptr<SurfaceEvaluator> createReferenceEvaluator() {

@@ -11,7 +11,7 @@ namespace donut::bench {
 void evaluateNaiveCpu(const ControlNet& net, int level, SurfaceSamples& out);
 
 std::unique_ptr<SurfaceEvaluator> createEngineCpuEvaluator();
-std::unique_ptr<SurfaceEvaluator> createParallelCpuEvaluator();
+std::unique_ptr<SurfaceEvaluator> createParallelCpuEvaluator(int threads = 0);  // 0: every hardware thread
 std::unique_ptr<SurfaceEvaluator> createNaiveCpuEvaluator();
 // Null when the reference (reference/, needs VTK) is not part of this build.
 std::unique_ptr<SurfaceEvaluator> createReferenceEvaluator();

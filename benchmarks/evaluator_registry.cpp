@@ -1,5 +1,8 @@
 #include "benchmarks/cpu_evaluators.h"
 #include "benchmarks/gpu_evaluators.h"
+#ifdef DONUT_BENCH_WITH_OCCT
+#include "benchmarks/occt_peer.h"
+#endif
 #include "benchmarks/osd_evaluators.h"
 #include "benchmarks/storage_kernel_evaluator.h"
 
@@ -47,6 +50,9 @@ std::vector<EvaluatorEntry> buildRegistry() {
                            EvaluatorKind::cpu, std::size_t(300'000),
                            [](const std::string&) { return createReferenceEvaluator(); }});
     addOpenSubdivEvaluators(entries);
+#ifdef DONUT_BENCH_WITH_OCCT
+    addOcctEvaluators(entries);
+#endif
     return entries;
 }
 

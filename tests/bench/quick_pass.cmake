@@ -11,7 +11,7 @@
 #     row's name up to its parameters, its first two '/'-separated parts or
 #     fewer where a key:value part comes first (evaluate/gpu_production,
 #     store_roof/gl, adaptive/screen_orbit, edit/selection, frame/editor_1280x720,
-#     tuning/gpu_production). The kinds are read from the binary
+#     tuning/gpu_production, preset/occt_d1, mesh/occt_brepmesh). The kinds are read from the binary
 #     (--benchmark_list_tests), so a kind added to donut-bench that none of the
 #     patterns below reaches fails here, named; and a pattern that picks two
 #     rows of one kind fails too (one is the point, and it keeps the pass short).
@@ -28,7 +28,9 @@ set(row_patterns
   "^frame/editor_[0-9x]+/patches:16/N:9/"    # the editor's frame at its lowest level
   "^edit/selection/patches:4096/points:16/"  # the smallest selection (the net is the issue's 64 x 64)
   "^adaptive/[a-z_]+/default_4x4/"           # adaptive/* (CPU, GPU, screen_pass, screen_orbit) on the seed's net
-  "^tuning/gpu_production/group:4/workgroups:16/patches:16/")
+  "^tuning/gpu_production/group:4/workgroups:16/patches:16/"
+  "^preset/[a-z_0-9]+/net:torus/N:17/"       # preset/* (OpenCASCADE's D1 beside donut's evaluators) on the exact torus
+  "^mesh/[a-z_]+/net:donut/D:0.05/")          # mesh/* (OpenCASCADE's BRepMesh, donut's adaptive mesh) at the coarse D
 # Over the memory budget: each refused with its message, no time spent.
 set(over_budget_pattern "/patches:4096/N:65/")
 
