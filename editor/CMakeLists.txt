@@ -12,7 +12,7 @@ add_library(donut_editor STATIC
   core/frame_stats.cpp core/picking.cpp core/symmetry.cpp core/selection.cpp core/proportional.cpp core/transform.cpp
   core/gesture.cpp core/view_geometry.cpp core/window_layout.cpp core/point_size.cpp
   core/editor_document.cpp core/editor_view.cpp core/level_policy.cpp core/pick_cache.cpp
-  core/selection_controller.cpp core/gesture_controller.cpp)
+  core/selection_controller.cpp core/gesture_controller.cpp core/analysis_view.cpp core/surface_probe.cpp)
 target_include_directories(donut_editor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(donut_editor PUBLIC donut_engine donut_editor_input PRIVATE fmt::fmt donut_warnings)
 

@@ -1,5 +1,6 @@
 #include "editor/core/editor.h"
 
+#include "editor/core/surface_probe.h"
 #include "engine/base/error.h"
 #include "engine/io/net_file.h"
 #include "engine/surface/knot_insertion.h"
@@ -147,11 +148,7 @@ bool Editor::insertKnot(RefineDirection direction, std::optional<glm::vec2> poin
         where = "under the pointer";
     } else if (const auto active = selection().active()) {
         const int k = rows ? *active / net().cols() : *active % net().cols();
-        const SplineDirection& d = rows ? net().uDirection() : net().vDirection();
-        const std::vector<double> t = breakpoints(d, rows ? net().rows() : net().cols());
-        const double greville =
-            (extendedKnot(t, d.closure, k - 2) + extendedKnot(t, d.closure, k - 1) + extendedKnot(t, d.closure, k)) / 3.0;
-        const int patch = patchAtParameter(net(), direction, greville).first;
+        const int patch = patchAtParameter(net(), direction, grevilleParameter(net(), direction, k)).first;
         parameter = globalParameter(net(), direction, patch, 0.5);
         where = fmt::format("mid-span of point {}", *active);
     } else {

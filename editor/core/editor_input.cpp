@@ -1,5 +1,6 @@
 #include "editor/core/editor_input.h"
 
+#include "editor/core/analysis_view.h"
 #include "editor/input/editor_actions.h"
 
 #include <glm/trigonometric.hpp>
@@ -131,6 +132,8 @@ void EditorInput::applyCommands(const input::InputSystem& input, Editor& editor)
     if (input.triggered(a::kToggleWireframe))
         setSurfaceStyle(display.surface, nextStyle(surfaceStyle(display.surface)));
     if (input.triggered(a::kToggleControlNet)) display.controlNet = !display.controlNet;
+    if (input.triggered(a::kCycleShading)) display.surface.shading = cycledShading(display.surface.shading, +1);
+    if (input.triggered(a::kCycleShadingBack)) display.surface.shading = cycledShading(display.surface.shading, -1);
     if (input.triggered(a::kToggleAdaptive)) display.adaptive = !display.adaptive;
     if (input.triggered(a::kTogglePanel)) display.panel = !display.panel;
     if (input.triggered(a::kUndo)) editor.undo();

@@ -25,6 +25,7 @@ std::optional<SurfaceHit> SelectionController::surfaceUnder(glm::vec2 screen) co
 }
 
 void SelectionController::hoverAt(std::optional<glm::vec2> screen) {
+    pointer_ = screen;
     cache_.hoverAt(screen ? std::optional(query(*screen)) : std::nullopt);
 }
 

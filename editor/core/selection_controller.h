@@ -33,6 +33,8 @@ public:
     // Where the ray through a screen position meets the surface (patch, local u, v), if it does.
     std::optional<SurfaceHit> surfaceUnder(glm::vec2 screen) const;
     void hoverAt(std::optional<glm::vec2> screen);  // empty: no pointer
+    // The pointer as the last hoverAt() had it (none while a drag or nudge moves the net).
+    std::optional<glm::vec2> pointer() const { return pointer_; }
     // Selects the point under the pointer, or clears the selection.
     bool pickAt(glm::vec2 screen);
     // The point under the pointer joins or leaves the set.
@@ -66,6 +68,7 @@ private:
     Selection selection_;
     PickCache cache_;
     std::optional<SelectionBox> box_;
+    std::optional<glm::vec2> pointer_;
 };
 
 }  // namespace donut::editor

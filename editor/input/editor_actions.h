@@ -64,6 +64,8 @@ inline constexpr std::array kEditorActionRows = [] {
         EditorActionRow{"toggle_bump", button, "toggle bump mapping"},
         EditorActionRow{"toggle_wireframe", button, "toggle wireframe"},
         EditorActionRow{"toggle_control_net", button, "toggle the control net"},
+        EditorActionRow{"cycle_shading", button, "shading: the next mode (Phong, ..., the analysis views)"},
+        EditorActionRow{"cycle_shading_back", button, "shading: the previous mode"},
         EditorActionRow{"toggle_adaptive", button, "toggle adaptive tessellation"},
         EditorActionRow{"toggle_panel", button, "show / hide the panel (the view takes the window)"},
         EditorActionRow{"toggle_symmetry", button, "toggle symmetric editing"},
@@ -134,6 +136,8 @@ inline constexpr auto kTessDown = editorAction("tessellation_down");  // button
 inline constexpr auto kToggleBump = editorAction("toggle_bump");
 inline constexpr auto kToggleWireframe = editorAction("toggle_wireframe");
 inline constexpr auto kToggleControlNet = editorAction("toggle_control_net");
+inline constexpr auto kCycleShading = editorAction("cycle_shading");          // button: the next shading mode a person chooses
+inline constexpr auto kCycleShadingBack = editorAction("cycle_shading_back");  // button: the previous one
 inline constexpr auto kToggleAdaptive = editorAction("toggle_adaptive");  // button: adaptive tessellation on / off
 inline constexpr auto kTogglePanel = editorAction("toggle_panel");  // button: the docked panel shown / hidden (the view takes the window)
 inline constexpr auto kToggleSymmetry = editorAction("toggle_symmetry");

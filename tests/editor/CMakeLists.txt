@@ -5,7 +5,7 @@ donut_add_tests(editor_tests KIND pure SOURCES
   editor_mouse_test.cpp editor_keyboard_gamepad_test.cpp editor_document_test.cpp editor_autosave_test.cpp
   editor_camera_test.cpp editor_events_test.cpp editor_limits_test.cpp frame_stats_test.cpp
   editor_selection_test.cpp editor_transform_test.cpp editor_parts_test.cpp picking_symmetry_scale_test.cpp window_layout_test.cpp
-  editor_nurbs_test.cpp
+  editor_nurbs_test.cpp editor_analysis_test.cpp
   LIBS donut_editor nlohmann_json::nlohmann_json)
 
 # The session's parts with logic (editor/app/): pure, no GL, no window.
