@@ -122,4 +122,28 @@ void OverlayPass::draw(const OverlayDrawParams& p) const {
     glBindVertexArray(0);
 }
 
+void OverlayPass::drawSegments(const OverlayDrawParams& p, const std::vector<OverlaySegment>& segments) {
+    if (segments.empty()) return;
+    std::vector<glm::vec4> ends;
+    for (const OverlaySegment& s : segments) ends.insert(ends.end(), {glm::vec4(s.a, 1.0f), glm::vec4(s.b, 1.0f)});
+    const std::size_t bytes = ends.size() * sizeof(glm::vec4);
+    if (!segments_ || segments_.size() < bytes)
+        segments_ = gl::Buffer({"overlay segments", bytes, ends.data(), GL_DYNAMIC_DRAW});
+    else
+        segments_.update(0, bytes, ends.data());
+    // The lines program pulls segment ends by gl_VertexID from the points' binding.
+    segments_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_OVERLAY_POINTS);
+    glBindVertexArray(vertexArray_.id());
+    const GLboolean depthTest = glIsEnabled(GL_DEPTH_TEST);
+    glDisable(GL_DEPTH_TEST);
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        OverlayDrawParams one = p;
+        one.lineColour = segments[k].colour;
+        setUniforms(lines_, one, false);
+        glDrawArrays(GL_LINES, GLint(2 * k), 2);
+    }
+    if (depthTest) glEnable(GL_DEPTH_TEST);
+    glBindVertexArray(0);
+}
+
 }  // namespace donut

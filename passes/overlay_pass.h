@@ -36,6 +36,12 @@ struct OverlayDrawParams {
     glm::vec3 lineColour{0.3f, 0.6f, 0.9f};
 };
 
+// A short line drawn over everything (the probe's principal directions).
+struct OverlaySegment {
+    glm::vec3 a{0.0f}, b{0.0f};
+    glm::vec3 colour{1.0f};
+};
+
 struct OverlayPassDesc {
     std::string shaderDir;
 };
@@ -54,6 +60,9 @@ public:
     // (overlay_marks in bindings.h); uploaded only when they changed. Empty: all plain.
     void setMarks(const std::vector<float>& marks);
     void draw(const OverlayDrawParams& params) const;
+    // Lines with no depth test, so the surface never hides them (uploaded
+    // each call: a few vertices); needs no net. The params' matrices only.
+    void drawSegments(const OverlayDrawParams& params, const std::vector<OverlaySegment>& segments);
     // The net's edges as point index pairs (GL_LINES), what setNet uploads.
     static std::vector<std::uint32_t> netEdges(const ControlNet& net);
     GLsizei edgeIndexCount() const { return edgeIndexCount_; }
@@ -67,6 +76,7 @@ private:
     gl::Program lines_, pointSprites_;
     gl::VertexArrayName vertexArray_;
     gl::Buffer points_, edges_, marks_;
+    gl::Buffer segments_;  // drawSegments' endpoints, pulled as the points are
     std::vector<float> uploadedMarks_;
     GLsizei pointCount_ = 0, edgeIndexCount_ = 0;
     int rows_ = 0, cols_ = 0;          // of the uploaded net

@@ -49,18 +49,26 @@ void blend(Image& image, int x, int y, glm::vec3 colour, float opacity) {
     }
 }
 
-void fill(Image& image, int x, int y, int w, int h, glm::vec3 colour, float opacity = 1.0f) {
-    for (int j = y; j < y + h; ++j)
-        for (int i = x; i < x + w; ++i) blend(image, i, j, colour, opacity);
-}
+// The PNG's canvas: each rectangle blended into the image's pixels.
+class ImageCanvas final : public LegendCanvas {
+public:
+    explicit ImageCanvas(Image& image) : image_(image) {}
+    void fill(int x, int y, int w, int h, glm::vec3 colour, float opacity) override {
+        for (int j = y; j < y + h; ++j)
+            for (int i = x; i < x + w; ++i) blend(image_, i, j, colour, opacity);
+    }
 
-void text(Image& image, int x, int y, int scale, const std::string& s) {
+private:
+    Image& image_;
+};
+
+void text(LegendCanvas& canvas, int x, int y, int scale, const std::string& s) {
     for (const char c : s) {
         const auto rows = legendGlyph(c);
         for (int r = 0; r < glyphHeight; ++r)
             for (int col = 0; col < glyphWidth; ++col)
                 if ((rows[std::size_t(r)] >> (glyphWidth - 1 - col)) & 1)
-                    fill(image, x + col * scale, y + r * scale, scale, scale, textColour);
+                    canvas.fill(x + col * scale, y + r * scale, scale, scale, textColour, 1.0f);
         x += glyphAdvance * scale;
     }
 }
@@ -100,24 +108,36 @@ LegendBox legendBox(int width, int height) {
     return b;
 }
 
-void drawAnalysisLegend(Image& image, SurfaceShading mode, AnalysisRange range) {
-    if (!colourMapMode(mode) || image.width < 64 || image.height < 64) return;
-    const LegendBox b = legendBox(image.width, image.height);
+LegendBox movedLegendBox(LegendBox b, int dx, int dy) {
+    b.x += dx;
+    b.barX += dx;
+    b.y += dy;
+    b.barTop += dy;
+    return b;
+}
+
+void paintAnalysisLegend(LegendCanvas& canvas, const LegendBox& b, SurfaceShading mode, AnalysisRange range) {
     const LegendLayout layout = legendLayout(mode, range);
-    fill(image, b.x, b.y, b.width, b.height, panelColour, panelOpacity);
+    canvas.fill(b.x, b.y, b.width, b.height, panelColour, panelOpacity);
     // Row 0 is the range's high end, the last row its low end.
     for (int row = 0; row < b.barHeight; ++row) {
         const double t = 1.0 - double(row) / double(std::max(1, b.barHeight - 1));
-        fill(image, b.barX, b.barTop + row, b.barWidth, 1, colourMapColour(t));
+        canvas.fill(b.barX, b.barTop + row, b.barWidth, 1, colourMapColour(t), 1.0f);
     }
     const int margin = 6 * b.scale;
-    text(image, b.x + margin, b.y + margin / 2, b.scale, layout.title);
+    text(canvas, b.x + margin, b.y + margin / 2, b.scale, layout.title);
     const int labelX = b.barX + b.barWidth + 2 * b.scale + glyphAdvance * b.scale;
     for (int i = 0; i < int(layout.ticks.size()); ++i) {
         const int y = b.barTop + (b.barHeight - 1) * i / (tickCount - 1);
-        fill(image, b.barX + b.barWidth, y, 3 * b.scale, b.scale, textColour);  // the tick mark
-        text(image, labelX, y - glyphHeight * b.scale / 2, b.scale, layout.ticks[std::size_t(i)].label);
+        canvas.fill(b.barX + b.barWidth, y, 3 * b.scale, b.scale, textColour, 1.0f);  // the tick mark
+        text(canvas, labelX, y - glyphHeight * b.scale / 2, b.scale, layout.ticks[std::size_t(i)].label);
     }
+}
+
+void drawAnalysisLegend(Image& image, SurfaceShading mode, AnalysisRange range) {
+    if (!colourMapMode(mode) || image.width < 64 || image.height < 64) return;
+    ImageCanvas canvas(image);
+    paintAnalysisLegend(canvas, legendBox(image.width, image.height), mode, range);
 }
 
 }  // namespace donut

@@ -1,9 +1,11 @@
 #pragma once
 // The colour legend of the colour-mapped analysis modes (docs/analysis.md):
 // a vertical bar of the colour map with its range, a few values and the
-// units, drawn into a picture on the CPU (`donut render`'s PNG) with a tiny
-// built-in 5 x 7 bitmap font. The layout (legendLayout) is plain data, for
-// the editor's HUD to draw its own way later. Pure: no GL.
+// units, with a tiny built-in 5 x 7 bitmap font. One painter
+// (paintAnalysisLegend) draws it for both: into `donut render`'s PNG on the
+// CPU (drawAnalysisLegend) and over the editor's view (ImGui rectangles,
+// editor/app/editor_panel.cpp), through a LegendCanvas that fills
+// rectangles. Pure: no GL.
 #include "engine/io/image.h"
 #include "engine/scene/scene_style.h"
 
@@ -34,6 +36,19 @@ struct LegendBox {
     int scale = 1;  // font pixels per glyph pixel
 };
 LegendBox legendBox(int width, int height);
+
+// The same box `dx`, `dy` pixels further right and down.
+LegendBox movedLegendBox(LegendBox box, int dx, int dy);
+
+// What the legend is painted with: filled rectangles (the panel, each row of
+// the bar, the tick marks, each pixel of the font), in the box's pixels.
+class LegendCanvas {
+public:
+    virtual ~LegendCanvas() = default;
+    virtual void fill(int x, int y, int width, int height, glm::vec3 colour, float opacity) = 0;
+};
+// Paints the legend of `mode` over `range` into `box` (a colour-mapped mode).
+void paintAnalysisLegend(LegendCanvas& canvas, const LegendBox& box, SurfaceShading mode, AnalysisRange range);
 
 // Draws the legend of `mode` over `range` into `image` (a dark, translucent
 // panel, the bar, the ticks' labels, the title): nothing outside legendBox.

@@ -1,6 +1,8 @@
 #include "editor/app/editor_panel.h"
 
+#include "editor/core/analysis_view.h"
 #include "editor/input/editor_actions.h"
+#include "render/analysis_legend.h"
 #include "engine/surface/net_presets.h"
 #include "input/legend.h"
 
@@ -34,6 +36,20 @@ void shadingCombo(SurfaceShading& shading) {
     if (ImGui::Combo("shading", &current, label, nullptr, int(chosen.size())))
         shading = chosen[std::size_t(current)].mode;
 }
+
+// The legend's rectangles as ImGui's, framebuffer pixels scaled to its units.
+class ImGuiLegendCanvas final : public LegendCanvas {
+public:
+    ImGuiLegendCanvas(ImDrawList& list, float unit) : list_(list), unit_(unit) {}
+    void fill(int x, int y, int w, int h, glm::vec3 c, float opacity) override {
+        const ImU32 colour = ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, opacity));
+        list_.AddRectFilled(ImVec2(float(x) * unit_, float(y) * unit_), ImVec2(float(x + w) * unit_, float(y + h) * unit_), colour);
+    }
+
+private:
+    ImDrawList& list_;
+    float unit_;
+};
 
 void copyInto(std::array<char, 1024>& buffer, const std::string& text) {
     const std::size_t n = std::min(text.size(), buffer.size() - 1);
@@ -86,7 +102,8 @@ void EditorPanel::ShownPoint::follow(const Editor& editor, int followed, bool ho
 void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const HudNumbers& stats, const Autosave& autosave,
                        const Logger& log, const WindowLayout& layout, float pixelsPerUnit) {
     const float unit = pixelsPerUnit > 0.0f ? 1.0f / pixelsPerUnit : 1.0f;  // ImGui works in window units
-    drawHud(editor, stats, layout.view, unit);
+    drawHud(editor, stats, layout.view, unit, log);
+    drawLegendOverView(editor, stats, layout.view, unit);
     const PixelBox& dock = layout.panel;
     if (dock.empty()) return;
     ImGui::SetNextWindowPos(ImVec2(float(dock.x) * unit, float(dock.y) * unit), ImGuiCond_Always);
@@ -99,6 +116,7 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Hu
         ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
         drawRestoreOffer(editor, autosave, log);
         drawDisplay(editor);
+        drawAnalysis(editor, stats);
         drawSelection(editor);
         drawEditing(editor);
         drawFile(editor, input);
@@ -109,7 +127,8 @@ void EditorPanel::draw(Editor& editor, const input::InputSystem& input, const Hu
     ImGui::End();
 }
 
-void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit) const {
+void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit,
+                          const Logger& log) const {
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     if (const auto box = editor.selector().boxRect()) {
         // The view's pixels to ImGui's window coordinates.
@@ -143,6 +162,7 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
             ImGui::TextUnformatted("view idle: redrawn on change");
         ImGui::Text("evaluation %.2f ms%s", stats.evaluationMilliseconds,
                     stats.evaluationIncludesCompile ? " (first: includes the compile)" : "");
+        drawHudShading(editor, stats, log);
         const auto selected = editor.selection().active();
         if (selected) {
             hudPoint_.follow(editor, *selected);
@@ -169,6 +189,116 @@ void EditorPanel::drawHud(const Editor& editor, const HudNumbers& stats, const P
         ImGui::PopTextWrapPos();
     }
     ImGui::End();
+}
+
+void EditorPanel::drawHudShading(const Editor& editor, const HudNumbers& stats, const Logger& log) const {
+    const SceneStyle& style = editor.display().surface;
+    std::string line = analysisMode(style.shading) ? analysisLine(style.shading, style.analysis, stats.analysisRange)
+                                                   : fmt::format("shading: {}", surfaceShadingModes[std::size_t(style.shading)].label);
+    if (analysisMode(style.shading) && editor.display().adaptive) line += " (adaptive: drawn in Phong)";
+    ImGui::TextUnformatted(line.c_str());
+    if (loggedShading_ != style.shading) {  // once a mode: what the HUD says of it (tests read it)
+        log.info("HUD: " + line);
+        loggedShading_ = style.shading;
+    }
+    if (!analysisMode(style.shading)) return;
+    if (!stats.probe) {
+        ImGui::TextUnformatted("probe: point at the surface, or select a point");
+        return;
+    }
+    for (const std::string& text : probeLines(*stats.probe)) ImGui::TextUnformatted(text.c_str());
+    if (!stats.probe->curvature.singular) ImGui::TextUnformatted("directions: k1 magenta, k2 white");
+}
+
+void EditorPanel::drawLegendOverView(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit) const {
+    const SceneStyle& style = editor.display().surface;
+    if (!colourMapMode(style.shading) || !stats.analysisRange || editor.display().adaptive || view.width < 64 ||
+        view.height < 64)
+        return;
+    // At the view's left: the HUD holds its top right.
+    const LegendBox right = legendBox(view.width, view.height);
+    const int margin = 6 * right.scale;
+    const LegendBox box = movedLegendBox(right, view.x + margin - right.x, view.y);
+    ImGui::SetNextWindowPos(ImVec2(float(box.x) * unit, float(box.y) * unit), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(float(box.width) * unit, float(box.height) * unit), ImGuiCond_Always);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoBackground |
+                                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings;
+    if (ImGui::Begin("analysis legend", nullptr, flags)) {
+        ImDrawList& list = *ImGui::GetWindowDrawList();
+        list.PushClipRectFullScreen();
+        ImGuiLegendCanvas canvas(list, unit);
+        paintAnalysisLegend(canvas, box, style.shading, *stats.analysisRange);
+        list.PopClipRect();
+    }
+    ImGui::End();
+}
+
+void EditorPanel::drawAnalysis(Editor& editor, const HudNumbers& stats) {
+    SceneStyle& style = editor.display().surface;
+    if (!analysisMode(style.shading) || !ImGui::CollapsingHeader("Analysis", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    AnalysisStyle& a = style.analysis;
+    ImGui::TextWrapped("%s", analysisLine(style.shading, a, stats.analysisRange).c_str());
+    switch (style.shading) {
+    case SurfaceShading::zebra: {
+        ImGui::SliderInt("stripes", &a.zebraStripes, 2, 512, "%d", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+        a.zebraStripes += a.zebraStripes % 2;  // light and dark alternate around the view
+        int direction = int(a.zebraDirection);
+        ImGui::RadioButton("vertical", &direction, int(ZebraDirection::vertical));
+        ImGui::SameLine();
+        ImGui::RadioButton("horizontal", &direction, int(ZebraDirection::horizontal));
+        a.zebraDirection = ZebraDirection(direction);
+        float width = float(a.zebraWidth);
+        if (ImGui::SliderFloat("dark share", &width, 0.05f, 0.95f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) a.zebraWidth = width;
+        break;
+    }
+    case SurfaceShading::isophotes:
+        ImGui::SliderInt("bands", &a.isophoteBands, 2, 512, "%d", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+        break;
+    case SurfaceShading::draft: {
+        static constexpr const char* axes[] = {"+x", "+y", "+z", "-x", "-y", "-z"};
+        ImGui::TextUnformatted("pull");
+        for (int k = 0; k < 6; ++k) {
+            glm::vec3 axis(0.0f);
+            axis[k % 3] = k < 3 ? 1.0f : -1.0f;
+            sameLineIfFits(buttonWidth(axes[k]) + ImGui::GetFrameHeight());
+            if (ImGui::RadioButton(axes[k], a.pullDirection == axis)) a.pullDirection = axis;
+        }
+        break;
+    }
+    default: break;
+    }
+    if (colourMapMode(style.shading)) drawAnalysisRange(a, stats);
+}
+
+void EditorPanel::drawAnalysisRange(AnalysisStyle& a, const HudNumbers& stats) {
+    bool automatic = !a.range;
+    if (ImGui::Checkbox("automatic range", &automatic)) {
+        rangeProblem_.clear();
+        if (automatic) a.range.reset();
+        else a.range = stats.analysisRange.value_or(AnalysisRange{});  // typed from what is shown
+    }
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("From the surface: symmetric about 0, the 99th percentile of |value| (draft: -90 .. 90)");
+    if (!a.range) return;
+    // The fields follow the style unless one is being typed in or was refused.
+    if (!ImGui::IsAnyItemActive() && rangeProblem_.empty()) typedRange_ = *a.range;
+    const ImGuiInputTextFlags enter = ImGuiInputTextFlags_EnterReturnsTrue;
+    ImGui::SetNextItemWidth(widthBeforeLabel(110.0f, "low"));
+    bool entered = ImGui::InputDouble("low", &typedRange_.low, 0.0, 0.0, "%.4g", enter);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(widthBeforeLabel(110.0f, "high"));
+    entered = ImGui::InputDouble("high", &typedRange_.high, 0.0, 0.0, "%.4g", enter) || entered;
+    if (entered) rangeProblem_ = setTypedRange(a, typedRange_.low, typedRange_.high);
+    if (ImGui::Button("symmetric")) {
+        const AnalysisRange symmetric = symmetricRange(*a.range);
+        rangeProblem_ = setTypedRange(a, symmetric.low, symmetric.high);
+    }
+    if (!rangeProblem_.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.35f, 1.0f));
+        ImGui::TextWrapped("%s", rangeProblem_.c_str());
+        ImGui::PopStyleColor();
+    }
 }
 
 void EditorPanel::drawRestoreOffer(Editor& editor, const Autosave& autosave, const Logger& log) {

@@ -5,6 +5,7 @@
 // only calls Editor commands, like the input actions do.
 #include "editor/core/autosave.h"
 #include "editor/core/editor.h"
+#include "editor/core/surface_probe.h"
 #include "editor/core/window_layout.h"
 #include "engine/scene/draw_level.h"
 
@@ -28,6 +29,8 @@ struct HudNumbers {
     std::string adaptive;  // EditorRenderer::adaptiveDescription(): empty unless adaptive
     int previewLevel = 0;  // evaluated at this level while an edit runs; 0: at N
     bool idle = false;     // the last frame before the window sleeps until something changes
+    std::optional<AnalysisRange> analysisRange;  // EditorRenderer::analysisRange(): the colour map's, as drawn
+    std::optional<SurfaceProbe> probe;           // EditorRenderer::probe(): analysis views only
 };
 
 // ImGui::SameLine() when an item `width` wide (window units) still fits on
@@ -53,7 +56,16 @@ public:
               const Logger& log, const WindowLayout& layout, float pixelsPerUnit);
 
 private:
-    void drawHud(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit) const;
+    void drawHud(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit, const Logger& log) const;
+    // The HUD's shading line (the analysis view's mode and range) and the
+    // probe's; the shading line is logged once each time the mode changes.
+    void drawHudShading(const Editor& editor, const HudNumbers& stats, const Logger& log) const;
+    // The colour legend over the view's left side (render/analysis_legend.h's painter).
+    void drawLegendOverView(const Editor& editor, const HudNumbers& stats, const PixelBox& view, float unit) const;
+    // The analysis view's parameters, shown while one is on.
+    void drawAnalysis(Editor& editor, const HudNumbers& stats);
+    // The colour map's range: automatic, or typed low / high (refused with a line when not low < high).
+    void drawAnalysisRange(AnalysisStyle& style, const HudNumbers& stats);
     void drawRestoreOffer(Editor& editor, const Autosave& autosave, const Logger& log);
     void drawDisplay(Editor& editor);
     void drawSelection(Editor& editor);
@@ -81,6 +93,7 @@ private:
     };
     ShownPoint typed_;     // the panel's position field (held while the user types in it)
     mutable ShownPoint hudPoint_;
+    mutable std::optional<SurfaceShading> loggedShading_;  // the mode whose HUD line was logged last
     struct Typed {  // the typed transform values
         glm::vec3 move{0.0f};
         float degrees = 30.0f;
@@ -90,6 +103,8 @@ private:
         float weightFactor = 2.0f;
     } typedTransform_;
     int preset_ = 0;  // the "New" choice, an index of netPresets()
+    AnalysisRange typedRange_;  // the colour range's fields
+    std::string rangeProblem_;  // why the last typed range was refused; empty: it was taken
 };
 
 }  // namespace donut::editor

@@ -49,17 +49,42 @@ void EditorRenderer::draw(const Editor& editor) {
     // threads while this one bins the next: the 64 x 64 orbit's draw and
     // swap took 0.16 .. 0.75 ms less in four runs, frames alternating).
     glFlush();
-    if (!d.controlNet) return;
     OverlayDrawParams overlay;
     overlay.view = editor.view().camera().view();
     overlay.projection = editor.view().camera().projection(vp.aspect());
-    overlay.selected = editor.selection().active().value_or(-1);
-    overlay.hovered = editor.selector().hovered().value_or(-1);
-    overlay.xray = d.xray;
-    overlay.pointSize = pointSize(editor, overlay.pointSize);
-    overlay_.setMarks(marks(editor));
-    overlay_.draw(overlay);
+    if (d.controlNet) {
+        overlay.selected = editor.selection().active().value_or(-1);
+        overlay.hovered = editor.selector().hovered().value_or(-1);
+        overlay.xray = d.xray;
+        overlay.pointSize = pointSize(editor, overlay.pointSize);
+        overlay_.setMarks(marks(editor));
+        overlay_.draw(overlay);
+    }
+    drawProbe(editor, overlay);  // over the net too
     glFlush();  // the panel's ImGui frame is built on the CPU next
+}
+
+void EditorRenderer::drawProbe(const Editor& editor, const OverlayDrawParams& params) {
+    probe_.reset();
+    if (!analysisMode(editor.display().surface.shading)) return;
+    probe_ = probeTracker_.update(editor);
+    if (!probe_) return;
+    const double length = worldLength(editor.view().camera(), editor.view().viewport(), probe_->position, probePixels);
+    const std::vector<ProbeSegment> lines = principalSegments(*probe_, length);
+    // Each line three times, a pixel apart across it: lines wider than one
+    // pixel are not in a forward-compatible core context.
+    const double pixel = length / probePixels;
+    std::vector<OverlaySegment> segments;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const glm::dvec3 across = k == 0 ? probe_->curvature.direction2 : probe_->curvature.direction1;
+        for (const double offset : {-pixel, 0.0, pixel}) {
+            const glm::vec3 shift(across * offset);
+            // k2's white has a black middle, which reads over zebra's white stripes too.
+            const glm::vec3 colour = k == 0 ? k1Colour : (offset == 0.0 ? glm::vec3(0.0f) : k2Colour);
+            segments.push_back({lines[k].a + shift, lines[k].b + shift, colour});
+        }
+    }
+    overlay_.drawSegments(params, segments);
 }
 
 const std::vector<float>& EditorRenderer::marks(const Editor& editor) {

@@ -4,6 +4,7 @@
 // evaluation by the wall clock around the dispatch and a glFinish, only when
 // it ran (llvmpipe's GL_TIME_ELAPSED does not see compute work).
 #include "editor/core/editor.h"
+#include "editor/core/surface_probe.h"
 #include "render/scene_renderer.h"
 
 #include "passes/overlay_pass.h"
@@ -48,6 +49,13 @@ public:
     int evaluatedLevel() const { return evaluatedLevel_; }
     const DrawLevel& lastDraw() const { return scene_.lastDraw(); }
     int previewLevel() const { return scene_.previewLevel(); }  // 0: N itself is evaluated
+    // The colour range of the last colour-mapped analysis draw (none after other modes).
+    std::optional<AnalysisRange> analysisRange() const { return scene_.lastAnalysisRange(); }
+    // The curvature probe while an analysis view is shown (docs/analysis.md), else none.
+    const std::optional<SurfaceProbe>& probe() const { return probe_; }
+    // The probe's principal directions: k1's magenta, k2's white (a black middle), this many pixels long.
+    static constexpr glm::vec3 k1Colour{1.0f, 0.25f, 0.85f}, k2Colour{1.0f, 1.0f, 1.0f};
+    static constexpr double probePixels = 64.0;
 
 private:
     // The overlay's per-point marks: the selection, and the soft weights
@@ -56,11 +64,15 @@ private:
     // The overlay's point size for this view (point_size.h), recomputed only
     // when the net, the camera or the viewport changed.
     float pointSize(const Editor& editor, float size);
+    // The probe (analysis views only) and its principal directions over the scene.
+    void drawProbe(const Editor& editor, const OverlayDrawParams& params);
 
     float adaptivePixels_ = 0.0f;
     bool adaptiveDrawn_ = false;
     SceneRenderer scene_;
     OverlayPass overlay_;
+    ProbeTracker probeTracker_;
+    std::optional<SurfaceProbe> probe_;
     glm::vec3 background_;
     int evaluations_ = 0;
     int evaluatedLevel_ = 0;

@@ -205,6 +205,8 @@ void WindowFrontEnd::refreshHud(bool pictureMoving) {
         hud_.frameMilliseconds = timer_.stats().medianMilliseconds();
         hud_.framesPerSecond = timer_.stats().framesPerSecond();
     }
+    // Every frame: it names the mode just drawn (and changes only with the net or the mode).
+    hud_.analysisRange = renderer_.analysisRange();
     if (!refresh.pictureNumbers) return;
     hud_.evaluationMilliseconds = renderer_.evaluationMilliseconds();
     hud_.evaluationIncludesCompile = renderer_.evaluationIncludesCompile();
@@ -213,6 +215,7 @@ void WindowFrontEnd::refreshHud(bool pictureMoving) {
     hud_.drawLevel = renderer_.lastDraw();
     hud_.adaptive = renderer_.adaptiveDescription();
     hud_.previewLevel = renderer_.previewLevel();
+    hud_.probe = renderer_.probe();
 }
 
 // The scene into the view (multisampled offscreen and resolved, or straight

@@ -14,12 +14,14 @@
 #include "editor/core/editor.h"
 #include "editor/core/picking.h"
 #include "editor/core/window_layout.h"
+#include "render/analysis_legend.h"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -315,6 +317,46 @@ TEST_CASE("xdotool: frames that present their view alone leave the panel on scre
         CHECK(view.pixelsAbove8 <= long(layout.view.width) * layout.view.height / 100);
     }
     CHECK(readPng((s.dir / "donut-screenshot-003.png").string()).width == 1200);
+}
+
+TEST_CASE("xdotool: V steps the shading and the HUD names each mode - Gaussian curvature shows its legend at the view's left") {
+    const Session s = runScenario("analysis");
+    INFO("editor log:\n" << s.logText() << "script output: " << (s.dir / "script.txt").string());
+    REQUIRE(s.exitCode == 0);
+    std::vector<std::string> hud;  // the HUD's shading line, as logged once a mode
+    for (const std::string& line : s.log)
+        if (const auto at = line.find("HUD: "); at != std::string::npos) hud.push_back(line.substr(at + 5));
+    REQUIRE(hud.size() == 7);
+    CHECK(hud[0] == "shading: Phong");
+    CHECK(hud[1] == "shading: normals");
+    CHECK(hud[2] == "shading: patch id");
+    CHECK(hud[3] == "zebra 16 stripes vertical, width 0.5");
+    CHECK(hud[4] == "isophotes 12 bands");
+    CHECK(hud[6] == "isophotes 12 bands");  // Shift+V: back one
+    // K's automatic range, symmetric about 0: "K  -m .. m 1/L^2 (automatic)".
+    double low = 0.0, high = 0.0;
+    char units[32] = {};
+    REQUIRE(std::sscanf(hud[5].c_str(), "K  %lf .. %lf %31s (automatic)", &low, &high, units) == 3);
+    CHECK(std::string(units) == "1/L^2");
+    CHECK(high > 0.0);
+    CHECK(low == -high);
+    CHECK(hud[5].find("(automatic)") != std::string::npos);
+
+    // F12 in the Gaussian view: the legend's bar at the view's left, as legendBox lays it out
+    // for the view (render's PNG puts the same box at the right), red at the high end, blue at the low.
+    const Image shot = readPng((s.dir / "donut-screenshot-001.png").string());
+    const editor::PixelBox view = editor::layoutWindow(shot.width, shot.height, 1.0f, true).view;
+    const LegendBox right = legendBox(view.width, view.height);
+    const LegendBox box = movedLegendBox(right, view.x + 6 * right.scale - right.x, view.y);
+    REQUIRE(box.x >= view.x);
+    const auto colourAt = [&](int row) {
+        const std::uint8_t* p = shot.pixel(box.barX + box.barWidth / 2, row);
+        return glm::vec3(p[0], p[1], p[2]) / 255.0f;
+    };
+    const auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) <= 3.0f / 255.0f; };
+    CHECK(near(colourAt(box.barTop), colourMapColour(1.0)));
+    CHECK(near(colourAt(box.barTop + box.barHeight / 2), colourMapColour(0.5)));
+    CHECK(near(colourAt(box.barTop + box.barHeight - 1), colourMapColour(0.0)));
 }
 #endif
 #endif

@@ -19,6 +19,8 @@
 #            ctrl+i, then a (adaptive mode on) and F12
 #     file:  the panel's Save field: a path in a missing folder typed and Enter (refused), Tab,
 #            held Up, ctrl+s (-> DIR/saved.json), alt+a, DIR/other.json typed and Enter, ctrl+s
+#     analysis: V five times (Phong -> normals -> patch id -> zebra -> isophotes -> Gaussian
+#            curvature), each waiting for the HUD's line in the log, F12, then Shift+V (back to isophotes)
 #     present CAPTURE: a right-button orbit, F12 (-> DIR/donut-screenshot-001.png), then what the
 #            X server shows of the window (CAPTURE, the donut_x_capture tool -> DIR/window.ppm);
 #            the window resized to 1200 x 900, F12 twice (-> 002, 003), the window again
@@ -212,6 +214,16 @@ case $scenario in
     xdotool key F12
     wait_for "wrote donut-screenshot-003.png"
     "${points[0]}" "$window" "$dir/resized.ppm"
+    ;;
+  analysis)
+    for line in "shading: normals" "shading: patch id" "zebra 16 stripes" "isophotes 12 bands" "HUD: K  "; do
+      xdotool key v
+      wait_for "$line"
+    done
+    xdotool key F12
+    wait_for "wrote donut-screenshot-001.png"
+    xdotool key shift+v
+    wait_for "isophotes 12 bands" 2
     ;;
   *) echo "xdotool_keys: unknown scenario '$scenario'" >&2; exit 2 ;;
 esac
