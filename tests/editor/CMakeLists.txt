@@ -14,7 +14,7 @@ donut_add_tests(editor_session_tests KIND pure SOURCES session_parts_test.cpp LI
 donut_add_tests(editor_gl_tests KIND gl SOURCES editor_replay_gl_test.cpp editor_editing_replay_gl_test.cpp editor_session_gl_test.cpp
   editor_xdotool_gl_test.cpp editor_soak_gl_test.cpp LIBS donut_editor donut_render nlohmann_json::nlohmann_json)
 add_dependencies(editor_gl_tests donut)
-donut_add_tests(editor_renderer_gl_tests KIND gl SOURCES editor_renderer_gl_test.cpp LIBS donut_editor_app)
+donut_add_tests(editor_renderer_gl_tests KIND gl SOURCES editor_renderer_gl_test.cpp editor_probe_gl_test.cpp LIBS donut_editor_app)
 target_compile_definitions(editor_gl_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
 # Each tool missing leaves its tests out with a warning; with its
 # DONUT_REQUIRE_* (scripts/test sets them) configuring fails instead. A path
