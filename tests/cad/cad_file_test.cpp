@@ -10,6 +10,7 @@
 
 #include "engine/base/atomic_file.h"
 #include "engine/base/error.h"
+#include "engine/io/net_file.h"
 #include "engine/surface/net_presets.h"
 #include "reference/nurbs_checks.h"
 #include "reference/nurbs_reference.h"
@@ -284,6 +285,16 @@ TEST_CASE("cad files: refused in one line naming the file and why") {
     CHECK_THROWS_WITH(writeCadFile(path("donut.3mf"), ControlNet::defaultDonut()),
                       Catch::Contains("not a CAD file name"));
     CHECK_FALSE(std::filesystem::exists(path("donut.3mf")));
+}
+
+TEST_CASE("cad files: loadNet hands STEP and IGES to the installed reader (the app installs readCadFile)") {
+    const auto dir = test::scratchDir("cad_load_net");
+    const std::string path = (dir / "Torus.STEP").string();
+    writeCadFile(path, exactTorus(4.0, 2.0));
+    installCadNetReader(&readCadFile);
+    CHECK(loadNet(path) == exactTorus(4.0, 2.0));
+    installCadNetReader(nullptr);
+    CHECK_THROWS_WITH(loadNet(path), Catch::Contains("STEP and IGES need OpenCASCADE"));
 }
 
 }  // namespace

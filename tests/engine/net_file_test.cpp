@@ -376,3 +376,18 @@ TEST_CASE("net file: random nets of all 16 kinds read back as the same net", "[n
         }
     CHECK(nets == 128);
 }
+
+TEST_CASE("net file: STEP and IGES names go to the CAD reader; with none installed, one line says what to install",
+          "[netfile]") {
+    CHECK(isCadNetPath("dir.json/x.STEP"));
+    CHECK(isCadNetPath("x.stp"));
+    CHECK(isCadNetPath("x.iges"));
+    CHECK(isCadNetPath("x.IGS"));
+    CHECK_FALSE(isCadNetPath("x.step.json"));
+    CHECK_FALSE(isCadNetPath("step"));
+    // The engine's tests install no reader (the app does, where OpenCASCADE is built).
+    CHECK_THROWS_WITH(loadNet("missing.step"),
+                      "cannot read 'missing.step': STEP and IGES need OpenCASCADE, which this build of donut lacks "
+                      "(install libocct-data-exchange-dev libocct-modeling-algorithms-dev, as scripts/setup does, and "
+                      "build with DONUT_WITH_OCCT=ON)");
+}

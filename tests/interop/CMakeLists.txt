@@ -9,3 +9,14 @@ endif()
 donut_add_tests(interop_tests KIND interop SOURCES interop_test.cpp LIBS donut_engine)
 target_compile_definitions(interop_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
 add_dependencies(interop_tests donut)
+
+# FreeCAD (freecadcmd) on the STEP / IGES exports and FreeCAD's shapes in
+# donut (issue 38): one test, one freecadcmd run; only with OpenCASCADE.
+find_program(DONUT_FREECADCMD freecadcmd)
+if(TARGET donut_cad AND DONUT_FREECADCMD)
+  donut_add_tests(freecad_tests KIND interop SOURCES freecad_test.cpp LIBS donut_engine)
+  target_compile_definitions(freecad_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
+  add_dependencies(freecad_tests donut)
+elseif(TARGET donut_cad)
+  message(WARNING "donut: freecadcmd not found (install freecad, scripts/setup does): the FreeCAD test of STEP / IGES is left out")
+endif()
