@@ -18,7 +18,7 @@ namespace donut::app {
 
 void addNetOption(CLI::App& command, CommonOptions& options) {
     command.add_option("--net", options.netPath,
-                       fmt::format("Control net: a JSON file, or a preset: {} (default: donut, the seed's 4 x 4 net; a "
+                       fmt::format("Control net: a JSON, STEP or IGES file, or a preset: {} (default: donut, the seed's 4 x 4 net; a "
                                    "file named like a preset is given as ./NAME)",
                                    presetNames()));
 }

@@ -284,6 +284,12 @@ std::string formatNet(const ControlNet& net) {
 }
 
 void saveNet(const std::string& path, const ControlNet& net, const AtomicWriteHooks& hooks) {
+    // A net loaded from CAD keeps its file's name as the save path: JSON
+    // there would read back as a broken STEP / IGES file.
+    if (isCadNetPath(path))
+        throw Error(fmt::format("cannot save '{}': nets are saved as JSON (a .json name); `donut export --out {}` "
+                                "writes STEP and IGES",
+                                path, std::filesystem::path(path).filename().string()));
     writeFileAtomically(path, formatNet(net), hooks);
 }
 

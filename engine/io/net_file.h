@@ -41,7 +41,8 @@ std::string cadMissingMessage(const std::string& what);
 // are the shortest text that reads back as the same float (points, weights)
 // or double (knots).
 std::string formatNet(const ControlNet& net);
-// Atomic: a failed save leaves any existing file as it was.
+// Atomic: a failed save leaves any existing file as it was. A STEP or IGES
+// name (isCadNetPath) is refused: `donut export` writes those.
 void saveNet(const std::string& path, const ControlNet& net, const AtomicWriteHooks& hooks = {});
 
 }  // namespace donut

@@ -377,7 +377,7 @@ TEST_CASE("net file: random nets of all 16 kinds read back as the same net", "[n
     CHECK(nets == 128);
 }
 
-TEST_CASE("net file: STEP and IGES names go to the CAD reader; with none installed, one line says what to install",
+TEST_CASE("net file: STEP and IGES names go to the CAD reader, and with none installed one line says what to install",
           "[netfile]") {
     CHECK(isCadNetPath("dir.json/x.STEP"));
     CHECK(isCadNetPath("x.stp"));
@@ -390,4 +390,12 @@ TEST_CASE("net file: STEP and IGES names go to the CAD reader; with none install
                       "cannot read 'missing.step': STEP and IGES need OpenCASCADE, which this build of donut lacks "
                       "(install libocct-data-exchange-dev libocct-modeling-algorithms-dev, as scripts/setup does, and "
                       "build with DONUT_WITH_OCCT=ON)");
+    // The editor saves to where it loaded from: never JSON under a CAD name.
+    const auto dir = test::scratchDir("net_file_cad_save");
+    const std::string step = (dir / "torus.step").string();
+    CHECK_THROWS_WITH(saveNet(step, ControlNet::defaultDonut()),
+                      fmt::format("cannot save '{}': nets are saved as JSON (a .json name); `donut export --out "
+                                  "torus.step` writes STEP and IGES",
+                                  step));
+    CHECK_FALSE(std::filesystem::exists(step));
 }
