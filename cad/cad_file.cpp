@@ -167,9 +167,10 @@ TopoDS_Shape readShape(const std::string& path, CadKind kind) {
     IGESControl_Reader iges;
     XSControl_Reader& reader = kind == CadKind::step ? static_cast<XSControl_Reader&>(step) : iges;
     if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-        throw Error(fmt::format("not a {} file OpenCASCADE can read", kindName(kind)));
+        throw Error(fmt::format("not {} file OpenCASCADE can read", kind == CadKind::step ? "a STEP" : "an IGES"));
     reader.TransferRoots();
-    if (reader.NbShapes() == 0) throw Error(fmt::format("the {} file holds no shape", kindName(kind)));
+    if (reader.NbShapes() == 0)
+        throw Error(fmt::format("OpenCASCADE finds no shape in it (an empty {0} file, or not {0})", kindName(kind)));
     return reader.OneShape();
 }
 
