@@ -4,6 +4,9 @@
 // domain, knots included, equals the reference within 1e-9 of the extent.
 #include "cad/occt_surface.h"
 
+#include "cad/cad_file.h"
+#include "tests/support/scratch_dir.h"
+
 #include "engine/surface/net_presets.h"
 #include "reference/nurbs_checks.h"
 #include "reference/nurbs_reference.h"
@@ -12,6 +15,9 @@
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <string>
 
 namespace donut {
@@ -94,6 +100,29 @@ TEST_CASE("occt surface: a run of knots across a periodic seam, at its start, it
         const ControlNet net = seamRunNet(f, b);
         INFO("f " << f << " b " << b);
         CHECK(occtDeviation(net) <= 1e-9);
+    }
+}
+
+TEST_CASE("occt surface: a run of knots at a periodic seam's start comes back through STEP as the same surface") {
+    const auto dir = test::scratchDir("occt_seam_runs");
+    for (const auto& [f, b] : {std::pair{1, 1}, {2, 1}, {3, 1}, {1, 2}, {2, 2}}) {
+        const ControlNet net = seamRunNet(f, b);
+        const std::string path = (dir / fmt::format("seam{}{}.step", f, b)).string();
+        writeCadFile(path, net);
+        const ControlNet back = readCadFile(path);
+        INFO("f " << f << " b " << b);
+        if (f == 1) CHECK(back == net);  // the run at t_n already: OCCT's own numbering
+        // Otherwise the whole run is at t_n now, the points renumbered: the same surface.
+        const auto t = breakpoints(back.uDirection(), back.rows());
+        CHECK(t.front() == breakpoints(net.uDirection(), net.rows()).front());
+        CHECK(std::count(t.begin(), t.end(), t.back()) == f + b - 1);
+        const reference::NurbsNet a = reference::toNurbsNet(net), c = reference::toNurbsNet(back);
+        double worst = 0.0;
+        for (double u : sampleParameters(net.uDirection(), net.rows()))
+            for (double v : sampleParameters(net.vDirection(), net.cols()))
+                worst = std::max(worst, glm::length(reference::evaluateNurbs(a, u, v).position -
+                                                    reference::evaluateNurbs(c, u, v).position));
+        CHECK(worst <= 1e-9 * net.extent());
     }
 }
 
