@@ -16,6 +16,9 @@
 # them. Then it makes Part.makeTorus(R, r) (one face) and the side face of
 # Part.makeCylinder(rc, h), exports each with exportStep, and prints
 # "FREECAD made <path>" for each. Exits 0 unless the script itself fails.
+# DONUT_FREECAD_FAULT=face-only (scripts/mutation-check) damages each import
+# before it is described: the shape becomes its first face alone (no shell,
+# no solid), so the test must fail.
 import json
 import os
 import sys
@@ -54,6 +57,8 @@ def describe(path):
         shape = Part.read(path)
     except Exception as e:  # FreeCAD raises its own Base.FreeCADError
         return {"read": False, "error": str(e)}
+    if os.environ.get("DONUT_FREECAD_FAULT") == "face-only" and shape.Faces:
+        shape = shape.Faces[0]
     report = {
         "read": True,
         "valid": shape.isValid(),
