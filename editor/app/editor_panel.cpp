@@ -11,7 +11,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -51,16 +50,6 @@ private:
     ImDrawList& list_;
     float unit_;
 };
-
-// The range fields show 4 significant digits, and Enter takes what they
-// show: a range copied into them is rounded so first, or Enter on an
-// unchanged field would move that end alone (a symmetric range's middle
-// tick off 0 by the rounding).
-constexpr const char* rangeFieldFormat = "%.4g";
-AnalysisRange asRangeFieldsShow(AnalysisRange range) {
-    const auto shown = [](double v) { return std::strtod(fmt::format("{:.4g}", v).c_str(), nullptr); };
-    return {shown(range.low), shown(range.high)};
-}
 
 void copyInto(std::array<char, 1024>& buffer, const std::string& text) {
     const std::size_t n = std::min(text.size(), buffer.size() - 1);
@@ -287,7 +276,7 @@ void EditorPanel::drawAnalysisRange(AnalysisStyle& a, const HudNumbers& stats) {
     if (ImGui::Checkbox("automatic range", &automatic)) {
         rangeProblem_.clear();
         if (automatic) a.range.reset();
-        else a.range = asRangeFieldsShow(stats.analysisRange.value_or(AnalysisRange{}));  // typed from what is shown
+        else a.range = rangeAsFieldsShow(stats.analysisRange.value_or(AnalysisRange{}));  // typed from what is shown
     }
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("From the surface: symmetric about 0, the 99th percentile of |value| (draft: -90 .. 90)");

@@ -3,7 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 namespace donut::editor {
@@ -68,5 +71,13 @@ AnalysisRange symmetricRange(AnalysisRange range) {
     const double m = std::max(std::abs(range.low), std::abs(range.high));
     return {-m, m};
 }
+
+double asRangeFieldShows(double value) {
+    std::array<char, 64> text{};
+    std::snprintf(text.data(), text.size(), rangeFieldFormat, value);
+    return std::strtod(text.data(), nullptr);
+}
+
+AnalysisRange rangeAsFieldsShow(AnalysisRange range) { return {asRangeFieldShows(range.low), asRangeFieldShows(range.high)}; }
 
 }  // namespace donut::editor

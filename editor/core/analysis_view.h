@@ -31,4 +31,12 @@ std::string setTypedRange(AnalysisStyle& style, double low, double high);
 // The range about 0 that holds `range`: [-m, m], m the larger end's magnitude.
 AnalysisRange symmetricRange(AnalysisRange range);
 
+// The panel's typed range fields show their values in this printf format
+// and take what they show on Enter; a range copied into them is rounded so
+// first (rangeAsFieldsShow), or Enter on an unchanged field would move that
+// end alone (a symmetric range's middle tick off 0 by the rounding).
+inline constexpr const char* rangeFieldFormat = "%.4g";
+double asRangeFieldShows(double value);
+AnalysisRange rangeAsFieldsShow(AnalysisRange range);
+
 }  // namespace donut::editor

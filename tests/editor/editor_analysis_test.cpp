@@ -17,6 +17,8 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -157,6 +159,22 @@ TEST_CASE("analysis: a typed colour range needs two finite ends with low < high,
     const AnalysisRange symmetric = symmetricRange(*style.range);
     CHECK(symmetric.low == -1.0);
     CHECK(symmetric.high == 1.0);
+}
+
+TEST_CASE("analysis: a range copied into the typed fields is what they show, so Enter on one changes nothing") {
+    // What ImGui's InputDouble does on Enter: prints the value in the field's format and reads the text back.
+    const auto enter = [](double value) {
+        char text[64];
+        std::snprintf(text, sizeof text, rangeFieldFormat, value);
+        return std::strtod(text, nullptr);
+    };
+    const double m = 0.28471234;  // an automatic range's end: more digits than the field shows
+    REQUIRE(enter(m) != m);       // so copied as it is, Enter on the high field alone would move it
+    const AnalysisRange copied = rangeAsFieldsShow({-m, m});
+    CHECK(enter(copied.high) == copied.high);
+    CHECK(enter(copied.low) == copied.low);
+    CHECK(copied.low == -copied.high);  // still symmetric: the legend's middle tick stays 0
+    CHECK(std::abs(copied.high - m) <= 1e-4 * m);
 }
 
 TEST_CASE("analysis probe: the exact torus's K, H, k1, k2, radii and directions at points all over it") {
