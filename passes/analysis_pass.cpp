@@ -97,18 +97,40 @@ bool AnalysisPass::evaluate(const ControlNet& net, int level, std::uint64_t revi
         if (auto runs = partialRuns(net, moved)) {
             uploadMovedPoints(net, moved);
             dispatchRuns(*runs);
+            writeCreaseSides(net, creaseSides(net, grid_));
             return true;
         }
     }
     if (netChanged) upload(net);
-    if (!sameGrid) {
+    const CreaseSides sides = creaseSides(net, grid);
+    const std::size_t bytes = (grid.vertexCount() + sides.vertices.size()) * sizeof(glm::vec4);
+    if (!sameGrid || curvature_.size() != bytes) {
         curvature_ = {};  // released before the new one: the peak stays one buffer
-        curvature_ = gl::Buffer({"analysis: curvature (K, H, k1, singular)", grid.vertexCount() * sizeof(glm::vec4),
-                                 nullptr, GL_DYNAMIC_COPY});
+        curvature_ = gl::Buffer({"analysis: curvature (K, H, k1, singular)", bytes, nullptr, GL_DYNAMIC_COPY});
         grid_ = grid;
     }
     dispatchRuns(allPatchRuns(grid.rows, grid.cols));
+    writeCreaseSides(net, sides);
     return true;
+}
+
+void AnalysisPass::writeCreaseSides(const ControlNet& net, const CreaseSides& sides) {
+    sideCount_ = sides.vertices.size();
+    if (sides.empty()) return;
+    const std::vector<glm::vec4> values = creaseSideCurvature(net, grid_, sides);
+    curvature_.update(grid_.vertexCount() * sizeof(glm::vec4), values.size() * sizeof(glm::vec4), values.data());
+}
+
+std::vector<glm::vec4> AnalysisPass::readBack() const {
+    std::vector<glm::vec4> values = curvature_.read<glm::vec4>();
+    values.resize(grid_.vertexCount());
+    return values;
+}
+
+std::vector<glm::vec4> AnalysisPass::readBackCreaseSides() const {
+    std::vector<glm::vec4> values = curvature_.read<glm::vec4>();
+    values.erase(values.begin(), values.begin() + std::ptrdiff_t(grid_.vertexCount()));
+    return values;
 }
 
 void AnalysisPass::dispatchRuns(const std::vector<PatchRun>& runs) {

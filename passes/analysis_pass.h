@@ -9,6 +9,7 @@
 // that use the moved points (each vertex is computed alone, so bit for bit
 // what a full pass writes there).
 #include "engine/surface/control_net.h"
+#include "engine/surface/crease_sides.h"
 #include "engine/surface/edit_region.h"
 #include "engine/surface/surface_grid.h"
 #include "passes/gl/buffer.h"
@@ -42,12 +43,18 @@ public:
     const SurfaceGrid& grid() const { return grid_; }
     // Per vertex (K, H, k1, 1 where singular else 0); k2 = 2H - k1.
     const gl::Buffer& curvature() const { return curvature_; }
-    std::vector<glm::vec4> readBack() const { return curvature_.read<glm::vec4>(); }
+    // The grid's vertices (netGrid's layout).
+    std::vector<glm::vec4> readBack() const;
+    // A net with a crease: after the grid's, the values of its crease sides
+    // (engine/surface/crease_sides.h, on the CPU), which surface.vert's crease variant reads.
+    bool hasCreaseSides() const { return sideCount_ > 0; }
+    std::vector<glm::vec4> readBackCreaseSides() const;
     // At BINDING_SURFACE_CURVATURE, for surface.vert.
     void bindForDraw() const;
 
 private:
     void upload(const ControlNet& net);
+    void writeCreaseSides(const ControlNet& net, const CreaseSides& sides);
     // The patch runs an edit from the last net touches; empty: a full pass
     // (no net yet, another size, knots, closures or weight scale).
     std::optional<std::vector<PatchRun>> partialRuns(const ControlNet& net, const std::vector<int>& moved) const;
@@ -61,6 +68,7 @@ private:
     std::optional<ControlNet> net_;
     std::uint64_t revision_ = 0;  // of net_, 0: unknown
     int lastDispatchedPatches_ = 0;
+    std::size_t sideCount_ = 0;
     SurfaceGrid grid_{};
 };
 

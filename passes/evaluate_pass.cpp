@@ -243,13 +243,21 @@ bool EvaluatePass::evaluate(const ControlNet& net, int level) {
         if (const auto edit = partialEdit(net)) {
             uploadMovedPoints(net, edit->moved);
             dispatchRuns(edit->runs);
+            updateCreaseSides(net);
             return true;
         }
     }
     if (netChanged) uploadNet(net);
     if (gridChanged) allocate(grid);
     dispatch();
+    updateCreaseSides(net);
     return true;
+}
+
+void EvaluatePass::updateCreaseSides(const ControlNet& net) {
+    // The seed's kind has no repeated knots: nothing to do, nothing bound.
+    const CreaseSides sides = general_ ? creaseSides(net, grid_) : CreaseSides{};
+    outputs_.setCreaseSides(sides, sides.empty() ? std::vector<glm::vec4>{} : creaseSideTangents(net, grid_, sides));
 }
 
 namespace {

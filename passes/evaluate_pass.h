@@ -8,7 +8,9 @@
 // full pass writes there. Any net ControlNet accepts: the seed's kind
 // (uniform, periodic, non-rational) by shaders/evaluate.comp, every other by
 // shaders/evaluate_nurbs.comp (homogeneous points, per-patch span bases, the
-// quotient rule), into netGrid()'s layout (open where clamped).
+// quotient rule), into netGrid()'s layout (open where clamped). A net with
+// an interior triple knot also gets its crease sides (SurfaceBuffers), the
+// tangents of the patches before each crease line, after every dispatch.
 #include "engine/surface/control_net.h"
 #include "engine/surface/edit_region.h"
 #include "engine/surface/surface_samples.h"
@@ -104,6 +106,8 @@ private:
     std::optional<PartialEdit> partialEdit(const ControlNet& net) const;
     void uploadMovedPoints(const ControlNet& net, const std::vector<int>& moved);
     void allocate(const SurfaceGrid& grid);
+    // The crease sides of the grid just evaluated (engine/surface/crease_sides.h), on the CPU.
+    void updateCreaseSides(const ControlNet& net);
     // One glDispatchCompute: the runs of one band (rows relative to the
     // band's first), one workgroup row per run; they start at runsOffset
     // (ivec4s, aligned) in dispatchRuns_.

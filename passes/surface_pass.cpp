@@ -52,13 +52,15 @@ bool knotSharesMatter(SurfaceShading mode) { return mode != SurfaceShading::flat
 }  // namespace
 
 gl::ProgramDesc SurfacePass::programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode,
-                                         bool knotShares) {
+                                         bool knotShares, bool creaseSides) {
     std::string defines = fmt::format("#define SURFACE_MODE {}", int(mode));
     if (adaptive) defines += "\n#define ADAPTIVE_MESH";
     if (adaptive && knotShares) defines += "\n#define ADAPTIVE_KNOT_SHARES";
     // Only the analysis modes' vertices fetch the curvature.
-    const std::string vertexDefines = !adaptive && analysisMode(mode) ? "#define SURFACE_ANALYSIS" : "";
-    const char* mesh = !adaptive ? "" : knotShares ? " (adaptive mesh, uneven knots)" : " (adaptive mesh)";
+    std::string vertexDefines = !adaptive && analysisMode(mode) ? "#define SURFACE_ANALYSIS" : "";
+    if (!adaptive && creaseSides) vertexDefines += "\n#define SURFACE_CREASE_SIDES";
+    const char* mesh = adaptive ? (knotShares ? " (adaptive mesh, uneven knots)" : " (adaptive mesh)")
+                                : (creaseSides ? " (crease sides)" : "");
     return {fmt::format("surface{}: {}", mesh, surfaceShadingModes[std::size_t(mode)].label),
             shaderDir,
             {{GL_VERTEX_SHADER, adaptive ? "adaptive_surface.vert" : "surface.vert", vertexDefines},
@@ -72,15 +74,19 @@ std::vector<gl::ProgramDesc> SurfacePass::programDescs(const std::string& shader
     // The adaptive mesh of uneven knots, in the modes drawAdaptive takes that read the bump.
     for (const SurfaceShadingMode& m : surfaceShadingModes)
         if (knotSharesMatter(m.mode)) all.push_back(programDesc(shaderDir, true, m.mode, true));
+    for (const SurfaceShadingMode& m : surfaceShadingModes) all.push_back(programDesc(shaderDir, false, m.mode, false, true));
     return all;
 }
 
-const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, SurfaceShading mode, bool knotShares) {
+const SurfacePass::ProgramState& SurfacePass::program(bool adaptive, SurfaceShading mode, bool knotShares,
+                                                      bool creaseSides) {
     knotShares = adaptive && knotShares && knotSharesMatter(mode);
-    auto& programs = !adaptive ? gridPrograms_ : knotShares ? adaptiveKnotSharesPrograms_ : adaptivePrograms_;
+    creaseSides = !adaptive && creaseSides;
+    auto& programs = adaptive ? (knotShares ? adaptiveKnotSharesPrograms_ : adaptivePrograms_)
+                              : (creaseSides ? gridCreasePrograms_ : gridPrograms_);
     std::optional<ProgramState>& slot = programs[std::size_t(mode)];
     if (!slot) {
-        gl::Program linked(programDesc(shaderDir_, adaptive, mode, knotShares));
+        gl::Program linked(programDesc(shaderDir_, adaptive, mode, knotShares, creaseSides));
         const GLint grid = linked.uniform("uGrid");
         const GLint open = linked.uniform("uGridOpen");  // -1 where unused (the adaptive mesh): glUniform ignores it
         slot = ProgramState{std::move(linked), grid, open};
@@ -201,11 +207,11 @@ void SurfacePass::uploadAnalysis(const SurfaceDrawParams& p) {
     p.analysis->bindForDraw();
 }
 
-void SurfacePass::drawFillAndWire(bool adaptive, bool knotShares, const glm::ivec3& grid, const glm::ivec2& open,
-                                  const SurfaceDrawParams& params, GLenum outwardFace,
+void SurfacePass::drawFillAndWire(bool adaptive, bool knotShares, bool creaseSides, const glm::ivec3& grid,
+                                  const glm::ivec2& open, const SurfaceDrawParams& params, GLenum outwardFace,
                                   const std::function<void()>& drawCall) {
     const auto use = [&](SurfaceShading mode) {
-        const ProgramState& state = program(adaptive, mode, knotShares);
+        const ProgramState& state = program(adaptive, mode, knotShares, creaseSides);
         state.program.use();
         glUniform3i(state.gridLocation, grid.x, grid.y, grid.z);
         glUniform2i(state.openLocation, open.x, open.y);
@@ -250,19 +256,23 @@ void SurfacePass::draw(const SurfaceBuffers& surface, const SurfaceGrid& grid, c
     upload(params, drawnLevel, perInstance, !grid.closed(), knotDomain);
     if (params.style.fill && analysisMode(params.style.shading)) {
         const bool fits = params.analysis != nullptr && params.analysis->grid().vertexCount() == grid.vertexCount() &&
-                          params.analysis->grid().level == grid.level;
+                          params.analysis->grid().level == grid.level &&
+                          params.analysis->hasCreaseSides() == surface.hasCreaseSides();
         if (!fits)
             throw Error(fmt::format("the {} view needs the analysis pass evaluated on the grid drawn (N = {})",
                                     surfaceShadingModes[std::size_t(params.style.shading)].name, grid.level));
         uploadAnalysis(params);
     }
     surface.bindStorage();
+    const bool creaseSides = surface.hasCreaseSides();
+    if (creaseSides) surface.bindCreaseSides();
     if (!domain_) uploadDomain();
     domain_.bindBase(GL_SHADER_STORAGE_BUFFER, BINDING_SURFACE_DOMAIN);
     const GLsizei instances = GLsizei(patches / perInstance);
     // Triangles are wound so that t_u x t_v is their front; the orientation
     // says whether that is the outside.
-    drawFillAndWire(false, false, {grid.rows, grid.cols, grid.level}, {grid.openRing ? 1 : 0, grid.openTube ? 1 : 0},
+    drawFillAndWire(false, false, creaseSides, {grid.rows, grid.cols, grid.level},
+                    {grid.openRing ? 1 : 0, grid.openTube ? 1 : 0},
                     params, params.orientation >= 0.0f ? GL_FRONT : GL_BACK, [&] {
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gridIndices_.id());
         glDrawElementsInstanced(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr, instances);
@@ -276,7 +286,7 @@ void SurfacePass::drawAdaptive(const AdaptivePass& mesh, const SurfaceDrawParams
     if (mesh.empty()) return;
     upload(params, 0, 1, open, false);
     // adaptive_index.comp winds every triangle outward. Uneven knots: each patch's share (surface.frag).
-    drawFillAndWire(true, mesh.unevenShares(), {mesh.rows(), mesh.cols(), 0}, {open ? 1 : 0, 0}, params, GL_FRONT, [&] {
+    drawFillAndWire(true, mesh.unevenShares(), false, {mesh.rows(), mesh.cols(), 0}, {open ? 1 : 0, 0}, params, GL_FRONT, [&] {
         mesh.bindForDraw();
         glDrawElementsIndirect(GL_TRIANGLES, GL_UNSIGNED_INT, nullptr);
         glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);

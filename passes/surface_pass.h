@@ -87,8 +87,11 @@ public:
     // (AdaptivePass::unevenShares), its bump by each patch's share of the
     // domain (ADAPTIVE_KNOT_SHARES); the seed's and even knots' programs are
     // built without it, unchanged.
+    // `creaseSides`: the grid of a net with a crease, whose vertices read the
+    // crease sides (SurfaceBuffers::hasCreaseSides, SURFACE_CREASE_SIDES);
+    // every other grid's program is built without it, unchanged.
     static gl::ProgramDesc programDesc(const std::string& shaderDir, bool adaptive, SurfaceShading mode,
-                                       bool knotShares = false);
+                                       bool knotShares = false, bool creaseSides = false);
     static std::vector<gl::ProgramDesc> programDescs(const std::string& shaderDir);
 
     // Triangles of the grid drawn at `drawnLevel` (0: N), before culling.
@@ -108,7 +111,7 @@ private:
         GLint openLocation = -1;  // uGridOpen (surface_grid.glsl)
     };
     // The surface's program for a mesh and a mode, linked on first use.
-    const ProgramState& program(bool adaptive, SurfaceShading mode, bool knotShares = false);
+    const ProgramState& program(bool adaptive, SurfaceShading mode, bool knotShares = false, bool creaseSides = false);
     // The state block and the bump texture, shared by every program.
     // `open`: the grid has an open direction; `knotDomain`: the domain buffer is read.
     void upload(const SurfaceDrawParams& params, int drawnLevel, int patchesPerInstance, bool open, bool knotDomain) const;
@@ -118,12 +121,13 @@ private:
     // GL_BACK) faces out of the donut, and the other is culled from the fill.
     // `grid`: uGrid, (rows, cols, N); `open`: uGridOpen, and nothing is culled.
     // `knotShares`: the fill's program reads each patch's share (programDesc).
-    void drawFillAndWire(bool adaptive, bool knotShares, const glm::ivec3& grid, const glm::ivec2& open,
+    void drawFillAndWire(bool adaptive, bool knotShares, bool creaseSides, const glm::ivec3& grid, const glm::ivec2& open,
                          const SurfaceDrawParams& params, GLenum outwardFace, const std::function<void()>& drawCall);
 
     std::string shaderDir_;
     std::array<std::optional<ProgramState>, SURFACE_MODE_COUNT> gridPrograms_, adaptivePrograms_,
-        adaptiveKnotSharesPrograms_;  // the adaptive mesh of uneven knots (programDesc's knotShares)
+        adaptiveKnotSharesPrograms_,  // the adaptive mesh of uneven knots (programDesc's knotShares)
+        gridCreasePrograms_;          // the grid of a net with a crease (programDesc's creaseSides)
     gl::VertexArrayName vertexArray_;
     gl::Buffer gridIndices_;
     gl::Buffer block_;

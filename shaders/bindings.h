@@ -12,6 +12,8 @@
 #define BINDING_TANGENTS_V 4
 #define BINDING_OVERLAY_POINTS 5 /* overlay.vert: the control points */
 #define BINDING_OVERLAY_MARKS 16 /* overlay.vert: per point, 2 in the selection, 0 < w <= 1 a soft weight, 0 plain */
+#define BINDING_CREASE_FIRSTS 25   /* surface.vert (SURFACE_CREASE_SIDES): per patch row, then column, its first crease side vertex or -1 (engine/surface/crease_sides.h) */
+#define BINDING_CREASE_TANGENTS 26 /* surface.vert (SURFACE_CREASE_SIDES): per crease side vertex (t_u, 0), (t_v, 0) of the patch before the crease */
 #define BINDING_SURFACE_DOMAIN 24 /* surface.vert: where each patch lies in the knot domain (texture coordinates) */
 #define BINDING_ADAPTIVE_LEVELS 6   /* adaptive_*.comp: per patch (interiorU, edgeU, edgeV, interiorV) */
 #define BINDING_ADAPTIVE_OFFSETS 7  /* per patch (first vertex, first triangle, vertices, triangles) */

@@ -29,6 +29,22 @@ layout(std430, binding = BINDING_SURFACE_CURVATURE) readonly buffer SurfaceCurva
 out vec4 vCurvature;
 #endif
 
+#ifdef SURFACE_CREASE_SIDES
+// A net with a crease (SurfacePass defines it): the patches before a crease
+// line take their own tangents (and curvature) there, from the crease sides
+// (engine/surface/crease_sides.h); the position stays the grid's, so the
+// triangles still share it bit for bit.
+layout(std430, binding = BINDING_CREASE_FIRSTS) readonly buffer CreaseFirsts { int creaseFirsts[]; };
+layout(std430, binding = BINDING_CREASE_TANGENTS) readonly buffer CreaseTangents { vec4 creaseTangents[]; };
+// The side vertex of patch (r, c) at local (i, j), or -1 where the grid's serves.
+int creaseSide(int r, int c, int i, int j) {
+    int span = gridSpan();
+    if (i == span && creaseFirsts[r] >= 0) return creaseFirsts[r] + c * (span + 1) + j;
+    if (j == span && creaseFirsts[uGrid.x + c] >= 0) return creaseFirsts[uGrid.x + c] + r * (span + 1) + i;
+    return -1;
+}
+#endif
+
 out vec3 vEyePosition;
 out vec3 vTangentU;
 out vec3 vTangentV;
@@ -52,8 +68,16 @@ void main() {
     // the transform (no inverse transpose: that is for normals). The fragment
     // shader builds the normal from them.
     mat3 linear = mat3(uView);
+#ifdef SURFACE_CREASE_SIDES
+    int side = creaseSide(patchRow, patchCol, i, j);
+    vec3 tangentU = side >= 0 ? creaseTangents[2 * side].xyz : tangentsU[index].xyz;
+    vec3 tangentV = side >= 0 ? creaseTangents[2 * side + 1].xyz : tangentsV[index].xyz;
+    vTangentU = linear * tangentU;
+    vTangentV = linear * tangentV;
+#else
     vTangentU = linear * tangentsU[index].xyz;
     vTangentV = linear * tangentsV[index].xyz;
+#endif
     vEyePosition = eye.xyz;
     // The bump texture wraps the whole donut once: s around the ring, t
     // around the tube; each patch gets its share of the knot domain.
@@ -70,7 +94,12 @@ void main() {
     }
     vPatch = patchId;
 #ifdef SURFACE_ANALYSIS
+#ifdef SURFACE_CREASE_SIDES
+    // The analysis pass writes the sides' values after the grid's.
+    vCurvature = curvature[side >= 0 ? gridRingCount() * gridTubeCount() + side : index];
+#else
     vCurvature = curvature[index];
+#endif
 #endif
     gl_Position = uProjection * eye;
 }

@@ -12,8 +12,8 @@ if(TARGET donut_reference)
   # `donut check --curvature` (reference/curvature_checks.h), and K, H in the exports.
   donut_add_tests(curvature_check_tests KIND pure SOURCES curvature_check_test.cpp LIBS donut_reference)
   if(TARGET donut)
-    donut_add_tests(curvature_check_gl_tests KIND gl SOURCES gl_curvature_check_test.cpp
-                      LIBS donut_reference donut_passes nlohmann_json::nlohmann_json VTK::IOXML fmt::fmt)
+    donut_add_tests(curvature_check_gl_tests KIND gl SOURCES gl_curvature_check_test.cpp gl_crease_sides_test.cpp
+                      LIBS donut_reference donut_passes donut_testing nlohmann_json::nlohmann_json VTK::IOXML fmt::fmt)
     target_compile_definitions(curvature_check_gl_tests PRIVATE DONUT_BINARY="$<TARGET_FILE:donut>")
     add_dependencies(curvature_check_gl_tests donut)
   endif()

@@ -430,7 +430,9 @@ TEST_CASE("adaptive pass: the presets and random nets of uneven knots at one lev
         // Measured: 98 .. 99.4% of the surface judged, mean 0.07 .. 0.21, 0.05 .. 0.14% over 24 (single pixels
         // where the bump is minified most, along the strips). With every patch an even share (1 / rows,
         // 1 / cols: the draw before each patch's density) mean 0.71 .. 1.89, 0.24 .. 2.5% over 24.
-        CHECK(double(m.judged) >= 0.9 * double(m.surface));
+        // The grid draws a triple knot's crease sharp (its crease sides), the adaptive mesh does not
+        // yet: those lines are not judged either (random_periodic_clamped: 89.9% judged, 98% before).
+        CHECK(double(m.judged) >= 0.85 * double(m.surface));
         CHECK(m.meanDifference < 0.4);
         CHECK(m.fractionOver < 5e-3);
     }
