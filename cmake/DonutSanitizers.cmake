@@ -12,6 +12,6 @@ if(DONUT_FUZZ)
     message(FATAL_ERROR "DONUT_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g)
+                      -fno-sanitize-recover=undefined -gline-tables-only)
   add_link_options(-fsanitize=address,undefined)
 endif()

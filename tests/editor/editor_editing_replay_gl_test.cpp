@@ -82,7 +82,7 @@ int pixelsNear(const Image& image, int r, int g, int b) {
     return count;
 }
 
-void requireNetNear(const ControlNet& actual, const ControlNet& expected) {
+void requireNetWithinExtent(const ControlNet& actual, const ControlNet& expected) {
     REQUIRE(actual.rows() == expected.rows());
     REQUIRE(actual.cols() == expected.cols());
     const double tolerance = 1e-5 * expected.extent();
@@ -120,7 +120,7 @@ TEST_CASE("replay: select a column and scale it 1.5 about the median, then rotat
         const glm::dvec3 o = glm::dvec3(scaled.point(p)) - c;
         expected.setPoint(p, glm::vec3(c + glm::dvec3(o.x * std::cos(a) - o.y * std::sin(a), o.x * std::sin(a) + o.y * std::cos(a), o.z)));
     }
-    requireNetNear(net, expected);
+    requireNetWithinExtent(net, expected);
 }
 
 TEST_CASE("replay: a soft move with each falloff moves the neighbours by the documented weights") {
@@ -158,7 +158,7 @@ TEST_CASE("replay: a soft move with each falloff moves the neighbours by the doc
             expected.setPoint(i, glm::vec3(glm::dvec3(start.point(i)) + w * glm::dvec3(cameraRight)));
         }
         REQUIRE(moved == 3);  // point 2 and its tube neighbours 1 (4 away) and 3 (5.66)
-        requireNetNear(net, expected);
+        requireNetWithinExtent(net, expected);
     }
 }
 

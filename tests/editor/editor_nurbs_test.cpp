@@ -40,7 +40,7 @@ std::set<int> selected(const Editor& editor) {
 }
 
 // The messages the editor logs, for the one-line refusals.
-struct Said {
+struct RefusalLog {
     std::vector<std::string> lines;
     Logger log{[this](LogLevel, std::string_view m) { lines.emplace_back(m); }, LogLevel::info};
     bool any(const std::string& part) const {
@@ -158,7 +158,7 @@ TEST_CASE("nurbs editor: the gamepad weights with both bumpers and the d-pad") {
 }
 
 TEST_CASE("nurbs editor: a typed weight factor, a typed weight, and refusals that change nothing") {
-    Said said;
+    RefusalLog said;
     EditorDriver d(ControlNet::defaultDonut(), EditorDriver::defaultSettings(), said.log);
     d.editor.selector().select(0);
     d.chordTap("left_alt", "r");  // row 0: points 0..3
@@ -233,7 +233,7 @@ TEST_CASE("nurbs editor: select more, less, row and column stop at open boundari
 
 TEST_CASE("nurbs editor: symmetric editing is refused, in one line, on nets without the symmetry") {
     for (const char* name : {"sheet", "tube", "torus", "crease"}) {
-        Said said;
+        RefusalLog said;
         EditorDriver d(preset(name), EditorDriver::defaultSettings(), said.log);
         INFO(name);
         d.tap("m");
@@ -358,7 +358,7 @@ TEST_CASE("nurbs editor: F7 with the pointer on the surface inserts at the param
 }
 
 TEST_CASE("nurbs editor: a knot insertion or refinement past the largest net is refused in one line") {
-    Said said;
+    RefusalLog said;
     EditorDriver d(tallSheet(ControlNet::maxSize), EditorDriver::defaultSettings(), said.log);
     d.editor.selector().select(40);
     const ControlNet before = d.editor.net();

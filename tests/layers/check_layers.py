@@ -44,6 +44,15 @@ def first_header(source_dir, folder):
     return f"{folder}/{headers[0]}"
 
 
+def compiled_sources(file):
+    """The sources a compile command compiles: its file, or in a unity build
+    (CMAKE_UNITY_BUILD, scripts/test) the sources its Unity/unity_N file includes."""
+    if os.sep + "Unity" + os.sep not in file:
+        return [file]
+    with open(file) as f:
+        return [line.split('"')[1] for line in f if line.startswith("#include \"")]
+
+
 def layer_commands(build_dir, source_dir):
     """One real compile command per layer: that of a source in its folder."""
     with open(os.path.join(build_dir, "compile_commands.json")) as f:
@@ -52,7 +61,7 @@ def layer_commands(build_dir, source_dir):
     for layer, folder in FOLDER.items():
         prefix = os.path.join(source_dir, folder) + os.sep
         for e in entries:
-            if e["file"].startswith(prefix) and os.path.dirname(e["file"]) == prefix.rstrip(os.sep):
+            if any(os.path.dirname(s) == prefix.rstrip(os.sep) for s in compiled_sources(e["file"])):
                 commands[layer] = (e["directory"], shlex.split(e["command"]), e["file"])
                 break
         if layer not in commands:
