@@ -72,7 +72,6 @@ BandErrors creaseBands(const ControlNet& net, bool alongU) {
     const ReferenceRenderer raycast(net, scene.config, nullptr);
     const reference::NurbsNet exact = reference::toNurbsNet(net);
     const CreaseSides sides = creaseSides(net, netGrid(net, scene.level));
-    const int patches = alongU ? net.patchRows() : net.patchCols();
     const auto creaseAfter = [&](int p) { return sides.firsts[std::size_t(alongU ? p : net.patchRows() + p)] >= 0; };
     const glm::dmat3 view(glm::mat3(scene.camera.view()));
     const double cell = 1.0 / (scene.level - 1);
