@@ -25,7 +25,8 @@
 
 namespace donut::bench {
 
-namespace {
+// Named, not anonymous: OcctSurface::Impl holds these (a unity build would warn, -Wsubobject-linkage).
+namespace occt_peer_detail {
 
 // One direction's non-empty spans as [start, end] of the knot domain.
 struct DirectionSpans {
@@ -52,7 +53,10 @@ struct DirectionSpans {
 
 int hardwareThreads() { return std::max(1, int(std::thread::hardware_concurrency())); }
 
-}  // namespace
+}  // namespace occt_peer_detail
+
+using occt_peer_detail::DirectionSpans;
+using occt_peer_detail::hardwareThreads;
 
 std::pair<PatchId, glm::dvec2> locateInPatch(const ControlNet& net, glm::dvec2 x) {
     const auto [row, u] = DirectionSpans(net.uDirection(), net.rows()).locate(x.x);
