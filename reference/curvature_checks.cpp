@@ -1,5 +1,6 @@
 #include "reference/curvature_checks.h"
 
+#include "reference/angles.h"
 #include "reference/check_report.h"
 #include "reference/nurbs_checks.h"
 
@@ -165,11 +166,6 @@ CurvatureIntegral curvatureIntegral(const NurbsNet& net, int nodesPerSpan) {
 }
 
 namespace {
-
-double angleDegrees(glm::dvec3 a, glm::dvec3 b) {
-    const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
-    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
-}
 
 // The two sides of a knot line: (span, local) before and after it.
 struct Join {

@@ -1,5 +1,6 @@
 #include "reference/mesh_checks.h"
 
+#include "reference/angles.h"
 #include "reference/poly_data.h"
 
 #include "engine/base/error.h"
@@ -38,13 +39,6 @@ double CheckResult::figure(std::string_view figureName) const {
 namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-
-// A vector with no direction (zero, or not finite) agrees with none: 180.
-double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
-    const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
-    if (!std::isfinite(c)) return 180.0;
-    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
-}
 
 glm::dvec3 point(vtkPoints* points, vtkIdType id) {
     double p[3];

@@ -1,5 +1,6 @@
 #include "reference/nurbs_checks.h"
 
+#include "reference/angles.h"
 #include "reference/poly_data.h"
 
 #include "engine/base/worst_error.h"
@@ -23,12 +24,6 @@
 namespace donut::reference {
 
 namespace {
-
-double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
-    const double c = glm::dot(a, b) / (glm::length(a) * glm::length(b));
-    if (!std::isfinite(c)) return 180.0;
-    return std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / std::numbers::pi;
-}
 
 std::vector<CheckResult> layoutRefused(const std::string& why) {
     return {{"pointwise.position", false, why, {}},

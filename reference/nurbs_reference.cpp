@@ -19,7 +19,7 @@ namespace {
 constexpr int degree = 3;
 constexpr int maxDerivative = 2;  // position, first and second derivatives
 
-std::string number(double x) {
+std::string digits17(double x) {
     std::ostringstream out;
     out << std::setprecision(17) << x;
     return out.str();
@@ -50,17 +50,17 @@ std::string knotName(const char* name, int k) { return std::string(name) + " kno
 
 void checkKnotOrder(const std::vector<double>& t, const char* name) {
     for (std::size_t k = 0; k < t.size(); ++k)
-        if (!std::isfinite(t[k])) refuse(knotName(name, int(k)) + " = " + number(t[k]) + " is not finite");
+        if (!std::isfinite(t[k])) refuse(knotName(name, int(k)) + " = " + digits17(t[k]) + " is not finite");
     for (std::size_t k = 1; k < t.size(); ++k)
         if (t[k] < t[k - 1])
-            refuse(name + std::string(" knots decrease: t_") + std::to_string(k) + " = " + number(t[k]) + " < t_" +
-                   std::to_string(k - 1) + " = " + number(t[k - 1]));
+            refuse(name + std::string(" knots decrease: t_") + std::to_string(k) + " = " + digits17(t[k]) + " < t_" +
+                   std::to_string(k - 1) + " = " + digits17(t[k - 1]));
 }
 
 void checkMultiplicity(const std::map<double, int>& counts, const char* name, const char* where) {
     for (const auto& [value, count] : counts)
         if (count > degree)
-            refuse(std::string(name) + " knot " + number(value) + " has multiplicity " + std::to_string(count) + where +
+            refuse(std::string(name) + " knot " + digits17(value) + " has multiplicity " + std::to_string(count) + where +
                    ", a cubic allows at most 3 (the surface would come apart)");
 }
 
@@ -77,11 +77,11 @@ void checkPeriodicMultiplicity(const std::vector<double>& t, const char* name) {
 void checkClampedMultiplicity(const std::vector<double>& t, const char* name) {
     const std::size_t last = t.size() - 1;
     if (t[1] == t[0])
-        refuse(std::string(name) + " clamped end knot repeated: t_0 = t_1 = " + number(t[0]) +
+        refuse(std::string(name) + " clamped end knot repeated: t_0 = t_1 = " + digits17(t[0]) +
                ", the clamped end already has multiplicity 4");
     if (t[last - 1] == t[last])
         refuse(std::string(name) + " clamped end knot repeated: t_" + std::to_string(last - 1) + " = t_" +
-               std::to_string(last) + " = " + number(t[last]) + ", the clamped end already has multiplicity 4");
+               std::to_string(last) + " = " + digits17(t[last]) + ", the clamped end already has multiplicity 4");
     std::map<double, int> counts;
     for (std::size_t k = 1; k < last; ++k) ++counts[t[k]];
     checkMultiplicity(counts, name, " (interior)");
@@ -103,7 +103,7 @@ std::vector<double> breakpointsOf(const NurbsDirection& direction, int pointCoun
     const std::vector<double>& t = direction.knots;
     checkKnotOrder(t, name);
     if (!(t.back() > t.front()))
-        refuse(std::string(name) + ": empty domain, t_0 = t_" + std::to_string(spans) + " = " + number(t.front()));
+        refuse(std::string(name) + ": empty domain, t_0 = t_" + std::to_string(spans) + " = " + digits17(t.front()));
     if (direction.periodic)
         checkPeriodicMultiplicity(t, name);
     else
@@ -173,9 +173,9 @@ void checkNetArrays(const NurbsNet& net) {
     }
     for (std::size_t i = 0; i < net.weights.size(); ++i) {
         const double w = net.weights[i];
-        if (!std::isfinite(w)) refuse("weight of point " + pointName(net, i) + " = " + number(w) + " is not finite");
+        if (!std::isfinite(w)) refuse("weight of point " + pointName(net, i) + " = " + digits17(w) + " is not finite");
         if (w <= 0.0)
-            refuse("weight of point " + pointName(net, i) + " = " + number(w) +
+            refuse("weight of point " + pointName(net, i) + " = " + digits17(w) +
                    " is not positive (weights must be > 0)");
     }
 }
@@ -204,12 +204,12 @@ int findKnotSpan(const Direction& d, double t) {
 
 // A global parameter inside the domain: periodic ones wrap modulo T.
 double domainParameter(const Direction& d, double t) {
-    if (!std::isfinite(t)) refuse(std::string(d.name) + " parameter " + number(t) + " is not finite");
+    if (!std::isfinite(t)) refuse(std::string(d.name) + " parameter " + digits17(t) + " is not finite");
     const double first = d.breaks.front(), last = d.breaks.back();
     if (t >= first && t <= last) return t;
     if (!d.periodic)
-        refuse(std::string(d.name) + " parameter " + number(t) + " is outside the clamped domain [" + number(first) +
-               ", " + number(last) + "]");
+        refuse(std::string(d.name) + " parameter " + digits17(t) + " is outside the clamped domain [" + digits17(first) +
+               ", " + digits17(last) + "]");
     const double period = last - first;
     double wrapped = first + std::fmod(t - first, period);
     if (wrapped < first) wrapped += period;
@@ -328,11 +328,11 @@ double spanParameter(const Direction& d, int span, double local) {
         refuse(std::string(d.name) + " span " + std::to_string(span) + " out of range, the direction has " +
                std::to_string(d.spanCount()) + " spans");
     if (!(local >= 0.0 && local <= 1.0))
-        refuse(std::string(d.name) + " local parameter " + number(local) + " is outside [0, 1]");
+        refuse(std::string(d.name) + " local parameter " + digits17(local) + " is outside [0, 1]");
     const double a = d.breaks[std::size_t(span)], b = d.breaks[std::size_t(span) + 1];
     if (!(b > a))
         refuse(std::string(d.name) + " span " + std::to_string(span) + " is empty (t_" + std::to_string(span) +
-               " = t_" + std::to_string(span + 1) + " = " + number(a) + "), it has no surface to evaluate");
+               " = t_" + std::to_string(span + 1) + " = " + digits17(a) + "), it has no surface to evaluate");
     return (1.0 - local) * a + local * b;
 }
 
@@ -427,7 +427,7 @@ double torusDistance(glm::dvec3 p, double majorRadius, double minorRadius) {
 NurbsNet exactTorusReference(double majorRadius, double minorRadius) {
     if (!std::isfinite(majorRadius) || !std::isfinite(minorRadius) || !(minorRadius > 0.0) ||
         !(majorRadius > minorRadius))
-        refuse("torus radii R = " + number(majorRadius) + ", r = " + number(minorRadius) +
+        refuse("torus radii R = " + digits17(majorRadius) + ", r = " + digits17(minorRadius) +
                ": a ring torus needs finite 0 < r < R");
     const std::array<CirclePoint, 12> circle = unitCircle();
     NurbsNet net;

@@ -18,7 +18,7 @@ using namespace donut;
 
 namespace {
 
-constexpr int width = 640, height = 480;
+constexpr int viewWidth = 640, viewHeight = 480;
 
 bool near(const std::uint8_t* p, glm::vec3 colour) {
     for (int k = 0; k < 3; ++k)
@@ -39,14 +39,14 @@ TEST_CASE("editor probe: the principal directions are drawn at the probe, k1 alo
           "[editor][probe]") {
     test::GlErrorGuard guard;
     editor::EditorSettings settings;
-    settings.viewport = {width, height};
+    settings.viewport = {viewWidth, viewHeight};
     editor::Editor editor(exactTorus(4.0, 1.5), settings, test::glLog().logger);
     editor.view().camera().setYaw(0.0f);  // from +x along -x: right is world +y, up is +z
     editor.view().camera().setPitch(0.0f);
     editor.display().controlNet = false;
     editor.selector().hoverAt(glm::vec2(0.0f));  // the pointer at the view's centre
     editor::EditorRenderer renderer({test::shaderDir(), nullptr, glm::vec3(0.0f), 24.0f});
-    const OffscreenTarget target({"probe test", width, height, 1});
+    const OffscreenTarget target({"probe test", viewWidth, viewHeight, 1});
     const auto draw = [&] {
         renderer.prepare(editor);
         target.bind();
@@ -60,7 +60,7 @@ TEST_CASE("editor probe: the principal directions are drawn at the probe, k1 alo
     const Image gaussian = draw();
     REQUIRE(renderer.probe());
     REQUIRE(renderer.probe()->underPointer);
-    const int cx = width / 2, cy = height / 2;
+    const int cx = viewWidth / 2, cy = viewHeight / 2;
     // 64 px long: 20 px out from the centre either way is on both lines, 40 px is past their ends.
     for (const int s : {-20, 20}) {
         INFO("offset " << s);
