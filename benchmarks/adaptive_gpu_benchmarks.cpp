@@ -27,8 +27,6 @@ namespace donut::bench {
 
 namespace {
 
-constexpr int width = 1280, height = 720;
-
 // The GL objects the rows share (programs compile once per run).
 struct AdaptiveGpu {
     explicit AdaptiveGpu(const std::string& shaderDir)
@@ -36,7 +34,7 @@ struct AdaptiveGpu {
           bump(benchBumpImage()),
           adaptive({shaderDir}), evaluate(EvaluatePassDesc{.shaderDir = shaderDir}), surface({shaderDir}),
           scene({shaderDir, &bump, device.drawEdgePixels}),
-          target({"bench adaptive frame", width, height, device.interactiveSamples}) {
+          target({"bench adaptive frame", frameWidth, frameHeight, device.interactiveSamples}) {
         surface.setBumpMap(&bump);
     }
     DrawTuning device;
@@ -55,7 +53,7 @@ AdaptiveGpu& gpu() {
 }
 
 OrbitCamera cameraFor(const ControlNet& net) {
-    return OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, float(width) / float(height));
+    return OrbitCamera::framing(surfaceBounds(net), 30.0f, 35.0f, 40.0f, float(frameWidth) / float(frameHeight));
 }
 
 SceneStyle goldStyle() {
@@ -68,7 +66,7 @@ SurfaceDrawParams drawParams(const ControlNet& net) {
     const OrbitCamera camera = cameraFor(net);
     SurfaceDrawParams p;
     p.view = camera.view();
-    p.projection = camera.projection(float(width) / float(height));
+    p.projection = camera.projection(float(frameWidth) / float(frameHeight));
     p.style = goldStyle();
     p.orientation = netOrientation(net);
     return p;
@@ -128,11 +126,11 @@ void benchScreenOrbit(benchmark::State& state, const ControlNet& net, float pixe
     OrbitCamera camera = cameraFor(net);
     const SceneStyle style = goldStyle();
     const std::uint64_t revision = nextNetRevision();
-    frameOf(g, [&] { g.scene.drawAdaptive(net, revision, camera, width, height, style, pixels); });
+    frameOf(g, [&] { g.scene.drawAdaptive(net, revision, camera, frameWidth, frameHeight, style, pixels); });
     AdaptiveStats stats;
     timeIterations(state, [&] {
         camera.orbit(3.0f, 0.0f);
-        frameOf(g, [&] { g.scene.drawAdaptive(net, revision, camera, width, height, style, pixels); });
+        frameOf(g, [&] { g.scene.drawAdaptive(net, revision, camera, frameWidth, frameHeight, style, pixels); });
     });
     stats = g.scene.adaptiveStats();
     state.counters["triangles"] = double(stats.triangles);
@@ -151,8 +149,8 @@ void benchScreenPass(benchmark::State& state, const ControlNet& net, float pixel
     const std::uint64_t revision = nextNetRevision();
     const float orientation = netOrientation(net);
     const auto screen = [&] {
-        const float aspect = float(width) / float(height);
-        return ScreenView{camera.view(), camera.projection(aspect), height, pixels, camera.nearPlane()};
+        const float aspect = float(frameWidth) / float(frameHeight);
+        return ScreenView{camera.view(), camera.projection(aspect), frameHeight, pixels, camera.nearPlane()};
     };
     // The first evaluation compiles and bounds the net's curvature (once per net).
     g.adaptive.evaluate(net, revision, screen(), orientation);

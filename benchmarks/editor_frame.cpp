@@ -19,14 +19,12 @@ namespace donut::bench {
 
 namespace {
 
-constexpr int width = 1280, height = 720;
-
 struct EditorFrame {
     explicit EditorFrame(const std::string& shaderDir)
         : device(drawTuning()),
           bump(benchBumpImage()),
           renderer({shaderDir, &bump, {0.12f, 0.12f, 0.14f}, device.drawEdgePixels}),
-          target({"bench editor frame", width, height, device.interactiveSamples}) {}
+          target({"bench editor frame", frameWidth, frameHeight, device.interactiveSamples}) {}
 
     DrawTuning device;
     Logger log{[](LogLevel, std::string_view) {}, LogLevel::error};
@@ -45,7 +43,7 @@ EditorFrame& editorFrame() {
 void benchEditorFrame(benchmark::State& state, int requestedLevel) {
     EditorFrame& f = editorFrame();
     editor::EditorSettings settings;
-    settings.viewport = {width, height};
+    settings.viewport = {frameWidth, frameHeight};
     editor::Editor editor(ControlNet::defaultDonut(), settings, f.log);
     f.renderer.prepare(editor);  // learns the GPU's maximum N
     const int level = requestedLevel > 0 ? requestedLevel : editor.levels().maxLevel();
@@ -79,7 +77,7 @@ void benchEditorFrame(benchmark::State& state, int requestedLevel) {
 void benchHeldMove(benchmark::State& state, int level, SurfaceShading mode) {
     EditorFrame& f = editorFrame();
     editor::EditorSettings settings;
-    settings.viewport = {width, height};
+    settings.viewport = {frameWidth, frameHeight};
     editor::Editor editor(ControlNet::defaultDonut(), settings, f.log);
     f.renderer.prepare(editor);
     editor.levels().setLevel(level);
@@ -111,7 +109,7 @@ void benchHeldMove(benchmark::State& state, int level, SurfaceShading mode) {
 void registerEditorFrameBenchmarks() {
     // The held move in gold and in two analysis modes (docs/analysis.md, "Speed during edits").
     for (const SurfaceShading mode : {SurfaceShading::shaded, SurfaceShading::zebra, SurfaceShading::gaussian})
-        benchmark::RegisterBenchmark(fmt::format("frame/editor_{}x{}/patches:16/N:33/held_move/shading:{}", width, height,
+        benchmark::RegisterBenchmark(fmt::format("frame/editor_{}x{}/patches:16/N:33/held_move/shading:{}", frameWidth, frameHeight,
                                                  surfaceShadingModes[std::size_t(mode)].name)
                                          .c_str(),
                                      [mode](benchmark::State& state) { benchHeldMove(state, 33, mode); })
@@ -119,7 +117,7 @@ void registerEditorFrameBenchmarks() {
             ->Unit(benchmark::kMillisecond);
     for (int level : {9, 33, 65, 129, 257, 0}) {
         const std::string n = level > 0 ? std::to_string(level) : "max";
-        benchmark::RegisterBenchmark(fmt::format("frame/editor_{}x{}/patches:16/N:{}", width, height, n).c_str(),
+        benchmark::RegisterBenchmark(fmt::format("frame/editor_{}x{}/patches:16/N:{}", frameWidth, frameHeight, n).c_str(),
                                      [level](benchmark::State& state) { benchEditorFrame(state, level); })
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);

@@ -10,8 +10,6 @@ namespace donut::bench {
 
 namespace {
 
-constexpr std::size_t unlimited = std::size_t(-1);
-
 std::unique_ptr<SurfaceEvaluator> storageKernel(const std::string& shaderDir, StorageKernel kernel) {
     return std::make_unique<StorageKernelEvaluator>(shaderDir, kernel);
 }
@@ -20,30 +18,30 @@ std::vector<EvaluatorEntry> buildRegistry() {
     std::vector<EvaluatorEntry> entries = {
         {"gpu_production", "compute pass, evaluate.comp: (patch, u row) per invocation, rows contracted once, sweep "
                            "down v, control points in a uniform block",
-         EvaluatorKind::gpu, unlimited,
+         EvaluatorKind::gpu, unlimitedVertices,
          [](const std::string& dir) -> std::unique_ptr<SurfaceEvaluator> {
              return std::make_unique<ComputePassEvaluator>(EvaluatePassDesc{.shaderDir = dir});
          }},
         {"gpu_rows_ssbo", "compute pass, evaluate_rows_ssbo.comp: the previous kernel, (ring row, patch column) per "
                           "invocation, sweep down v, points through connectivity in storage buffers",
-         EvaluatorKind::gpu, unlimited,
+         EvaluatorKind::gpu, unlimitedVertices,
          [](const std::string& dir) { return storageKernel(dir, StorageKernel::ringRowPerPatchColumn); }},
         {"gpu_naive", "compute pass, evaluate_naive.comp: one invocation per vertex, 16-term tensor product, points "
                       "through connectivity (the baseline)",
-         EvaluatorKind::gpu, unlimited,
+         EvaluatorKind::gpu, unlimitedVertices,
          [](const std::string& dir) { return storageKernel(dir, StorageKernel::perVertex); }},
         {"gpu_seed_vertex", "the seed's technique: vertex shader over an instanced N x N grid, points in a uniform "
                             "block, transform feedback with rasterizer discard (seams written twice)",
-         EvaluatorKind::gpu, unlimited,
+         EvaluatorKind::gpu, unlimitedVertices,
          [](const std::string& dir) -> std::unique_ptr<SurfaceEvaluator> {
              return std::make_unique<SeedVertexShaderEvaluator>(dir);
          }},
         {"cpu_parallel", "engine ParallelCpuEvaluator: basis tables, rows contracted once, sweep, all hardware threads",
-         EvaluatorKind::cpu, unlimited, [](const std::string&) { return createParallelCpuEvaluator(); }},
+         EvaluatorKind::cpu, unlimitedVertices, [](const std::string&) { return createParallelCpuEvaluator(); }},
         {"cpu_engine", "engine CpuEvaluator: basis tables, rows contracted once, sweep, one thread", EvaluatorKind::cpu,
-         unlimited, [](const std::string&) { return createEngineCpuEvaluator(); }},
+         unlimitedVertices, [](const std::string&) { return createEngineCpuEvaluator(); }},
         {"cpu_naive", "naive CPU loop: per vertex basis + 16-term tensor product, one thread (the CPU baseline)",
-         EvaluatorKind::cpu, unlimited, [](const std::string&) { return createNaiveCpuEvaluator(); }},
+         EvaluatorKind::cpu, unlimitedVertices, [](const std::string&) { return createNaiveCpuEvaluator(); }},
     };
     if (createReferenceEvaluator())
         entries.push_back({"cpu_reference", "reference/: double precision, Cox-de Boor weights, one thread",

@@ -226,8 +226,6 @@ private:
 
 namespace {
 
-constexpr std::size_t unlimited = std::size_t(-1);
-
 #ifdef DONUT_BENCH_WITH_OPENSUBDIV
 const std::string version = fmt::format("OpenSubdiv {}.{}.{}", OPENSUBDIV_VERSION_MAJOR, OPENSUBDIV_VERSION_MINOR,
                                         OPENSUBDIV_VERSION_PATCH);
@@ -239,13 +237,13 @@ void addOpenSubdivEvaluators(std::vector<EvaluatorEntry>& entries) {
     const std::string perSample = "per sample: PatchParam, 16 B-spline weights and their s, t derivatives, weighted "
                                   "sums of the patch's control points through the patch index buffer";
     EvaluatorEntry cpu{"osd_cpu", "Osd::CpuEvaluator::EvalPatches, " + perSample + ", one thread", EvaluatorKind::cpu,
-                       unlimited, nullptr};
+                       unlimitedVertices, nullptr};
     EvaluatorEntry omp{"osd_omp", "Osd::OmpEvaluator::EvalPatches, the same, OpenMP over the samples on every hardware "
                                   "thread",
-                       EvaluatorKind::cpu, unlimited, nullptr};
+                       EvaluatorKind::cpu, unlimitedVertices, nullptr};
     EvaluatorEntry glsl{"osd_glcompute", "Osd::GLComputeEvaluator::EvalPatches, the same, one GLSL compute invocation "
                                          "per sample (workgroups of 64), on donut's context",
-                        EvaluatorKind::gpu, unlimited, nullptr};
+                        EvaluatorKind::gpu, unlimitedVertices, nullptr};
 #ifdef DONUT_BENCH_WITH_OPENSUBDIV
     cpu.create = [](const std::string&) -> std::unique_ptr<SurfaceEvaluator> {
         return std::make_unique<OsdHostEvaluator<Osd::CpuEvaluator>>();

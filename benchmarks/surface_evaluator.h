@@ -26,6 +26,8 @@ public:
 
 enum class EvaluatorKind { gpu, cpu };
 
+inline constexpr std::size_t unlimitedVertices = std::size_t(-1);  // EvaluatorEntry::maxVertices: no limit
+
 struct EvaluatorEntry {
     std::string name;         // benchmark name part, e.g. "gpu_production"
     std::string description;  // one line for the report

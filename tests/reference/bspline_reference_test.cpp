@@ -22,7 +22,7 @@ using namespace donut::reference;
 
 namespace {
 
-double distance(const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b); }
+using glm::distance;
 
 }  // namespace
 

@@ -30,7 +30,7 @@ using reference::CheckResult;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 std::pair<int, double> owner(int line, int patches, int span) {
     const int patch = std::min(line / span, patches - 1);

@@ -32,7 +32,7 @@ using namespace donut;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
+using std::numbers::pi;
 
 double degrees(double radians) { return radians * 180.0 / pi; }
 

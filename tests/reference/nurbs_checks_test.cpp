@@ -8,6 +8,7 @@
 #include "reference/nurbs_checks.h"
 #include "reference/poly_data.h"
 #include "testing/sample_nets.h"
+#include "tests/reference/nurbs_test_support.h"
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -20,8 +21,6 @@ using namespace donut;
 using namespace donut::reference;
 
 namespace {
-
-const SampleSource cpu = [](const ControlNet& net, int level) { return evaluateNetGrid(net, level); };
 
 const CheckResult& named(const Report& report, const std::string& name) {
     for (const auto& c : report.checks)
@@ -41,7 +40,7 @@ std::vector<std::string> names(const Report& report) {
 TEST_CASE("nurbs checks: every preset's report passes, with the checks its kind has", "[checks][nurbs]") {
     for (const char* name : {"torus", "tube", "sheet", "crease"}) {
         const ControlNet net = *presetNet(name);
-        const Report report = buildReport(net, 5, cpu);
+        const Report report = buildReport(net, 5, test::exactGridSource);
         INFO(name << "\n" << formatTable(report));
         CHECK(report.passed());
         const std::vector<std::string> expected =
@@ -65,7 +64,7 @@ TEST_CASE("nurbs checks: random nets of every kind pass", "[checks][nurbs]") {
     for (const NurbsKind& kind : allNurbsKinds()) {
         const ControlNet net = randomNurbsNet(kind, seed++);
         if (net.uniformPeriodic()) continue;  // the seed's report, checked elsewhere
-        const Report report = buildReport(net, 5, cpu);
+        const Report report = buildReport(net, 5, test::exactGridSource);
         INFO(fmt::format("seed {}\n{}", seed - 1, formatTable(report)));
         // Random nets may touch themselves or fold (the seed's report has the
         // same caveat); their pointwise figures and topology counts still hold.

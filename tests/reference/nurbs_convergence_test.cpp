@@ -9,6 +9,7 @@
 #include "reference/bspline_reference.h"
 #include "reference/nurbs_checks.h"
 #include "testing/sample_nets.h"
+#include "tests/reference/nurbs_test_support.h"
 #include "tests/reference/reference_test_support.h"
 #include "tests/reference/mesh_judge.h"
 
@@ -23,9 +24,7 @@ using namespace donut::reference;
 
 namespace {
 
-constexpr double pi = std::numbers::pi;
-
-const SampleSource cpu = [](const ControlNet& net, int level) { return evaluateNetGrid(net, level); };
+using std::numbers::pi;
 
 // A quarter circle as a rational quadratic (start, start + end, end; weights
 // 1, sqrt 2 / 2, 1) raised to degree 3 (The NURBS Book, 5.5): the homogeneous
@@ -168,7 +167,7 @@ TEST_CASE("nurbs convergence: area (and volume where closed) converge at second 
           "[checks][nurbs][convergence]") {
     for (const char* name : {"torus", "tube", "sheet", "crease", "ball"}) {
         const ControlNet net = std::string(name) == "ball" ? test::ballNet(false) : *presetNet(name);
-        const Convergence c = checkNurbsConvergence(net, cpu);
+        const Convergence c = checkNurbsConvergence(net, test::exactGridSource);
         INFO(name << ": " << c.check.summary);
         CHECK(c.check.passed);
         CHECK(c.closed == closedSurface(net));

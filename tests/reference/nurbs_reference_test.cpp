@@ -49,7 +49,7 @@ double uniformBasisD2(int i, double u) {
     }
 }
 
-double distance(const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b); }
+using glm::distance;
 
 glm::dvec3 randomPoint(std::mt19937& random) {
     std::uniform_real_distribution<double> coordinate(-1.0, 1.0);

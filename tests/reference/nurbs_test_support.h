@@ -1,10 +1,16 @@
 #pragma once
 // The engine's nets as the independent reference's (reference/nurbs_reference.h).
 #include "engine/surface/control_net.h"
+#include "engine/surface/nurbs_grid.h"
 #include "reference/nurbs_checks.h"
 #include "reference/nurbs_reference.h"
 
 namespace donut::test {
+
+// The engine's exact CPU samples of any net (evaluateNetGrid), as the checks take a source.
+inline const reference::SampleSource exactGridSource = [](const ControlNet& net, int level) {
+    return evaluateNetGrid(net, level);
+};
 
 // The engine's net as the reference reads it (plain data: the reference's own conversion).
 inline reference::NurbsNet asReference(const ControlNet& net) { return reference::toNurbsNet(net); }
