@@ -10,6 +10,7 @@
 #include "passes/analysis_pass.h"
 #include "testing/reference_render.h"
 #include "testing/sample_nets.h"
+#include "tests/gl/golden.h"
 #include "tests/gl/render_scene.h"
 
 #include <glm/geometric.hpp>
@@ -305,4 +306,25 @@ TEST_CASE("analysis render: zebra stripes run on across the seams of a C2 net an
     INFO("crease: worst across / beside " << broken.worstRatio << " of " << broken.seams << " seams");
     // The ridge turns the normal by 79 degrees: the reflected stripes jump there.
     CHECK(broken.worstRatio >= 5.0);  // measured 13.6
+}
+
+// Golden images of every analysis mode (tests/gl/golden.h): the default donut,
+// its automatic ranges, the default stripes, a tilted pull. The tests above
+// judge the rules pixel by pixel against the exact surface; these keep the
+// whole picture (framing, stripe widths, the colour map's hues) as a person
+// looked at it.
+TEST_CASE("analysis golden: every analysis mode of the default donut", "[analysis][golden]") {
+    test::headlessContext();
+    test::GlErrorGuard guard;
+    AnalysisScene s(ControlNet::defaultDonut());
+    AnalysisStyle style;
+    style.pullDirection = glm::normalize(glm::vec3(0.3f, -0.2f, 1.0f));
+    const float orientation = netOrientation(s.scene.net);
+    for (const SurfaceShadingMode& m : surfaceShadingModes) {
+        if (!analysisMode(m.mode)) continue;
+        s.analysis.evaluate(s.scene.net, s.scene.level);
+        const AnalysisRange range = colourMapMode(m.mode) ? automaticRange(m.mode, s.analysis.readBack(), orientation)
+                                                          : AnalysisRange{};
+        test::checkGolden(std::string("analysis_") + m.name, s.render(m.mode, style, range));
+    }
 }
