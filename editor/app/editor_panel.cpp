@@ -253,8 +253,14 @@ void EditorPanel::drawAnalysis(Editor& editor, const HudNumbers& stats) {
         break;
     }
     case SurfaceShading::isophotes:
+    {
         ImGui::SliderInt("bands", &a.isophoteBands, 2, 512, "%d", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+        glm::vec2 angles = lightAngles(a.isophoteLight);  // the light in eye space, as yaw and pitch
+        const bool yaw = ImGui::SliderFloat("light yaw", &angles.x, -180.0f, 180.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+        const bool pitch = ImGui::SliderFloat("light pitch", &angles.y, -90.0f, 90.0f, "%.0f deg", ImGuiSliderFlags_AlwaysClamp);
+        if (yaw || pitch) a.isophoteLight = lightFromAngles(angles.x, angles.y);
         break;
+    }
     case SurfaceShading::draft: {
         static constexpr const char* axes[] = {"+x", "+y", "+z", "-x", "-y", "-z"};
         ImGui::TextUnformatted("pull");

@@ -1,6 +1,8 @@
 #include "editor/core/analysis_view.h"
 
 #include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <array>
@@ -65,6 +67,16 @@ std::string setTypedRange(AnalysisStyle& style, double low, double high) {
         return fmt::format("colour range {:g} .. {:g} refused: expected two finite numbers with low < high", low, high);
     style.range = AnalysisRange{low, high};
     return {};
+}
+
+glm::vec3 lightFromAngles(float yawDegrees, float pitchDegrees) {
+    const float yaw = glm::radians(yawDegrees), pitch = glm::radians(pitchDegrees);
+    return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
+}
+
+glm::vec2 lightAngles(const glm::vec3& light) {
+    const glm::vec3 l = glm::normalize(light);
+    return {glm::degrees(std::atan2(l.x, l.z)), glm::degrees(std::asin(std::clamp(l.y, -1.0f, 1.0f)))};
 }
 
 AnalysisRange symmetricRange(AnalysisRange range) {

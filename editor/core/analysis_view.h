@@ -5,6 +5,9 @@
 // in the display settings' SceneStyle::analysis (AnalysisStyle).
 #include "engine/scene/scene_style.h"
 
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
 #include <optional>
 #include <string>
 
@@ -24,6 +27,13 @@ std::string analysisLine(SurfaceShading mode, const AnalysisStyle& style, std::o
 
 // The pull direction as the HUD and panel name it: "+z", "-x", or "(0.6, 0, 0.8)".
 std::string pullName(const glm::vec3& pull);
+
+// The isophotes' light (eye space, unit, toward the light) as the panel's two
+// angles in degrees: turned `yaw` about the view's up from the view direction
+// (+ to the right) and `pitch` up from there; (0, 0) is (0, 0, 1), the light
+// behind the eye. lightAngles gives them back (pitch in [-90, 90]).
+glm::vec3 lightFromAngles(float yawDegrees, float pitchDegrees);
+glm::vec2 lightAngles(const glm::vec3& light);
 
 // A typed colour range: empty and the range set, or why not (one line: what
 // and why) and the style unchanged. Both ends finite, low < high.

@@ -275,3 +275,19 @@ TEST_CASE("analysis: the gamepad steps the shading with both bumpers and A, back
     CHECK(d.editor.display().surface.shading == SurfaceShading::draft);
     CHECK(d.editor.document().history().undoCount() == 0);  // not Back's undo
 }
+
+TEST_CASE("analysis: the isophotes' light from the panel's yaw and pitch, and back") {
+    // Judged by the directions the angles name: straight at the viewer, to
+    // the right, up, and 45 degrees right and up.
+    const auto near = [](glm::vec3 a, glm::vec3 b) { return glm::length(a - b) < 1e-6f; };
+    CHECK(near(lightFromAngles(0.0f, 0.0f), {0.0f, 0.0f, 1.0f}));
+    CHECK(near(lightFromAngles(90.0f, 0.0f), {1.0f, 0.0f, 0.0f}));
+    CHECK(near(lightFromAngles(0.0f, 90.0f), {0.0f, 1.0f, 0.0f}));
+    const float h = std::sqrt(0.5f);
+    CHECK(near(lightFromAngles(45.0f, 45.0f), {0.5f, h, 0.5f}));
+    for (const glm::vec2 angles : {glm::vec2(0, 0), glm::vec2(-135, 30), glm::vec2(170, -80), glm::vec2(20, 60)}) {
+        const glm::vec2 back = lightAngles(lightFromAngles(angles.x, angles.y));
+        CHECK(std::abs(back.x - angles.x) < 1e-3f);
+        CHECK(std::abs(back.y - angles.y) < 1e-3f);
+    }
+}
